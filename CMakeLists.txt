@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(FixedGL VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(FIXEDGL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(FIXEDGL_BUILD_TESTS "Build unit tests and the conformance runner" ON)
+
+include(GNUInstallDirs)
+
+# Exact mode reproduces llvmpipe's arithmetic: the compiler must never fuse a
+# multiply-add on its own (mesa-reference.md, "FMA policy"). Fusion happens
+# only where llvmpipe fuses, through numerics/fma.h.
+set(FIXEDGL_COMMON_FLAGS -Wall -Wextra -ffp-contract=off -fno-math-errno)
+if(FIXEDGL_SANITIZE)
+  list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
+     src/api/*.cpp src/state/*.cpp src/tnl/*.cpp src/raster/*.cpp
+     src/numerics/*.cpp src/winsys/*.cpp)
+
+add_library(fixedgl SHARED ${FIXEDGL_SOURCES})
+target_include_directories(fixedgl
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(fixedgl PRIVATE ${FIXEDGL_COMMON_FLAGS})
+# Only the GL/OSMesa API is exported (GLAPI marks it); -Bsymbolic keeps our own
+# calls inside the library even when another libGL is loaded beside us.
+set_target_properties(fixedgl PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_link_options(fixedgl PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
+set_property(TARGET fixedgl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
+target_link_libraries(fixedgl PRIVATE m ${CMAKE_DL_LIBS} pthread)
+
+# Drop-in names in the build folder: LD_LIBRARY_PATH=<build> puts FixedGL under
+# an unchanged program that wants libGL.so.1 or libOSMesa.so.8.
+foreach(alias libGL.so.1 libGL.so libOSMesa.so.8 libOSMesa.so)
+  add_custom_command(TARGET fixedgl POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:fixedgl> ${alias}
+    WORKING_DIRECTORY $<TARGET_FILE_DIR:fixedgl>)
+endforeach()
+
+# --- install: headers, library, drop-in names, CMake package, pkg-config ---
+install(TARGETS fixedgl EXPORT FixedGLTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/GL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(CODE "foreach(a libGL.so.1 libOSMesa.so.8)
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libfixedgl.so
+    \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/\${a})
+endforeach()")
+install(EXPORT FixedGLTargets NAMESPACE FixedGL::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/FixedGL)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/FixedGLConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/FixedGLConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/FixedGL)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/FixedGLConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/FixedGLConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/FixedGLConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/FixedGL)
+configure_file(cmake/fixedgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(FIXEDGL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(conformance)
+endif()

@@ -1,0 +1,31 @@
+// Helpers shared by the exported entry points. The entry points stay thin:
+// find the context, check arguments, record the GL error, call into state/
+// or tnl/.
+#pragma once
+
+#include <GL/gl.h>
+
+#include "state/context.h"
+
+// Definitions of exported functions use this (the prototype in GL/gl.h
+// already carries the default visibility).
+#define FGL_EXPORT extern "C" __attribute__((visibility("default")))
+
+namespace fgl::api {
+
+// The current context, or nullptr when the thread has none. GL calls without
+// a current context are silently ignored, as with every libGL.
+inline Context* context() { return current_context(); }
+
+// The current context for a command that is illegal between glBegin and
+// glEnd: records GL_INVALID_OPERATION and returns nullptr there.
+inline Context* context_outside_begin_end() {
+  Context* ctx = current_context();
+  if (ctx && ctx->inside_begin_end) {
+    ctx->record_error(GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  return ctx;
+}
+
+}  // namespace fgl::api

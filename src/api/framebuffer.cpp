@@ -1,0 +1,79 @@
+// Whole-framebuffer commands: clears, pixel store, readback, flush.
+#include "api/api.h"
+#include "raster/clear.h"
+#include "raster/readback.h"
+
+using namespace fgl;
+
+FGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  constexpr GLbitfield kLegal =
+      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+  if (mask & ~kLegal) {
+    ctx->record_error(GL_INVALID_VALUE);
+    return;
+  }
+  raster::clear(*ctx, mask);
+}
+
+FGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  // Stored unclamped as Mesa does; the packing saturates.
+  if (Context* ctx = api::context_outside_begin_end()) ctx->color_buffer.clear = {r, g, b, a};
+}
+
+FGL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth) {
+  if (Context* ctx = api::context_outside_begin_end())
+    ctx->depth.clear = depth < 0.0 ? 0.0 : (depth > 1.0 ? 1.0 : depth);
+}
+
+FGL_EXPORT void GLAPIENTRY glClearStencil(GLint s) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->stencil.clear = s;
+}
+
+namespace {
+
+void pixel_store(GLenum pname, GLint value) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  for (const PixelStoreParam& p : kPixelStoreParams) {
+    if (p.pname != pname) continue;
+    const bool alignment = p.field == &PixelStoreState::alignment;
+    if (alignment ? (value != 1 && value != 2 && value != 4 && value != 8)
+                  : (!p.is_boolean && value < 0)) {
+      ctx->record_error(GL_INVALID_VALUE);
+      return;
+    }
+    PixelStoreState& ps = p.pack ? ctx->pack : ctx->unpack;
+    ps.*p.field = p.is_boolean ? (value != 0) : value;
+    return;
+  }
+  ctx->record_error(GL_INVALID_ENUM);
+}
+
+void present(Context& ctx) {
+  if (ctx.present) ctx.present(ctx);
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) { pixel_store(pname, param); }
+FGL_EXPORT void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
+  pixel_store(pname, GLint(param + (param >= 0 ? 0.5f : -0.5f)));
+}
+
+FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height,
+                                        GLenum format, GLenum type, GLvoid* pixels) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const GLenum err = raster::read_pixels(*ctx, x, y, width, height, format, type, pixels);
+  if (err != GL_NO_ERROR) ctx->record_error(err);
+}
+
+FGL_EXPORT void GLAPIENTRY glFlush(void) {
+  if (Context* ctx = api::context_outside_begin_end()) present(*ctx);
+}
+
+FGL_EXPORT void GLAPIENTRY glFinish(void) {
+  if (Context* ctx = api::context_outside_begin_end()) present(*ctx);
+}

@@ -1,0 +1,176 @@
+// Coordinate transformation: matrix modes, stacks and the matrix commands
+// (GL 1.x spec 2.10.2). Arithmetic lives in state/matrix.cpp.
+#include <algorithm>
+
+#include "api/api.h"
+
+namespace fgl::api {
+namespace {
+
+// Applies `op` to the current matrix, outside glBegin/glEnd only.
+template <class Op>
+void modify_current_matrix(Op&& op) {
+  Context* ctx = context_outside_begin_end();
+  if (!ctx) return;
+  op(ctx->current_matrix_stack().top());
+  ctx->dirty = true;
+}
+
+template <class T>
+Mat4 to_mat4(const T* m) {
+  Mat4 r;
+  for (int i = 0; i < 16; ++i) r.m[i] = float(m[i]);
+  return r;
+}
+
+template <class T>
+void load_matrix(const T* m, bool transpose) {
+  if (!m) return;
+  const Mat4 r = transpose ? to_mat4(m).transposed() : to_mat4(m);
+  modify_current_matrix([&](Mat4& top) { top = r; });
+}
+
+template <class T>
+void mult_matrix(const T* m, bool transpose) {
+  if (!m) return;
+  const Mat4 r = transpose ? to_mat4(m).transposed() : to_mat4(m);
+  // _math_matrix_mul_floats always uses the general product.
+  modify_current_matrix([&](Mat4& top) { top = multiply_general(top, r); });
+}
+
+// glFrustum/glOrtho reject empty volumes; glFrustum also non-positive depths.
+bool valid_volume(double l, double r, double b, double t, double n, double f, bool perspective) {
+  if (l == r || b == t || n == f) return false;
+  return !perspective || (n > 0.0 && f > 0.0);
+}
+
+template <class T>
+void rotate_current(T angle, T x, T y, T z) {
+  modify_current_matrix([&](Mat4& m) { rotate(m, float(angle), float(x), float(y), float(z)); });
+}
+template <class T>
+void translate_current(T x, T y, T z) {
+  modify_current_matrix([&](Mat4& m) { translate(m, float(x), float(y), float(z)); });
+}
+template <class T>
+void scale_current(T x, T y, T z) {
+  modify_current_matrix([&](Mat4& m) { scale(m, float(x), float(y), float(z)); });
+}
+
+}  // namespace
+}  // namespace fgl::api
+
+using namespace fgl;
+
+FGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  ctx->transform.matrix_mode = mode;
+}
+
+FGL_EXPORT void GLAPIENTRY glLoadIdentity(void) {
+  api::modify_current_matrix([](Mat4& m) { m = Mat4::identity(); });
+}
+
+FGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat* m) { api::load_matrix(m, false); }
+FGL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble* m) { api::load_matrix(m, false); }
+FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) { api::load_matrix(m, true); }
+FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) { api::load_matrix(m, true); }
+FGL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat* m) { api::mult_matrix(m, false); }
+FGL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble* m) { api::mult_matrix(m, false); }
+FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) { api::mult_matrix(m, true); }
+FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) { api::mult_matrix(m, true); }
+
+FGL_EXPORT void GLAPIENTRY glPushMatrix(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  if (int(stack.entries.size()) >= stack.max_depth) {
+    ctx->record_error(GL_STACK_OVERFLOW);
+    return;
+  }
+  stack.entries.push_back(stack.top());
+}
+
+FGL_EXPORT void GLAPIENTRY glPopMatrix(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  MatrixStack& stack = ctx->current_matrix_stack();
+  if (stack.entries.size() <= 1) {
+    ctx->record_error(GL_STACK_UNDERFLOW);
+    return;
+  }
+  stack.entries.pop_back();
+  ctx->dirty = true;
+}
+
+FGL_EXPORT void GLAPIENTRY glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+  api::rotate_current(a, x, y, z);
+}
+FGL_EXPORT void GLAPIENTRY glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  api::rotate_current(a, x, y, z);
+}
+FGL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  api::translate_current(x, y, z);
+}
+FGL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+  api::translate_current(x, y, z);
+}
+FGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { api::scale_current(x, y, z); }
+FGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) {
+  api::scale_current(x, y, z);
+}
+
+FGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n,
+                                     GLdouble f) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  // Mesa converts to float before its checks and arithmetic.
+  if (!api::valid_volume(float(l), float(r), float(b), float(t), float(n), float(f), true)) {
+    ctx->record_error(GL_INVALID_VALUE);
+    return;
+  }
+  frustum(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
+          float(f));
+  ctx->dirty = true;
+}
+
+FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n,
+                                   GLdouble f) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!api::valid_volume(l, r, b, t, n, f, false)) {  // Mesa checks glOrtho in double
+    ctx->record_error(GL_INVALID_VALUE);
+    return;
+  }
+  ortho(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
+        float(f));
+  ctx->dirty = true;
+}
+
+FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (width < 0 || height < 0) {
+    ctx->record_error(GL_INVALID_VALUE);
+    return;
+  }
+  ctx->viewport.x = x;
+  ctx->viewport.y = y;
+  ctx->viewport.width = std::min(width, kMaxViewportDim);
+  ctx->viewport.height = std::min(height, kMaxViewportDim);
+  ctx->viewport.initialized = true;
+  ctx->dirty = true;
+}
+
+FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  ctx->viewport.near_val = std::clamp(n, 0.0, 1.0);
+  ctx->viewport.far_val = std::clamp(f, 0.0, 1.0);
+  ctx->dirty = true;
+}

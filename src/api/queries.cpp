@@ -1,0 +1,84 @@
+// State queries: glGetError, glGetString and glGet{Boolean,Integer,Float,Double}v.
+#include <cmath>
+
+#include "api/api.h"
+#include "state/get_table.h"
+
+using namespace fgl;
+
+namespace {
+
+// What glGetString answers. The version is what FixedGL implements in full
+// today; see README for the coverage behind it.
+constexpr const char* kVendor = "FixedGL";
+constexpr const char* kRenderer = "FixedGL software rasterizer";
+constexpr const char* kVersion = "1.0 FixedGL 0.1.0";
+constexpr const char* kExtensions = "";
+
+// GL's conversions when the query type differs from the state's type.
+GLint to_integer(GetKind kind, double v) {
+  switch (kind) {
+    case GetKind::kNormalized: return GLint(2147483647.0 * v);  // Mesa FLOAT_TO_INT
+    case GetKind::kFloat: return GLint(v >= 0.0 ? v + 0.5 : v - 0.5);  // IROUND
+    default: return GLint(v);
+  }
+}
+
+// Runs the query and hands each value to `store`; errors as the spec says.
+template <class Store>
+void get(GLenum pname, Store&& store) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  GetKind kind;
+  GetValues values;
+  if (!get_state(*ctx, pname, kind, values)) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  for (int i = 0; i < values.count; ++i) store(i, kind, values.v[i]);
+}
+
+}  // namespace
+
+FGL_EXPORT GLenum GLAPIENTRY glGetError(void) {
+  Context* ctx = api::context();
+  if (!ctx) return GL_NO_ERROR;
+  if (ctx->inside_begin_end) return GL_INVALID_OPERATION;
+  const GLenum e = ctx->error;
+  ctx->error = GL_NO_ERROR;
+  return e;
+}
+
+FGL_EXPORT const GLubyte* GLAPIENTRY glGetString(GLenum name) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return nullptr;
+  const char* s = nullptr;
+  switch (name) {
+    case GL_VENDOR: s = kVendor; break;
+    case GL_RENDERER: s = kRenderer; break;
+    case GL_VERSION: s = kVersion; break;
+    case GL_EXTENSIONS: s = kExtensions; break;
+    default: ctx->record_error(GL_INVALID_ENUM); return nullptr;
+  }
+  return reinterpret_cast<const GLubyte*>(s);
+}
+
+FGL_EXPORT void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean* params) {
+  if (!params) return;
+  get(pname, [&](int i, GetKind, double v) { params[i] = v != 0.0 ? GL_TRUE : GL_FALSE; });
+}
+
+FGL_EXPORT void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
+  if (!params) return;
+  get(pname, [&](int i, GetKind kind, double v) { params[i] = to_integer(kind, v); });
+}
+
+FGL_EXPORT void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat* params) {
+  if (!params) return;
+  get(pname, [&](int i, GetKind, double v) { params[i] = GLfloat(v); });
+}
+
+FGL_EXPORT void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble* params) {
+  if (!params) return;
+  get(pname, [&](int i, GetKind, double v) { params[i] = v; });
+}

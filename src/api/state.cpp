@@ -1,0 +1,97 @@
+// Enables and the rasterization / per-fragment state commands.
+#include "api/api.h"
+#include "state/enables.h"
+
+using namespace fgl;
+
+namespace {
+
+void set_enable(GLenum cap, bool value) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const EnableCap* entry = find_enable_cap(cap);
+  if (!entry) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  enable_flag(*ctx, *entry) = value;
+  ctx->dirty = true;
+}
+
+bool is_depth_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+bool is_face(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
+
+// Sets a GLenum state field after validating the value; GL_INVALID_ENUM otherwise.
+template <class Valid, class Field>
+void set_enum_state(GLenum value, Valid&& valid, Field&& field) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!valid(value)) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  field(*ctx) = value;
+  ctx->dirty = true;
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_enable(cap, true); }
+FGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_enable(cap, false); }
+
+FGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return GL_FALSE;
+  const EnableCap* entry = find_enable_cap(cap);
+  if (!entry) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return GL_FALSE;
+  }
+  return enable_flag(*ctx, *entry) ? GL_TRUE : GL_FALSE;
+}
+
+FGL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode) {
+  set_enum_state(mode, [](GLenum m) { return m == GL_FLAT || m == GL_SMOOTH; },
+                 [](Context& c) -> GLenum& { return c.lighting.shade_model; });
+}
+
+FGL_EXPORT void GLAPIENTRY glCullFace(GLenum mode) {
+  set_enum_state(mode, is_face, [](Context& c) -> GLenum& { return c.polygon.cull_face; });
+}
+
+FGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode) {
+  set_enum_state(mode, [](GLenum m) { return m == GL_CW || m == GL_CCW; },
+                 [](Context& c) -> GLenum& { return c.polygon.front_face; });
+}
+
+FGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func) {
+  set_enum_state(func, is_depth_func, [](Context& c) -> GLenum& { return c.depth.func; });
+}
+
+FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
+  if (Context* ctx = api::context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
+}
+
+FGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  if (Context* ctx = api::context_outside_begin_end())
+    ctx->color_buffer.write_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
+}
+
+FGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  GLenum* slot = nullptr;
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: slot = &ctx->hint.perspective_correction; break;
+    case GL_POINT_SMOOTH_HINT: slot = &ctx->hint.point_smooth; break;
+    case GL_LINE_SMOOTH_HINT: slot = &ctx->hint.line_smooth; break;
+    case GL_POLYGON_SMOOTH_HINT: slot = &ctx->hint.polygon_smooth; break;
+    case GL_FOG_HINT: slot = &ctx->hint.fog; break;
+    default: ctx->record_error(GL_INVALID_ENUM); return;
+  }
+  *slot = mode;
+}

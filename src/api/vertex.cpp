@@ -1,0 +1,124 @@
+// glBegin/glEnd and the per-vertex attribute commands (GL 1.x spec 2.6-2.7).
+#include "api/api.h"
+#include "numerics/numerics.h"
+#include "tnl/pipeline.h"
+
+namespace fgl::api {
+namespace {
+
+bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS = 0 .. GL_POLYGON = 9
+
+void emit_vertex(float x, float y, float z, float w) {
+  Context* ctx = context();
+  // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
+  if (!ctx || !ctx->inside_begin_end) return;
+  ctx->batch.position.push_back({x, y, z, w});
+  ctx->batch.color.push_back(ctx->current.color);
+  ctx->batch.normal.push_back(ctx->current.normal);
+}
+
+void set_color(float r, float g, float b, float a) {
+  if (Context* ctx = context()) ctx->current.color = {r, g, b, a};
+}
+
+void set_normal(float x, float y, float z) {
+  if (Context* ctx = context()) ctx->current.normal = {x, y, z};
+}
+
+// Component conversions (Mesa's macros.h): colours and normals of integer
+// types are normalized; vertex coordinates are converted as values.
+float normalized(GLbyte v) { return numerics::byte_to_float(v); }
+float normalized(GLubyte v) { return numerics::ubyte_to_float(v); }
+float normalized(GLshort v) { return numerics::short_to_float(v); }
+float normalized(GLushort v) { return numerics::ushort_to_float(v); }
+float normalized(GLint v) { return numerics::int_to_float(v); }
+float normalized(GLuint v) { return numerics::uint_to_float(v); }
+float normalized(GLfloat v) { return v; }
+float normalized(GLdouble v) { return float(v); }
+
+}  // namespace
+}  // namespace fgl::api
+
+using fgl::api::emit_vertex;
+using fgl::api::normalized;
+using fgl::api::set_color;
+using fgl::api::set_normal;
+
+FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
+  fgl::Context* ctx = fgl::api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!fgl::api::is_primitive_mode(mode)) {
+    ctx->record_error(GL_INVALID_ENUM);
+    return;
+  }
+  ctx->inside_begin_end = true;
+  ctx->begin_mode = mode;
+  ctx->batch.clear();
+}
+
+FGL_EXPORT void GLAPIENTRY glEnd(void) {
+  fgl::Context* ctx = fgl::api::context();
+  if (!ctx) return;
+  if (!ctx->inside_begin_end) {
+    ctx->record_error(GL_INVALID_OPERATION);
+    return;
+  }
+  ctx->inside_begin_end = false;
+  fgl::tnl::draw_batch(*ctx, ctx->begin_mode);
+  ctx->batch.clear();
+}
+
+// glVertex{2,3,4}{s,i,f,d}[v]: missing z is 0, missing w is 1.
+#define FGL_VERTEX_VARIANTS(sfx, T)                                                          \
+  FGL_EXPORT void GLAPIENTRY glVertex2##sfx(T x, T y) { emit_vertex(float(x), float(y), 0.0f, 1.0f); } \
+  FGL_EXPORT void GLAPIENTRY glVertex3##sfx(T x, T y, T z) {                                 \
+    emit_vertex(float(x), float(y), float(z), 1.0f);                                         \
+  }                                                                                          \
+  FGL_EXPORT void GLAPIENTRY glVertex4##sfx(T x, T y, T z, T w) {                            \
+    emit_vertex(float(x), float(y), float(z), float(w));                                     \
+  }                                                                                          \
+  FGL_EXPORT void GLAPIENTRY glVertex2##sfx##v(const T* v) { glVertex2##sfx(v[0], v[1]); }   \
+  FGL_EXPORT void GLAPIENTRY glVertex3##sfx##v(const T* v) { glVertex3##sfx(v[0], v[1], v[2]); } \
+  FGL_EXPORT void GLAPIENTRY glVertex4##sfx##v(const T* v) {                                 \
+    glVertex4##sfx(v[0], v[1], v[2], v[3]);                                                  \
+  }
+FGL_VERTEX_VARIANTS(s, GLshort)
+FGL_VERTEX_VARIANTS(i, GLint)
+FGL_VERTEX_VARIANTS(f, GLfloat)
+FGL_VERTEX_VARIANTS(d, GLdouble)
+#undef FGL_VERTEX_VARIANTS
+
+// glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]: missing alpha is 1.
+#define FGL_COLOR_VARIANTS(sfx, T)                                                           \
+  FGL_EXPORT void GLAPIENTRY glColor3##sfx(T r, T g, T b) {                                  \
+    set_color(normalized(r), normalized(g), normalized(b), 1.0f);                            \
+  }                                                                                          \
+  FGL_EXPORT void GLAPIENTRY glColor4##sfx(T r, T g, T b, T a) {                             \
+    set_color(normalized(r), normalized(g), normalized(b), normalized(a));                   \
+  }                                                                                          \
+  FGL_EXPORT void GLAPIENTRY glColor3##sfx##v(const T* v) { glColor3##sfx(v[0], v[1], v[2]); } \
+  FGL_EXPORT void GLAPIENTRY glColor4##sfx##v(const T* v) {                                  \
+    glColor4##sfx(v[0], v[1], v[2], v[3]);                                                   \
+  }
+FGL_COLOR_VARIANTS(b, GLbyte)
+FGL_COLOR_VARIANTS(s, GLshort)
+FGL_COLOR_VARIANTS(i, GLint)
+FGL_COLOR_VARIANTS(f, GLfloat)
+FGL_COLOR_VARIANTS(d, GLdouble)
+FGL_COLOR_VARIANTS(ub, GLubyte)
+FGL_COLOR_VARIANTS(us, GLushort)
+FGL_COLOR_VARIANTS(ui, GLuint)
+#undef FGL_COLOR_VARIANTS
+
+// glNormal3{b,s,i,f,d}[v]
+#define FGL_NORMAL_VARIANTS(sfx, T)                                                          \
+  FGL_EXPORT void GLAPIENTRY glNormal3##sfx(T x, T y, T z) {                                 \
+    set_normal(normalized(x), normalized(y), normalized(z));                                 \
+  }                                                                                          \
+  FGL_EXPORT void GLAPIENTRY glNormal3##sfx##v(const T* v) { glNormal3##sfx(v[0], v[1], v[2]); }
+FGL_NORMAL_VARIANTS(b, GLbyte)
+FGL_NORMAL_VARIANTS(s, GLshort)
+FGL_NORMAL_VARIANTS(i, GLint)
+FGL_NORMAL_VARIANTS(f, GLfloat)
+FGL_NORMAL_VARIANTS(d, GLdouble)
+#undef FGL_NORMAL_VARIANTS

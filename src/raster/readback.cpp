@@ -1,0 +1,198 @@
+#include "raster/readback.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace fgl::raster {
+
+namespace {
+
+// Components of each readable colour format, as indices into RGBA; -1 is
+// luminance (R+G+B, clamped), per the GL 1.x pixel transfer rules.
+struct ColorLayout {
+  GLenum format;
+  int count;
+  int channel[4];
+};
+constexpr ColorLayout kColorLayouts[] = {
+    {GL_RGBA, 4, {0, 1, 2, 3}}, {GL_BGRA, 4, {2, 1, 0, 3}}, {GL_RGB, 3, {0, 1, 2}},
+    {GL_BGR, 3, {2, 1, 0}},     {GL_RED, 1, {0}},           {GL_GREEN, 1, {1}},
+    {GL_BLUE, 1, {2}},          {GL_ALPHA, 1, {3}},         {GL_LUMINANCE, 1, {-1}},
+    {GL_LUMINANCE_ALPHA, 2, {-1, 3}},
+};
+
+const ColorLayout* find_layout(GLenum format) {
+  for (const ColorLayout& l : kColorLayouts)
+    if (l.format == format) return &l;
+  return nullptr;
+}
+
+int type_size(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return 4;
+    default: return 0;
+  }
+}
+
+// Stores a normalized value in [0,1] as `type` (GL 1.x table 2.9 inverted;
+// Mesa's FLOAT_TO_* macros for the signed types).
+void store(GLenum type, double f, uint8_t* dst) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: *dst = uint8_t(f * 255.0 + 0.5); break;
+    case GL_BYTE: *reinterpret_cast<int8_t*>(dst) = int8_t((int(255.0 * f) - 1) / 2); break;
+    case GL_UNSIGNED_SHORT: {
+      const uint16_t v = uint16_t(f * 65535.0 + 0.5);
+      std::memcpy(dst, &v, 2);
+      break;
+    }
+    case GL_SHORT: {
+      const int16_t v = int16_t((int(65535.0 * f) - 1) / 2);
+      std::memcpy(dst, &v, 2);
+      break;
+    }
+    case GL_UNSIGNED_INT: {
+      const uint32_t v = uint32_t(f * 4294967295.0 + 0.5);
+      std::memcpy(dst, &v, 4);
+      break;
+    }
+    case GL_INT: {
+      const int32_t v = int32_t((int64_t(4294967295.0 * f) - 1) / 2);
+      std::memcpy(dst, &v, 4);
+      break;
+    }
+    default: {
+      const float v = float(f);
+      std::memcpy(dst, &v, 4);
+      break;
+    }
+  }
+}
+
+struct PackLayout {
+  size_t pixel_bytes, row_stride;
+  uint8_t* origin;
+};
+
+PackLayout pack_layout(const PixelStoreState& pack, int width, int components, int size,
+                       void* pixels) {
+  PackLayout l;
+  l.pixel_bytes = size_t(components) * size_t(size);
+  const size_t row_pixels = size_t(pack.row_length > 0 ? pack.row_length : width);
+  const size_t a = size_t(pack.alignment);
+  l.row_stride = (l.pixel_bytes * row_pixels + a - 1) / a * a;
+  l.origin = static_cast<uint8_t*>(pixels) + size_t(pack.skip_rows) * l.row_stride +
+             size_t(pack.skip_pixels) * l.pixel_bytes;
+  return l;
+}
+
+// Unpacked depth as a value in [0,1] (u_format_zs.c conversions).
+double depth_unorm(const Framebuffer& fb, size_t idx) {
+  if (fb.depth_format == DepthFormat::kZ16) return float(fb.depth16[idx] * float(1.0 / 0xffff));
+  return float((fb.depth32[idx] & 0xffffff) * (1.0 / 0xffffff));
+}
+
+// Writes one depth value, exactly where the integer types allow it.
+void store_depth(const Framebuffer& fb, size_t idx, GLenum type, uint8_t* dst) {
+  const bool z16 = fb.depth_format == DepthFormat::kZ16;
+  const uint32_t raw = z16 ? fb.depth16[idx] : (fb.depth32[idx] & 0xffffff);
+  if (type == GL_UNSIGNED_INT) {
+    const uint32_t v = z16 ? (raw << 16) | raw : (raw << 8) | (raw >> 16);
+    std::memcpy(dst, &v, 4);
+  } else if (type == GL_UNSIGNED_SHORT) {
+    const uint16_t v = z16 ? uint16_t(raw) : uint16_t(raw >> 8);
+    std::memcpy(dst, &v, 2);
+  } else {
+    store(type, depth_unorm(fb, idx), dst);
+  }
+}
+
+uint8_t stencil_value(const Framebuffer& fb, size_t idx) {
+  return fb.depth_format == DepthFormat::kS8 ? uint8_t(fb.depth32[idx])
+                                             : uint8_t(fb.depth32[idx] >> 24);
+}
+
+// Stencil indices are integers, stored as values rather than normalized.
+void store_index(GLenum type, uint32_t value, uint8_t* dst) {
+  switch (type_size(type)) {
+    case 1: *dst = uint8_t(value); break;
+    case 2: {
+      const uint16_t v = uint16_t(value);
+      std::memcpy(dst, &v, 2);
+      break;
+    }
+    default:
+      if (type == GL_FLOAT) {
+        const float v = float(value);
+        std::memcpy(dst, &v, 4);
+      } else {
+        std::memcpy(dst, &value, 4);
+      }
+  }
+}
+
+uint8_t channel(uint32_t rgba, int ch) { return uint8_t(rgba >> (8 * ch)); }
+
+void store_color(uint32_t rgba, const ColorLayout& layout, GLenum type, uint8_t* dst) {
+  const int size = type_size(type);
+  for (int c = 0; c < layout.count; ++c) {
+    const int ch = layout.channel[c];
+    uint8_t* out = dst + size_t(c) * size_t(size);
+    if (ch < 0) {  // luminance
+      const int sum = channel(rgba, 0) + channel(rgba, 1) + channel(rgba, 2);
+      store(type, std::min(1.0, sum / 255.0), out);
+    } else if (type == GL_UNSIGNED_BYTE) {
+      *out = channel(rgba, ch);
+    } else if (type == GL_FLOAT) {
+      const float v = float(channel(rgba, ch)) / 255.0f;  // Mesa's ubyte_to_float table
+      std::memcpy(out, &v, 4);
+    } else {
+      store(type, channel(rgba, ch) / 255.0, out);
+    }
+  }
+}
+
+}  // namespace
+
+GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLenum format,
+                   GLenum type, void* pixels) {
+  if (width < 0 || height < 0) return GL_INVALID_VALUE;
+  const ColorLayout* layout = find_layout(format);
+  const bool is_depth = format == GL_DEPTH_COMPONENT;
+  const bool is_stencil = format == GL_STENCIL_INDEX;
+  if (!layout && !is_depth && !is_stencil) return GL_INVALID_ENUM;
+  if (type_size(type) == 0) return GL_INVALID_ENUM;
+  const Framebuffer* fb = ctx.draw_buffer;
+  if (!fb) return GL_INVALID_OPERATION;
+  if ((is_depth && !fb->has_depth()) || (is_stencil && !fb->has_stencil()))
+    return GL_INVALID_OPERATION;
+  if (!pixels || width == 0 || height == 0) return GL_NO_ERROR;
+
+  const int components = layout ? layout->count : 1;
+  const PackLayout pl = pack_layout(ctx.pack, width, components, type_size(type), pixels);
+  // Pixels outside the framebuffer are left untouched.
+  const int x0 = std::max(x, 0), x1 = std::min(x + width, fb->width);
+  const int y0 = std::max(y, 0), y1 = std::min(y + height, fb->height);
+  for (int wy = y0; wy < y1; ++wy) {
+    uint8_t* row = pl.origin + size_t(wy - y) * pl.row_stride;
+    const size_t fb_row = size_t(fb->height - 1 - wy) * size_t(fb->width);  // GL y is up
+    for (int wx = x0; wx < x1; ++wx) {
+      uint8_t* dst = row + size_t(wx - x) * pl.pixel_bytes;
+      const size_t idx = fb_row + size_t(wx);
+      if (layout)
+        store_color(fb->color[idx], *layout, type, dst);
+      else if (is_depth)
+        store_depth(*fb, idx, type, dst);
+      else
+        store_index(type, stencil_value(*fb, idx), dst);
+    }
+  }
+  return GL_NO_ERROR;
+}
+
+}  // namespace fgl::raster

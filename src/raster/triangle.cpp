@@ -1,0 +1,263 @@
+#include "raster/triangle.h"
+
+#include <algorithm>
+#include <climits>
+
+#include "numerics/numerics.h"
+
+namespace fgl::raster {
+
+namespace {
+
+using numerics::mul_add;
+
+// Vertex positions snapped to 8 sub-pixel bits (calc_fixed_position).
+struct FixedTriangle {
+  int32_t x[3], y[3];
+  int64_t area() const {
+    const int64_t dx01 = int64_t(x[0]) - x[1], dy01 = int64_t(y[0]) - y[1];
+    const int64_t dx20 = int64_t(x[2]) - x[0], dy20 = int64_t(y[2]) - y[0];
+    return dx01 * dy20 - dx20 * dy01;
+  }
+};
+
+// One half-plane: a pixel centre (px, py) is inside when
+// c - dcdx*256*px + dcdy*256*py > 0 (lp_setup_tri.c do_triangle_ccw with
+// bottom_edge_rule; mesa-reference.md "Edge test", verified).
+struct Edge {
+  int64_t c, dcdx, dcdy;
+};
+
+// a(px, py) = a0 + dadx*px + dady*py, evaluated per pixel.
+struct Plane {
+  float a0, dadx, dady;
+};
+
+struct TriangleSetup {
+  Edge edge[3];
+  int x0, y0, x1, y1;  // inclusive pixel bounds, already clipped to the target
+  Plane z, w;          // w is the 1/w_clip plane
+  Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
+};
+
+FixedTriangle snap(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+  FixedTriangle t;
+  const RasterVertex* v[3] = {&v0, &v1, &v2};
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = numerics::snap_to_fixed(v[i]->x);
+    t.y[i] = numerics::snap_to_fixed(v[i]->y);
+  }
+  return t;
+}
+
+// Bounding box in pixels (do_triangle_ccw): x inclusive/exclusive as
+// written there; the bottom-edge rule shifts y by one sub-pixel step.
+bool bounding_box(const FixedTriangle& t, const DrawTarget& target, TriangleSetup& s) {
+  const int32_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
+  const int32_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
+  const int32_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
+  const int32_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
+  s.x0 = std::max(min_x >> numerics::kSubpixelBits, target.x0);
+  s.x1 = std::min((max_x - 1) >> numerics::kSubpixelBits, target.x1 - 1);
+  s.y0 = std::max((min_y + 1) >> numerics::kSubpixelBits, target.y0);
+  s.y1 = std::min(max_y >> numerics::kSubpixelBits, target.y1 - 1);
+  return s.x0 <= s.x1 && s.y0 <= s.y1;
+}
+
+void setup_edges(const FixedTriangle& t, TriangleSetup& s) {
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    Edge& e = s.edge[i];
+    e.dcdx = int64_t(t.y[i]) - t.y[j];
+    e.dcdy = int64_t(t.x[i]) - t.x[j];
+    e.c = e.dcdx * t.x[i] - e.dcdy * t.y[i];
+    // Fill convention: left edges, and bottom edges in GL's y-up sense.
+    if (e.dcdx < 0 || (e.dcdx == 0 && e.dcdy < 0)) e.c++;
+  }
+}
+
+// Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
+// init_args and calc_coef4), all float, nothing fused.
+struct PlaneBasis {
+  float dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa, x0_center, y0_center;
+};
+
+PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
+  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  return {dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa, v0.x - 0.5f, v0.y - 0.5f};
+}
+
+Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
+  const float da01 = a0 - a1;
+  const float da20 = a2 - a0;
+  Plane p;
+  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
+  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
+  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
+  return p;
+}
+
+void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVertex& v1,
+                  const RasterVertex& v2, TriangleSetup& s) {
+  const PlaneBasis b = plane_basis(v0, v1, v2);
+  s.z = make_plane(b, v0.z, v1.z, v2.z);
+  s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
+  for (int c = 0; c < 4; ++c) {
+    if (key.flat) {
+      s.color[c] = {v2.color[c], 0.0f, 0.0f};  // LP_INTERP_CONSTANT from v2
+    } else {
+      // Perspective correction: premultiply by 1/w (apply_perspective_corr).
+      s.color[c] = make_plane(b, v0.color[c] * v0.oow, v1.color[c] * v1.oow,
+                              v2.color[c] * v2.oow);
+    }
+  }
+}
+
+// Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
+template <bool kFused>
+inline float eval(const Plane& p, float px, float py) {
+  return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
+}
+
+inline bool depth_passes(GLenum func, uint32_t frag, uint32_t stored) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return frag < stored;
+    case GL_EQUAL: return frag == stored;
+    case GL_LEQUAL: return frag <= stored;
+    case GL_GREATER: return frag > stored;
+    case GL_NOTEQUAL: return frag != stored;
+    case GL_GEQUAL: return frag >= stored;
+    default: return true;  // GL_ALWAYS
+  }
+}
+
+// Exact horizontal extent of the covered pixels of row py: each edge is a
+// linear function of px, so its sign change is found by integer division.
+bool row_span(const TriangleSetup& s, int py, int& xl, int& xr) {
+  int64_t lo = s.x0, hi = s.x1;  // inclusive
+  for (const Edge& e : s.edge) {
+    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
+    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
+    if (d == 0) {
+      if (r <= 0) return false;
+    } else if (d > 0) {
+      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
+      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
+      const int64_t last = (r % d == 0) ? q - 1 : q;
+      hi = std::min(hi, last);
+    } else {
+      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
+      const int64_t nd = -d, nr = -r;
+      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
+      lo = std::max(lo, q + 1);
+    }
+  }
+  if (lo > hi) return false;
+  xl = int(lo);
+  xr = int(hi);
+  return true;
+}
+
+template <int kDepthBits>
+inline uint32_t depth_value(float z) {
+  if constexpr (kDepthBits == 16)
+    return numerics::float_to_z16(z);
+  else
+    return numerics::float_to_z24(z);
+}
+
+template <bool kFused, bool kFlat, int kDepthBits>
+void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
+  Framebuffer& fb = *target.fb;
+  const uint32_t keep = ~key.color_write_mask;
+  uint32_t flat_rgba = 0;
+  if constexpr (kFlat) {
+    for (int c = 0; c < 4; ++c)
+      flat_rgba |= uint32_t(numerics::float_to_unorm8(s.color[c].a0)) << (8 * c);
+  }
+  for (int py = s.y0; py <= s.y1; ++py) {
+    int xl, xr;
+    if (!row_span(s, py, xl, xr)) continue;
+    const float fy = float(py);
+    const size_t row = size_t(py) * size_t(fb.width);
+    for (int px = xl; px <= xr; ++px) {
+      const float fx = float(px);
+      const size_t idx = row + size_t(px);
+      if constexpr (kDepthBits != 0) {
+        const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy));
+        const uint32_t zv = depth_value<kDepthBits>(z);
+        if constexpr (kDepthBits == 16) {
+          if (!depth_passes(key.depth_func, zv, fb.depth16[idx])) continue;
+          if (key.depth_write) fb.depth16[idx] = uint16_t(zv);
+        } else {
+          const uint32_t stored = fb.depth32[idx];
+          if (!depth_passes(key.depth_func, zv, stored & 0xffffffu)) continue;
+          if (key.depth_write) fb.depth32[idx] = (stored & 0xff000000u) | zv;
+        }
+      }
+      uint32_t rgba;
+      if constexpr (kFlat) {
+        rgba = flat_rgba;
+      } else {
+        const float w = 1.0f / eval<kFused>(s.w, fx, fy);
+        rgba = 0;
+        for (int c = 0; c < 4; ++c) {
+          const float v = eval<kFused>(s.color[c], fx, fy) * w;
+          rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
+        }
+      }
+      fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
+    }
+  }
+}
+
+using FillFn = void (*)(const TriangleKey&, const DrawTarget&, const TriangleSetup&);
+
+template <bool kFused, bool kFlat>
+FillFn pick_depth(int depth_bits) {
+  switch (depth_bits) {
+    case 16: return &fill<kFused, kFlat, 16>;
+    case 24: return &fill<kFused, kFlat, 24>;
+    default: return &fill<kFused, kFlat, 0>;
+  }
+}
+
+FillFn pick_fill(const TriangleKey& key, int depth_bits) {
+  if (key.fused_mul_add)
+    return key.flat ? pick_depth<true, true>(depth_bits) : pick_depth<true, false>(depth_bits);
+  return key.flat ? pick_depth<false, true>(depth_bits) : pick_depth<false, false>(depth_bits);
+}
+
+}  // namespace
+
+void draw_triangle(const TriangleKey& key, const DrawTarget& target, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& v2) {
+  FixedTriangle t = snap(v0, v1, v2);
+  const int64_t area = t.area();
+  if (area == 0) return;
+  // llvmpipe's "ccw" is a positive fixed-point area in y-down space.
+  const bool front = (area > 0) == key.ccw_is_front;
+  if (front ? !key.draw_front : !key.draw_back) return;
+
+  // Clockwise triangles are drawn as (v1, v0, v2): v2 stays provoking.
+  const RasterVertex* a = &v0;
+  const RasterVertex* b = &v1;
+  if (area < 0) {
+    std::swap(a, b);
+    std::swap(t.x[0], t.x[1]);
+    std::swap(t.y[0], t.y[1]);
+  }
+
+  TriangleSetup s;
+  if (!bounding_box(t, target, s)) return;
+  setup_edges(t, s);
+  setup_planes(key, *a, *b, v2, s);
+
+  const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;
+  pick_fill(key, depth_bits)(key, target, s);
+}
+
+}  // namespace fgl::raster

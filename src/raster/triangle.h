@@ -1,0 +1,48 @@
+// Triangle setup and rasterization, llvmpipe's rules to the bit
+// (lp_setup_tri.c, lp_state_setup.c, lp_bld_interp.c).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+
+#include "raster/framebuffer.h"
+
+namespace fgl::raster {
+
+// A vertex after the viewport transform, in the framebuffer's y-down window
+// space; `oow` is 1/w_clip. Colours are already clamped by the vertex stage.
+struct RasterVertex {
+  float x, y, z, oow;
+  std::array<float, 4> color;
+};
+
+// The per-draw pipeline key for triangles: everything the kernels branch on
+// is resolved here once, never per pixel.
+struct TriangleKey {
+  bool fused_mul_add = false;  // the CPU's llvm.fmuladd semantics
+  bool flat = false;           // GL_FLAT: the provoking vertex's colour
+  bool depth_test = false;
+  GLenum depth_func = GL_LESS;
+  bool depth_write = false;
+  uint32_t color_write_mask = 0xffffffffu;  // per-byte mask over RGBA8
+  // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
+  bool ccw_is_front = false;
+  bool draw_front = true;
+  bool draw_back = true;
+};
+
+struct DrawTarget {
+  Framebuffer* fb = nullptr;
+  // Pixels outside [x0,x1) x [y0,y1) are never touched (framebuffer bounds,
+  // later the scissor), in framebuffer rows.
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Rasterizes one triangle; v2 is the provoking vertex (GL's last-vertex
+// convention), whose colour flat shading uses.
+void draw_triangle(const TriangleKey& key, const DrawTarget& target, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& v2);
+
+}  // namespace fgl::raster

@@ -1,0 +1,44 @@
+#include "state/context.h"
+
+#include "numerics/numerics.h"
+
+namespace fgl {
+
+namespace {
+thread_local Context* t_current = nullptr;
+}
+
+Context* current_context() { return t_current; }
+void set_current_context(Context* ctx) { t_current = ctx; }
+
+Context::Context() { derived.fused_mul_add = numerics::cpu_has_fma(); }
+
+MatrixStack& Context::current_matrix_stack() {
+  switch (transform.matrix_mode) {
+    case GL_PROJECTION: return projection;
+    case GL_TEXTURE: return texture;
+    default: return modelview;
+  }
+}
+
+const DerivedState& Context::validate() {
+  if (!dirty) return derived;
+  // MVP = P x MV on the CPU (main/state.c _mesa_update_modelview_project).
+  derived.mvp = multiply(projection.top(), modelview.top());
+
+  // _mesa_get_viewport_xform: half extents in float, depth terms in double;
+  // then the y flip of st_atom_viewport.c for a y-top framebuffer.
+  const float half_w = 0.5f * float(viewport.width);
+  const float half_h = 0.5f * float(viewport.height);
+  const int fb_height = draw_buffer ? draw_buffer->height : 0;
+  derived.scale[0] = half_w;
+  derived.translate[0] = half_w + float(viewport.x);
+  derived.scale[1] = -half_h;
+  derived.translate[1] = float(fb_height) - (half_h + float(viewport.y));
+  derived.scale[2] = float(0.5 * (viewport.far_val - viewport.near_val));
+  derived.translate[2] = float(0.5 * (viewport.near_val + viewport.far_val));
+  dirty = false;
+  return derived;
+}
+
+}  // namespace fgl

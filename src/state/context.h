@@ -1,0 +1,204 @@
+// The GL context: state grouped as glPushAttrib groups it, plus what is
+// derived from it at validate time. api/ sets state through the context;
+// tnl/ and raster/ read it.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "raster/framebuffer.h"
+#include "state/matrix.h"
+
+namespace fgl {
+
+using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
+
+// GL_CURRENT_BIT
+struct CurrentState {
+  Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
+  Vec3 normal{0.0f, 0.0f, 1.0f};
+};
+
+// Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).
+constexpr int kMaxModelviewStackDepth = 32;
+constexpr int kMaxProjectionStackDepth = 32;
+constexpr int kMaxTextureStackDepth = 10;
+constexpr int kMaxViewportDim = 16384;  // llvmpipe's MaxViewportWidth/Height
+
+struct MatrixStack {
+  std::vector<Mat4> entries;  // entries.back() is the top
+  int max_depth = 0;
+  explicit MatrixStack(int depth) : entries{Mat4::identity()}, max_depth(depth) {}
+  Mat4& top() { return entries.back(); }
+  const Mat4& top() const { return entries.back(); }
+};
+
+// GL_TRANSFORM_BIT
+struct TransformState {
+  GLenum matrix_mode = GL_MODELVIEW;
+  bool normalize = false;
+  bool rescale_normal = false;
+};
+
+// GL_VIEWPORT_BIT
+struct ViewportState {
+  int x = 0, y = 0, width = 0, height = 0;
+  double near_val = 0.0, far_val = 1.0;
+  bool initialized = false;  // set to the drawable's size at first MakeCurrent
+};
+
+// GL_DEPTH_BUFFER_BIT
+struct DepthState {
+  bool test = false;
+  GLenum func = GL_LESS;
+  bool write_mask = true;
+  double clear = 1.0;
+};
+
+// GL_COLOR_BUFFER_BIT
+struct ColorBufferState {
+  Vec4 clear{0.0f, 0.0f, 0.0f, 0.0f};
+  std::array<bool, 4> write_mask{true, true, true, true};
+  bool dither = true;
+};
+
+// GL_STENCIL_BUFFER_BIT (only the clear value so far)
+struct StencilState {
+  int clear = 0;
+};
+
+// GL_POLYGON_BIT
+struct PolygonState {
+  bool cull = false;
+  GLenum cull_face = GL_BACK;
+  GLenum front_face = GL_CCW;
+};
+
+// GL_LIGHTING_BIT (the lighting model itself is the next milestone)
+struct LightingState {
+  GLenum shade_model = GL_SMOOTH;
+  bool lighting = false;
+};
+
+// GL_HINT_BIT
+struct HintState {
+  GLenum perspective_correction = GL_DONT_CARE;
+  GLenum point_smooth = GL_DONT_CARE;
+  GLenum line_smooth = GL_DONT_CARE;
+  GLenum polygon_smooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE;
+};
+
+// glPixelStore, one set for packing (glReadPixels) and one for unpacking.
+// Booleans are kept as ints so one table (PixelStoreParam) covers all.
+struct PixelStoreState {
+  int alignment = 4;
+  int row_length = 0;
+  int skip_rows = 0;
+  int skip_pixels = 0;
+  int swap_bytes = 0;
+  int lsb_first = 0;
+};
+
+// The one table of glPixelStore names (also answered by glGet).
+struct PixelStoreParam {
+  GLenum pname;
+  bool pack;  // GL_PACK_* (else GL_UNPACK_*)
+  int PixelStoreState::*field;
+  bool is_boolean;
+};
+inline constexpr PixelStoreParam kPixelStoreParams[] = {
+    {GL_PACK_SWAP_BYTES, true, &PixelStoreState::swap_bytes, true},
+    {GL_PACK_LSB_FIRST, true, &PixelStoreState::lsb_first, true},
+    {GL_PACK_ROW_LENGTH, true, &PixelStoreState::row_length, false},
+    {GL_PACK_SKIP_ROWS, true, &PixelStoreState::skip_rows, false},
+    {GL_PACK_SKIP_PIXELS, true, &PixelStoreState::skip_pixels, false},
+    {GL_PACK_ALIGNMENT, true, &PixelStoreState::alignment, false},
+    {GL_UNPACK_SWAP_BYTES, false, &PixelStoreState::swap_bytes, true},
+    {GL_UNPACK_LSB_FIRST, false, &PixelStoreState::lsb_first, true},
+    {GL_UNPACK_ROW_LENGTH, false, &PixelStoreState::row_length, false},
+    {GL_UNPACK_SKIP_ROWS, false, &PixelStoreState::skip_rows, false},
+    {GL_UNPACK_SKIP_PIXELS, false, &PixelStoreState::skip_pixels, false},
+    {GL_UNPACK_ALIGNMENT, false, &PixelStoreState::alignment, false},
+};
+
+// Vertices collected between glBegin and glEnd, structure of arrays.
+struct VertexBatch {
+  std::vector<Vec4> position;  // object coordinates
+  std::vector<Vec4> color;
+  std::vector<Vec3> normal;
+  void clear() {
+    position.clear();
+    color.clear();
+    normal.clear();
+  }
+  size_t size() const { return position.size(); }
+};
+
+// Derived at validate time from the state above.
+struct DerivedState {
+  Mat4 mvp;
+  // Viewport transform in the framebuffer's y-down orientation
+  // (st_atom_viewport.c flips y for window-system framebuffers).
+  float scale[3];
+  float translate[3];
+  bool fused_mul_add = false;
+};
+
+struct Context {
+  Context();
+
+  // Errors: the first one sticks until glGetError reads it.
+  GLenum error = GL_NO_ERROR;
+  void record_error(GLenum e) {
+    if (error == GL_NO_ERROR) error = e;
+  }
+
+  // glBegin/glEnd
+  bool inside_begin_end = false;
+  GLenum begin_mode = 0;
+  VertexBatch batch;
+
+  CurrentState current;
+  TransformState transform;
+  MatrixStack modelview{kMaxModelviewStackDepth};
+  MatrixStack projection{kMaxProjectionStackDepth};
+  MatrixStack texture{kMaxTextureStackDepth};
+  ViewportState viewport;
+  DepthState depth;
+  ColorBufferState color_buffer;
+  StencilState stencil;
+  PolygonState polygon;
+  LightingState lighting;
+  HintState hint;
+  PixelStoreState pack;
+  PixelStoreState unpack;
+
+  // Capabilities accepted but not implemented yet (state/enables.cpp).
+  std::map<GLenum, bool> pending_caps;
+  std::set<GLenum> warned_caps;
+
+  Framebuffer* draw_buffer = nullptr;
+  // What glFlush/glFinish do with the finished image (winsys/).
+  void (*present)(Context&) = nullptr;
+  void* winsys = nullptr;
+
+  // Validation: setters that affect derived state set `dirty`.
+  bool dirty = true;
+  DerivedState derived;
+  const DerivedState& validate();
+
+  MatrixStack& current_matrix_stack();
+};
+
+// The calling thread's current context (GLX and OSMesa: current per thread).
+Context* current_context();
+void set_current_context(Context* ctx);
+
+}  // namespace fgl

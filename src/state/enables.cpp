@@ -1,0 +1,81 @@
+#include "state/enables.h"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+
+namespace fgl {
+
+namespace {
+
+#define FGL_CAP(e, member) \
+  EnableCap { e, #e, [](Context& c) -> bool& { return c.member; } }
+#define FGL_PENDING_CAP(e) \
+  EnableCap { e, #e, nullptr }
+
+const std::array kEnableCaps = {
+    FGL_CAP(GL_DEPTH_TEST, depth.test),
+    FGL_CAP(GL_CULL_FACE, polygon.cull),
+    FGL_CAP(GL_DITHER, color_buffer.dither),
+    FGL_CAP(GL_LIGHTING, lighting.lighting),
+    FGL_CAP(GL_NORMALIZE, transform.normalize),
+    FGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
+    FGL_PENDING_CAP(GL_ALPHA_TEST),
+    FGL_PENDING_CAP(GL_BLEND),
+    FGL_PENDING_CAP(GL_SCISSOR_TEST),
+    FGL_PENDING_CAP(GL_STENCIL_TEST),
+    FGL_PENDING_CAP(GL_FOG),
+    FGL_PENDING_CAP(GL_COLOR_MATERIAL),
+    FGL_PENDING_CAP(GL_LIGHT0),
+    FGL_PENDING_CAP(GL_LIGHT1),
+    FGL_PENDING_CAP(GL_LIGHT2),
+    FGL_PENDING_CAP(GL_LIGHT3),
+    FGL_PENDING_CAP(GL_LIGHT4),
+    FGL_PENDING_CAP(GL_LIGHT5),
+    FGL_PENDING_CAP(GL_LIGHT6),
+    FGL_PENDING_CAP(GL_LIGHT7),
+    FGL_PENDING_CAP(GL_CLIP_PLANE0),
+    FGL_PENDING_CAP(GL_CLIP_PLANE1),
+    FGL_PENDING_CAP(GL_CLIP_PLANE2),
+    FGL_PENDING_CAP(GL_CLIP_PLANE3),
+    FGL_PENDING_CAP(GL_CLIP_PLANE4),
+    FGL_PENDING_CAP(GL_CLIP_PLANE5),
+    FGL_PENDING_CAP(GL_LINE_SMOOTH),
+    FGL_PENDING_CAP(GL_LINE_STIPPLE),
+    FGL_PENDING_CAP(GL_POINT_SMOOTH),
+    FGL_PENDING_CAP(GL_POLYGON_SMOOTH),
+    FGL_PENDING_CAP(GL_POLYGON_STIPPLE),
+    FGL_PENDING_CAP(GL_POLYGON_OFFSET_FILL),
+    FGL_PENDING_CAP(GL_POLYGON_OFFSET_LINE),
+    FGL_PENDING_CAP(GL_POLYGON_OFFSET_POINT),
+    FGL_PENDING_CAP(GL_COLOR_LOGIC_OP),
+    FGL_PENDING_CAP(GL_TEXTURE_1D),
+    FGL_PENDING_CAP(GL_TEXTURE_2D),
+    FGL_PENDING_CAP(GL_AUTO_NORMAL),
+};
+
+#undef FGL_CAP
+#undef FGL_PENDING_CAP
+
+}  // namespace
+
+std::span<const EnableCap> enable_caps() { return kEnableCaps; }
+
+const EnableCap* find_enable_cap(GLenum cap) {
+  for (const EnableCap& c : kEnableCaps)
+    if (c.cap == cap) return &c;
+  return nullptr;
+}
+
+bool& enable_flag(Context& ctx, const EnableCap& cap) {
+  if (cap.flag) return cap.flag(ctx);
+  static const bool debug = std::getenv("FIXEDGL_DEBUG") != nullptr;
+  bool& flag = ctx.pending_caps[cap.cap];
+  if (debug && !ctx.warned_caps.contains(cap.cap)) {
+    ctx.warned_caps.insert(cap.cap);
+    std::fprintf(stderr, "FixedGL: %s is accepted but not implemented yet\n", cap.name);
+  }
+  return flag;
+}
+
+}  // namespace fgl

@@ -1,0 +1,27 @@
+// The one table of glEnable/glDisable/glIsEnabled capabilities. glGet*v
+// answers every capability from it too.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <span>
+
+#include "state/context.h"
+
+namespace fgl {
+
+struct EnableCap {
+  GLenum cap;
+  const char* name;
+  // Where the flag lives; nullptr for capabilities FixedGL accepts and
+  // remembers but does not implement yet (see README, "Not yet").
+  bool& (*flag)(Context&);
+};
+
+std::span<const EnableCap> enable_caps();
+const EnableCap* find_enable_cap(GLenum cap);
+
+// The flag of `cap` in `ctx` (the pending store for unimplemented ones).
+bool& enable_flag(Context& ctx, const EnableCap& cap);
+
+}  // namespace fgl

@@ -1,0 +1,101 @@
+#include "state/get_table.h"
+
+#include "state/enables.h"
+
+namespace fgl {
+
+namespace {
+
+void push_matrix(const Mat4& m, GetValues& out) {
+  for (float f : m.m) out.push(f);
+}
+
+void push_vec4(const Vec4& v, GetValues& out) {
+  for (float f : v) out.push(f);
+}
+
+const Framebuffer* fb(const Context& c) { return c.draw_buffer; }
+int color_bits(const Context& c) { return fb(c) ? 8 : 0; }
+
+// Stack depths count the top entry, as glGet reports them.
+#define FGL_GET(pname, kind, expr) \
+  GetParam { pname, GetKind::kind, [](const Context& c, GetValues& out) { (void)c; expr; } }
+
+const GetParam kGetParams[] = {
+    FGL_GET(GL_MATRIX_MODE, kInteger, out.push(c.transform.matrix_mode)),
+    FGL_GET(GL_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top(), out)),
+    FGL_GET(GL_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top(), out)),
+    FGL_GET(GL_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top(), out)),
+    FGL_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().transposed(), out)),
+    FGL_GET(GL_MODELVIEW_STACK_DEPTH, kInteger, out.push(double(c.modelview.entries.size()))),
+    FGL_GET(GL_PROJECTION_STACK_DEPTH, kInteger, out.push(double(c.projection.entries.size()))),
+    FGL_GET(GL_TEXTURE_STACK_DEPTH, kInteger, out.push(double(c.texture.entries.size()))),
+    FGL_GET(GL_MAX_MODELVIEW_STACK_DEPTH, kInteger, out.push(kMaxModelviewStackDepth)),
+    FGL_GET(GL_MAX_PROJECTION_STACK_DEPTH, kInteger, out.push(kMaxProjectionStackDepth)),
+    FGL_GET(GL_MAX_TEXTURE_STACK_DEPTH, kInteger, out.push(kMaxTextureStackDepth)),
+    FGL_GET(GL_VIEWPORT, kInteger,
+            (out.push(c.viewport.x), out.push(c.viewport.y), out.push(c.viewport.width),
+             out.push(c.viewport.height))),
+    FGL_GET(GL_MAX_VIEWPORT_DIMS, kInteger, (out.push(kMaxViewportDim), out.push(kMaxViewportDim))),
+    FGL_GET(GL_DEPTH_RANGE, kNormalized, (out.push(c.viewport.near_val), out.push(c.viewport.far_val))),
+    FGL_GET(GL_COLOR_CLEAR_VALUE, kNormalized, push_vec4(c.color_buffer.clear, out)),
+    FGL_GET(GL_COLOR_WRITEMASK, kBoolean,
+            for (bool b : c.color_buffer.write_mask) out.push(b ? 1 : 0)),
+    FGL_GET(GL_DEPTH_CLEAR_VALUE, kNormalized, out.push(c.depth.clear)),
+    FGL_GET(GL_DEPTH_FUNC, kInteger, out.push(c.depth.func)),
+    FGL_GET(GL_DEPTH_WRITEMASK, kBoolean, out.push(c.depth.write_mask ? 1 : 0)),
+    FGL_GET(GL_STENCIL_CLEAR_VALUE, kInteger, out.push(c.stencil.clear)),
+    FGL_GET(GL_SHADE_MODEL, kInteger, out.push(c.lighting.shade_model)),
+    FGL_GET(GL_CULL_FACE_MODE, kInteger, out.push(c.polygon.cull_face)),
+    FGL_GET(GL_FRONT_FACE, kInteger, out.push(c.polygon.front_face)),
+    FGL_GET(GL_CURRENT_COLOR, kNormalized, push_vec4(c.current.color, out)),
+    FGL_GET(GL_CURRENT_NORMAL, kNormalized,
+            (out.push(c.current.normal[0]), out.push(c.current.normal[1]),
+             out.push(c.current.normal[2]))),
+    FGL_GET(GL_PERSPECTIVE_CORRECTION_HINT, kInteger, out.push(c.hint.perspective_correction)),
+    FGL_GET(GL_POINT_SMOOTH_HINT, kInteger, out.push(c.hint.point_smooth)),
+    FGL_GET(GL_LINE_SMOOTH_HINT, kInteger, out.push(c.hint.line_smooth)),
+    FGL_GET(GL_POLYGON_SMOOTH_HINT, kInteger, out.push(c.hint.polygon_smooth)),
+    FGL_GET(GL_FOG_HINT, kInteger, out.push(c.hint.fog)),
+    FGL_GET(GL_RED_BITS, kInteger, out.push(color_bits(c))),
+    FGL_GET(GL_GREEN_BITS, kInteger, out.push(color_bits(c))),
+    FGL_GET(GL_BLUE_BITS, kInteger, out.push(color_bits(c))),
+    FGL_GET(GL_ALPHA_BITS, kInteger, out.push(color_bits(c))),
+    FGL_GET(GL_DEPTH_BITS, kInteger, out.push(fb(c) ? fb(c)->depth_bits() : 0)),
+    FGL_GET(GL_STENCIL_BITS, kInteger, out.push(fb(c) ? fb(c)->stencil_bits() : 0)),
+    FGL_GET(GL_RGBA_MODE, kBoolean, out.push(1)),
+    FGL_GET(GL_INDEX_MODE, kBoolean, out.push(0)),
+    FGL_GET(GL_DOUBLEBUFFER, kBoolean, out.push(0)),
+    FGL_GET(GL_STEREO, kBoolean, out.push(0)),
+    FGL_GET(GL_SUBPIXEL_BITS, kInteger, out.push(8)),
+};
+
+#undef FGL_GET
+
+}  // namespace
+
+bool get_state(Context& ctx, GLenum pname, GetKind& kind, GetValues& out) {
+  out.count = 0;
+  for (const GetParam& p : kGetParams) {
+    if (p.pname != pname) continue;
+    kind = p.kind;
+    p.read(ctx, out);
+    return true;
+  }
+  for (const PixelStoreParam& p : kPixelStoreParams) {
+    if (p.pname != pname) continue;
+    kind = p.is_boolean ? GetKind::kBoolean : GetKind::kInteger;
+    out.push((p.pack ? ctx.pack : ctx.unpack).*p.field);
+    return true;
+  }
+  if (const EnableCap* cap = find_enable_cap(pname)) {
+    kind = GetKind::kBoolean;
+    out.push(enable_flag(ctx, *cap) ? 1 : 0);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace fgl

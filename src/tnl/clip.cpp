@@ -1,0 +1,108 @@
+#include "tnl/clip.h"
+
+#include <array>
+#include <cmath>
+
+namespace fgl::tnl {
+
+namespace {
+
+// Clip-space planes: a point is inside when dot(clip, plane) >= 0.
+constexpr float kPlanes[kNumFrustumPlanes][4] = {
+    {-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1},
+};
+
+// Written out in C order, so 0*inf gives NaN and the triangle is dropped,
+// as in the reference (dot4 + util_is_inf_or_nan).
+float plane_distance(const Vec4& c, const float* p) {
+  return c[0] * p[0] + c[1] * p[1] + c[2] * p[2] + c[3] * p[3];
+}
+
+constexpr int kMaxPolygon = kMaxClippedVertices;
+
+// interp(): the new vertex between `out` and `in` at parameter t, then its
+// window position by a plain (unfused) divide-scale-translate.
+ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, const Viewport& vp) {
+  auto lerp = [t](float o, float i) { return o + t * (i - o); };
+  ClipVertex v;
+  v.clipmask = 0;
+  for (int k = 0; k < 4; ++k) v.clip[k] = lerp(out.clip[k], in.clip[k]);
+  const float oow = 1.0f / v.clip[3];
+  v.win.x = v.clip[0] * oow * vp.scale[0] + vp.translate[0];
+  v.win.y = v.clip[1] * oow * vp.scale[1] + vp.translate[1];
+  v.win.z = v.clip[2] * oow * vp.scale[2] + vp.translate[2];
+  v.win.oow = oow;
+  for (int k = 0; k < 4; ++k) v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
+  return v;
+}
+
+bool is_inf_or_nan(float x) { return !std::isfinite(x); }
+
+}  // namespace
+
+int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
+                  uint32_t clipmask, const Viewport& vp, bool flat,
+                  raster::RasterVertex polygon[kMaxClippedVertices]) {
+  std::array<ClipVertex, 2 * kMaxPolygon> created;  // storage for new vertices
+  int num_created = 0;
+  std::array<const ClipVertex*, kMaxPolygon + 1> list_a, list_b;
+  const ClipVertex** in = list_a.data();
+  const ClipVertex** out = list_b.data();
+  in[0] = &v0;
+  in[1] = &v1;
+  in[2] = &v2;
+  int n = 3;
+
+  while (clipmask && n >= 3) {
+    const int plane = __builtin_ctz(clipmask);
+    clipmask &= clipmask - 1;
+    const float* p = kPlanes[plane];
+
+    const ClipVertex* prev = in[0];
+    float dp_prev = plane_distance(prev->clip, p);
+    if (is_inf_or_nan(dp_prev)) return 0;
+    in[n] = in[0];  // close the loop without rotating the vertices
+    int count = 0;
+    for (int i = 1; i <= n; ++i) {
+      const ClipVertex* cur = in[i];
+      const float dp = plane_distance(cur->clip, p);
+      if (is_inf_or_nan(dp)) return 0;
+      bool crosses;
+      if (dp_prev >= 0.0f) {
+        out[count++] = prev;
+        crosses = dp < 0.0f;
+      } else {
+        crosses = !(dp < 0.0f);
+      }
+      if (crosses) {
+        if (num_created == int(created.size()) || count == kMaxPolygon) return 0;
+        ClipVertex& nv = created[num_created++];
+        const float denom = dp - dp_prev;
+        // Always interpolate from the outside vertex, with t taken from the
+        // side that keeps it well conditioned (exactly as do_clip_tri).
+        if (dp < 0.0f) {
+          if (-dp < dp_prev)
+            nv = interpolate(dp / denom, *cur, *prev, vp);
+          else
+            nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
+        } else {
+          if (-dp_prev < dp)
+            nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
+          else
+            nv = interpolate(dp / denom, *cur, *prev, vp);
+        }
+        out[count++] = &nv;
+      }
+      prev = cur;
+      dp_prev = dp;
+    }
+    std::swap(in, out);
+    n = count;
+  }
+  if (n < 3) return 0;
+  for (int i = 0; i < n; ++i) polygon[i] = in[i]->win;
+  if (flat) polygon[0].color = v2.win.color;
+  return n;
+}
+
+}  // namespace fgl::tnl

@@ -1,0 +1,28 @@
+// Geometric clipping of triangles against the view volume, as Mesa's draw
+// module does it (draw_pipe_clip.c): no guard band, new vertices
+// out + t*(in - out) in clip space, the result fanned with the provoking
+// vertex kept last.
+#pragma once
+
+#include "tnl/vertex.h"
+
+namespace fgl::tnl {
+
+struct Viewport {
+  float scale[3];
+  float translate[3];
+};
+
+// A triangle grows by at most one vertex per plane.
+constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + 1;
+
+// Clips the triangle (v0, v1, v2; v2 provoking) whose vertices' outcodes OR
+// to `clipmask`. Writes the clipped convex polygon to `polygon` and returns
+// its vertex count (0 when nothing is left). polygon[0] is the vertex the
+// fan (i-1, i, 0) ends every triangle on; under flat shading it carries the
+// provoking vertex's colour (copy_flat).
+int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
+                  uint32_t clipmask, const Viewport& viewport, bool flat,
+                  raster::RasterVertex polygon[kMaxClippedVertices]);
+
+}  // namespace fgl::tnl

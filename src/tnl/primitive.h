@@ -1,0 +1,50 @@
+// Primitive decomposition into triangles, in llvmpipe's vertex orders
+// (lp_setup_vbuf.c and draw_decompose_tmp.h agree), last-vertex convention:
+// each triangle's third vertex is its provoking vertex, and v0 is the origin
+// of the attribute planes, so the order is part of the arithmetic.
+#pragma once
+
+#include <GL/gl.h>
+
+namespace fgl::tnl {
+
+inline bool is_triangle_mode(GLenum mode) {
+  return mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN ||
+         mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
+}
+
+template <class Emit>
+void for_each_triangle(GLenum mode, int n, Emit&& emit) {
+  switch (mode) {
+    case GL_TRIANGLES:
+      for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i);
+      break;
+    case GL_TRIANGLE_STRIP:
+      // Odd triangles swap their first two vertices to keep the winding.
+      for (int i = 2; i < n; ++i) emit(i + (i & 1) - 2, i - (i & 1) - 1, i);
+      break;
+    case GL_TRIANGLE_FAN:
+      for (int i = 2; i < n; ++i) emit(0, i - 1, i);
+      break;
+    case GL_QUADS:
+      for (int i = 3; i < n; i += 4) {
+        emit(i - 3, i - 2, i);
+        emit(i - 2, i - 1, i);
+      }
+      break;
+    case GL_QUAD_STRIP:
+      for (int i = 3; i < n; i += 2) {
+        emit(i - 3, i - 2, i);
+        emit(i - 1, i - 3, i);
+      }
+      break;
+    case GL_POLYGON:
+      // GL_POLYGON's flat colour comes from its first vertex: it ends each.
+      for (int i = 2; i < n; ++i) emit(i - 1, i, 0);
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace fgl::tnl

@@ -1,0 +1,29 @@
+// Vertices between the vertex stage and the rasterizer.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/triangle.h"
+#include "state/context.h"
+
+namespace fgl::tnl {
+
+// Clip-volume outcodes, one bit per plane in the order the clipper visits
+// them (draw_llvm.c generate_clipmask; draw_context.c plane[0..5]).
+enum ClipBit : uint32_t {
+  kClipRight = 1u << 0,   // x > w
+  kClipLeft = 1u << 1,    // x + w < 0
+  kClipTop = 1u << 2,     // y > w
+  kClipBottom = 1u << 3,  // y + w < 0
+  kClipNear = 1u << 4,    // z + w < 0
+  kClipFar = 1u << 5,     // z > w
+};
+constexpr int kNumFrustumPlanes = 6;
+
+struct ClipVertex {
+  Vec4 clip;                // clip coordinates
+  raster::RasterVertex win;  // window position (valid when clipmask == 0) + colour
+  uint32_t clipmask;
+};
+
+}  // namespace fgl::tnl

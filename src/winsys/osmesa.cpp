@@ -1,0 +1,326 @@
+// The OSMesa API: rendering into a buffer the caller owns, with Mesa 22's
+// gallium OSMesa behaviour (src/gallium/frontends/osmesa/osmesa.c).
+#include <GL/osmesa.h>
+
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "api/api.h"
+#include "api/procs.h"
+#include "state/context.h"
+
+struct osmesa_context {
+  fgl::Context gl;
+  GLenum format = OSMESA_RGBA;
+  fgl::DepthFormat depth_format = fgl::DepthFormat::kNone;
+  fgl::Framebuffer fb;
+  // The bound user buffer.
+  void* buffer = nullptr;
+  GLenum type = 0;
+  int row_length = 0;  // OSMESA_ROW_LENGTH, 0 = the width
+  bool y_up = true;    // OSMESA_Y_UP
+  // OSMesaGetDepthBuffer's copy, refreshed at every flush once asked for.
+  std::vector<uint8_t> depth_copy;
+};
+
+namespace {
+
+using fgl::DepthFormat;
+
+// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, which OSMESA_MAX_WIDTH reports.
+constexpr int kMaxSize = 16384;
+
+// osmesa_choose_format: which (format, type) pairs have a render target.
+// FixedGL renders 8-bit channels; GL_UNSIGNED_SHORT and GL_FLOAT targets are
+// not implemented yet and fail as an unsupported pair would.
+int bytes_per_pixel(GLenum format, GLenum type) {
+  switch (format) {
+    case OSMESA_RGBA:
+    case OSMESA_BGRA:
+    case OSMESA_ARGB: return type == GL_UNSIGNED_BYTE ? 4 : 0;
+    case OSMESA_RGB: return type == GL_UNSIGNED_BYTE ? 3 : 0;
+    case OSMESA_RGB_565: return type == GL_UNSIGNED_SHORT_5_6_5 ? 2 : 0;
+    default: return 0;  // OSMESA_BGR and colour index have no gallium format
+  }
+}
+
+// Depth/stencil format choice of OSMesaCreateContextAttribs.
+DepthFormat choose_depth_format(int depth_bits, int stencil_bits) {
+  if (depth_bits > 0 && stencil_bits > 0) return DepthFormat::kZ24S8;
+  if (stencil_bits > 0) return DepthFormat::kS8;
+  if (depth_bits >= 24) return DepthFormat::kZ24X8;
+  if (depth_bits >= 16) return DepthFormat::kZ16;
+  return DepthFormat::kNone;
+}
+
+void write_pixel(GLenum format, uint32_t rgba, uint8_t* dst) {
+  const uint8_t r = uint8_t(rgba), g = uint8_t(rgba >> 8), b = uint8_t(rgba >> 16),
+                a = uint8_t(rgba >> 24);
+  switch (format) {
+    case OSMESA_RGBA: std::memcpy(dst, &rgba, 4); break;
+    case OSMESA_BGRA: dst[0] = b, dst[1] = g, dst[2] = r, dst[3] = a; break;
+    case OSMESA_ARGB: dst[0] = a, dst[1] = r, dst[2] = g, dst[3] = b; break;
+    case OSMESA_RGB: dst[0] = r, dst[1] = g, dst[2] = b; break;
+    default: {  // B5G6R5: red in the top bits of a native 16-bit word
+      const uint16_t v = uint16_t(((r * 31 + 127) / 255) << 11 | ((g * 63 + 127) / 255) << 5 |
+                                  ((b * 31 + 127) / 255));
+      std::memcpy(dst, &v, 2);
+    }
+  }
+}
+
+// osmesa_read_buffer: the whole image, flipped when y is up.
+void copy_color_to_user(osmesa_context& c) {
+  const int bpp = bytes_per_pixel(c.format, c.type);
+  const size_t stride = size_t(bpp) * size_t(c.row_length > 0 ? c.row_length : c.fb.width);
+  auto* base = static_cast<uint8_t*>(c.buffer);
+  for (int row = 0; row < c.fb.height; ++row) {
+    const int dst_row = c.y_up ? c.fb.height - 1 - row : row;
+    uint8_t* dst = base + size_t(dst_row) * stride;
+    const uint32_t* src = &c.fb.color[size_t(row) * size_t(c.fb.width)];
+    for (int x = 0; x < c.fb.width; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
+  }
+}
+
+int depth_bytes(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::kZ16: return 2;
+    case DepthFormat::kS8: return 1;
+    case DepthFormat::kNone: return 0;
+    default: return 4;
+  }
+}
+
+// The depth/stencil copy is always flipped to y-up, whatever OSMESA_Y_UP says.
+void copy_depth(osmesa_context& c) {
+  const int bytes = depth_bytes(c.fb.depth_format);
+  const size_t w = size_t(c.fb.width), h = size_t(c.fb.height);
+  c.depth_copy.resize(w * h * size_t(bytes));
+  for (size_t row = 0; row < h; ++row) {
+    uint8_t* dst = &c.depth_copy[(h - 1 - row) * w * size_t(bytes)];
+    for (size_t x = 0; x < w; ++x) {
+      const size_t idx = row * w + x;
+      if (bytes == 2)
+        std::memcpy(dst + 2 * x, &c.fb.depth16[idx], 2);
+      else if (bytes == 1)
+        dst[x] = uint8_t(c.fb.depth32[idx]);
+      else
+        std::memcpy(dst + 4 * x, &c.fb.depth32[idx], 4);
+    }
+  }
+}
+
+void present(fgl::Context& gl) {
+  auto& c = *static_cast<osmesa_context*>(gl.winsys);
+  if (!c.buffer) return;
+  copy_color_to_user(c);
+  if (!c.depth_copy.empty()) copy_depth(c);
+}
+
+bool valid_format(GLenum format) {
+  switch (format) {
+    case OSMESA_COLOR_INDEX:
+    case OSMESA_RGBA:
+    case OSMESA_BGRA:
+    case OSMESA_ARGB:
+    case OSMESA_RGB:
+    case OSMESA_BGR:
+    case OSMESA_RGB_565: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
+                                                               OSMesaContext /*sharelist*/) {
+  GLenum format = GL_RGBA;
+  int depth_bits = 0, stencil_bits = 0;
+  for (int i = 0; attribs && attribs[i]; i += 2) {
+    const int value = attribs[i + 1];
+    switch (attribs[i]) {
+      case OSMESA_FORMAT:
+        if (!valid_format(GLenum(value))) return nullptr;
+        format = GLenum(value);
+        break;
+      case OSMESA_DEPTH_BITS:
+        if (value < 0) return nullptr;
+        depth_bits = value;
+        break;
+      case OSMESA_STENCIL_BITS:
+        if (value < 0) return nullptr;
+        stencil_bits = value;
+        break;
+      case OSMESA_ACCUM_BITS:
+        if (value < 0) return nullptr;
+        break;
+      case OSMESA_PROFILE:
+        if (value != OSMESA_CORE_PROFILE && value != OSMESA_COMPAT_PROFILE) return nullptr;
+        // FixedGL is a compatibility-profile GL 1.x; a core context cannot be had.
+        if (value == OSMESA_CORE_PROFILE) return nullptr;
+        break;
+      case OSMESA_CONTEXT_MAJOR_VERSION:
+        if (value < 1) return nullptr;
+        break;
+      case OSMESA_CONTEXT_MINOR_VERSION:
+        if (value < 0) return nullptr;
+        break;
+      default:
+        std::fprintf(stderr, "Bad attribute in OSMesaCreateContextAttribs()\n");
+        return nullptr;
+    }
+  }
+  auto* c = new (std::nothrow) osmesa_context;
+  if (!c) return nullptr;
+  c->format = format;
+  c->depth_format = choose_depth_format(depth_bits, stencil_bits);
+  c->gl.present = &present;
+  c->gl.winsys = c;
+  return c;
+}
+
+FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depth_bits,
+                                                           GLint stencil_bits, GLint accum_bits,
+                                                           OSMesaContext sharelist) {
+  const int attribs[] = {OSMESA_FORMAT,       int(format),  OSMESA_DEPTH_BITS, depth_bits,
+                         OSMESA_STENCIL_BITS, stencil_bits, OSMESA_ACCUM_BITS, accum_bits,
+                         0};
+  return OSMesaCreateContextAttribs(attribs, sharelist);
+}
+
+FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
+  return OSMesaCreateContextExt(format, 24, 8, 0, sharelist);
+}
+
+FGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
+  if (!c) return;
+  if (fgl::current_context() == &c->gl) fgl::set_current_context(nullptr);
+  delete c;
+}
+
+FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,
+                                                  GLsizei width, GLsizei height) {
+  if (!c && !buffer) {
+    fgl::set_current_context(nullptr);
+    return GL_TRUE;
+  }
+  if (!c || !buffer || width < 1 || height < 1 || width > kMaxSize || height > kMaxSize)
+    return GL_FALSE;
+  if (bytes_per_pixel(c->format, type) == 0) {
+    std::fprintf(stderr, "OSMesaMakeCurrent(unsupported format/type)\n");
+    return GL_FALSE;
+  }
+  if (c->fb.width != width || c->fb.height != height || c->type != type) {
+    c->fb.resize(width, height, c->depth_format);
+    c->depth_copy.clear();
+  }
+  c->buffer = buffer;
+  c->type = type;
+  c->gl.draw_buffer = &c->fb;
+  c->gl.dirty = true;
+  if (!c->gl.viewport.initialized) {
+    c->gl.viewport.width = width;
+    c->gl.viewport.height = height;
+    c->gl.viewport.initialized = true;
+  }
+  fgl::set_current_context(&c->gl);
+  return GL_TRUE;
+}
+
+FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) {
+  fgl::Context* gl = fgl::current_context();
+  return gl && gl->present == &present ? static_cast<osmesa_context*>(gl->winsys) : nullptr;
+}
+
+FGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
+  osmesa_context* c = OSMesaGetCurrentContext();
+  if (!c) return;
+  switch (pname) {
+    case OSMESA_ROW_LENGTH:
+      if (value >= 0) c->row_length = value;
+      break;
+    case OSMESA_Y_UP: c->y_up = value != 0; break;
+    default: std::fprintf(stderr, "Invalid pname in OSMesaPixelStore()\n");
+  }
+}
+
+FGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
+  osmesa_context* c = OSMesaGetCurrentContext();
+  if (!value) return;
+  switch (pname) {
+    case OSMESA_WIDTH: *value = c && c->buffer ? c->fb.width : 0; return;
+    case OSMESA_HEIGHT: *value = c && c->buffer ? c->fb.height : 0; return;
+    case OSMESA_FORMAT: *value = c ? GLint(c->format) : 0; return;
+    case OSMESA_TYPE: *value = c ? GLint(c->type) : 0; return;
+    case OSMESA_ROW_LENGTH: *value = c ? c->row_length : 0; return;
+    case OSMESA_Y_UP: *value = c ? c->y_up : 0; return;
+    case OSMESA_MAX_WIDTH:
+    case OSMESA_MAX_HEIGHT: *value = kMaxSize; return;
+    default: std::fprintf(stderr, "Invalid pname in OSMesaGetIntegerv()\n");
+  }
+}
+
+FGL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width,
+                                                     GLint* height, GLint* bytes_per_value,
+                                                     void** buffer) {
+  if (!c || !width || !height || !bytes_per_value || !buffer) return GL_FALSE;
+  const int bytes = depth_bytes(c->fb.depth_format);
+  if (!c->buffer || bytes == 0) {
+    *width = *height = *bytes_per_value = 0;
+    *buffer = nullptr;
+    return GL_FALSE;
+  }
+  *width = c->fb.width;
+  *height = c->fb.height;
+  *bytes_per_value = bytes;
+  if (c->depth_copy.empty()) copy_depth(*c);
+  *buffer = c->depth_copy.data();
+  return GL_TRUE;
+}
+
+FGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width,
+                                                     GLint* height, GLint* format,
+                                                     void** buffer) {
+  if (!c || !width || !height || !format || !buffer) return GL_FALSE;
+  if (!c->buffer) {
+    *width = *height = *format = 0;
+    *buffer = nullptr;
+    return GL_FALSE;
+  }
+  *width = c->fb.width;
+  *height = c->fb.height;
+  *format = GLint(c->format);
+  *buffer = c->buffer;
+  return GL_TRUE;
+}
+
+FGL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean /*enable*/) {
+  // Only 8-bit targets exist so far, where fragment colours always saturate.
+}
+
+FGL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char* name) {
+  struct NamedProc {
+    const char* name;
+    OSMESAproc proc;
+  };
+  static const NamedProc kProcs[] = {
+      {"OSMesaCreateContext", reinterpret_cast<OSMESAproc>(&OSMesaCreateContext)},
+      {"OSMesaCreateContextExt", reinterpret_cast<OSMESAproc>(&OSMesaCreateContextExt)},
+      {"OSMesaCreateContextAttribs", reinterpret_cast<OSMESAproc>(&OSMesaCreateContextAttribs)},
+      {"OSMesaDestroyContext", reinterpret_cast<OSMESAproc>(&OSMesaDestroyContext)},
+      {"OSMesaMakeCurrent", reinterpret_cast<OSMESAproc>(&OSMesaMakeCurrent)},
+      {"OSMesaGetCurrentContext", reinterpret_cast<OSMESAproc>(&OSMesaGetCurrentContext)},
+      {"OSMesaPixelStore", reinterpret_cast<OSMESAproc>(&OSMesaPixelStore)},
+      {"OSMesaGetIntegerv", reinterpret_cast<OSMESAproc>(&OSMesaGetIntegerv)},
+      {"OSMesaGetDepthBuffer", reinterpret_cast<OSMESAproc>(&OSMesaGetDepthBuffer)},
+      {"OSMesaGetColorBuffer", reinterpret_cast<OSMESAproc>(&OSMesaGetColorBuffer)},
+      {"OSMesaGetProcAddress", reinterpret_cast<OSMESAproc>(&OSMesaGetProcAddress)},
+      {"OSMesaColorClamp", reinterpret_cast<OSMESAproc>(&OSMesaColorClamp)},
+  };
+  if (!name) return nullptr;
+  for (const NamedProc& p : kProcs)
+    if (std::strcmp(p.name, name) == 0) return p.proc;
+  return reinterpret_cast<OSMESAproc>(fgl::api::find_gl_proc(name));
+}

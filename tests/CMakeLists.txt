@@ -1,0 +1,1 @@
+# Unit tests (GoogleTest) - filled in below as the suite grows.
