@@ -18,13 +18,16 @@ namespace fgl::api {
 inline Context* context() { return current_context(); }
 
 // The current context for a command that is illegal between glBegin and
-// glEnd: records GL_INVALID_OPERATION and returns nullptr there.
+// glEnd: records GL_INVALID_OPERATION and returns nullptr there. Such
+// commands flush buffered vertices in Mesa, ending its vertex-format epoch.
 inline Context* context_outside_begin_end() {
   Context* ctx = current_context();
-  if (ctx && ctx->inside_begin_end) {
+  if (!ctx) return nullptr;
+  if (ctx->inside_begin_end) {
     ctx->record_error(GL_INVALID_OPERATION);
     return nullptr;
   }
+  ctx->flush_vertex_format();
   return ctx;
 }
 

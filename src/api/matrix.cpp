@@ -170,7 +170,7 @@ FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei h
 FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  ctx->viewport.near_val = std::clamp(n, 0.0, 1.0);
-  ctx->viewport.far_val = std::clamp(f, 0.0, 1.0);
+  ctx->viewport.near_val = float(std::clamp(n, 0.0, 1.0));
+  ctx->viewport.far_val = float(std::clamp(f, 0.0, 1.0));
   ctx->dirty = true;
 }

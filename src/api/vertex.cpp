@@ -8,17 +8,39 @@ namespace {
 
 bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS = 0 .. GL_POLYGON = 9
 
+// The colour a vertex receives: a 3-component colour attribute fetches alpha 1.
+Vec4 vertex_color(const CurrentState& cur) {
+  Vec4 c = cur.color;
+  if (cur.color_format_size == 3) c[3] = 1.0f;
+  return c;
+}
+
 void emit_vertex(float x, float y, float z, float w) {
   Context* ctx = context();
   // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
   if (!ctx || !ctx->inside_begin_end) return;
   ctx->batch.position.push_back({x, y, z, w});
-  ctx->batch.color.push_back(ctx->current.color);
+  ctx->batch.color.push_back(vertex_color(ctx->current));
   ctx->batch.normal.push_back(ctx->current.normal);
 }
 
-void set_color(float r, float g, float b, float a) {
-  if (Context* ctx = context()) ctx->current.color = {r, g, b, a};
+// glColor with n components, following vbo_exec_fixup_vertex: growing past
+// the format size upgrades it; shrinking below the active size fills the
+// dropped components with (0, 0, 0, 1); anything else writes in place.
+void set_color(int n, float r, float g, float b, float a) {
+  Context* ctx = context();
+  if (!ctx) return;
+  CurrentState& cur = ctx->current;
+  if (n > cur.color_format_size) {
+    cur.color_format_size = cur.color_active_size = n;
+  } else if (n < cur.color_active_size) {
+    cur.color[3] = 1.0f;
+    cur.color_active_size = n;
+  }
+  cur.color[0] = r;
+  cur.color[1] = g;
+  cur.color[2] = b;
+  if (n == 4) cur.color[3] = a;
 }
 
 void set_normal(float x, float y, float z) {
@@ -45,8 +67,13 @@ using fgl::api::set_color;
 using fgl::api::set_normal;
 
 FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
-  fgl::Context* ctx = fgl::api::context_outside_begin_end();
+  // Not context_outside_begin_end(): glBegin does not flush Mesa's vertex format.
+  fgl::Context* ctx = fgl::api::context();
   if (!ctx) return;
+  if (ctx->inside_begin_end) {
+    ctx->record_error(GL_INVALID_OPERATION);
+    return;
+  }
   if (!fgl::api::is_primitive_mode(mode)) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
@@ -88,26 +115,28 @@ FGL_VERTEX_VARIANTS(f, GLfloat)
 FGL_VERTEX_VARIANTS(d, GLdouble)
 #undef FGL_VERTEX_VARIANTS
 
-// glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]: missing alpha is 1.
-#define FGL_COLOR_VARIANTS(sfx, T)                                                           \
+// glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]: missing alpha is 1. Mesa sends every
+// glColor3 variant as four components with alpha 1 except glColor3f[v],
+// which sends three (vbo_attrib_tmp.h); set_color shows why that matters.
+#define FGL_COLOR_VARIANTS(sfx, T, color3_components)                                        \
   FGL_EXPORT void GLAPIENTRY glColor3##sfx(T r, T g, T b) {                                  \
-    set_color(normalized(r), normalized(g), normalized(b), 1.0f);                            \
+    set_color(color3_components, normalized(r), normalized(g), normalized(b), 1.0f);         \
   }                                                                                          \
   FGL_EXPORT void GLAPIENTRY glColor4##sfx(T r, T g, T b, T a) {                             \
-    set_color(normalized(r), normalized(g), normalized(b), normalized(a));                   \
+    set_color(4, normalized(r), normalized(g), normalized(b), normalized(a));                   \
   }                                                                                          \
   FGL_EXPORT void GLAPIENTRY glColor3##sfx##v(const T* v) { glColor3##sfx(v[0], v[1], v[2]); } \
   FGL_EXPORT void GLAPIENTRY glColor4##sfx##v(const T* v) {                                  \
     glColor4##sfx(v[0], v[1], v[2], v[3]);                                                   \
   }
-FGL_COLOR_VARIANTS(b, GLbyte)
-FGL_COLOR_VARIANTS(s, GLshort)
-FGL_COLOR_VARIANTS(i, GLint)
-FGL_COLOR_VARIANTS(f, GLfloat)
-FGL_COLOR_VARIANTS(d, GLdouble)
-FGL_COLOR_VARIANTS(ub, GLubyte)
-FGL_COLOR_VARIANTS(us, GLushort)
-FGL_COLOR_VARIANTS(ui, GLuint)
+FGL_COLOR_VARIANTS(b, GLbyte, 4)
+FGL_COLOR_VARIANTS(s, GLshort, 4)
+FGL_COLOR_VARIANTS(i, GLint, 4)
+FGL_COLOR_VARIANTS(f, GLfloat, 3)
+FGL_COLOR_VARIANTS(d, GLdouble, 4)
+FGL_COLOR_VARIANTS(ub, GLubyte, 4)
+FGL_COLOR_VARIANTS(us, GLushort, 4)
+FGL_COLOR_VARIANTS(ui, GLuint, 4)
 #undef FGL_COLOR_VARIANTS
 
 // glNormal3{b,s,i,f,d}[v]

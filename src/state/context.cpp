@@ -35,8 +35,9 @@ const DerivedState& Context::validate() {
   derived.translate[0] = half_w + float(viewport.x);
   derived.scale[1] = -half_h;
   derived.translate[1] = float(fb_height) - (half_h + float(viewport.y));
-  derived.scale[2] = float(0.5 * (viewport.far_val - viewport.near_val));
-  derived.translate[2] = float(0.5 * (viewport.near_val + viewport.far_val));
+  const double n = viewport.near_val, f = viewport.far_val;
+  derived.scale[2] = float(0.5 * (f - n));
+  derived.translate[2] = float(0.5 * (n + f));
   dirty = false;
   return derived;
 }

@@ -23,6 +23,12 @@ using Vec4 = std::array<float, 4>;
 struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
+  // Mesa's vbo keeps a vertex format between flushes; a colour attribute
+  // that has shrunk from 4 to 3 components and grown back keeps its "active"
+  // size of 3, so a later glColor3 no longer resets alpha (vbo_exec_api.c
+  // vbo_exec_fixup_vertex). Reproduced because it shows in the images.
+  int color_format_size = 0;  // components per vertex in the format, 0 = none
+  int color_active_size = 0;
 };
 
 // Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).
@@ -49,7 +55,7 @@ struct TransformState {
 // GL_VIEWPORT_BIT
 struct ViewportState {
   int x = 0, y = 0, width = 0, height = 0;
-  double near_val = 0.0, far_val = 1.0;
+  float near_val = 0.0f, far_val = 1.0f;  // float, as Mesa's gl_viewport_attrib
   bool initialized = false;  // set to the drawable's size at first MakeCurrent
 };
 
@@ -153,6 +159,13 @@ struct DerivedState {
 
 struct Context {
   Context();
+
+  // The end of Mesa's vertex-format epoch (vbo_exec_FlushVertices): any
+  // command that flushes vertices returns the colour attribute to "current".
+  void flush_vertex_format() {
+    if (current.color_format_size == 3) current.color[3] = 1.0f;
+    current.color_format_size = current.color_active_size = 0;
+  }
 
   // Errors: the first one sticks until glGetError reads it.
   GLenum error = GL_NO_ERROR;

@@ -77,9 +77,10 @@ raster::TriangleKey make_triangle_key(const Context& ctx) {
   key.color_write_mask = 0;
   for (int c = 0; c < 4; ++c)
     if (ctx.color_buffer.write_mask[c]) key.color_write_mask |= 0xffu << (8 * c);
-  // GL's counter-clockwise is clockwise in the y-down framebuffer
-  // (st_atom_rasterizer.c flips front_ccw for y-top framebuffers).
-  key.ccw_is_front = ctx.polygon.front_face != GL_CCW;
+  // st_atom_rasterizer.c: front_ccw = (FrontFace == GL_CCW), flipped only
+  // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
+  // the y-flipped viewport already turns GL's winding into llvmpipe's.
+  key.ccw_is_front = ctx.polygon.front_face == GL_CCW;
   if (ctx.polygon.cull) {
     key.draw_front = ctx.polygon.cull_face == GL_BACK;
     key.draw_back = ctx.polygon.cull_face == GL_FRONT;
@@ -119,9 +120,12 @@ void draw_triangles(const Context& ctx, GLenum mode, const std::vector<ClipVerte
   if (!key.draw_front && !key.draw_back) return;
   Framebuffer* fb = ctx.draw_buffer;
   const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
-  const TriangleSink sink{key, target, any_clipped != 0 && ctx.polygon.cull};
+  // A clipped vertex sends the whole primitive down the draw pipeline.
+  const bool pipeline = any_clipped != 0;
+  const TriangleSink sink{key, target, pipeline && ctx.polygon.cull};
+  const DrawPath path = pipeline ? DrawPath::kPipeline : DrawPath::kPassThrough;
 
-  for_each_triangle(mode, int(verts.size()), [&](int i0, int i1, int i2) {
+  for_each_triangle(mode, int(verts.size()), path, key.flat, [&](int i0, int i1, int i2) {
     const ClipVertex &a = verts[i0], &b = verts[i1], &c = verts[i2];
     const uint32_t mask_or = a.clipmask | b.clipmask | c.clipmask;
     if (mask_or == 0) {

@@ -1,7 +1,15 @@
-// Primitive decomposition into triangles, in llvmpipe's vertex orders
-// (lp_setup_vbuf.c and draw_decompose_tmp.h agree), last-vertex convention:
-// each triangle's third vertex is its provoking vertex, and v0 is the origin
-// of the attribute planes, so the order is part of the arithmetic.
+// Primitive decomposition into triangles, in llvmpipe's vertex orders with
+// GL's last-vertex convention: each triangle's third vertex is its provoking
+// vertex, and v0 is the origin of the attribute planes, so the order is part
+// of the arithmetic.
+//
+// Two paths exist in the reference. Primitives that need the draw pipeline
+// (some vertex clipped) are decomposed by draw_decompose_tmp.h; the others
+// reach lp_setup_draw_arrays (lp_setup_vbuf.c) whole. The two agree except
+// that the pass-through path splits smooth-shaded GL_QUADS along the 0-2
+// diagonal (its rect() pairs) instead of 1-3, and emits the two triangles of
+// each GL_QUAD_STRIP quad in the other order (visible where a self-crossing
+// quad overlaps itself).
 #pragma once
 
 #include <GL/gl.h>
@@ -13,8 +21,11 @@ inline bool is_triangle_mode(GLenum mode) {
          mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
 }
 
+enum class DrawPath { kPipeline, kPassThrough };
+
 template <class Emit>
-void for_each_triangle(GLenum mode, int n, Emit&& emit) {
+void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit) {
+  const bool pass_through = path == DrawPath::kPassThrough;
   switch (mode) {
     case GL_TRIANGLES:
       for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i);
@@ -28,14 +39,24 @@ void for_each_triangle(GLenum mode, int n, Emit&& emit) {
       break;
     case GL_QUADS:
       for (int i = 3; i < n; i += 4) {
-        emit(i - 3, i - 2, i);
-        emit(i - 2, i - 1, i);
+        if (pass_through && !flat) {
+          emit(i - 3, i - 2, i - 1);
+          emit(i - 3, i - 1, i);
+        } else {
+          emit(i - 3, i - 2, i);
+          emit(i - 2, i - 1, i);
+        }
       }
       break;
     case GL_QUAD_STRIP:
       for (int i = 3; i < n; i += 2) {
-        emit(i - 3, i - 2, i);
-        emit(i - 1, i - 3, i);
+        if (pass_through) {
+          emit(i - 3, i - 2, i);
+          emit(i - 1, i - 3, i);
+        } else {
+          emit(i - 1, i - 3, i);
+          emit(i - 3, i - 2, i);
+        }
       }
       break;
     case GL_POLYGON:

@@ -1,0 +1,43 @@
+# fixedgl_conformance: renders the scene corpus through FixedGL and Mesa's
+# OSMesa and compares them bit for bit. It dlopen()s both libraries (they
+# export the same names), so it must not link against fixedgl.
+
+# Debian 12's OpenImageIO CMake package references tools (iconvert, ...) of a
+# package that is usually not installed and then fails hard, so pkg-config
+# comes first and the CMake package is only the fallback.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(FIXEDGL_OIIO IMPORTED_TARGET OpenImageIO)
+endif()
+if(TARGET PkgConfig::FIXEDGL_OIIO)
+  set(FIXEDGL_OIIO_TARGET PkgConfig::FIXEDGL_OIIO)
+else()
+  find_package(OpenImageIO CONFIG REQUIRED)
+  set(FIXEDGL_OIIO_TARGET OpenImageIO::OpenImageIO)
+endif()
+
+add_executable(fixedgl_conformance
+  runner.cpp
+  gl_dispatch.cpp
+  render.cpp
+  compare.cpp
+  images.cpp
+  scenes.cpp
+  scene_util.cpp
+  scenes_raster.cpp
+  scenes_transform.cpp
+  scenes_random.cpp)
+target_include_directories(fixedgl_conformance PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_conformance PRIVATE ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})
+
+# The default --fixedgl is the library built alongside; without the fixedgl
+# target (this directory built on its own) --fixedgl must be given.
+if(TARGET fixedgl)
+  add_dependencies(fixedgl_conformance fixedgl)
+  target_compile_definitions(fixedgl_conformance PRIVATE
+    FIXEDGL_DEFAULT_LIBRARY="$<TARGET_FILE:fixedgl>")
+endif()
+
+add_test(NAME conformance
+         COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)

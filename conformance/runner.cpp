@@ -1,0 +1,263 @@
+// fixedgl_conformance: renders every scene of the corpus through FixedGL and
+// through Mesa's OSMesa in the same process and compares the results bit for
+// bit. See --help.
+#include "compare.h"
+#include "gl_dispatch.h"
+#include "images.h"
+#include "render.h"
+#include "scene.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#ifndef FIXEDGL_DEFAULT_LIBRARY
+#define FIXEDGL_DEFAULT_LIBRARY ""
+#endif
+
+namespace {
+
+constexpr const char* kDefaultReference = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
+constexpr int kExitFailed = 1;  // some scene failed
+constexpr int kExitSetup = 2;   // bad arguments, or a library did not load
+
+struct Options {
+  std::string fixedgl = FIXEDGL_DEFAULT_LIBRARY;
+  std::string reference = kDefaultReference;
+  std::string filter;
+  std::string out = "conformance-out";
+  bool html = false;
+  bool list = false;
+  int time_frames = 0;  // 0: no timing
+};
+
+void print_usage(const char* program) {
+  std::printf(
+      "usage: %s [options]\n"
+      "  --fixedgl PATH    library under test (default: %s)\n"
+      "  --reference PATH  reference OSMesa (default: %s)\n"
+      "  --filter TEXT     only scenes whose name contains TEXT\n"
+      "  --out DIR         where images go (default: conformance-out); written for\n"
+      "                    failing scenes, or for all with --html\n"
+      "  --html            also write DIR/index.html with every scene's images\n"
+      "  --time N          render each scene N more times per library, alternating,\n"
+      "                    and report the median ms per frame (ratio: FixedGL/OSMesa)\n"
+      "  --list            list the scenes and exit\n",
+      program, *FIXEDGL_DEFAULT_LIBRARY ? FIXEDGL_DEFAULT_LIBRARY : "none, give --fixedgl",
+      kDefaultReference);
+}
+
+// Returns false (after a message) on a bad command line.
+bool parse_options(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    auto value = [&](std::string& into) {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", arg.c_str());
+        return false;
+      }
+      into = argv[++i];
+      return true;
+    };
+    std::string number;
+    if (arg == "--fixedgl") {
+      if (!value(o.fixedgl)) return false;
+    } else if (arg == "--reference") {
+      if (!value(o.reference)) return false;
+    } else if (arg == "--filter") {
+      if (!value(o.filter)) return false;
+    } else if (arg == "--out") {
+      if (!value(o.out)) return false;
+    } else if (arg == "--time") {
+      if (!value(number)) return false;
+      o.time_frames = std::atoi(number.c_str());
+      if (o.time_frames < 1) {
+        std::fprintf(stderr, "--time needs a positive frame count\n");
+        return false;
+      }
+    } else if (arg == "--html") {
+      o.html = true;
+    } else if (arg == "--list") {
+      o.list = true;
+    } else if (arg == "--help" || arg == "-h") {
+      print_usage(argv[0]);
+      std::exit(0);
+    } else {
+      std::fprintf(stderr, "unknown argument %s\n", arg.c_str());
+      return false;
+    }
+  }
+  if (o.fixedgl.empty() && !o.list) {
+    std::fprintf(stderr, "no FixedGL library: give --fixedgl PATH\n");
+    return false;
+  }
+  return true;
+}
+
+std::vector<Scene> select_scenes(const std::string& filter) {
+  std::vector<Scene> selected;
+  for (Scene& s : all_scenes())
+    if (s.name.find(filter) != std::string::npos) selected.push_back(std::move(s));
+  return selected;
+}
+
+void list_scenes(const std::vector<Scene>& scenes) {
+  for (const Scene& s : scenes)
+    std::printf("%-36s %4dx%-4d depth %2d stencil %d format 0x%x%s\n", s.name.c_str(), s.width,
+                s.height, s.depth_bits, s.stencil_bits, s.format, s.exact ? "" : " (approximate)");
+}
+
+void print_header(bool timing) {
+  std::printf("%-36s %8s %7s %8s %9s %8s  %-6s", "scene", "colour", "maxerr", "depth",
+              "maxdepth", "stencil", "result");
+  if (timing) std::printf(" %10s %10s %7s", "ms FixedGL", "ms OSMesa", "ratio");
+  std::printf("\n");
+}
+
+struct Run {
+  const Options& options;
+  const GLDispatch& fixedgl;
+  const GLDispatch& osmesa;
+  std::vector<ReportRow> rows;
+  bool out_ready = false;
+};
+
+// Creates the output directory on first use.
+bool prepare_out(Run& run) {
+  if (run.out_ready) return true;
+  std::error_code ec;
+  std::filesystem::create_directories(run.options.out, ec);
+  if (ec) {
+    std::fprintf(stderr, "cannot create %s: %s\n", run.options.out.c_str(), ec.message().c_str());
+    return false;
+  }
+  run.out_ready = true;
+  return true;
+}
+
+void print_row(const ReportRow& row, const Timing& timing, bool timed) {
+  const Diff& d = row.diff;
+  std::printf(" %8ld %7d %8ld %9u %8ld  %-6s", d.color_mismatches, d.max_channel_error,
+              d.depth_mismatches, d.max_depth_error, d.stencil_mismatches,
+              !row.passed ? "FAIL" : d.pixels_differ() ? "approx" : "ok");
+  if (timed) {
+    double ratio = timing.osmesa_ms > 0 ? timing.fixedgl_ms / timing.osmesa_ms : 0.0;
+    std::printf(" %10.3f %10.3f %7.2f", timing.fixedgl_ms, timing.osmesa_ms, ratio);
+  }
+  std::printf("\n");
+  for (const std::string& text : d.problems) std::printf("    - %s\n", text.c_str());
+  for (const std::string& text : row.notes) std::printf("    note: %s\n", text.c_str());
+}
+
+// Writes the scene's images and records in `row` which ones exist.
+void write_images(Run& run, ReportRow& row, const Frame& mine, const Frame& reference) {
+  std::string err;
+  if (!prepare_out(run) ||
+      !write_scene_images(run.options.out, *row.scene, mine, reference, &err)) {
+    if (!err.empty()) std::fprintf(stderr, "%s\n", err.c_str());
+    return;
+  }
+  row.has_fixedgl = mine.failure.empty();
+  row.has_osmesa = reference.failure.empty();
+  row.has_depth = mine.depth_bytes != 0 && mine.depth_bytes == reference.depth_bytes;
+}
+
+// Renders, compares, optionally times and writes images for one scene, and
+// prints its table row. Returns whether it passed.
+bool run_scene(Run& run, const Scene& scene) {
+  // The name goes out before rendering, so a crash shows which scene it was.
+  std::printf("%-36s", scene.name.c_str());
+  std::fflush(stdout);
+
+  Frame mine = render_frame(run.fixedgl, scene);
+  Frame reference = render_frame(run.osmesa, scene);
+  ReportRow row{&scene, false, compare_frames(scene, mine, reference), {}, false, false, false};
+  bool timed = run.options.time_frames > 0;
+  Timing timing;
+  if (timed && row.diff.problems.empty()) {
+    timing = time_scene(run.fixedgl, run.osmesa, scene, run.options.time_frames, mine, reference);
+    if (!timing.failure.empty()) row.diff.problems.push_back(timing.failure);
+    row.notes = timing.notes;
+  }
+  row.passed = row.diff.problems.empty() && (!scene.exact || !row.diff.pixels_differ());
+  print_row(row, timing, timed);
+  if (run.options.html || !row.passed || row.diff.pixels_differ())
+    write_images(run, row, mine, reference);
+  bool passed = row.passed;
+  run.rows.push_back(std::move(row));
+  return passed;
+}
+
+bool load_library(GLDispatch& gl, const std::string& path) {
+  std::string err;
+  if (gl.load(path, &err)) return true;
+  std::fprintf(stderr, "error: %s\n", err.c_str());
+  return false;
+}
+
+}  // namespace
+
+// Mesa's OSMesaDestroyContext never frees the buffer object OSMesaMakeCurrent
+// allocated for the context, so a sanitizer build of the runner would fail at
+// exit on the reference library's own leaks. Only allocations made inside the
+// system's libOSMesa are suppressed; FixedGL's leaks are still reported.
+// (Unused unless the runner is built with -fsanitize=address.)
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:x86_64-linux-gnu/libOSMesa.so\n";
+}
+
+int main(int argc, char** argv) {
+  // Line-buffered, so the table streams under ctest and survives a crash.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  Options options;
+  if (!parse_options(argc, argv, options)) {
+    print_usage(argv[0]);
+    return kExitSetup;
+  }
+  const std::vector<Scene> scenes = select_scenes(options.filter);
+  if (options.list) {
+    list_scenes(scenes);
+    return 0;
+  }
+
+  GLDispatch fixedgl, osmesa;
+  bool loaded = load_library(fixedgl, options.fixedgl);
+  loaded = load_library(osmesa, options.reference) && loaded;
+  if (!loaded) {
+    std::printf("0 passed, %zu failed\n", scenes.size());
+    return kExitSetup;
+  }
+  if (scenes.empty())
+    std::fprintf(stderr, "warning: no scene matches '%s'\n", options.filter.c_str());
+
+  std::printf("FixedGL: %s\nOSMesa:  %s\n\n", options.fixedgl.c_str(), options.reference.c_str());
+  print_header(options.time_frames > 0);
+  Run run{options, fixedgl, osmesa, {}, false};
+  int passed = 0, failed = 0;
+  for (const Scene& scene : scenes) {
+    if (run_scene(run, scene))
+      ++passed;
+    else
+      ++failed;
+  }
+
+  if (options.html) {
+    std::string err;
+    if (!prepare_out(run) || !write_html_report(options.out, run.rows, &err)) {
+      if (!err.empty()) std::fprintf(stderr, "%s\n", err.c_str());
+    } else {
+      std::printf("\nreport: %s/index.html\n", options.out.c_str());
+    }
+  }
+  if (failed) {
+    std::printf("\nfailed:");
+    for (const ReportRow& row : run.rows)
+      if (!row.passed) std::printf(" %s", row.scene->name.c_str());
+    std::printf("\n");
+  }
+  std::printf("%d passed, %d failed\n", passed, failed);
+  std::fflush(stdout);  // a sanitizer's leak check at exit does not flush stdio
+  return failed ? kExitFailed : 0;
+}

@@ -1,0 +1,37 @@
+// The conformance scene corpus: GL programs rendered through both FixedGL and
+// Mesa's OSMesa. A scene carries no expected image; the expectation is always
+// OSMesa's rendering of the same scene in the same run.
+#pragma once
+
+#include "gl_dispatch.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+struct Scene {
+  std::string name;  // unique; also used for file names, so [a-z0-9_] only
+  int width = 64, height = 64;
+  int depth_bits = 24, stencil_bits = 8;
+  GLenum format = OSMESA_RGBA;
+  // Issues every GL call of the frame, including glViewport, the matrices and
+  // glClear; the runner calls glFinish afterwards. It must be repeatable: a
+  // second call in the same context must produce the same image (--time
+  // renders each scene many times in one context), so a scene that changes
+  // state part-way through resets that state before its glClear.
+  std::function<void(const GLDispatch&)> draw;
+  // An exact scene fails on any colour, depth or stencil difference; a
+  // non-exact one only reports its differences.
+  bool exact = true;
+};
+
+// Every scene, in a fixed order: the hand-written ones, then the seeded random
+// ones.
+std::vector<Scene> all_scenes();
+
+// The parts of the corpus: rasterization and per-fragment state
+// (scenes_raster.cpp), transformation, clipping and vertex formats
+// (scenes_transform.cpp), seeded random mixes (scenes_random.cpp).
+void add_raster_scenes(std::vector<Scene>& scenes);
+void add_transform_scenes(std::vector<Scene>& scenes);
+void add_random_scenes(std::vector<Scene>& scenes);

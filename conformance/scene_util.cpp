@@ -1,0 +1,69 @@
+#include "scene_util.h"
+
+#include <utility>
+
+namespace scene {
+
+Color palette(int i) {
+  // Golden-ratio steps through the unit cube; never exactly 0 or 1 so every
+  // channel exercises the unorm8 rounding.
+  auto fraction = [](double x) { return static_cast<float>(x - static_cast<long>(x)); };
+  return Color{0.05f + 0.9f * fraction(0.13 + i * 0.618034),
+               0.05f + 0.9f * fraction(0.47 + i * 0.414214),
+               0.05f + 0.9f * fraction(0.79 + i * 0.732051),
+               0.05f + 0.9f * fraction(0.31 + i * 0.236068)};
+}
+
+void setup_ndc(const GLDispatch& gl, int width, int height) {
+  gl.Viewport(0, 0, width, height);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+}
+
+void setup_window_ortho(const GLDispatch& gl, int width, int height) {
+  gl.Viewport(0, 0, width, height);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Ortho(0.0, width, 0.0, height, -1.0, 1.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+}
+
+void clear_all(const GLDispatch& gl, float r, float g, float b, float a, double depth,
+              int stencil) {
+  gl.ClearColor(r, g, b, a);
+  gl.ClearDepth(depth);
+  gl.ClearStencil(stencil);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+void emit_vertices(const GLDispatch& gl, const std::vector<Vertex>& vertices) {
+  for (const Vertex& v : vertices) {
+    gl.Color4f(v.c.r, v.c.g, v.c.b, v.c.a);
+    if (v.w == 1.0f)
+      gl.Vertex3f(v.x, v.y, v.z);
+    else
+      gl.Vertex4f(v.x, v.y, v.z, v.w);
+  }
+}
+
+void emit(const GLDispatch& gl, GLenum mode, const std::vector<Vertex>& vertices) {
+  gl.Begin(mode);
+  emit_vertices(gl, vertices);
+  gl.End();
+}
+
+Scene make(std::string name, int width, int height, SizedDraw draw) {
+  Scene s;
+  s.name = std::move(name);
+  s.width = width;
+  s.height = height;
+  s.draw = [width, height, draw = std::move(draw)](const GLDispatch& gl) {
+    draw(gl, width, height);
+  };
+  return s;
+}
+
+}  // namespace scene

@@ -1,0 +1,16 @@
+#include "scene.h"
+
+#include <set>
+#include <stdexcept>
+
+std::vector<Scene> all_scenes() {
+  std::vector<Scene> scenes;
+  add_raster_scenes(scenes);
+  add_transform_scenes(scenes);
+  add_random_scenes(scenes);
+  // Names key the output files and --filter; a duplicate is a corpus bug.
+  std::set<std::string> names;
+  for (const Scene& s : scenes)
+    if (!names.insert(s.name).second) throw std::logic_error("duplicate scene name " + s.name);
+  return scenes;
+}
