@@ -28,17 +28,23 @@ file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
      src/api/*.cpp src/state/*.cpp src/tnl/*.cpp src/raster/*.cpp
      src/numerics/*.cpp src/winsys/*.cpp)
 
-add_library(fixedgl SHARED ${FIXEDGL_SOURCES})
+# The library's code as objects: linked into libfixedgl.so, and into the unit
+# tests, which reach internals the shared library does not export.
+add_library(fixedgl_core OBJECT ${FIXEDGL_SOURCES})
+target_include_directories(fixedgl_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(fixedgl_core PRIVATE ${FIXEDGL_COMMON_FLAGS})
+set_target_properties(fixedgl_core PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(fixedgl SHARED $<TARGET_OBJECTS:fixedgl_core>)
 target_include_directories(fixedgl
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(fixedgl PRIVATE ${FIXEDGL_COMMON_FLAGS})
-# Only the GL/OSMesa API is exported (GLAPI marks it); -Bsymbolic keeps our own
-# calls inside the library even when another libGL is loaded beside us.
-set_target_properties(fixedgl PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  VERSION ${PROJECT_VERSION} SOVERSION 0)
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Only the GL/OSMesa API is exported (GLAPI marks it, the version script
+# enforces it); -Bsymbolic keeps our own calls inside the library even when
+# another libGL is loaded beside us.
+set_target_properties(fixedgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_link_options(fixedgl PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
 set_property(TARGET fixedgl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
