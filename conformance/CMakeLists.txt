@@ -26,7 +26,8 @@ add_executable(fixedgl_conformance
   scene_util.cpp
   scenes_raster.cpp
   scenes_transform.cpp
-  scenes_random.cpp)
+  scenes_random.cpp
+  scenes_batching.cpp)
 target_include_directories(fixedgl_conformance PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_conformance PRIVATE ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})

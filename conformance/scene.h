@@ -31,7 +31,10 @@ std::vector<Scene> all_scenes();
 
 // The parts of the corpus: rasterization and per-fragment state
 // (scenes_raster.cpp), transformation, clipping and vertex formats
-// (scenes_transform.cpp), seeded random mixes (scenes_random.cpp).
+// (scenes_transform.cpp), seeded random mixes (scenes_random.cpp), and
 void add_raster_scenes(std::vector<Scene>& scenes);
 void add_transform_scenes(std::vector<Scene>& scenes);
 void add_random_scenes(std::vector<Scene>& scenes);
+// Immediate-mode batching: merges, buffer wraps, format changes
+// (scenes_batching.cpp).
+void add_batching_scenes(std::vector<Scene>& scenes);

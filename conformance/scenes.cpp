@@ -7,6 +7,7 @@ std::vector<Scene> all_scenes() {
   std::vector<Scene> scenes;
   add_raster_scenes(scenes);
   add_transform_scenes(scenes);
+  add_batching_scenes(scenes);
   add_random_scenes(scenes);
   // Names key the output files and --filter; a duplicate is a corpus bug.
   std::set<std::string> names;

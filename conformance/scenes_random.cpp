@@ -21,7 +21,7 @@ namespace {
 
 using namespace scene;
 
-constexpr int kRandomSceneCount = 40;
+constexpr int kRandomSceneCount = 200;
 constexpr unsigned kFirstSeed = 1000;
 constexpr float kPi = 3.14159265358979f;
 

@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 
 #include "state/context.h"
+#include "tnl/assembly.h"
 
 // Definitions of exported functions use this (the prototype in GL/gl.h
 // already carries the default visibility).
@@ -27,7 +28,7 @@ inline Context* context_outside_begin_end() {
     ctx->record_error(GL_INVALID_OPERATION);
     return nullptr;
   }
-  ctx->flush_vertex_format();
+  tnl::flush_vertices(*ctx);
   return ctx;
 }
 

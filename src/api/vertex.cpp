@@ -1,50 +1,41 @@
 // glBegin/glEnd and the per-vertex attribute commands (GL 1.x spec 2.6-2.7).
 #include "api/api.h"
 #include "numerics/numerics.h"
-#include "tnl/pipeline.h"
+#include "tnl/assembly.h"
 
 namespace fgl::api {
 namespace {
 
 bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS = 0 .. GL_POLYGON = 9
 
-// The colour a vertex receives: a 3-component colour attribute fetches alpha 1.
-Vec4 vertex_color(const CurrentState& cur) {
-  Vec4 c = cur.color;
-  if (cur.color_format_size == 3) c[3] = 1.0f;
-  return c;
-}
-
-void emit_vertex(float x, float y, float z, float w) {
+void emit_vertex(int components, float x, float y, float z, float w) {
   Context* ctx = context();
   // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
   if (!ctx || !ctx->inside_begin_end) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kPosition, components);
   ctx->batch.position.push_back({x, y, z, w});
-  ctx->batch.color.push_back(vertex_color(ctx->current));
+  ctx->batch.color.push_back(tnl::vertex_color(*ctx));
   ctx->batch.normal.push_back(ctx->current.normal);
+  tnl::vertex_stored(*ctx);
 }
 
-// glColor with n components, following vbo_exec_fixup_vertex: growing past
-// the format size upgrades it; shrinking below the active size fills the
-// dropped components with (0, 0, 0, 1); anything else writes in place.
+// glColor with n components; see tnl::fix_up_attribute for why n matters.
 void set_color(int n, float r, float g, float b, float a) {
   Context* ctx = context();
   if (!ctx) return;
-  CurrentState& cur = ctx->current;
-  if (n > cur.color_format_size) {
-    cur.color_format_size = cur.color_active_size = n;
-  } else if (n < cur.color_active_size) {
-    cur.color[3] = 1.0f;
-    cur.color_active_size = n;
-  }
-  cur.color[0] = r;
-  cur.color[1] = g;
-  cur.color[2] = b;
-  if (n == 4) cur.color[3] = a;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kColor, n);
+  Vec4& c = ctx->current.color;
+  c[0] = r;
+  c[1] = g;
+  c[2] = b;
+  if (n == 4) c[3] = a;
 }
 
 void set_normal(float x, float y, float z) {
-  if (Context* ctx = context()) ctx->current.normal = {x, y, z};
+  Context* ctx = context();
+  if (!ctx) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kNormal, 3);
+  ctx->current.normal = {x, y, z};
 }
 
 // Component conversions (Mesa's macros.h): colours and normals of integer
@@ -78,9 +69,7 @@ FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
-  ctx->inside_begin_end = true;
-  ctx->begin_mode = mode;
-  ctx->batch.clear();
+  fgl::tnl::begin_primitive(*ctx, mode);
 }
 
 FGL_EXPORT void GLAPIENTRY glEnd(void) {
@@ -90,19 +79,17 @@ FGL_EXPORT void GLAPIENTRY glEnd(void) {
     ctx->record_error(GL_INVALID_OPERATION);
     return;
   }
-  ctx->inside_begin_end = false;
-  fgl::tnl::draw_batch(*ctx, ctx->begin_mode);
-  ctx->batch.clear();
+  fgl::tnl::end_primitive(*ctx);
 }
 
 // glVertex{2,3,4}{s,i,f,d}[v]: missing z is 0, missing w is 1.
 #define FGL_VERTEX_VARIANTS(sfx, T)                                                          \
-  FGL_EXPORT void GLAPIENTRY glVertex2##sfx(T x, T y) { emit_vertex(float(x), float(y), 0.0f, 1.0f); } \
+  FGL_EXPORT void GLAPIENTRY glVertex2##sfx(T x, T y) { emit_vertex(2, float(x), float(y), 0.0f, 1.0f); } \
   FGL_EXPORT void GLAPIENTRY glVertex3##sfx(T x, T y, T z) {                                 \
-    emit_vertex(float(x), float(y), float(z), 1.0f);                                         \
+    emit_vertex(3, float(x), float(y), float(z), 1.0f);                                      \
   }                                                                                          \
   FGL_EXPORT void GLAPIENTRY glVertex4##sfx(T x, T y, T z, T w) {                            \
-    emit_vertex(float(x), float(y), float(z), float(w));                                     \
+    emit_vertex(4, float(x), float(y), float(z), float(w));                                  \
   }                                                                                          \
   FGL_EXPORT void GLAPIENTRY glVertex2##sfx##v(const T* v) { glVertex2##sfx(v[0], v[1]); }   \
   FGL_EXPORT void GLAPIENTRY glVertex3##sfx##v(const T* v) { glVertex3##sfx(v[0], v[1], v[2]); } \

@@ -23,12 +23,26 @@ using Vec4 = std::array<float, 4>;
 struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
-  // Mesa's vbo keeps a vertex format between flushes; a colour attribute
-  // that has shrunk from 4 to 3 components and grown back keeps its "active"
-  // size of 3, so a later glColor3 no longer resets alpha (vbo_exec_api.c
-  // vbo_exec_fixup_vertex). Reproduced because it shows in the images.
-  int color_format_size = 0;  // components per vertex in the format, 0 = none
-  int color_active_size = 0;
+};
+
+// Mesa's immediate-mode vertex store (src/mesa/vbo/vbo_exec_*.c), modelled
+// because its flush points are visible in llvmpipe's output: every flush is
+// a separate draw, and whether a draw needs the draw pipeline decides how
+// quads split and whether the float cull stage runs. tnl/assembly.cpp owns
+// the rules; see there.
+struct VboState {
+  // The vertex format: floats per attribute, 0 when absent (vtx.attr[].size).
+  int position_size = 0;
+  int color_size = 0;
+  int color_active_size = 0;  // vtx.attr[].active_size: may lag behind size
+  int normal_size = 0;
+  int vertex_size() const { return position_size + color_size + normal_size; }
+
+  size_t buffer_used = 0;  // bytes of the 512 KiB buffer taken by earlier flushes
+  size_t vert_count = 0;   // vertices stored since the last flush
+  size_t max_vert = 0;     // the vertex that makes the buffer wrap
+  int prim_count = 0;      // primitives stored since the last flush (max 64)
+  bool stored = false;     // NeedFlush & FLUSH_STORED_VERTICES
 };
 
 // Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).
@@ -144,6 +158,12 @@ struct VertexBatch {
     color.clear();
     normal.clear();
   }
+  // Drops the first n vertices.
+  void erase_front(size_t n) {
+    position.erase(position.begin(), position.begin() + ptrdiff_t(n));
+    color.erase(color.begin(), color.begin() + ptrdiff_t(n));
+    normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
+  }
   size_t size() const { return position.size(); }
 };
 
@@ -160,25 +180,23 @@ struct DerivedState {
 struct Context {
   Context();
 
-  // The end of Mesa's vertex-format epoch (vbo_exec_FlushVertices): any
-  // command that flushes vertices returns the colour attribute to "current".
-  void flush_vertex_format() {
-    if (current.color_format_size == 3) current.color[3] = 1.0f;
-    current.color_format_size = current.color_active_size = 0;
-  }
-
   // Errors: the first one sticks until glGetError reads it.
   GLenum error = GL_NO_ERROR;
   void record_error(GLenum e) {
     if (error == GL_NO_ERROR) error = e;
   }
 
-  // glBegin/glEnd
+  // glBegin/glEnd. `batch` holds the pending (merged, not yet drawn)
+  // primitive in its first `pending_count` vertices, then the vertices of the
+  // glBegin in progress (tnl/assembly.h).
   bool inside_begin_end = false;
   GLenum begin_mode = 0;
   VertexBatch batch;
+  GLenum pending_mode = 0;
+  size_t pending_count = 0;
 
   CurrentState current;
+  VboState vbo;
   TransformState transform;
   MatrixStack modelview{kMaxModelviewStackDepth};
   MatrixStack projection{kMaxProjectionStackDepth};

@@ -6,6 +6,7 @@
 #include "raster/triangle.h"
 #include "tnl/clip.h"
 #include "tnl/primitive.h"
+#include "tnl/segments.h"
 #include "tnl/vertex.h"
 
 namespace fgl::tnl {
@@ -47,24 +48,22 @@ void viewport_map(const Vec4& clip, const Viewport& vp, raster::RasterVertex& wi
   win.oow = oow;
 }
 
-// The vertex stage without lighting; returns the OR of all clip masks.
-// (The lighting milestone plugs in where the colour is taken.)
+// The vertex stage without lighting. (The lighting milestone plugs in where
+// the colour is taken.)
 template <bool kFused>
-uint32_t run_vertex_stage(const Context& ctx, const Viewport& vp, std::vector<ClipVertex>& out) {
+void run_vertex_stage(const Context& ctx, size_t count, const Viewport& vp,
+                          std::vector<ClipVertex>& out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
-  out.resize(batch.size());
-  uint32_t any = 0;
-  for (size_t i = 0; i < batch.size(); ++i) {
+  out.resize(count);
+  for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
     v.clip = transform_position(mvp, batch.position[i]);
     v.clipmask = compute_clipmask(v.clip);
-    any |= v.clipmask;
     viewport_map<kFused>(v.clip, vp, v.win);
     // Vertex colours are clamped in the vertex stage (clamp_vertex_color).
     for (int c = 0; c < 4; ++c) v.win.color[c] = numerics::clamp01(batch.color[i][c]);
   }
-  return any;
 }
 
 raster::TriangleKey make_triangle_key(const Context& ctx) {
@@ -114,19 +113,21 @@ struct TriangleSink {
   }
 };
 
-void draw_triangles(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
-                    uint32_t any_clipped, const Viewport& vp) {
-  const raster::TriangleKey key = make_triangle_key(ctx);
-  if (!key.draw_front && !key.draw_back) return;
-  Framebuffer* fb = ctx.draw_buffer;
-  const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
-  // A clipped vertex sends the whole primitive down the draw pipeline.
+// One segment (tnl/segments.h): it takes the draw pipeline when any of its
+// vertices needs clipping, which changes how it is decomposed and culled.
+void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
+                           const std::vector<int>& indices, const raster::TriangleKey& key,
+                           const raster::DrawTarget& target, const Viewport& vp) {
+  uint32_t any_clipped = 0;
+  for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
   const bool pipeline = any_clipped != 0;
   const TriangleSink sink{key, target, pipeline && ctx.polygon.cull};
   const DrawPath path = pipeline ? DrawPath::kPipeline : DrawPath::kPassThrough;
 
-  for_each_triangle(mode, int(verts.size()), path, key.flat, [&](int i0, int i1, int i2) {
-    const ClipVertex &a = verts[i0], &b = verts[i1], &c = verts[i2];
+  for_each_triangle(mode, int(indices.size()), path, key.flat, [&](int i0, int i1, int i2) {
+    const ClipVertex& a = verts[size_t(indices[size_t(i0)])];
+    const ClipVertex& b = verts[size_t(indices[size_t(i1)])];
+    const ClipVertex& c = verts[size_t(indices[size_t(i2)])];
     const uint32_t mask_or = a.clipmask | b.clipmask | c.clipmask;
     if (mask_or == 0) {
       sink(a.win, b.win, c.win);
@@ -139,10 +140,21 @@ void draw_triangles(const Context& ctx, GLenum mode, const std::vector<ClipVerte
   });
 }
 
+void draw_triangles(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
+                    const Viewport& vp) {
+  const raster::TriangleKey key = make_triangle_key(ctx);
+  if (!key.draw_front && !key.draw_back) return;
+  Framebuffer* fb = ctx.draw_buffer;
+  const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
+  for_each_segment(mode, int(verts.size()), [&](const std::vector<int>& indices) {
+    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp);
+  });
+}
+
 }  // namespace
 
-void draw_batch(Context& ctx, GLenum mode) {
-  if (!ctx.draw_buffer || ctx.batch.size() == 0) return;
+void draw_batch(Context& ctx, GLenum mode, size_t count) {
+  if (!ctx.draw_buffer || count == 0) return;
   const DerivedState& d = ctx.validate();
   Viewport vp;
   for (int k = 0; k < 3; ++k) {
@@ -150,9 +162,11 @@ void draw_batch(Context& ctx, GLenum mode) {
     vp.translate[k] = d.translate[k];
   }
   thread_local std::vector<ClipVertex> verts;
-  const uint32_t any_clipped = d.fused_mul_add ? run_vertex_stage<true>(ctx, vp, verts)
-                                               : run_vertex_stage<false>(ctx, vp, verts);
-  if (is_triangle_mode(mode)) draw_triangles(ctx, mode, verts, any_clipped, vp);
+  if (d.fused_mul_add)
+    run_vertex_stage<true>(ctx, count, vp, verts);
+  else
+    run_vertex_stage<false>(ctx, count, vp, verts);
+  if (is_triangle_mode(mode)) draw_triangles(ctx, mode, verts, vp);
   // GL_POINTS and GL_LINE*: accepted, rasterized by the lines/points milestone.
 }
 

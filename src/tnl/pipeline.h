@@ -8,7 +8,8 @@
 
 namespace fgl::tnl {
 
-// Transforms, clips and rasterizes ctx.batch as primitives of `mode`.
-void draw_batch(Context& ctx, GLenum mode);
+// Transforms, clips and rasterizes the first `count` vertices of ctx.batch
+// as one primitive of `mode`.
+void draw_batch(Context& ctx, GLenum mode, size_t count);
 
 }  // namespace fgl::tnl

@@ -10,6 +10,7 @@
 #include "api/api.h"
 #include "api/procs.h"
 #include "state/context.h"
+#include "tnl/assembly.h"
 
 struct osmesa_context {
   fgl::Context gl;
@@ -202,6 +203,9 @@ FGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
 
 FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,
                                                   GLsizei width, GLsizei height) {
+  // Leaving a context flushes its buffered vertices (_mesa_make_current).
+  if (fgl::Context* old = fgl::current_context(); old && !old->inside_begin_end)
+    fgl::tnl::flush_vertices(*old);
   if (!c && !buffer) {
     fgl::set_current_context(nullptr);
     return GL_TRUE;

@@ -1,0 +1,135 @@
+// Scenes that exercise how Mesa cuts the immediate-mode stream into draws:
+// long batches that overflow its 512 KiB vertex buffer mid-primitive, runs of
+// mergeable glBegin/glEnd pairs where only some vertices are clipped, and
+// vertex-format changes (glColor3f vs glColor4f, glVertex2/3/4) between and
+// inside primitives. Each cut decides on its own whether llvmpipe takes the
+// draw pipeline, which changes quad splitting and culling.
+#include "scene.h"
+#include "scene_util.h"
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace scene;
+
+// A perspective view of a wavy grid that reaches past the near and side
+// planes, so some draws clip and others do not.
+void perspective_setup(const GLDispatch& gl, int w, int h) {
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Frustum(-0.6, 0.6, -0.45, 0.45, 1.0, 30.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.Translatef(0.2f, -0.8f, -6.0f);
+  gl.Rotatef(-62.0f, 1.0f, 0.1f, 0.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+}
+
+float wave(float x, float y) { return 0.35f * std::sin(1.7f * x) * std::cos(1.3f * y); }
+
+// One glBegin(GL_QUADS)/glEnd per grid cell (they merge), or one for the
+// whole grid; smooth colours show which diagonal each quad was split along.
+void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool flat, bool cull) {
+  perspective_setup(gl, w, h);
+  gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+  if (cull) gl.Enable(GL_CULL_FACE);
+  clear_all(gl, 0.05f, 0.05f, 0.1f, 1.0f);
+  const float step = 8.0f / float(n);
+  if (one_begin) gl.Begin(GL_QUADS);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      if (!one_begin) gl.Begin(GL_QUADS);
+      const float x0 = -4.0f + step * float(i), y0 = -4.0f + step * float(j);
+      const float xs[4] = {x0, x0 + step, x0 + step, x0};
+      const float ys[4] = {y0, y0, y0 + step, y0 + step};
+      for (int k = 0; k < 4; ++k) {
+        gl.Color4f(0.5f + 0.5f * std::sin(3.1f * xs[k]), 0.5f + 0.5f * std::cos(2.3f * ys[k]),
+                   float((i + j + k) % 3) * 0.5f, 1.0f);
+        gl.Vertex3f(xs[k], ys[k], wave(xs[k], ys[k]));
+      }
+      if (!one_begin) gl.End();
+    }
+  }
+  if (one_begin) gl.End();
+  gl.Disable(GL_CULL_FACE);
+  gl.ShadeModel(GL_SMOOTH);
+}
+
+// Long strips: each is cut when the vertex buffer fills, with the last two
+// (or three) vertices copied into the continuation.
+void long_strips(const GLDispatch& gl, int w, int h, GLenum mode) {
+  perspective_setup(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const int rows = 6, columns = 6000;
+  for (int r = 0; r < rows; ++r) {
+    gl.Begin(mode);
+    for (int c = 0; c <= columns; ++c) {
+      const float x = -4.5f + 9.0f * float(c) / float(columns);
+      for (int e = 0; e < 2; ++e) {
+        const float y = -4.0f + 8.0f * float(r + e) / float(rows) + 0.01f * float(c % 7);
+        gl.Color3f(0.5f + 0.5f * std::sin(40.0f * x), float(e), float(c % 5) * 0.25f);
+        gl.Vertex3f(x, y, wave(x, y));
+      }
+    }
+    gl.End();
+  }
+}
+
+// Colour and position formats change between and inside primitives.
+void format_changes(const GLDispatch& gl, int w, int h) {
+  perspective_setup(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<float> u(-4.0f, 4.0f), c(0.0f, 1.0f);
+  for (int p = 0; p < 300; ++p) {
+    gl.Begin(p % 5 == 0 ? GL_QUADS : GL_TRIANGLES);
+    const int n = p % 5 == 0 ? 8 : 6;
+    for (int v = 0; v < n; ++v) {
+      switch ((p * 7 + v) % 4) {
+        case 0: gl.Color3f(c(rng), c(rng), c(rng)); break;
+        case 1: gl.Color4f(c(rng), c(rng), c(rng), c(rng)); break;
+        case 2: gl.Color4ub(GLubyte(p), GLubyte(v * 40), 200, 128); break;
+        default: break;  // keep the previous colour
+      }
+      const float x = u(rng), y = u(rng);
+      if ((p + v) % 3 == 0)
+        gl.Vertex4f(2.0f * x, 2.0f * y, 2.0f * wave(x, y), 2.0f);
+      else if ((p + v) % 3 == 1)
+        gl.Vertex3f(x, y, wave(x, y));
+      else
+        gl.Vertex2f(x, y);
+    }
+    gl.End();
+  }
+}
+
+}  // namespace
+
+void add_batching_scenes(std::vector<Scene>& scenes) {
+  scenes.push_back(make("batch_quads_merged", 128, 96, [](const GLDispatch& gl, int w, int h) {
+    quad_grid(gl, w, h, 24, false, false, false);
+  }));
+  scenes.push_back(make("batch_quads_one_begin", 128, 96, [](const GLDispatch& gl, int w, int h) {
+    quad_grid(gl, w, h, 24, true, false, false);
+  }));
+  scenes.push_back(make("batch_quads_culled", 128, 96, [](const GLDispatch& gl, int w, int h) {
+    quad_grid(gl, w, h, 24, false, true, true);
+  }));
+  // 160 x 160 quads: 102400 vertices, several buffer wraps.
+  scenes.push_back(make("batch_quads_wrapping", 256, 192, [](const GLDispatch& gl, int w, int h) {
+    quad_grid(gl, w, h, 160, true, false, false);
+  }));
+  scenes.push_back(make("batch_quads_wrapping_merged", 256, 192,
+                        [](const GLDispatch& gl, int w, int h) { quad_grid(gl, w, h, 160, false, false, false); }));
+  scenes.push_back(make("batch_long_tristrips", 256, 192, [](const GLDispatch& gl, int w, int h) {
+    long_strips(gl, w, h, GL_TRIANGLE_STRIP);
+  }));
+  scenes.push_back(make("batch_long_quadstrips", 256, 192, [](const GLDispatch& gl, int w, int h) {
+    long_strips(gl, w, h, GL_QUAD_STRIP);
+  }));
+  scenes.push_back(make("batch_format_changes", 128, 96, format_changes));
+}

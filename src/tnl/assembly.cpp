@@ -1,0 +1,213 @@
+#include "tnl/assembly.h"
+
+#include <algorithm>
+
+#include "tnl/pipeline.h"
+
+namespace fgl::tnl {
+
+namespace {
+
+// PIPE_CAP_GL_BEGIN_END_BUFFER_SIZE (u_screen.c) and VBO_MAX_PRIM (vbo.h).
+constexpr size_t kBufferBytes = 512 * 1024;
+constexpr int kMaxPrims = 64;
+
+// 3-vertex strips and fans become triangles, so they can merge.
+GLenum converted_mode(GLenum mode, size_t count) {
+  if ((mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN) && count == 3) return GL_TRIANGLES;
+  if (mode == GL_LINE_STRIP && count == 2) return GL_LINES;
+  return mode;
+}
+
+// Independent primitives merge when the earlier one holds whole primitives.
+bool can_merge(GLenum pending_mode, size_t pending_count, GLenum mode) {
+  if (pending_mode != mode) return false;
+  switch (mode) {
+    case GL_POINTS: return true;
+    case GL_LINES: return pending_count % 2 == 0;
+    case GL_TRIANGLES: return pending_count % 3 == 0;
+    case GL_QUADS: return pending_count % 4 == 0;
+    default: return false;
+  }
+}
+
+// vbo_compute_max_verts: one vertex is always kept free (for line loops).
+size_t compute_max_vert(const VboState& vbo) {
+  if (vbo.vertex_size() == 0) return 0;
+  const size_t n = (kBufferBytes - vbo.buffer_used) / (size_t(vbo.vertex_size()) * sizeof(float));
+  return n == 0 ? 0 : n - 1;
+}
+
+void draw_pending(Context& ctx) {
+  if (ctx.pending_count == 0) return;
+  draw_batch(ctx, ctx.pending_mode, ctx.pending_count);
+  ctx.batch.erase_front(ctx.pending_count);
+  ctx.pending_count = 0;
+}
+
+// vbo_exec_vtx_flush with a persistent mapping: the stored vertices are
+// consumed; a new buffer is started once less than 1 KiB is left.
+void account_flush(VboState& vbo) {
+  vbo.buffer_used += vbo.vert_count * size_t(vbo.vertex_size()) * sizeof(float);
+  if (!(kBufferBytes > vbo.buffer_used + 1024)) vbo.buffer_used = 0;
+  vbo.max_vert = compute_max_vert(vbo);
+  vbo.vert_count = 0;
+  vbo.prim_count = 0;
+}
+
+// vbo_copy_vertices: how many trailing vertices of a primitive cut short must
+// start its continuation, and how many of the stored ones are drawn now.
+struct WrapCut {
+  size_t drawn;
+  size_t copied_from;  // copy [copied_from, count) (fans: vertex 0 too)
+  bool copy_first;
+};
+
+WrapCut wrap_cut(GLenum mode, size_t count) {
+  switch (mode) {
+    case GL_POINTS: return {count, count, false};
+    case GL_LINES: return {count, count - count % 2, false};
+    case GL_TRIANGLES: return {count, count - count % 3, false};
+    case GL_QUADS: return {count, count - count % 4, false};
+    case GL_LINE_STRIP: return {count, count - std::min<size_t>(1, count), false};
+    case GL_TRIANGLE_FAN:
+    case GL_POLYGON:
+    case GL_LINE_LOOP:
+      if (count <= 1) return {count, 0, false};
+      return {count, count - 1, true};
+    case GL_TRIANGLE_STRIP:
+    case GL_QUAD_STRIP: {
+      // An even number of strip triangles keeps the facing of the rest.
+      const size_t drawn = mode == GL_TRIANGLE_STRIP ? count - count % 2 : count;
+      const size_t copy = count <= 1 ? count : 2 + count % 2;
+      return {drawn, count - copy, false};
+    }
+    default: return {count, count, false};
+  }
+}
+
+// vbo_exec_wrap_buffers: draws everything stored, including the primitive in
+// progress cut at its current length, and restarts that primitive from the
+// vertices it still needs.
+void wrap_buffers(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  draw_pending(ctx);
+  if (!ctx.inside_begin_end) {
+    account_flush(vbo);
+    return;
+  }
+  const size_t count = ctx.batch.size();
+  const WrapCut cut = wrap_cut(ctx.begin_mode, count);
+  draw_batch(ctx, ctx.begin_mode, cut.drawn);
+  VertexBatch rest;
+  auto keep = [&](size_t i) {
+    rest.position.push_back(ctx.batch.position[i]);
+    rest.color.push_back(ctx.batch.color[i]);
+    rest.normal.push_back(ctx.batch.normal[i]);
+  };
+  if (cut.copy_first) keep(0);
+  for (size_t i = cut.copied_from; i < count; ++i) keep(i);
+  ctx.batch = std::move(rest);
+  account_flush(vbo);
+  vbo.prim_count = 1;
+  vbo.vert_count = ctx.batch.size();
+}
+
+int& format_size(VboState& vbo, VboAttrib a) {
+  switch (a) {
+    case VboAttrib::kPosition: return vbo.position_size;
+    case VboAttrib::kColor: return vbo.color_size;
+    default: return vbo.normal_size;
+  }
+}
+
+// vbo_exec_copy_to_current + vbo_reset_all_attr.
+void reset_format(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  if (vbo.color_size == 3) ctx.current.color[3] = 1.0f;
+  vbo.position_size = vbo.color_size = vbo.color_active_size = vbo.normal_size = 0;
+}
+
+// vbo_exec_wrap_upgrade_vertex: the format grows, which flushes first.
+void upgrade(Context& ctx, VboAttrib attrib, int components) {
+  VboState& vbo = ctx.vbo;
+  const size_t last_count = vbo.vert_count;
+  const int old_size = format_size(vbo, attrib);
+  wrap_buffers(ctx);
+  // Attributes given outside glBegin/glEnd are isolated from big batches.
+  if (!ctx.inside_begin_end && old_size == 0 && last_count > 8 && vbo.vertex_size() != 0)
+    reset_format(ctx);
+  format_size(vbo, attrib) = components;
+  if (attrib == VboAttrib::kColor) vbo.color_active_size = components;
+  vbo.max_vert = compute_max_vert(vbo);
+}
+
+}  // namespace
+
+void fix_up_attribute(Context& ctx, VboAttrib attrib, int components) {
+  VboState& vbo = ctx.vbo;
+  if (components > format_size(vbo, attrib)) {
+    upgrade(ctx, attrib, components);
+    return;
+  }
+  // Only colours vary in size below the format size (glColor3f vs glColor4f).
+  if (attrib == VboAttrib::kColor && components < vbo.color_active_size) {
+    ctx.current.color[3] = 1.0f;  // the dropped component takes its default
+    vbo.color_active_size = components;
+  }
+}
+
+void begin_primitive(Context& ctx, GLenum mode) {
+  VboState& vbo = ctx.vbo;
+  if (vbo.vertex_size() != 0 && vbo.position_size == 0) {
+    draw_pending(ctx);
+    if (vbo.vert_count) account_flush(vbo);
+    reset_format(ctx);
+    vbo.stored = false;
+  }
+  ++vbo.prim_count;
+  ctx.inside_begin_end = true;
+  ctx.begin_mode = mode;
+}
+
+void vertex_stored(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  if (++vbo.vert_count >= vbo.max_vert) wrap_buffers(ctx);
+}
+
+void end_primitive(Context& ctx) {
+  ctx.inside_begin_end = false;
+  VboState& vbo = ctx.vbo;
+  const size_t count = ctx.batch.size() - ctx.pending_count;
+  if (count) vbo.stored = true;
+  const GLenum mode = converted_mode(ctx.begin_mode, count);
+  if (ctx.pending_count > 0 && can_merge(ctx.pending_mode, ctx.pending_count, mode)) {
+    ctx.pending_count += count;
+    --vbo.prim_count;
+  } else {
+    draw_pending(ctx);
+    ctx.pending_mode = mode;
+    ctx.pending_count = count;
+  }
+  if (vbo.prim_count == kMaxPrims) {
+    draw_pending(ctx);
+    account_flush(vbo);
+  }
+}
+
+void flush_vertices(Context& ctx) {
+  if (!ctx.vbo.stored) return;
+  draw_pending(ctx);
+  ctx.batch.clear();
+  account_flush(ctx.vbo);
+  reset_format(ctx);
+  ctx.vbo.stored = false;
+}
+
+Vec4 vertex_color(const Context& ctx) {
+  Vec4 c = ctx.current.color;
+  if (ctx.vbo.color_size == 3) c[3] = 1.0f;
+  return c;
+}
+
+}  // namespace fgl::tnl

@@ -1,0 +1,43 @@
+// Immediate-mode primitive assembly with Mesa's vbo semantics.
+//
+// llvmpipe's output depends on how Mesa cuts the glBegin/glEnd stream into
+// draws: consecutive independent primitives of one mode merge into a single
+// draw; a growing vertex format or a full vertex buffer flushes mid-stream
+// (splitting a primitive, with vertices copied into the continuation); and
+// state changes flush what is stored. Each draw then decides on its own
+// whether it needs the draw pipeline (any vertex clipped). FixedGL reproduces
+// those cut points, keeping the values exactly as the caller gave them.
+#pragma once
+
+#include "state/context.h"
+
+namespace fgl::tnl {
+
+// The vertex attributes whose size is part of the vertex format.
+enum class VboAttrib { kPosition, kColor, kNormal };
+
+// Called by glVertex/glColor/glNormal with the number of components they
+// send, before the value is stored (vbo_exec_fixup_vertex and
+// vbo_exec_wrap_upgrade_vertex). Returns the components that keep their old
+// value: for colours, when the attribute's active size lags behind.
+void fix_up_attribute(Context& ctx, VboAttrib attrib, int components);
+
+// glBegin: Mesa first flushes attributes stored without a position.
+void begin_primitive(Context& ctx, GLenum mode);
+
+// A vertex has been appended to ctx.batch: wraps the buffer when full.
+void vertex_stored(Context& ctx);
+
+// glEnd: closes the primitive in progress, merging it into the pending one
+// when Mesa would (vbo_exec.c vbo_try_prim_conversion, vbo_merge_draws).
+void end_primitive(Context& ctx);
+
+// FLUSH_VERTICES of a state-changing command: when vertices are stored,
+// draws them and resets the vertex format (vbo_exec_FlushVertices).
+void flush_vertices(Context& ctx);
+
+// The colour a stored vertex carries: a 3-component colour attribute is
+// fetched with alpha 1.
+Vec4 vertex_color(const Context& ctx);
+
+}  // namespace fgl::tnl
