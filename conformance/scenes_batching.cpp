@@ -33,7 +33,10 @@ float wave(float x, float y) { return 0.35f * std::sin(1.7f * x) * std::cos(1.3f
 
 // One glBegin(GL_QUADS)/glEnd per grid cell (they merge), or one for the
 // whole grid; smooth colours show which diagonal each quad was split along.
-void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool flat, bool cull) {
+// With `redundant_state`, calls that leave the state as it is (which must not
+// end the merge) stand between the cells, and every 50th cell a real change.
+void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool flat, bool cull,
+               bool redundant_state = false) {
   perspective_setup(gl, w, h);
   gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
   if (cull) gl.Enable(GL_CULL_FACE);
@@ -42,6 +45,18 @@ void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool f
   if (one_begin) gl.Begin(GL_QUADS);
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
+      if (redundant_state) {
+        gl.Enable(GL_DEPTH_TEST);
+        gl.DepthFunc(GL_LESS);
+        gl.ShadeModel(GL_SMOOTH);
+        gl.MatrixMode(GL_MODELVIEW);
+        gl.ClearColor(0.05f, 0.05f, 0.1f, 1.0f);
+        gl.DepthMask(GL_TRUE);
+        const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+        gl.MultMatrixf(identity);
+        if ((i + j * n) % 50 == 0) gl.DepthFunc(GL_LEQUAL);
+        if ((i + j * n) % 50 == 1) gl.DepthFunc(GL_LESS);
+      }
       if (!one_begin) gl.Begin(GL_QUADS);
       const float x0 = -4.0f + step * float(i), y0 = -4.0f + step * float(j);
       const float xs[4] = {x0, x0 + step, x0 + step, x0};
@@ -116,6 +131,10 @@ void add_batching_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("batch_quads_one_begin", 128, 96, [](const GLDispatch& gl, int w, int h) {
     quad_grid(gl, w, h, 24, true, false, false);
   }));
+  scenes.push_back(make("batch_quads_redundant_state", 128, 96,
+                        [](const GLDispatch& gl, int w, int h) {
+                          quad_grid(gl, w, h, 24, false, false, false, true);
+                        }));
   scenes.push_back(make("batch_quads_culled", 128, 96, [](const GLDispatch& gl, int w, int h) {
     quad_grid(gl, w, h, 24, false, true, true);
   }));

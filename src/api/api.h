@@ -19,17 +19,29 @@ namespace fgl::api {
 inline Context* context() { return current_context(); }
 
 // The current context for a command that is illegal between glBegin and
-// glEnd: records GL_INVALID_OPERATION and returns nullptr there. Such
-// commands flush buffered vertices in Mesa, ending its vertex-format epoch.
+// glEnd: records GL_INVALID_OPERATION and returns nullptr there.
 inline Context* context_outside_begin_end() {
   Context* ctx = current_context();
-  if (!ctx) return nullptr;
-  if (ctx->inside_begin_end) {
+  if (ctx && ctx->inside_begin_end) {
     ctx->record_error(GL_INVALID_OPERATION);
     return nullptr;
   }
-  tnl::flush_vertices(*ctx);
   return ctx;
+}
+
+// Mesa's FLUSH_VERTICES: a command about to change drawing state (or to draw
+// or read) first draws the stored vertices. Commands that find the state
+// already equal return before flushing, as Mesa's setters do, which keeps
+// the same glBegin/glEnd pairs merged (tnl/assembly.h).
+inline void flush_vertices(Context& ctx) { tnl::flush_vertices(ctx); }
+
+// Sets `field` to `value`, flushing first only when it changes.
+template <class T, class U>
+void set_state(Context& ctx, T& field, const U& value) {
+  if (field == value) return;
+  flush_vertices(ctx);
+  field = value;
+  ctx.dirty = true;
 }
 
 }  // namespace fgl::api

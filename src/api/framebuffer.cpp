@@ -14,6 +14,7 @@ FGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }
+  api::flush_vertices(*ctx);
   raster::clear(*ctx, mask);
 }
 
@@ -52,6 +53,7 @@ void pixel_store(GLenum pname, GLint value) {
 }
 
 void present(Context& ctx) {
+  api::flush_vertices(ctx);
   if (ctx.present) ctx.present(ctx);
 }
 
@@ -66,6 +68,7 @@ FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
                                         GLenum format, GLenum type, GLvoid* pixels) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  api::flush_vertices(*ctx);
   const GLenum err = raster::read_pixels(*ctx, x, y, width, height, format, type, pixels);
   if (err != GL_NO_ERROR) ctx->record_error(err);
 }

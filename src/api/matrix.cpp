@@ -1,6 +1,7 @@
 // Coordinate transformation: matrix modes, stacks and the matrix commands
 // (GL 1.x spec 2.10.2). Arithmetic lives in state/matrix.cpp.
 #include <algorithm>
+#include <cstring>
 
 #include "api/api.h"
 
@@ -12,7 +13,19 @@ template <class Op>
 void modify_current_matrix(Op&& op) {
   Context* ctx = context_outside_begin_end();
   if (!ctx) return;
+  flush_vertices(*ctx);
   op(ctx->current_matrix_stack().top());
+  ctx->dirty = true;
+}
+
+// Replaces the current matrix; Mesa skips (and does not flush) when equal.
+void replace_current_matrix(const Mat4& m) {
+  Context* ctx = context_outside_begin_end();
+  if (!ctx) return;
+  Mat4& top = ctx->current_matrix_stack().top();
+  if (std::memcmp(top.m.data(), m.m.data(), sizeof top.m) == 0) return;
+  flush_vertices(*ctx);
+  top = m;
   ctx->dirty = true;
 }
 
@@ -26,14 +39,19 @@ Mat4 to_mat4(const T* m) {
 template <class T>
 void load_matrix(const T* m, bool transpose) {
   if (!m) return;
-  const Mat4 r = transpose ? to_mat4(m).transposed() : to_mat4(m);
-  modify_current_matrix([&](Mat4& top) { top = r; });
+  replace_current_matrix(transpose ? to_mat4(m).transposed() : to_mat4(m));
 }
 
 template <class T>
 void mult_matrix(const T* m, bool transpose) {
   if (!m) return;
   const Mat4 r = transpose ? to_mat4(m).transposed() : to_mat4(m);
+  // matrix_mult ignores an identity operand, bit for bit.
+  const Mat4 identity = Mat4::identity();
+  if (std::memcmp(r.m.data(), identity.m.data(), sizeof r.m) == 0) {
+    context_outside_begin_end();  // still GL_INVALID_OPERATION inside glBegin/glEnd
+    return;
+  }
   // _math_matrix_mul_floats always uses the general product.
   modify_current_matrix([&](Mat4& top) { top = multiply_general(top, r); });
 }
@@ -69,6 +87,8 @@ FGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
+  if (ctx->transform.matrix_mode == mode && mode != GL_TEXTURE) return;
+  api::flush_vertices(*ctx);
   ctx->transform.matrix_mode = mode;
 }
 
@@ -104,6 +124,9 @@ FGL_EXPORT void GLAPIENTRY glPopMatrix(void) {
     ctx->record_error(GL_STACK_UNDERFLOW);
     return;
   }
+  const Mat4& below = stack.entries[stack.entries.size() - 2];
+  if (std::memcmp(below.m.data(), stack.top().m.data(), sizeof below.m) != 0)
+    api::flush_vertices(*ctx);
   stack.entries.pop_back();
   ctx->dirty = true;
 }
@@ -134,6 +157,7 @@ FGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdoubl
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }
+  api::flush_vertices(*ctx);
   frustum(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
           float(f));
   ctx->dirty = true;
@@ -147,6 +171,7 @@ FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }
+  api::flush_vertices(*ctx);
   ortho(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
         float(f));
   ctx->dirty = true;
@@ -159,18 +184,27 @@ FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei h
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }
-  ctx->viewport.x = x;
-  ctx->viewport.y = y;
-  ctx->viewport.width = std::min(width, kMaxViewportDim);
-  ctx->viewport.height = std::min(height, kMaxViewportDim);
-  ctx->viewport.initialized = true;
+  ViewportState& vp = ctx->viewport;
+  width = std::min(width, kMaxViewportDim);
+  height = std::min(height, kMaxViewportDim);
+  vp.initialized = true;
+  if (vp.x == x && vp.y == y && vp.width == width && vp.height == height) return;
+  api::flush_vertices(*ctx);
+  vp.x = x;
+  vp.y = y;
+  vp.width = width;
+  vp.height = height;
   ctx->dirty = true;
 }
 
 FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  ctx->viewport.near_val = float(std::clamp(n, 0.0, 1.0));
-  ctx->viewport.far_val = float(std::clamp(f, 0.0, 1.0));
+  const float near_val = float(std::clamp(n, 0.0, 1.0));
+  const float far_val = float(std::clamp(f, 0.0, 1.0));
+  if (ctx->viewport.near_val == near_val && ctx->viewport.far_val == far_val) return;
+  api::flush_vertices(*ctx);
+  ctx->viewport.near_val = near_val;
+  ctx->viewport.far_val = far_val;
   ctx->dirty = true;
 }

@@ -1,4 +1,6 @@
 // Enables and the rasterization / per-fragment state commands.
+#include <array>
+
 #include "api/api.h"
 #include "state/enables.h"
 
@@ -14,8 +16,7 @@ void set_enable(GLenum cap, bool value) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
-  enable_flag(*ctx, *entry) = value;
-  ctx->dirty = true;
+  api::set_state(*ctx, enable_flag(*ctx, *entry), value);
 }
 
 bool is_depth_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
@@ -30,8 +31,7 @@ void set_enum_state(GLenum value, Valid&& valid, Field&& field) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
-  field(*ctx) = value;
-  ctx->dirty = true;
+  api::set_state(*ctx, field(*ctx), value);
 }
 
 }  // namespace
@@ -69,12 +69,14 @@ FGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func) {
 }
 
 FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
-  if (Context* ctx = api::context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
+  if (Context* ctx = api::context_outside_begin_end())
+    api::set_state(*ctx, ctx->depth.write_mask, flag != GL_FALSE);
 }
 
 FGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   if (Context* ctx = api::context_outside_begin_end())
-    ctx->color_buffer.write_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
+    api::set_state(*ctx, ctx->color_buffer.write_mask,
+                   std::array<bool, 4>{r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE});
 }
 
 FGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode) {
@@ -93,5 +95,5 @@ FGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode) {
     case GL_FOG_HINT: slot = &ctx->hint.fog; break;
     default: ctx->record_error(GL_INVALID_ENUM); return;
   }
-  *slot = mode;
+  api::set_state(*ctx, *slot, mode);
 }

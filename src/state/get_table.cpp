@@ -1,6 +1,7 @@
 #include "state/get_table.h"
 
 #include "state/enables.h"
+#include "tnl/assembly.h"
 
 namespace fgl {
 
@@ -50,7 +51,7 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_SHADE_MODEL, kInteger, out.push(c.lighting.shade_model)),
     FGL_GET(GL_CULL_FACE_MODE, kInteger, out.push(c.polygon.cull_face)),
     FGL_GET(GL_FRONT_FACE, kInteger, out.push(c.polygon.front_face)),
-    FGL_GET(GL_CURRENT_COLOR, kNormalized, push_vec4(c.current.color, out)),
+    FGL_GET(GL_CURRENT_COLOR, kNormalized, push_vec4(tnl::vertex_color(c), out)),
     FGL_GET(GL_CURRENT_NORMAL, kNormalized,
             (out.push(c.current.normal[0]), out.push(c.current.normal[1]),
              out.push(c.current.normal[2]))),
