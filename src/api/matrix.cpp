@@ -1,14 +1,14 @@
 // Coordinate transformation: matrix modes, stacks and the matrix commands
 // (GL 1.x spec 2.10.2). Arithmetic lives in state/matrix.cpp.
 #include <algorithm>
-#include <cstring>
 
 #include "api/api.h"
 
 namespace fgl::api {
 namespace {
 
-// Applies `op` to the current matrix, outside glBegin/glEnd only.
+// Applies `op` to the current matrix, outside glBegin/glEnd only; Mesa
+// flushes before every such change.
 template <class Op>
 void modify_current_matrix(Op&& op) {
   Context* ctx = context_outside_begin_end();
@@ -18,14 +18,14 @@ void modify_current_matrix(Op&& op) {
   ctx->dirty = true;
 }
 
-// Replaces the current matrix; Mesa skips (and does not flush) when equal.
+// glLoadMatrix: Mesa skips (and does not flush) when the values are equal.
 void replace_current_matrix(const Mat4& m) {
   Context* ctx = context_outside_begin_end();
   if (!ctx) return;
-  Mat4& top = ctx->current_matrix_stack().top();
-  if (std::memcmp(top.m.data(), m.m.data(), sizeof top.m) == 0) return;
+  TrackedMatrix& top = ctx->current_matrix_stack().top();
+  if (top.m == m) return;
   flush_vertices(*ctx);
-  top = m;
+  top.load(m);
   ctx->dirty = true;
 }
 
@@ -47,13 +47,11 @@ void mult_matrix(const T* m, bool transpose) {
   if (!m) return;
   const Mat4 r = transpose ? to_mat4(m).transposed() : to_mat4(m);
   // matrix_mult ignores an identity operand, bit for bit.
-  const Mat4 identity = Mat4::identity();
-  if (std::memcmp(r.m.data(), identity.m.data(), sizeof r.m) == 0) {
+  if (r == Mat4::identity()) {
     context_outside_begin_end();  // still GL_INVALID_OPERATION inside glBegin/glEnd
     return;
   }
-  // _math_matrix_mul_floats always uses the general product.
-  modify_current_matrix([&](Mat4& top) { top = multiply_general(top, r); });
+  modify_current_matrix([&](TrackedMatrix& top) { top.multiply(r); });
 }
 
 // glFrustum/glOrtho reject empty volumes; glFrustum also non-positive depths.
@@ -64,15 +62,16 @@ bool valid_volume(double l, double r, double b, double t, double n, double f, bo
 
 template <class T>
 void rotate_current(T angle, T x, T y, T z) {
-  modify_current_matrix([&](Mat4& m) { rotate(m, float(angle), float(x), float(y), float(z)); });
+  modify_current_matrix(
+      [&](TrackedMatrix& m) { m.rotate(float(angle), float(x), float(y), float(z)); });
 }
 template <class T>
 void translate_current(T x, T y, T z) {
-  modify_current_matrix([&](Mat4& m) { translate(m, float(x), float(y), float(z)); });
+  modify_current_matrix([&](TrackedMatrix& m) { m.translate(float(x), float(y), float(z)); });
 }
 template <class T>
 void scale_current(T x, T y, T z) {
-  modify_current_matrix([&](Mat4& m) { scale(m, float(x), float(y), float(z)); });
+  modify_current_matrix([&](TrackedMatrix& m) { m.scale(float(x), float(y), float(z)); });
 }
 
 }  // namespace
@@ -93,7 +92,7 @@ FGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode) {
 }
 
 FGL_EXPORT void GLAPIENTRY glLoadIdentity(void) {
-  api::modify_current_matrix([](Mat4& m) { m = Mat4::identity(); });
+  api::modify_current_matrix([](TrackedMatrix& m) { m.set_identity(); });
 }
 
 FGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat* m) { api::load_matrix(m, false); }
@@ -113,6 +112,8 @@ FGL_EXPORT void GLAPIENTRY glPushMatrix(void) {
     ctx->record_error(GL_STACK_OVERFLOW);
     return;
   }
+  // _math_matrix_push_copy analyses first, so an unchanged pop compares equal.
+  stack.top().analyse();
   stack.entries.push_back(stack.top());
 }
 
@@ -124,9 +125,7 @@ FGL_EXPORT void GLAPIENTRY glPopMatrix(void) {
     ctx->record_error(GL_STACK_UNDERFLOW);
     return;
   }
-  const Mat4& below = stack.entries[stack.entries.size() - 2];
-  if (std::memcmp(below.m.data(), stack.top().m.data(), sizeof below.m) != 0)
-    api::flush_vertices(*ctx);
+  if (!(stack.entries[stack.entries.size() - 2] == stack.top())) api::flush_vertices(*ctx);
   stack.entries.pop_back();
   ctx->dirty = true;
 }
@@ -158,8 +157,8 @@ FGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdoubl
     return;
   }
   api::flush_vertices(*ctx);
-  frustum(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
-          float(f));
+  ctx->current_matrix_stack().top().frustum(float(l), float(r), float(b), float(t), float(n),
+                                            float(f));
   ctx->dirty = true;
 }
 
@@ -172,8 +171,8 @@ FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
     return;
   }
   api::flush_vertices(*ctx);
-  ortho(ctx->current_matrix_stack().top(), float(l), float(r), float(b), float(t), float(n),
-        float(f));
+  ctx->current_matrix_stack().top().ortho(float(l), float(r), float(b), float(t), float(n),
+                                          float(f));
   ctx->dirty = true;
 }
 

@@ -23,8 +23,11 @@ MatrixStack& Context::current_matrix_stack() {
 
 const DerivedState& Context::validate() {
   if (!dirty) return derived;
-  // MVP = P x MV on the CPU (main/state.c _mesa_update_modelview_project).
-  derived.mvp = multiply(projection.top(), modelview.top());
+  // MVP = P x MV on the CPU, after both are analysed (main/state.c
+  // _mesa_update_modelview_project).
+  modelview.top().analyse();
+  projection.top().analyse();
+  derived.mvp = multiply(projection.top(), modelview.top()).m;
 
   // _mesa_get_viewport_xform: half extents in float, depth terms in double;
   // then the y flip of st_atom_viewport.c for a y-top framebuffer.

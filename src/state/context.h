@@ -52,11 +52,11 @@ constexpr int kMaxTextureStackDepth = 10;
 constexpr int kMaxViewportDim = 16384;  // llvmpipe's MaxViewportWidth/Height
 
 struct MatrixStack {
-  std::vector<Mat4> entries;  // entries.back() is the top
+  std::vector<TrackedMatrix> entries;  // entries.back() is the top
   int max_depth = 0;
-  explicit MatrixStack(int depth) : entries{Mat4::identity()}, max_depth(depth) {}
-  Mat4& top() { return entries.back(); }
-  const Mat4& top() const { return entries.back(); }
+  explicit MatrixStack(int depth) : entries(1), max_depth(depth) {}
+  TrackedMatrix& top() { return entries.back(); }
+  const TrackedMatrix& top() const { return entries.back(); }
 };
 
 // GL_TRANSFORM_BIT

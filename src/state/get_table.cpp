@@ -24,12 +24,12 @@ int color_bits(const Context& c) { return fb(c) ? 8 : 0; }
 
 const GetParam kGetParams[] = {
     FGL_GET(GL_MATRIX_MODE, kInteger, out.push(c.transform.matrix_mode)),
-    FGL_GET(GL_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top(), out)),
-    FGL_GET(GL_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top(), out)),
-    FGL_GET(GL_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top(), out)),
-    FGL_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().transposed(), out)),
-    FGL_GET(GL_TRANSPOSE_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().transposed(), out)),
-    FGL_GET(GL_TRANSPOSE_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().transposed(), out)),
+    FGL_GET(GL_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().m, out)),
+    FGL_GET(GL_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().m, out)),
+    FGL_GET(GL_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().m, out)),
+    FGL_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().m.transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().m.transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().m.transposed(), out)),
     FGL_GET(GL_MODELVIEW_STACK_DEPTH, kInteger, out.push(double(c.modelview.entries.size()))),
     FGL_GET(GL_PROJECTION_STACK_DEPTH, kInteger, out.push(double(c.projection.entries.size()))),
     FGL_GET(GL_TEXTURE_STACK_DEPTH, kInteger, out.push(double(c.texture.entries.size()))),
