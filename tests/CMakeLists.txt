@@ -1,1 +1,48 @@
-# Unit tests (GoogleTest) - filled in below as the suite grows.
+# Unit tests (GoogleTest), two executables:
+#
+#  fixedgl_internal_tests  the rasterizer and the clipper through their C++
+#                          API, linked with the library's objects; expectations
+#                          come from the GL spec's rules, computed in the test.
+#  fixedgl_vs_mesa_tests   GL calls on FixedGL and on Mesa's OSMesa side by side
+#                          (dlopen()ed through conformance/gl_dispatch.cpp);
+#                          Mesa's answer in the same run is the expectation.
+#                          Deliberately NOT linked with fixedgl_core: the
+#                          executable must not define gl* symbols that either
+#                          dlopen()ed library could bind to.
+#
+# ctest names are "unit.<Suite>.<Test>", so `ctest -R unit` runs them all.
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+include(GoogleTest)
+
+set(FIXEDGL_MESA_OSMESA_LIBRARY /usr/lib/x86_64-linux-gnu/libOSMesa.so.8
+    CACHE FILEPATH "Mesa's libOSMesa, the reference the unit tests compare with")
+
+add_executable(fixedgl_internal_tests
+  raster_rules_test.cpp
+  clip_test.cpp)
+target_include_directories(fixedgl_internal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fixedgl_internal_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_internal_tests PRIVATE
+  fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
+
+add_executable(fixedgl_vs_mesa_tests
+  matrix_test.cpp
+  api_errors_test.cpp
+  api_state_test.cpp
+  support/dual_gl.cpp
+  ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
+target_include_directories(fixedgl_vs_mesa_tests PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/conformance)
+target_compile_options(fixedgl_vs_mesa_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_compile_definitions(fixedgl_vs_mesa_tests PRIVATE
+  FIXEDGL_LIBRARY_PATH="$<TARGET_FILE:fixedgl>"
+  MESA_OSMESA_LIBRARY_PATH="${FIXEDGL_MESA_OSMESA_LIBRARY}")
+target_link_libraries(fixedgl_vs_mesa_tests PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
+add_dependencies(fixedgl_vs_mesa_tests fixedgl)
+
+gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
+# Mesa's llvmpipe keeps LLVM allocations for the life of the process; under
+# LeakSanitizer those are suppressed by library name (FixedGL's are not).
+gtest_discover_tests(fixedgl_vs_mesa_tests TEST_PREFIX "unit."
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")

@@ -54,16 +54,20 @@ void mult_matrix(const T* m, bool transpose) {
   modify_current_matrix([&](TrackedMatrix& top) { top.multiply(r); });
 }
 
-// glFrustum/glOrtho reject empty volumes; glFrustum also non-positive depths.
-bool valid_volume(double l, double r, double b, double t, double n, double f, bool perspective) {
-  if (l == r || b == t || n == f) return false;
-  return !perspective || (n > 0.0 && f > 0.0);
+// glFrustum/glOrtho reject empty volumes, glFrustum also non-positive
+// depths, after the arguments became floats; written as Mesa writes it, so
+// NaN passes (matrix.c matrix_frustum, matrix_ortho).
+bool valid_volume(float l, float r, float b, float t, float n, float f, bool perspective) {
+  if (perspective && (n <= 0.0f || f <= 0.0f)) return false;
+  return !(l == r || b == t || n == f);
 }
 
 template <class T>
 void rotate_current(T angle, T x, T y, T z) {
-  modify_current_matrix(
-      [&](TrackedMatrix& m) { m.rotate(float(angle), float(x), float(y), float(z)); });
+  // matrix_rotate flushes, then skips a zero angle entirely.
+  modify_current_matrix([&](TrackedMatrix& m) {
+    if (float(angle) != 0.0f) m.rotate(float(angle), float(x), float(y), float(z));
+  });
 }
 template <class T>
 void translate_current(T x, T y, T z) {
@@ -151,7 +155,6 @@ FGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdoubl
                                      GLdouble f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  // Mesa converts to float before its checks and arithmetic.
   if (!api::valid_volume(float(l), float(r), float(b), float(t), float(n), float(f), true)) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
@@ -166,7 +169,7 @@ FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
                                    GLdouble f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  if (!api::valid_volume(l, r, b, t, n, f, false)) {  // Mesa checks glOrtho in double
+  if (!api::valid_volume(float(l), float(r), float(b), float(t), float(n), float(f), false)) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }

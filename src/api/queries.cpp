@@ -18,7 +18,11 @@ constexpr const char* kExtensions = "";
 // GL's conversions when the query type differs from the state's type.
 GLint to_integer(GetKind kind, double v) {
   switch (kind) {
-    case GetKind::kNormalized: return GLint(2147483647.0 * v);  // Mesa FLOAT_TO_INT
+    case GetKind::kNormalized: {
+      // Mesa's FLOAT_TO_INT; out of range, x86's conversion gives INT_MIN.
+      const double d = 2147483647.0 * v;
+      return (d >= -2147483648.0 && d < 2147483648.0) ? GLint(d) : GLint(-2147483647 - 1);
+    }
     case GetKind::kFloat: return GLint(v >= 0.0 ? v + 0.5 : v - 0.5);  // IROUND
     default: return GLint(v);
   }
@@ -41,9 +45,9 @@ void get(GLenum pname, Store&& store) {
 }  // namespace
 
 FGL_EXPORT GLenum GLAPIENTRY glGetError(void) {
-  Context* ctx = api::context();
+  // Inside glBegin/glEnd: returns 0 and records GL_INVALID_OPERATION.
+  Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_NO_ERROR;
-  if (ctx->inside_begin_end) return GL_INVALID_OPERATION;
   const GLenum e = ctx->error;
   ctx->error = GL_NO_ERROR;
   return e;

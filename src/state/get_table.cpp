@@ -22,14 +22,15 @@ int color_bits(const Context& c) { return fb(c) ? 8 : 0; }
 #define FGL_GET(pname, kind, expr) \
   GetParam { pname, GetKind::kind, [](const Context& c, GetValues& out) { (void)c; expr; } }
 
+// Matrices convert to integers like colours, as Mesa does (get.c TYPE_MATRIX).
 const GetParam kGetParams[] = {
     FGL_GET(GL_MATRIX_MODE, kInteger, out.push(c.transform.matrix_mode)),
-    FGL_GET(GL_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().m, out)),
-    FGL_GET(GL_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().m, out)),
-    FGL_GET(GL_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().m, out)),
-    FGL_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, kFloat, push_matrix(c.modelview.top().m.transposed(), out)),
-    FGL_GET(GL_TRANSPOSE_PROJECTION_MATRIX, kFloat, push_matrix(c.projection.top().m.transposed(), out)),
-    FGL_GET(GL_TRANSPOSE_TEXTURE_MATRIX, kFloat, push_matrix(c.texture.top().m.transposed(), out)),
+    FGL_GET(GL_MODELVIEW_MATRIX, kNormalized, push_matrix(c.modelview.top().m, out)),
+    FGL_GET(GL_PROJECTION_MATRIX, kNormalized, push_matrix(c.projection.top().m, out)),
+    FGL_GET(GL_TEXTURE_MATRIX, kNormalized, push_matrix(c.texture.top().m, out)),
+    FGL_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, kNormalized, push_matrix(c.modelview.top().m.transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_PROJECTION_MATRIX, kNormalized, push_matrix(c.projection.top().m.transposed(), out)),
+    FGL_GET(GL_TRANSPOSE_TEXTURE_MATRIX, kNormalized, push_matrix(c.texture.top().m.transposed(), out)),
     FGL_GET(GL_MODELVIEW_STACK_DEPTH, kInteger, out.push(double(c.modelview.entries.size()))),
     FGL_GET(GL_PROJECTION_STACK_DEPTH, kInteger, out.push(double(c.projection.entries.size()))),
     FGL_GET(GL_TEXTURE_STACK_DEPTH, kInteger, out.push(double(c.texture.entries.size()))),
@@ -41,7 +42,9 @@ const GetParam kGetParams[] = {
              out.push(c.viewport.height))),
     FGL_GET(GL_MAX_VIEWPORT_DIMS, kInteger, (out.push(kMaxViewportDim), out.push(kMaxViewportDim))),
     FGL_GET(GL_DEPTH_RANGE, kNormalized, (out.push(c.viewport.near_val), out.push(c.viewport.far_val))),
-    FGL_GET(GL_COLOR_CLEAR_VALUE, kNormalized, push_vec4(c.color_buffer.clear, out)),
+    // Stored unclamped, reported clamped (fixed-point buffers clamp colours).
+    FGL_GET(GL_COLOR_CLEAR_VALUE, kNormalized,
+            for (float f : c.color_buffer.clear) out.push(f < 0.0f ? 0.0f : (f > 1.0f ? 1.0f : f))),
     FGL_GET(GL_COLOR_WRITEMASK, kBoolean,
             for (bool b : c.color_buffer.write_mask) out.push(b ? 1 : 0)),
     FGL_GET(GL_DEPTH_CLEAR_VALUE, kNormalized, out.push(c.depth.clear)),

@@ -1,0 +1,518 @@
+// GL errors against Mesa: each case runs the same call sequence in a fresh
+// FixedGL context and a fresh Mesa context and compares every glGetError()
+// and every state query the case makes. The queries after a failing call
+// check that it changed nothing (GL 1.x 2.5: "the offending command is
+// ignored"). Each case also names the error the spec asks for, and fails
+// as "test case is wrong" if Mesa does not give it, so a "bad" argument
+// that is actually legal cannot pass silently.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+struct ApiCase {
+  std::string name;
+  Script script;
+  ContextSpec spec = {};
+};
+
+void run_table(const std::vector<ApiCase>& cases) {
+  for (const ApiCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    expect_same_as_mesa(c.script, c.spec);
+  }
+}
+
+constexpr GLenum kBadEnum = 0x1234;  // no GL 1.x-4.6 enum has this value
+
+// A non-trivial matrix to check that failing matrix commands keep it.
+void load_some_matrix(const GLDispatch& gl) {
+  gl.LoadIdentity();
+  gl.Translatef(1.0f, -2.0f, 0.5f);
+  gl.Rotatef(33.0f, 0.3f, 0.4f, 0.5f);
+}
+
+// --- Bad enums --------------------------------------------------------------
+
+TEST(ApiErrorsVsMesa, BadEnumsGiveInvalidEnumAndChangeNothing) {
+  run_table({
+      {"glMatrixMode(bad)",
+       [](Trace& t) {
+         t.gl.MatrixMode(GL_PROJECTION);
+         t.error("setup");
+         t.gl.MatrixMode(kBadEnum);
+         t.error("glMatrixMode(0x1234)", GL_INVALID_ENUM);
+         t.gl.MatrixMode(GL_TEXTURE_2D);
+         t.error("glMatrixMode(GL_TEXTURE_2D)", GL_INVALID_ENUM);
+         t.integers(GL_MATRIX_MODE, 1, "GL_MATRIX_MODE");
+       }},
+      {"glEnable/glDisable/glIsEnabled(bad)",
+       [](Trace& t) {
+         t.gl.Enable(kBadEnum);
+         t.error("glEnable(0x1234)", GL_INVALID_ENUM);
+         t.gl.Enable(GL_FRONT);
+         t.error("glEnable(GL_FRONT)", GL_INVALID_ENUM);
+         t.gl.Disable(GL_DEPTH_FUNC);
+         t.error("glDisable(GL_DEPTH_FUNC)", GL_INVALID_ENUM);
+         t.is_enabled(kBadEnum, "glIsEnabled(0x1234)");
+         t.error("glIsEnabled(0x1234)", GL_INVALID_ENUM);
+         t.is_enabled(GL_DEPTH_TEST, "GL_DEPTH_TEST");
+         t.is_enabled(GL_CULL_FACE, "GL_CULL_FACE");
+       }},
+      {"glDepthFunc(bad)",
+       [](Trace& t) {
+         t.gl.DepthFunc(GL_GREATER);
+         t.error("setup");
+         for (GLenum bad : {GLenum(GL_NEVER - 1), GLenum(GL_ALWAYS + 1), GLenum(GL_FRONT), 0u}) {
+           t.gl.DepthFunc(bad);
+           t.error("glDepthFunc(" + error_name(bad) + ")", GL_INVALID_ENUM);
+         }
+         t.integers(GL_DEPTH_FUNC, 1, "GL_DEPTH_FUNC");
+       }},
+      {"glShadeModel(bad)",
+       [](Trace& t) {
+         t.gl.ShadeModel(GL_FLAT);
+         t.error("setup");
+         t.gl.ShadeModel(GL_SMOOTH + 1);
+         t.error("glShadeModel(GL_SMOOTH + 1)", GL_INVALID_ENUM);
+         t.gl.ShadeModel(GL_FRONT);
+         t.error("glShadeModel(GL_FRONT)", GL_INVALID_ENUM);
+         t.integers(GL_SHADE_MODEL, 1, "GL_SHADE_MODEL");
+       }},
+      {"glCullFace(bad)",
+       [](Trace& t) {
+         t.gl.CullFace(GL_FRONT);
+         t.error("setup");
+         t.gl.CullFace(GL_LEFT);
+         t.error("glCullFace(GL_LEFT)", GL_INVALID_ENUM);
+         t.gl.CullFace(GL_CCW);
+         t.error("glCullFace(GL_CCW)", GL_INVALID_ENUM);
+         t.integers(GL_CULL_FACE_MODE, 1, "GL_CULL_FACE_MODE");
+       }},
+      {"glFrontFace(bad)",
+       [](Trace& t) {
+         t.gl.FrontFace(GL_CW);
+         t.error("setup");
+         t.gl.FrontFace(GL_CCW + 1);
+         t.error("glFrontFace(GL_CCW + 1)", GL_INVALID_ENUM);
+         t.gl.FrontFace(GL_FRONT);
+         t.error("glFrontFace(GL_FRONT)", GL_INVALID_ENUM);
+         t.integers(GL_FRONT_FACE, 1, "GL_FRONT_FACE");
+       }},
+      {"glHint(bad target or mode)",
+       [](Trace& t) {
+         t.gl.Hint(GL_FOG_HINT, GL_NICEST);
+         t.error("setup");
+         t.gl.Hint(kBadEnum, GL_FASTEST);
+         t.error("glHint(0x1234, GL_FASTEST)", GL_INVALID_ENUM);
+         t.gl.Hint(GL_FOG_HINT, kBadEnum);
+         t.error("glHint(GL_FOG_HINT, 0x1234)", GL_INVALID_ENUM);
+         t.gl.Hint(GL_FOG_HINT, GL_FRONT);
+         t.error("glHint(GL_FOG_HINT, GL_FRONT)", GL_INVALID_ENUM);
+         t.integers(GL_FOG_HINT, 1, "GL_FOG_HINT");
+       }},
+      {"glGet*v(bad) write nothing",
+       [](Trace& t) {
+         t.integers(GL_TRIANGLES, 4, "glGetIntegerv(GL_TRIANGLES)");
+         t.error("glGetIntegerv(GL_TRIANGLES)", GL_INVALID_ENUM);
+         t.integers(0xffff, 4, "glGetIntegerv(0xffff)");
+         t.error("glGetIntegerv(0xffff)", GL_INVALID_ENUM);
+         t.floats(kBadEnum, 4, "glGetFloatv(0x1234)");
+         t.error("glGetFloatv(0x1234)", GL_INVALID_ENUM);
+         t.doubles(kBadEnum, 4, "glGetDoublev(0x1234)");
+         t.error("glGetDoublev(0x1234)", GL_INVALID_ENUM);
+         t.booleans(kBadEnum, 4, "glGetBooleanv(0x1234)");
+         t.error("glGetBooleanv(0x1234)", GL_INVALID_ENUM);
+       }},
+      {"glBegin(bad) does not start a primitive",
+       [](Trace& t) {
+         t.gl.Begin(0x0020);
+         t.error("glBegin(0x0020)", GL_INVALID_ENUM);
+         t.gl.Begin(0xffff);
+         t.error("glBegin(0xffff)", GL_INVALID_ENUM);
+         // Still outside glBegin/glEnd: queries work, glEnd is an error.
+         t.integers(GL_MATRIX_MODE, 1, "GL_MATRIX_MODE");
+         t.error("query after the failed glBegin", GL_NO_ERROR);
+         t.gl.End();
+         t.error("glEnd after the failed glBegin", GL_INVALID_OPERATION);
+       }},
+      {"glGetString(bad)",
+       [](Trace& t) {
+         const GLubyte* s = t.gl.GetString(kBadEnum);
+         t.note("glGetString(0x1234) result", s ? "non-null" : "null");
+         t.error("glGetString(0x1234)", GL_INVALID_ENUM);
+         t.note("glGetString(GL_VERSION) result", t.gl.GetString(GL_VERSION) ? "non-null" : "null");
+         t.error("glGetString(GL_VERSION)", GL_NO_ERROR);
+       }},
+      {"glPixelStorei(bad name)",
+       [](Trace& t) {
+         t.gl.PixelStorei(kBadEnum, 1);
+         t.error("glPixelStorei(0x1234, 1)", GL_INVALID_ENUM);
+         t.gl.PixelStorei(GL_TEXTURE_2D, 4);
+         t.error("glPixelStorei(GL_TEXTURE_2D, 4)", GL_INVALID_ENUM);
+       }},
+      {"glReadPixels(bad format or type)",
+       [](Trace& t) {
+         std::vector<uint8_t> out(64 * 64 * 16);
+         t.gl.ReadPixels(0, 0, 2, 2, kBadEnum, GL_UNSIGNED_BYTE, out.data());
+         t.error("glReadPixels(format 0x1234)", GL_INVALID_ENUM);
+         t.gl.ReadPixels(0, 0, 2, 2, GL_RGBA, kBadEnum, out.data());
+         t.error("glReadPixels(type 0x1234)", GL_INVALID_ENUM);
+         t.gl.ReadPixels(0, 0, 2, 2, GL_RGBA, GL_RGBA, out.data());
+         t.error("glReadPixels(type GL_RGBA)", GL_INVALID_ENUM);
+       }},
+  });
+}
+
+// --- Bad values -------------------------------------------------------------
+
+TEST(ApiErrorsVsMesa, BadValuesGiveInvalidValueAndChangeNothing) {
+  run_table({
+      {"glViewport(negative size)",
+       [](Trace& t) {
+         t.gl.Viewport(1, 2, 3, 4);
+         t.error("setup");
+         t.gl.Viewport(0, 0, -1, 10);
+         t.error("glViewport(0, 0, -1, 10)", GL_INVALID_VALUE);
+         t.gl.Viewport(0, 0, 10, -1);
+         t.error("glViewport(0, 0, 10, -1)", GL_INVALID_VALUE);
+         t.integers(GL_VIEWPORT, 4, "GL_VIEWPORT");
+       }},
+      {"glPixelStorei(bad value)",
+       [](Trace& t) {
+         t.gl.PixelStorei(GL_PACK_ALIGNMENT, 2);
+         t.error("setup");
+         t.gl.PixelStorei(GL_PACK_ALIGNMENT, 3);
+         t.error("glPixelStorei(GL_PACK_ALIGNMENT, 3)", GL_INVALID_VALUE);
+         t.gl.PixelStorei(GL_PACK_ALIGNMENT, 0);
+         t.error("glPixelStorei(GL_PACK_ALIGNMENT, 0)", GL_INVALID_VALUE);
+         t.gl.PixelStorei(GL_UNPACK_ALIGNMENT, 16);
+         t.error("glPixelStorei(GL_UNPACK_ALIGNMENT, 16)", GL_INVALID_VALUE);
+         t.gl.PixelStorei(GL_PACK_ROW_LENGTH, -1);
+         t.error("glPixelStorei(GL_PACK_ROW_LENGTH, -1)", GL_INVALID_VALUE);
+         t.integers(GL_PACK_ALIGNMENT, 1, "GL_PACK_ALIGNMENT");
+         t.integers(GL_UNPACK_ALIGNMENT, 1, "GL_UNPACK_ALIGNMENT");
+         t.integers(GL_PACK_ROW_LENGTH, 1, "GL_PACK_ROW_LENGTH");
+       }},
+      {"glClear(illegal bit)",
+       [](Trace& t) {
+         t.gl.Clear(0x1);
+         t.error("glClear(0x1)", GL_INVALID_VALUE);
+         t.gl.Clear(GL_COLOR_BUFFER_BIT | 0x80000000u);
+         t.error("glClear(GL_COLOR_BUFFER_BIT | 0x80000000)", GL_INVALID_VALUE);
+         t.gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+         t.error("glClear(colour|depth|stencil)", GL_NO_ERROR);
+       }},
+      {"glReadPixels(negative size, missing buffer)",
+       [](Trace& t) {
+         std::vector<uint8_t> out(64 * 64 * 16);
+         t.gl.ReadPixels(0, 0, -1, 2, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+         t.error("glReadPixels(width -1)", GL_INVALID_VALUE);
+         t.gl.ReadPixels(0, 0, 2, -1, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+         t.error("glReadPixels(height -1)", GL_INVALID_VALUE);
+         t.gl.ReadPixels(0, 0, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, out.data());
+         t.error("glReadPixels(GL_DEPTH_COMPONENT) without depth", GL_INVALID_OPERATION);
+         t.gl.ReadPixels(0, 0, 2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, out.data());
+         t.error("glReadPixels(GL_STENCIL_INDEX) without stencil", GL_INVALID_OPERATION);
+       },
+       ContextSpec{0, 0, 16, 16}},
+  });
+}
+
+// glFrustum needs 0 < near, 0 < far, near != far, left != right, bottom !=
+// top; glOrtho the three inequalities. A failing call keeps the matrix.
+TEST(ApiErrorsVsMesa, DegenerateFrustumAndOrthoGiveInvalidValueAndKeepTheMatrix) {
+  struct Degenerate {
+    const char* text;
+    bool perspective;
+    double l, r, b, t, n, f;
+  };
+  const Degenerate volumes[] = {
+      {"glFrustum near = 0", true, -1, 1, -1, 1, 0, 10},
+      {"glFrustum near < 0", true, -1, 1, -1, 1, -1, 10},
+      {"glFrustum far = 0", true, -1, 1, -1, 1, 1, 0},
+      {"glFrustum far < 0", true, -1, 1, -1, 1, 1, -10},
+      {"glFrustum near = far", true, -1, 1, -1, 1, 2, 2},
+      {"glFrustum left = right", true, 1, 1, -1, 1, 1, 10},
+      {"glFrustum bottom = top", true, -1, 1, 0.5, 0.5, 1, 10},
+      {"glOrtho left = right", false, 2, 2, -1, 1, -1, 1},
+      {"glOrtho bottom = top", false, -1, 1, -3, -3, -1, 1},
+      {"glOrtho near = far", false, -1, 1, -1, 1, 0.25, 0.25},
+  };
+  std::vector<ApiCase> cases;
+  for (const Degenerate& v : volumes) {
+    cases.push_back({v.text, [v](Trace& t) {
+                       t.gl.MatrixMode(GL_PROJECTION);
+                       load_some_matrix(t.gl);
+                       t.error("setup");
+                       if (v.perspective)
+                         t.gl.Frustum(v.l, v.r, v.b, v.t, v.n, v.f);
+                       else
+                         t.gl.Ortho(v.l, v.r, v.b, v.t, v.n, v.f);
+                       t.error(v.text, GL_INVALID_VALUE);
+                       t.floats(GL_PROJECTION_MATRIX, 16, "GL_PROJECTION_MATRIX");
+                     }});
+  }
+  run_table(cases);
+}
+
+// What counts as degenerate is decided on the arguments converted to float
+// (main/matrix.c _mesa_Frustum/_mesa_Ortho convert before checking), and a
+// NaN fails none of the comparisons.
+struct Volume {
+  const char* text;
+  bool perspective;
+  double l, r, b, t, n, f;
+};
+
+std::vector<ApiCase> volume_cases(const std::vector<Volume>& volumes) {
+  std::vector<ApiCase> cases;
+  for (const Volume& v : volumes) {
+    cases.push_back({v.text, [v](Trace& t) {
+                       t.gl.MatrixMode(GL_PROJECTION);
+                       load_some_matrix(t.gl);
+                       t.error("setup");
+                       if (v.perspective)
+                         t.gl.Frustum(v.l, v.r, v.b, v.t, v.n, v.f);
+                       else
+                         t.gl.Ortho(v.l, v.r, v.b, v.t, v.n, v.f);
+                       t.error(v.text);
+                       t.floats(GL_PROJECTION_MATRIX, 16, "GL_PROJECTION_MATRIX");
+                     }});
+  }
+  return cases;
+}
+
+constexpr double kOnePlus = 1.0 + 1e-12;  // distinct from 1.0, but 1.0f as a float
+
+TEST(ApiErrorsVsMesa, OrthoIsDegenerateWhenArgumentsAreEqualAsFloats) {
+  run_table(volume_cases({
+      {"glOrtho left, right equal as floats", false, 1.0, kOnePlus, -1, 1, -1, 1},
+      {"glOrtho bottom, top equal as floats", false, -1, 1, kOnePlus, 1.0, -1, 1},
+      {"glOrtho near, far equal as floats", false, -1, 1, -1, 1, 1.0, kOnePlus},
+  }));
+}
+
+TEST(ApiErrorsVsMesa, FrustumIsDegenerateWhenArgumentsAreEqualAsFloats) {
+  run_table(volume_cases({
+      {"glFrustum left, right equal as floats", true, 1.0, kOnePlus, -1, 1, 1, 10},
+      {"glFrustum near, far equal as floats", true, -1, 1, -1, 1, 1.0, kOnePlus},
+      {"glFrustum near = 1e-50 (0 as a float)", true, -1, 1, -1, 1, 1e-50, 10},
+  }));
+}
+
+TEST(ApiErrorsVsMesa, NaNVolumeArgumentsFollowMesa) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  run_table(volume_cases({
+      {"glFrustum near NaN", true, -1, 1, -1, 1, nan, 10},
+      {"glFrustum left NaN", true, nan, 1, -1, 1, 1, 10},
+      {"glOrtho left NaN", false, nan, 1, -1, 1, -1, 1},
+      {"glOrtho far NaN", false, -1, 1, -1, 1, -1, nan},
+  }));
+}
+
+// --- Matrix stacks ----------------------------------------------------------
+
+// Pushing until the stack is full: the push that would exceed the maximum
+// depth fails with GL_STACK_OVERFLOW, and at which push that happens is
+// compared too.
+TEST(ApiErrorsVsMesa, PushMatrixPastTheMaximumDepthOverflows) {
+  std::vector<ApiCase> cases;
+  for (GLenum mode : {GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE}) {
+    const GLenum depth_name = mode == GL_MODELVIEW    ? GL_MODELVIEW_STACK_DEPTH
+                              : mode == GL_PROJECTION ? GL_PROJECTION_STACK_DEPTH
+                                                      : GL_TEXTURE_STACK_DEPTH;
+    const GLenum matrix_name = mode == GL_MODELVIEW    ? GL_MODELVIEW_MATRIX
+                               : mode == GL_PROJECTION ? GL_PROJECTION_MATRIX
+                                                       : GL_TEXTURE_MATRIX;
+    cases.push_back({"overflow of stack " + error_name(mode), [=](Trace& t) {
+                       t.gl.MatrixMode(mode);
+                       load_some_matrix(t.gl);
+                       for (int i = 0; i < 40; ++i) {
+                         t.gl.PushMatrix();
+                         t.error("push " + std::to_string(i + 1));
+                       }
+                       t.integers(depth_name, 1, "depth when full");
+                       t.floats(matrix_name, 16, "top when full");
+                       t.gl.PushMatrix();
+                       t.error("one more push", GL_STACK_OVERFLOW);
+                       t.integers(depth_name, 1, "depth after the failed push");
+                     }});
+  }
+  run_table(cases);
+}
+
+TEST(ApiErrorsVsMesa, PopMatrixAtDepthOneUnderflows) {
+  std::vector<ApiCase> cases;
+  for (GLenum mode : {GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE}) {
+    const GLenum matrix_name = mode == GL_MODELVIEW    ? GL_MODELVIEW_MATRIX
+                               : mode == GL_PROJECTION ? GL_PROJECTION_MATRIX
+                                                       : GL_TEXTURE_MATRIX;
+    cases.push_back({"underflow of stack " + error_name(mode), [=](Trace& t) {
+                       t.gl.MatrixMode(mode);
+                       load_some_matrix(t.gl);
+                       t.gl.PopMatrix();
+                       t.error("glPopMatrix at depth 1", GL_STACK_UNDERFLOW);
+                       t.floats(matrix_name, 16, "matrix after the failed pop");
+                       t.gl.PushMatrix();
+                       t.gl.PopMatrix();
+                       t.gl.PopMatrix();
+                       t.error("push, pop, pop", GL_STACK_UNDERFLOW);
+                     }});
+  }
+  run_table(cases);
+}
+
+// --- Between glBegin and glEnd ----------------------------------------------
+
+// Commands that are illegal between glBegin and glEnd record
+// GL_INVALID_OPERATION and are ignored; the primitive itself goes on. The
+// error is read after glEnd (glGetError itself is illegal inside).
+TEST(ApiErrorsVsMesa, IllegalCommandsInsideBeginEndGiveInvalidOperation) {
+  struct Inside {
+    const char* text;
+    void (*call)(const GLDispatch&);
+  };
+  static std::vector<uint8_t> pixels(16 * 16 * 4);
+  const Inside commands[] = {
+      {"glMatrixMode(GL_PROJECTION)", [](const GLDispatch& gl) { gl.MatrixMode(GL_PROJECTION); }},
+      {"glLoadIdentity()", [](const GLDispatch& gl) { gl.LoadIdentity(); }},
+      {"glRotatef()", [](const GLDispatch& gl) { gl.Rotatef(30, 0, 0, 1); }},
+      {"glPushMatrix()", [](const GLDispatch& gl) { gl.PushMatrix(); }},
+      {"glFrustum()", [](const GLDispatch& gl) { gl.Frustum(-1, 1, -1, 1, 1, 10); }},
+      {"glViewport(1, 1, 4, 4)", [](const GLDispatch& gl) { gl.Viewport(1, 1, 4, 4); }},
+      {"glEnable(GL_DEPTH_TEST)", [](const GLDispatch& gl) { gl.Enable(GL_DEPTH_TEST); }},
+      {"glDepthFunc(GL_ALWAYS)", [](const GLDispatch& gl) { gl.DepthFunc(GL_ALWAYS); }},
+      {"glClear(GL_COLOR_BUFFER_BIT)", [](const GLDispatch& gl) { gl.Clear(GL_COLOR_BUFFER_BIT); }},
+      {"glGetIntegerv(GL_MATRIX_MODE)",
+       [](const GLDispatch& gl) {
+         GLint v[4];
+         gl.GetIntegerv(GL_MATRIX_MODE, v);
+       }},
+      {"glFlush()", [](const GLDispatch& gl) { gl.Flush(); }},
+      {"glFinish()", [](const GLDispatch& gl) { gl.Finish(); }},
+      {"glPixelStorei(GL_PACK_ALIGNMENT, 1)",
+       [](const GLDispatch& gl) { gl.PixelStorei(GL_PACK_ALIGNMENT, 1); }},
+      {"glReadPixels()",
+       [](const GLDispatch& gl) {
+         gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+       }},
+      {"nested glBegin(GL_POINTS)", [](const GLDispatch& gl) { gl.Begin(GL_POINTS); }},
+  };
+  std::vector<ApiCase> cases;
+  for (const Inside& c : commands) {
+    cases.push_back({c.text, [c](Trace& t) {
+                       t.gl.Begin(GL_TRIANGLES);
+                       t.gl.Vertex2f(0, 0);
+                       c.call(t.gl);
+                       t.gl.Vertex2f(1, 0);
+                       t.gl.Vertex2f(0, 1);
+                       t.gl.End();
+                       t.error(std::string(c.text) + " inside glBegin/glEnd", GL_INVALID_OPERATION);
+                       // Ignored: the state it would have set is unchanged.
+                       t.integers(GL_MATRIX_MODE, 1, "GL_MATRIX_MODE");
+                       t.integers(GL_MODELVIEW_STACK_DEPTH, 1, "GL_MODELVIEW_STACK_DEPTH");
+                       t.floats(GL_MODELVIEW_MATRIX, 16, "GL_MODELVIEW_MATRIX");
+                       t.integers(GL_VIEWPORT, 4, "GL_VIEWPORT");
+                       t.is_enabled(GL_DEPTH_TEST, "GL_DEPTH_TEST");
+                       t.integers(GL_DEPTH_FUNC, 1, "GL_DEPTH_FUNC");
+                       t.integers(GL_PACK_ALIGNMENT, 1, "GL_PACK_ALIGNMENT");
+                       t.error("after the queries", GL_NO_ERROR);
+                     }});
+  }
+  // The per-vertex commands are what glBegin/glEnd is for: no error.
+  cases.push_back({"glColor/glNormal/glVertex inside glBegin/glEnd", [](Trace& t) {
+                     t.gl.Begin(GL_TRIANGLES);
+                     t.gl.Color4f(1, 0, 0, 1);
+                     t.gl.Normal3f(0, 0, 1);
+                     t.gl.Vertex3f(0, 0, 0);
+                     t.gl.Color4ub(1, 2, 3, 4);
+                     t.gl.Vertex3f(1, 0, 0);
+                     t.gl.Vertex3f(0, 1, 0);
+                     t.gl.End();
+                     t.error("legal commands", GL_NO_ERROR);
+                   }});
+  run_table(cases);
+}
+
+// glGetError itself is illegal inside glBegin/glEnd: it returns 0 and
+// records GL_INVALID_OPERATION like any other such command (GL 1.x 2.6.3),
+// which the first glGetError after glEnd returns.
+TEST(ApiErrorsVsMesa, GetErrorInsideBeginEndReturnsZeroAndRecordsInvalidOperation) {
+  run_table({{"glGetError inside glBegin/glEnd", [](Trace& t) {
+                t.gl.Begin(GL_TRIANGLES);
+                const GLenum inside = t.gl.GetError();
+                t.gl.End();
+                t.note("glGetError() inside returned", error_name(inside));
+                t.error("after glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+TEST(ApiErrorsVsMesa, EndWithoutBeginGivesInvalidOperation) {
+  run_table({
+      {"glEnd() alone",
+       [](Trace& t) {
+         t.gl.End();
+         t.error("glEnd without glBegin", GL_INVALID_OPERATION);
+       }},
+      {"glEnd() twice",
+       [](Trace& t) {
+         t.gl.Begin(GL_POINTS);
+         t.gl.Vertex2f(0, 0);
+         t.gl.End();
+         t.error("glBegin/glEnd", GL_NO_ERROR);
+         t.gl.End();
+         t.error("second glEnd", GL_INVALID_OPERATION);
+       }},
+  });
+}
+
+// --- The error flag -----------------------------------------------------------
+
+// Only the first error is kept until glGetError reads it; later ones are
+// dropped (GL 1.x 2.5 with a single error flag).
+TEST(ApiErrorsVsMesa, FirstErrorSticksUntilRead) {
+  run_table({
+      {"enum then value",
+       [](Trace& t) {
+         t.gl.MatrixMode(kBadEnum);
+         t.gl.Viewport(0, 0, -1, -1);
+         t.error("first read", GL_INVALID_ENUM);
+         t.error("second read", GL_NO_ERROR);
+       }},
+      {"value then enum",
+       [](Trace& t) {
+         t.gl.Viewport(0, 0, -1, -1);
+         t.gl.Enable(kBadEnum);
+         t.error("first read", GL_INVALID_VALUE);
+         t.error("second read", GL_NO_ERROR);
+       }},
+      {"underflow then operation",
+       [](Trace& t) {
+         t.gl.PopMatrix();
+         t.gl.End();
+         t.gl.DepthFunc(kBadEnum);
+         t.error("first read", GL_STACK_UNDERFLOW);
+         t.error("second read", GL_NO_ERROR);
+       }},
+      {"a successful call does not clear the flag",
+       [](Trace& t) {
+         t.gl.ShadeModel(kBadEnum);
+         t.gl.ShadeModel(GL_FLAT);
+         t.gl.LoadIdentity();
+         t.error("first read", GL_INVALID_ENUM);
+         t.integers(GL_SHADE_MODEL, 1, "GL_SHADE_MODEL");
+         t.error("second read", GL_NO_ERROR);
+       }},
+  });
+}
+
+}  // namespace
+}  // namespace fgltest

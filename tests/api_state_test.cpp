@@ -1,0 +1,257 @@
+// State queries against Mesa: implementation limits, values after the
+// commands that set them, and the glGet type conversions (GL 1.x 6.1.2:
+// colours and depths map linearly to integers, other floats round, anything
+// non-zero is GL_TRUE). Each query goes through all four glGet*v where the
+// conversion could differ. Strings such as GL_VENDOR differ legitimately
+// and are not compared.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+struct StateCase {
+  std::string name;
+  Script script;
+  ContextSpec spec = {};
+};
+
+void run_table(const std::vector<StateCase>& cases) {
+  for (const StateCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    expect_same_as_mesa(c.script, c.spec);
+  }
+}
+
+// The value through every glGet entry point.
+void all_types(Trace& t, GLenum pname, int count, const std::string& label) {
+  t.integers(pname, count, label);
+  t.floats(pname, count, label);
+  t.doubles(pname, count, label);
+  t.booleans(pname, count, label);
+  t.error(label + " queries", GL_NO_ERROR);
+}
+
+TEST(StateVsMesa, ImplementationLimitsMatch) {
+  run_table({{"limits", [](Trace& t) {
+                all_types(t, GL_MAX_MODELVIEW_STACK_DEPTH, 1, "GL_MAX_MODELVIEW_STACK_DEPTH");
+                all_types(t, GL_MAX_PROJECTION_STACK_DEPTH, 1, "GL_MAX_PROJECTION_STACK_DEPTH");
+                all_types(t, GL_MAX_TEXTURE_STACK_DEPTH, 1, "GL_MAX_TEXTURE_STACK_DEPTH");
+                all_types(t, GL_MAX_VIEWPORT_DIMS, 2, "GL_MAX_VIEWPORT_DIMS");
+                all_types(t, GL_SUBPIXEL_BITS, 1, "GL_SUBPIXEL_BITS");
+                for (GLenum bits : {GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS, GL_ALPHA_BITS})
+                  t.integers(bits, 1, "colour bits " + error_name(bits));
+              }}});
+}
+
+// The viewport starts as the drawable's size at the first MakeCurrent;
+// glViewport clamps the size to GL_MAX_VIEWPORT_DIMS.
+TEST(StateVsMesa, ViewportMatches) {
+  run_table({
+      {"after MakeCurrent, square", [](Trace& t) { all_types(t, GL_VIEWPORT, 4, "GL_VIEWPORT"); }},
+      {"after MakeCurrent, 37x23",
+       [](Trace& t) { all_types(t, GL_VIEWPORT, 4, "GL_VIEWPORT"); }, ContextSpec{24, 8, 37, 23}},
+      {"after glViewport",
+       [](Trace& t) {
+         t.gl.Viewport(3, -2, 20, 10);
+         all_types(t, GL_VIEWPORT, 4, "GL_VIEWPORT");
+       }},
+      {"after a glViewport larger than the maximum",
+       [](Trace& t) {
+         t.gl.Viewport(-5, 7, 100000, 30000);
+         all_types(t, GL_VIEWPORT, 4, "GL_VIEWPORT");
+       }},
+  });
+}
+
+// glDepthRange clamps to [0,1]; the range converts to integers linearly.
+TEST(StateVsMesa, DepthRangeMatches) {
+  run_table({
+      {"default", [](Trace& t) { all_types(t, GL_DEPTH_RANGE, 2, "GL_DEPTH_RANGE"); }},
+      {"glDepthRange(-1, 2)",
+       [](Trace& t) {
+         t.gl.DepthRange(-1.0, 2.0);
+         all_types(t, GL_DEPTH_RANGE, 2, "GL_DEPTH_RANGE");
+       }},
+      {"glDepthRange(0.25, 0.75)",
+       [](Trace& t) {
+         t.gl.DepthRange(0.25, 0.75);
+         all_types(t, GL_DEPTH_RANGE, 2, "GL_DEPTH_RANGE");
+       }},
+      {"glDepthRange(1, 0)",
+       [](Trace& t) {
+         t.gl.DepthRange(1.0, 0.0);
+         all_types(t, GL_DEPTH_RANGE, 2, "GL_DEPTH_RANGE");
+       }},
+  });
+}
+
+// Clear values: glClearColor/glClearDepth take clamped values (GL 1.x
+// 4.2.3), the queries convert linearly.
+TEST(StateVsMesa, ClearValuesMatch) {
+  run_table({
+      {"defaults",
+       [](Trace& t) {
+         all_types(t, GL_COLOR_CLEAR_VALUE, 4, "GL_COLOR_CLEAR_VALUE");
+         all_types(t, GL_DEPTH_CLEAR_VALUE, 1, "GL_DEPTH_CLEAR_VALUE");
+       }},
+      {"in range",
+       [](Trace& t) {
+         t.gl.ClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+         t.gl.ClearDepth(0.3);
+         all_types(t, GL_COLOR_CLEAR_VALUE, 4, "GL_COLOR_CLEAR_VALUE");
+         all_types(t, GL_DEPTH_CLEAR_VALUE, 1, "GL_DEPTH_CLEAR_VALUE");
+       }},
+      {"depth out of range",
+       [](Trace& t) {
+         t.gl.ClearDepth(2.0);
+         all_types(t, GL_DEPTH_CLEAR_VALUE, 1, "GL_DEPTH_CLEAR_VALUE (2.0)");
+         t.gl.ClearDepth(-1.0);
+         all_types(t, GL_DEPTH_CLEAR_VALUE, 1, "GL_DEPTH_CLEAR_VALUE (-1.0)");
+       }},
+  });
+}
+
+// glClearColor clamps to [0, 1] (GL 1.x 4.2.3), and so does the query
+// (Mesa: for a fixed-point colour buffer, get.c GL_COLOR_CLEAR_VALUE).
+TEST(StateVsMesa, ClearColorOutOfRangeIsClampedWhenQueried) {
+  run_table({{"glClearColor(1.5, -0.5, 0.25, 2)", [](Trace& t) {
+                t.gl.ClearColor(1.5f, -0.5f, 0.25f, 2.0f);
+                all_types(t, GL_COLOR_CLEAR_VALUE, 4, "GL_COLOR_CLEAR_VALUE");
+              }}});
+}
+
+// The current colour keeps what glColor converted (ubytes as u/255).
+TEST(StateVsMesa, CurrentColorMatches) {
+  run_table({
+      {"default", [](Trace& t) { all_types(t, GL_CURRENT_COLOR, 4, "GL_CURRENT_COLOR"); }},
+      {"glColor4ub",
+       [](Trace& t) {
+         t.gl.Color4ub(255, 128, 7, 0);
+         all_types(t, GL_CURRENT_COLOR, 4, "GL_CURRENT_COLOR");
+       }},
+      {"glColor3ub then glColor4f",
+       [](Trace& t) {
+         t.gl.Color3ub(1, 254, 77);
+         all_types(t, GL_CURRENT_COLOR, 4, "after glColor3ub");
+         t.gl.Color4f(0.1f, 0.9f, 0.333f, 0.5f);
+         all_types(t, GL_CURRENT_COLOR, 4, "after glColor4f");
+       }},
+      {"unclamped glColor4f",
+       [](Trace& t) {
+         t.gl.Color4f(2.0f, -1.0f, 0.5f, 0.25f);
+         t.floats(GL_CURRENT_COLOR, 4, "GL_CURRENT_COLOR");
+       }},
+  });
+}
+
+// OSMesa's depth/stencil format choice as seen through GL_DEPTH_BITS and
+// GL_STENCIL_BITS.
+TEST(StateVsMesa, DepthAndStencilBitsMatchForEachContextFormat) {
+  const int formats[][2] = {{16, 0}, {24, 0}, {24, 8}, {32, 0}, {16, 8}, {0, 0}, {8, 0}};
+  std::vector<StateCase> cases;
+  for (const auto& f : formats) {
+    cases.push_back({"depth " + std::to_string(f[0]) + ", stencil " + std::to_string(f[1]),
+                     [](Trace& t) {
+                       t.integers(GL_DEPTH_BITS, 1, "GL_DEPTH_BITS");
+                       t.integers(GL_STENCIL_BITS, 1, "GL_STENCIL_BITS");
+                       t.error("queries", GL_NO_ERROR);
+                     },
+                     ContextSpec{f[0], f[1], 16, 16}});
+  }
+  run_table(cases);
+}
+
+TEST(StateVsMesa, WriteMasksAndEnablesMatch) {
+  run_table({
+      {"defaults",
+       [](Trace& t) {
+         all_types(t, GL_DEPTH_WRITEMASK, 1, "GL_DEPTH_WRITEMASK");
+         all_types(t, GL_COLOR_WRITEMASK, 4, "GL_COLOR_WRITEMASK");
+         t.is_enabled(GL_DEPTH_TEST, "GL_DEPTH_TEST");
+         t.is_enabled(GL_CULL_FACE, "GL_CULL_FACE");
+         t.is_enabled(GL_DITHER, "GL_DITHER");
+         all_types(t, GL_DEPTH_TEST, 1, "GL_DEPTH_TEST");
+         all_types(t, GL_DEPTH_FUNC, 1, "GL_DEPTH_FUNC");
+         all_types(t, GL_SHADE_MODEL, 1, "GL_SHADE_MODEL");
+         all_types(t, GL_CULL_FACE_MODE, 1, "GL_CULL_FACE_MODE");
+         all_types(t, GL_FRONT_FACE, 1, "GL_FRONT_FACE");
+         all_types(t, GL_MATRIX_MODE, 1, "GL_MATRIX_MODE");
+       }},
+      {"after setting them",
+       [](Trace& t) {
+         t.gl.DepthMask(GL_FALSE);
+         t.gl.ColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+         t.gl.Enable(GL_DEPTH_TEST);
+         t.gl.Enable(GL_CULL_FACE);
+         t.gl.Disable(GL_DITHER);
+         all_types(t, GL_DEPTH_WRITEMASK, 1, "GL_DEPTH_WRITEMASK");
+         all_types(t, GL_COLOR_WRITEMASK, 4, "GL_COLOR_WRITEMASK");
+         t.is_enabled(GL_DEPTH_TEST, "GL_DEPTH_TEST");
+         t.is_enabled(GL_CULL_FACE, "GL_CULL_FACE");
+         t.is_enabled(GL_DITHER, "GL_DITHER");
+         all_types(t, GL_DEPTH_TEST, 1, "GL_DEPTH_TEST");
+         t.gl.Disable(GL_DEPTH_TEST);
+         t.is_enabled(GL_DEPTH_TEST, "GL_DEPTH_TEST after glDisable");
+       }},
+  });
+}
+
+TEST(StateVsMesa, PixelStoreValuesMatch) {
+  run_table({
+      {"defaults",
+       [](Trace& t) {
+         for (GLenum p : {GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT, GL_PACK_ROW_LENGTH,
+                          GL_PACK_SKIP_ROWS, GL_PACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST})
+           t.integers(p, 1, "pixel store " + error_name(p));
+       }},
+      {"after glPixelStorei",
+       [](Trace& t) {
+         t.gl.PixelStorei(GL_PACK_ALIGNMENT, 2);
+         t.gl.PixelStorei(GL_UNPACK_ALIGNMENT, 8);
+         t.gl.PixelStorei(GL_PACK_ROW_LENGTH, 7);
+         t.gl.PixelStorei(GL_PACK_SWAP_BYTES, 5);  // booleans store GL_TRUE
+         t.error("glPixelStorei calls", GL_NO_ERROR);
+         all_types(t, GL_PACK_ALIGNMENT, 1, "GL_PACK_ALIGNMENT");
+         all_types(t, GL_UNPACK_ALIGNMENT, 1, "GL_UNPACK_ALIGNMENT");
+         all_types(t, GL_PACK_ROW_LENGTH, 1, "GL_PACK_ROW_LENGTH");
+         all_types(t, GL_PACK_SWAP_BYTES, 1, "GL_PACK_SWAP_BYTES");
+       }},
+      {"after glPixelStoref (rounds)",
+       [](Trace& t) {
+         t.gl.PixelStoref(GL_PACK_ROW_LENGTH, 6.5f);
+         t.gl.PixelStoref(GL_PACK_SKIP_ROWS, 2.4f);
+         t.error("glPixelStoref calls", GL_NO_ERROR);
+         t.integers(GL_PACK_ROW_LENGTH, 1, "GL_PACK_ROW_LENGTH");
+         t.integers(GL_PACK_SKIP_ROWS, 1, "GL_PACK_SKIP_ROWS");
+       }},
+  });
+}
+
+// A matrix through glGetFloatv/glGetDoublev keeps its bits; through
+// glGetBooleanv anything but +-0 is GL_TRUE (NaN and denormals included).
+// (glGetIntegerv is not compared: Mesa converts matrix elements like
+// colours, (GLint)(2147483647.0 * f), where GL 1.x 6.1.2 asks for rounding,
+// and out of [-1, 1] its result is whatever the x86 conversion gives.)
+TEST(StateVsMesa, MatrixQueriesConvertLikeMesa) {
+  run_table({{"special elements", [](Trace& t) {
+                const float m[16] = {0.49999997f, 1.5f,    -2.5f,   -0.0f,   0.0f,  1e-45f,
+                                     -1e-45f,     100.7f,  1e30f,   -1e30f,  0.5f,  -0.49999997f,
+                                     1e-30f,      7.5f,    -7.5f,   1.0f};
+                t.gl.LoadMatrixf(m);
+                t.floats(GL_MODELVIEW_MATRIX, 16, "GL_MODELVIEW_MATRIX");
+                t.doubles(GL_MODELVIEW_MATRIX, 16, "GL_MODELVIEW_MATRIX");
+                t.booleans(GL_MODELVIEW_MATRIX, 16, "GL_MODELVIEW_MATRIX");
+                t.floats(GL_TRANSPOSE_MODELVIEW_MATRIX, 16, "GL_TRANSPOSE_MODELVIEW_MATRIX");
+                t.doubles(GL_TRANSPOSE_MODELVIEW_MATRIX, 16, "GL_TRANSPOSE_MODELVIEW_MATRIX");
+                t.booleans(GL_TRANSPOSE_MODELVIEW_MATRIX, 16, "GL_TRANSPOSE_MODELVIEW_MATRIX");
+                t.error("queries", GL_NO_ERROR);
+              }}});
+}
+
+}  // namespace
+}  // namespace fgltest
