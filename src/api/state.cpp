@@ -3,6 +3,7 @@
 
 #include "api/api.h"
 #include "state/enables.h"
+#include "tnl/lighting.h"
 
 using namespace fgl;
 
@@ -17,6 +18,8 @@ void set_enable(GLenum cap, bool value) {
     return;
   }
   api::set_state(*ctx, enable_flag(*ctx, *entry), value);
+  // Enabling colour material copies the current colour in at once.
+  if (cap == GL_COLOR_MATERIAL && value) tnl::track_color_material(*ctx);
 }
 
 bool is_depth_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }

@@ -2,6 +2,7 @@
 #include "api/api.h"
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
+#include "tnl/lighting.h"
 
 namespace fgl::api {
 namespace {
@@ -13,9 +14,15 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
   if (!ctx || !ctx->inside_begin_end) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kPosition, components);
-  ctx->batch.position.push_back({x, y, z, w});
-  ctx->batch.color.push_back(tnl::vertex_color(*ctx));
-  ctx->batch.normal.push_back(ctx->current.normal);
+  VertexBatch& b = ctx->batch;
+  b.position.push_back({x, y, z, w});
+  b.color.push_back(tnl::vertex_color(*ctx));
+  b.normal.push_back(ctx->current.normal);
+  if (b.material_serial != ctx->lighting.material_serial) {
+    b.materials.push_back(ctx->lighting.material);
+    b.material_serial = ctx->lighting.material_serial;
+  }
+  b.material_index.push_back(uint32_t(b.materials.size() - 1));
   tnl::vertex_stored(*ctx);
 }
 
@@ -29,6 +36,7 @@ void set_color(int n, float r, float g, float b, float a) {
   c[1] = g;
   c[2] = b;
   if (n == 4) c[3] = a;
+  if (ctx->lighting.color_material) tnl::track_color_material(*ctx);
 }
 
 void set_normal(float x, float y, float z) {

@@ -99,3 +99,97 @@ inline float int_to_float(int32_t i) {
 }
 
 }  // namespace fgl::numerics
+
+namespace fgl::numerics {
+
+// ---- Shader arithmetic of the fixed-function vertex program (NIR on
+// llvmpipe). Plain float operations, never fused (lower_ffma32), except
+// inside llvmpipe's own pow polynomial.
+
+// fdot3 as llvmpipe lowers it: summed from the last component
+// (nir_lower_alu_width.c), (a.z*b.z + a.y*b.y) + a.x*b.x. Verified.
+inline float dot3_reversed(const float* a, const float* b) {
+  return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0];
+}
+
+// RSQ: frsq(|x|), lowered by lp_build_rsqrt to 1/sqrt(x) (two roundings).
+inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
+
+// lp_build_polynomial: even and odd coefficients by Horner steps in x^2,
+// then mad(odd, x, even); every mad is llvm.fmuladd.
+template <bool kFused, size_t N>
+inline float polynomial(float x, const float (&c)[N]) {
+  const float x2 = x * x;
+  float even = 0.0f, odd = 0.0f;
+  bool have_even = false, have_odd = false;
+  for (size_t i = N; i-- > 0;) {
+    if (i % 2 == 0) {
+      even = have_even ? mul_add<kFused>(x2, even, c[i]) : c[i];
+      have_even = true;
+    } else {
+      odd = have_odd ? mul_add<kFused>(x2, odd, c[i]) : c[i];
+      have_odd = true;
+    }
+  }
+  return have_odd ? mul_add<kFused>(odd, x, even) : even;
+}
+
+// lp_build_log2_approx with edge cases (lp_build_log2_safe).
+template <bool kFused>
+inline float log2_llvmpipe(float x) {
+  static constexpr float kLog2Poly[] = {
+      2.88539009343309178325f, 0.961791550404184197881f, 0.577440339438736392009f,
+      0.403343858251329912514f, 0.406718052498846252698f};
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  const float logexp = float(int32_t((bits & 0x7f800000u) >> 23) - 127);
+  const uint32_t mant_bits = (bits & 0x007fffffu) | 0x3f800000u;
+  float mant;
+  std::memcpy(&mant, &mant_bits, 4);
+  const float y = (mant - 1.0f) / (mant + 1.0f);
+  const float z = y * y;
+  float res = mul_add<kFused>(y, polynomial<kFused>(z, kLog2Poly), logexp);
+  if (x >= INFINITY) res = INFINITY;
+  if (x == 0.0f) res = -INFINITY;
+  if (x < 0.0f) res = NAN;
+  return res;
+}
+
+// lp_build_exp2: clamp, split at floor, 2^i from the exponent bits times a
+// polynomial in the fraction.
+template <bool kFused>
+inline float exp2_llvmpipe(float x) {
+  static constexpr float kExp2Poly[] = {
+      1.000000000000000000000f, 0.693153073200168932794f,  0.240153617044375388211f,
+      0.0558263180532956664775f, 0.00898934009049466391101f, 0.00187757667519147912699f};
+  if (x != x) return x;  // NaN stays NaN
+  x = x < 128.0f ? x : 128.0f;
+  x = x > -126.99999f ? x : -126.99999f;
+  const float ipart = std::floor(x);
+  const float fpart = x - ipart;
+  const int32_t i = int32_t(ipart);
+  const uint32_t exp_bits = uint32_t(i + 127) << 23;
+  float expipart;
+  std::memcpy(&expipart, &exp_bits, 4);
+  return expipart * polynomial<kFused>(fpart, kExp2Poly);
+}
+
+// lp_build_pow: x == 0 ? 0 : exp2(log2(x) * y). Verified (mesa-reference.md).
+template <bool kFused>
+inline float pow_llvmpipe(float x, float y) {
+  if (x == 0.0f) return 0.0f;
+  return exp2_llvmpipe<kFused>(log2_llvmpipe<kFused>(x) * y);
+}
+
+}  // namespace fgl::numerics
+
+namespace fgl::numerics {
+
+// FLOAT_TO_INT for colour queries: (GLint)(2147483647.0 * f); out of range,
+// x86's conversion gives INT_MIN.
+inline int32_t float_to_int_color(float f) {
+  const double d = 2147483647.0 * double(f);
+  return (d >= -2147483648.0 && d < 2147483648.0) ? int32_t(d) : INT32_MIN;
+}
+
+}  // namespace fgl::numerics

@@ -38,6 +38,7 @@ struct TriangleSetup {
   int x0, y0, x1, y1;  // inclusive pixel bounds, already clipped to the target
   Plane z, w;          // w is the 1/w_clip plane
   Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
+  Plane spec[3];       // secondary colour, the same way
 };
 
 FixedTriangle snap(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
@@ -104,15 +105,14 @@ void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVe
   const PlaneBasis b = plane_basis(v0, v1, v2);
   s.z = make_plane(b, v0.z, v1.z, v2.z);
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
-  for (int c = 0; c < 4; ++c) {
-    if (key.flat) {
-      s.color[c] = {v2.color[c], 0.0f, 0.0f};  // LP_INTERP_CONSTANT from v2
-    } else {
-      // Perspective correction: premultiply by 1/w (apply_perspective_corr).
-      s.color[c] = make_plane(b, v0.color[c] * v0.oow, v1.color[c] * v1.oow,
-                              v2.color[c] * v2.oow);
-    }
-  }
+  auto attribute_plane = [&](float a0, float a1, float a2) -> Plane {
+    if (key.flat) return {a2, 0.0f, 0.0f};  // LP_INTERP_CONSTANT from v2
+    // Perspective correction: premultiply by 1/w (apply_perspective_corr).
+    return make_plane(b, a0 * v0.oow, a1 * v1.oow, a2 * v2.oow);
+  };
+  for (int c = 0; c < 4; ++c) s.color[c] = attribute_plane(v0.color[c], v1.color[c], v2.color[c]);
+  if (key.separate_specular)
+    for (int c = 0; c < 3; ++c) s.spec[c] = attribute_plane(v0.spec[c], v1.spec[c], v2.spec[c]);
 }
 
 // Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
@@ -169,14 +169,31 @@ inline uint32_t depth_value(float z) {
     return numerics::float_to_z24(z);
 }
 
-template <bool kFused, bool kFlat, int kDepthBits>
+// The fragment colour: the primary colour, plus the secondary colour's rgb
+// with GL_SEPARATE_SPECULAR_COLOR (the colour sum of the fixed-function
+// fragment program, before the output clamp).
+template <bool kSpec>
+inline uint32_t pack_fragment(const float (&color)[4], const float (&spec)[3]) {
+  uint32_t rgba = 0;
+  for (int c = 0; c < 4; ++c) {
+    float v = color[c];
+    if constexpr (kSpec) {
+      if (c < 3) v = v + spec[c];
+    }
+    rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
+  }
+  return rgba;
+}
+
+template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
 void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
   Framebuffer& fb = *target.fb;
   const uint32_t keep = ~key.color_write_mask;
   uint32_t flat_rgba = 0;
   if constexpr (kFlat) {
-    for (int c = 0; c < 4; ++c)
-      flat_rgba |= uint32_t(numerics::float_to_unorm8(s.color[c].a0)) << (8 * c);
+    const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
+    const float spec[3] = {s.spec[0].a0, s.spec[1].a0, s.spec[2].a0};
+    flat_rgba = pack_fragment<kSpec>(color, spec);
   }
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
@@ -203,11 +220,12 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
         rgba = flat_rgba;
       } else {
         const float w = 1.0f / eval<kFused>(s.w, fx, fy);
-        rgba = 0;
-        for (int c = 0; c < 4; ++c) {
-          const float v = eval<kFused>(s.color[c], fx, fy) * w;
-          rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
+        float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+        for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
+        if constexpr (kSpec) {
+          for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
         }
+        rgba = pack_fragment<kSpec>(color, spec);
       }
       fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
     }
@@ -216,19 +234,28 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
 
 using FillFn = void (*)(const TriangleKey&, const DrawTarget&, const TriangleSetup&);
 
-template <bool kFused, bool kFlat>
+// The kernel for a key: one instantiation per combination of the bits that
+// change the per-pixel work, chosen once per triangle batch.
+template <bool kFused, bool kFlat, bool kSpec>
 FillFn pick_depth(int depth_bits) {
   switch (depth_bits) {
-    case 16: return &fill<kFused, kFlat, 16>;
-    case 24: return &fill<kFused, kFlat, 24>;
-    default: return &fill<kFused, kFlat, 0>;
+    case 16: return &fill<kFused, kFlat, kSpec, 16>;
+    case 24: return &fill<kFused, kFlat, kSpec, 24>;
+    default: return &fill<kFused, kFlat, kSpec, 0>;
   }
 }
 
+template <bool kFused, bool kFlat>
+FillFn pick_spec(bool spec, int depth_bits) {
+  return spec ? pick_depth<kFused, kFlat, true>(depth_bits)
+              : pick_depth<kFused, kFlat, false>(depth_bits);
+}
+
 FillFn pick_fill(const TriangleKey& key, int depth_bits) {
+  const bool spec = key.separate_specular;
   if (key.fused_mul_add)
-    return key.flat ? pick_depth<true, true>(depth_bits) : pick_depth<true, false>(depth_bits);
-  return key.flat ? pick_depth<false, true>(depth_bits) : pick_depth<false, false>(depth_bits);
+    return key.flat ? pick_spec<true, true>(spec, depth_bits) : pick_spec<true, false>(spec, depth_bits);
+  return key.flat ? pick_spec<false, true>(spec, depth_bits) : pick_spec<false, false>(spec, depth_bits);
 }
 
 }  // namespace

@@ -12,10 +12,12 @@
 namespace fgl::raster {
 
 // A vertex after the viewport transform, in the framebuffer's y-down window
-// space; `oow` is 1/w_clip. Colours are already clamped by the vertex stage.
+// space; `oow` is 1/w_clip. Colours are already clamped by the vertex stage;
+// `spec` is the secondary colour (GL_SEPARATE_SPECULAR_COLOR only).
 struct RasterVertex {
   float x, y, z, oow;
   std::array<float, 4> color;
+  std::array<float, 4> spec;
 };
 
 // The per-draw pipeline key for triangles: everything the kernels branch on
@@ -23,6 +25,7 @@ struct RasterVertex {
 struct TriangleKey {
   bool fused_mul_add = false;  // the CPU's llvm.fmuladd semantics
   bool flat = false;           // GL_FLAT: the provoking vertex's colour
+  bool separate_specular = false;  // add the secondary colour's rgb per pixel
   bool depth_test = false;
   GLenum depth_func = GL_LESS;
   bool depth_write = false;

@@ -11,6 +11,25 @@ thread_local Context* t_current = nullptr;
 Context* current_context() { return t_current; }
 void set_current_context(Context* ctx) { t_current = ctx; }
 
+Material default_material() {
+  Material m;
+  for (int face = 0; face < 2; ++face) {
+    m[kMatFrontAmbient + face] = {0.2f, 0.2f, 0.2f, 1.0f};
+    m[kMatFrontDiffuse + face] = {0.8f, 0.8f, 0.8f, 1.0f};
+    m[kMatFrontSpecular + face] = {0.0f, 0.0f, 0.0f, 1.0f};
+    m[kMatFrontEmission + face] = {0.0f, 0.0f, 0.0f, 1.0f};
+    m[kMatFrontShininess + face] = {0.0f, 0.0f, 0.0f, 0.0f};
+    m[kMatFrontIndexes + face] = {0.0f, 1.0f, 1.0f, 0.0f};
+  }
+  return m;
+}
+
+// GL_LIGHT0 alone is white (light.c init_light).
+LightingState::LightingState() {
+  lights[0].diffuse = {1.0f, 1.0f, 1.0f, 1.0f};
+  lights[0].specular = {1.0f, 1.0f, 1.0f, 1.0f};
+}
+
 Context::Context() { derived.fused_mul_add = numerics::cpu_has_fma(); }
 
 MatrixStack& Context::current_matrix_stack() {

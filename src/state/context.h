@@ -100,10 +100,53 @@ struct PolygonState {
   GLenum front_face = GL_CCW;
 };
 
-// GL_LIGHTING_BIT (the lighting model itself is the next milestone)
+// One light source (Mesa's gl_light_uniforms + gl_light). Position and spot
+// direction are stored in eye coordinates, transformed when glLight is
+// called, as the spec says.
+struct LightSource {
+  Vec4 ambient{0.0f, 0.0f, 0.0f, 1.0f};
+  Vec4 diffuse{0.0f, 0.0f, 0.0f, 1.0f};
+  Vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  Vec4 eye_position{0.0f, 0.0f, 1.0f, 0.0f};
+  Vec3 spot_direction{0.0f, 0.0f, -1.0f};
+  float spot_exponent = 0.0f;
+  float spot_cutoff = 180.0f;
+  float cos_cutoff = 0.0f;  // _CosCutoff: cosf(cutoff), never below 0
+  float constant_attenuation = 1.0f;
+  float linear_attenuation = 0.0f;
+  float quadratic_attenuation = 0.0f;
+  bool enabled = false;
+};
+constexpr int kMaxLights = 8;
+
+// Material attributes indexed as Mesa's MAT_ATTRIB_*: front and back
+// interleaved, so bit (1 << index) names one attribute of one face.
+enum MaterialAttrib {
+  kMatFrontAmbient, kMatBackAmbient, kMatFrontDiffuse, kMatBackDiffuse,
+  kMatFrontSpecular, kMatBackSpecular, kMatFrontEmission, kMatBackEmission,
+  kMatFrontShininess, kMatBackShininess, kMatFrontIndexes, kMatBackIndexes,
+  kNumMaterialAttribs
+};
+using Material = std::array<Vec4, kNumMaterialAttribs>;
+Material default_material();
+
+// GL_LIGHTING_BIT
 struct LightingState {
   GLenum shade_model = GL_SMOOTH;
   bool lighting = false;
+  std::array<LightSource, kMaxLights> lights;
+  Vec4 model_ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  bool local_viewer = false;
+  bool two_side = false;
+  GLenum color_control = GL_SINGLE_COLOR;
+  Material material = default_material();
+  bool color_material = false;
+  GLenum color_material_face = GL_FRONT_AND_BACK;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  uint32_t color_material_bits = (1u << kMatFrontAmbient) | (1u << kMatBackAmbient) |
+                                 (1u << kMatFrontDiffuse) | (1u << kMatBackDiffuse);
+  uint64_t material_serial = 0;  // bumped on every material change
+  LightingState();
 };
 
 // GL_HINT_BIT
@@ -149,20 +192,32 @@ inline constexpr PixelStoreParam kPixelStoreParams[] = {
 };
 
 // Vertices collected between glBegin and glEnd, structure of arrays.
+// Materials are per vertex too (glMaterial is legal inside glBegin/glEnd),
+// kept as snapshots that vertices index.
 struct VertexBatch {
   std::vector<Vec4> position;  // object coordinates
   std::vector<Vec4> color;
   std::vector<Vec3> normal;
+  std::vector<uint32_t> material_index;
+  std::vector<Material> materials;
+  uint64_t material_serial = ~uint64_t(0);  // of materials.back()
+  bool varying_shininess = false;           // glMaterial(GL_SHININESS) inside glBegin/glEnd
+
   void clear() {
     position.clear();
     color.clear();
     normal.clear();
+    material_index.clear();
+    materials.clear();
+    material_serial = ~uint64_t(0);
+    varying_shininess = false;
   }
-  // Drops the first n vertices.
+  // Drops the first n vertices (material snapshots stay until clear()).
   void erase_front(size_t n) {
     position.erase(position.begin(), position.begin() + ptrdiff_t(n));
     color.erase(color.begin(), color.begin() + ptrdiff_t(n));
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
+    material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }
   size_t size() const { return position.size(); }
 };

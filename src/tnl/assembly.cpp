@@ -100,10 +100,14 @@ void wrap_buffers(Context& ctx) {
   const WrapCut cut = wrap_cut(ctx.begin_mode, count);
   draw_batch(ctx, ctx.begin_mode, cut.drawn);
   VertexBatch rest;
+  rest.materials = ctx.batch.materials;
+  rest.material_serial = ctx.batch.material_serial;
+  rest.varying_shininess = ctx.batch.varying_shininess;
   auto keep = [&](size_t i) {
     rest.position.push_back(ctx.batch.position[i]);
     rest.color.push_back(ctx.batch.color[i]);
     rest.normal.push_back(ctx.batch.normal[i]);
+    rest.material_index.push_back(ctx.batch.material_index[i]);
   };
   if (cut.copy_first) keep(0);
   for (size_t i = cut.copied_from; i < count; ++i) keep(i);

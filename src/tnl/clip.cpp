@@ -32,7 +32,12 @@ ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, con
   v.win.y = v.clip[1] * oow * vp.scale[1] + vp.translate[1];
   v.win.z = v.clip[2] * oow * vp.scale[2] + vp.translate[2];
   v.win.oow = oow;
-  for (int k = 0; k < 4; ++k) v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
+  for (int k = 0; k < 4; ++k) {
+    v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
+    v.win.spec[k] = lerp(out.win.spec[k], in.win.spec[k]);
+    v.back_color[k] = lerp(out.back_color[k], in.back_color[k]);
+    v.back_spec[k] = lerp(out.back_spec[k], in.back_spec[k]);
+  }
   return v;
 }
 
@@ -42,7 +47,7 @@ bool is_inf_or_nan(float x) { return !std::isfinite(x); }
 
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& vp, bool flat,
-                  raster::RasterVertex polygon[kMaxClippedVertices]) {
+                  ClipVertex polygon[kMaxClippedVertices]) {
   std::array<ClipVertex, 2 * kMaxPolygon> created;  // storage for new vertices
   int num_created = 0;
   std::array<const ClipVertex*, kMaxPolygon + 1> list_a, list_b;
@@ -100,8 +105,13 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
     n = count;
   }
   if (n < 3) return 0;
-  for (int i = 0; i < n; ++i) polygon[i] = in[i]->win;
-  if (flat) polygon[0].color = v2.win.color;
+  for (int i = 0; i < n; ++i) polygon[i] = *in[i];
+  if (flat) {
+    polygon[0].win.color = v2.win.color;
+    polygon[0].win.spec = v2.win.spec;
+    polygon[0].back_color = v2.back_color;
+    polygon[0].back_spec = v2.back_spec;
+  }
   return n;
 }
 

@@ -23,6 +23,6 @@ constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + 1;
 // provoking vertex's colour (copy_flat).
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& viewport, bool flat,
-                  raster::RasterVertex polygon[kMaxClippedVertices]);
+                  ClipVertex polygon[kMaxClippedVertices]);
 
 }  // namespace fgl::tnl

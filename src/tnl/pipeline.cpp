@@ -5,6 +5,7 @@
 #include "numerics/numerics.h"
 #include "raster/triangle.h"
 #include "tnl/clip.h"
+#include "tnl/lighting.h"
 #include "tnl/primitive.h"
 #include "tnl/segments.h"
 #include "tnl/vertex.h"
@@ -48,11 +49,15 @@ void viewport_map(const Vec4& clip, const Viewport& vp, raster::RasterVertex& wi
   win.oow = oow;
 }
 
-// The vertex stage without lighting. (The lighting milestone plugs in where
-// the colour is taken.)
+void clamp_color(const Vec4& in, std::array<float, 4>& out) {
+  for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01(in[size_t(c)]);
+}
+
+// The vertex stage: position, clip test, viewport map, then the colour,
+// lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
-void run_vertex_stage(const Context& ctx, size_t count, const Viewport& vp,
-                          std::vector<ClipVertex>& out) {
+void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t count,
+                      const Viewport& vp, std::vector<ClipVertex>& out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
   out.resize(count);
@@ -61,15 +66,25 @@ void run_vertex_stage(const Context& ctx, size_t count, const Viewport& vp,
     v.clip = transform_position(mvp, batch.position[i]);
     v.clipmask = compute_clipmask(v.clip);
     viewport_map<kFused>(v.clip, vp, v.win);
-    // Vertex colours are clamped in the vertex stage (clamp_vertex_color).
-    for (int c = 0; c < 4; ++c) v.win.color[c] = numerics::clamp01(batch.color[i][c]);
+    if (!lighting.enabled) {
+      clamp_color(batch.color[i], v.win.color);
+      continue;
+    }
+    LitColors lit;
+    light_vertex<kFused>(lighting, batch.position[i], batch.normal[i],
+                         batch.materials[batch.material_index[i]], batch.color[i], lit);
+    clamp_color(lit.front0, v.win.color);
+    clamp_color(lit.front1, v.win.spec);
+    clamp_color(lit.back0, v.back_color);
+    clamp_color(lit.back1, v.back_spec);
   }
 }
 
-raster::TriangleKey make_triangle_key(const Context& ctx) {
+raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& lighting) {
   raster::TriangleKey key;
   key.fused_mul_add = ctx.derived.fused_mul_add;
   key.flat = ctx.lighting.shade_model == GL_FLAT;
+  key.separate_specular = lighting.enabled && lighting.separate_specular;
   key.depth_test = ctx.depth.test;
   key.depth_func = ctx.depth.func;
   key.depth_write = ctx.depth.write_mask;
@@ -87,29 +102,51 @@ raster::TriangleKey make_triangle_key(const Context& ctx) {
   return key;
 }
 
-// The draw module's own cull stage (draw_pipe_cull.c) runs on the clipped
-// triangles whenever a primitive takes the pipeline path, i.e. when any of
-// its vertices needed clipping. It decides on the float determinant, which
-// can disagree with llvmpipe's fixed-point area on slivers.
-bool draw_cull_rejects(const raster::TriangleKey& key, const raster::RasterVertex& v0,
-                       const raster::RasterVertex& v1, const raster::RasterVertex& v2) {
+// The float determinant of the draw module's cull stage (draw_pipe_cull.c),
+// on window positions: e = v0 - v2, f = v1 - v2, det = ex*fy - ey*fx.
+float draw_determinant(const raster::RasterVertex& v0, const raster::RasterVertex& v1,
+                       const raster::RasterVertex& v2) {
   const float ex = v0.x - v2.x, ey = v0.y - v2.y;
   const float fx = v1.x - v2.x, fy = v1.y - v2.y;
-  const float det = ex * fy - ey * fx;
+  return ex * fy - ey * fx;
+}
+
+// The cull stage runs on the clipped triangles whenever a primitive takes
+// the pipeline path; it can disagree with llvmpipe's fixed-point area on
+// slivers.
+bool draw_cull_rejects(const raster::TriangleKey& key, float det) {
   if (det == 0.0f) return !key.draw_back;  // zero area counts as back-facing
   const bool ccw = det < 0.0f;
   const bool front = ccw == key.ccw_is_front;
   return front ? !key.draw_front : !key.draw_back;
 }
 
+// What the draw pipeline does with a triangle before llvmpipe's setup: the
+// cull stage, then two-sided lighting's colour swap (draw_pipe_twoside.c:
+// back-facing when det * (front_ccw ? -1 : 1) < 0).
 struct TriangleSink {
   const raster::TriangleKey& key;
   const raster::DrawTarget& target;
   bool run_cull_stage;
-  void operator()(const raster::RasterVertex& a, const raster::RasterVertex& b,
-                  const raster::RasterVertex& c) const {
-    if (run_cull_stage && draw_cull_rejects(key, a, b, c)) return;
-    raster::draw_triangle(key, target, a, b, c);
+  bool two_side;
+  void operator()(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) const {
+    if (!run_cull_stage && !two_side) {
+      raster::draw_triangle(key, target, a.win, b.win, c.win);
+      return;
+    }
+    const float det = draw_determinant(a.win, b.win, c.win);
+    if (run_cull_stage && draw_cull_rejects(key, det)) return;
+    if (two_side && det * (key.ccw_is_front ? -1.0f : 1.0f) < 0.0f) {
+      raster::RasterVertex v[3] = {a.win, b.win, c.win};
+      const ClipVertex* src[3] = {&a, &b, &c};
+      for (int i = 0; i < 3; ++i) {
+        v[i].color = src[i]->back_color;
+        v[i].spec = src[i]->back_spec;
+      }
+      raster::draw_triangle(key, target, v[0], v[1], v[2]);
+      return;
+    }
+    raster::draw_triangle(key, target, a.win, b.win, c.win);
   }
 };
 
@@ -117,11 +154,12 @@ struct TriangleSink {
 // vertices needs clipping, which changes how it is decomposed and culled.
 void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
                            const std::vector<int>& indices, const raster::TriangleKey& key,
-                           const raster::DrawTarget& target, const Viewport& vp) {
+                           const raster::DrawTarget& target, const Viewport& vp, bool two_side) {
   uint32_t any_clipped = 0;
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
-  const bool pipeline = any_clipped != 0;
-  const TriangleSink sink{key, target, pipeline && ctx.polygon.cull};
+  // Two-sided lighting always needs the pipeline (draw_need_pipeline).
+  const bool pipeline = any_clipped != 0 || two_side;
+  const TriangleSink sink{key, target, pipeline && ctx.polygon.cull, two_side};
   const DrawPath path = pipeline ? DrawPath::kPipeline : DrawPath::kPassThrough;
 
   for_each_triangle(mode, int(indices.size()), path, key.flat, [&](int i0, int i1, int i2) {
@@ -130,24 +168,25 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
     const ClipVertex& c = verts[size_t(indices[size_t(i2)])];
     const uint32_t mask_or = a.clipmask | b.clipmask | c.clipmask;
     if (mask_or == 0) {
-      sink(a.win, b.win, c.win);
+      sink(a, b, c);
       return;
     }
     if (a.clipmask & b.clipmask & c.clipmask) return;  // wholly outside one plane
-    raster::RasterVertex polygon[kMaxClippedVertices];
+    ClipVertex polygon[kMaxClippedVertices];
     const int n = clip_triangle(a, b, c, mask_or, vp, key.flat, polygon);
     for (int i = 2; i < n; ++i) sink(polygon[i - 1], polygon[i], polygon[0]);
   });
 }
 
-void draw_triangles(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
-                    const Viewport& vp) {
-  const raster::TriangleKey key = make_triangle_key(ctx);
+void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
+                    const std::vector<ClipVertex>& verts, const Viewport& vp) {
+  const raster::TriangleKey key = make_triangle_key(ctx, lighting);
   if (!key.draw_front && !key.draw_back) return;
   Framebuffer* fb = ctx.draw_buffer;
   const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
+  const bool two_side = lighting.enabled && lighting.two_side;
   for_each_segment(mode, int(verts.size()), [&](const std::vector<int>& indices) {
-    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp);
+    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp, two_side);
   });
 }
 
@@ -162,11 +201,12 @@ void draw_batch(Context& ctx, GLenum mode, size_t count) {
     vp.translate[k] = d.translate[k];
   }
   thread_local std::vector<ClipVertex> verts;
+  const LightingSetup lighting = setup_lighting(ctx);
   if (d.fused_mul_add)
-    run_vertex_stage<true>(ctx, count, vp, verts);
+    run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else
-    run_vertex_stage<false>(ctx, count, vp, verts);
-  if (is_triangle_mode(mode)) draw_triangles(ctx, mode, verts, vp);
+    run_vertex_stage<false>(ctx, lighting, count, vp, verts);
+  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp);
   // GL_POINTS and GL_LINE*: accepted, rasterized by the lines/points milestone.
 }
 

@@ -21,8 +21,11 @@ enum ClipBit : uint32_t {
 constexpr int kNumFrustumPlanes = 6;
 
 struct ClipVertex {
-  Vec4 clip;                // clip coordinates
-  raster::RasterVertex win;  // window position (valid when clipmask == 0) + colour
+  Vec4 clip;                 // clip coordinates
+  raster::RasterVertex win;  // window position (valid when clipmask == 0) + colours
+  // Two-sided lighting's back colours; the draw pipeline's twoside stage
+  // swaps them in for back-facing triangles.
+  Vec4 back_color, back_spec;
   uint32_t clipmask;
 };
 

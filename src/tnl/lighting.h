@@ -1,0 +1,61 @@
+// Fixed-function lighting, computed as Mesa's fixed-function vertex program
+// computes it on llvmpipe (src/mesa/main/ffvertex_prog.c build_lighting,
+// prog_to_nir, gallivm): the same registers, the same order of every sum,
+// the CPU-side constants of prog_statevars.c and light.c, and object-space
+// lighting exactly where Mesa chooses it (_NeedEyeCoords).
+#pragma once
+
+#include "state/context.h"
+
+namespace fgl::tnl {
+
+// TRANSFORM_POINT and TRANSFORM_DIRECTION (m_matrix.h), for glLight.
+Vec4 transform_point(const Mat4& m, const float* p);
+Vec3 transform_direction(const Mat4& m, const float* d);
+
+// glMaterial: stores the attributes named by `bits` (MAT_ATTRIB bits).
+void set_material(Context& ctx, uint32_t bits, const float* params);
+// GL_COLOR_MATERIAL: copies the current colour into the tracked attributes.
+void track_color_material(Context& ctx);
+
+// The lit colours of one vertex, unclamped: primary (col0) and, with
+// GL_SEPARATE_SPECULAR_COLOR, secondary (col1); back colours when two-sided.
+struct LitColors {
+  Vec4 front0, front1, back0, back1;
+};
+
+struct LightUnit {
+  int index;
+  bool directional, spot, attenuated;
+  Vec4 position;       // STATE_LIGHT_POSITION(_NORMALIZED): object or eye space
+  Vec4 half_vector;    // STATE_LIGHT_HALF_VECTOR (directional, infinite viewer)
+  Vec4 spot_dir;       // STATE_LIGHT_SPOT_DIR_NORMALIZED, w = cos(cutoff)
+  Vec4 attenuation;    // constant, linear, quadratic, spot exponent
+  Vec4 ambient, diffuse, specular;
+};
+
+// Everything per draw: the program key and its constants.
+struct LightingSetup {
+  bool enabled = false;
+  bool eye_space = false;  // _NeedEyeCoords
+  bool needs_eye_position = false;
+  bool normalize = false, rescale = false;
+  bool local_viewer = false, two_side = false, separate_specular = false;
+  bool shininess_is_zero = false;
+  bool color_material = false;
+  uint32_t color_material_bits = 0;
+  float normal_scale = 1.0f;  // STATE_NORMAL_SCALE
+  Mat4 modelview, modelview_inverse;
+  Vec4 model_ambient;
+  int num_lights = 0;
+  LightUnit lights[kMaxLights];
+};
+
+LightingSetup setup_lighting(Context& ctx);
+
+// Lights one vertex: object position, raw normal, its material and colour.
+template <bool kFused>
+void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& normal,
+                  const Material& material, const Vec4& color, LitColors& out);
+
+}  // namespace fgl::tnl
