@@ -1,4 +1,7 @@
 // glBegin/glEnd and the per-vertex attribute commands (GL 1.x spec 2.6-2.7).
+#include <cstring>
+#include <type_traits>
+
 #include "api/api.h"
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
@@ -146,3 +149,73 @@ FGL_NORMAL_VARIANTS(i, GLint)
 FGL_NORMAL_VARIANTS(f, GLfloat)
 FGL_NORMAL_VARIANTS(d, GLdouble)
 #undef FGL_NORMAL_VARIANTS
+
+namespace {
+
+// glArrayElement replays an element through the immediate-mode commands
+// (api_arrayelt.c), so it takes their conversions, not the array fetch's.
+const uint8_t* element_address(const fgl::ClientArray& a, GLint i, int component_bytes) {
+  const size_t stride = a.stride ? size_t(a.stride) : size_t(component_bytes) * size_t(a.size);
+  return static_cast<const uint8_t*>(a.pointer) + size_t(i) * stride;
+}
+
+template <class T>
+void replay_color(int size, const void* p) {
+  T v[4];
+  std::memcpy(v, p, sizeof(T) * size_t(size));
+  const float r = normalized(v[0]), g = normalized(v[1]), b = normalized(v[2]);
+  // Only glColor3f[v] sends three components (see set_color).
+  if (size == 4)
+    set_color(4, r, g, b, normalized(v[3]));
+  else
+    set_color(std::is_same_v<T, GLfloat> ? 3 : 4, r, g, b, 1.0f);
+}
+
+template <class T>
+void replay_normal(const void* p) {
+  T v[3];
+  std::memcpy(v, p, sizeof v);
+  set_normal(normalized(v[0]), normalized(v[1]), normalized(v[2]));
+}
+
+template <class T>
+void replay_vertex(int size, const void* p) {
+  T v[4] = {T(0), T(0), T(0), T(1)};
+  std::memcpy(v, p, sizeof(T) * size_t(size));
+  emit_vertex(size, float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+}
+
+template <class Fn>
+void by_type(GLenum type, Fn&& fn) {
+  switch (type) {
+    case GL_BYTE: fn(GLbyte{}); break;
+    case GL_UNSIGNED_BYTE: fn(GLubyte{}); break;
+    case GL_SHORT: fn(GLshort{}); break;
+    case GL_UNSIGNED_SHORT: fn(GLushort{}); break;
+    case GL_INT: fn(GLint{}); break;
+    case GL_UNSIGNED_INT: fn(GLuint{}); break;
+    case GL_DOUBLE: fn(GLdouble{}); break;
+    default: fn(GLfloat{}); break;
+  }
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
+  fgl::Context* ctx = fgl::api::context();
+  if (!ctx) return;
+  if (i < 0) return ctx->record_error(GL_INVALID_VALUE);
+  const fgl::ClientArrayState& a = ctx->arrays;
+  if (a.normal.enabled && a.normal.pointer)
+    by_type(a.normal.type, [&](auto t) {
+      replay_normal<decltype(t)>(element_address(a.normal, i, sizeof t));
+    });
+  if (a.color.enabled && a.color.pointer)
+    by_type(a.color.type, [&](auto t) {
+      replay_color<decltype(t)>(a.color.size, element_address(a.color, i, sizeof t));
+    });
+  if (a.vertex.enabled && a.vertex.pointer)
+    by_type(a.vertex.type, [&](auto t) {
+      replay_vertex<decltype(t)>(a.vertex.size, element_address(a.vertex, i, sizeof t));
+    });
+}

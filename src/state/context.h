@@ -191,6 +191,21 @@ inline constexpr PixelStoreParam kPixelStoreParams[] = {
     {GL_UNPACK_ALIGNMENT, false, &PixelStoreState::alignment, false},
 };
 
+// One client vertex array (glVertexPointer and friends).
+struct ClientArray {
+  bool enabled = false;
+  int size = 4;
+  GLenum type = GL_FLOAT;
+  int stride = 0;  // as given; 0 means tightly packed
+  const void* pointer = nullptr;
+};
+
+// GL_CLIENT_VERTEX_ARRAY_BIT
+struct ClientArrayState {
+  ClientArray vertex, normal{false, 3}, color, texcoord, edge_flag{false, 1, GL_UNSIGNED_BYTE},
+      index{false, 1};
+};
+
 // Vertices collected between glBegin and glEnd, structure of arrays.
 // Materials are per vertex too (glMaterial is legal inside glBegin/glEnd),
 // kept as snapshots that vertices index.
@@ -265,6 +280,7 @@ struct Context {
   HintState hint;
   PixelStoreState pack;
   PixelStoreState unpack;
+  ClientArrayState arrays;
 
   // Capabilities accepted but not implemented yet (state/enables.cpp).
   std::map<GLenum, bool> pending_caps;

@@ -154,13 +154,16 @@ struct TriangleSink {
 // vertices needs clipping, which changes how it is decomposed and culled.
 void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
                            const std::vector<int>& indices, const raster::TriangleKey& key,
-                           const raster::DrawTarget& target, const Viewport& vp, bool two_side) {
+                           const raster::DrawTarget& target, const Viewport& vp, bool two_side,
+                           DrawKind kind) {
   uint32_t any_clipped = 0;
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
   // Two-sided lighting always needs the pipeline (draw_need_pipeline).
   const bool pipeline = any_clipped != 0 || two_side;
   const TriangleSink sink{key, target, pipeline && ctx.polygon.cull, two_side};
-  const DrawPath path = pipeline ? DrawPath::kPipeline : DrawPath::kPassThrough;
+  const DrawPath path = pipeline                   ? DrawPath::kPipeline
+                        : kind == DrawKind::kIndexed ? DrawPath::kPassThroughIndexed
+                                                     : DrawPath::kPassThrough;
 
   for_each_triangle(mode, int(indices.size()), path, key.flat, [&](int i0, int i1, int i2) {
     const ClipVertex& a = verts[size_t(indices[size_t(i0)])];
@@ -179,20 +182,21 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
 }
 
 void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
-                    const std::vector<ClipVertex>& verts, const Viewport& vp) {
+                    const std::vector<ClipVertex>& verts, const Viewport& vp, DrawKind kind) {
   const raster::TriangleKey key = make_triangle_key(ctx, lighting);
   if (!key.draw_front && !key.draw_back) return;
   Framebuffer* fb = ctx.draw_buffer;
   const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
   const bool two_side = lighting.enabled && lighting.two_side;
-  for_each_segment(mode, int(verts.size()), [&](const std::vector<int>& indices) {
-    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp, two_side);
+  const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
+  for_each_segment(mode, int(verts.size()), max_segment, [&](const std::vector<int>& indices) {
+    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp, two_side, kind);
   });
 }
 
 }  // namespace
 
-void draw_batch(Context& ctx, GLenum mode, size_t count) {
+void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind) {
   if (!ctx.draw_buffer || count == 0) return;
   const DerivedState& d = ctx.validate();
   Viewport vp;
@@ -206,7 +210,7 @@ void draw_batch(Context& ctx, GLenum mode, size_t count) {
     run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else
     run_vertex_stage<false>(ctx, lighting, count, vp, verts);
-  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp);
+  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp, kind);
   // GL_POINTS and GL_LINE*: accepted, rasterized by the lines/points milestone.
 }
 

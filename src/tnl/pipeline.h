@@ -8,8 +8,13 @@
 
 namespace fgl::tnl {
 
+// How a draw reaches llvmpipe: immediate mode and glDrawArrays are linear
+// (lp_setup_draw_arrays), glDrawElements indexed (lp_setup_draw_elements,
+// 1024-index segments), which decompose quads differently.
+enum class DrawKind { kLinear, kIndexed };
+
 // Transforms, clips and rasterizes the first `count` vertices of ctx.batch
 // as one primitive of `mode`.
-void draw_batch(Context& ctx, GLenum mode, size_t count);
+void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind = DrawKind::kLinear);
 
 }  // namespace fgl::tnl

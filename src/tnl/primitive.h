@@ -21,11 +21,14 @@ inline bool is_triangle_mode(GLenum mode) {
          mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
 }
 
-enum class DrawPath { kPipeline, kPassThrough };
+// kPassThroughIndexed is lp_setup_draw_elements: like the pipeline for quads
+// (no rect() pairs), like pass-through for quad strips.
+enum class DrawPath { kPipeline, kPassThrough, kPassThroughIndexed };
 
 template <class Emit>
 void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit) {
-  const bool pass_through = path == DrawPath::kPassThrough;
+  const bool pass_through = path != DrawPath::kPipeline;
+  const bool rect_pairs = path == DrawPath::kPassThrough && !flat;
   switch (mode) {
     case GL_TRIANGLES:
       for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i);
@@ -39,7 +42,7 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
       break;
     case GL_QUADS:
       for (int i = 3; i < n; i += 4) {
-        if (pass_through && !flat) {
+        if (rect_pairs) {
           emit(i - 3, i - 2, i - 1);
           emit(i - 3, i - 1, i);
         } else {

@@ -17,6 +17,7 @@ namespace fgl::tnl {
 // element segments (SEGMENT_SIZE).
 constexpr int kMaxSegmentVertices = 4096;
 constexpr int kMaxFanSegmentVertices = 1024;
+constexpr int kMaxIndexedSegmentVertices = 1024;  // indexed draws: segment_size
 
 struct SplitRule {
   int first, incr;  // draw_pt_split_prim
@@ -38,14 +39,15 @@ inline int trim_count(int count, SplitRule r) {
 }
 
 // Calls segment(indices) for each segment of a `count`-vertex draw of `mode`;
-// indices are into the draw's vertices.
+// indices are into the draw's vertices. `max_override` (when non-zero) is
+// the segment limit of indexed draws.
 template <class Segment>
-void for_each_segment(GLenum mode, int count, Segment&& segment) {
+void for_each_segment(GLenum mode, int count, int max_override, Segment&& segment) {
   const SplitRule rule = split_rule(mode);
   count = trim_count(count, rule);
   if (count == 0) return;
   const bool fan = mode == GL_TRIANGLE_FAN || mode == GL_POLYGON;
-  const int max = fan ? kMaxFanSegmentVertices : kMaxSegmentVertices;
+  const int max = max_override ? max_override : fan ? kMaxFanSegmentVertices : kMaxSegmentVertices;
   thread_local std::vector<int> indices;
   auto emit = [&](int start, int n) {
     indices.clear();

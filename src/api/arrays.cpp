@@ -1,0 +1,173 @@
+// Vertex arrays: pointers, client state and the array draws (GL 1.1 2.8).
+#include <vector>
+
+#include "api/api.h"
+#include "tnl/arrays.h"
+#include "tnl/pipeline.h"
+
+using namespace fgl;
+
+namespace {
+
+bool valid_type(GLenum type, std::initializer_list<GLenum> allowed) {
+  for (GLenum t : allowed)
+    if (t == type) return true;
+  return false;
+}
+
+// Validates and stores an array pointer (glVertexPointer etc.).
+void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsizei stride,
+                 const GLvoid* pointer, bool size_ok, bool type_ok) {
+  if (!type_ok) return ctx.record_error(GL_INVALID_ENUM);
+  if (!size_ok || stride < 0) return ctx.record_error(GL_INVALID_VALUE);
+  array.size = size;
+  array.type = type;
+  array.stride = stride;
+  array.pointer = pointer;
+}
+
+ClientArray* client_array(Context& ctx, GLenum cap) {
+  ClientArrayState& a = ctx.arrays;
+  switch (cap) {
+    case GL_VERTEX_ARRAY: return &a.vertex;
+    case GL_NORMAL_ARRAY: return &a.normal;
+    case GL_COLOR_ARRAY: return &a.color;
+    case GL_TEXTURE_COORD_ARRAY: return &a.texcoord;
+    case GL_EDGE_FLAG_ARRAY: return &a.edge_flag;
+    case GL_INDEX_ARRAY: return &a.index;
+    default: return nullptr;
+  }
+}
+
+void set_client_state(GLenum cap, bool enabled) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  ClientArray* a = client_array(*ctx, cap);
+  if (!a) return ctx->record_error(GL_INVALID_ENUM);
+  api::set_state(*ctx, a->enabled, enabled);
+}
+
+bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+// Draws the batch built from the arrays, then leaves it empty again.
+void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
+  tnl::draw_batch(ctx, mode, ctx.batch.size(), kind);
+  ctx.batch.clear();
+}
+
+// The checks common to the array draws; true when there is something to draw.
+bool begin_array_draw(Context& ctx, GLenum mode, GLsizei count) {
+  if (!is_mode(mode)) {
+    ctx.record_error(GL_INVALID_ENUM);
+    return false;
+  }
+  if (count < 0) {
+    ctx.record_error(GL_INVALID_VALUE);
+    return false;
+  }
+  api::flush_vertices(ctx);  // FLUSH_FOR_DRAW
+  return count > 0 && ctx.arrays.vertex.enabled && ctx.arrays.vertex.pointer;
+}
+
+template <class Index>
+void fetch_indexed(Context& ctx, GLsizei count, const void* indices) {
+  const Index* idx = static_cast<const Index*>(indices);
+  for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
+}
+
+void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+    return ctx->record_error(GL_INVALID_ENUM);
+  if (!begin_array_draw(*ctx, mode, count) || !indices) return;
+  if (type == GL_UNSIGNED_BYTE)
+    fetch_indexed<GLubyte>(*ctx, count, indices);
+  else if (type == GL_UNSIGNED_SHORT)
+    fetch_indexed<GLushort>(*ctx, count, indices);
+  else
+    fetch_indexed<GLuint>(*ctx, count, indices);
+  draw_fetched(*ctx, mode, tnl::DrawKind::kIndexed);
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride,
+                                           const GLvoid* pointer) {
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.vertex, size, type, stride, pointer, size >= 2 && size <= 4,
+                valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.normal, 3, type, stride, pointer, true,
+                valid_type(type, {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride,
+                                          const GLvoid* pointer) {
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.color, size, type, stride, pointer, size == 3 || size == 4,
+                valid_type(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                                  GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride,
+                                             const GLvoid* pointer) {
+  // Stored for queries and glPushClientAttrib; texturing is not implemented.
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.texcoord, size, type, stride, pointer, size >= 1 && size <= 4,
+                valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* pointer) {
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.edge_flag, 1, GL_UNSIGNED_BYTE, stride, pointer, true, true);
+}
+
+FGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
+  if (Context* ctx = api::context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.index, 1, type, stride, pointer, true,
+                valid_type(type, {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { set_client_state(cap, true); }
+FGL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { set_client_state(cap, false); }
+
+FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !params) return;
+  const ClientArrayState& a = ctx->arrays;
+  switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: *params = const_cast<void*>(a.vertex.pointer); break;
+    case GL_NORMAL_ARRAY_POINTER: *params = const_cast<void*>(a.normal.pointer); break;
+    case GL_COLOR_ARRAY_POINTER: *params = const_cast<void*>(a.color.pointer); break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texcoord.pointer); break;
+    case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(a.edge_flag.pointer); break;
+    case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(a.index.pointer); break;
+    default: ctx->record_error(GL_INVALID_ENUM);
+  }
+}
+
+FGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (first < 0) return ctx->record_error(GL_INVALID_VALUE);
+  if (!begin_array_draw(*ctx, mode, count)) return;
+  for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(*ctx, uint32_t(first + i));
+  draw_fetched(*ctx, mode, tnl::DrawKind::kLinear);
+}
+
+FGL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type,
+                                          const GLvoid* indices) {
+  draw_elements(mode, count, type, indices);
+}
+
+FGL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end,
+                                               GLsizei count, GLenum type, const GLvoid* indices) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (end < start) return ctx->record_error(GL_INVALID_VALUE);
+  draw_elements(mode, count, type, indices);
+}
