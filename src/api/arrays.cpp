@@ -51,7 +51,7 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
 // Draws the batch built from the arrays, then leaves it empty again.
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
-  tnl::draw_batch(ctx, mode, ctx.batch.size(), kind);
+  tnl::draw_batch(ctx, mode, ctx.batch.size(), kind, ctx.arrays.color.enabled);
   ctx.batch.clear();
 }
 

@@ -111,6 +111,8 @@ void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVe
     return make_plane(b, a0 * v0.oow, a1 * v1.oow, a2 * v2.oow);
   };
   for (int c = 0; c < 4; ++c) s.color[c] = attribute_plane(v0.color[c], v1.color[c], v2.color[c]);
+  if (key.constant_color)
+    for (int c = 0; c < 4; ++c) s.color[c] = {key.constant_rgba[size_t(c)], 0.0f, 0.0f};
   if (key.separate_specular)
     for (int c = 0; c < 3; ++c) s.spec[c] = attribute_plane(v0.spec[c], v1.spec[c], v2.spec[c]);
 }

@@ -25,6 +25,11 @@ struct RasterVertex {
 struct TriangleKey {
   bool fused_mul_add = false;  // the CPU's llvm.fmuladd semantics
   bool flat = false;           // GL_FLAT: the provoking vertex's colour
+  // The fragment colour is a constant (unlit, colour not a vertex attribute:
+  // the fixed-function fragment program reads the current colour uniform,
+  // texenvprogram.c filter_fp_input_mask). Implies the flat kernel.
+  bool constant_color = false;
+  std::array<float, 4> constant_rgba{};
   bool separate_specular = false;  // add the secondary colour's rgb per pixel
   bool depth_test = false;
   GLenum depth_func = GL_LESS;

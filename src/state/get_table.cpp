@@ -74,6 +74,13 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_DOUBLEBUFFER, kBoolean, out.push(0)),
     FGL_GET(GL_STEREO, kBoolean, out.push(0)),
     FGL_GET(GL_SUBPIXEL_BITS, kInteger, out.push(8)),
+    FGL_GET(GL_MAX_LIGHTS, kInteger, out.push(kMaxLights)),
+    FGL_GET(GL_LIGHT_MODEL_AMBIENT, kNormalized, push_vec4(c.lighting.model_ambient, out)),
+    FGL_GET(GL_LIGHT_MODEL_LOCAL_VIEWER, kBoolean, out.push(c.lighting.local_viewer ? 1 : 0)),
+    FGL_GET(GL_LIGHT_MODEL_TWO_SIDE, kBoolean, out.push(c.lighting.two_side ? 1 : 0)),
+    FGL_GET(GL_LIGHT_MODEL_COLOR_CONTROL, kInteger, out.push(c.lighting.color_control)),
+    FGL_GET(GL_COLOR_MATERIAL_FACE, kInteger, out.push(c.lighting.color_material_face)),
+    FGL_GET(GL_COLOR_MATERIAL_PARAMETER, kInteger, out.push(c.lighting.color_material_mode)),
 };
 
 #undef FGL_GET

@@ -40,7 +40,7 @@ size_t compute_max_vert(const VboState& vbo) {
 
 void draw_pending(Context& ctx) {
   if (ctx.pending_count == 0) return;
-  draw_batch(ctx, ctx.pending_mode, ctx.pending_count);
+  draw_batch(ctx, ctx.pending_mode, ctx.pending_count, DrawKind::kLinear, ctx.vbo.color_size != 0);
   ctx.batch.erase_front(ctx.pending_count);
   ctx.pending_count = 0;
 }
@@ -98,7 +98,7 @@ void wrap_buffers(Context& ctx) {
   }
   const size_t count = ctx.batch.size();
   const WrapCut cut = wrap_cut(ctx.begin_mode, count);
-  draw_batch(ctx, ctx.begin_mode, cut.drawn);
+  draw_batch(ctx, ctx.begin_mode, cut.drawn, DrawKind::kLinear, vbo.color_size != 0);
   VertexBatch rest;
   rest.materials = ctx.batch.materials;
   rest.material_serial = ctx.batch.material_serial;

@@ -272,10 +272,11 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
   for (int li = 0; li < s.num_lights; ++li) {
     const LightUnit& u = s.lights[li];
     Vec4 vp = u.position;
-    float r = 0.0f;
+    float r = 0.0f, d2 = 0.0f;
     if (!u.directional) {
       for (int k = 0; k < 4; ++k) vp[size_t(k)] = u.position[size_t(k)] - eye[size_t(k)];
-      r = rsq(dot3_reversed(vp.data(), vp.data()));
+      d2 = dot3_reversed(vp.data(), vp.data());
+      r = rsq(d2);
       vp = scale4(vp, r);
     }
     // calculate_light_attenuation
@@ -290,7 +291,9 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
       has_att = true;
     }
     if (u.attenuated && !u.directional) {
-      const float dy = 1.0f / r, dx = r * dy, dz = dy * dy;
+      // RCP of the RSQ result: nir_opt_algebraic folds frcp(frsq(x)) into
+      // fsqrt(x), so the distance is one correctly rounded square root.
+      const float dy = std::sqrt(std::fabs(d2)), dx = r * dy, dz = dy * dy;
       const Vec4 dist{dx, dy, dz, r};
       const float d = dot3_reversed(u.attenuation.data(), dist.data());
       att = u.spot ? (1.0f / d) * att : 1.0f / d;

@@ -4,6 +4,7 @@
 
 #include "numerics/numerics.h"
 #include "raster/triangle.h"
+#include "tnl/assembly.h"
 #include "tnl/clip.h"
 #include "tnl/lighting.h"
 #include "tnl/primitive.h"
@@ -80,10 +81,16 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
   }
 }
 
-raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& lighting) {
+raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& lighting,
+                                      bool color_varying) {
   raster::TriangleKey key;
   key.fused_mul_add = ctx.derived.fused_mul_add;
   key.flat = ctx.lighting.shade_model == GL_FLAT;
+  if (!lighting.enabled && !color_varying) {
+    key.constant_color = true;
+    key.flat = true;
+    clamp_color(vertex_color(ctx), key.constant_rgba);  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED
+  }
   key.separate_specular = lighting.enabled && lighting.separate_specular;
   key.depth_test = ctx.depth.test;
   key.depth_func = ctx.depth.func;
@@ -156,6 +163,9 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
                            const std::vector<int>& indices, const raster::TriangleKey& key,
                            const raster::DrawTarget& target, const Viewport& vp, bool two_side,
                            DrawKind kind) {
+  // llvmpipe's uses_constant_interp: a flat-shaded colour the fragment
+  // program actually reads; it decides the quad split and copy_flat.
+  const bool constant_interp = key.flat && !key.constant_color;
   uint32_t any_clipped = 0;
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
   // Two-sided lighting always needs the pipeline (draw_need_pipeline).
@@ -165,7 +175,7 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
                         : kind == DrawKind::kIndexed ? DrawPath::kPassThroughIndexed
                                                      : DrawPath::kPassThrough;
 
-  for_each_triangle(mode, int(indices.size()), path, key.flat, [&](int i0, int i1, int i2) {
+  for_each_triangle(mode, int(indices.size()), path, constant_interp, [&](int i0, int i1, int i2) {
     const ClipVertex& a = verts[size_t(indices[size_t(i0)])];
     const ClipVertex& b = verts[size_t(indices[size_t(i1)])];
     const ClipVertex& c = verts[size_t(indices[size_t(i2)])];
@@ -176,14 +186,15 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
     }
     if (a.clipmask & b.clipmask & c.clipmask) return;  // wholly outside one plane
     ClipVertex polygon[kMaxClippedVertices];
-    const int n = clip_triangle(a, b, c, mask_or, vp, key.flat, polygon);
+    const int n = clip_triangle(a, b, c, mask_or, vp, constant_interp, polygon);
     for (int i = 2; i < n; ++i) sink(polygon[i - 1], polygon[i], polygon[0]);
   });
 }
 
 void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
-                    const std::vector<ClipVertex>& verts, const Viewport& vp, DrawKind kind) {
-  const raster::TriangleKey key = make_triangle_key(ctx, lighting);
+                    const std::vector<ClipVertex>& verts, const Viewport& vp, DrawKind kind,
+                    bool color_varying) {
+  const raster::TriangleKey key = make_triangle_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
   Framebuffer* fb = ctx.draw_buffer;
   const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
@@ -196,7 +207,7 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
 
 }  // namespace
 
-void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind) {
+void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool color_varying) {
   if (!ctx.draw_buffer || count == 0) return;
   const DerivedState& d = ctx.validate();
   Viewport vp;
@@ -210,7 +221,7 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind) {
     run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else
     run_vertex_stage<false>(ctx, lighting, count, vp, verts);
-  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp, kind);
+  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying);
   // GL_POINTS and GL_LINE*: accepted, rasterized by the lines/points milestone.
 }
 

@@ -14,7 +14,9 @@ namespace fgl::tnl {
 enum class DrawKind { kLinear, kIndexed };
 
 // Transforms, clips and rasterizes the first `count` vertices of ctx.batch
-// as one primitive of `mode`.
-void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind = DrawKind::kLinear);
+// as one primitive of `mode`. `color_varying`: the colour is a per-vertex
+// attribute of this draw (in the vbo format, or an enabled colour array);
+// otherwise an unlit draw uses the current colour as a constant.
+void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool color_varying);
 
 }  // namespace fgl::tnl
