@@ -38,3 +38,8 @@ void add_random_scenes(std::vector<Scene>& scenes);
 // Immediate-mode batching: merges, buffer wraps, format changes
 // (scenes_batching.cpp).
 void add_batching_scenes(std::vector<Scene>& scenes);
+// Vertex arrays (scenes_arrays.cpp).
+void add_array_scenes(std::vector<Scene>& scenes);
+// Fixed-function lighting: light types, light model, colour material, normals
+// (scenes_lighting.cpp).
+void add_lighting_scenes(std::vector<Scene>& scenes);
