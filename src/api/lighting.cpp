@@ -1,6 +1,7 @@
 // Lighting state: glLight, glLightModel, glMaterial, glColorMaterial and
 // their queries (GL 1.x spec 2.13.2-2.13.3, 6.1.3). The lighting arithmetic
 // itself lives in tnl/lighting.cpp.
+#include <cmath>
 #include <cstring>
 
 #include "api/api.h"
@@ -122,8 +123,9 @@ void set_light_model(GLenum pname, const GLfloat* params) {
 }
 
 // _mesa_material_bitmask: which MAT_ATTRIB bits a (face, pname) names;
-// 0 (with the error recorded) when either is invalid.
-uint32_t material_bits(Context& ctx, GLenum face, GLenum pname, bool allow_indexes) {
+// 0 (with the error recorded) when either is invalid. glColorMaterial
+// (`for_color_material`) cannot track shininess or colour indexes.
+uint32_t material_bits(Context& ctx, GLenum face, GLenum pname, bool for_color_material) {
   auto both = [](int front) { return (1u << front) | (1u << (front + 1)); };
   uint32_t bits;
   switch (pname) {
@@ -131,10 +133,16 @@ uint32_t material_bits(Context& ctx, GLenum face, GLenum pname, bool allow_index
     case GL_AMBIENT: bits = both(kMatFrontAmbient); break;
     case GL_DIFFUSE: bits = both(kMatFrontDiffuse); break;
     case GL_SPECULAR: bits = both(kMatFrontSpecular); break;
-    case GL_SHININESS: bits = both(kMatFrontShininess); break;
+    case GL_SHININESS:
+      if (for_color_material) {
+        ctx.record_error(GL_INVALID_ENUM);
+        return 0;
+      }
+      bits = both(kMatFrontShininess);
+      break;
     case GL_AMBIENT_AND_DIFFUSE: bits = both(kMatFrontAmbient) | both(kMatFrontDiffuse); break;
     case GL_COLOR_INDEXES:
-      if (allow_indexes) {
+      if (!for_color_material) {
         bits = both(kMatFrontIndexes);
         break;
       }
@@ -155,7 +163,7 @@ uint32_t material_bits(Context& ctx, GLenum face, GLenum pname, bool allow_index
 void set_material(GLenum face, GLenum pname, const GLfloat* params) {
   Context* ctx = api::context();
   if (!ctx || !params) return;
-  uint32_t bits = material_bits(*ctx, face, pname, true);
+  uint32_t bits = material_bits(*ctx, face, pname, false);
   if (!bits) return;
   if (pname == GL_SHININESS && (params[0] < 0.0f || params[0] > 128.0f))
     return ctx->record_error(GL_INVALID_VALUE);
@@ -274,13 +282,15 @@ FGL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* par
   get_material(face, pname, v);
   if (!ctx || ctx->error != before) return;
   const int n = material_param_count(pname);
-  for (int i = 0; i < n; ++i) params[i] = n == 4 ? numerics::float_to_int_color(v[i]) : GLint(v[i]);
+  // Colours map linearly; shininess and colour indexes round (lroundf).
+  for (int i = 0; i < n; ++i)
+    params[i] = n == 4 ? numerics::float_to_int_color(v[i]) : GLint(std::lround(v[i]));
 }
 
 FGL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  const uint32_t bits = material_bits(*ctx, face, mode, false);
+  const uint32_t bits = material_bits(*ctx, face, mode, true);
   if (!bits) return;
   LightingState& lt = ctx->lighting;
   if (lt.color_material_bits == bits && lt.color_material_face == face &&
