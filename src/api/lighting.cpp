@@ -301,5 +301,6 @@ FGL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
   lt.color_material_face = face;
   lt.color_material_mode = mode;
   if (lt.color_material) tnl::track_color_material(*ctx);
+  ++lt.material_serial;
   ctx->dirty = true;
 }

@@ -18,8 +18,12 @@ void set_enable(GLenum cap, bool value) {
     return;
   }
   api::set_state(*ctx, enable_flag(*ctx, *entry), value);
-  // Enabling colour material copies the current colour in at once.
-  if (cap == GL_COLOR_MATERIAL && value) tnl::track_color_material(*ctx);
+  // Enabling colour material copies the current colour in at once; either
+  // way later vertices need a fresh material snapshot.
+  if (cap == GL_COLOR_MATERIAL) {
+    if (value) tnl::track_color_material(*ctx);
+    ++ctx->lighting.material_serial;
+  }
 }
 
 bool is_depth_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }

@@ -41,11 +41,13 @@ void set_material(Context& ctx, uint32_t bits, const float* params) {
 }
 
 void track_color_material(Context& ctx) {
+  // No new material snapshot: while tracking, lighting takes these
+  // attributes from each vertex's colour (effective_material), and turning
+  // tracking off bumps the serial (api/state.cpp).
   LightingState& lt = ctx.lighting;
   const Vec4 color = vertex_color(ctx);
   for (int a = 0; a < kNumMaterialAttribs; ++a)
     if (lt.color_material_bits & (1u << a)) lt.material[size_t(a)] = color;
-  ++lt.material_serial;
 }
 
 namespace {
