@@ -1,6 +1,8 @@
 #include "tnl/lighting.h"
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
@@ -125,6 +127,10 @@ LightUnit make_unit(int index, const LightSource& l, const LightingSetup& s, con
 
 }  // namespace
 
+namespace {
+LightVertexFn pick_kernel(bool fused, const LightingSetup& s);  // below, with the kernels
+}  // namespace
+
 LightingSetup setup_lighting(Context& ctx) {
   LightingSetup s;
   const LightingState& lt = ctx.lighting;
@@ -161,6 +167,7 @@ LightingSetup setup_lighting(Context& ctx) {
     if (!u.directional) s.needs_eye_position = true;
   }
   if (s.local_viewer) s.needs_eye_position = true;
+  s.light_vertex = pick_kernel(ctx.derived.fused_mul_add, s);
   return s;
 }
 
@@ -230,35 +237,48 @@ Vec4 transformed_normal(const LightingSetup& s, const Vec3& n) {
   return t;
 }
 
+// The bits of the lighting key the per-vertex kernels are specialised on.
+enum KernelFlag : unsigned {
+  kTwoSide = 1u << 0,
+  kSeparateSpecular = 1u << 1,
+  kShininessZero = 1u << 2,
+  kEyePosition = 1u << 3,
+  kKernelFlagCount = 1u << 4,
+};
+
 // One face's contribution of one light (the MAD chain of build_lighting).
-template <bool kFused>
-void accumulate(const LightingSetup& s, bool has_att, float att, float dx, float dy, float shin,
-                const Vec4& ambient, const Vec4& diffuse, const Vec4& specular, Vec4& col0,
-                Vec4& col1) {
+template <bool kFused, unsigned kFlags>
+void accumulate(bool has_att, float att, float dx, float dy, float shin, const Vec4& ambient,
+                const Vec4& diffuse, const Vec4& specular, Vec4& col0, Vec4& col1) {
   Vec4 l;
   if (has_att) {
     l = scale4(lit<kFused>(dx, dy, shin), att);
     col0 = mad(l[0], ambient, col0);
   } else {
-    l = s.shininess_is_zero ? degenerate_lit(dx) : lit<kFused>(dx, dy, shin);
+    if constexpr (kFlags & kShininessZero)
+      l = degenerate_lit(dx);
+    else
+      l = lit<kFused>(dx, dy, shin);
     col0 = add(ambient, col0);
   }
   col0 = mad(l[1], diffuse, col0);
-  if (s.separate_specular)
+  if constexpr (kFlags & kSeparateSpecular)
     col1 = mad(l[2], specular, col1);
   else
     col0 = mad(l[2], specular, col0);  // _col1 is _col0
 }
 
-}  // namespace
-
-template <bool kFused>
-void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& normal,
-                  const Material& base, const Vec4& color, LitColors& out) {
+// The per-vertex kernel for one combination of the key's bits: what the
+// scene does not use is compiled out, not tested per vertex.
+template <bool kFused, unsigned kFlags>
+void light_vertex_kernel(const LightingSetup& s, const Vec4& position, const Vec3& normal,
+                         const Material& base, const Vec4& color, LitColors& out) {
+  constexpr bool two_side = kFlags & kTwoSide;
+  constexpr bool shininess_zero = kFlags & kShininessZero;
   const Material m = effective_material(s, base, color);
   const Vec4 n = transformed_normal(s, normal);
   Vec4 eye{}, eye_hat{};
-  if (s.needs_eye_position) {
+  if constexpr (kFlags & kEyePosition) {
     const float* mv = s.modelview.m.data();
     for (int k = 0; k < 4; ++k)
       eye[size_t(k)] = position[0] * mv[k] + position[1] * mv[4 + k] + position[2] * mv[8 + k] +
@@ -268,7 +288,7 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
   const float front_shin = m[kMatFrontShininess][0];
   const float back_shin = m[kMatBackShininess][0];
   Vec4 col0 = scene_color(s.model_ambient, m, 0), col1{0.0f, 0.0f, 0.0f, 1.0f};
-  Vec4 bcol0 = s.two_side ? scene_color(s.model_ambient, m, 1) : Vec4{}, bcol1{0.0f, 0.0f, 0.0f, 1.0f};
+  Vec4 bcol0 = two_side ? scene_color(s.model_ambient, m, 1) : Vec4{}, bcol1{0.0f, 0.0f, 0.0f, 1.0f};
   const float front_alpha = col0[3], back_alpha = bcol0[3];
 
   for (int li = 0; li < s.num_lights; ++li) {
@@ -302,7 +322,7 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
       has_att = true;
     }
     Vec4 half{};
-    if (!s.shininess_is_zero) {
+    if constexpr (!shininess_zero) {
       if (s.local_viewer) {
         for (int k = 0; k < 4; ++k) half[size_t(k)] = vp[size_t(k)] - eye_hat[size_t(k)];
         half = normalize_vec3(half);
@@ -313,13 +333,13 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
       }
     }
     const float dx = dot3_reversed(n.data(), vp.data());
-    const float dy = s.shininess_is_zero ? dx : dot3_reversed(n.data(), half.data());
-    accumulate<kFused>(s, has_att, att, dx, dy, s.shininess_is_zero ? dx : front_shin,
+    const float dy = shininess_zero ? dx : dot3_reversed(n.data(), half.data());
+    accumulate<kFused, kFlags>(has_att, att, dx, dy, shininess_zero ? dx : front_shin,
                        light_product(u.ambient, m[kMatFrontAmbient]),
                        light_product(u.diffuse, m[kMatFrontDiffuse]),
                        light_product(u.specular, m[kMatFrontSpecular]), col0, col1);
-    if (s.two_side)
-      accumulate<kFused>(s, has_att, att, -dx, -dy, s.shininess_is_zero ? -dx : back_shin,
+    if constexpr (two_side)
+      accumulate<kFused, kFlags>(has_att, att, -dx, -dy, shininess_zero ? -dx : back_shin,
                          light_product(u.ambient, m[kMatBackAmbient]),
                          light_product(u.diffuse, m[kMatBackDiffuse]),
                          light_product(u.specular, m[kMatBackSpecular]), bcol0, bcol1);
@@ -330,9 +350,25 @@ void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& norm
   out.back1 = bcol1;
 }
 
-template void light_vertex<true>(const LightingSetup&, const Vec4&, const Vec3&, const Material&,
-                                 const Vec4&, LitColors&);
-template void light_vertex<false>(const LightingSetup&, const Vec4&, const Vec3&, const Material&,
-                                  const Vec4&, LitColors&);
+template <bool kFused, unsigned... kFlags>
+constexpr std::array<LightVertexFn, sizeof...(kFlags)> kernel_table(
+    std::integer_sequence<unsigned, kFlags...>) {
+  return {&light_vertex_kernel<kFused, kFlags>...};
+}
+
+LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {
+  static constexpr auto fused_table =
+      kernel_table<true>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  static constexpr auto plain_table =
+      kernel_table<false>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  unsigned flags = 0;
+  if (s.two_side) flags |= kTwoSide;
+  if (s.separate_specular) flags |= kSeparateSpecular;
+  if (s.shininess_is_zero) flags |= kShininessZero;
+  if (s.needs_eye_position) flags |= kEyePosition;
+  return (fused ? fused_table : plain_table)[flags];
+}
+
+}  // namespace
 
 }  // namespace fgl::tnl

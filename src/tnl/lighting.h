@@ -34,7 +34,14 @@ struct LightUnit {
   Vec4 ambient, diffuse, specular;
 };
 
-// Everything per draw: the program key and its constants.
+struct LightingSetup;
+// Lights one vertex: object position, raw normal, its material and colour.
+using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const Vec3& normal,
+                               const Material& material, const Vec4& color, LitColors& out);
+
+// Everything per draw: the program key, its constants, and the per-vertex
+// kernel specialised on the key (two-sided, separate specular, shininess 0,
+// eye position needed) and the CPU's FMA policy.
 struct LightingSetup {
   bool enabled = false;
   bool eye_space = false;  // _NeedEyeCoords
@@ -49,13 +56,9 @@ struct LightingSetup {
   Vec4 model_ambient;
   int num_lights = 0;
   LightUnit lights[kMaxLights];
+  LightVertexFn light_vertex = nullptr;
 };
 
 LightingSetup setup_lighting(Context& ctx);
-
-// Lights one vertex: object position, raw normal, its material and colour.
-template <bool kFused>
-void light_vertex(const LightingSetup& s, const Vec4& position, const Vec3& normal,
-                  const Material& material, const Vec4& color, LitColors& out);
 
 }  // namespace fgl::tnl

@@ -72,8 +72,8 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
       continue;
     }
     LitColors lit;
-    light_vertex<kFused>(lighting, batch.position[i], batch.normal[i],
-                         batch.materials[batch.material_index[i]], batch.color[i], lit);
+    lighting.light_vertex(lighting, batch.position[i], batch.normal[i],
+                          batch.materials[batch.material_index[i]], batch.color[i], lit);
     clamp_color(lit.front0, v.win.color);
     clamp_color(lit.front1, v.win.spec);
     clamp_color(lit.back0, v.back_color);
