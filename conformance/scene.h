@@ -43,3 +43,5 @@ void add_array_scenes(std::vector<Scene>& scenes);
 // Fixed-function lighting: light types, light model, colour material, normals
 // (scenes_lighting.cpp).
 void add_lighting_scenes(std::vector<Scene>& scenes);
+// NaN, Inf, huge coordinates, singular matrices (scenes_stress.cpp).
+void add_stress_scenes(std::vector<Scene>& scenes);

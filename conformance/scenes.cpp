@@ -10,6 +10,7 @@ std::vector<Scene> all_scenes() {
   add_batching_scenes(scenes);
   add_array_scenes(scenes);
   add_lighting_scenes(scenes);
+  add_stress_scenes(scenes);
   add_random_scenes(scenes);
   // Names key the output files and --filter; a duplicate is a corpus bug.
   std::set<std::string> names;

@@ -30,6 +30,21 @@ inline float mul_add(float a, float b, float c) {
 // lp_bld_conv.c colour conversion).
 inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x)); }
 
+// Denormals are zero (DAZ) and results flush to zero (FTZ) while a draw
+// runs: draw_vbo (draw_pt.c) and llvmpipe's rasterizer threads (lp_rast.c)
+// both call util_fpstate_set_denorms_to_zero. State validation before the
+// draw (matrices, lighting constants) keeps the caller's mode.
+class DenormalsAreZero {
+ public:
+  DenormalsAreZero() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
+  ~DenormalsAreZero() { _mm_setcsr(saved_); }
+  DenormalsAreZero(const DenormalsAreZero&) = delete;
+  DenormalsAreZero& operator=(const DenormalsAreZero&) = delete;
+
+ private:
+  unsigned saved_;
+};
+
 // 8 sub-pixel bits: X = round_even((x - 0.5) * 256) (calc_fixed_position,
 // pixel_offset 0.5 for GL's half-pixel centres).
 constexpr int kSubpixelBits = 8;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 
 #include "numerics/numerics.h"
 
@@ -262,8 +263,17 @@ FillFn pick_fill(const TriangleKey& key, int depth_bits) {
 
 }  // namespace
 
+// Window coordinates the 8-bit sub-pixel grid holds without overflow in the
+// 64-bit edge arithmetic (2^23 pixels). Clipping keeps real geometry far
+// inside; only NaN/Inf or absurd viewports reach past it.
+bool representable(const RasterVertex& v) {
+  constexpr float kLimit = 8388608.0f;
+  return std::fabs(v.x) < kLimit && std::fabs(v.y) < kLimit;  // false for NaN too
+}
+
 void draw_triangle(const TriangleKey& key, const DrawTarget& target, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& v2) {
+  if (!representable(v0) || !representable(v1) || !representable(v2)) return;
   FixedTriangle t = snap(v0, v1, v2);
   const int64_t area = t.area();
   if (area == 0) return;

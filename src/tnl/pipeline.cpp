@@ -217,6 +217,7 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
   }
   thread_local std::vector<ClipVertex> verts;
   const LightingSetup lighting = setup_lighting(ctx);
+  const numerics::DenormalsAreZero daz;  // from here on, as inside draw_vbo
   if (d.fused_mul_add)
     run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else

@@ -2,6 +2,7 @@
 // gallium OSMesa behaviour (src/gallium/frontends/osmesa/osmesa.c).
 #include <GL/osmesa.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -75,13 +76,17 @@ void write_pixel(GLenum format, uint32_t rgba, uint8_t* dst) {
 // osmesa_read_buffer: the whole image, flipped when y is up.
 void copy_color_to_user(osmesa_context& c) {
   const int bpp = bytes_per_pixel(c.format, c.type);
-  const size_t stride = size_t(bpp) * size_t(c.row_length > 0 ? c.row_length : c.fb.width);
+  // A row length shorter than the image would make the last row run past a
+  // buffer sized for it; FixedGL then writes only row-length pixels a row.
+  const int row_pixels = c.row_length > 0 ? c.row_length : c.fb.width;
+  const int copy_pixels = std::min(row_pixels, c.fb.width);
+  const size_t stride = size_t(bpp) * size_t(row_pixels);
   auto* base = static_cast<uint8_t*>(c.buffer);
   for (int row = 0; row < c.fb.height; ++row) {
     const int dst_row = c.y_up ? c.fb.height - 1 - row : row;
     uint8_t* dst = base + size_t(dst_row) * stride;
     const uint32_t* src = &c.fb.color[size_t(row) * size_t(c.fb.width)];
-    for (int x = 0; x < c.fb.width; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
+    for (int x = 0; x < copy_pixels; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
   }
 }
 
