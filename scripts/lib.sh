@@ -7,7 +7,7 @@ JOBS=${JOBS:-$(nproc)}
 
 # Debian packages the build, the tests and the reference need.
 PACKAGES=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev
-          libglm-dev libopenimageio-dev libosmesa6)
+          libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev)
 
 ensure_packages() {
   local missing=()

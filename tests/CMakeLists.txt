@@ -46,3 +46,15 @@ gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
 # LeakSanitizer those are suppressed by library name (FixedGL's are not).
 gtest_discover_tests(fixedgl_vs_mesa_tests TEST_PREFIX "unit."
   PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+
+# The drop-in test: an unchanged OSMesa program linked with Mesa's
+# libOSMesa.so.8, run on Mesa and on FixedGL (LD_LIBRARY_PATH, LD_PRELOAD).
+# Built against the system's GL headers, not FixedGL's.
+add_executable(dropin_osmesa_program dropin/osmesa_program.c)
+target_include_directories(dropin_osmesa_program PRIVATE /usr/include)
+target_link_libraries(dropin_osmesa_program PRIVATE ${FIXEDGL_MESA_OSMESA_LIBRARY} m)
+add_test(NAME dropin.osmesa_program
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dropin/run_dropin.sh
+          $<TARGET_FILE:dropin_osmesa_program> $<TARGET_FILE_DIR:fixedgl> $<TARGET_FILE:fixedgl>)
+set_tests_properties(dropin.osmesa_program PROPERTIES ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+add_dependencies(dropin_osmesa_program fixedgl)
