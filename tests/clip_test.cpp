@@ -48,14 +48,14 @@ uint32_t outcode(const Vec4& c) {
 
 // A vertex with its outcode and, when inside, its window position.
 ClipVertex make_vertex(const Vec4& clip, const std::array<float, 4>& color) {
-  ClipVertex v;
+  ClipVertex v{};
   v.clip = clip;
   v.clipmask = outcode(clip);
   const Viewport vp = window();
   const double w = clip[3];
   v.win = {float(clip[0] / w * vp.scale[0] + vp.translate[0]),
            float(clip[1] / w * vp.scale[1] + vp.translate[1]),
-           float(clip[2] / w * vp.scale[2] + vp.translate[2]), float(1.0 / w), color};
+           float(clip[2] / w * vp.scale[2] + vp.translate[2]), float(1.0 / w), color, {}};
   return v;
 }
 
@@ -65,14 +65,16 @@ const std::array<float, 4> kBlue{0.0f, 0.0f, 1.0f, 0.5f};
 
 struct ClipResult {
   int n = 0;
-  RasterVertex polygon[kMaxClippedVertices];
+  RasterVertex polygon[kMaxClippedVertices];  // the window positions and colours
 };
 
 ClipResult clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, bool flat = false,
                 uint32_t mask = ~0u) {
   ClipResult r;
   if (mask == ~0u) mask = a.clipmask | b.clipmask | c.clipmask;
-  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, r.polygon);
+  ClipVertex polygon[kMaxClippedVertices];
+  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, polygon);
+  for (int i = 0; i < r.n; ++i) r.polygon[i] = polygon[i].win;
   return r;
 }
 

@@ -46,7 +46,7 @@ Point centre(int px, int py) { return {256 * int64_t(px) + 128, 256 * int64_t(py
 
 // A vertex exactly at p (p / 256 is exact in float for |p| < 2^24).
 RasterVertex vertex(Point p) {
-  return {float(p.x) / 256.0f, float(p.y) / 256.0f, 0.5f, 1.0f, {1.0f, 1.0f, 1.0f, 1.0f}};
+  return {float(p.x) / 256.0f, float(p.y) / 256.0f, 0.5f, 1.0f, {1.0f, 1.0f, 1.0f, 1.0f}, {}};
 }
 
 // The snapped position of an arbitrary vertex (pixel units -> 1/256 units,
@@ -381,7 +381,7 @@ TEST(RasterRules, SubPixelTrianglesCoverAtMostTheOnePixelWhoseCentreTheyContain)
 TEST(RasterRules, ZeroAreaTrianglesCoverNothing) {
   Framebuffer fb = make_framebuffer(64, 64);
   auto v = [](double x, double y) {
-    return RasterVertex{float(x), float(y), 0.5f, 1.0f, {1.0f, 1.0f, 1.0f, 1.0f}};
+    return RasterVertex{float(x), float(y), 0.5f, 1.0f, {1.0f, 1.0f, 1.0f, 1.0f}, {}};
   };
   const RasterVertex cases[][3] = {
       {v(3.5, 3.5), v(3.5, 3.5), v(3.5, 3.5)},           // one point, a pixel centre
@@ -460,7 +460,7 @@ TEST(RasterRules, RandomTrianglesCoverTheSampledPixelsInEveryVertexOrder) {
     const double cx = rng.uniform(0.0, 48.0), cy = rng.uniform(0.0, 48.0);
     for (RasterVertex& p : v) {
       p = {float(cx + rng.uniform(-spread, spread)), float(cy + rng.uniform(-spread, spread)), 0.5f,
-           1.0f, {1.0f, 1.0f, 1.0f, 1.0f}};
+           1.0f, {1.0f, 1.0f, 1.0f, 1.0f}, {}};
       p.x = std::max(p.x, 1.0f);  // keep (x - 1/2) * 256 exact in float (see snapped())
       p.y = std::max(p.y, 1.0f);
     }
