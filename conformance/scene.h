@@ -45,3 +45,5 @@ void add_array_scenes(std::vector<Scene>& scenes);
 void add_lighting_scenes(std::vector<Scene>& scenes);
 // NaN, Inf, huge coordinates, singular matrices (scenes_stress.cpp).
 void add_stress_scenes(std::vector<Scene>& scenes);
+// Display lists (scenes_lists.cpp).
+void add_list_scenes(std::vector<Scene>& scenes);

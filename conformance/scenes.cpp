@@ -11,6 +11,7 @@ std::vector<Scene> all_scenes() {
   add_array_scenes(scenes);
   add_lighting_scenes(scenes);
   add_stress_scenes(scenes);
+  add_list_scenes(scenes);
   add_random_scenes(scenes);
   // Names key the output files and --filter; a duplicate is a corpus bug.
   std::set<std::string> names;

@@ -6,11 +6,20 @@
 #include <GL/gl.h>
 
 #include "state/context.h"
+#include "lists/display_list.h"
 #include "tnl/assembly.h"
 
 // Definitions of exported functions use this (the prototype in GL/gl.h
 // already carries the default visibility).
 #define FGL_EXPORT extern "C" __attribute__((visibility("default")))
+
+// While a display list is compiled, records this very call (arguments
+// captured by value) to be re-issued when the list runs, and returns from the
+// entry point under GL_COMPILE. Pointer arguments must be copied by the caller.
+#define FGL_COMPILE(ctx, ...)                                              \
+  do {                                                                     \
+    if (::fgl::lists::record(*(ctx), [=] { __VA_ARGS__; })) return;        \
+  } while (0)
 
 namespace fgl::api {
 

@@ -75,11 +75,30 @@ void fetch_indexed(Context& ctx, GLsizei count, const void* indices) {
   for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
 }
 
+// Inside a display list the arrays are read now and compiled as the
+// immediate-mode commands glArrayElement issues (GL 1.1 spec 5.4).
+bool compile_elements(Context& ctx, GLenum mode, GLsizei count, const GLuint* indices, GLint first) {
+  if (!lists::compiling(ctx)) return false;
+  glBegin(mode);
+  for (GLsizei i = 0; i < count; ++i) glArrayElement(indices ? GLint(indices[i]) : first + i);
+  glEnd();
+  return true;
+}
+
 void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
     return ctx->record_error(GL_INVALID_ENUM);
+  if (lists::compiling(*ctx) && count > 0 && indices) {
+    std::vector<GLuint> idx(static_cast<size_t>(count));
+    for (GLsizei i = 0; i < count; ++i)
+      idx[size_t(i)] = type == GL_UNSIGNED_BYTE    ? static_cast<const GLubyte*>(indices)[i]
+                       : type == GL_UNSIGNED_SHORT ? static_cast<const GLushort*>(indices)[i]
+                                                   : static_cast<const GLuint*>(indices)[i];
+    compile_elements(*ctx, mode, count, idx.data(), 0);
+    return;
+  }
   if (!begin_array_draw(*ctx, mode, count) || !indices) return;
   if (type == GL_UNSIGNED_BYTE)
     fetch_indexed<GLubyte>(*ctx, count, indices);
@@ -153,6 +172,7 @@ FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
 FGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  if (count > 0 && first >= 0 && compile_elements(*ctx, mode, count, nullptr, first)) return;
   if (first < 0) return ctx->record_error(GL_INVALID_VALUE);
   if (!begin_array_draw(*ctx, mode, count)) return;
   for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(*ctx, uint32_t(first + i));

@@ -8,6 +8,7 @@ using namespace fgl;
 FGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glClear(mask));
   constexpr GLbitfield kLegal =
       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
   if (mask & ~kLegal) {
@@ -19,16 +20,19 @@ FGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) {
 }
 
 FGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glClearColor(r, g, b, a));
   // Stored unclamped as Mesa does; the packing saturates.
   if (Context* ctx = api::context_outside_begin_end()) ctx->color_buffer.clear = {r, g, b, a};
 }
 
 FGL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glClearDepth(depth));
   if (Context* ctx = api::context_outside_begin_end())
     ctx->depth.clear = depth < 0.0 ? 0.0 : (depth > 1.0 ? 1.0 : depth);
 }
 
 FGL_EXPORT void GLAPIENTRY glClearStencil(GLint s) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glClearStencil(s));
   if (Context* ctx = api::context_outside_begin_end()) ctx->stencil.clear = s;
 }
 

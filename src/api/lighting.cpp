@@ -1,6 +1,7 @@
 // Lighting state: glLight, glLightModel, glMaterial, glColorMaterial and
 // their queries (GL 1.x spec 2.13.2-2.13.3, 6.1.3). The lighting arithmetic
 // itself lives in tnl/lighting.cpp.
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -197,23 +198,52 @@ int material_param_count(GLenum pname) {
 
 }  // namespace
 
+namespace {
+
+// Display lists keep the values themselves, as many as the name takes.
+bool compile_light(GLenum light, GLenum pname, const GLfloat* params) {
+  Context* ctx = api::context();
+  if (!ctx || !params || !lists::compiling(*ctx)) return false;
+  std::array<GLfloat, 4> v{};
+  for (int i = 0; i < light_param_count(pname); ++i) v[size_t(i)] = params[i];
+  return lists::record(*ctx, [=] { glLightfv(light, pname, v.data()); });
+}
+
+bool compile_light_model(GLenum pname, const GLfloat* params) {
+  Context* ctx = api::context();
+  if (!ctx || !params || !lists::compiling(*ctx)) return false;
+  std::array<GLfloat, 4> v{};
+  for (int i = 0; i < (pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1); ++i) v[size_t(i)] = params[i];
+  return lists::record(*ctx, [=] { glLightModelfv(pname, v.data()); });
+}
+
+bool compile_material(GLenum face, GLenum pname, const GLfloat* params) {
+  Context* ctx = api::context();
+  if (!ctx || !params || !lists::compiling(*ctx)) return false;
+  std::array<GLfloat, 4> v{};
+  for (int i = 0; i < material_param_count(pname); ++i) v[size_t(i)] = params[i];
+  return lists::record(*ctx, [=] { glMaterialfv(face, pname, v.data()); });
+}
+
+}  // namespace
+
 FGL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
-  set_light(light, pname, params);
+  if (!compile_light(light, pname, params)) set_light(light, pname, params);
 }
 FGL_EXPORT void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
   // As Mesa: the scalar is the first of four values, the rest 0.
   const GLfloat p[4] = {param, 0.0f, 0.0f, 0.0f};
-  set_light(light, pname, p);
+  if (!compile_light(light, pname, p)) set_light(light, pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint* params) {
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
   ints_to_floats(params, light_param_count(pname), is_light_color(pname), p);
-  set_light(light, pname, p);
+  if (!compile_light(light, pname, p)) set_light(light, pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param) {
   const GLfloat p[4] = {GLfloat(param), 0.0f, 0.0f, 0.0f};
-  set_light(light, pname, p);
+  if (!compile_light(light, pname, p)) set_light(light, pname, p);
 }
 
 FGL_EXPORT void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
@@ -234,41 +264,41 @@ FGL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* param
 }
 
 FGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
-  set_light_model(pname, params);
+  if (!compile_light_model(pname, params)) set_light_model(pname, params);
 }
 FGL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
   const GLfloat p[4] = {param, 0.0f, 0.0f, 0.0f};
-  set_light_model(pname, p);
+  if (!compile_light_model(pname, p)) set_light_model(pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint* params) {
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
   const bool color = pname == GL_LIGHT_MODEL_AMBIENT;
   ints_to_floats(params, color ? 4 : 1, color, p);
-  set_light_model(pname, p);
+  if (!compile_light_model(pname, p)) set_light_model(pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
   const GLfloat p[4] = {GLfloat(param), 0.0f, 0.0f, 0.0f};
-  set_light_model(pname, p);
+  if (!compile_light_model(pname, p)) set_light_model(pname, p);
 }
 
 FGL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
-  set_material(face, pname, params);
+  if (!compile_material(face, pname, params)) set_material(face, pname, params);
 }
 FGL_EXPORT void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
   const GLfloat p[4] = {param, 0.0f, 0.0f, 0.0f};
-  set_material(face, pname, p);
+  if (!compile_material(face, pname, p)) set_material(face, pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
   const int n = material_param_count(pname);
   ints_to_floats(params, n, n == 4, p);
-  set_material(face, pname, p);
+  if (!compile_material(face, pname, p)) set_material(face, pname, p);
 }
 FGL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param) {
   const GLfloat p[4] = {GLfloat(param), 0.0f, 0.0f, 0.0f};
-  set_material(face, pname, p);
+  if (!compile_material(face, pname, p)) set_material(face, pname, p);
 }
 
 FGL_EXPORT void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
@@ -290,6 +320,7 @@ FGL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* par
 FGL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glColorMaterial(face, mode));
   const uint32_t bits = material_bits(*ctx, face, mode, true);
   if (!bits) return;
   LightingState& lt = ctx->lighting;

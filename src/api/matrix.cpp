@@ -1,6 +1,7 @@
 // Coordinate transformation: matrix modes, stacks and the matrix commands
 // (GL 1.x spec 2.10.2). Arithmetic lives in state/matrix.cpp.
 #include <algorithm>
+#include <array>
 
 #include "api/api.h"
 
@@ -86,6 +87,7 @@ using namespace fgl;
 FGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glMatrixMode(mode));
   if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
@@ -96,21 +98,54 @@ FGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode) {
 }
 
 FGL_EXPORT void GLAPIENTRY glLoadIdentity(void) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glLoadIdentity());
   api::modify_current_matrix([](TrackedMatrix& m) { m.set_identity(); });
 }
 
-FGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat* m) { api::load_matrix(m, false); }
-FGL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble* m) { api::load_matrix(m, false); }
-FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) { api::load_matrix(m, true); }
-FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) { api::load_matrix(m, true); }
-FGL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat* m) { api::mult_matrix(m, false); }
-FGL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble* m) { api::mult_matrix(m, false); }
-FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) { api::mult_matrix(m, true); }
-FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) { api::mult_matrix(m, true); }
+namespace {
+
+// Display lists keep matrices as the float values glLoadMatrixf and
+// glMultMatrixf would receive (Mesa's save_LoadMatrix* convert and transpose).
+template <class T>
+bool compile_matrix(const T* m, bool transpose, bool load) {
+  Context* ctx = api::context();
+  if (!ctx || !m || !lists::compiling(*ctx)) return false;
+  std::array<GLfloat, 16> v;
+  for (int i = 0; i < 16; ++i) v[size_t(i)] = GLfloat(m[transpose ? (i % 4) * 4 + i / 4 : i]);
+  return lists::record(*ctx, [v, load] { load ? glLoadMatrixf(v.data()) : glMultMatrixf(v.data()); });
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
+  if (!compile_matrix(m, false, true)) api::load_matrix(m, false);
+}
+FGL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble* m) {
+  if (!compile_matrix(m, false, true)) api::load_matrix(m, false);
+}
+FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) {
+  if (!compile_matrix(m, true, true)) api::load_matrix(m, true);
+}
+FGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) {
+  if (!compile_matrix(m, true, true)) api::load_matrix(m, true);
+}
+FGL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
+  if (!compile_matrix(m, false, false)) api::mult_matrix(m, false);
+}
+FGL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
+  if (!compile_matrix(m, false, false)) api::mult_matrix(m, false);
+}
+FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
+  if (!compile_matrix(m, true, false)) api::mult_matrix(m, true);
+}
+FGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
+  if (!compile_matrix(m, true, false)) api::mult_matrix(m, true);
+}
 
 FGL_EXPORT void GLAPIENTRY glPushMatrix(void) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glPushMatrix());
   MatrixStack& stack = ctx->current_matrix_stack();
   if (int(stack.entries.size()) >= stack.max_depth) {
     ctx->record_error(GL_STACK_OVERFLOW);
@@ -124,6 +159,7 @@ FGL_EXPORT void GLAPIENTRY glPushMatrix(void) {
 FGL_EXPORT void GLAPIENTRY glPopMatrix(void) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glPopMatrix());
   MatrixStack& stack = ctx->current_matrix_stack();
   if (stack.entries.size() <= 1) {
     ctx->record_error(GL_STACK_UNDERFLOW);
@@ -135,19 +171,27 @@ FGL_EXPORT void GLAPIENTRY glPopMatrix(void) {
 }
 
 FGL_EXPORT void GLAPIENTRY glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glRotatef(a, x, y, z));
   api::rotate_current(a, x, y, z);
 }
 FGL_EXPORT void GLAPIENTRY glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glRotatef(GLfloat(a), GLfloat(x), GLfloat(y), GLfloat(z)));
   api::rotate_current(a, x, y, z);
 }
 FGL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glTranslatef(x, y, z));
   api::translate_current(x, y, z);
 }
 FGL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glTranslatef(GLfloat(x), GLfloat(y), GLfloat(z)));
   api::translate_current(x, y, z);
 }
-FGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { api::scale_current(x, y, z); }
+FGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glScalef(x, y, z));
+  api::scale_current(x, y, z);
+}
 FGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glScalef(GLfloat(x), GLfloat(y), GLfloat(z)));
   api::scale_current(x, y, z);
 }
 
@@ -155,6 +199,7 @@ FGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdoubl
                                      GLdouble f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glFrustum(l, r, b, t, n, f));
   if (!api::valid_volume(float(l), float(r), float(b), float(t), float(n), float(f), true)) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
@@ -169,6 +214,7 @@ FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
                                    GLdouble f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glOrtho(l, r, b, t, n, f));
   if (!api::valid_volume(float(l), float(r), float(b), float(t), float(n), float(f), false)) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
@@ -182,6 +228,7 @@ FGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
 FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glViewport(x, y, width, height));
   if (width < 0 || height < 0) {
     ctx->record_error(GL_INVALID_VALUE);
     return;
@@ -202,6 +249,7 @@ FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei h
 FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glDepthRange(n, f));
   const float near_val = float(std::clamp(n, 0.0, 1.0));
   const float far_val = float(std::clamp(f, 0.0, 1.0));
   if (ctx->viewport.near_val == near_val && ctx->viewport.far_val == far_val) return;

@@ -43,8 +43,14 @@ void set_enum_state(GLenum value, Valid&& valid, Field&& field) {
 
 }  // namespace
 
-FGL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_enable(cap, true); }
-FGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_enable(cap, false); }
+FGL_EXPORT void GLAPIENTRY glEnable(GLenum cap) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glEnable(cap));
+  set_enable(cap, true);
+}
+FGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDisable(cap));
+  set_enable(cap, false);
+}
 
 FGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
@@ -58,29 +64,35 @@ FGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
 }
 
 FGL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glShadeModel(mode));
   set_enum_state(mode, [](GLenum m) { return m == GL_FLAT || m == GL_SMOOTH; },
                  [](Context& c) -> GLenum& { return c.lighting.shade_model; });
 }
 
 FGL_EXPORT void GLAPIENTRY glCullFace(GLenum mode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glCullFace(mode));
   set_enum_state(mode, is_face, [](Context& c) -> GLenum& { return c.polygon.cull_face; });
 }
 
 FGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glFrontFace(mode));
   set_enum_state(mode, [](GLenum m) { return m == GL_CW || m == GL_CCW; },
                  [](Context& c) -> GLenum& { return c.polygon.front_face; });
 }
 
 FGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDepthFunc(func));
   set_enum_state(func, is_depth_func, [](Context& c) -> GLenum& { return c.depth.func; });
 }
 
 FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDepthMask(flag));
   if (Context* ctx = api::context_outside_begin_end())
     api::set_state(*ctx, ctx->depth.write_mask, flag != GL_FALSE);
 }
 
 FGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glColorMask(r, g, b, a));
   if (Context* ctx = api::context_outside_begin_end())
     api::set_state(*ctx, ctx->color_buffer.write_mask,
                    std::array<bool, 4>{r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE});
@@ -89,6 +101,7 @@ FGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GL
 FGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  FGL_COMPILE(ctx, glHint(target, mode));
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
     ctx->record_error(GL_INVALID_ENUM);
     return;

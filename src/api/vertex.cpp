@@ -14,8 +14,9 @@ bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS
 
 void emit_vertex(int components, float x, float y, float z, float w) {
   Context* ctx = context();
+  if (!ctx || lists::record_vertex(*ctx, {x, y, z, w})) return;
   // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
-  if (!ctx || !ctx->inside_begin_end) return;
+  if (!ctx->inside_begin_end) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kPosition, components);
   VertexBatch& b = ctx->batch;
   b.position.push_back({x, y, z, w});
@@ -32,7 +33,7 @@ void emit_vertex(int components, float x, float y, float z, float w) {
 // glColor with n components; see tnl::fix_up_attribute for why n matters.
 void set_color(int n, float r, float g, float b, float a) {
   Context* ctx = context();
-  if (!ctx) return;
+  if (!ctx || lists::record_color(*ctx, {r, g, b, n == 4 ? a : 1.0f})) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kColor, n);
   Vec4& c = ctx->current.color;
   c[0] = r;
@@ -44,7 +45,7 @@ void set_color(int n, float r, float g, float b, float a) {
 
 void set_normal(float x, float y, float z) {
   Context* ctx = context();
-  if (!ctx) return;
+  if (!ctx || lists::record_normal(*ctx, {x, y, z})) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kNormal, 3);
   ctx->current.normal = {x, y, z};
 }
@@ -80,12 +81,13 @@ FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
+  if (fgl::lists::record_begin(*ctx, mode)) return;
   fgl::tnl::begin_primitive(*ctx, mode);
 }
 
 FGL_EXPORT void GLAPIENTRY glEnd(void) {
   fgl::Context* ctx = fgl::api::context();
-  if (!ctx) return;
+  if (!ctx || fgl::lists::record_end(*ctx)) return;
   if (!ctx->inside_begin_end) {
     ctx->record_error(GL_INVALID_OPERATION);
     return;

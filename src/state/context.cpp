@@ -1,5 +1,6 @@
 #include "state/context.h"
 
+#include "lists/display_list.h"
 #include "numerics/numerics.h"
 
 namespace fgl {
@@ -30,7 +31,11 @@ LightingState::LightingState() {
   lights[0].specular = {1.0f, 1.0f, 1.0f, 1.0f};
 }
 
-Context::Context() { derived.fused_mul_add = numerics::cpu_has_fma(); }
+Context::Context() : lists(std::make_unique<lists::ListState>()) {
+  derived.fused_mul_add = numerics::cpu_has_fma();
+}
+
+Context::~Context() = default;
 
 MatrixStack& Context::current_matrix_stack() {
   switch (transform.matrix_mode) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <set>
 #include <vector>
 
@@ -15,6 +16,10 @@
 #include "state/matrix.h"
 
 namespace fgl {
+
+namespace lists {
+struct ListState;
+}
 
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
@@ -249,6 +254,12 @@ struct DerivedState {
 
 struct Context {
   Context();
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // Display lists (lists/display_list.h).
+  std::unique_ptr<lists::ListState> lists;
 
   // Errors: the first one sticks until glGetError reads it.
   GLenum error = GL_NO_ERROR;

@@ -1,5 +1,6 @@
 #include "state/get_table.h"
 
+#include "lists/display_list.h"
 #include "state/enables.h"
 #include "tnl/assembly.h"
 
@@ -75,6 +76,10 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_STEREO, kBoolean, out.push(0)),
     FGL_GET(GL_SUBPIXEL_BITS, kInteger, out.push(8)),
     FGL_GET(GL_MAX_LIGHTS, kInteger, out.push(kMaxLights)),
+    FGL_GET(GL_MAX_LIST_NESTING, kInteger, out.push(lists::kMaxListNesting)),
+    FGL_GET(GL_LIST_BASE, kInteger, out.push(c.lists->base)),
+    FGL_GET(GL_LIST_INDEX, kInteger, out.push(c.lists->compiler ? c.lists->compiler->name : 0)),
+    FGL_GET(GL_LIST_MODE, kInteger, out.push(c.lists->compiler ? c.lists->compiler->mode : 0)),
     FGL_GET(GL_LIGHT_MODEL_AMBIENT, kNormalized, push_vec4(c.lighting.model_ambient, out)),
     FGL_GET(GL_LIGHT_MODEL_LOCAL_VIEWER, kBoolean, out.push(c.lighting.local_viewer ? 1 : 0)),
     FGL_GET(GL_LIGHT_MODEL_TWO_SIDE, kBoolean, out.push(c.lighting.two_side ? 1 : 0)),

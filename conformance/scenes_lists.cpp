@@ -1,0 +1,197 @@
+// Display-list scenes: a gears scene in the manner of glxgears (flat-shaded
+// quad strips and quads compiled into lists, lit), nested lists, glCallLists
+// with a base and every name type, GL_COMPILE_AND_EXECUTE, state and matrix
+// commands inside lists, merged strips, and colours set inside and outside
+// the list. Mesa draws compiled glBegin/glEnd as merged indexed draws, which
+// is what these pin down.
+#include "scene.h"
+#include "scene_util.h"
+
+#include <cmath>
+
+namespace {
+
+using namespace scene;
+
+constexpr float kPi = 3.14159265358979f;
+
+// One gear: front and back faces, teeth, outward faces and the inner hole.
+void gear(const GLDispatch& gl, float inner, float outer, float width, int teeth, float depth) {
+  const float r0 = inner, r1 = outer - depth / 2.0f, r2 = outer + depth / 2.0f;
+  const float da = 2.0f * kPi / float(teeth) / 4.0f;
+  gl.ShadeModel(GL_FLAT);
+  gl.Normal3f(0.0f, 0.0f, 1.0f);
+  for (float side : {1.0f, -1.0f}) {  // front then back face
+    const float z = side * width * 0.5f;
+    gl.Normal3f(0.0f, 0.0f, side);
+    gl.Begin(GL_QUAD_STRIP);
+    for (int i = 0; i <= teeth; ++i) {
+      const float a = float(i) * 2.0f * kPi / float(teeth);
+      gl.Vertex3f(r0 * std::cos(a), r0 * std::sin(a), z);
+      gl.Vertex3f(r1 * std::cos(a), r1 * std::sin(a), z);
+      if (i < teeth) {
+        gl.Vertex3f(r0 * std::cos(a), r0 * std::sin(a), z);
+        gl.Vertex3f(r1 * std::cos(a + 3 * da), r1 * std::sin(a + 3 * da), z);
+      }
+    }
+    gl.End();
+    gl.Begin(GL_QUADS);
+    for (int i = 0; i < teeth; ++i) {
+      const float a = float(i) * 2.0f * kPi / float(teeth);
+      gl.Vertex3f(r1 * std::cos(a), r1 * std::sin(a), z);
+      gl.Vertex3f(r2 * std::cos(a + da), r2 * std::sin(a + da), z);
+      gl.Vertex3f(r2 * std::cos(a + 2 * da), r2 * std::sin(a + 2 * da), z);
+      gl.Vertex3f(r1 * std::cos(a + 3 * da), r1 * std::sin(a + 3 * da), z);
+    }
+    gl.End();
+  }
+  // Outward faces of the teeth.
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i < teeth; ++i) {
+    const float a = float(i) * 2.0f * kPi / float(teeth);
+    const float angles[4] = {a, a + da, a + 2 * da, a + 3 * da};
+    const float radii[4] = {r1, r2, r2, r1};
+    for (int k = 0; k < 4; ++k) {
+      const float c = std::cos(angles[k]), s = std::sin(angles[k]);
+      gl.Normal3f(c, s, 0.0f);
+      gl.Vertex3f(radii[k] * c, radii[k] * s, width * 0.5f);
+      gl.Vertex3f(radii[k] * c, radii[k] * s, -width * 0.5f);
+    }
+  }
+  gl.Vertex3f(r1, 0.0f, width * 0.5f);
+  gl.Vertex3f(r1, 0.0f, -width * 0.5f);
+  gl.End();
+  // Inside of the hole, smooth.
+  gl.ShadeModel(GL_SMOOTH);
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i <= teeth; ++i) {
+    const float a = float(i) * 2.0f * kPi / float(teeth);
+    gl.Normal3f(-std::cos(a), -std::sin(a), 0.0f);
+    gl.Vertex3f(r0 * std::cos(a), r0 * std::sin(a), -width * 0.5f);
+    gl.Vertex3f(r0 * std::cos(a), r0 * std::sin(a), width * 0.5f);
+  }
+  gl.End();
+}
+
+void gears(const GLDispatch& gl, int w, int h) {
+  static const GLfloat pos[4] = {5.0f, 5.0f, 10.0f, 0.0f};
+  static const GLfloat red[4] = {0.8f, 0.1f, 0.0f, 1.0f}, green[4] = {0.0f, 0.8f, 0.2f, 1.0f},
+                       blue[4] = {0.2f, 0.2f, 1.0f, 1.0f};
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  const double aspect = double(h) / double(w);
+  gl.Frustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.Translatef(0.0f, 0.0f, -40.0f);
+  gl.Lightfv(GL_LIGHT0, GL_POSITION, pos);
+  gl.Enable(GL_CULL_FACE);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.Enable(GL_DEPTH_TEST);
+  const GLuint base = gl.GenLists(3);
+  const GLfloat* colors[3] = {red, green, blue};
+  const float params[3][5] = {{1.0f, 4.0f, 1.0f, 20, 0.7f}, {0.5f, 2.0f, 2.0f, 10, 0.7f},
+                              {1.3f, 2.0f, 0.5f, 10, 0.7f}};
+  for (int g = 0; g < 3; ++g) {
+    gl.NewList(base + GLuint(g), GL_COMPILE);
+    gl.Materialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, colors[g]);
+    gear(gl, params[g][0], params[g][1], params[g][2], int(params[g][3]), params[g][4]);
+    gl.EndList();
+  }
+  gl.Enable(GL_NORMALIZE);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.PushMatrix();
+  gl.Rotatef(20.0f, 1.0f, 0.0f, 0.0f);
+  gl.Rotatef(30.0f, 0.0f, 1.0f, 0.0f);
+  const float place[3][3] = {{-3.0f, -2.0f, 0.0f}, {3.1f, -2.0f, 0.0f}, {-3.1f, 4.2f, 0.0f}};
+  const float spin[3] = {17.0f, -2.0f * 17.0f - 9.0f, -2.0f * 17.0f - 25.0f};
+  for (int g = 0; g < 3; ++g) {
+    gl.PushMatrix();
+    gl.Translatef(place[g][0], place[g][1], place[g][2]);
+    gl.Rotatef(spin[g], 0.0f, 0.0f, 1.0f);
+    gl.CallList(base + GLuint(g));
+    gl.PopMatrix();
+  }
+  gl.PopMatrix();
+  gl.DeleteLists(base, 3);
+  gl.Disable(GL_CULL_FACE);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_LIGHT0);
+  gl.Disable(GL_NORMALIZE);
+  gl.ShadeModel(GL_SMOOTH);
+}
+
+// A list of unlit primitives: colours inside glBegin/glEnd, strips that
+// merge through degenerate triangles, quads that merge, then a nested list
+// that sets state and draws with a colour given outside glBegin/glEnd.
+void mixed_lists(const GLDispatch& gl, int w, int h, GLenum mode) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
+  const GLuint base = gl.GenLists(4);
+  gl.NewList(base + 1, GL_COMPILE);  // inner: state + a constant-colour fan
+  gl.ShadeModel(GL_FLAT);
+  gl.Color3f(0.9f, 0.6f, 0.1f);
+  gl.Begin(GL_TRIANGLE_FAN);
+  for (int i = 0; i < 7; ++i)
+    gl.Vertex2f(0.5f + 0.3f * std::cos(float(i)), 0.5f + 0.3f * std::sin(float(i)));
+  gl.End();
+  gl.ShadeModel(GL_SMOOTH);
+  gl.EndList();
+  gl.NewList(base, mode);
+  for (int s = 0; s < 3; ++s) {
+    gl.Begin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 5 + s; ++i) {
+      gl.Color3f(float(i % 2), float(s) / 2.0f, 1.0f - float(i) / 8.0f);
+      gl.Vertex2f(-0.9f + 0.15f * float(i), -0.9f + 0.3f * float(s) + 0.2f * float(i % 2));
+    }
+    gl.End();
+  }
+  for (int q = 0; q < 4; ++q) {
+    gl.Begin(GL_QUADS);
+    gl.Color4f(1.0f, 0.0f, float(q) / 4.0f, 1.0f);
+    gl.Vertex2f(0.1f + 0.2f * float(q), -0.9f);
+    gl.Color4f(0.0f, 1.0f, 0.0f, 1.0f);
+    gl.Vertex2f(0.28f + 0.2f * float(q), -0.85f);
+    gl.Color4f(0.0f, 0.0f, 1.0f, 1.0f);
+    gl.Vertex2f(0.3f + 0.2f * float(q), -0.5f);
+    gl.Vertex2f(0.12f + 0.2f * float(q), -0.45f);
+    gl.End();
+  }
+  gl.CallList(base + 1);
+  gl.Translatef(-0.2f, 0.1f, 0.0f);
+  gl.EndList();
+  if (mode == GL_COMPILE) gl.CallList(base);
+  gl.LoadIdentity();
+  // glCallLists with a base and two name types.
+  gl.NewList(base + 3, GL_COMPILE);
+  gl.Translatef(0.0f, 0.05f, 0.0f);
+  gl.Begin(GL_TRIANGLES);
+  gl.Color3ub(40, 200, 90);
+  gl.Vertex2f(-0.8f, 0.3f);
+  gl.Vertex2f(-0.5f, 0.3f);
+  gl.Vertex2f(-0.65f, 0.5f);
+  gl.End();
+  gl.EndList();
+  gl.ListBase(base);
+  const GLubyte names_ub[3] = {3, 3, 3};
+  gl.CallLists(3, GL_UNSIGNED_BYTE, names_ub);
+  const GLshort names_s[2] = {3, 3};
+  gl.CallLists(2, GL_SHORT, names_s);
+  gl.ListBase(0);
+  gl.DeleteLists(base, 4);
+  gl.LoadIdentity();
+}
+
+}  // namespace
+
+void add_list_scenes(std::vector<Scene>& scenes) {
+  scenes.push_back(make("list_gears", 160, 128, gears));
+  scenes.push_back(make("list_mixed_compile", 96, 96, [](const GLDispatch& gl, int w, int h) {
+    mixed_lists(gl, w, h, GL_COMPILE);
+  }));
+  scenes.push_back(make("list_mixed_compile_and_execute", 96, 96, [](const GLDispatch& gl, int w, int h) {
+    mixed_lists(gl, w, h, GL_COMPILE_AND_EXECUTE);
+  }));
+}

@@ -1,0 +1,110 @@
+// Display-list commands (GL 1.x spec 5.4): names, compilation, execution.
+#include "api/api.h"
+
+using namespace fgl;
+
+FGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return 0;
+  if (range < 0) {
+    ctx->record_error(GL_INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  // The first run of `range` unused names (names are never 0).
+  auto& lists = ctx->lists->lists;
+  GLuint first = 1;
+  for (auto it = lists.lower_bound(first); it != lists.end(); ++it) {
+    if (it->first >= first + GLuint(range)) break;
+    first = it->first + 1;
+  }
+  for (GLuint i = 0; i < GLuint(range); ++i)
+    lists[first + i] = std::make_shared<const lists::DisplayList>();
+  return first;
+}
+
+FGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (range < 0) return ctx->record_error(GL_INVALID_VALUE);
+  auto& lists = ctx->lists->lists;
+  for (auto it = lists.lower_bound(list); it != lists.end() && it->first - list < GLuint(range);)
+    it = lists.erase(it);
+}
+
+FGL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return GL_FALSE;
+  return ctx->lists->lists.count(list) ? GL_TRUE : GL_FALSE;
+}
+
+FGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (list == 0) return ctx->record_error(GL_INVALID_VALUE);
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return ctx->record_error(GL_INVALID_ENUM);
+  if (ctx->lists->compiler) return ctx->record_error(GL_INVALID_OPERATION);
+  api::flush_vertices(*ctx);
+  auto c = std::make_unique<lists::Compiler>();
+  c->name = list;
+  c->mode = mode;
+  c->list = std::make_unique<lists::DisplayList>();
+  ctx->lists->compiler = std::move(c);
+}
+
+FGL_EXPORT void GLAPIENTRY glEndList(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!ctx->lists->compiler) return ctx->record_error(GL_INVALID_OPERATION);
+  lists::finish_compile(*ctx);
+}
+
+FGL_EXPORT void GLAPIENTRY glCallList(GLuint list) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glCallList(list));
+  lists::execute(*ctx, list);
+}
+
+namespace {
+
+// The i-th name of a glCallLists array, per its type (GL 1.x table 5.7).
+bool list_name(GLenum type, const void* lists, GLsizei i, GLuint& name) {
+  const auto* b = static_cast<const GLubyte*>(lists);
+  switch (type) {
+    case GL_BYTE: name = GLuint(GLint(reinterpret_cast<const GLbyte*>(b)[i])); return true;
+    case GL_UNSIGNED_BYTE: name = b[i]; return true;
+    case GL_SHORT: name = GLuint(GLint(reinterpret_cast<const GLshort*>(b)[i])); return true;
+    case GL_UNSIGNED_SHORT: name = reinterpret_cast<const GLushort*>(b)[i]; return true;
+    case GL_INT: name = GLuint(reinterpret_cast<const GLint*>(b)[i]); return true;
+    case GL_UNSIGNED_INT: name = reinterpret_cast<const GLuint*>(b)[i]; return true;
+    case GL_FLOAT: name = GLuint(reinterpret_cast<const GLfloat*>(b)[i]); return true;
+    case GL_2_BYTES: name = GLuint(b[2 * i]) * 256u + b[2 * i + 1]; return true;
+    case GL_3_BYTES: name = (GLuint(b[3 * i]) * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; return true;
+    case GL_4_BYTES:
+      name = ((GLuint(b[4 * i]) * 256u + b[4 * i + 1]) * 256u + b[4 * i + 2]) * 256u + b[4 * i + 3];
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  if (n < 0) return ctx->record_error(GL_INVALID_VALUE);
+  std::vector<GLuint> names(static_cast<size_t>(n));
+  for (GLsizei i = 0; i < n; ++i)
+    if (!lists || !list_name(type, lists, i, names[size_t(i)])) return ctx->record_error(GL_INVALID_ENUM);
+  // Compiled as the names themselves; the base applies when the list runs.
+  FGL_COMPILE(ctx, glCallLists(GLsizei(names.size()), GL_UNSIGNED_INT, names.data()));
+  for (GLuint name : names) lists::execute(*ctx, ctx->lists->base + name);
+}
+
+FGL_EXPORT void GLAPIENTRY glListBase(GLuint base) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glListBase(base));
+  ctx->lists->base = base;
+}

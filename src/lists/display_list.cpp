@@ -1,0 +1,179 @@
+#include "lists/display_list.h"
+
+#include "tnl/assembly.h"
+#include "tnl/lighting.h"
+#include "tnl/pipeline.h"
+
+namespace fgl::lists {
+
+namespace {
+
+Compiler* active_compiler(const Context& ctx) {
+  return ctx.lists->call_depth == 0 ? ctx.lists->compiler.get() : nullptr;
+}
+
+// Closes the open vertex node: later commands come after its drawing.
+void close_node(Compiler& c) {
+  if (!c.node) return;
+  if (!c.node->prims.empty()) {
+    c.node->final_color_set = c.color_set;
+    c.node->final_color = c.color;
+    c.node->final_normal_set = c.normal_set;
+    c.node->final_normal = c.normal;
+    c.list->commands.emplace_back(std::move(*c.node));
+  }
+  c.node.reset();
+}
+
+VertexNode& open_node(Compiler& c) {
+  if (!c.node) c.node = std::make_unique<VertexNode>();
+  return *c.node;
+}
+
+bool skip_execution(const Compiler& c) { return c.mode == GL_COMPILE; }
+
+// compile_vertex_list's merging: a primitive joins the previous one of the
+// same mode, except the modes that cannot be concatenated; triangle strips
+// are joined through degenerate triangles that keep the winding.
+struct MergedPrim {
+  GLenum mode;
+  std::vector<uint32_t> indices;
+};
+
+std::vector<MergedPrim> merge_prims(const VertexNode& node) {
+  std::vector<MergedPrim> merged;
+  for (const VertexNode::Prim& p : node.prims) {
+    if (p.count == 0) continue;
+    const bool mergeable = p.mode != GL_LINE_LOOP && p.mode != GL_TRIANGLE_FAN &&
+                           p.mode != GL_QUAD_STRIP && p.mode != GL_POLYGON;
+    if (!merged.empty() && mergeable && merged.back().mode == p.mode) {
+      std::vector<uint32_t>& idx = merged.back().indices;
+      if (p.mode == GL_TRIANGLE_STRIP) {
+        const size_t tri_count = idx.size() - 2;
+        const uint32_t last = idx.back();
+        idx.push_back(last);
+        idx.push_back(uint32_t(p.start));
+        if (tri_count % 2) idx.push_back(uint32_t(p.start));
+      }
+      for (size_t i = 0; i < p.count; ++i) idx.push_back(uint32_t(p.start + i));
+      continue;
+    }
+    MergedPrim m{p.mode, {}};
+    for (size_t i = 0; i < p.count; ++i) m.indices.push_back(uint32_t(p.start + i));
+    merged.push_back(std::move(m));
+  }
+  return merged;
+}
+
+// vbo_save_playback_vertex_list: the node's primitives as indexed draws,
+// unset attributes from the current state, then the node's final
+// attributes become current.
+void play_node(Context& ctx, const VertexNode& node) {
+  tnl::flush_vertices(ctx);
+  const Vec4 current_color = tnl::vertex_color(ctx);
+  for (const MergedPrim& m : merge_prims(node)) {
+    VertexBatch& b = ctx.batch;
+    b.clear();
+    b.materials.push_back(ctx.lighting.material);
+    for (uint32_t i : m.indices) {
+      b.position.push_back(node.position[i]);
+      b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
+      b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
+      b.material_index.push_back(0);
+    }
+    tnl::draw_batch(ctx, m.mode, b.size(), tnl::DrawKind::kIndexed, node.color_varying);
+    b.clear();
+  }
+  if (node.final_color_set) {
+    ctx.current.color = node.final_color;
+    if (ctx.lighting.color_material) tnl::track_color_material(ctx);
+  }
+  if (node.final_normal_set) ctx.current.normal = node.final_normal;
+}
+
+}  // namespace
+
+bool compiling(const Context& ctx) { return active_compiler(ctx) != nullptr; }
+
+bool record(Context& ctx, Closure closure) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  close_node(*c);
+  c->list->commands.emplace_back(std::move(closure));
+  return skip_execution(*c);
+}
+
+bool record_begin(Context& ctx, GLenum mode) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  VertexNode& n = open_node(*c);
+  n.prims.push_back({mode, n.position.size(), 0});
+  c->inside_begin_end = true;
+  return skip_execution(*c);
+}
+
+bool record_end(Context& ctx) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  if (c->node && c->inside_begin_end)
+    c->node->prims.back().count = c->node->position.size() - c->node->prims.back().start;
+  c->inside_begin_end = false;
+  return skip_execution(*c);
+}
+
+bool record_vertex(Context& ctx, const Vec4& position) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  if (c->inside_begin_end) {
+    VertexNode& n = open_node(*c);
+    n.position.push_back(position);
+    n.color.push_back(c->color);
+    n.color_set.push_back(c->color_set);
+    n.normal.push_back(c->normal);
+    n.normal_set.push_back(c->normal_set);
+    // A colour the list gave is part of the node's vertex format.
+    if (c->color_set) n.color_varying = true;
+  }
+  return skip_execution(*c);
+}
+
+bool record_color(Context& ctx, const Vec4& color) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  c->color = color;
+  c->color_set = true;
+  return skip_execution(*c);
+}
+
+bool record_normal(Context& ctx, const Vec3& normal) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  c->normal = normal;
+  c->normal_set = true;
+  return skip_execution(*c);
+}
+
+void finish_compile(Context& ctx) {
+  Compiler& c = *ctx.lists->compiler;
+  close_node(c);
+  ctx.lists->lists[c.name] = std::shared_ptr<const DisplayList>(std::move(c.list));
+  ctx.lists->compiler.reset();
+}
+
+void execute(Context& ctx, GLuint name) {
+  ListState& ls = *ctx.lists;
+  if (ls.call_depth >= kMaxListNesting) return;
+  auto it = ls.lists.find(name);
+  if (it == ls.lists.end()) return;
+  const std::shared_ptr<const DisplayList> list = it->second;  // survives glDeleteLists inside
+  ++ls.call_depth;
+  for (const Command& cmd : list->commands) {
+    if (const Closure* f = std::get_if<Closure>(&cmd))
+      (*f)();
+    else
+      play_node(ctx, std::get<VertexNode>(cmd));
+  }
+  --ls.call_depth;
+}
+
+}  // namespace fgl::lists

@@ -1,0 +1,84 @@
+// Display lists. A list is a sequence of commands: state commands are kept
+// as closures that re-issue the GL call, and runs of glBegin/glEnd become
+// vertex nodes drawn as Mesa's vbo_save draws them (vbo_save_api.c
+// compile_vertex_list): consecutive primitives of one mode merged, triangle
+// strips joined by degenerate triangles, and drawn as indexed draws.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <variant>
+#include <vector>
+
+#include "state/context.h"
+
+namespace fgl::lists {
+
+// glBegin/glEnd vertices compiled into a list. Attributes the list did not
+// set before a vertex are taken from the current state when the list runs.
+struct VertexNode {
+  struct Prim {
+    GLenum mode;
+    size_t start, count;
+  };
+  std::vector<Vec4> position, color;
+  std::vector<Vec3> normal;
+  std::vector<uint8_t> color_set, normal_set;  // per vertex: set in the list?
+  std::vector<Prim> prims;
+  bool color_varying = false;  // some vertex takes its colour from the list
+  // The attribute values at the node's end, which become current after it.
+  bool final_color_set = false, final_normal_set = false;
+  Vec4 final_color{};
+  Vec3 final_normal{};
+};
+
+using Closure = std::function<void()>;
+using Command = std::variant<Closure, VertexNode>;
+
+struct DisplayList {
+  std::vector<Command> commands;
+};
+
+// The list being compiled, with the attribute values it has set so far.
+struct Compiler {
+  GLuint name = 0;
+  GLenum mode = 0;
+  std::unique_ptr<DisplayList> list;
+  std::unique_ptr<VertexNode> node;  // the open vertex node, if any
+  bool inside_begin_end = false;
+  bool color_set = false, normal_set = false;
+  Vec4 color{};
+  Vec3 normal{};
+};
+
+struct ListState {
+  std::map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  std::unique_ptr<Compiler> compiler;
+  GLuint base = 0;
+  int call_depth = 0;  // nesting of glCallList while executing
+};
+
+// Mesa's MAX_LIST_NESTING.
+constexpr int kMaxListNesting = 64;
+
+// True while commands are being recorded (and not replayed from a list).
+bool compiling(const Context& ctx);
+// Records a closure; returns true when the command must not also execute
+// now (GL_COMPILE).
+bool record(Context& ctx, Closure closure);
+
+// Vertex commands while compiling; each returns true when execution is to
+// be skipped (GL_COMPILE).
+bool record_begin(Context& ctx, GLenum mode);
+bool record_end(Context& ctx);
+bool record_vertex(Context& ctx, const Vec4& position);
+bool record_color(Context& ctx, const Vec4& color);
+bool record_normal(Context& ctx, const Vec3& normal);
+
+void execute(Context& ctx, GLuint name);
+void finish_compile(Context& ctx);
+
+}  // namespace fgl::lists
