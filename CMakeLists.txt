@@ -26,7 +26,7 @@ endif()
 
 file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
      src/api/*.cpp src/state/*.cpp src/tnl/*.cpp src/raster/*.cpp
-     src/numerics/*.cpp src/winsys/*.cpp)
+     src/numerics/*.cpp src/winsys/*.cpp src/lists/*.cpp)
 
 # The library's code as objects: linked into libfixedgl.so, and into the unit
 # tests, which reach internals the shared library does not export.
