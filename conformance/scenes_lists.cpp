@@ -184,9 +184,66 @@ void mixed_lists(const GLDispatch& gl, int w, int h, GLenum mode) {
   gl.LoadIdentity();
 }
 
+// glPushAttrib/glPopAttrib around changes of every kept group, from a
+// display list too, with the stack errors shown as coloured cells.
+void attrib_stack(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.GetError();
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Color3f(0.2f, 0.8f, 0.3f);
+  auto quad = [&](float x, float y) {
+    gl.Begin(GL_QUADS);
+    gl.Vertex3f(x, y, 0.0f);
+    gl.Vertex3f(x + 0.4f, y, 0.0f);
+    gl.Vertex3f(x + 0.4f, y + 0.4f, 0.5f);
+    gl.Vertex3f(x, y + 0.4f, 0.5f);
+    gl.End();
+  };
+  gl.PushAttrib(GL_CURRENT_BIT | GL_ENABLE_BIT | GL_LIGHTING_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Color3f(1.0f, 0.0f, 0.5f);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.ShadeModel(GL_FLAT);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.Normal3f(0.0f, 0.0f, 1.0f);
+  quad(-0.9f, -0.9f);
+  gl.PopAttrib();
+  quad(-0.4f, -0.9f);  // green again, unlit, depth test back on
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  gl.PushAttrib(GL_VIEWPORT_BIT | GL_TRANSFORM_BIT | GL_POLYGON_BIT);
+  gl.Viewport(0, 0, w / 2, h / 2);
+  gl.Enable(GL_CULL_FACE);
+  gl.CullFace(GL_FRONT);
+  quad(0.1f, 0.1f);  // culled: counter-clockwise front face
+  gl.CullFace(GL_BACK);
+  quad(0.1f, 0.5f);
+  gl.PopAttrib();
+  gl.EndList();
+  gl.CallList(list);
+  quad(0.4f, -0.4f);  // full viewport, no culling
+  gl.DeleteLists(list, 1);
+  std::vector<GLenum> errors;
+  gl.PopAttrib();
+  errors.push_back(gl.GetError());  // underflow
+  for (int i = 0; i < 17; ++i) gl.PushAttrib(GL_CURRENT_BIT);
+  errors.push_back(gl.GetError());  // overflow on the 17th
+  for (int i = 0; i < 16; ++i) gl.PopAttrib();
+  gl.PopClientAttrib();
+  errors.push_back(gl.GetError());
+  gl.Disable(GL_DEPTH_TEST);
+  for (size_t k = 0; k < errors.size(); ++k) {
+    gl.Color3f(errors[k] == GL_STACK_UNDERFLOW ? 1.0f : 0.2f,
+               errors[k] == GL_STACK_OVERFLOW ? 1.0f : 0.2f, errors[k] == GL_NO_ERROR ? 1.0f : 0.2f);
+    quad(-0.9f + 0.45f * float(k), 0.55f);
+  }
+}
+
 }  // namespace
 
 void add_list_scenes(std::vector<Scene>& scenes) {
+  scenes.push_back(make("attrib_stack", 96, 96, attrib_stack));
   scenes.push_back(make("list_gears", 160, 128, gears));
   scenes.push_back(make("list_mixed_compile", 96, 96, [](const GLDispatch& gl, int w, int h) {
     mixed_lists(gl, w, h, GL_COMPILE);

@@ -117,6 +117,11 @@ FGL_ENTRY(void, EndList, (void), ())
 FGL_ENTRY(void, CallList, (GLuint list), (list))
 FGL_ENTRY(void, CallLists, (GLsizei n, GLenum type, const GLvoid *lists), (n, type, lists))
 FGL_ENTRY(void, ListBase, (GLuint base), (base))
+/* Attribute stacks (GL 1.x spec 6.1.14). */
+FGL_ENTRY(void, PushAttrib, (GLbitfield mask), (mask))
+FGL_ENTRY(void, PopAttrib, (void), ())
+FGL_ENTRY(void, PushClientAttrib, (GLbitfield mask), (mask))
+FGL_ENTRY(void, PopClientAttrib, (void), ())
 /* Coordinate transformation. */
 FGL_ENTRY(void, MatrixMode, (GLenum mode), (mode))
 FGL_ENTRY(void, LoadIdentity, (void), ())

@@ -2,6 +2,7 @@
 #include <array>
 
 #include "api/api.h"
+#include "state/attrib_stack.h"
 #include "state/enables.h"
 #include "tnl/lighting.h"
 
@@ -116,4 +117,41 @@ FGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode) {
     default: ctx->record_error(GL_INVALID_ENUM); return;
   }
   api::set_state(*ctx, *slot, mode);
+}
+
+FGL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glPushAttrib(mask));
+  if (ctx->attrib_stack.size() >= size_t(kMaxAttribStackDepth))
+    return ctx->record_error(GL_STACK_OVERFLOW);
+  ctx->attrib_stack.push_back(std::make_shared<const AttribSnapshot>(save_attribs(*ctx, mask)));
+}
+
+FGL_EXPORT void GLAPIENTRY glPopAttrib(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glPopAttrib());
+  if (ctx->attrib_stack.empty()) return ctx->record_error(GL_STACK_UNDERFLOW);
+  api::flush_vertices(*ctx);
+  restore_attribs(*ctx, *ctx->attrib_stack.back());
+  ctx->attrib_stack.pop_back();
+}
+
+// Client state is not compiled into display lists.
+FGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (ctx->client_attrib_stack.size() >= size_t(kMaxClientAttribStackDepth))
+    return ctx->record_error(GL_STACK_OVERFLOW);
+  ctx->client_attrib_stack.push_back(
+      std::make_shared<const ClientAttribSnapshot>(save_client_attribs(*ctx, mask)));
+}
+
+FGL_EXPORT void GLAPIENTRY glPopClientAttrib(void) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (ctx->client_attrib_stack.empty()) return ctx->record_error(GL_STACK_UNDERFLOW);
+  restore_client_attribs(*ctx, *ctx->client_attrib_stack.back());
+  ctx->client_attrib_stack.pop_back();
 }

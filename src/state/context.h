@@ -260,6 +260,9 @@ struct Context {
 
   // Display lists (lists/display_list.h).
   std::unique_ptr<lists::ListState> lists;
+  // glPushAttrib / glPushClientAttrib (state/attrib_stack.h).
+  std::vector<std::shared_ptr<const struct AttribSnapshot>> attrib_stack;
+  std::vector<std::shared_ptr<const struct ClientAttribSnapshot>> client_attrib_stack;
 
   // Errors: the first one sticks until glGetError reads it.
   GLenum error = GL_NO_ERROR;

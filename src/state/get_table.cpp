@@ -1,6 +1,7 @@
 #include "state/get_table.h"
 
 #include "lists/display_list.h"
+#include "state/attrib_stack.h"
 #include "state/enables.h"
 #include "tnl/assembly.h"
 
@@ -77,6 +78,10 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_SUBPIXEL_BITS, kInteger, out.push(8)),
     FGL_GET(GL_MAX_LIGHTS, kInteger, out.push(kMaxLights)),
     FGL_GET(GL_MAX_LIST_NESTING, kInteger, out.push(lists::kMaxListNesting)),
+    FGL_GET(GL_ATTRIB_STACK_DEPTH, kInteger, out.push(double(c.attrib_stack.size()))),
+    FGL_GET(GL_MAX_ATTRIB_STACK_DEPTH, kInteger, out.push(kMaxAttribStackDepth)),
+    FGL_GET(GL_CLIENT_ATTRIB_STACK_DEPTH, kInteger, out.push(double(c.client_attrib_stack.size()))),
+    FGL_GET(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kInteger, out.push(kMaxClientAttribStackDepth)),
     FGL_GET(GL_LIST_BASE, kInteger, out.push(c.lists->base)),
     FGL_GET(GL_LIST_INDEX, kInteger, out.push(c.lists->compiler ? c.lists->compiler->name : 0)),
     FGL_GET(GL_LIST_MODE, kInteger, out.push(c.lists->compiler ? c.lists->compiler->mode : 0)),

@@ -1,0 +1,73 @@
+#include "state/attrib_stack.h"
+
+#include "lists/display_list.h"
+#include "state/enables.h"
+
+namespace fgl {
+
+namespace {
+
+// The groups FixedGL keeps, each with the bit that selects it. Capabilities
+// that live inside a group (GL_DEPTH_TEST in the depth group, ...) travel
+// with it, as the spec lists them under both bits.
+template <class F>
+void for_each_group(F&& f) {
+  f(GLbitfield(GL_CURRENT_BIT), &AttribSnapshot::current, &Context::current);
+  f(GLbitfield(GL_TRANSFORM_BIT), &AttribSnapshot::transform, &Context::transform);
+  f(GLbitfield(GL_VIEWPORT_BIT), &AttribSnapshot::viewport, &Context::viewport);
+  f(GLbitfield(GL_DEPTH_BUFFER_BIT), &AttribSnapshot::depth, &Context::depth);
+  f(GLbitfield(GL_COLOR_BUFFER_BIT), &AttribSnapshot::color_buffer, &Context::color_buffer);
+  f(GLbitfield(GL_STENCIL_BUFFER_BIT), &AttribSnapshot::stencil, &Context::stencil);
+  f(GLbitfield(GL_POLYGON_BIT), &AttribSnapshot::polygon, &Context::polygon);
+  f(GLbitfield(GL_LIGHTING_BIT), &AttribSnapshot::lighting, &Context::lighting);
+  f(GLbitfield(GL_HINT_BIT), &AttribSnapshot::hint, &Context::hint);
+}
+
+}  // namespace
+
+AttribSnapshot save_attribs(Context& ctx, GLbitfield mask) {
+  AttribSnapshot s;
+  s.mask = mask;
+  for_each_group([&](GLbitfield bit, auto snap_member, auto ctx_member) {
+    if (mask & bit) s.*snap_member = ctx.*ctx_member;
+  });
+  if (mask & GL_LIST_BIT) s.list_base = ctx.lists->base;
+  if (mask & GL_ENABLE_BIT)
+    for (const EnableCap& cap : enable_caps()) s.enables.push_back(enable_flag(ctx, cap));
+  return s;
+}
+
+void restore_attribs(Context& ctx, const AttribSnapshot& s) {
+  for_each_group([&](GLbitfield bit, auto snap_member, auto ctx_member) {
+    if (s.mask & bit) ctx.*ctx_member = s.*snap_member;
+  });
+  if (s.mask & GL_LIST_BIT) ctx.lists->base = s.list_base;
+  if (s.mask & GL_ENABLE_BIT) {
+    size_t i = 0;
+    for (const EnableCap& cap : enable_caps()) enable_flag(ctx, cap) = s.enables[i++];
+  }
+  // Restored materials must reach vertices stored from now on.
+  ++ctx.lighting.material_serial;
+  ctx.dirty = true;
+}
+
+ClientAttribSnapshot save_client_attribs(const Context& ctx, GLbitfield mask) {
+  ClientAttribSnapshot s;
+  s.mask = mask;
+  if (mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    s.pack = ctx.pack;
+    s.unpack = ctx.unpack;
+  }
+  if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) s.arrays = ctx.arrays;
+  return s;
+}
+
+void restore_client_attribs(Context& ctx, const ClientAttribSnapshot& s) {
+  if (s.mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    ctx.pack = s.pack;
+    ctx.unpack = s.unpack;
+  }
+  if (s.mask & GL_CLIENT_VERTEX_ARRAY_BIT) ctx.arrays = s.arrays;
+}
+
+}  // namespace fgl
