@@ -31,7 +31,8 @@ add_executable(fixedgl_conformance
   scenes_arrays.cpp
   scenes_lighting.cpp
   scenes_stress.cpp
-  scenes_lists.cpp)
+  scenes_lists.cpp
+  scenes_fragment.cpp)
 target_include_directories(fixedgl_conformance PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_conformance PRIVATE ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})

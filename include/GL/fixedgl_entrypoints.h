@@ -156,6 +156,7 @@ FGL_ENTRY(void, Enable, (GLenum cap), (cap))
 FGL_ENTRY(void, Disable, (GLenum cap), (cap))
 FGL_ENTRY(GLboolean, IsEnabled, (GLenum cap), (cap))
 FGL_ENTRY(void, Hint, (GLenum target, GLenum mode), (target, mode))
+FGL_ENTRY(void, Scissor, (GLint x, GLint y, GLsizei width, GLsizei height), (x, y, width, height))
 /* Framebuffer. */
 FGL_ENTRY(void, Clear, (GLbitfield mask), (mask))
 FGL_ENTRY(void, ClearColor, (GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha), (red, green, blue, alpha))

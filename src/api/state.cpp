@@ -155,3 +155,17 @@ FGL_EXPORT void GLAPIENTRY glPopClientAttrib(void) {
   restore_client_attribs(*ctx, *ctx->client_attrib_stack.back());
   ctx->client_attrib_stack.pop_back();
 }
+
+FGL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glScissor(x, y, width, height));
+  if (width < 0 || height < 0) return ctx->record_error(GL_INVALID_VALUE);
+  ScissorState& s = ctx->scissor;
+  if (s.x == x && s.y == y && s.width == width && s.height == height) return;
+  api::flush_vertices(*ctx);
+  s.x = x;
+  s.y = y;
+  s.width = width;
+  s.height = height;
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "numerics/numerics.h"
+#include "raster/draw_target.h"
 
 namespace fgl::raster {
 
@@ -22,31 +23,55 @@ uint32_t pack_clear_color(const Vec4& c, bool through_quad) {
   return rgba;
 }
 
-void clear_color(Context& ctx, Framebuffer& fb) {
+// Applies f(index) to every pixel of the target rectangle.
+template <class F>
+void for_each_pixel(const Framebuffer& fb, const DrawTarget& t, F&& f) {
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x) f(size_t(y) * size_t(fb.width) + size_t(x));
+}
+
+// A scissor box that leaves part of the buffer out, or a partial colour
+// mask, makes the state tracker clear by drawing a quad.
+void clear_color(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scissored) {
   const auto& wm = ctx.color_buffer.write_mask;
   uint32_t mask = 0;
   for (int i = 0; i < 4; ++i)
     if (wm[i]) mask |= 0xffu << (8 * i);
   if (mask == 0) return;
-  const uint32_t value = pack_clear_color(ctx.color_buffer.clear, mask != 0xffffffffu);
-  if (mask == 0xffffffffu) {
+  const uint32_t value =
+      pack_clear_color(ctx.color_buffer.clear, scissored || mask != 0xffffffffu);
+  if (mask == 0xffffffffu && !scissored) {
     std::fill(fb.color.begin(), fb.color.end(), value);
     return;
   }
-  for (uint32_t& px : fb.color) px = (px & ~mask) | (value & mask);
+  for_each_pixel(fb, t, [&](size_t i) { fb.color[i] = (fb.color[i] & ~mask) | (value & mask); });
 }
 
-void clear_depth_stencil(Context& ctx, Framebuffer& fb, bool depth, bool stencil) {
+// The clear quad's depth (clear_with_quad): z_ndc = clear*2-1 in float,
+// mapped by the clear viewport's fmuladd(z, 0.5, 0.5), then the fragment
+// path's clamp and conversion.
+uint32_t quad_depth_value(const Context& ctx, DepthFormat format) {
+  const float z_ndc = float(ctx.depth.clear * 2.0f - 1.0f);
+  const float z = numerics::clamp01(ctx.derived.fused_mul_add
+                                        ? numerics::mul_add<true>(z_ndc, 0.5f, 0.5f)
+                                        : numerics::mul_add<false>(z_ndc, 0.5f, 0.5f));
+  return format == DepthFormat::kZ16 ? numerics::float_to_z16(z) : numerics::float_to_z24(z);
+}
+
+void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scissored,
+                         bool depth, bool stencil) {
   if (fb.depth_format == DepthFormat::kZ16) {
-    if (depth)
-      std::fill(fb.depth16.begin(), fb.depth16.end(),
-                uint16_t(numerics::clear_depth_z16(ctx.depth.clear)));
+    if (!depth) return;
+    const uint16_t z = uint16_t(scissored ? quad_depth_value(ctx, fb.depth_format)
+                                          : numerics::clear_depth_z16(ctx.depth.clear));
+    for_each_pixel(fb, t, [&](size_t i) { fb.depth16[i] = z; });
     return;
   }
   uint32_t keep = 0xffffffffu, value = 0;
   if (depth && fb.has_depth()) {
     keep &= ~0x00ffffffu;
-    value |= numerics::clear_depth_z24(ctx.depth.clear);
+    value |= scissored ? quad_depth_value(ctx, fb.depth_format)
+                       : numerics::clear_depth_z24(ctx.depth.clear);
   }
   if (stencil && fb.depth_format == DepthFormat::kZ24S8) {
     keep &= ~0xff000000u;
@@ -57,7 +82,7 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, bool depth, bool stencil
     value = uint32_t(ctx.stencil.clear & 0xff);
   }
   if (keep == 0xffffffffu) return;
-  for (uint32_t& d : fb.depth32) d = (d & keep) | value;
+  for_each_pixel(fb, t, [&](size_t i) { fb.depth32[i] = (fb.depth32[i] & keep) | value; });
 }
 
 }  // namespace
@@ -65,10 +90,13 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, bool depth, bool stencil
 void clear(Context& ctx, GLbitfield mask) {
   Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return;
-  if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, *fb);
+  const DrawTarget t = draw_target(ctx);
+  const bool scissored = scissor_cuts(ctx);
+  if (scissored) ctx.validate();  // the quad path needs the FMA policy
+  if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, *fb, t, scissored);
   const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && ctx.depth.write_mask;
   const bool stencil = mask & GL_STENCIL_BUFFER_BIT;
-  if (depth || stencil) clear_depth_stencil(ctx, *fb, depth, stencil);
+  if (depth || stencil) clear_depth_stencil(ctx, *fb, t, scissored, depth, stencil);
 }
 
 }  // namespace fgl::raster

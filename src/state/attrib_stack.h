@@ -22,6 +22,7 @@ struct AttribSnapshot {
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;
+  ScissorState scissor;
   PolygonState polygon;
   LightingState lighting;
   HintState hint;

@@ -98,6 +98,12 @@ struct StencilState {
   int clear = 0;
 };
 
+// GL_SCISSOR_BIT (window coordinates, y up)
+struct ScissorState {
+  bool test = false;
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
 // GL_POLYGON_BIT
 struct PolygonState {
   bool cull = false;
@@ -289,6 +295,7 @@ struct Context {
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;
+  ScissorState scissor;
   PolygonState polygon;
   LightingState lighting;
   HintState hint;

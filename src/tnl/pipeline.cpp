@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "numerics/numerics.h"
+#include "raster/draw_target.h"
 #include "raster/triangle.h"
 #include "tnl/assembly.h"
 #include "tnl/clip.h"
@@ -196,8 +197,8 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
                     bool color_varying) {
   const raster::TriangleKey key = make_triangle_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
-  Framebuffer* fb = ctx.draw_buffer;
-  const raster::DrawTarget target{fb, 0, 0, fb->width, fb->height};
+  const raster::DrawTarget target = raster::draw_target(ctx);
+  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
   const bool two_side = lighting.enabled && lighting.two_side;
   const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
   for_each_segment(mode, int(verts.size()), max_segment, [&](const std::vector<int>& indices) {

@@ -233,6 +233,8 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer,
     c->gl.viewport.width = width;
     c->gl.viewport.height = height;
     c->gl.viewport.initialized = true;
+    c->gl.scissor.width = width;  // the scissor box starts as the first window
+    c->gl.scissor.height = height;
   }
   fgl::set_current_context(&c->gl);
   return GL_TRUE;
