@@ -33,7 +33,10 @@ add_executable(fixedgl_conformance
   scenes_stress.cpp
   scenes_lists.cpp
   scenes_fragment.cpp)
-target_include_directories(fixedgl_conformance PRIVATE ${PROJECT_SOURCE_DIR}/include)
+# The double-precision reference behind --exact-reference.
+target_sources(fixedgl_conformance PRIVATE reference/refgl.cpp reference/exact_compare.cpp)
+target_include_directories(fixedgl_conformance PRIVATE
+  ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_conformance PRIVATE ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})
 

@@ -4,9 +4,12 @@
 #include "compare.h"
 #include "gl_dispatch.h"
 #include "images.h"
+#include "reference/exact_compare.h"
+#include "reference/refgl.h"
 #include "render.h"
 #include "scene.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,6 +33,7 @@ struct Options {
   std::string out = "conformance-out";
   bool html = false;
   bool list = false;
+  bool exact_reference = false;
   int time_frames = 0;  // 0: no timing
 };
 
@@ -44,6 +48,10 @@ void print_usage(const char* program) {
       "  --html            also write DIR/index.html with every scene's images\n"
       "  --time N          render each scene N more times per library, alternating,\n"
       "                    and report the median ms per frame (ratio: FixedGL/OSMesa)\n"
+      "  --exact-reference also render each scene through refgl, the double-precision\n"
+      "                    GL reference (conformance/reference), and report FixedGL's\n"
+      "                    and OSMesa's errors against the exact image (informational:\n"
+      "                    it does not change which scenes pass)\n"
       "  --list            list the scenes and exit\n",
       program, *FIXEDGL_DEFAULT_LIBRARY ? FIXEDGL_DEFAULT_LIBRARY : "none, give --fixedgl",
       kDefaultReference);
@@ -81,6 +89,8 @@ bool parse_options(int argc, char** argv, Options& o) {
       o.html = true;
     } else if (arg == "--list") {
       o.list = true;
+    } else if (arg == "--exact-reference") {
+      o.exact_reference = true;
     } else if (arg == "--help" || arg == "-h") {
       print_usage(argv[0]);
       std::exit(0);
@@ -116,12 +126,21 @@ void print_header(bool timing) {
   std::printf("\n");
 }
 
+// One scene of the --exact-reference report.
+struct ExactRow {
+  const Scene* scene;
+  ExactError fixedgl, osmesa;
+  bool identical;  // FixedGL's frame equals OSMesa's (colour and depth)
+};
+
 struct Run {
   const Options& options;
   const GLDispatch& fixedgl;
   const GLDispatch& osmesa;
   std::vector<ReportRow> rows;
   bool out_ready = false;
+  const GLDispatch* exact = nullptr;  // refgl, with --exact-reference
+  std::vector<ExactRow> exact_rows;
 };
 
 // Creates the output directory on first use.
@@ -187,7 +206,88 @@ bool run_scene(Run& run, const Scene& scene) {
     write_images(run, row, mine, reference);
   bool passed = row.passed;
   run.rows.push_back(std::move(row));
+  if (run.exact) {
+    // Rendered after the comparison; refgl shares no state with either library.
+    Frame exact_frame = render_frame(*run.exact, scene);
+    const refgl::ExactImage& exact = refgl::last_image();
+    ExactRow er{&scene, {}, {}, mine.color == reference.color && mine.depth == reference.depth};
+    if (!exact_frame.failure.empty()) {
+      er.fixedgl.failure = er.osmesa.failure = "refgl: " + exact_frame.failure;
+    } else if (!exact.unsupported.empty()) {
+      er.fixedgl.failure = er.osmesa.failure = "refgl does not model " + exact.unsupported;
+    } else {
+      er.fixedgl = measure_exact_error(scene, mine, exact, "FixedGL");
+      er.osmesa = measure_exact_error(scene, reference, exact, "OSMesa");
+    }
+    run.exact_rows.push_back(std::move(er));
+  }
   return passed;
+}
+
+void print_exact_line(const char* scene, const char* library, const ExactError& e,
+                      const char* note) {
+  if (!e.failure.empty()) {
+    std::printf("%-34s %-7s not measured: %s\n", scene, library, e.failure.c_str());
+    return;
+  }
+  char max[64], mean[64];
+  std::snprintf(max, sizeof max, "%.2f/%.2f/%.2f/%.2f", e.max[0], e.max[1], e.max[2],
+                e.channels > 3 ? e.max[3] : 0.0);
+  std::snprintf(mean, sizeof mean, "%.3f/%.3f/%.3f/%.3f", e.mean(0), e.mean(1), e.mean(2),
+                e.channels > 3 ? e.mean(3) : 0.0);
+  char depth[32] = "-";
+  if (e.depth_compared) std::snprintf(depth, sizeof depth, "%.2f", e.max_depth_lsb);
+  std::printf("%-34s %-7s %7ld %6ld %6ld %7.2f%% %-19s %-23s %7.2f %8s%s\n", scene, library,
+              e.both, e.cover_diff, e.cover_diff_ambiguous,
+              e.both ? 100.0 * e.exact_pixels / e.both : 100.0, max, mean, e.interior_max, depth,
+              note);
+}
+
+// The --exact-reference table: every scene's FixedGL and OSMesa error
+// against refgl's exact image, and a summary.
+void print_exact_report(const Run& run) {
+  std::printf(
+      "\nexact reference (refgl, double precision): |library byte - 255 * exact value| per\n"
+      "channel R/G/B/A over the pixels both the library and the reference cover (0.50 max,\n"
+      "~0.25 mean is a correctly rounded exact image); cover!=: pixels only one of them\n"
+      "covers, tie: of those, at near ties of the exact image; exact%%: pixels whose bytes\n"
+      "are all a correct rounding of the exact colour (within 0.5); int.max: largest error\n"
+      "away from near ties; maxZ: largest depth error away from near ties, in units of\n"
+      "the library's depth LSB. Quads count with whichever diagonal split is closer.\n\n");
+  std::printf("%-34s %-7s %7s %6s %6s %8s %-19s %-23s %7s %8s\n", "scene", "library", "pixels",
+              "cover!=", "tie", "exact%", "max R/G/B/A", "mean R/G/B/A", "int.max", "maxZ");
+  ExactError total_f, total_o;
+  int identical = 0, fixedgl_closer = 0, osmesa_closer = 0, equal = 0, measured = 0;
+  for (const ExactRow& r : run.exact_rows) {
+    print_exact_line(r.scene->name.c_str(), "FixedGL", r.fixedgl,
+                     r.identical ? "  (= OSMesa)" : "");
+    print_exact_line("", "OSMesa", r.osmesa, "");
+    if (!r.fixedgl.failure.empty() || !r.osmesa.failure.empty()) continue;
+    ++measured;
+    total_f.add(r.fixedgl);
+    total_o.add(r.osmesa);
+    if (r.identical) ++identical;
+    // Closer: fewer coverage disagreements, then the smaller mean error.
+    double df = r.fixedgl.cover_diff + r.fixedgl.mean_all() * 1e-6;
+    double dosm = r.osmesa.cover_diff + r.osmesa.mean_all() * 1e-6;
+    if (r.identical || std::fabs(df - dosm) < 1e-12)
+      ++equal;
+    else if (df < dosm)
+      ++fixedgl_closer;
+    else
+      ++osmesa_closer;
+  }
+  std::printf("\n");
+  print_exact_line("all scenes", "FixedGL", total_f, "");
+  print_exact_line("", "OSMesa", total_o, "");
+  std::printf(
+      "exact reference summary: %d scenes measured; FixedGL identical to OSMesa in %d; "
+      "as close as OSMesa in %d, closer in %d, farther in %d; mean error FixedGL %.4f, "
+      "OSMesa %.4f; coverage disagreements FixedGL %ld, OSMesa %ld; largest background "
+      "(clear colour) error FixedGL %.2f, OSMesa %.2f\n",
+      measured, identical, equal, fixedgl_closer, osmesa_closer, total_f.mean_all(),
+      total_o.mean_all(), total_f.cover_diff, total_o.cover_diff, total_f.background_max,
+      total_o.background_max);
 }
 
 bool load_library(GLDispatch& gl, const std::string& path) {
@@ -234,7 +334,12 @@ int main(int argc, char** argv) {
 
   std::printf("FixedGL: %s\nOSMesa:  %s\n\n", options.fixedgl.c_str(), options.reference.c_str());
   print_header(options.time_frames > 0);
-  Run run{options, fixedgl, osmesa, {}, false};
+  Run run{options, fixedgl, osmesa, {}, false, nullptr, {}};
+  GLDispatch exact;
+  if (options.exact_reference) {
+    refgl::fill_dispatch(exact);
+    run.exact = &exact;
+  }
   int passed = 0, failed = 0;
   for (const Scene& scene : scenes) {
     if (run_scene(run, scene))
@@ -251,6 +356,7 @@ int main(int argc, char** argv) {
       std::printf("\nreport: %s/index.html\n", options.out.c_str());
     }
   }
+  if (run.exact) print_exact_report(run);
   if (failed) {
     std::printf("\nfailed:");
     for (const ReportRow& row : run.rows)

@@ -58,3 +58,15 @@ add_test(NAME dropin.osmesa_program
           $<TARGET_FILE:dropin_osmesa_program> $<TARGET_FILE_DIR:fixedgl> $<TARGET_FILE:fixedgl>)
 set_tests_properties(dropin.osmesa_program PROPERTIES ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
 add_dependencies(dropin_osmesa_program fixedgl)
+
+# Self-checks of refgl, the conformance runner's double-precision reference
+# (--exact-reference): pixels whose exact values follow from the GL 1.x
+# equations by hand. Needs neither FixedGL nor Mesa.
+add_executable(refgl_tests
+  refgl_test.cpp
+  ${PROJECT_SOURCE_DIR}/conformance/reference/refgl.cpp)
+target_include_directories(refgl_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/conformance)
+target_compile_options(refgl_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(refgl_tests PRIVATE GTest::gtest_main)
+gtest_discover_tests(refgl_tests TEST_PREFIX "unit.")

@@ -1,0 +1,168 @@
+#include "reference/exact_compare.h"
+
+#include "compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+
+// The RGBA bytes of pixel p of a frame in the scene's format (alpha 255 for
+// OSMESA_RGB, which has none).
+void rgba_of(const Frame& f, GLenum format, std::size_t p, std::uint8_t out[4]) {
+  const std::uint8_t* s = &f.color[p * f.bytes_per_pixel];
+  switch (format) {
+    case OSMESA_BGRA: out[0] = s[2]; out[1] = s[1]; out[2] = s[0]; out[3] = s[3]; break;
+    case OSMESA_ARGB: out[0] = s[1]; out[1] = s[2]; out[2] = s[3]; out[3] = s[0]; break;
+    case OSMESA_RGB: out[0] = s[0]; out[1] = s[1]; out[2] = s[2]; out[3] = 255; break;
+    default: out[0] = s[0]; out[1] = s[1]; out[2] = s[2]; out[3] = s[3]; break;
+  }
+}
+
+}  // namespace
+
+double ExactError::mean_all() const {
+  double s = 0;
+  for (int c = 0; c < channels; ++c) s += mean(c);
+  return s / channels;
+}
+
+double ExactError::max_all() const {
+  double m = 0;
+  for (int c = 0; c < channels; ++c) m = std::max(m, max[c]);
+  return m;
+}
+
+void ExactError::add(const ExactError& o) {
+  if (!o.failure.empty()) return;
+  both += o.both;
+  cover_diff += o.cover_diff;
+  cover_diff_ambiguous += o.cover_diff_ambiguous;
+  for (int c = 0; c < 4; ++c) {
+    if (c < o.channels) max[c] = std::max(max[c], o.max[c]);
+    sum[c] += c < o.channels ? o.sum[c] : 0.0;
+  }
+  exact_pixels += o.exact_pixels;
+  interior += o.interior;
+  interior_max = std::max(interior_max, o.interior_max);
+  background_max = std::max(background_max, o.background_max);
+  if (o.depth_compared) {
+    depth_compared = true;
+    max_depth_lsb = std::max(max_depth_lsb, o.max_depth_lsb);
+  }
+}
+
+ExactError measure_exact_error(const Scene& scene, const Frame& frame,
+                               const refgl::ExactImage& exact, const char* library) {
+  ExactError e;
+  if (!frame.failure.empty()) {
+    e.failure = frame.failure;
+    return e;
+  }
+  if (frame.width != exact.width || frame.height != exact.height || frame.color.empty() ||
+      exact.color.size() != 4u * exact.width * exact.height) {
+    e.failure = "the exact image does not match the frame";
+    return e;
+  }
+  e.channels = scene.format == OSMESA_RGB ? 3 : 4;
+  const int depth_bits = frame.depth_bytes == 2 ? 16 : frame.depth_bytes == 4 ? 24 : 0;
+  const bool depth = depth_bits && exact.depth_bits && frame.depth.size() == exact.depth.size();
+  e.depth_compared = depth;
+  const double depth_max = depth ? std::ldexp(1.0, depth_bits) - 1.0 : 0.0;
+
+  const char* debug_env = std::getenv("REFGL_DEBUG_PIXELS");
+  const int debug = debug_env ? std::atoi(debug_env) : 0;
+  struct Worst {
+    double err;
+    std::size_t p;
+    const char* what;
+    bool alt;  // measured against the other quad split
+  };
+  std::vector<Worst> worst;
+
+  std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    std::uint8_t lib[4];
+    rgba_of(frame, scene.format, p, lib);
+    const double* ref = &exact.color[4 * p];
+    const double* bg = &exact.clear_color[4 * p];
+    double lib_from_bg = 0, ref_from_bg = 0;  // largest channel distance, in units
+    for (int c = 0; c < e.channels; ++c) {
+      lib_from_bg = std::max(lib_from_bg, std::fabs(lib[c] - 255.0 * bg[c]));
+      ref_from_bg = std::max(ref_from_bg, 255.0 * std::fabs(ref[c] - bg[c]));
+    }
+    double lib_z = 0, lib_z_from_bg = 0, ref_z_from_bg = 0;
+    if (depth) {
+      lib_z = depth_value(frame.depth[p], frame.depth_bytes);
+      lib_z_from_bg = std::fabs(lib_z - exact.clear_depth[p] * depth_max);
+      ref_z_from_bg = std::fabs(exact.depth[p] - exact.clear_depth[p]) * depth_max;
+    }
+    const bool ambiguous = exact.ambiguous[p] != 0;
+    const bool ref_covered = exact.written[p] != 0;
+    bool lib_covered = lib_from_bg > 1.0 || lib_z_from_bg > 1.0;
+    if (ref_covered && ref_from_bg < 1.5 && ref_z_from_bg < 1.5) lib_covered = true;
+    if (lib_covered != ref_covered) {
+      ++e.cover_diff;
+      if (ambiguous) ++e.cover_diff_ambiguous;
+      if (debug) worst.push_back({1e9, p, lib_covered ? "only the library covers" : "only the reference covers", false});
+      continue;
+    }
+    if (!lib_covered) {
+      for (int c = 0; c < e.channels; ++c)
+        e.background_max = std::max(e.background_max, std::fabs(lib[c] - 255.0 * bg[c]));
+      continue;
+    }
+    ++e.both;
+    // Of the two quad splits, the one closer to the library here.
+    const double* alt = &exact.color_alt[4 * p];
+    double err_main[4] = {0, 0, 0, 0}, err_alt[4] = {0, 0, 0, 0};
+    double max_main = 0, max_alt = 0;
+    for (int c = 0; c < e.channels; ++c) {
+      err_main[c] = std::fabs(lib[c] - 255.0 * std::clamp(ref[c], 0.0, 1.0));
+      err_alt[c] = std::fabs(lib[c] - 255.0 * std::clamp(alt[c], 0.0, 1.0));
+      max_main = std::max(max_main, err_main[c]);
+      max_alt = std::max(max_alt, err_alt[c]);
+    }
+    const bool use_alt = max_alt < max_main;
+    const double* err = use_alt ? err_alt : err_main;
+    bool all_exact = true;
+    double largest = 0;
+    for (int c = 0; c < e.channels; ++c) {
+      e.max[c] = std::max(e.max[c], err[c]);
+      e.sum[c] += err[c];
+      largest = std::max(largest, err[c]);
+      // Correctly rounded, a tie either way (1e-4: a float input such as 0.1f
+      // lands within 1e-5 of a tie the scene meant).
+      all_exact &= err[c] <= 0.5 + 1e-4;
+    }
+    if (all_exact) ++e.exact_pixels;
+    if (!ambiguous) {
+      ++e.interior;
+      e.interior_max = std::max(e.interior_max, largest);
+    }
+    if (depth && !ambiguous) {
+      double err = std::min(std::fabs(lib_z - std::clamp(exact.depth[p], 0.0, 1.0) * depth_max),
+                            std::fabs(lib_z - std::clamp(exact.depth_alt[p], 0.0, 1.0) * depth_max));
+      e.max_depth_lsb = std::max(e.max_depth_lsb, err);
+    }
+    if (debug && largest > 0.5) worst.push_back({largest, p, "colour", use_alt});
+  }
+  if (debug) {
+    std::sort(worst.begin(), worst.end(), [](const Worst& a, const Worst& b) { return a.err > b.err; });
+    if (worst.size() > static_cast<std::size_t>(debug)) worst.resize(debug);
+    for (const Worst& w : worst) {
+      std::uint8_t lib[4];
+      rgba_of(frame, scene.format, w.p, lib);
+      const double* ref = &(w.alt ? exact.color_alt : exact.color)[4 * w.p];
+      std::fprintf(stderr,
+                   "%s %s (%zu, %zu) %s: library %d %d %d %d, exact %.2f %.2f %.2f %.2f%s\n",
+                   scene.name.c_str(), library, w.p % frame.width, w.p / frame.width, w.what,
+                   lib[0], lib[1], lib[2], lib[3], 255 * ref[0], 255 * ref[1], 255 * ref[2],
+                   255 * ref[3], exact.ambiguous[w.p] ? " (near tie)" : "");
+    }
+  }
+  return e;
+}

@@ -1,0 +1,51 @@
+// How far one library's frame is from refgl's exact image of the same scene
+// (the runner's --exact-reference report). Informational only: it never
+// decides whether a scene passes.
+#pragma once
+
+#include "reference/refgl.h"
+#include "render.h"
+#include "scene.h"
+
+#include <string>
+
+struct ExactError {
+  std::string failure;  // non-empty: nothing was measured
+  int channels = 4;     // 3 for OSMESA_RGB (no alpha)
+  // Coverage: the reference covers the pixels where it wrote a fragment since
+  // the last glClear; the library those whose colour or depth is more than
+  // one unit away from what that clear left in the exact image (so that the
+  // library's own rounding of the clear colour is not coverage). Where the
+  // reference's fragment is itself within 1.5 units of the background in
+  // colour and depth, the library cannot be judged and counts as covering.
+  long both = 0;                  // pixels both cover: the colour statistics below
+  long cover_diff = 0;            // pixels exactly one of them covers
+  long cover_diff_ambiguous = 0;  // of those, pixels the reference marks as near ties
+  // |library byte - 255 * exact value|, per channel, over `both`.
+  double max[4] = {0, 0, 0, 0};
+  double sum[4] = {0, 0, 0, 0};
+  long exact_pixels = 0;  // of `both`: every channel within 0.5 (a correct rounding)
+  // The largest channel error over the pixels of `both` the reference does
+  // not mark as near ties (edges within 1/128 px, close depth comparisons).
+  long interior = 0;
+  double interior_max = 0;
+  // The largest channel error over the pixels neither covers (the clear
+  // colour's conversion).
+  double background_max = 0;
+  // Depth, in units of the library's depth buffer LSB, over the pixels of
+  // `both` away from near ties (there a different surface may own a pixel).
+  bool depth_compared = false;
+  double max_depth_lsb = 0;
+
+  double mean(int c) const { return both ? sum[c] / both : 0.0; }
+  double mean_all() const;  // over the compared channels
+  double max_all() const;
+  // Accumulates another scene into a total.
+  void add(const ExactError& other);
+};
+
+// With the environment variable REFGL_DEBUG_PIXELS=N, also prints the N
+// pixels with the largest colour errors (and the coverage disagreements) to
+// stderr, labelled with `library`.
+ExactError measure_exact_error(const Scene& scene, const Frame& frame,
+                               const refgl::ExactImage& exact, const char* library = "");
