@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -224,6 +225,121 @@ void clipped_arrays(const GLDispatch& gl, int w, int h) {
   unbind(gl);
 }
 
+// glMultiDrawArrays and glMultiDrawElements over the quad grid's vertices:
+// strips of different lengths, an empty range in the middle.
+void multi_draw(const GLDispatch& gl, int w, int h, bool elements) {
+  std::vector<float> pos;
+  const int n = 8;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i <= n; ++i)
+      for (int k = 0; k < 2; ++k)
+        pos.insert(pos.end(), {-0.95f + 0.23f * float(i) + 0.03f * float(j),
+                               -0.9f + 0.22f * float(j) + 0.2f * float(k), 0.1f * float(i % 3)});
+  std::vector<float> col;
+  for (size_t v = 0; v < pos.size() / 3; ++v)
+    col.insert(col.end(), {float(v % 3) * 0.5f, float(v % 5) * 0.25f, float(v % 7) / 6.0f, 1.0f});
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_COLOR_ARRAY);
+  gl.VertexPointer(3, GL_FLOAT, 0, pos.data());
+  gl.ColorPointer(4, GL_FLOAT, 0, col.data());
+  const int per_row = 2 * (n + 1);
+  std::vector<GLint> first;
+  std::vector<GLsizei> count;
+  std::vector<std::vector<GLushort>> idx(n);
+  std::vector<const GLvoid*> idx_ptr;
+  for (int j = 0; j < n; ++j) {
+    first.push_back(j * per_row);
+    count.push_back(j == 3 ? 0 : per_row - 2 * (j % 3));
+    for (int v = 0; v < count.back(); ++v) idx[size_t(j)].push_back(GLushort(j * per_row + v));
+    idx_ptr.push_back(idx[size_t(j)].data());
+  }
+  if (elements) {
+    // The empty range gets a valid pointer; then the same call again, offset
+    // in depth, with a null pointer for an empty range, which Mesa skips whole.
+    static const GLushort unused = 0;
+    idx_ptr[3] = &unused;
+    gl.MultiDrawElements(GL_TRIANGLE_STRIP, count.data(), GL_UNSIGNED_SHORT, idx_ptr.data(), n);
+    idx_ptr[3] = nullptr;
+    gl.DepthFunc(GL_ALWAYS);
+    gl.MultiDrawElements(GL_TRIANGLES, count.data(), GL_UNSIGNED_SHORT, idx_ptr.data(), n);
+    gl.DepthFunc(GL_LESS);
+  } else {
+    gl.MultiDrawArrays(GL_TRIANGLE_STRIP, first.data(), count.data(), n);
+  }
+  gl.Disable(GL_DEPTH_TEST);
+  unbind(gl);
+}
+
+// glInterleavedArrays in each colour/normal format, one fan per format, lit
+// where the format has normals; the last one with an explicit stride.
+void interleaved(const GLDispatch& gl, int w, int h) {
+  perspective(gl, w, h);
+  clear_all(gl, 0.05f, 0.05f, 0.1f, 1.0f);
+  // A hexagonal fan of 8 vertices around (cx, cy), written in `format`'s layout.
+  struct Block {
+    std::vector<float> data;
+    GLsizei stride_floats;
+  };
+  auto make_block = [](GLenum format, float cx, float cy, GLsizei pad) {
+    Block b;
+    for (int v = 0; v < 8; ++v) {
+      const float a = v == 0 ? 0.0f : 2.0f * kPi * float(v - 1) / 6.0f;
+      const float r = v == 0 ? 0.0f : 0.45f;
+      const float x = cx + r * std::cos(a), y = cy + r * std::sin(a), z = 0.2f * std::sin(3.0f * a);
+      const float nx = 0.3f * std::cos(a) * (v > 0), ny = 0.3f * std::sin(a) * (v > 0), nz = 1.0f;
+      const float cr = 0.2f + 0.1f * float(v), cg = 1.0f - 0.1f * float(v), cb = 0.5f;
+      std::vector<float> t2 = {0.25f, 0.75f}, t4 = {0.25f, 0.75f, 0.0f, 1.0f};
+      std::vector<float> c3 = {cr, cg, cb}, c4 = {cr, cg, cb, 1.0f}, n3 = {nx, ny, nz};
+      std::vector<float> v3 = {x, y, z}, v4 = {2.0f * x, 2.0f * y, 2.0f * z, 2.0f};
+      float ub;  // four unsigned bytes in one float's room
+      const uint8_t bytes[4] = {uint8_t(cr * 255), uint8_t(cg * 255), uint8_t(cb * 255), 255};
+      std::memcpy(&ub, bytes, 4);
+      std::vector<std::vector<float>> parts;
+      switch (format) {
+        case GL_C4UB_V3F: parts = {{ub}, v3}; break;
+        case GL_C3F_V3F: parts = {c3, v3}; break;
+        case GL_N3F_V3F: parts = {n3, v3}; break;
+        case GL_C4F_N3F_V3F: parts = {c4, n3, v3}; break;
+        case GL_T2F_C4UB_V3F: parts = {t2, {ub}, v3}; break;
+        case GL_T2F_C3F_V3F: parts = {t2, c3, v3}; break;
+        case GL_T2F_C4F_N3F_V3F: parts = {t2, c4, n3, v3}; break;
+        default: parts = {t4, c4, n3, v4}; break;  // GL_T4F_C4F_N3F_V4F
+      }
+      b.stride_floats = pad;
+      for (const auto& part : parts) {
+        b.data.insert(b.data.end(), part.begin(), part.end());
+        b.stride_floats += GLsizei(part.size());
+      }
+      b.data.insert(b.data.end(), size_t(pad), -7.0f);  // never read
+    }
+    return b;
+  };
+  const GLenum formats[] = {GL_C4UB_V3F,    GL_C3F_V3F,         GL_N3F_V3F,
+                            GL_C4F_N3F_V3F, GL_T2F_C4UB_V3F,    GL_T2F_C3F_V3F,
+                            GL_T2F_C4F_N3F_V3F, GL_T4F_C4F_N3F_V4F};
+  gl.Color4f(0.9f, 0.6f, 0.3f, 1.0f);
+  for (int f = 0; f < 8; ++f) {
+    const bool explicit_stride = f == 7;
+    const Block b = make_block(formats[f], -1.1f + 0.75f * float(f % 4), -0.45f + 0.9f * float(f / 4),
+                               explicit_stride ? 2 : 0);
+    const bool lit = formats[f] == GL_N3F_V3F || formats[f] == GL_C4F_N3F_V3F || f >= 6;
+    if (lit) lit_setup(gl, true);
+    gl.InterleavedArrays(formats[f], explicit_stride ? GLsizei(b.stride_floats * 4) : 0,
+                         b.data.data());
+    gl.DrawArrays(GL_TRIANGLE_FAN, 0, 8);
+    unlit(gl);
+  }
+  gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+  unbind(gl);
+}
+
 }  // namespace
 
 void add_array_scenes(std::vector<Scene>& scenes) {
@@ -245,4 +361,11 @@ void add_array_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("array_types_mix", 96, 96, types_mix));
   scenes.push_back(make("array_element_lit", 96, 96, array_element));
   scenes.push_back(make("array_clipped", 96, 96, clipped_arrays));
+  scenes.push_back(make("array_multidraw_arrays", 96, 96, [](const GLDispatch& gl, int w, int h) {
+    multi_draw(gl, w, h, false);
+  }));
+  scenes.push_back(make("array_multidraw_elements", 96, 96, [](const GLDispatch& gl, int w, int h) {
+    multi_draw(gl, w, h, true);
+  }));
+  scenes.push_back(make("array_interleaved_formats", 128, 96, interleaved));
 }

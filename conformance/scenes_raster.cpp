@@ -490,6 +490,45 @@ void add_depth_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(with_format(make("depth_none", 97, 61, depth_slopes), OSMESA_RGBA, 0, 0));
 }
 
+// glRect in every type: runs of rectangles that Mesa merges into one
+// GL_QUADS batch, reversed corners (clockwise, culled when enabled), edges
+// on pixel centres, colour changes between rectangles, a clipped one and
+// rectangles compiled into a display list.
+void rects(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  for (int i = 0; i < 6; ++i) {
+    const Color c = palette(i);
+    gl.Color3f(c.r, c.g, c.b);
+    gl.Rectf(2.0f + 10.0f * float(i), 2.0f, 9.5f + 10.0f * float(i), 11.25f);
+  }
+  gl.Color3ub(200, 80, 40);
+  const GLshort s1[2] = {4, 14}, s2[2] = {30, 24};
+  gl.Rectsv(s1, s2);
+  gl.Recti(60, 24, 34, 14);  // reversed: clockwise
+  const GLdouble d1[2] = {4.5, 27.5}, d2[2] = {40.5, 35.5};
+  gl.Color3f(0.3f, 0.9f, 0.6f);
+  gl.Rectdv(d1, d2);
+  gl.Rectd(50.25, 27.75, 200.0, 33.0);  // clipped at the window's right edge
+  const GLint i1[2] = {70, 2}, i2[2] = {90, 20};
+  gl.Rectiv(i1, i2);
+  gl.Enable(GL_CULL_FACE);
+  gl.Rects(70, 40, 90, 24);  // clockwise: culled
+  gl.Rects(70, 24, 90, 40);
+  gl.Disable(GL_CULL_FACE);
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  gl.Color3f(0.9f, 0.9f, 0.2f);
+  gl.Rectf(3.0f, 40.0f, 20.0f, 55.0f);
+  const GLfloat f1[2] = {22.0f, 40.5f}, f2[2] = {41.0f, 58.0f};
+  gl.Rectfv(f1, f2);
+  gl.EndList();
+  gl.CallList(list);
+  gl.Translatef(40.0f, 0.0f, 0.0f);
+  gl.CallList(list);
+  gl.DeleteLists(list, 1);
+}
+
 void add_cull_scenes(std::vector<Scene>& scenes) {
   auto add = [&](const char* name, GLenum face, GLenum front) {
     scenes.push_back(make(name, 64, 64, [face, front](const GLDispatch& gl, int w, int h) {
@@ -550,4 +589,5 @@ void add_raster_scenes(std::vector<Scene>& scenes) {
   rgb.exact = false;
   scenes.push_back(rgb);
   scenes.push_back(make("gl_errors", 64, 64, gl_errors));
+  scenes.push_back(make("rects", 97, 61, rects));
 }

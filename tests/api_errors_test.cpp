@@ -514,5 +514,94 @@ TEST(ApiErrorsVsMesa, FirstErrorSticksUntilRead) {
   });
 }
 
+// --- glInterleavedArrays, glMultiDraw*, glRect ------------------------------
+
+// The array state glInterleavedArrays sets, as glGet reports it.
+void query_array_state(Trace& t) {
+  for (GLenum cap : {GL_VERTEX_ARRAY, GL_NORMAL_ARRAY, GL_COLOR_ARRAY, GL_TEXTURE_COORD_ARRAY,
+                     GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY})
+    t.is_enabled(cap, "array enable " + std::to_string(cap));
+  for (GLenum pname :
+       {GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE, GL_NORMAL_ARRAY_TYPE,
+        GL_NORMAL_ARRAY_STRIDE, GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE,
+        GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE,
+        GL_EDGE_FLAG_ARRAY_STRIDE, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE})
+    t.integers(pname, 1, "array state " + std::to_string(pname));
+}
+
+TEST(ApiErrorsVsMesa, InterleavedArraysSetsEveryArrayAndRejectsBadArguments) {
+  static float block[64];
+  std::vector<ApiCase> cases;
+  for (GLenum format = GL_V2F; format <= GL_T4F_C4F_N3F_V4F; ++format) {
+    cases.push_back({"glInterleavedArrays(" + std::to_string(format) + ")", [format](Trace& t) {
+                       t.gl.EnableClientState(GL_EDGE_FLAG_ARRAY);
+                       t.gl.EnableClientState(GL_INDEX_ARRAY);
+                       t.gl.InterleavedArrays(format, 0, block);
+                       t.error("default stride", GL_NO_ERROR);
+                       query_array_state(t);
+                       t.gl.InterleavedArrays(format, 60, block);
+                       t.error("stride 60", GL_NO_ERROR);
+                       query_array_state(t);
+                     }});
+  }
+  cases.push_back({"glInterleavedArrays(bad)", [](Trace& t) {
+                     t.gl.InterleavedArrays(GL_C3F_V3F, 0, block);
+                     t.gl.InterleavedArrays(kBadEnum, 0, block);
+                     t.error("bad format", GL_INVALID_ENUM);
+                     t.gl.InterleavedArrays(GL_V2F, -4, block);
+                     t.error("negative stride", GL_INVALID_VALUE);
+                     query_array_state(t);
+                   }});
+  run_table(cases);
+}
+
+TEST(ApiErrorsVsMesa, MultiDrawAndRectErrors) {
+  static const GLint first[2] = {0, 3};
+  static const GLsizei counts[2] = {3, 3}, negative[2] = {3, -1};
+  static const GLushort idx[6] = {0, 1, 2, 3, 4, 5};
+  static const GLvoid* const ptrs[2] = {idx, idx + 3};
+  run_table({
+      {"glMultiDrawArrays",
+       [](Trace& t) {
+         t.gl.MultiDrawArrays(GL_TRIANGLES, first, counts, -1);
+         t.error("drawcount -1", GL_INVALID_VALUE);
+         t.gl.MultiDrawArrays(kBadEnum, first, counts, 2);
+         t.error("bad mode", GL_INVALID_ENUM);
+         t.gl.MultiDrawArrays(GL_TRIANGLES, first, negative, 2);
+         t.error("a negative count", GL_INVALID_VALUE);
+         t.gl.MultiDrawArrays(GL_TRIANGLES, first, counts, 0);
+         t.error("drawcount 0", GL_NO_ERROR);
+       }},
+      {"glMultiDrawElements",
+       [](Trace& t) {
+         t.gl.MultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_SHORT, ptrs, -1);
+         t.error("drawcount -1", GL_INVALID_VALUE);
+         t.gl.MultiDrawElements(kBadEnum, counts, GL_UNSIGNED_SHORT, ptrs, 2);
+         t.error("bad mode", GL_INVALID_ENUM);
+         t.gl.MultiDrawElements(GL_TRIANGLES, counts, GL_FLOAT, ptrs, 2);
+         t.error("bad type", GL_INVALID_ENUM);
+         t.gl.MultiDrawElements(GL_TRIANGLES, negative, GL_UNSIGNED_SHORT, ptrs, 2);
+         t.error("a negative count", GL_INVALID_VALUE);
+       }},
+      {"glMultiDraw* and glRect inside glBegin/glEnd",
+       [](Trace& t) {
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.MultiDrawArrays(GL_TRIANGLES, first, counts, 2);
+         t.gl.End();
+         t.error("glMultiDrawArrays", GL_INVALID_OPERATION);
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.MultiDrawElements(GL_TRIANGLES, counts, GL_UNSIGNED_SHORT, ptrs, 2);
+         t.gl.End();
+         t.error("glMultiDrawElements", GL_INVALID_OPERATION);
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.Rectf(0, 0, 1, 1);
+         t.gl.End();
+         t.error("glRectf", GL_INVALID_OPERATION);
+         t.gl.Rectf(0, 0, 1, 1);
+         t.error("glRectf outside", GL_NO_ERROR);
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

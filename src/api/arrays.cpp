@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "api/api.h"
+#include "state/enables.h"
 #include "tnl/arrays.h"
 #include "tnl/pipeline.h"
 
@@ -26,23 +27,10 @@ void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsi
   array.pointer = pointer;
 }
 
-ClientArray* client_array(Context& ctx, GLenum cap) {
-  ClientArrayState& a = ctx.arrays;
-  switch (cap) {
-    case GL_VERTEX_ARRAY: return &a.vertex;
-    case GL_NORMAL_ARRAY: return &a.normal;
-    case GL_COLOR_ARRAY: return &a.color;
-    case GL_TEXTURE_COORD_ARRAY: return &a.texcoord;
-    case GL_EDGE_FLAG_ARRAY: return &a.edge_flag;
-    case GL_INDEX_ARRAY: return &a.index;
-    default: return nullptr;
-  }
-}
-
 void set_client_state(GLenum cap, bool enabled) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  ClientArray* a = client_array(*ctx, cap);
+  ClientArray* a = find_client_array(ctx->arrays, cap);
   if (!a) return ctx->record_error(GL_INVALID_ENUM);
   api::set_state(*ctx, a->enabled, enabled);
 }
@@ -107,6 +95,53 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indice
   else
     fetch_indexed<GLuint>(*ctx, count, indices);
   draw_fetched(*ctx, mode, tnl::DrawKind::kIndexed);
+}
+
+// The glInterleavedArrays formats (GL 1.1 spec table 2.5): which arrays each
+// enables, their sizes and byte offsets, and the stride when 0 is given.
+// Offsets count in floats; kColorUB is the 4-byte colour of the C4UB formats,
+// which takes one float's room.
+struct InterleavedLayout {
+  GLenum format;
+  GLint texcoord_size, color_size;  // 0: array disabled
+  GLenum color_type;
+  bool normal;
+  GLint vertex_size;
+  GLint color_offset, normal_offset, vertex_offset, stride;  // in floats
+};
+
+constexpr InterleavedLayout kInterleavedLayouts[] = {
+    {GL_V2F, 0, 0, GL_FLOAT, false, 2, 0, 0, 0, 2},
+    {GL_V3F, 0, 0, GL_FLOAT, false, 3, 0, 0, 0, 3},
+    {GL_C4UB_V2F, 0, 4, GL_UNSIGNED_BYTE, false, 2, 0, 0, 1, 3},
+    {GL_C4UB_V3F, 0, 4, GL_UNSIGNED_BYTE, false, 3, 0, 0, 1, 4},
+    {GL_C3F_V3F, 0, 3, GL_FLOAT, false, 3, 0, 0, 3, 6},
+    {GL_N3F_V3F, 0, 0, GL_FLOAT, true, 3, 0, 0, 3, 6},
+    {GL_C4F_N3F_V3F, 0, 4, GL_FLOAT, true, 3, 0, 4, 7, 10},
+    {GL_T2F_V3F, 2, 0, GL_FLOAT, false, 3, 0, 0, 2, 5},
+    {GL_T4F_V4F, 4, 0, GL_FLOAT, false, 4, 0, 0, 4, 8},
+    {GL_T2F_C4UB_V3F, 2, 4, GL_UNSIGNED_BYTE, false, 3, 2, 0, 3, 6},
+    {GL_T2F_C3F_V3F, 2, 3, GL_FLOAT, false, 3, 2, 0, 5, 8},
+    {GL_T2F_N3F_V3F, 2, 0, GL_FLOAT, true, 3, 0, 2, 5, 8},
+    {GL_T2F_C4F_N3F_V3F, 2, 4, GL_FLOAT, true, 3, 2, 6, 9, 12},
+    {GL_T4F_C4F_N3F_V4F, 4, 4, GL_FLOAT, true, 4, 4, 8, 11, 15},
+};
+
+const InterleavedLayout* interleaved_layout(GLenum format) {
+  for (const InterleavedLayout& l : kInterleavedLayouts)
+    if (l.format == format) return &l;
+  return nullptr;
+}
+
+// Enables `array` and points it into the interleaved block, or disables it.
+void set_interleaved(ClientArray& array, GLint size, GLenum type, GLsizei stride,
+                     const GLubyte* base, GLint offset_floats) {
+  array.enabled = size > 0;
+  if (!array.enabled) return;
+  array.size = size;
+  array.type = type;
+  array.stride = stride;
+  array.pointer = base + offset_floats * GLint(sizeof(GLfloat));
 }
 
 }  // namespace
@@ -190,4 +225,60 @@ FGL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint
   if (!ctx) return;
   if (end < start) return ctx->record_error(GL_INVALID_VALUE);
   draw_elements(mode, count, type, indices);
+}
+
+// Mesa validates every count before drawing any, then draws each range as
+// its own draw, as glDrawArrays would.
+FGL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count,
+                                             GLsizei drawcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (drawcount < 0) return ctx->record_error(GL_INVALID_VALUE);
+  if (!is_mode(mode)) return ctx->record_error(GL_INVALID_ENUM);
+  if (drawcount > 0 && (!first || !count)) return;
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (count[i] < 0) return ctx->record_error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (count[i] > 0) glDrawArrays(mode, first[i], count[i]);
+}
+
+FGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type,
+                                               const GLvoid* const* indices, GLsizei drawcount) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (drawcount < 0) return ctx->record_error(GL_INVALID_VALUE);
+  if (!is_mode(mode)) return ctx->record_error(GL_INVALID_ENUM);
+  if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
+    return ctx->record_error(GL_INVALID_ENUM);
+  if (drawcount > 0 && (!count || !indices)) return;
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (count[i] < 0) return ctx->record_error(GL_INVALID_VALUE);
+  // Mesa draws nothing at all, without an error, when any index pointer is
+  // null, even one whose count is 0.
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (!indices[i]) return;
+  for (GLsizei i = 0; i < drawcount; ++i)
+    if (count[i] > 0) draw_elements(mode, count[i], type, indices[i]);
+}
+
+// Sets the vertex, normal, colour and texture-coordinate arrays from one
+// interleaved block and disables the edge-flag and index arrays.
+FGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride,
+                                               const GLvoid* pointer) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (stride < 0) return ctx->record_error(GL_INVALID_VALUE);
+  const InterleavedLayout* l = interleaved_layout(format);
+  if (!l) return ctx->record_error(GL_INVALID_ENUM);
+  api::flush_vertices(*ctx);
+  if (stride == 0) stride = l->stride * GLsizei(sizeof(GLfloat));
+  const GLubyte* base = static_cast<const GLubyte*>(pointer);
+  ClientArrayState& a = ctx->arrays;
+  a.edge_flag.enabled = false;
+  a.index.enabled = false;
+  set_interleaved(a.texcoord, l->texcoord_size, GL_FLOAT, stride, base, 0);
+  set_interleaved(a.color, l->color_size, l->color_type, stride, base, l->color_offset);
+  set_interleaved(a.normal, l->normal ? 3 : 0, GL_FLOAT, stride, base, l->normal_offset);
+  set_interleaved(a.vertex, l->vertex_size, GL_FLOAT, stride, base, l->vertex_offset);
+  ctx->dirty = true;
 }

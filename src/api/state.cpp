@@ -13,6 +13,8 @@ namespace {
 void set_enable(GLenum cap, bool value) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
+  if (ClientArray* array = find_client_array(ctx->arrays, cap))
+    return api::set_state(*ctx, array->enabled, value);
   const EnableCap* entry = find_enable_cap(cap);
   if (!entry) {
     ctx->record_error(GL_INVALID_ENUM);
@@ -56,6 +58,8 @@ FGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) {
 FGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return GL_FALSE;
+  if (const ClientArray* array = find_client_array(ctx->arrays, cap))
+    return array->enabled ? GL_TRUE : GL_FALSE;
   const EnableCap* entry = find_enable_cap(cap);
   if (!entry) {
     ctx->record_error(GL_INVALID_ENUM);

@@ -95,6 +95,41 @@ FGL_EXPORT void GLAPIENTRY glEnd(void) {
   fgl::tnl::end_primitive(*ctx);
 }
 
+// glRect: Mesa issues it as glBegin(GL_QUADS), four glVertex2f and glEnd, so
+// consecutive rectangles merge into one batch like any glBegin/glEnd pairs.
+// Coordinates of every type are converted to float first, as Mesa does.
+FGL_EXPORT void GLAPIENTRY glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+  fgl::Context* ctx = fgl::api::context();
+  if (!ctx) return;
+  if (ctx->inside_begin_end) return ctx->record_error(GL_INVALID_OPERATION);
+  glBegin(GL_QUADS);
+  glVertex2f(x1, y1);
+  glVertex2f(x2, y1);
+  glVertex2f(x2, y2);
+  glVertex2f(x1, y2);
+  glEnd();
+}
+
+#define FGL_RECT_VARIANTS(sfx, T)                                                       \
+  FGL_EXPORT void GLAPIENTRY glRect##sfx##v(const T* v1, const T* v2) {                 \
+    glRectf(GLfloat(v1[0]), GLfloat(v1[1]), GLfloat(v2[0]), GLfloat(v2[1]));            \
+  }
+FGL_RECT_VARIANTS(s, GLshort)
+FGL_RECT_VARIANTS(i, GLint)
+FGL_RECT_VARIANTS(f, GLfloat)
+FGL_RECT_VARIANTS(d, GLdouble)
+#undef FGL_RECT_VARIANTS
+
+FGL_EXPORT void GLAPIENTRY glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) {
+  glRectf(x1, y1, x2, y2);
+}
+FGL_EXPORT void GLAPIENTRY glRecti(GLint x1, GLint y1, GLint x2, GLint y2) {
+  glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2));
+}
+FGL_EXPORT void GLAPIENTRY glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) {
+  glRectf(GLfloat(x1), GLfloat(y1), GLfloat(x2), GLfloat(y2));
+}
+
 // glVertex{2,3,4}{s,i,f,d}[v]: missing z is 0, missing w is 1.
 #define FGL_VERTEX_VARIANTS(sfx, T)                                                          \
   FGL_EXPORT void GLAPIENTRY glVertex2##sfx(T x, T y) { emit_vertex(2, float(x), float(y), 0.0f, 1.0f); } \

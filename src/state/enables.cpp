@@ -67,6 +67,18 @@ const EnableCap* find_enable_cap(GLenum cap) {
   return nullptr;
 }
 
+ClientArray* find_client_array(ClientArrayState& a, GLenum cap) {
+  switch (cap) {
+    case GL_VERTEX_ARRAY: return &a.vertex;
+    case GL_NORMAL_ARRAY: return &a.normal;
+    case GL_COLOR_ARRAY: return &a.color;
+    case GL_TEXTURE_COORD_ARRAY: return &a.texcoord;
+    case GL_EDGE_FLAG_ARRAY: return &a.edge_flag;
+    case GL_INDEX_ARRAY: return &a.index;
+    default: return nullptr;
+  }
+}
+
 bool& enable_flag(Context& ctx, const EnableCap& cap) {
   if (cap.flag) return cap.flag(ctx);
   static const bool debug = std::getenv("FIXEDGL_DEBUG") != nullptr;

@@ -24,4 +24,9 @@ const EnableCap* find_enable_cap(GLenum cap);
 // The flag of `cap` in `ctx` (the pending store for unimplemented ones).
 bool& enable_flag(Context& ctx, const EnableCap& cap);
 
+// The client-side array of a glEnableClientState capability (GL_VERTEX_ARRAY
+// ...), or nullptr. glEnable, glIsEnabled and glGet accept these too, as in
+// Mesa's compatibility profile.
+ClientArray* find_client_array(ClientArrayState& arrays, GLenum cap);
+
 }  // namespace fgl

@@ -85,6 +85,21 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_MAX_ATTRIB_STACK_DEPTH, kInteger, out.push(kMaxAttribStackDepth)),
     FGL_GET(GL_CLIENT_ATTRIB_STACK_DEPTH, kInteger, out.push(double(c.client_attrib_stack.size()))),
     FGL_GET(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, kInteger, out.push(kMaxClientAttribStackDepth)),
+    // Vertex-array state (GL 1.1 table 6.6); the pointers are glGetPointerv's.
+    FGL_GET(GL_VERTEX_ARRAY_SIZE, kInteger, out.push(c.arrays.vertex.size)),
+    FGL_GET(GL_VERTEX_ARRAY_TYPE, kInteger, out.push(c.arrays.vertex.type)),
+    FGL_GET(GL_VERTEX_ARRAY_STRIDE, kInteger, out.push(c.arrays.vertex.stride)),
+    FGL_GET(GL_NORMAL_ARRAY_TYPE, kInteger, out.push(c.arrays.normal.type)),
+    FGL_GET(GL_NORMAL_ARRAY_STRIDE, kInteger, out.push(c.arrays.normal.stride)),
+    FGL_GET(GL_COLOR_ARRAY_SIZE, kInteger, out.push(c.arrays.color.size)),
+    FGL_GET(GL_COLOR_ARRAY_TYPE, kInteger, out.push(c.arrays.color.type)),
+    FGL_GET(GL_COLOR_ARRAY_STRIDE, kInteger, out.push(c.arrays.color.stride)),
+    FGL_GET(GL_TEXTURE_COORD_ARRAY_SIZE, kInteger, out.push(c.arrays.texcoord.size)),
+    FGL_GET(GL_TEXTURE_COORD_ARRAY_TYPE, kInteger, out.push(c.arrays.texcoord.type)),
+    FGL_GET(GL_TEXTURE_COORD_ARRAY_STRIDE, kInteger, out.push(c.arrays.texcoord.stride)),
+    FGL_GET(GL_EDGE_FLAG_ARRAY_STRIDE, kInteger, out.push(c.arrays.edge_flag.stride)),
+    FGL_GET(GL_INDEX_ARRAY_TYPE, kInteger, out.push(c.arrays.index.type)),
+    FGL_GET(GL_INDEX_ARRAY_STRIDE, kInteger, out.push(c.arrays.index.stride)),
     FGL_GET(GL_LIST_BASE, kInteger, out.push(c.lists->base)),
     FGL_GET(GL_LIST_INDEX, kInteger, out.push(c.lists->compiler ? c.lists->compiler->name : 0)),
     FGL_GET(GL_LIST_MODE, kInteger, out.push(c.lists->compiler ? c.lists->compiler->mode : 0)),
@@ -117,6 +132,11 @@ bool get_state(Context& ctx, GLenum pname, GetKind& kind, GetValues& out) {
   if (const EnableCap* cap = find_enable_cap(pname)) {
     kind = GetKind::kBoolean;
     out.push(enable_flag(ctx, *cap) ? 1 : 0);
+    return true;
+  }
+  if (const ClientArray* array = find_client_array(ctx.arrays, pname)) {
+    kind = GetKind::kBoolean;
+    out.push(array->enabled ? 1 : 0);
     return true;
   }
   return false;
