@@ -52,9 +52,77 @@ void scissored(const GLDispatch& gl, int w, int h) {
   gl.DepthFunc(GL_LESS);
 }
 
+// The alpha test with each function: a smooth alpha ramp across a quad
+// strip, depth tested, so failing fragments must not write depth either (a
+// second, nearer ramp behind them shows through). A flat-shaded strip and an
+// unlit constant-colour triangle test the kernels whose alpha is constant.
+void alpha_test(const GLDispatch& gl, int w, int h, GLenum func, float ref) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.3f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Enable(GL_ALPHA_TEST);
+  gl.AlphaFunc(func, ref);
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i <= 6; ++i) {
+    const float x = -0.95f + 1.9f * float(i) / 6.0f;
+    gl.Color4f(1.0f, float(i) / 6.0f, 0.2f, 0.0f);
+    gl.Vertex3f(x, -0.9f, -0.2f);
+    gl.Color4f(0.3f, 1.0f, float(i) / 6.0f, 1.0f);
+    gl.Vertex3f(x, 0.3f, -0.2f);
+  }
+  gl.End();
+  gl.AlphaFunc(GL_ALWAYS, 0.0f);
+  gl.Begin(GL_TRIANGLES);  // behind the ramp: visible only where it failed
+  gl.Color4f(0.9f, 0.9f, 0.9f, 1.0f);
+  gl.Vertex3f(-1.0f, -1.0f, 0.5f);
+  gl.Vertex3f(1.0f, -1.0f, 0.5f);
+  gl.Vertex3f(0.0f, 0.4f, 0.5f);
+  gl.End();
+  gl.AlphaFunc(func, ref);
+  gl.ShadeModel(GL_FLAT);
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i <= 8; ++i) {
+    const float x = -0.95f + 1.9f * float(i) / 8.0f;
+    gl.Color4f(0.8f, 0.4f, float(i) / 8.0f, float(i) / 8.0f);
+    gl.Vertex3f(x, 0.4f, 0.0f);
+    gl.Vertex3f(x, 0.65f, 0.0f);
+  }
+  gl.End();
+  gl.ShadeModel(GL_SMOOTH);
+  gl.Color4f(0.2f, 0.9f, 0.4f, 0.5f);  // constant colour: alpha 128 in bytes
+  gl.Begin(GL_TRIANGLES);
+  gl.Vertex3f(-0.5f, 0.7f, 0.0f);
+  gl.Vertex3f(0.5f, 0.7f, 0.0f);
+  gl.Vertex3f(0.0f, 0.98f, 0.0f);
+  gl.End();
+  gl.Disable(GL_ALPHA_TEST);
+  gl.AlphaFunc(GL_ALWAYS, 0.0f);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 }  // namespace
 
 void add_fragment_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("scissor_clears_and_draws", 97, 61, scissored));
   scenes.push_back(make("scissor_clears_and_draws_128", 128, 128, scissored));
+  // References on and between byte values: 0.5 is byte 128 (0.5 * 255 =
+  // 127.5 rounds up), 0.502 also 128, 0.499 is 127; out of range clamps.
+  const struct {
+    const char* name;
+    GLenum func;
+    float ref;
+  } alpha_cases[] = {
+      {"alpha_test_never", GL_NEVER, 0.5f},     {"alpha_test_less", GL_LESS, 0.5f},
+      {"alpha_test_equal", GL_EQUAL, 0.5f},     {"alpha_test_lequal", GL_LEQUAL, 0.499f},
+      {"alpha_test_greater", GL_GREATER, 0.502f}, {"alpha_test_notequal", GL_NOTEQUAL, 0.5f},
+      {"alpha_test_gequal", GL_GEQUAL, 0.3333f}, {"alpha_test_always", GL_ALWAYS, 0.7f},
+      {"alpha_test_gequal_clamped", GL_GEQUAL, 1.5f}, {"alpha_test_less_negative", GL_LESS, -2.0f},
+  };
+  for (const auto& c : alpha_cases) {
+    const GLenum func = c.func;
+    const float ref = c.ref;
+    scenes.push_back(make(c.name, 97, 61, [func, ref](const GLDispatch& gl, int w, int h) {
+      alpha_test(gl, w, h, func, ref);
+    }));
+  }
 }

@@ -603,5 +603,43 @@ TEST(ApiErrorsVsMesa, MultiDrawAndRectErrors) {
   });
 }
 
+TEST(ApiErrorsVsMesa, AlphaFuncValidatesClampsAndIsSavedWithTheColourBufferBit) {
+  run_table({
+      {"glAlphaFunc",
+       [](Trace& t) {
+         t.gl.AlphaFunc(GL_GEQUAL, 0.25f);
+         t.error("setup");
+         t.gl.AlphaFunc(kBadEnum, 0.75f);
+         t.error("bad func", GL_INVALID_ENUM);
+         t.integers(GL_ALPHA_TEST_FUNC, 1, "GL_ALPHA_TEST_FUNC");
+         t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF");
+         t.integers(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF as integer");
+         t.gl.AlphaFunc(GL_LESS, 7.0f);
+         t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF clamped above");
+         t.gl.AlphaFunc(GL_LESS, -7.0f);
+         t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF clamped below");
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.AlphaFunc(GL_NEVER, 0.5f);
+         t.gl.End();
+         t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+         t.integers(GL_ALPHA_TEST_FUNC, 1, "GL_ALPHA_TEST_FUNC after");
+       }},
+      {"GL_ALPHA_TEST with glPushAttrib",
+       [](Trace& t) {
+         t.gl.Enable(GL_ALPHA_TEST);
+         t.gl.AlphaFunc(GL_GREATER, 0.5f);
+         t.gl.PushAttrib(GL_COLOR_BUFFER_BIT);
+         t.gl.Disable(GL_ALPHA_TEST);
+         t.gl.AlphaFunc(GL_EQUAL, 0.125f);
+         t.is_enabled(GL_ALPHA_TEST, "disabled inside");
+         t.gl.PopAttrib();
+         t.is_enabled(GL_ALPHA_TEST, "restored");
+         t.integers(GL_ALPHA_TEST_FUNC, 1, "GL_ALPHA_TEST_FUNC restored");
+         t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF restored");
+         t.error("no errors", GL_NO_ERROR);
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

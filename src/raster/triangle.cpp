@@ -124,7 +124,9 @@ inline float eval(const Plane& p, float px, float py) {
   return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
 }
 
-inline bool depth_passes(GLenum func, uint32_t frag, uint32_t stored) {
+// The depth and alpha tests' comparison of a fragment value with the stored
+// or reference one.
+inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
   switch (func) {
     case GL_NEVER: return false;
     case GL_LESS: return frag < stored;
@@ -188,7 +190,7 @@ inline uint32_t pack_fragment(const float (&color)[4], const float (&spec)[3]) {
   return rgba;
 }
 
-template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
+template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
   Framebuffer& fb = *target.fb;
   const uint32_t keep = ~key.color_write_mask;
@@ -197,6 +199,9 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
     const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
     const float spec[3] = {s.spec[0].a0, s.spec[1].a0, s.spec[2].a0};
     flat_rgba = pack_fragment<kSpec>(color, spec);
+    if constexpr (kAlphaTest) {
+      if (!test_passes(key.alpha_func, flat_rgba >> 24, key.alpha_ref)) return;
+    }
   }
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
@@ -206,30 +211,39 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
     for (int px = xl; px <= xr; ++px) {
       const float fx = float(px);
       const size_t idx = row + size_t(px);
+      auto shade = [&]() -> uint32_t {
+        if constexpr (kFlat) {
+          return flat_rgba;
+        } else {
+          const float w = 1.0f / eval<kFused>(s.w, fx, fy);
+          float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+          for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
+          if constexpr (kSpec) {
+            for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
+          }
+          return pack_fragment<kSpec>(color, spec);
+        }
+      };
+      // Without the alpha test the colour is only computed for pixels that
+      // pass the depth test (llvmpipe's early depth test).
+      uint32_t rgba = 0;
+      if constexpr (kAlphaTest && !kFlat) {
+        rgba = shade();
+        if (!test_passes(key.alpha_func, rgba >> 24, key.alpha_ref)) continue;
+      }
       if constexpr (kDepthBits != 0) {
         const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy));
         const uint32_t zv = depth_value<kDepthBits>(z);
         if constexpr (kDepthBits == 16) {
-          if (!depth_passes(key.depth_func, zv, fb.depth16[idx])) continue;
+          if (!test_passes(key.depth_func, zv, fb.depth16[idx])) continue;
           if (key.depth_write) fb.depth16[idx] = uint16_t(zv);
         } else {
           const uint32_t stored = fb.depth32[idx];
-          if (!depth_passes(key.depth_func, zv, stored & 0xffffffu)) continue;
+          if (!test_passes(key.depth_func, zv, stored & 0xffffffu)) continue;
           if (key.depth_write) fb.depth32[idx] = (stored & 0xff000000u) | zv;
         }
       }
-      uint32_t rgba;
-      if constexpr (kFlat) {
-        rgba = flat_rgba;
-      } else {
-        const float w = 1.0f / eval<kFused>(s.w, fx, fy);
-        float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
-        for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
-        if constexpr (kSpec) {
-          for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
-        }
-        rgba = pack_fragment<kSpec>(color, spec);
-      }
+      if constexpr (!kAlphaTest || kFlat) rgba = shade();
       fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
     }
   }
@@ -239,26 +253,31 @@ using FillFn = void (*)(const TriangleKey&, const DrawTarget&, const TriangleSet
 
 // The kernel for a key: one instantiation per combination of the bits that
 // change the per-pixel work, chosen once per triangle batch.
+template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
+FillFn pick_alpha(bool alpha_test) {
+  return alpha_test ? &fill<kFused, kFlat, kSpec, kDepthBits, true>
+                    : &fill<kFused, kFlat, kSpec, kDepthBits, false>;
+}
+
 template <bool kFused, bool kFlat, bool kSpec>
-FillFn pick_depth(int depth_bits) {
+FillFn pick_depth(int depth_bits, bool alpha_test) {
   switch (depth_bits) {
-    case 16: return &fill<kFused, kFlat, kSpec, 16>;
-    case 24: return &fill<kFused, kFlat, kSpec, 24>;
-    default: return &fill<kFused, kFlat, kSpec, 0>;
+    case 16: return pick_alpha<kFused, kFlat, kSpec, 16>(alpha_test);
+    case 24: return pick_alpha<kFused, kFlat, kSpec, 24>(alpha_test);
+    default: return pick_alpha<kFused, kFlat, kSpec, 0>(alpha_test);
   }
 }
 
 template <bool kFused, bool kFlat>
-FillFn pick_spec(bool spec, int depth_bits) {
-  return spec ? pick_depth<kFused, kFlat, true>(depth_bits)
-              : pick_depth<kFused, kFlat, false>(depth_bits);
+FillFn pick_spec(const TriangleKey& key, int depth_bits) {
+  return key.separate_specular ? pick_depth<kFused, kFlat, true>(depth_bits, key.alpha_test)
+                               : pick_depth<kFused, kFlat, false>(depth_bits, key.alpha_test);
 }
 
 FillFn pick_fill(const TriangleKey& key, int depth_bits) {
-  const bool spec = key.separate_specular;
   if (key.fused_mul_add)
-    return key.flat ? pick_spec<true, true>(spec, depth_bits) : pick_spec<true, false>(spec, depth_bits);
-  return key.flat ? pick_spec<false, true>(spec, depth_bits) : pick_spec<false, false>(spec, depth_bits);
+    return key.flat ? pick_spec<true, true>(key, depth_bits) : pick_spec<true, false>(key, depth_bits);
+  return key.flat ? pick_spec<false, true>(key, depth_bits) : pick_spec<false, false>(key, depth_bits);
 }
 
 }  // namespace

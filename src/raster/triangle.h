@@ -35,6 +35,12 @@ struct TriangleKey {
   GLenum depth_func = GL_LESS;
   bool depth_write = false;
   uint32_t color_write_mask = 0xffffffffu;  // per-byte mask over RGBA8
+  // GL_ALPHA_TEST: llvmpipe tests in the colour buffer's precision, the
+  // fragment's alpha byte against the reference converted the same way
+  // (lp_bld_alpha.c), before the depth test may write.
+  bool alpha_test = false;
+  GLenum alpha_func = GL_ALWAYS;
+  uint8_t alpha_ref = 0;
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

@@ -91,6 +91,9 @@ struct ColorBufferState {
   Vec4 clear{0.0f, 0.0f, 0.0f, 0.0f};
   std::array<bool, 4> write_mask{true, true, true, true};
   bool dither = true;
+  bool alpha_test = false;
+  GLenum alpha_func = GL_ALWAYS;
+  float alpha_ref = 0.0f;  // clamped to [0, 1] by glAlphaFunc
 };
 
 // GL_STENCIL_BUFFER_BIT (only the clear value so far)

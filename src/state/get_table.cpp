@@ -54,6 +54,8 @@ const GetParam kGetParams[] = {
             for (bool b : c.color_buffer.write_mask) out.push(b ? 1 : 0)),
     FGL_GET(GL_DEPTH_CLEAR_VALUE, kNormalized, out.push(c.depth.clear)),
     FGL_GET(GL_DEPTH_FUNC, kInteger, out.push(c.depth.func)),
+    FGL_GET(GL_ALPHA_TEST_FUNC, kInteger, out.push(c.color_buffer.alpha_func)),
+    FGL_GET(GL_ALPHA_TEST_REF, kNormalized, out.push(c.color_buffer.alpha_ref)),
     FGL_GET(GL_DEPTH_WRITEMASK, kBoolean, out.push(c.depth.write_mask ? 1 : 0)),
     FGL_GET(GL_STENCIL_CLEAR_VALUE, kInteger, out.push(c.stencil.clear)),
     FGL_GET(GL_SHADE_MODEL, kInteger, out.push(c.lighting.shade_model)),

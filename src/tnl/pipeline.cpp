@@ -96,6 +96,9 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
   key.depth_test = ctx.depth.test;
   key.depth_func = ctx.depth.func;
   key.depth_write = ctx.depth.write_mask;
+  key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
+  key.alpha_func = ctx.color_buffer.alpha_func;
+  key.alpha_ref = numerics::float_to_unorm8(ctx.color_buffer.alpha_ref);
   key.color_write_mask = 0;
   for (int c = 0; c < 4; ++c)
     if (ctx.color_buffer.write_mask[c]) key.color_write_mask |= 0xffu << (8 * c);
