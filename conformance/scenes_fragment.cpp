@@ -100,6 +100,60 @@ void alpha_test(const GLDispatch& gl, int w, int h, GLenum func, float ref) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Blending: an opaque smooth-shaded backdrop whose colour and alpha vary per
+// pixel (so every factor sees many byte values), then smooth and flat
+// translucent primitives blended over it and over each other.
+struct BlendCase {
+  const char* name;
+  GLenum src_rgb, dst_rgb, src_alpha, dst_alpha;
+  GLenum equation_rgb, equation_alpha;
+};
+
+void blended(const GLDispatch& gl, int w, int h, const BlendCase& b) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.2f, 0.3f, 0.4f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+  gl.Begin(GL_QUADS);  // backdrop, alpha from 0 to 1 across
+  gl.Color4f(1.0f, 0.0f, 0.5f, 0.0f);
+  gl.Vertex3f(-1.0f, -1.0f, 0.5f);
+  gl.Color4f(0.0f, 1.0f, 0.2f, 1.0f);
+  gl.Vertex3f(0.8f, -1.0f, 0.5f);
+  gl.Color4f(0.3f, 0.6f, 1.0f, 0.7f);
+  gl.Vertex3f(0.8f, 0.8f, 0.5f);
+  gl.Color4f(0.9f, 0.9f, 0.0f, 0.2f);
+  gl.Vertex3f(-1.0f, 0.8f, 0.5f);
+  gl.End();
+  gl.Enable(GL_BLEND);
+  gl.BlendFuncSeparate(b.src_rgb, b.dst_rgb, b.src_alpha, b.dst_alpha);
+  gl.BlendEquationSeparate(b.equation_rgb, b.equation_alpha);
+  gl.BlendColor(0.25f, 0.5f, 0.75f, 0.6f);
+  fan(gl);  // smooth, alpha 1 at the centre (glColor3f)
+  gl.Begin(GL_TRIANGLES);
+  gl.Color4f(0.9f, 0.1f, 0.1f, 0.1f);
+  gl.Vertex3f(-0.9f, -0.9f, 0.0f);
+  gl.Color4f(0.1f, 0.9f, 0.1f, 0.55f);
+  gl.Vertex3f(0.9f, -0.6f, 0.0f);
+  gl.Color4f(0.1f, 0.1f, 0.9f, 0.95f);
+  gl.Vertex3f(-0.2f, 0.9f, 0.0f);
+  gl.End();
+  gl.ShadeModel(GL_FLAT);
+  gl.Begin(GL_QUADS);
+  gl.Color4f(0.7f, 0.3f, 0.9f, 0.35f);
+  gl.Vertex3f(0.2f, 0.2f, -0.1f);
+  gl.Vertex3f(0.95f, 0.2f, -0.1f);
+  gl.Vertex3f(0.95f, 0.95f, -0.1f);
+  gl.Vertex3f(0.2f, 0.95f, -0.1f);
+  gl.End();
+  gl.ShadeModel(GL_SMOOTH);
+  gl.BlendFunc(GL_ONE, GL_ZERO);
+  gl.BlendEquation(GL_FUNC_ADD);
+  gl.BlendColor(0.0f, 0.0f, 0.0f, 0.0f);
+  gl.Disable(GL_BLEND);
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 }  // namespace
 
 void add_fragment_scenes(std::vector<Scene>& scenes) {
@@ -118,6 +172,32 @@ void add_fragment_scenes(std::vector<Scene>& scenes) {
       {"alpha_test_gequal", GL_GEQUAL, 0.3333f}, {"alpha_test_always", GL_ALWAYS, 0.7f},
       {"alpha_test_gequal_clamped", GL_GEQUAL, 1.5f}, {"alpha_test_less_negative", GL_LESS, -2.0f},
   };
+  const BlendCase blend_cases[] = {
+      {"blend_src_alpha", GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA,
+       GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_additive", GL_ONE, GL_ONE, GL_ONE, GL_ONE, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_additive_alpha", GL_SRC_ALPHA, GL_ONE, GL_SRC_ALPHA, GL_ONE, GL_FUNC_ADD,
+       GL_FUNC_ADD},
+      {"blend_modulate", GL_DST_COLOR, GL_ZERO, GL_DST_COLOR, GL_ZERO, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_colors", GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_ONE_MINUS_DST_COLOR, GL_DST_COLOR,
+       GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_dst_alpha", GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA,
+       GL_DST_ALPHA, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_saturate", GL_SRC_ALPHA_SATURATE, GL_ONE, GL_SRC_ALPHA_SATURATE,
+       GL_SRC_ALPHA_SATURATE, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_constant", GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA, GL_CONSTANT_ALPHA,
+       GL_ONE_MINUS_CONSTANT_COLOR, GL_FUNC_ADD, GL_FUNC_ADD},
+      {"blend_subtract", GL_ONE, GL_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE, GL_FUNC_SUBTRACT,
+       GL_FUNC_REVERSE_SUBTRACT},
+      {"blend_reverse_subtract", GL_SRC_ALPHA, GL_ONE, GL_ONE, GL_ONE, GL_FUNC_REVERSE_SUBTRACT,
+       GL_FUNC_SUBTRACT},
+      {"blend_min_max", GL_SRC_ALPHA, GL_ONE, GL_ZERO, GL_ONE, GL_MIN, GL_MAX},
+      {"blend_max_min", GL_ZERO, GL_ZERO, GL_ONE, GL_ONE, GL_MAX, GL_MIN},
+  };
+  for (const BlendCase& b : blend_cases)
+    scenes.push_back(make(b.name, 97, 61, [b](const GLDispatch& gl, int w, int h) {
+      blended(gl, w, h, b);
+    }));
   for (const auto& c : alpha_cases) {
     const GLenum func = c.func;
     const float ref = c.ref;

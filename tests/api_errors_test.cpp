@@ -641,5 +641,59 @@ TEST(ApiErrorsVsMesa, AlphaFuncValidatesClampsAndIsSavedWithTheColourBufferBit) 
   });
 }
 
+TEST(ApiErrorsVsMesa, BlendStateValidatesAndIsSavedWithTheColourBufferBit) {
+  auto query_blend = [](Trace& t, const std::string& when) {
+    for (GLenum pname : {GL_BLEND_SRC, GL_BLEND_DST, GL_BLEND_SRC_RGB, GL_BLEND_DST_RGB,
+                         GL_BLEND_SRC_ALPHA, GL_BLEND_DST_ALPHA, GL_BLEND_EQUATION,
+                         GL_BLEND_EQUATION_ALPHA})
+      t.integers(pname, 1, when + " blend state " + std::to_string(pname));
+    t.floats(GL_BLEND_COLOR, 4, when + " GL_BLEND_COLOR");
+    t.is_enabled(GL_BLEND, when + " GL_BLEND");
+  };
+  run_table({
+      {"glBlendFunc and glBlendEquation errors",
+       [query_blend](Trace& t) {
+         query_blend(t, "initial");
+         t.gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_DST_ALPHA);
+         t.gl.BlendEquationSeparate(GL_FUNC_SUBTRACT, GL_MAX);
+         t.gl.BlendColor(0.25f, 2.0f, -1.0f, 0.5f);
+         t.error("setup", GL_NO_ERROR);
+         t.gl.BlendFunc(kBadEnum, GL_ONE);
+         t.error("bad source factor", GL_INVALID_ENUM);
+         t.gl.BlendFunc(GL_ONE, kBadEnum);
+         t.error("bad destination factor", GL_INVALID_ENUM);
+         t.gl.BlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, kBadEnum);
+         t.error("bad destination alpha factor", GL_INVALID_ENUM);
+         t.gl.BlendEquation(kBadEnum);
+         t.error("bad equation", GL_INVALID_ENUM);
+         t.gl.BlendEquationSeparate(GL_FUNC_ADD, GL_LOGIC_OP);
+         t.error("bad alpha equation", GL_INVALID_ENUM);
+         query_blend(t, "after errors");
+         t.gl.BlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE);
+         t.error("saturate as destination (ARB_blend_func_extended)", GL_NO_ERROR);
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.BlendFunc(GL_ZERO, GL_ZERO);
+         t.gl.End();
+         t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+         query_blend(t, "final");
+       }},
+      {"blend state with glPushAttrib",
+       [query_blend](Trace& t) {
+         t.gl.Enable(GL_BLEND);
+         t.gl.BlendFunc(GL_SRC_ALPHA, GL_ONE);
+         t.gl.BlendColor(0.1f, 0.2f, 0.3f, 0.4f);
+         t.gl.PushAttrib(GL_COLOR_BUFFER_BIT);
+         t.gl.Disable(GL_BLEND);
+         t.gl.BlendFunc(GL_ZERO, GL_ONE);
+         t.gl.BlendEquation(GL_MIN);
+         t.gl.BlendColor(1.0f, 1.0f, 1.0f, 1.0f);
+         query_blend(t, "inside");
+         t.gl.PopAttrib();
+         query_blend(t, "restored");
+         t.error("no errors", GL_NO_ERROR);
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -837,6 +837,8 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_BLEND_DST_RGB                         0x80C8
 #define GL_BLEND_SRC_RGB                         0x80C9
 #define GL_BLEND_DST_ALPHA                       0x80CA
+#define GL_BLEND_EQUATION_RGB                    0x8009
+#define GL_BLEND_EQUATION_ALPHA                  0x883D
 #define GL_BLEND_SRC_ALPHA                       0x80CB
 
 #define FGL_ENTRY(ret, name, params, args) GLAPI ret GLAPIENTRY gl##name params;

@@ -101,6 +101,76 @@ FGL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref) {
   api::set_state(*ctx, ctx->color_buffer.alpha_ref, std::clamp(ref, 0.0f, 1.0f));
 }
 
+namespace {
+
+// Mesa's legal_src_factor / legal_dst_factor for desktop GL with
+// ARB_blend_func_extended (so GL_SRC_ALPHA_SATURATE is a legal destination
+// factor too); the dual-source factors are not offered.
+bool is_blend_factor(GLenum f) {
+  switch (f) {
+    case GL_ZERO: case GL_ONE:
+    case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR: case GL_ONE_MINUS_DST_COLOR:
+    case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA: case GL_ONE_MINUS_DST_ALPHA:
+    case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR:
+    case GL_CONSTANT_ALPHA: case GL_ONE_MINUS_CONSTANT_ALPHA:
+    case GL_SRC_ALPHA_SATURATE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool is_blend_equation(GLenum e) {
+  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT ||
+         e == GL_MIN || e == GL_MAX;
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha,
+                                               GLenum dst_alpha) {
+  if (Context* ctx = api::context())
+    FGL_COMPILE(ctx, glBlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  for (GLenum f : {src_rgb, dst_rgb, src_alpha, dst_alpha})
+    if (!is_blend_factor(f)) return ctx->record_error(GL_INVALID_ENUM);
+  ColorBufferState& c = ctx->color_buffer;
+  api::set_state(*ctx, c.blend_src_rgb, src_rgb);
+  api::set_state(*ctx, c.blend_dst_rgb, dst_rgb);
+  api::set_state(*ctx, c.blend_src_alpha, src_alpha);
+  api::set_state(*ctx, c.blend_dst_alpha, dst_alpha);
+}
+
+FGL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glBlendFunc(sfactor, dfactor));
+  glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
+}
+
+FGL_EXPORT void GLAPIENTRY glBlendEquationSeparate(GLenum mode_rgb, GLenum mode_alpha) {
+  if (Context* ctx = api::context())
+    FGL_COMPILE(ctx, glBlendEquationSeparate(mode_rgb, mode_alpha));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!is_blend_equation(mode_rgb) || !is_blend_equation(mode_alpha))
+    return ctx->record_error(GL_INVALID_ENUM);
+  api::set_state(*ctx, ctx->color_buffer.blend_equation_rgb, mode_rgb);
+  api::set_state(*ctx, ctx->color_buffer.blend_equation_alpha, mode_alpha);
+}
+
+FGL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glBlendEquation(mode));
+  glBlendEquationSeparate(mode, mode);
+}
+
+FGL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glBlendColor(r, g, b, a));
+  if (Context* ctx = api::context_outside_begin_end())
+    api::set_state(*ctx, ctx->color_buffer.blend_color,
+                   Vec4{std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f),
+                        std::clamp(b, 0.0f, 1.0f), std::clamp(a, 0.0f, 1.0f)});
+}
+
 FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDepthMask(flag));
   if (Context* ctx = api::context_outside_begin_end())

@@ -190,6 +190,63 @@ inline uint32_t pack_fragment(const float (&color)[4], const float (&spec)[3]) {
   return rgba;
 }
 
+// Blending as llvmpipe does it for 8-bit buffers (lp_bld_blend_aos.c,
+// lp_bld_blend.c): in bytes, each product rounded as lp_build_mul_norm
+// computes a*b/255, sums and differences saturating. GL_MIN and GL_MAX take
+// no factors (Mesa's state tracker sets them to ONE).
+inline uint32_t mul_norm8(uint32_t a, uint32_t b) {
+  uint32_t ab = a * b;
+  ab += ab >> 8;
+  return (ab + 0x80u) >> 8;
+}
+
+inline uint32_t channel(uint32_t rgba, int c) { return (rgba >> (8 * c)) & 0xffu; }
+
+uint32_t blend_factor(GLenum factor, int c, uint32_t src, uint32_t dst, const TriangleKey& key) {
+  switch (factor) {
+    case GL_ZERO: return 0;
+    case GL_SRC_COLOR: return channel(src, c);
+    case GL_ONE_MINUS_SRC_COLOR: return 255 - channel(src, c);
+    case GL_DST_COLOR: return channel(dst, c);
+    case GL_ONE_MINUS_DST_COLOR: return 255 - channel(dst, c);
+    case GL_SRC_ALPHA: return channel(src, 3);
+    case GL_ONE_MINUS_SRC_ALPHA: return 255 - channel(src, 3);
+    case GL_DST_ALPHA: return channel(dst, 3);
+    case GL_ONE_MINUS_DST_ALPHA: return 255 - channel(dst, 3);
+    case GL_CONSTANT_COLOR: return key.blend_constant[size_t(c)];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 255u - key.blend_constant[size_t(c)];
+    case GL_CONSTANT_ALPHA: return key.blend_constant[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 255u - key.blend_constant[3];
+    case GL_SRC_ALPHA_SATURATE:
+      return c == 3 ? 255 : std::min(channel(src, 3), 255 - channel(dst, 3));
+    default: return 255;  // GL_ONE
+  }
+}
+
+uint32_t blend(uint32_t src, uint32_t dst, const TriangleKey& key) {
+  uint32_t out = 0;
+  for (int c = 0; c < 4; ++c) {
+    const size_t i = size_t(c);
+    const uint32_t s = channel(src, c), d = channel(dst, c);
+    const GLenum eq = key.blend_equation[i];
+    uint32_t v;
+    if (eq == GL_MIN || eq == GL_MAX) {
+      v = eq == GL_MIN ? std::min(s, d) : std::max(s, d);
+    } else {
+      const uint32_t st = mul_norm8(s, blend_factor(key.blend_src[i], c, src, dst, key));
+      const uint32_t dt = mul_norm8(d, blend_factor(key.blend_dst[i], c, src, dst, key));
+      if (eq == GL_FUNC_SUBTRACT)
+        v = st > dt ? st - dt : 0;
+      else if (eq == GL_FUNC_REVERSE_SUBTRACT)
+        v = dt > st ? dt - st : 0;
+      else
+        v = std::min(st + dt, 255u);
+    }
+    out |= v << (8 * c);
+  }
+  return out;
+}
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
   Framebuffer& fb = *target.fb;
@@ -244,6 +301,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
         }
       }
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
+      if (key.blend) rgba = blend(rgba, fb.color[idx], key);
       fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
     }
   }

@@ -41,6 +41,11 @@ struct TriangleKey {
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
   uint8_t alpha_ref = 0;
+  // GL_BLEND, per channel R, G, B, A: the RGB state for the first three,
+  // the alpha state for the last; the constant colour in bytes.
+  bool blend = false;
+  std::array<GLenum, 4> blend_src{}, blend_dst{}, blend_equation{};
+  std::array<uint8_t, 4> blend_constant{};
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

@@ -94,6 +94,11 @@ struct ColorBufferState {
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
   float alpha_ref = 0.0f;  // clamped to [0, 1] by glAlphaFunc
+  bool blend = false;
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+  GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+  GLenum blend_equation_rgb = GL_FUNC_ADD, blend_equation_alpha = GL_FUNC_ADD;
+  Vec4 blend_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped: the buffers are fixed point
 };
 
 // GL_STENCIL_BUFFER_BIT (only the clear value so far)

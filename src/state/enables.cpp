@@ -22,7 +22,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_NORMALIZE, transform.normalize),
     FGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
     FGL_CAP(GL_ALPHA_TEST, color_buffer.alpha_test),
-    FGL_PENDING_CAP(GL_BLEND),
+    FGL_CAP(GL_BLEND, color_buffer.blend),
     FGL_PENDING_CAP(GL_STENCIL_TEST),
     FGL_PENDING_CAP(GL_FOG),
     FGL_CAP(GL_COLOR_MATERIAL, lighting.color_material),

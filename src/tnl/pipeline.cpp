@@ -99,6 +99,14 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
   key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
   key.alpha_func = ctx.color_buffer.alpha_func;
   key.alpha_ref = numerics::float_to_unorm8(ctx.color_buffer.alpha_ref);
+  const ColorBufferState& cb = ctx.color_buffer;
+  key.blend = cb.blend;
+  for (int c = 0; c < 4; ++c) {
+    key.blend_src[size_t(c)] = c < 3 ? cb.blend_src_rgb : cb.blend_src_alpha;
+    key.blend_dst[size_t(c)] = c < 3 ? cb.blend_dst_rgb : cb.blend_dst_alpha;
+    key.blend_equation[size_t(c)] = c < 3 ? cb.blend_equation_rgb : cb.blend_equation_alpha;
+    key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
+  }
   key.color_write_mask = 0;
   for (int c = 0; c < 4; ++c)
     if (ctx.color_buffer.write_mask[c]) key.color_write_mask |= 0xffu << (8 * c);
