@@ -154,6 +154,173 @@ void blended(const GLDispatch& gl, int w, int h, const BlendCase& b) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Paints every pixel whose stencil value is k (under `value_mask`) with
+// palette colour k, k = 0..levels-1, so the colour image shows the stencil
+// buffer (which the runner also compares directly).
+void show_stencil(const GLDispatch& gl, int levels, GLuint value_mask = 0xff) {
+  gl.Disable(GL_DEPTH_TEST);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PushMatrix();
+  gl.LoadIdentity();
+  for (int k = 0; k < levels; ++k) {
+    const Color c = palette(k);
+    gl.StencilFunc(GL_EQUAL, k, value_mask);
+    gl.Color3f(c.r, c.g, c.b);
+    gl.Rectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  }
+  gl.PopMatrix();
+}
+
+void reset_stencil(const GLDispatch& gl) {
+  gl.Disable(GL_STENCIL_TEST);
+  gl.StencilFunc(GL_ALWAYS, 0, ~0u);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  gl.StencilMask(~0u);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+}
+
+// Overlapping fans counted with GL_INCR (and, past the first, the wrapping
+// and inverting ops under value and write masks), then shown by level.
+void stencil_counting(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  reset_stencil(gl);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f, 1.0, 0);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.StencilFunc(GL_ALWAYS, 0, 0xff);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  for (int i = 0; i < 5; ++i) {
+    gl.PushMatrix();
+    gl.Translatef(-0.5f + 0.25f * float(i), 0.1f * float(i % 2), 0.0f);
+    gl.Scalef(0.6f, 0.6f, 1.0f);
+    fan(gl);
+    gl.PopMatrix();
+  }
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_DECR);  // saturates at 0 outside
+  gl.Rectf(-1.0f, 0.6f, 1.0f, 1.0f);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_DECR_WRAP);  // 0 wraps to 255
+  gl.Rectf(-1.0f, -1.0f, -0.6f, 1.0f);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);  // 255 wraps back to 0 on the overlap
+  gl.Rectf(-0.8f, -1.0f, -0.7f, 0.0f);
+  gl.StencilMask(0x06);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+  gl.Rectf(0.5f, -1.0f, 1.0f, 0.2f);
+  gl.StencilMask(0xff);
+  gl.StencilFunc(GL_LESS, 2, 0x03);  // (2 & 3) < (s & 3)
+  gl.StencilOp(GL_ZERO, GL_KEEP, GL_REPLACE);
+  gl.Rectf(0.1f, -0.3f, 0.4f, 0.9f);
+  show_stencil(gl, 8, 0x07);
+  reset_stencil(gl);
+}
+
+// Depth and stencil together: fail / depth-fail / depth-pass ops differ, as in
+// a z-fail shadow volume, with depth writes on for the occluders only.
+void stencil_depth(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  reset_stencil(gl);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f, 1.0, 3);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.StencilFunc(GL_ALWAYS, 0, 0xff);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  gl.Color3f(0.5f, 0.5f, 0.5f);
+  gl.Begin(GL_TRIANGLES);  // an occluder with sloped depth
+  gl.Vertex3f(-0.9f, -0.9f, -0.5f);
+  gl.Vertex3f(0.9f, -0.7f, 0.6f);
+  gl.Vertex3f(0.0f, 0.9f, 0.0f);
+  gl.End();
+  gl.DepthMask(GL_FALSE);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.StencilFunc(GL_NOTEQUAL, 5, 0xff);
+  gl.StencilOp(GL_REPLACE, GL_INCR, GL_DECR);
+  gl.PushMatrix();
+  gl.Scalef(0.8f, 0.8f, 1.0f);
+  fan(gl);  // depth from -0.5 at the centre to 0.3 at the rim
+  gl.PopMatrix();
+  gl.StencilFunc(GL_GEQUAL, 3, 0xff);  // 3 >= s
+  gl.StencilOp(GL_INVERT, GL_REPLACE, GL_INCR);
+  gl.Begin(GL_QUADS);
+  gl.Vertex3f(-0.4f, -1.0f, 0.2f);
+  gl.Vertex3f(0.4f, -1.0f, 0.2f);
+  gl.Vertex3f(0.4f, 1.0f, -0.2f);
+  gl.Vertex3f(-0.4f, 1.0f, -0.2f);
+  gl.End();
+  gl.DepthMask(GL_TRUE);
+  show_stencil(gl, 8);
+  reset_stencil(gl);
+}
+
+// Separate front and back state: a closed box drawn without culling counts
+// front faces down and back faces up, each with its own function and mask.
+void stencil_two_sided(const GLDispatch& gl, int w, int h) {
+  reset_stencil(gl);
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f, 1.0, 4);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.StencilFuncSeparate(GL_FRONT, GL_ALWAYS, 0, 0xff);
+  gl.StencilFuncSeparate(GL_BACK, GL_LEQUAL, 2, 0xff);  // 2 <= s
+  gl.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
+  gl.StencilOpSeparate(GL_BACK, GL_ZERO, GL_KEEP, GL_INCR_WRAP);
+  gl.StencilMaskSeparate(GL_BACK, 0x0f);
+  gl.Translatef(0.0f, 0.0f, -3.0f);
+  gl.Rotatef(30.0f, 1.0f, 1.0f, 0.0f);
+  const float v[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                         {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                           {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  gl.Begin(GL_QUADS);
+  for (const auto& f : faces)
+    for (int i : f) gl.Vertex3f(0.7f * v[i][0], 0.7f * v[i][1], 0.7f * v[i][2]);
+  gl.End();
+  gl.StencilFunc(GL_ALWAYS, 0, 0xff);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  gl.StencilMask(0xff);
+  show_stencil(gl, 8);
+  reset_stencil(gl);
+}
+
+// Stencil clears under a partial write mask go through the clear quad, and
+// take the depth clear with them; a zero mask skips the stencil clear.
+void stencil_masked_clear(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  reset_stencil(gl);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f, 1.0, 0x35);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.StencilFunc(GL_ALWAYS, 0x5a, 0xff);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  fan(gl);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.StencilMask(0x0f);
+  gl.ClearStencil(0xc3);
+  gl.ClearDepth(0.3);
+  gl.Clear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.StencilMask(0x00);
+  gl.ClearStencil(0);
+  gl.Clear(GL_STENCIL_BUFFER_BIT);  // no effect
+  gl.StencilMask(0xff);
+  gl.ClearDepth(1.0);
+  // 0x35 -> 0x33 outside the fan, 0x5a -> 0x53 inside.
+  gl.StencilFunc(GL_EQUAL, 0x33, 0xff);
+  gl.Color3f(0.2f, 0.8f, 0.3f);
+  gl.Rectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  gl.StencilFunc(GL_EQUAL, 0x53, 0xff);
+  gl.Color3f(0.9f, 0.3f, 0.6f);
+  gl.Rectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  reset_stencil(gl);
+}
+
 }  // namespace
 
 void add_fragment_scenes(std::vector<Scene>& scenes) {
@@ -198,6 +365,13 @@ void add_fragment_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(make(b.name, 97, 61, [b](const GLDispatch& gl, int w, int h) {
       blended(gl, w, h, b);
     }));
+  scenes.push_back(make("stencil_counting", 97, 61, stencil_counting));
+  Scene s8 = make("stencil_counting_s8_only", 97, 61, stencil_counting);
+  s8.depth_bits = 0;  // OSMesa gives a stencil-only S8 buffer
+  scenes.push_back(s8);
+  scenes.push_back(make("stencil_depth_ops", 97, 61, stencil_depth));
+  scenes.push_back(make("stencil_two_sided", 97, 61, stencil_two_sided));
+  scenes.push_back(make("stencil_masked_clear", 97, 61, stencil_masked_clear));
   for (const auto& c : alpha_cases) {
     const GLenum func = c.func;
     const float ref = c.ref;

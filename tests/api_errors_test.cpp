@@ -695,5 +695,60 @@ TEST(ApiErrorsVsMesa, BlendStateValidatesAndIsSavedWithTheColourBufferBit) {
   });
 }
 
+TEST(ApiErrorsVsMesa, StencilStateValidatesClampsAndIsSavedWithTheStencilBit) {
+  auto query_stencil = [](Trace& t, const std::string& when) {
+    for (GLenum pname :
+         {GL_STENCIL_FUNC, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK, GL_STENCIL_WRITEMASK,
+          GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS,
+          GL_STENCIL_BACK_FUNC, GL_STENCIL_BACK_REF, GL_STENCIL_BACK_VALUE_MASK,
+          GL_STENCIL_BACK_WRITEMASK, GL_STENCIL_BACK_FAIL, GL_STENCIL_BACK_PASS_DEPTH_FAIL,
+          GL_STENCIL_BACK_PASS_DEPTH_PASS})
+      t.integers(pname, 1, when + " stencil state " + std::to_string(pname));
+    t.is_enabled(GL_STENCIL_TEST, when + " GL_STENCIL_TEST");
+  };
+  run_table({
+      {"glStencil* errors and queries",
+       [query_stencil](Trace& t) {
+         query_stencil(t, "initial");
+         t.gl.StencilFunc(GL_LEQUAL, 300, 0x0f);
+         t.gl.StencilOp(GL_INCR_WRAP, GL_INVERT, GL_DECR);
+         t.gl.StencilMaskSeparate(GL_BACK, 0x3c);
+         t.gl.StencilFuncSeparate(GL_BACK, GL_GREATER, -4, 0xf0f0);
+         t.error("setup", GL_NO_ERROR);
+         query_stencil(t, "set (reference clamped to the 8 bits)");
+         t.gl.StencilFunc(kBadEnum, 1, 1);
+         t.error("bad func", GL_INVALID_ENUM);
+         t.gl.StencilOp(GL_KEEP, kBadEnum, GL_KEEP);
+         t.error("bad op", GL_INVALID_ENUM);
+         t.gl.StencilFuncSeparate(kBadEnum, GL_LESS, 1, 1);
+         t.error("bad face", GL_INVALID_ENUM);
+         t.gl.StencilOpSeparate(GL_FRONT_AND_BACK, GL_KEEP, GL_KEEP, GL_NEVER);
+         t.error("bad separate op", GL_INVALID_ENUM);
+         t.gl.StencilMaskSeparate(GL_LEFT, 1);
+         t.error("bad mask face", GL_INVALID_ENUM);
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.StencilMask(0);
+         t.gl.End();
+         t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+         query_stencil(t, "after errors");
+       }},
+      {"stencil state with glPushAttrib",
+       [query_stencil](Trace& t) {
+         t.gl.Enable(GL_STENCIL_TEST);
+         t.gl.StencilFunc(GL_EQUAL, 7, 0x70);
+         t.gl.StencilOp(GL_REPLACE, GL_ZERO, GL_INCR);
+         t.gl.PushAttrib(GL_STENCIL_BUFFER_BIT);
+         t.gl.Disable(GL_STENCIL_TEST);
+         t.gl.StencilFunc(GL_NEVER, 1, 1);
+         t.gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+         t.gl.StencilMask(0x11);
+         query_stencil(t, "inside");
+         t.gl.PopAttrib();
+         query_stencil(t, "restored");
+         t.error("no errors", GL_NO_ERROR);
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

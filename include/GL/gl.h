@@ -839,6 +839,16 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_BLEND_DST_ALPHA                       0x80CA
 #define GL_BLEND_EQUATION_RGB                    0x8009
 #define GL_BLEND_EQUATION_ALPHA                  0x883D
+#define GL_INCR_WRAP                             0x8507
+#define GL_DECR_WRAP                             0x8508
+/* OpenGL 2.0 separate stencil state. */
+#define GL_STENCIL_BACK_FUNC                     0x8800
+#define GL_STENCIL_BACK_FAIL                     0x8801
+#define GL_STENCIL_BACK_PASS_DEPTH_FAIL          0x8802
+#define GL_STENCIL_BACK_PASS_DEPTH_PASS          0x8803
+#define GL_STENCIL_BACK_REF                      0x8CA3
+#define GL_STENCIL_BACK_VALUE_MASK               0x8CA4
+#define GL_STENCIL_BACK_WRITEMASK                0x8CA5
 #define GL_BLEND_SRC_ALPHA                       0x80CB
 
 #define FGL_ENTRY(ret, name, params, args) GLAPI ret GLAPIENTRY gl##name params;

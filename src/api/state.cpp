@@ -171,6 +171,85 @@ FGL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLcl
                         std::clamp(b, 0.0f, 1.0f), std::clamp(a, 0.0f, 1.0f)});
 }
 
+namespace {
+
+bool is_stencil_op(GLenum op) {
+  switch (op) {
+    case GL_KEEP: case GL_ZERO: case GL_REPLACE: case GL_INCR: case GL_DECR: case GL_INVERT:
+    case GL_INCR_WRAP: case GL_DECR_WRAP:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Applies `set` to the faces `face` names (glStencil*Separate); false for a
+// bad face enum.
+template <class Set>
+bool for_stencil_faces(Context& ctx, GLenum face, Set&& set) {
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return false;
+  for (int i = 0; i < 2; ++i) {
+    if ((i == 0 && face == GL_BACK) || (i == 1 && face == GL_FRONT)) continue;
+    StencilFace f = ctx.stencil.face[size_t(i)];
+    set(f);
+    api::set_state(ctx, ctx.stencil.face[size_t(i)], f);
+  }
+  return true;
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilFuncSeparate(face, func, ref, mask));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return ctx->record_error(GL_INVALID_ENUM);
+  if (!is_depth_func(func)) return ctx->record_error(GL_INVALID_ENUM);
+  for_stencil_faces(*ctx, face, [&](StencilFace& f) {
+    f.func = func;
+    f.ref = ref;
+    f.value_mask = mask;
+  });
+}
+
+FGL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilFunc(func, ref, mask));
+  glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
+}
+
+FGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum fail, GLenum zfail,
+                                               GLenum zpass) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilOpSeparate(face, fail, zfail, zpass));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return ctx->record_error(GL_INVALID_ENUM);
+  if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass))
+    return ctx->record_error(GL_INVALID_ENUM);
+  for_stencil_faces(*ctx, face, [&](StencilFace& f) {
+    f.fail = fail;
+    f.zfail = zfail;
+    f.zpass = zpass;
+  });
+}
+
+FGL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilOp(fail, zfail, zpass));
+  glStencilOpSeparate(GL_FRONT_AND_BACK, fail, zfail, zpass);
+}
+
+FGL_EXPORT void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilMaskSeparate(face, mask));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (!for_stencil_faces(*ctx, face, [&](StencilFace& f) { f.write_mask = mask; }))
+    ctx->record_error(GL_INVALID_ENUM);
+}
+
+FGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilMask(mask));
+  glStencilMaskSeparate(GL_FRONT_AND_BACK, mask);
+}
+
 FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDepthMask(flag));
   if (Context* ctx = api::context_outside_begin_end())

@@ -58,8 +58,17 @@ uint32_t quad_depth_value(const Context& ctx, DepthFormat format) {
   return format == DepthFormat::kZ16 ? numerics::float_to_z16(z) : numerics::float_to_z24(z);
 }
 
+// st_Clear: a stencil write mask of zero skips the stencil clear; a partial
+// one clears stencil through the quad (REPLACE under the mask), and then
+// depth goes through the quad too, as depth and stencil always clear together.
 void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scissored,
                          bool depth, bool stencil) {
+  const uint32_t stencil_mask = ctx.stencil.face[0].write_mask & 0xffu;
+  if (!fb.has_stencil() || stencil_mask == 0) stencil = false;
+  if (stencil && stencil_mask != 0xffu && !scissored) {
+    scissored = true;
+    ctx.validate();  // the quad path needs the FMA policy
+  }
   if (fb.depth_format == DepthFormat::kZ16) {
     if (!depth) return;
     const uint16_t z = uint16_t(scissored ? quad_depth_value(ctx, fb.depth_format)
@@ -73,13 +82,10 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, boo
     value |= scissored ? quad_depth_value(ctx, fb.depth_format)
                        : numerics::clear_depth_z24(ctx.depth.clear);
   }
-  if (stencil && fb.depth_format == DepthFormat::kZ24S8) {
-    keep &= ~0xff000000u;
-    value |= uint32_t(ctx.stencil.clear & 0xff) << 24;
-  }
-  if (stencil && fb.depth_format == DepthFormat::kS8) {
-    keep = 0;
-    value = uint32_t(ctx.stencil.clear & 0xff);
+  if (stencil) {
+    const int shift = fb.depth_format == DepthFormat::kZ24S8 ? 24 : 0;
+    keep &= ~(stencil_mask << shift);
+    value |= (uint32_t(ctx.stencil.clear) & stencil_mask) << shift;
   }
   if (keep == 0xffffffffu) return;
   for_each_pixel(fb, t, [&](size_t i) { fb.depth32[i] = (fb.depth32[i] & keep) | value; });

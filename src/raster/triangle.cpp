@@ -40,6 +40,7 @@ struct TriangleSetup {
   Plane z, w;          // w is the 1/w_clip plane
   Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
   Plane spec[3];       // secondary colour, the same way
+  int face = 0;        // 0 front, 1 back: which stencil state applies
 };
 
 FixedTriangle snap(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
@@ -247,10 +248,53 @@ uint32_t blend(uint32_t src, uint32_t dst, const TriangleKey& key) {
   return out;
 }
 
+// lp_bld_depth.c lp_build_stencil_op_single: the saturating ops clamp to
+// the 8-bit range, the wrapping ones wrap.
+inline uint32_t stencil_op(GLenum op, uint32_t s, uint32_t ref) {
+  switch (op) {
+    case GL_ZERO: return 0;
+    case GL_REPLACE: return ref;
+    case GL_INCR: return s < 255 ? s + 1 : 255;
+    case GL_DECR: return s > 0 ? s - 1 : 0;
+    case GL_INCR_WRAP: return (s + 1) & 0xffu;
+    case GL_DECR_WRAP: return (s - 1) & 0xffu;
+    case GL_INVERT: return ~s & 0xffu;
+    default: return s;  // GL_KEEP
+  }
+}
+
+// The stencil test and, when kDepthBits, the depth test of one pixel of a
+// Z24S8 (stencil in the top byte) or S8 (low byte) buffer, with their
+// updates written back at once. True when the fragment survives both.
+template <bool kFused, int kDepthBits>
+inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, Framebuffer& fb,
+                               size_t idx, float fx, float fy, int shift) {
+  const TriangleKey::Stencil& st = key.stencil[size_t(s.face)];
+  const uint32_t word = fb.depth32[idx];
+  const uint32_t stored = (word >> shift) & 0xffu;
+  uint32_t out = word;
+  GLenum op = st.fail;
+  bool passed = false;
+  if (test_passes(st.func, st.ref & st.value_mask, stored & st.value_mask)) {
+    passed = true;
+    if constexpr (kDepthBits != 0) {
+      const uint32_t zv = depth_value<24>(numerics::clamp01(eval<kFused>(s.z, fx, fy)));
+      passed = test_passes(key.depth_func, zv, word & 0xffffffu);
+      if (passed && key.depth_write) out = (out & 0xff000000u) | zv;
+    }
+    op = passed ? st.zpass : st.zfail;
+  }
+  const uint32_t updated = stencil_op(op, stored, st.ref);
+  const uint32_t sv = (stored & ~st.write_mask) | (updated & st.write_mask);
+  fb.depth32[idx] = (out & ~(0xffu << shift)) | (sv << shift);
+  return passed;
+}
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
   Framebuffer& fb = *target.fb;
   const uint32_t keep = ~key.color_write_mask;
+  const int stencil_shift = fb.depth_format == DepthFormat::kZ24S8 ? 24 : 0;
   uint32_t flat_rgba = 0;
   if constexpr (kFlat) {
     const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
@@ -288,7 +332,12 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
         rgba = shade();
         if (!test_passes(key.alpha_func, rgba >> 24, key.alpha_ref)) continue;
       }
-      if constexpr (kDepthBits != 0) {
+      if (key.stencil_test) {
+        if (kDepthBits == 16) continue;  // OSMesa has no Z16 with stencil
+        if (!stencil_depth_test<kFused, kDepthBits == 24 ? 24 : 0>(key, s, fb, idx, fx, fy,
+                                                                     stencil_shift))
+          continue;
+      } else if constexpr (kDepthBits != 0) {
         const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy));
         const uint32_t zv = depth_value<kDepthBits>(z);
         if constexpr (kDepthBits == 16) {
@@ -368,6 +417,7 @@ void draw_triangle(const TriangleKey& key, const DrawTarget& target, const Raste
   }
 
   TriangleSetup s;
+  s.face = front ? 0 : 1;
   if (!bounding_box(t, target, s)) return;
   setup_edges(t, s);
   setup_planes(key, *a, *b, v2, s);

@@ -41,6 +41,14 @@ struct TriangleKey {
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
   uint8_t alpha_ref = 0;
+  // GL_STENCIL_TEST on a buffer with stencil bits; [0] front, [1] back.
+  // Masks and reference are already cut to the buffer's 8 bits.
+  struct Stencil {
+    GLenum func, fail, zfail, zpass;
+    uint32_t ref, value_mask, write_mask;
+  };
+  bool stencil_test = false;
+  std::array<Stencil, 2> stencil{};
   // GL_BLEND, per channel R, G, B, A: the RGB state for the first three,
   // the alpha state for the last; the constant colour in bytes.
   bool blend = false;

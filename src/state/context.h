@@ -102,8 +102,19 @@ struct ColorBufferState {
 };
 
 // GL_STENCIL_BUFFER_BIT (only the clear value so far)
+// One face's stencil state; [0] front, [1] back (glStencil*Separate).
+struct StencilFace {
+  GLenum func = GL_ALWAYS;
+  GLint ref = 0;  // as given; clamped to the buffer's range when used
+  GLuint value_mask = 0xff, write_mask = 0xff;  // _mesa_init_stencil
+  GLenum fail = GL_KEEP, zfail = GL_KEEP, zpass = GL_KEEP;
+  bool operator==(const StencilFace&) const = default;
+};
+
 struct StencilState {
   int clear = 0;
+  bool test = false;
+  std::array<StencilFace, 2> face;
 };
 
 // GL_SCISSOR_BIT (window coordinates, y up)

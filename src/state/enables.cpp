@@ -23,7 +23,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_RESCALE_NORMAL, transform.rescale_normal),
     FGL_CAP(GL_ALPHA_TEST, color_buffer.alpha_test),
     FGL_CAP(GL_BLEND, color_buffer.blend),
-    FGL_PENDING_CAP(GL_STENCIL_TEST),
+    FGL_CAP(GL_STENCIL_TEST, stencil.test),
     FGL_PENDING_CAP(GL_FOG),
     FGL_CAP(GL_COLOR_MATERIAL, lighting.color_material),
     FGL_CAP(GL_LIGHT0, lighting.lights[0].enabled),

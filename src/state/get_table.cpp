@@ -1,5 +1,7 @@
 #include "state/get_table.h"
 
+#include <algorithm>
+
 #include "lists/display_list.h"
 #include "state/attrib_stack.h"
 #include "state/enables.h"
@@ -19,6 +21,12 @@ void push_vec4(const Vec4& v, GetValues& out) {
 
 const Framebuffer* fb(const Context& c) { return c.draw_buffer; }
 int color_bits(const Context& c) { return fb(c) ? 8 : 0; }
+
+// _mesa_get_stencil_ref: the reference clamped to the draw buffer's range.
+GLint stencil_ref(const Context& c, int face) {
+  const int max = fb(c) ? (1 << fb(c)->stencil_bits()) - 1 : 0;
+  return std::clamp(c.stencil.face[size_t(face)].ref, 0, max);
+}
 
 // Stack depths count the top entry, as glGet reports them.
 #define FGL_GET(pname, kind, expr) \
@@ -67,6 +75,20 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_BLEND_COLOR, kNormalized, push_vec4(c.color_buffer.blend_color, out)),
     FGL_GET(GL_DEPTH_WRITEMASK, kBoolean, out.push(c.depth.write_mask ? 1 : 0)),
     FGL_GET(GL_STENCIL_CLEAR_VALUE, kInteger, out.push(c.stencil.clear)),
+    FGL_GET(GL_STENCIL_FUNC, kInteger, out.push(c.stencil.face[0].func)),
+    FGL_GET(GL_STENCIL_REF, kInteger, out.push(stencil_ref(c, 0))),
+    FGL_GET(GL_STENCIL_VALUE_MASK, kInteger, out.push(GLint(c.stencil.face[0].value_mask))),
+    FGL_GET(GL_STENCIL_WRITEMASK, kInteger, out.push(GLint(c.stencil.face[0].write_mask))),
+    FGL_GET(GL_STENCIL_FAIL, kInteger, out.push(c.stencil.face[0].fail)),
+    FGL_GET(GL_STENCIL_PASS_DEPTH_FAIL, kInteger, out.push(c.stencil.face[0].zfail)),
+    FGL_GET(GL_STENCIL_PASS_DEPTH_PASS, kInteger, out.push(c.stencil.face[0].zpass)),
+    FGL_GET(GL_STENCIL_BACK_FUNC, kInteger, out.push(c.stencil.face[1].func)),
+    FGL_GET(GL_STENCIL_BACK_REF, kInteger, out.push(stencil_ref(c, 1))),
+    FGL_GET(GL_STENCIL_BACK_VALUE_MASK, kInteger, out.push(GLint(c.stencil.face[1].value_mask))),
+    FGL_GET(GL_STENCIL_BACK_WRITEMASK, kInteger, out.push(GLint(c.stencil.face[1].write_mask))),
+    FGL_GET(GL_STENCIL_BACK_FAIL, kInteger, out.push(c.stencil.face[1].fail)),
+    FGL_GET(GL_STENCIL_BACK_PASS_DEPTH_FAIL, kInteger, out.push(c.stencil.face[1].zfail)),
+    FGL_GET(GL_STENCIL_BACK_PASS_DEPTH_PASS, kInteger, out.push(c.stencil.face[1].zpass)),
     FGL_GET(GL_SHADE_MODEL, kInteger, out.push(c.lighting.shade_model)),
     FGL_GET(GL_CULL_FACE_MODE, kInteger, out.push(c.polygon.cull_face)),
     FGL_GET(GL_FRONT_FACE, kInteger, out.push(c.polygon.front_face)),

@@ -99,6 +99,12 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
   key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
   key.alpha_func = ctx.color_buffer.alpha_func;
   key.alpha_ref = numerics::float_to_unorm8(ctx.color_buffer.alpha_ref);
+  key.stencil_test = ctx.stencil.test && ctx.draw_buffer && ctx.draw_buffer->has_stencil();
+  for (size_t i = 0; i < 2; ++i) {
+    const StencilFace& f = ctx.stencil.face[i];
+    key.stencil[i] = {f.func,  f.fail, f.zfail, f.zpass, uint32_t(std::clamp(f.ref, 0, 255)),
+                      f.value_mask & 0xffu, f.write_mask & 0xffu};
+  }
   const ColorBufferState& cb = ctx.color_buffer;
   key.blend = cb.blend;
   for (int c = 0; c < 4; ++c) {

@@ -93,7 +93,9 @@ void copy_color_to_user(osmesa_context& c) {
 int depth_bytes(DepthFormat f) {
   switch (f) {
     case DepthFormat::kZ16: return 2;
-    case DepthFormat::kS8: return 1;
+    // Mesa's OSMesaGetDepthBuffer fails for the stencil-only S8 buffer (it
+    // finds no depth/stencil texture), though drawing uses the stencil.
+    case DepthFormat::kS8: return 0;
     case DepthFormat::kNone: return 0;
     default: return 4;
   }
@@ -110,8 +112,6 @@ void copy_depth(osmesa_context& c) {
       const size_t idx = row * w + x;
       if (bytes == 2)
         std::memcpy(dst + 2 * x, &c.fb.depth16[idx], 2);
-      else if (bytes == 1)
-        dst[x] = uint8_t(c.fb.depth32[idx]);
       else
         std::memcpy(dst + 4 * x, &c.fb.depth32[idx], 4);
     }
