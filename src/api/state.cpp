@@ -203,13 +203,14 @@ FGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilFuncSeparate(face, func, ref, mask));
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return ctx->record_error(GL_INVALID_ENUM);
+  // A bad face and a bad function give the same error, whichever Mesa checks first.
   if (!is_depth_func(func)) return ctx->record_error(GL_INVALID_ENUM);
-  for_stencil_faces(*ctx, face, [&](StencilFace& f) {
-    f.func = func;
-    f.ref = ref;
-    f.value_mask = mask;
-  });
+  if (!for_stencil_faces(*ctx, face, [&](StencilFace& f) {
+        f.func = func;
+        f.ref = ref;
+        f.value_mask = mask;
+      }))
+    ctx->record_error(GL_INVALID_ENUM);
 }
 
 FGL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {
@@ -222,14 +223,14 @@ FGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum fail, GLenum 
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilOpSeparate(face, fail, zfail, zpass));
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) return ctx->record_error(GL_INVALID_ENUM);
   if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass))
     return ctx->record_error(GL_INVALID_ENUM);
-  for_stencil_faces(*ctx, face, [&](StencilFace& f) {
-    f.fail = fail;
-    f.zfail = zfail;
-    f.zpass = zpass;
-  });
+  if (!for_stencil_faces(*ctx, face, [&](StencilFace& f) {
+        f.fail = fail;
+        f.zfail = zfail;
+        f.zpass = zpass;
+      }))
+    ctx->record_error(GL_INVALID_ENUM);
 }
 
 FGL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
