@@ -321,6 +321,46 @@ void stencil_masked_clear(const GLDispatch& gl, int w, int h) {
   reset_stencil(gl);
 }
 
+// glPolygonOffset: a sloped, perspective-projected strip drawn, then drawn
+// again in another colour with GL_LESS and an offset, so each pixel shows
+// whether the offset moved the second pass in front; a coplanar fan the
+// same way with a negative offset (pushed behind: never shows).
+void polygon_offset(const GLDispatch& gl, int w, int h, GLenum enable, float factor, float units) {
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Frustum(-0.5, 0.5, -0.35, 0.35, 1.0, 20.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.Translatef(0.0f, 0.0f, -3.0f);
+  gl.Rotatef(60.0f, 1.0f, 0.2f, 0.0f);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  auto strip = [&](float r, float g, float b) {
+    gl.Begin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 10; ++i) {
+      const float x = -1.5f + 0.3f * float(i);
+      gl.Color3f(r, g * float(i) / 10.0f, b);
+      gl.Vertex3f(x, -1.0f, 0.4f * std::sin(float(i)));
+      gl.Vertex3f(x, 1.0f, 0.4f * std::cos(float(i)));
+    }
+    gl.End();
+  };
+  strip(0.9f, 0.5f, 0.1f);
+  gl.Enable(enable);
+  gl.PolygonOffset(factor, units);
+  strip(0.1f, 1.0f, 0.8f);
+  gl.PolygonOffset(-factor, -units);
+  gl.PushMatrix();
+  gl.Scalef(0.5f, 0.5f, 0.5f);
+  strip(1.0f, 0.0f, 1.0f);
+  gl.PopMatrix();
+  gl.Disable(enable);
+  gl.PolygonOffset(0.0f, 0.0f);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 }  // namespace
 
 void add_fragment_scenes(std::vector<Scene>& scenes) {
@@ -365,6 +405,30 @@ void add_fragment_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(make(b.name, 97, 61, [b](const GLDispatch& gl, int w, int h) {
       blended(gl, w, h, b);
     }));
+  const struct {
+    const char* name;
+    GLenum enable;
+    float factor, units;
+    int depth_bits;
+  } offset_cases[] = {
+      {"polygon_offset_fill", GL_POLYGON_OFFSET_FILL, -1.0f, -1.0f, 24},
+      {"polygon_offset_units_only", GL_POLYGON_OFFSET_FILL, 0.0f, -4.0f, 24},
+      {"polygon_offset_factor_only", GL_POLYGON_OFFSET_FILL, -0.5f, 0.0f, 24},
+      {"polygon_offset_z16", GL_POLYGON_OFFSET_FILL, -1.0f, -1.0f, 16},
+      {"polygon_offset_large", GL_POLYGON_OFFSET_FILL, -20.0f, -1000.0f, 24},
+      // llvmpipe offsets triangles whichever offset enable is on.
+      {"polygon_offset_line_enable_only", GL_POLYGON_OFFSET_LINE, -1.0f, -2.0f, 24},
+  };
+  for (const auto& c : offset_cases) {
+    const GLenum enable = c.enable;
+    const float factor = c.factor, units = c.units;
+    Scene scene = make(c.name, 97, 61, [=](const GLDispatch& gl, int w, int h) {
+      polygon_offset(gl, w, h, enable, factor, units);
+    });
+    scene.depth_bits = c.depth_bits;
+    if (c.depth_bits == 16) scene.stencil_bits = 0;
+    scenes.push_back(scene);
+  }
   scenes.push_back(make("stencil_counting", 97, 61, stencil_counting));
   Scene s8 = make("stencil_counting_s8_only", 97, 61, stencil_counting);
   s8.depth_bits = 0;  // OSMesa gives a stencil-only S8 buffer

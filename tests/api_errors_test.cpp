@@ -750,5 +750,29 @@ TEST(ApiErrorsVsMesa, StencilStateValidatesClampsAndIsSavedWithTheStencilBit) {
   });
 }
 
+TEST(ApiErrorsVsMesa, PolygonOffsetStateIsQueriedAndSavedWithThePolygonBit) {
+  run_table({{"glPolygonOffset", [](Trace& t) {
+                t.gl.PolygonOffset(1.5f, -2.0f);
+                t.gl.Enable(GL_POLYGON_OFFSET_FILL);
+                t.floats(GL_POLYGON_OFFSET_FACTOR, 1, "factor");
+                t.floats(GL_POLYGON_OFFSET_UNITS, 1, "units");
+                t.integers(GL_POLYGON_OFFSET_UNITS, 1, "units as integer");
+                t.gl.PushAttrib(GL_POLYGON_BIT);
+                t.gl.PolygonOffset(0.0f, 0.0f);
+                t.gl.Disable(GL_POLYGON_OFFSET_FILL);
+                t.gl.Enable(GL_POLYGON_OFFSET_LINE);
+                t.gl.PopAttrib();
+                for (GLenum cap : {GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                                   GL_POLYGON_OFFSET_POINT})
+                  t.is_enabled(cap, "restored enable " + std::to_string(cap));
+                t.floats(GL_POLYGON_OFFSET_FACTOR, 1, "restored factor");
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.PolygonOffset(9.0f, 9.0f);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+                t.floats(GL_POLYGON_OFFSET_UNITS, 1, "units after");
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

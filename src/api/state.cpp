@@ -251,6 +251,14 @@ FGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) {
   glStencilMaskSeparate(GL_FRONT_AND_BACK, mask);
 }
 
+FGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPolygonOffset(factor, units));
+  if (Context* ctx = api::context_outside_begin_end()) {
+    api::set_state(*ctx, ctx->polygon.offset_factor, factor);
+    api::set_state(*ctx, ctx->polygon.offset_units, units);
+  }
+}
+
 FGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glDepthMask(flag));
   if (Context* ctx = api::context_outside_begin_end())

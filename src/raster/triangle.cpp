@@ -38,6 +38,7 @@ struct TriangleSetup {
   Edge edge[3];
   int x0, y0, x1, y1;  // inclusive pixel bounds, already clipped to the target
   Plane z, w;          // w is the 1/w_clip plane
+  float z_offset = 0;  // glPolygonOffset, added to the interpolated z
   Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
   Plane spec[3];       // secondary colour, the same way
   int face = 0;        // 0 front, 1 back: which stencil state applies
@@ -117,6 +118,21 @@ void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVe
     for (int c = 0; c < 4; ++c) s.color[c] = {key.constant_rgba[size_t(c)], 0.0f, 0.0f};
   if (key.separate_specular)
     for (int c = 0; c < 3; ++c) s.spec[c] = attribute_plane(v0.spec[c], v1.spec[c], v2.spec[c]);
+}
+
+// lp_do_offset_tri: the depth slopes from the cross product of the edge
+// vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
+// unordered compare picks dz/dx when either slope is NaN.
+float polygon_offset(const TriangleKey& key, const RasterVertex& v0, const RasterVertex& v1,
+                     const RasterVertex& v2) {
+  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y, dz01 = v0.z - v1.z;
+  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y, dz20 = v2.z - v0.z;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  const float p0 = dz20 * dy01, p1 = dx20 * dz01, p2 = dy20 * dz01, p3 = dz20 * dx01;
+  const float dzdx = std::fabs((p0 - p2) * ooa);
+  const float dzdy = std::fabs((p1 - p3) * ooa);
+  const float max_slope = !(dzdx <= dzdy) ? dzdx : dzdy;
+  return key.offset_units + max_slope * key.offset_scale;
 }
 
 // Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
@@ -278,7 +294,7 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   if (test_passes(st.func, st.ref & st.value_mask, stored & st.value_mask)) {
     passed = true;
     if constexpr (kDepthBits != 0) {
-      const uint32_t zv = depth_value<24>(numerics::clamp01(eval<kFused>(s.z, fx, fy)));
+      const uint32_t zv = depth_value<24>(numerics::clamp01(eval<kFused>(s.z, fx, fy) + s.z_offset));
       passed = test_passes(key.depth_func, zv, word & 0xffffffu);
       if (passed && key.depth_write) out = (out & 0xff000000u) | zv;
     }
@@ -338,7 +354,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
                                                                      stencil_shift))
           continue;
       } else if constexpr (kDepthBits != 0) {
-        const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy));
+        const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy) + s.z_offset);
         const uint32_t zv = depth_value<kDepthBits>(z);
         if constexpr (kDepthBits == 16) {
           if (!test_passes(key.depth_func, zv, fb.depth16[idx])) continue;
@@ -421,6 +437,7 @@ void draw_triangle(const TriangleKey& key, const DrawTarget& target, const Raste
   if (!bounding_box(t, target, s)) return;
   setup_edges(t, s);
   setup_planes(key, *a, *b, v2, s);
+  if (key.polygon_offset) s.z_offset = polygon_offset(key, *a, *b, v2);
 
   const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;
   pick_fill(key, depth_bits)(key, target, s);

@@ -41,6 +41,12 @@ struct TriangleKey {
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
   uint8_t alpha_ref = 0;
+  // glPolygonOffset as llvmpipe's setup computes it (lp_state_setup.c
+  // lp_do_offset_tri). llvmpipe ignores which of the three offset enables
+  // is on: any of them, with a nonzero factor or units, offsets triangles.
+  bool polygon_offset = false;
+  float offset_units = 0.0f;  // units * 2 * mrd (minimum resolvable depth)
+  float offset_scale = 0.0f;  // the factor
   // GL_STENCIL_TEST on a buffer with stencil bits; [0] front, [1] back.
   // Masks and reference are already cut to the buffer's 8 bits.
   struct Stencil {

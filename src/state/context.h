@@ -128,6 +128,8 @@ struct PolygonState {
   bool cull = false;
   GLenum cull_face = GL_BACK;
   GLenum front_face = GL_CCW;
+  bool offset_fill = false, offset_line = false, offset_point = false;
+  float offset_factor = 0.0f, offset_units = 0.0f;
 };
 
 // One light source (Mesa's gl_light_uniforms + gl_light). Position and spot

@@ -99,6 +99,16 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
   key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
   key.alpha_func = ctx.color_buffer.alpha_func;
   key.alpha_ref = numerics::float_to_unorm8(ctx.color_buffer.alpha_ref);
+  const PolygonState& poly = ctx.polygon;
+  key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
+                       (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
+  if (key.polygon_offset) {
+    // util_get_depth_format_mrd: 1 / (2^bits - 1), 24 bits without a depth buffer.
+    const int bits = ctx.draw_buffer && ctx.draw_buffer->depth_bits() == 16 ? 16 : 24;
+    const double mrd = 1.0 / double((1u << bits) - 1);
+    key.offset_units = float(double(poly.offset_units) * mrd * 2.0);
+    key.offset_scale = poly.offset_factor;
+  }
   key.stencil_test = ctx.stencil.test && ctx.draw_buffer && ctx.draw_buffer->has_stencil();
   for (size_t i = 0; i < 2; ++i) {
     const StencilFace& f = ctx.stencil.face[i];
