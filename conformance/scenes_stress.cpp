@@ -81,7 +81,60 @@ void hostile_state(const GLDispatch& gl, int w, int h) {
 
 }  // namespace
 
+// Non-finite per-fragment state, one part per scene: NaN and infinite
+// polygon-offset factors and units, a NaN/Inf blend colour, a NaN alpha
+// reference, each on smooth triangles.
+void hostile_fragment_state(const GLDispatch& gl, int w, int h, int part) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.2f, 0.2f, 0.2f, 0.5f);
+  gl.Enable(GL_DEPTH_TEST);
+  const float offsets[][2] = {{nan, 0.0f}, {0.0f, nan}, {inf, 1.0f}, {-inf, 1.0f}, {1.0f, inf}};
+  int i = 0;
+  auto tri = [&] {
+    const float x = -0.9f + 0.3f * float(i++ % 6);
+    gl.Begin(GL_TRIANGLES);
+    gl.Color4f(1.0f, 0.0f, 0.0f, 0.2f);
+    gl.Vertex3f(x, -0.9f, -0.5f);
+    gl.Color4f(0.0f, 1.0f, 0.0f, 0.6f);
+    gl.Vertex3f(x + 0.5f, 0.9f, 0.7f);
+    gl.Color4f(0.0f, 0.0f, 1.0f, 1.0f);
+    gl.Vertex3f(x + 0.2f, 0.9f, 0.0f);
+    gl.End();
+  };
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  for (const auto& o : offsets) {
+    gl.PolygonOffset(o[0], o[1]);
+    if (part == 0) tri();
+  }
+  gl.PolygonOffset(0.0f, 0.0f);
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+  gl.DepthFunc(GL_ALWAYS);
+  gl.Enable(GL_BLEND);
+  gl.BlendColor(nan, 0.5f, inf, -inf);
+  gl.BlendFunc(GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA);
+  if (part == 1) tri();
+  gl.BlendFunc(GL_ONE, GL_ZERO);
+  gl.BlendColor(0.0f, 0.0f, 0.0f, 0.0f);
+  gl.Disable(GL_BLEND);
+  gl.Enable(GL_ALPHA_TEST);
+  gl.AlphaFunc(GL_LESS, nan);
+  if (part == 2) tri();
+  gl.AlphaFunc(GL_ALWAYS, 0.0f);
+  gl.Disable(GL_ALPHA_TEST);
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 void add_stress_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("stress_hostile_vertices", 64, 64, hostile_vertices));
   scenes.push_back(make("stress_hostile_state", 64, 64, hostile_state));
+  const char* const fragment_parts[] = {"stress_hostile_polygon_offset",
+                                        "stress_hostile_blend_color",
+                                        "stress_hostile_alpha_ref"};
+  for (int part = 0; part < 3; ++part)
+    scenes.push_back(make(fragment_parts[part], 64, 64, [part](const GLDispatch& gl, int w, int h) {
+      hostile_fragment_state(gl, w, h, part);
+    }));
 }

@@ -618,6 +618,8 @@ TEST(ApiErrorsVsMesa, AlphaFuncValidatesClampsAndIsSavedWithTheColourBufferBit) 
          t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF clamped above");
          t.gl.AlphaFunc(GL_LESS, -7.0f);
          t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF clamped below");
+         t.gl.AlphaFunc(GL_LESS, std::numeric_limits<float>::quiet_NaN());
+         t.floats(GL_ALPHA_TEST_REF, 1, "GL_ALPHA_TEST_REF of NaN");
          t.gl.Begin(GL_TRIANGLES);
          t.gl.AlphaFunc(GL_NEVER, 0.5f);
          t.gl.End();

@@ -91,14 +91,13 @@ FGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func) {
   set_enum_state(func, is_depth_func, [](Context& c) -> GLenum& { return c.depth.func; });
 }
 
-// The reference value is clamped when set, as the spec says (4.1.4).
 FGL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glAlphaFunc(func, ref));
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   if (!is_depth_func(func)) return ctx->record_error(GL_INVALID_ENUM);
   api::set_state(*ctx, ctx->color_buffer.alpha_func, func);
-  api::set_state(*ctx, ctx->color_buffer.alpha_ref, std::clamp(ref, 0.0f, 1.0f));
+  api::set_state(*ctx, ctx->color_buffer.alpha_ref, ref);
 }
 
 namespace {

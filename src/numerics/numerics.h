@@ -55,9 +55,18 @@ inline int32_t snap_to_fixed(float window_coord) {
 
 inline float clamp01(float x) {
   // max then min, in this order, so NaN becomes 0 (maxss returns its second
-  // operand when the first is NaN): matches lp_build_clamp on x86.
+  // operand when the first is NaN): the colour outputs' clamp
+  // (lp_build_clamp_zero_one_nanzero).
   float lo = x > 0.0f ? x : 0.0f;
   return lo < 1.0f ? lo : 1.0f;
+}
+
+// lp_build_clamp(x, 0, 1) itself: min first, then max, so NaN becomes 1
+// (minss returns its second operand, 1). llvmpipe clamps fragment depth
+// (restrict_depth_values) and the alpha test's operands this way.
+inline float clamp01_nan_to_one(float x) {
+  const float hi = x < 1.0f ? x : 1.0f;
+  return hi > 0.0f ? hi : 0.0f;
 }
 
 // Fragment colour to UNORM8: round_even(clamp(c) * 255) (lp_bld_conv.c,

@@ -52,7 +52,7 @@ void clear_color(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scisso
 // path's clamp and conversion.
 uint32_t quad_depth_value(const Context& ctx, DepthFormat format) {
   const float z_ndc = float(ctx.depth.clear * 2.0f - 1.0f);
-  const float z = numerics::clamp01(ctx.derived.fused_mul_add
+  const float z = numerics::clamp01_nan_to_one(ctx.derived.fused_mul_add
                                         ? numerics::mul_add<true>(z_ndc, 0.5f, 0.5f)
                                         : numerics::mul_add<false>(z_ndc, 0.5f, 0.5f));
   return format == DepthFormat::kZ16 ? numerics::float_to_z16(z) : numerics::float_to_z24(z);

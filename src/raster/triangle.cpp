@@ -294,7 +294,7 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   if (test_passes(st.func, st.ref & st.value_mask, stored & st.value_mask)) {
     passed = true;
     if constexpr (kDepthBits != 0) {
-      const uint32_t zv = depth_value<24>(numerics::clamp01(eval<kFused>(s.z, fx, fy) + s.z_offset));
+      const uint32_t zv = depth_value<24>(numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset));
       passed = test_passes(key.depth_func, zv, word & 0xffffffu);
       if (passed && key.depth_write) out = (out & 0xff000000u) | zv;
     }
@@ -304,6 +304,12 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   const uint32_t sv = (stored & ~st.write_mask) | (updated & st.write_mask);
   fb.depth32[idx] = (out & ~(0xffu << shift)) | (sv << shift);
   return passed;
+}
+
+// The alpha byte the alpha test compares: the packed colour's, except that
+// lp_build_clamp makes a NaN alpha 1 where the colour output makes it 0.
+inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
+  return std::isnan(alpha) ? 255u : rgba >> 24;
 }
 
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
@@ -317,7 +323,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
     const float spec[3] = {s.spec[0].a0, s.spec[1].a0, s.spec[2].a0};
     flat_rgba = pack_fragment<kSpec>(color, spec);
     if constexpr (kAlphaTest) {
-      if (!test_passes(key.alpha_func, flat_rgba >> 24, key.alpha_ref)) return;
+      if (!test_passes(key.alpha_func, alpha_test_byte(color[3], flat_rgba), key.alpha_ref)) return;
     }
   }
   for (int py = s.y0; py <= s.y1; ++py) {
@@ -328,6 +334,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
     for (int px = xl; px <= xr; ++px) {
       const float fx = float(px);
       const size_t idx = row + size_t(px);
+      float alpha = 0.0f;  // the unclamped fragment alpha
       auto shade = [&]() -> uint32_t {
         if constexpr (kFlat) {
           return flat_rgba;
@@ -338,6 +345,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
           if constexpr (kSpec) {
             for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
           }
+          alpha = color[3];
           return pack_fragment<kSpec>(color, spec);
         }
       };
@@ -346,7 +354,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
       uint32_t rgba = 0;
       if constexpr (kAlphaTest && !kFlat) {
         rgba = shade();
-        if (!test_passes(key.alpha_func, rgba >> 24, key.alpha_ref)) continue;
+        if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
       }
       if (key.stencil_test) {
         if (kDepthBits == 16) continue;  // OSMesa has no Z16 with stencil
@@ -354,7 +362,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
                                                                      stencil_shift))
           continue;
       } else if constexpr (kDepthBits != 0) {
-        const float z = numerics::clamp01(eval<kFused>(s.z, fx, fy) + s.z_offset);
+        const float z = numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset);
         const uint32_t zv = depth_value<kDepthBits>(z);
         if constexpr (kDepthBits == 16) {
           if (!test_passes(key.depth_func, zv, fb.depth16[idx])) continue;

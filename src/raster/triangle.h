@@ -37,7 +37,8 @@ struct TriangleKey {
   uint32_t color_write_mask = 0xffffffffu;  // per-byte mask over RGBA8
   // GL_ALPHA_TEST: llvmpipe tests in the colour buffer's precision, the
   // fragment's alpha byte against the reference converted the same way
-  // (lp_bld_alpha.c), before the depth test may write.
+  // (lp_bld_alpha.c), before the depth test may write. Both operands are
+  // clamped by lp_build_clamp, which turns NaN into 1.
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
   uint8_t alpha_ref = 0;

@@ -93,7 +93,9 @@ struct ColorBufferState {
   bool dither = true;
   bool alpha_test = false;
   GLenum alpha_func = GL_ALWAYS;
-  float alpha_ref = 0.0f;  // clamped to [0, 1] by glAlphaFunc
+  // As given: glGet reports it clamped (Mesa's CLAMP, NaN to 0), llvmpipe
+  // clamps it its own way (NaN to 1).
+  float alpha_ref = 0.0f;
   bool blend = false;
   GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
   GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;

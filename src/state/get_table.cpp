@@ -65,7 +65,9 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_POLYGON_OFFSET_FACTOR, kFloat, out.push(c.polygon.offset_factor)),
     FGL_GET(GL_POLYGON_OFFSET_UNITS, kFloat, out.push(c.polygon.offset_units)),
     FGL_GET(GL_ALPHA_TEST_FUNC, kInteger, out.push(c.color_buffer.alpha_func)),
-    FGL_GET(GL_ALPHA_TEST_REF, kNormalized, out.push(c.color_buffer.alpha_ref)),
+    // Mesa's CLAMP (util/macros.h): NaN compares false and becomes 0.
+    FGL_GET(GL_ALPHA_TEST_REF, kNormalized,
+            out.push(c.color_buffer.alpha_ref > 0.0f ? std::min(c.color_buffer.alpha_ref, 1.0f) : 0.0f)),
     FGL_GET(GL_BLEND_SRC, kInteger, out.push(c.color_buffer.blend_src_rgb)),
     FGL_GET(GL_BLEND_DST, kInteger, out.push(c.color_buffer.blend_dst_rgb)),
     FGL_GET(GL_BLEND_SRC_RGB, kInteger, out.push(c.color_buffer.blend_src_rgb)),

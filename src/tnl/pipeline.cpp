@@ -98,7 +98,8 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
   key.depth_write = ctx.depth.write_mask;
   key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
   key.alpha_func = ctx.color_buffer.alpha_func;
-  key.alpha_ref = numerics::float_to_unorm8(ctx.color_buffer.alpha_ref);
+  key.alpha_ref =
+      numerics::float_to_unorm8(numerics::clamp01_nan_to_one(ctx.color_buffer.alpha_ref));
   const PolygonState& poly = ctx.polygon;
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
