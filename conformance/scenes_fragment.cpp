@@ -361,6 +361,45 @@ void polygon_offset(const GLDispatch& gl, int w, int h, GLenum enable, float fac
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// glLogicOp: all sixteen operations side by side, each a smooth strip over
+// the smooth backdrop, with blending enabled too (the logic op replaces it),
+// and one column under a partial colour mask.
+void logic_ops(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.3f, 0.6f, 0.9f, 0.5f);
+  gl.Begin(GL_TRIANGLES);  // backdrop
+  gl.Color4f(1.0f, 0.0f, 0.5f, 0.0f);
+  gl.Vertex2f(-1.0f, -1.0f);
+  gl.Color4f(0.0f, 1.0f, 0.2f, 1.0f);
+  gl.Vertex2f(1.0f, -1.0f);
+  gl.Color4f(0.3f, 0.6f, 1.0f, 0.7f);
+  gl.Vertex2f(0.0f, 1.0f);
+  gl.End();
+  gl.Enable(GL_COLOR_LOGIC_OP);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE);
+  for (int i = 0; i < 16; ++i) {
+    gl.LogicOp(GLenum(GL_CLEAR + i));
+    if (i == 15) gl.ColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    const float x = -1.0f + 0.125f * float(i);
+    gl.Begin(GL_QUADS);
+    gl.Color4f(0.9f, 0.2f, 0.6f, 0.3f);
+    gl.Vertex2f(x, -0.9f);
+    gl.Color4f(0.1f, 0.8f, 0.4f, 0.9f);
+    gl.Vertex2f(x + 0.1f, -0.9f);
+    gl.Color4f(0.5f, 0.5f, 0.0f, 0.1f);
+    gl.Vertex2f(x + 0.1f, 0.9f);
+    gl.Color4f(0.7f, 0.0f, 1.0f, 0.6f);
+    gl.Vertex2f(x, 0.9f);
+    gl.End();
+  }
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.LogicOp(GL_COPY);
+  gl.Disable(GL_COLOR_LOGIC_OP);
+  gl.BlendFunc(GL_ONE, GL_ZERO);
+  gl.Disable(GL_BLEND);
+}
+
 }  // namespace
 
 void add_fragment_scenes(std::vector<Scene>& scenes) {
@@ -429,6 +468,7 @@ void add_fragment_scenes(std::vector<Scene>& scenes) {
     if (c.depth_bits == 16) scene.stencil_bits = 0;
     scenes.push_back(scene);
   }
+  scenes.push_back(make("logic_ops", 128, 64, logic_ops));
   scenes.push_back(make("stencil_counting", 97, 61, stencil_counting));
   Scene s8 = make("stencil_counting_s8_only", 97, 61, stencil_counting);
   s8.depth_bits = 0;  // OSMesa gives a stencil-only S8 buffer

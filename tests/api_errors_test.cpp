@@ -752,6 +752,26 @@ TEST(ApiErrorsVsMesa, StencilStateValidatesClampsAndIsSavedWithTheStencilBit) {
   });
 }
 
+TEST(ApiErrorsVsMesa, LogicOpValidatesAndIsSavedWithTheColourBufferBit) {
+  run_table({{"glLogicOp", [](Trace& t) {
+                t.integers(GL_LOGIC_OP_MODE, 1, "initial");
+                t.gl.LogicOp(GL_XOR);
+                t.gl.Enable(GL_COLOR_LOGIC_OP);
+                t.gl.LogicOp(GL_SET + 1);
+                t.error("one past GL_SET", GL_INVALID_ENUM);
+                t.gl.LogicOp(GL_CLEAR - 1);
+                t.error("one before GL_CLEAR", GL_INVALID_ENUM);
+                t.integers(GL_LOGIC_OP_MODE, 1, "kept");
+                t.gl.PushAttrib(GL_COLOR_BUFFER_BIT);
+                t.gl.LogicOp(GL_NAND);
+                t.gl.Disable(GL_COLOR_LOGIC_OP);
+                t.gl.PopAttrib();
+                t.integers(GL_LOGIC_OP_MODE, 1, "restored");
+                t.is_enabled(GL_COLOR_LOGIC_OP, "restored enable");
+                t.error("no errors", GL_NO_ERROR);
+              }}});
+}
+
 TEST(ApiErrorsVsMesa, PolygonOffsetStateIsQueriedAndSavedWithThePolygonBit) {
   run_table({{"glPolygonOffset", [](Trace& t) {
                 t.gl.PolygonOffset(1.5f, -2.0f);

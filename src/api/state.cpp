@@ -250,6 +250,12 @@ FGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) {
   glStencilMaskSeparate(GL_FRONT_AND_BACK, mask);
 }
 
+FGL_EXPORT void GLAPIENTRY glLogicOp(GLenum opcode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glLogicOp(opcode));
+  set_enum_state(opcode, [](GLenum op) { return op >= GL_CLEAR && op <= GL_SET; },
+                 [](Context& c) -> GLenum& { return c.color_buffer.logic_op_mode; });
+}
+
 FGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPolygonOffset(factor, units));
   if (Context* ctx = api::context_outside_begin_end()) {

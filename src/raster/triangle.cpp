@@ -306,6 +306,28 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   return passed;
 }
 
+// glLogicOp on whole RGBA8 words, source s and destination d (GL 1.x 4.1.10).
+uint32_t logic_op(GLenum op, uint32_t s, uint32_t d) {
+  switch (op) {
+    case GL_CLEAR: return 0;
+    case GL_AND: return s & d;
+    case GL_AND_REVERSE: return s & ~d;
+    case GL_AND_INVERTED: return ~s & d;
+    case GL_NOOP: return d;
+    case GL_XOR: return s ^ d;
+    case GL_OR: return s | d;
+    case GL_NOR: return ~(s | d);
+    case GL_EQUIV: return ~(s ^ d);
+    case GL_INVERT: return ~d;
+    case GL_OR_REVERSE: return s | ~d;
+    case GL_COPY_INVERTED: return ~s;
+    case GL_OR_INVERTED: return ~s | d;
+    case GL_NAND: return ~(s & d);
+    case GL_SET: return ~0u;
+    default: return s;  // GL_COPY
+  }
+}
+
 // The alpha byte the alpha test compares: the packed colour's, except that
 // lp_build_clamp makes a NaN alpha 1 where the colour output makes it 0.
 inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
@@ -374,7 +396,10 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
         }
       }
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
-      if (key.blend) rgba = blend(rgba, fb.color[idx], key);
+      if (key.logic_op)
+        rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
+      else if (key.blend)
+        rgba = blend(rgba, fb.color[idx], key);
       fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
     }
   }

@@ -56,6 +56,9 @@ struct TriangleKey {
   };
   bool stencil_test = false;
   std::array<Stencil, 2> stencil{};
+  // GL_COLOR_LOGIC_OP, which replaces blending (lp_build_logicop on bytes).
+  bool logic_op = false;
+  GLenum logic_op_mode = GL_COPY;
   // GL_BLEND, per channel R, G, B, A: the RGB state for the first three,
   // the alpha state for the last; the constant colour in bytes.
   bool blend = false;

@@ -96,6 +96,8 @@ struct ColorBufferState {
   // As given: glGet reports it clamped (Mesa's CLAMP, NaN to 0), llvmpipe
   // clamps it its own way (NaN to 1).
   float alpha_ref = 0.0f;
+  bool logic_op = false;  // GL_COLOR_LOGIC_OP
+  GLenum logic_op_mode = GL_COPY;
   bool blend = false;
   GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
   GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;

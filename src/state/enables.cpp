@@ -48,7 +48,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_POLYGON_OFFSET_FILL, polygon.offset_fill),
     FGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     FGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),
-    FGL_PENDING_CAP(GL_COLOR_LOGIC_OP),
+    FGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.logic_op),
     FGL_PENDING_CAP(GL_TEXTURE_1D),
     FGL_PENDING_CAP(GL_TEXTURE_2D),
     FGL_PENDING_CAP(GL_AUTO_NORMAL),

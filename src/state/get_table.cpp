@@ -68,6 +68,7 @@ const GetParam kGetParams[] = {
     // Mesa's CLAMP (util/macros.h): NaN compares false and becomes 0.
     FGL_GET(GL_ALPHA_TEST_REF, kNormalized,
             out.push(c.color_buffer.alpha_ref > 0.0f ? std::min(c.color_buffer.alpha_ref, 1.0f) : 0.0f)),
+    FGL_GET(GL_LOGIC_OP_MODE, kInteger, out.push(c.color_buffer.logic_op_mode)),
     FGL_GET(GL_BLEND_SRC, kInteger, out.push(c.color_buffer.blend_src_rgb)),
     FGL_GET(GL_BLEND_DST, kInteger, out.push(c.color_buffer.blend_dst_rgb)),
     FGL_GET(GL_BLEND_SRC_RGB, kInteger, out.push(c.color_buffer.blend_src_rgb)),

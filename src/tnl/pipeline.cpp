@@ -117,6 +117,8 @@ raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& l
                       f.value_mask & 0xffu, f.write_mask & 0xffu};
   }
   const ColorBufferState& cb = ctx.color_buffer;
+  key.logic_op = cb.logic_op;
+  key.logic_op_mode = cb.logic_op_mode;
   key.blend = cb.blend;
   for (int c = 0; c < 4; ++c) {
     key.blend_src[size_t(c)] = c < 3 ? cb.blend_src_rgb : cb.blend_src_alpha;
