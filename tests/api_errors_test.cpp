@@ -772,6 +772,33 @@ TEST(ApiErrorsVsMesa, LogicOpValidatesAndIsSavedWithTheColourBufferBit) {
               }}});
 }
 
+TEST(ApiErrorsVsMesa, LineWidthAndPointSizeValidateAndAreSavedWithTheirBits) {
+  run_table({{"glLineWidth and glPointSize", [](Trace& t) {
+                t.gl.LineWidth(1.0f);
+                t.gl.PointSize(1.0f);
+                t.error("unchanged values", GL_NO_ERROR);
+                t.gl.LineWidth(0.0f);
+                t.error("line width 0", GL_INVALID_VALUE);
+                t.gl.PointSize(-2.0f);
+                t.error("point size -2", GL_INVALID_VALUE);
+                t.gl.LineWidth(3.5f);
+                t.gl.PointSize(7.25f);
+                t.error("legal sizes", GL_NO_ERROR);
+                t.floats(GL_LINE_WIDTH, 1, "GL_LINE_WIDTH");
+                t.floats(GL_POINT_SIZE, 1, "GL_POINT_SIZE");
+                t.gl.PushAttrib(GL_LINE_BIT | GL_POINT_BIT);
+                t.gl.LineWidth(9.0f);
+                t.gl.PointSize(9.0f);
+                t.gl.PopAttrib();
+                t.floats(GL_LINE_WIDTH, 1, "GL_LINE_WIDTH restored");
+                t.floats(GL_POINT_SIZE, 1, "GL_POINT_SIZE restored");
+                t.gl.Begin(GL_POINTS);
+                t.gl.PointSize(2.0f);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
 TEST(ApiErrorsVsMesa, PolygonOffsetStateIsQueriedAndSavedWithThePolygonBit) {
   run_table({{"glPolygonOffset", [](Trace& t) {
                 t.gl.PolygonOffset(1.5f, -2.0f);

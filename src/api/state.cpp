@@ -256,6 +256,31 @@ FGL_EXPORT void GLAPIENTRY glLogicOp(GLenum opcode) {
                  [](Context& c) -> GLenum& { return c.color_buffer.logic_op_mode; });
 }
 
+namespace {
+
+// glLineWidth / glPointSize (lines.c, points.c): an unchanged value returns
+// before the check, so it can never be an error; otherwise the size must be
+// positive (NaN passes, as in Mesa).
+void set_size(Context& ctx, float& field, float value) {
+  if (field == value) return;
+  if (value <= 0.0f) return ctx.record_error(GL_INVALID_VALUE);
+  api::set_state(ctx, field, value);
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glLineWidth(width));
+  if (Context* ctx = api::context_outside_begin_end())
+    set_size(*ctx, ctx->line.width, width);
+}
+
+FGL_EXPORT void GLAPIENTRY glPointSize(GLfloat size) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPointSize(size));
+  if (Context* ctx = api::context_outside_begin_end())
+    set_size(*ctx, ctx->point.size, size);
+}
+
 FGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPolygonOffset(factor, units));
   if (Context* ctx = api::context_outside_begin_end()) {

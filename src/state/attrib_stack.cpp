@@ -22,6 +22,8 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_POLYGON_BIT), &AttribSnapshot::polygon, &Context::polygon);
   f(GLbitfield(GL_LIGHTING_BIT), &AttribSnapshot::lighting, &Context::lighting);
   f(GLbitfield(GL_HINT_BIT), &AttribSnapshot::hint, &Context::hint);
+  f(GLbitfield(GL_LINE_BIT), &AttribSnapshot::line, &Context::line);
+  f(GLbitfield(GL_POINT_BIT), &AttribSnapshot::point, &Context::point);
 }
 
 }  // namespace

@@ -26,6 +26,8 @@ struct AttribSnapshot {
   PolygonState polygon;
   LightingState lighting;
   HintState hint;
+  LineState line;
+  PointState point;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

@@ -185,6 +185,15 @@ struct LightingState {
   LightingState();
 };
 
+// GL_LINE_BIT and GL_POINT_BIT: the sizes only, until lines and points are
+// drawn (README, "Not yet").
+struct LineState {
+  float width = 1.0f;
+};
+struct PointState {
+  float size = 1.0f;
+};
+
 // GL_HINT_BIT
 struct HintState {
   GLenum perspective_correction = GL_DONT_CARE;
@@ -324,6 +333,8 @@ struct Context {
   PolygonState polygon;
   LightingState lighting;
   HintState hint;
+  LineState line;
+  PointState point;
   PixelStoreState pack;
   PixelStoreState unpack;
   ClientArrayState arrays;

@@ -62,6 +62,8 @@ const GetParam kGetParams[] = {
             for (bool b : c.color_buffer.write_mask) out.push(b ? 1 : 0)),
     FGL_GET(GL_DEPTH_CLEAR_VALUE, kNormalized, out.push(c.depth.clear)),
     FGL_GET(GL_DEPTH_FUNC, kInteger, out.push(c.depth.func)),
+    FGL_GET(GL_LINE_WIDTH, kFloat, out.push(c.line.width)),
+    FGL_GET(GL_POINT_SIZE, kFloat, out.push(c.point.size)),
     FGL_GET(GL_POLYGON_OFFSET_FACTOR, kFloat, out.push(c.polygon.offset_factor)),
     FGL_GET(GL_POLYGON_OFFSET_UNITS, kFloat, out.push(c.polygon.offset_units)),
     FGL_GET(GL_ALPHA_TEST_FUNC, kInteger, out.push(c.color_buffer.alpha_func)),
