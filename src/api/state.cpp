@@ -141,8 +141,10 @@ FGL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum src_rgb, GLenum dst_rgb, G
   api::set_state(*ctx, c.blend_dst_alpha, dst_alpha);
 }
 
+// The one-face / one-equation forms are their Separate forms, which also
+// record them into a display list (recording here too would store the
+// command twice under GL_COMPILE_AND_EXECUTE).
 FGL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
-  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glBlendFunc(sfactor, dfactor));
   glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
 }
 
@@ -158,7 +160,6 @@ FGL_EXPORT void GLAPIENTRY glBlendEquationSeparate(GLenum mode_rgb, GLenum mode_
 }
 
 FGL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) {
-  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glBlendEquation(mode));
   glBlendEquationSeparate(mode, mode);
 }
 
@@ -213,7 +214,6 @@ FGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint
 }
 
 FGL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask) {
-  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilFunc(func, ref, mask));
   glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
 }
 
@@ -233,7 +233,6 @@ FGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum fail, GLenum 
 }
 
 FGL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass) {
-  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilOp(fail, zfail, zpass));
   glStencilOpSeparate(GL_FRONT_AND_BACK, fail, zfail, zpass);
 }
 
@@ -246,7 +245,6 @@ FGL_EXPORT void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask) {
 }
 
 FGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) {
-  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glStencilMask(mask));
   glStencilMaskSeparate(GL_FRONT_AND_BACK, mask);
 }
 

@@ -191,11 +191,6 @@ namespace {
 
 // glArrayElement replays an element through the immediate-mode commands
 // (api_arrayelt.c), so it takes their conversions, not the array fetch's.
-const uint8_t* element_address(const fgl::ClientArray& a, GLint i, int component_bytes) {
-  const size_t stride = a.stride ? size_t(a.stride) : size_t(component_bytes) * size_t(a.size);
-  return static_cast<const uint8_t*>(a.pointer) + size_t(i) * stride;
-}
-
 template <class T>
 void replay_color(int size, const void* p) {
   T v[4];
@@ -245,14 +240,14 @@ FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
   const fgl::ClientArrayState& a = ctx->arrays;
   if (a.normal.enabled && a.normal.pointer)
     by_type(a.normal.type, [&](auto t) {
-      replay_normal<decltype(t)>(element_address(a.normal, i, sizeof t));
+      replay_normal<decltype(t)>(a.normal.element_ptr(size_t(i), sizeof t));
     });
   if (a.color.enabled && a.color.pointer)
     by_type(a.color.type, [&](auto t) {
-      replay_color<decltype(t)>(a.color.size, element_address(a.color, i, sizeof t));
+      replay_color<decltype(t)>(a.color.size, a.color.element_ptr(size_t(i), sizeof t));
     });
   if (a.vertex.enabled && a.vertex.pointer)
     by_type(a.vertex.type, [&](auto t) {
-      replay_vertex<decltype(t)>(a.vertex.size, element_address(a.vertex, i, sizeof t));
+      replay_vertex<decltype(t)>(a.vertex.size, a.vertex.element_ptr(size_t(i), sizeof t));
     });
 }

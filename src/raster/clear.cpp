@@ -83,7 +83,7 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, boo
                        : numerics::clear_depth_z24(ctx.depth.clear);
   }
   if (stencil) {
-    const int shift = fb.depth_format == DepthFormat::kZ24S8 ? 24 : 0;
+    const int shift = fb.stencil_shift();
     keep &= ~(stencil_mask << shift);
     value |= (uint32_t(ctx.stencil.clear) & stencil_mask) << shift;
   }

@@ -31,6 +31,8 @@ struct Framebuffer {
   }
   int depth_bits() const;
   int stencil_bits() const { return has_stencil() ? 8 : 0; }
+  // Where the stencil byte sits in a depth32 word: Z24S8's top byte, S8's low.
+  int stencil_shift() const { return depth_format == DepthFormat::kZ24S8 ? 24 : 0; }
 };
 
 }  // namespace fgl

@@ -113,8 +113,7 @@ void store_depth(const Framebuffer& fb, size_t idx, GLenum type, uint8_t* dst) {
 }
 
 uint8_t stencil_value(const Framebuffer& fb, size_t idx) {
-  return fb.depth_format == DepthFormat::kS8 ? uint8_t(fb.depth32[idx])
-                                             : uint8_t(fb.depth32[idx] >> 24);
+  return uint8_t(fb.depth32[idx] >> fb.stencil_shift());
 }
 
 // Stencil indices are integers, stored as values rather than normalized.

@@ -83,6 +83,7 @@ void setup_edges(const FixedTriangle& t, TriangleSetup& s) {
 // Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
 // init_args and calc_coef4), all float, nothing fused.
 struct PlaneBasis {
+  float dx01, dy01, dx20, dy20, ooa;  // edge vectors and 1 / (twice the area)
   float dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa, x0_center, y0_center;
 };
 
@@ -90,7 +91,8 @@ PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const Ras
   const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
   const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
   const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-  return {dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa, v0.x - 0.5f, v0.y - 0.5f};
+  return {dx01,        dy01,        dx20,        dy20,        ooa,        dx01 * ooa,
+          dy01 * ooa,  dx20 * ooa,  dy20 * ooa,  v0.x - 0.5f, v0.y - 0.5f};
 }
 
 Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
@@ -103,10 +105,24 @@ Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
   return p;
 }
 
+// lp_do_offset_tri: the depth slopes from the cross product of the edge
+// vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
+// unordered compare picks dz/dx when either slope is NaN.
+float polygon_offset(const TriangleKey& key, const PlaneBasis& b, const RasterVertex& v0,
+                     const RasterVertex& v1, const RasterVertex& v2) {
+  const float dz01 = v0.z - v1.z, dz20 = v2.z - v0.z;
+  const float p0 = dz20 * b.dy01, p1 = b.dx20 * dz01, p2 = b.dy20 * dz01, p3 = dz20 * b.dx01;
+  const float dzdx = std::fabs((p0 - p2) * b.ooa);
+  const float dzdy = std::fabs((p1 - p3) * b.ooa);
+  const float max_slope = !(dzdx <= dzdy) ? dzdx : dzdy;
+  return key.offset_units + max_slope * key.offset_scale;
+}
+
 void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVertex& v1,
                   const RasterVertex& v2, TriangleSetup& s) {
   const PlaneBasis b = plane_basis(v0, v1, v2);
   s.z = make_plane(b, v0.z, v1.z, v2.z);
+  if (key.polygon_offset) s.z_offset = polygon_offset(key, b, v0, v1, v2);
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
   auto attribute_plane = [&](float a0, float a1, float a2) -> Plane {
     if (key.flat) return {a2, 0.0f, 0.0f};  // LP_INTERP_CONSTANT from v2
@@ -118,21 +134,6 @@ void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVe
     for (int c = 0; c < 4; ++c) s.color[c] = {key.constant_rgba[size_t(c)], 0.0f, 0.0f};
   if (key.separate_specular)
     for (int c = 0; c < 3; ++c) s.spec[c] = attribute_plane(v0.spec[c], v1.spec[c], v2.spec[c]);
-}
-
-// lp_do_offset_tri: the depth slopes from the cross product of the edge
-// vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
-// unordered compare picks dz/dx when either slope is NaN.
-float polygon_offset(const TriangleKey& key, const RasterVertex& v0, const RasterVertex& v1,
-                     const RasterVertex& v2) {
-  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y, dz01 = v0.z - v1.z;
-  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y, dz20 = v2.z - v0.z;
-  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-  const float p0 = dz20 * dy01, p1 = dx20 * dz01, p2 = dy20 * dz01, p3 = dz20 * dx01;
-  const float dzdx = std::fabs((p0 - p2) * ooa);
-  const float dzdy = std::fabs((p1 - p3) * ooa);
-  const float max_slope = !(dzdx <= dzdy) ? dzdx : dzdy;
-  return key.offset_units + max_slope * key.offset_scale;
 }
 
 // Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
@@ -282,6 +283,13 @@ inline uint32_t stencil_op(GLenum op, uint32_t s, uint32_t ref) {
 // The stencil test and, when kDepthBits, the depth test of one pixel of a
 // Z24S8 (stencil in the top byte) or S8 (low byte) buffer, with their
 // updates written back at once. True when the fragment survives both.
+// The fragment's depth in buffer units: interpolated z plus the polygon
+// offset, clamped as lp_build_clamp does (restrict_depth_values).
+template <bool kFused, int kDepthBits>
+inline uint32_t fragment_depth(const TriangleSetup& s, float fx, float fy) {
+  return depth_value<kDepthBits>(numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset));
+}
+
 template <bool kFused, int kDepthBits>
 inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, Framebuffer& fb,
                                size_t idx, float fx, float fy, int shift) {
@@ -294,7 +302,7 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   if (test_passes(st.func, st.ref & st.value_mask, stored & st.value_mask)) {
     passed = true;
     if constexpr (kDepthBits != 0) {
-      const uint32_t zv = depth_value<24>(numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset));
+      const uint32_t zv = fragment_depth<kFused, 24>(s, fx, fy);
       passed = test_passes(key.depth_func, zv, word & 0xffffffu);
       if (passed && key.depth_write) out = (out & 0xff000000u) | zv;
     }
@@ -304,6 +312,30 @@ inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, F
   const uint32_t sv = (stored & ~st.write_mask) | (updated & st.write_mask);
   fb.depth32[idx] = (out & ~(0xffu << shift)) | (sv << shift);
   return passed;
+}
+
+// The depth and stencil stage of one pixel for a kernel whose depth test
+// reads kDepthBits (0: off). True when the fragment goes on to the colour
+// buffer. Stencil exists only in 32-bit words (OSMesa has no Z16 + stencil).
+template <bool kFused, int kDepthBits>
+inline bool depth_stencil_passes(const TriangleKey& key, const TriangleSetup& s, Framebuffer& fb,
+                                 size_t idx, float fx, float fy) {
+  if constexpr (kDepthBits == 16) {
+    const uint32_t zv = fragment_depth<kFused, 16>(s, fx, fy);
+    if (!test_passes(key.depth_func, zv, fb.depth16[idx])) return false;
+    if (key.depth_write) fb.depth16[idx] = uint16_t(zv);
+    return true;
+  } else {
+    if (key.stencil_test)
+      return stencil_depth_test<kFused, kDepthBits>(key, s, fb, idx, fx, fy, fb.stencil_shift());
+    if constexpr (kDepthBits == 24) {
+      const uint32_t zv = fragment_depth<kFused, 24>(s, fx, fy);
+      const uint32_t stored = fb.depth32[idx];
+      if (!test_passes(key.depth_func, zv, stored & 0xffffffu)) return false;
+      if (key.depth_write) fb.depth32[idx] = (stored & 0xff000000u) | zv;
+    }
+    return true;
+  }
 }
 
 // glLogicOp on whole RGBA8 words, source s and destination d (GL 1.x 4.1.10).
@@ -338,7 +370,6 @@ template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
   Framebuffer& fb = *target.fb;
   const uint32_t keep = ~key.color_write_mask;
-  const int stencil_shift = fb.depth_format == DepthFormat::kZ24S8 ? 24 : 0;
   uint32_t flat_rgba = 0;
   if constexpr (kFlat) {
     const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
@@ -378,23 +409,7 @@ void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup&
         rgba = shade();
         if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
       }
-      if (key.stencil_test) {
-        if (kDepthBits == 16) continue;  // OSMesa has no Z16 with stencil
-        if (!stencil_depth_test<kFused, kDepthBits == 24 ? 24 : 0>(key, s, fb, idx, fx, fy,
-                                                                     stencil_shift))
-          continue;
-      } else if constexpr (kDepthBits != 0) {
-        const float z = numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset);
-        const uint32_t zv = depth_value<kDepthBits>(z);
-        if constexpr (kDepthBits == 16) {
-          if (!test_passes(key.depth_func, zv, fb.depth16[idx])) continue;
-          if (key.depth_write) fb.depth16[idx] = uint16_t(zv);
-        } else {
-          const uint32_t stored = fb.depth32[idx];
-          if (!test_passes(key.depth_func, zv, stored & 0xffffffu)) continue;
-          if (key.depth_write) fb.depth32[idx] = (stored & 0xff000000u) | zv;
-        }
-      }
+      if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
       if (key.logic_op)
         rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
@@ -470,7 +485,6 @@ void draw_triangle(const TriangleKey& key, const DrawTarget& target, const Raste
   if (!bounding_box(t, target, s)) return;
   setup_edges(t, s);
   setup_planes(key, *a, *b, v2, s);
-  if (key.polygon_offset) s.z_offset = polygon_offset(key, *a, *b, v2);
 
   const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;
   pick_fill(key, depth_bits)(key, target, s);

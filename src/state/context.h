@@ -243,6 +243,12 @@ struct ClientArray {
   GLenum type = GL_FLOAT;
   int stride = 0;  // as given; 0 means tightly packed
   const void* pointer = nullptr;
+
+  // The first byte of element `index`, components `component_bytes` wide.
+  const uint8_t* element_ptr(size_t index, int component_bytes) const {
+    const size_t step = stride ? size_t(stride) : size_t(component_bytes) * size_t(size);
+    return static_cast<const uint8_t*>(pointer) + index * step;
+  }
 };
 
 // GL_CLIENT_VERTEX_ARRAY_BIT

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lists/display_list.h"
+#include "numerics/numerics.h"
 #include "state/attrib_stack.h"
 #include "state/enables.h"
 #include "tnl/assembly.h"
@@ -67,9 +68,8 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_POLYGON_OFFSET_FACTOR, kFloat, out.push(c.polygon.offset_factor)),
     FGL_GET(GL_POLYGON_OFFSET_UNITS, kFloat, out.push(c.polygon.offset_units)),
     FGL_GET(GL_ALPHA_TEST_FUNC, kInteger, out.push(c.color_buffer.alpha_func)),
-    // Mesa's CLAMP (util/macros.h): NaN compares false and becomes 0.
-    FGL_GET(GL_ALPHA_TEST_REF, kNormalized,
-            out.push(c.color_buffer.alpha_ref > 0.0f ? std::min(c.color_buffer.alpha_ref, 1.0f) : 0.0f)),
+    // Mesa's CLAMP (util/macros.h) turns NaN into 0, as clamp01 does.
+    FGL_GET(GL_ALPHA_TEST_REF, kNormalized, out.push(numerics::clamp01(c.color_buffer.alpha_ref))),
     FGL_GET(GL_LOGIC_OP_MODE, kInteger, out.push(c.color_buffer.logic_op_mode)),
     FGL_GET(GL_BLEND_SRC, kInteger, out.push(c.color_buffer.blend_src_rgb)),
     FGL_GET(GL_BLEND_DST, kInteger, out.push(c.color_buffer.blend_dst_rgb)),

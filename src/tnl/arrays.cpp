@@ -61,8 +61,7 @@ float component(const uint8_t* p, GLenum type, bool normalized) {
 // Reads `a.size` components of element `index`; missing ones are (0, 0, 0, 1).
 Vec4 element(const ClientArray& a, uint32_t index, bool normalized) {
   const int csize = array_type_size(a.type);
-  const size_t stride = a.stride ? size_t(a.stride) : size_t(csize) * size_t(a.size);
-  const uint8_t* p = static_cast<const uint8_t*>(a.pointer) + size_t(index) * stride;
+  const uint8_t* p = a.element_ptr(index, csize);
   Vec4 v{0.0f, 0.0f, 0.0f, 1.0f};
   for (int c = 0; c < a.size; ++c) v[size_t(c)] = component(p + c * csize, a.type, normalized);
   return v;

@@ -83,9 +83,8 @@ bool need_eye_coords(const LightingState& lt, const TrackedMatrix& mv) {
 }
 
 // compute_light_positions + the STATE_LIGHT_* constants for one light.
-LightUnit make_unit(int index, const LightSource& l, const LightingSetup& s, const Vec3& eye_z_dir) {
+LightUnit make_unit(const LightSource& l, const LightingSetup& s, const Vec3& eye_z_dir) {
   LightUnit u{};
-  u.index = index;
   u.directional = l.eye_position[3] == 0.0f;
   u.spot = l.spot_cutoff != 180.0f;
   u.attenuated = l.constant_attenuation != 1.0f || l.linear_attenuation != 0.0f ||
@@ -147,7 +146,6 @@ LightingSetup setup_lighting(Context& ctx) {
   s.local_viewer = lt.local_viewer;
   s.two_side = lt.two_side;
   s.separate_specular = lt.color_control == GL_SEPARATE_SPECULAR_COLOR;
-  s.color_material = lt.color_material;
   s.color_material_bits = lt.color_material ? lt.color_material_bits : 0;
   s.model_ambient = lt.model_ambient;
   // check_active_shininess: zero unless some face in use has a shininess.
@@ -163,7 +161,7 @@ LightingSetup setup_lighting(Context& ctx) {
   for (int i = 0; i < kMaxLights; ++i) {
     if (!lt.lights[size_t(i)].enabled) continue;
     LightUnit& u = s.lights[s.num_lights++];
-    u = make_unit(i, lt.lights[size_t(i)], s, eye_z);
+    u = make_unit(lt.lights[size_t(i)], s, eye_z);
     if (!u.directional) s.needs_eye_position = true;
   }
   if (s.local_viewer) s.needs_eye_position = true;
@@ -279,10 +277,7 @@ void light_vertex_kernel(const LightingSetup& s, const Vec4& position, const Vec
   const Vec4 n = transformed_normal(s, normal);
   Vec4 eye{}, eye_hat{};
   if constexpr (kFlags & kEyePosition) {
-    const float* mv = s.modelview.m.data();
-    for (int k = 0; k < 4; ++k)
-      eye[size_t(k)] = position[0] * mv[k] + position[1] * mv[4 + k] + position[2] * mv[8 + k] +
-                       position[3] * mv[12 + k];
+    eye = transform_point(s.modelview, position.data());
     if (s.local_viewer) eye_hat = normalize_vec3(eye);
   }
   const float front_shin = m[kMatFrontShininess][0];

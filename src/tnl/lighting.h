@@ -25,7 +25,6 @@ struct LitColors {
 };
 
 struct LightUnit {
-  int index;
   bool directional, spot, attenuated;
   Vec4 position;       // STATE_LIGHT_POSITION(_NORMALIZED): object or eye space
   Vec4 half_vector;    // STATE_LIGHT_HALF_VECTOR (directional, infinite viewer)
@@ -49,7 +48,6 @@ struct LightingSetup {
   bool normalize = false, rescale = false;
   bool local_viewer = false, two_side = false, separate_specular = false;
   bool shininess_is_zero = false;
-  bool color_material = false;
   uint32_t color_material_bits = 0;
   float normal_scale = 1.0f;  // STATE_NORMAL_SCALE
   Mat4 modelview, modelview_inverse;

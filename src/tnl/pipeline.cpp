@@ -18,16 +18,6 @@ namespace {
 
 using numerics::mul_add;
 
-// Clip position = ((x*c0 + y*c1) + z*c2) + w*c3 with the MVP's columns, the
-// fixed-function program's MUL/MAD chain with MAD split (ffvertex_prog.c
-// emit_transpose_matrix_transform_vec4, lower_ffma32). Verified.
-Vec4 transform_position(const Mat4& m, const Vec4& p) {
-  Vec4 c;
-  for (int k = 0; k < 4; ++k)
-    c[k] = p[0] * m.at(k, 0) + p[1] * m.at(k, 1) + p[2] * m.at(k, 2) + p[3] * m.at(k, 3);
-  return c;
-}
-
 // llvm's unordered comparisons: a NaN coordinate is outside every plane.
 uint32_t compute_clipmask(const Vec4& c) {
   uint32_t mask = 0;
@@ -65,7 +55,9 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
-    v.clip = transform_position(mvp, batch.position[i]);
+    // ((x*c0 + y*c1) + z*c2) + w*c3 with the MVP's columns: the fixed-function
+    // program's MUL/MAD chain with MAD split (ffvertex_prog.c, lower_ffma32).
+    v.clip = transform_point(mvp, batch.position[i].data());
     v.clipmask = compute_clipmask(v.clip);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
@@ -77,6 +69,7 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
                           batch.materials[batch.material_index[i]], batch.color[i], lit);
     clamp_color(lit.front0, v.win.color);
     clamp_color(lit.front1, v.win.spec);
+    if (!lighting.two_side) continue;  // back colours are read only then
     clamp_color(lit.back0, v.back_color);
     clamp_color(lit.back1, v.back_spec);
   }
@@ -241,6 +234,9 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
 void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool color_varying) {
   if (!ctx.draw_buffer || count == 0) return;
   const DerivedState& d = ctx.validate();
+  // GL_POINTS and GL_LINE*: accepted, not rasterized yet (README), so their
+  // vertices need no processing.
+  if (!is_triangle_mode(mode)) return;
   Viewport vp;
   for (int k = 0; k < 3; ++k) {
     vp.scale[k] = d.scale[k];
@@ -253,8 +249,7 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
     run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else
     run_vertex_stage<false>(ctx, lighting, count, vp, verts);
-  if (is_triangle_mode(mode)) draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying);
-  // GL_POINTS and GL_LINE*: accepted, rasterized by the lines/points milestone.
+  draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying);
 }
 
 }  // namespace fgl::tnl
