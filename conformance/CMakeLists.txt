@@ -32,7 +32,8 @@ add_executable(fixedgl_conformance
   scenes_lighting.cpp
   scenes_stress.cpp
   scenes_lists.cpp
-  scenes_fragment.cpp)
+  scenes_fragment.cpp
+  scenes_lines.cpp)
 # The double-precision reference behind --exact-reference.
 target_sources(fixedgl_conformance PRIVATE reference/refgl.cpp reference/exact_compare.cpp)
 target_include_directories(fixedgl_conformance PRIVATE

@@ -43,6 +43,12 @@ TEST(StateVsMesa, ImplementationLimitsMatch) {
                 all_types(t, GL_MAX_TEXTURE_STACK_DEPTH, 1, "GL_MAX_TEXTURE_STACK_DEPTH");
                 all_types(t, GL_MAX_VIEWPORT_DIMS, 2, "GL_MAX_VIEWPORT_DIMS");
                 all_types(t, GL_SUBPIXEL_BITS, 1, "GL_SUBPIXEL_BITS");
+                all_types(t, GL_LINE_WIDTH_RANGE, 2, "GL_LINE_WIDTH_RANGE");
+                all_types(t, GL_ALIASED_LINE_WIDTH_RANGE, 2, "GL_ALIASED_LINE_WIDTH_RANGE");
+                all_types(t, GL_LINE_WIDTH_GRANULARITY, 1, "GL_LINE_WIDTH_GRANULARITY");
+                all_types(t, GL_POINT_SIZE_RANGE, 2, "GL_POINT_SIZE_RANGE");
+                all_types(t, GL_ALIASED_POINT_SIZE_RANGE, 2, "GL_ALIASED_POINT_SIZE_RANGE");
+                all_types(t, GL_POINT_SIZE_GRANULARITY, 1, "GL_POINT_SIZE_GRANULARITY");
                 for (GLenum bits : {GL_RED_BITS, GL_GREEN_BITS, GL_BLUE_BITS, GL_ALPHA_BITS})
                   t.integers(bits, 1, "colour bits " + error_name(bits));
               }}});

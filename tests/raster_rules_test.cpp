@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "raster/framebuffer.h"
-#include "raster/triangle.h"
+#include "raster/rasterizer.h"
 #include "support/rng.h"
 
 namespace fgltest {
@@ -32,7 +32,7 @@ namespace {
 using fgl::Framebuffer;
 using fgl::raster::DrawTarget;
 using fgl::raster::RasterVertex;
-using fgl::raster::TriangleKey;
+using fgl::raster::RasterKey;
 
 // A point on the 1/256-pixel grid, in 1/256 pixel units.
 struct Point {
@@ -80,8 +80,8 @@ bool owns(Point a, Point b, Point c, Point p) {
 // --- Running the rasterizer ---------------------------------------------------
 
 // Flat white, no depth test, no culling: a written pixel is a covered pixel.
-TriangleKey coverage_key() {
-  TriangleKey key;
+RasterKey coverage_key() {
+  RasterKey key;
   key.flat = true;
   key.depth_test = false;
   key.draw_front = key.draw_back = true;

@@ -30,6 +30,13 @@ inline float mul_add(float a, float b, float c) {
 // lp_bld_conv.c colour conversion).
 inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x)); }
 
+// util_iround as Mesa builds it on x86-64: +-0.5 added in float, then C's
+// truncating conversion (cvttss2si: INT32_MIN for NaN and out-of-range).
+// Line and point setup round with it (lp_setup_line.c, lp_setup_point.c).
+inline int32_t round_half_away_to_int(float x) {
+  return _mm_cvttss_si32(_mm_set_ss(x >= 0.0f ? x + 0.5f : x - 0.5f));
+}
+
 // Denormals are zero (DAZ) and results flush to zero (FTZ) while a draw
 // runs: draw_vbo (draw_pt.c) and llvmpipe's rasterizer threads (lp_rast.c)
 // both call util_fpstate_set_denorms_to_zero. State validation before the
@@ -52,6 +59,8 @@ constexpr int kSubpixelOne = 1 << kSubpixelBits;
 inline int32_t snap_to_fixed(float window_coord) {
   return round_even_to_int((window_coord - 0.5f) * float(kSubpixelOne));
 }
+// Lines' and points' subpixel_snap: no centre offset, ties away from zero.
+inline int32_t subpixel_snap(float a) { return round_half_away_to_int(float(kSubpixelOne) * a); }
 
 inline float clamp01(float x) {
   // max then min, in this order, so NaN becomes 0 (maxss returns its second

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "raster/triangle.h"
+#include "raster/rasterizer.h"
 #include "state/context.h"
 
 namespace fgl::raster {

@@ -1,16 +1,13 @@
-#include "raster/triangle.h"
-
+// Triangle setup (lp_setup_tri.c, lp_state_setup.c).
 #include <algorithm>
-#include <climits>
 #include <cmath>
 
 #include "numerics/numerics.h"
+#include "raster/setup.h"
 
 namespace fgl::raster {
 
 namespace {
-
-using numerics::mul_add;
 
 // Vertex positions snapped to 8 sub-pixel bits (calc_fixed_position).
 struct FixedTriangle {
@@ -20,28 +17,6 @@ struct FixedTriangle {
     const int64_t dx20 = int64_t(x[2]) - x[0], dy20 = int64_t(y[2]) - y[0];
     return dx01 * dy20 - dx20 * dy01;
   }
-};
-
-// One half-plane: a pixel centre (px, py) is inside when
-// c - dcdx*256*px + dcdy*256*py > 0 (lp_setup_tri.c do_triangle_ccw with
-// bottom_edge_rule; mesa-reference.md "Edge test", verified).
-struct Edge {
-  int64_t c, dcdx, dcdy;
-};
-
-// a(px, py) = a0 + dadx*px + dady*py, evaluated per pixel.
-struct Plane {
-  float a0, dadx, dady;
-};
-
-struct TriangleSetup {
-  Edge edge[3];
-  int x0, y0, x1, y1;  // inclusive pixel bounds, already clipped to the target
-  Plane z, w;          // w is the 1/w_clip plane
-  float z_offset = 0;  // glPolygonOffset, added to the interpolated z
-  Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
-  Plane spec[3];       // secondary colour, the same way
-  int face = 0;        // 0 front, 1 back: which stencil state applies
 };
 
 FixedTriangle snap(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
@@ -56,7 +31,7 @@ FixedTriangle snap(const RasterVertex& v0, const RasterVertex& v1, const RasterV
 
 // Bounding box in pixels (do_triangle_ccw): x inclusive/exclusive as
 // written there; the bottom-edge rule shifts y by one sub-pixel step.
-bool bounding_box(const FixedTriangle& t, const DrawTarget& target, TriangleSetup& s) {
+bool bounding_box(const FixedTriangle& t, const DrawTarget& target, PrimitiveSetup& s) {
   const int32_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
   const int32_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
   const int32_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
@@ -66,18 +41,6 @@ bool bounding_box(const FixedTriangle& t, const DrawTarget& target, TriangleSetu
   s.y0 = std::max((min_y + 1) >> numerics::kSubpixelBits, target.y0);
   s.y1 = std::min(max_y >> numerics::kSubpixelBits, target.y1 - 1);
   return s.x0 <= s.x1 && s.y0 <= s.y1;
-}
-
-void setup_edges(const FixedTriangle& t, TriangleSetup& s) {
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    Edge& e = s.edge[i];
-    e.dcdx = int64_t(t.y[i]) - t.y[j];
-    e.dcdy = int64_t(t.x[i]) - t.x[j];
-    e.c = e.dcdx * t.x[i] - e.dcdy * t.y[i];
-    // Fill convention: left edges, and bottom edges in GL's y-up sense.
-    if (e.dcdx < 0 || (e.dcdx == 0 && e.dcdy < 0)) e.c++;
-  }
 }
 
 // Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
@@ -108,7 +71,7 @@ Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
 // lp_do_offset_tri: the depth slopes from the cross product of the edge
 // vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
 // unordered compare picks dz/dx when either slope is NaN.
-float polygon_offset(const TriangleKey& key, const PlaneBasis& b, const RasterVertex& v0,
+float polygon_offset(const RasterKey& key, const PlaneBasis& b, const RasterVertex& v0,
                      const RasterVertex& v1, const RasterVertex& v2) {
   const float dz01 = v0.z - v1.z, dz20 = v2.z - v0.z;
   const float p0 = dz20 * b.dy01, p1 = b.dx20 * dz01, p2 = b.dy20 * dz01, p3 = dz20 * b.dx01;
@@ -118,350 +81,22 @@ float polygon_offset(const TriangleKey& key, const PlaneBasis& b, const RasterVe
   return key.offset_units + max_slope * key.offset_scale;
 }
 
-void setup_planes(const TriangleKey& key, const RasterVertex& v0, const RasterVertex& v1,
-                  const RasterVertex& v2, TriangleSetup& s) {
+void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVertex& v1,
+                  const RasterVertex& v2, PrimitiveSetup& s) {
   const PlaneBasis b = plane_basis(v0, v1, v2);
   s.z = make_plane(b, v0.z, v1.z, v2.z);
   if (key.polygon_offset) s.z_offset = polygon_offset(key, b, v0, v1, v2);
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
-  auto attribute_plane = [&](float a0, float a1, float a2) -> Plane {
-    if (key.flat) return {a2, 0.0f, 0.0f};  // LP_INTERP_CONSTANT from v2
-    // Perspective correction: premultiply by 1/w (apply_perspective_corr).
-    return make_plane(b, a0 * v0.oow, a1 * v1.oow, a2 * v2.oow);
-  };
-  for (int c = 0; c < 4; ++c) s.color[c] = attribute_plane(v0.color[c], v1.color[c], v2.color[c]);
-  if (key.constant_color)
-    for (int c = 0; c < 4; ++c) s.color[c] = {key.constant_rgba[size_t(c)], 0.0f, 0.0f};
-  if (key.separate_specular)
-    for (int c = 0; c < 3; ++c) s.spec[c] = attribute_plane(v0.spec[c], v1.spec[c], v2.spec[c]);
-}
-
-// Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
-template <bool kFused>
-inline float eval(const Plane& p, float px, float py) {
-  return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
-}
-
-// The depth and alpha tests' comparison of a fragment value with the stored
-// or reference one.
-inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return frag < stored;
-    case GL_EQUAL: return frag == stored;
-    case GL_LEQUAL: return frag <= stored;
-    case GL_GREATER: return frag > stored;
-    case GL_NOTEQUAL: return frag != stored;
-    case GL_GEQUAL: return frag >= stored;
-    default: return true;  // GL_ALWAYS
-  }
-}
-
-// Exact horizontal extent of the covered pixels of row py: each edge is a
-// linear function of px, so its sign change is found by integer division.
-bool row_span(const TriangleSetup& s, int py, int& xl, int& xr) {
-  int64_t lo = s.x0, hi = s.x1;  // inclusive
-  for (const Edge& e : s.edge) {
-    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
-    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
-    if (d == 0) {
-      if (r <= 0) return false;
-    } else if (d > 0) {
-      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
-      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
-      const int64_t last = (r % d == 0) ? q - 1 : q;
-      hi = std::min(hi, last);
-    } else {
-      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
-      const int64_t nd = -d, nr = -r;
-      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
-      lo = std::max(lo, q + 1);
-    }
-  }
-  if (lo > hi) return false;
-  xl = int(lo);
-  xr = int(hi);
-  return true;
-}
-
-template <int kDepthBits>
-inline uint32_t depth_value(float z) {
-  if constexpr (kDepthBits == 16)
-    return numerics::float_to_z16(z);
-  else
-    return numerics::float_to_z24(z);
-}
-
-// The fragment colour: the primary colour, plus the secondary colour's rgb
-// with GL_SEPARATE_SPECULAR_COLOR (the colour sum of the fixed-function
-// fragment program, before the output clamp).
-template <bool kSpec>
-inline uint32_t pack_fragment(const float (&color)[4], const float (&spec)[3]) {
-  uint32_t rgba = 0;
-  for (int c = 0; c < 4; ++c) {
-    float v = color[c];
-    if constexpr (kSpec) {
-      if (c < 3) v = v + spec[c];
-    }
-    rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
-  }
-  return rgba;
-}
-
-// Blending as llvmpipe does it for 8-bit buffers (lp_bld_blend_aos.c,
-// lp_bld_blend.c): in bytes, each product rounded as lp_build_mul_norm
-// computes a*b/255, sums and differences saturating. GL_MIN and GL_MAX take
-// no factors (Mesa's state tracker sets them to ONE).
-inline uint32_t mul_norm8(uint32_t a, uint32_t b) {
-  uint32_t ab = a * b;
-  ab += ab >> 8;
-  return (ab + 0x80u) >> 8;
-}
-
-inline uint32_t channel(uint32_t rgba, int c) { return (rgba >> (8 * c)) & 0xffu; }
-
-uint32_t blend_factor(GLenum factor, int c, uint32_t src, uint32_t dst, const TriangleKey& key) {
-  switch (factor) {
-    case GL_ZERO: return 0;
-    case GL_SRC_COLOR: return channel(src, c);
-    case GL_ONE_MINUS_SRC_COLOR: return 255 - channel(src, c);
-    case GL_DST_COLOR: return channel(dst, c);
-    case GL_ONE_MINUS_DST_COLOR: return 255 - channel(dst, c);
-    case GL_SRC_ALPHA: return channel(src, 3);
-    case GL_ONE_MINUS_SRC_ALPHA: return 255 - channel(src, 3);
-    case GL_DST_ALPHA: return channel(dst, 3);
-    case GL_ONE_MINUS_DST_ALPHA: return 255 - channel(dst, 3);
-    case GL_CONSTANT_COLOR: return key.blend_constant[size_t(c)];
-    case GL_ONE_MINUS_CONSTANT_COLOR: return 255u - key.blend_constant[size_t(c)];
-    case GL_CONSTANT_ALPHA: return key.blend_constant[3];
-    case GL_ONE_MINUS_CONSTANT_ALPHA: return 255u - key.blend_constant[3];
-    case GL_SRC_ALPHA_SATURATE:
-      return c == 3 ? 255 : std::min(channel(src, 3), 255 - channel(dst, 3));
-    default: return 255;  // GL_ONE
-  }
-}
-
-uint32_t blend(uint32_t src, uint32_t dst, const TriangleKey& key) {
-  uint32_t out = 0;
-  for (int c = 0; c < 4; ++c) {
-    const size_t i = size_t(c);
-    const uint32_t s = channel(src, c), d = channel(dst, c);
-    const GLenum eq = key.blend_equation[i];
-    uint32_t v;
-    if (eq == GL_MIN || eq == GL_MAX) {
-      v = eq == GL_MIN ? std::min(s, d) : std::max(s, d);
-    } else {
-      const uint32_t st = mul_norm8(s, blend_factor(key.blend_src[i], c, src, dst, key));
-      const uint32_t dt = mul_norm8(d, blend_factor(key.blend_dst[i], c, src, dst, key));
-      if (eq == GL_FUNC_SUBTRACT)
-        v = st > dt ? st - dt : 0;
-      else if (eq == GL_FUNC_REVERSE_SUBTRACT)
-        v = dt > st ? dt - st : 0;
-      else
-        v = std::min(st + dt, 255u);
-    }
-    out |= v << (8 * c);
-  }
-  return out;
-}
-
-// lp_bld_depth.c lp_build_stencil_op_single: the saturating ops clamp to
-// the 8-bit range, the wrapping ones wrap.
-inline uint32_t stencil_op(GLenum op, uint32_t s, uint32_t ref) {
-  switch (op) {
-    case GL_ZERO: return 0;
-    case GL_REPLACE: return ref;
-    case GL_INCR: return s < 255 ? s + 1 : 255;
-    case GL_DECR: return s > 0 ? s - 1 : 0;
-    case GL_INCR_WRAP: return (s + 1) & 0xffu;
-    case GL_DECR_WRAP: return (s - 1) & 0xffu;
-    case GL_INVERT: return ~s & 0xffu;
-    default: return s;  // GL_KEEP
-  }
-}
-
-// The stencil test and, when kDepthBits, the depth test of one pixel of a
-// Z24S8 (stencil in the top byte) or S8 (low byte) buffer, with their
-// updates written back at once. True when the fragment survives both.
-// The fragment's depth in buffer units: interpolated z plus the polygon
-// offset, clamped as lp_build_clamp does (restrict_depth_values).
-template <bool kFused, int kDepthBits>
-inline uint32_t fragment_depth(const TriangleSetup& s, float fx, float fy) {
-  return depth_value<kDepthBits>(numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset));
-}
-
-template <bool kFused, int kDepthBits>
-inline bool stencil_depth_test(const TriangleKey& key, const TriangleSetup& s, Framebuffer& fb,
-                               size_t idx, float fx, float fy, int shift) {
-  const TriangleKey::Stencil& st = key.stencil[size_t(s.face)];
-  const uint32_t word = fb.depth32[idx];
-  const uint32_t stored = (word >> shift) & 0xffu;
-  uint32_t out = word;
-  GLenum op = st.fail;
-  bool passed = false;
-  if (test_passes(st.func, st.ref & st.value_mask, stored & st.value_mask)) {
-    passed = true;
-    if constexpr (kDepthBits != 0) {
-      const uint32_t zv = fragment_depth<kFused, 24>(s, fx, fy);
-      passed = test_passes(key.depth_func, zv, word & 0xffffffu);
-      if (passed && key.depth_write) out = (out & 0xff000000u) | zv;
-    }
-    op = passed ? st.zpass : st.zfail;
-  }
-  const uint32_t updated = stencil_op(op, stored, st.ref);
-  const uint32_t sv = (stored & ~st.write_mask) | (updated & st.write_mask);
-  fb.depth32[idx] = (out & ~(0xffu << shift)) | (sv << shift);
-  return passed;
-}
-
-// The depth and stencil stage of one pixel for a kernel whose depth test
-// reads kDepthBits (0: off). True when the fragment goes on to the colour
-// buffer. Stencil exists only in 32-bit words (OSMesa has no Z16 + stencil).
-template <bool kFused, int kDepthBits>
-inline bool depth_stencil_passes(const TriangleKey& key, const TriangleSetup& s, Framebuffer& fb,
-                                 size_t idx, float fx, float fy) {
-  if constexpr (kDepthBits == 16) {
-    const uint32_t zv = fragment_depth<kFused, 16>(s, fx, fy);
-    if (!test_passes(key.depth_func, zv, fb.depth16[idx])) return false;
-    if (key.depth_write) fb.depth16[idx] = uint16_t(zv);
-    return true;
-  } else {
-    if (key.stencil_test)
-      return stencil_depth_test<kFused, kDepthBits>(key, s, fb, idx, fx, fy, fb.stencil_shift());
-    if constexpr (kDepthBits == 24) {
-      const uint32_t zv = fragment_depth<kFused, 24>(s, fx, fy);
-      const uint32_t stored = fb.depth32[idx];
-      if (!test_passes(key.depth_func, zv, stored & 0xffffffu)) return false;
-      if (key.depth_write) fb.depth32[idx] = (stored & 0xff000000u) | zv;
-    }
-    return true;
-  }
-}
-
-// glLogicOp on whole RGBA8 words, source s and destination d (GL 1.x 4.1.10).
-uint32_t logic_op(GLenum op, uint32_t s, uint32_t d) {
-  switch (op) {
-    case GL_CLEAR: return 0;
-    case GL_AND: return s & d;
-    case GL_AND_REVERSE: return s & ~d;
-    case GL_AND_INVERTED: return ~s & d;
-    case GL_NOOP: return d;
-    case GL_XOR: return s ^ d;
-    case GL_OR: return s | d;
-    case GL_NOR: return ~(s | d);
-    case GL_EQUIV: return ~(s ^ d);
-    case GL_INVERT: return ~d;
-    case GL_OR_REVERSE: return s | ~d;
-    case GL_COPY_INVERTED: return ~s;
-    case GL_OR_INVERTED: return ~s | d;
-    case GL_NAND: return ~(s & d);
-    case GL_SET: return ~0u;
-    default: return s;  // GL_COPY
-  }
-}
-
-// The alpha byte the alpha test compares: the packed colour's, except that
-// lp_build_clamp makes a NaN alpha 1 where the colour output makes it 0.
-inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
-  return std::isnan(alpha) ? 255u : rgba >> 24;
-}
-
-template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
-void fill(const TriangleKey& key, const DrawTarget& target, const TriangleSetup& s) {
-  Framebuffer& fb = *target.fb;
-  const uint32_t keep = ~key.color_write_mask;
-  uint32_t flat_rgba = 0;
-  if constexpr (kFlat) {
-    const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
-    const float spec[3] = {s.spec[0].a0, s.spec[1].a0, s.spec[2].a0};
-    flat_rgba = pack_fragment<kSpec>(color, spec);
-    if constexpr (kAlphaTest) {
-      if (!test_passes(key.alpha_func, alpha_test_byte(color[3], flat_rgba), key.alpha_ref)) return;
-    }
-  }
-  for (int py = s.y0; py <= s.y1; ++py) {
-    int xl, xr;
-    if (!row_span(s, py, xl, xr)) continue;
-    const float fy = float(py);
-    const size_t row = size_t(py) * size_t(fb.width);
-    for (int px = xl; px <= xr; ++px) {
-      const float fx = float(px);
-      const size_t idx = row + size_t(px);
-      float alpha = 0.0f;  // the unclamped fragment alpha
-      auto shade = [&]() -> uint32_t {
-        if constexpr (kFlat) {
-          return flat_rgba;
-        } else {
-          const float w = 1.0f / eval<kFused>(s.w, fx, fy);
-          float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
-          for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
-          if constexpr (kSpec) {
-            for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
-          }
-          alpha = color[3];
-          return pack_fragment<kSpec>(color, spec);
-        }
-      };
-      // Without the alpha test the colour is only computed for pixels that
-      // pass the depth test (llvmpipe's early depth test).
-      uint32_t rgba = 0;
-      if constexpr (kAlphaTest && !kFlat) {
-        rgba = shade();
-        if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
-      }
-      if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
-      if constexpr (!kAlphaTest || kFlat) rgba = shade();
-      if (key.logic_op)
-        rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
-      else if (key.blend)
-        rgba = blend(rgba, fb.color[idx], key);
-      fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
-    }
-  }
-}
-
-using FillFn = void (*)(const TriangleKey&, const DrawTarget&, const TriangleSetup&);
-
-// The kernel for a key: one instantiation per combination of the bits that
-// change the per-pixel work, chosen once per triangle batch.
-template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
-FillFn pick_alpha(bool alpha_test) {
-  return alpha_test ? &fill<kFused, kFlat, kSpec, kDepthBits, true>
-                    : &fill<kFused, kFlat, kSpec, kDepthBits, false>;
-}
-
-template <bool kFused, bool kFlat, bool kSpec>
-FillFn pick_depth(int depth_bits, bool alpha_test) {
-  switch (depth_bits) {
-    case 16: return pick_alpha<kFused, kFlat, kSpec, 16>(alpha_test);
-    case 24: return pick_alpha<kFused, kFlat, kSpec, 24>(alpha_test);
-    default: return pick_alpha<kFused, kFlat, kSpec, 0>(alpha_test);
-  }
-}
-
-template <bool kFused, bool kFlat>
-FillFn pick_spec(const TriangleKey& key, int depth_bits) {
-  return key.separate_specular ? pick_depth<kFused, kFlat, true>(depth_bits, key.alpha_test)
-                               : pick_depth<kFused, kFlat, false>(depth_bits, key.alpha_test);
-}
-
-FillFn pick_fill(const TriangleKey& key, int depth_bits) {
-  if (key.fused_mul_add)
-    return key.flat ? pick_spec<true, true>(key, depth_bits) : pick_spec<true, false>(key, depth_bits);
-  return key.flat ? pick_spec<false, true>(key, depth_bits) : pick_spec<false, false>(key, depth_bits);
+  // Perspective correction: premultiply by 1/w (apply_perspective_corr).
+  setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
+    return make_plane(b, (v0.*attr)[size_t(c)] * v0.oow, (v1.*attr)[size_t(c)] * v1.oow,
+                      (v2.*attr)[size_t(c)] * v2.oow);
+  });
 }
 
 }  // namespace
 
-// Window coordinates the 8-bit sub-pixel grid holds without overflow in the
-// 64-bit edge arithmetic (2^23 pixels). Clipping keeps real geometry far
-// inside; only NaN/Inf or absurd viewports reach past it.
-bool representable(const RasterVertex& v) {
-  constexpr float kLimit = 8388608.0f;
-  return std::fabs(v.x) < kLimit && std::fabs(v.y) < kLimit;  // false for NaN too
-}
-
-void draw_triangle(const TriangleKey& key, const DrawTarget& target, const RasterVertex& v0,
+void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& v2) {
   if (!representable(v0) || !representable(v1) || !representable(v2)) return;
   FixedTriangle t = snap(v0, v1, v2);
@@ -480,14 +115,12 @@ void draw_triangle(const TriangleKey& key, const DrawTarget& target, const Raste
     std::swap(t.y[0], t.y[1]);
   }
 
-  TriangleSetup s;
+  PrimitiveSetup s;
   s.face = front ? 0 : 1;
   if (!bounding_box(t, target, s)) return;
-  setup_edges(t, s);
+  setup_edges(t.x, t.y, 3, s);
   setup_planes(key, *a, *b, v2, s);
-
-  const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;
-  pick_fill(key, depth_bits)(key, target, s);
+  fill_primitive(key, target, s);
 }
 
 }  // namespace fgl::raster

@@ -55,6 +55,11 @@ constexpr int kMaxModelviewStackDepth = 32;
 constexpr int kMaxProjectionStackDepth = 32;
 constexpr int kMaxTextureStackDepth = 10;
 constexpr int kMaxViewportDim = 16384;  // llvmpipe's MaxViewportWidth/Height
+// Line widths and point sizes llvmpipe rasterizes (PIPE_CAPF_*: aliased and
+// smooth alike), and their granularity.
+constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 255.0f;
+constexpr float kMinPointSize = 1.0f, kMaxPointSize = 255.0f;
+constexpr float kSizeGranularity = 0.1f;
 
 struct MatrixStack {
   std::vector<TrackedMatrix> entries;  // entries.back() is the top

@@ -115,4 +115,33 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
   return n;
 }
 
+bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask, const Viewport& vp,
+               bool flat, ClipVertex out[2]) {
+  float t0 = 0.0f, t1 = 0.0f;
+  while (clipmask) {
+    const float* p = kPlanes[__builtin_ctz(clipmask)];
+    clipmask &= clipmask - 1;
+    const float dp0 = plane_distance(v0.clip, p);
+    const float dp1 = plane_distance(v1.clip, p);
+    if (is_inf_or_nan(dp0) || is_inf_or_nan(dp1)) return false;
+    if (dp1 < 0.0f) {
+      const float t = dp1 / (dp1 - dp0);
+      t1 = t1 > t ? t1 : t;  // MAX2
+    }
+    if (dp0 < 0.0f) {
+      const float t = dp0 / (dp0 - dp1);
+      t0 = t0 > t ? t0 : t;
+    }
+    if (t0 + t1 >= 1.0f) return false;
+  }
+  out[0] = v0.clipmask ? interpolate(t0, v0, v1, vp) : v0;
+  out[1] = v1.clipmask ? interpolate(t1, v1, v0, vp) : v1;
+  for (int i = 0; i < 2; ++i) {
+    if (!flat || !(i == 0 ? v0.clipmask : v1.clipmask)) continue;
+    out[i].win.color = v1.win.color;  // copy_flat from the provoking vertex
+    out[i].win.spec = v1.win.spec;
+  }
+  return true;
+}
+
 }  // namespace fgl::tnl

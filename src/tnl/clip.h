@@ -1,4 +1,4 @@
-// Geometric clipping of triangles against the view volume, as Mesa's draw
+// Geometric clipping of triangles and lines against the view volume, as Mesa's draw
 // module does it (draw_pipe_clip.c): no guard band, new vertices
 // out + t*(in - out) in clip space, the result fanned with the provoking
 // vertex kept last.
@@ -24,5 +24,13 @@ constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + 1;
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& viewport, bool flat,
                   ClipVertex polygon[kMaxClippedVertices]);
+
+// Clips the segment (v0, v1; v1 provoking) whose outcodes OR to `clipmask`
+// as do_clip_line does: each plane moves the end it cuts by the largest
+// parameter so far, both measured on the original segment. Returns false
+// when nothing is left (or a distance is NaN/Inf); otherwise out[0], out[1]
+// are the ends, new ones carrying v1's colours under flat shading.
+bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask,
+               const Viewport& viewport, bool flat, ClipVertex out[2]);
 
 }  // namespace fgl::tnl

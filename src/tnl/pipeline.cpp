@@ -4,7 +4,7 @@
 
 #include "numerics/numerics.h"
 #include "raster/draw_target.h"
-#include "raster/triangle.h"
+#include "raster/rasterizer.h"
 #include "tnl/assembly.h"
 #include "tnl/clip.h"
 #include "tnl/lighting.h"
@@ -75,9 +75,9 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
   }
 }
 
-raster::TriangleKey make_triangle_key(const Context& ctx, const LightingSetup& lighting,
+raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& lighting,
                                       bool color_varying) {
-  raster::TriangleKey key;
+  raster::RasterKey key;
   key.fused_mul_add = ctx.derived.fused_mul_add;
   key.flat = ctx.lighting.shade_model == GL_FLAT;
   if (!lighting.enabled && !color_varying) {
@@ -145,7 +145,7 @@ float draw_determinant(const raster::RasterVertex& v0, const raster::RasterVerte
 // The cull stage runs on the clipped triangles whenever a primitive takes
 // the pipeline path; it can disagree with llvmpipe's fixed-point area on
 // slivers.
-bool draw_cull_rejects(const raster::TriangleKey& key, float det) {
+bool draw_cull_rejects(const raster::RasterKey& key, float det) {
   if (det == 0.0f) return !key.draw_back;  // zero area counts as back-facing
   const bool ccw = det < 0.0f;
   const bool front = ccw == key.ccw_is_front;
@@ -156,7 +156,7 @@ bool draw_cull_rejects(const raster::TriangleKey& key, float det) {
 // cull stage, then two-sided lighting's colour swap (draw_pipe_twoside.c:
 // back-facing when det * (front_ccw ? -1 : 1) < 0).
 struct TriangleSink {
-  const raster::TriangleKey& key;
+  const raster::RasterKey& key;
   const raster::DrawTarget& target;
   bool run_cull_stage;
   bool two_side;
@@ -184,7 +184,7 @@ struct TriangleSink {
 // One segment (tnl/segments.h): it takes the draw pipeline when any of its
 // vertices needs clipping, which changes how it is decomposed and culled.
 void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
-                           const std::vector<int>& indices, const raster::TriangleKey& key,
+                           const std::vector<int>& indices, const raster::RasterKey& key,
                            const raster::DrawTarget& target, const Viewport& vp, bool two_side,
                            DrawKind kind) {
   // llvmpipe's uses_constant_interp: a flat-shaded colour the fragment
@@ -218,7 +218,7 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
 void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
                     const std::vector<ClipVertex>& verts, const Viewport& vp, DrawKind kind,
                     bool color_varying) {
-  const raster::TriangleKey key = make_triangle_key(ctx, lighting, color_varying);
+  const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
@@ -229,14 +229,45 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
   });
 }
 
+// Mesa's CLAMP (util/macros.h), as st_atom_rasterizer.c applies it to the
+// line width and point size: a NaN becomes the minimum.
+float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
+
+void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
+                const std::vector<ClipVertex>& verts, const Viewport& vp, bool color_varying) {
+  const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
+  const raster::DrawTarget target = raster::draw_target(ctx);
+  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
+  const float width = clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth);
+  const bool constant_interp = key.flat && !key.constant_color;
+  for_each_line(mode, int(verts.size()), [&](int i0, int i1) {
+    const ClipVertex& a = verts[size_t(i0)];
+    const ClipVertex& b = verts[size_t(i1)];
+    if ((a.clipmask | b.clipmask) == 0) return raster::draw_line(key, target, a.win, b.win, width);
+    if (a.clipmask & b.clipmask) return;  // wholly outside one plane
+    ClipVertex ends[2];
+    if (clip_line(a, b, a.clipmask | b.clipmask, vp, constant_interp, ends))
+      raster::draw_line(key, target, ends[0].win, ends[1].win, width);
+  });
+}
+
+// clip_point: a point whose centre is outside any plane is dropped whole
+// (no guard band with a depth buffer, as OSMesa's contexts have).
+void draw_points(const Context& ctx, const LightingSetup& lighting,
+                 const std::vector<ClipVertex>& verts, bool color_varying) {
+  const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
+  const raster::DrawTarget target = raster::draw_target(ctx);
+  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
+  const float size = clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize);
+  for (const ClipVertex& v : verts)
+    if (v.clipmask == 0) raster::draw_point(key, target, v.win, size);
+}
+
 }  // namespace
 
 void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool color_varying) {
   if (!ctx.draw_buffer || count == 0) return;
   const DerivedState& d = ctx.validate();
-  // GL_POINTS and GL_LINE*: accepted, not rasterized yet (README), so their
-  // vertices need no processing.
-  if (!is_triangle_mode(mode)) return;
   Viewport vp;
   for (int k = 0; k < 3; ++k) {
     vp.scale[k] = d.scale[k];
@@ -249,7 +280,12 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
     run_vertex_stage<true>(ctx, lighting, count, vp, verts);
   else
     run_vertex_stage<false>(ctx, lighting, count, vp, verts);
-  draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying);
+  if (mode == GL_POINTS)
+    draw_points(ctx, lighting, verts, color_varying);
+  else if (is_line_mode(mode))
+    draw_lines(ctx, lighting, mode, verts, vp, color_varying);
+  else
+    draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying);
 }
 
 }  // namespace fgl::tnl

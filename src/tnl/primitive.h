@@ -16,6 +16,10 @@
 
 namespace fgl::tnl {
 
+inline bool is_line_mode(GLenum mode) {
+  return mode == GL_LINES || mode == GL_LINE_STRIP || mode == GL_LINE_LOOP;
+}
+
 inline bool is_triangle_mode(GLenum mode) {
   return mode == GL_TRIANGLES || mode == GL_TRIANGLE_STRIP || mode == GL_TRIANGLE_FAN ||
          mode == GL_QUADS || mode == GL_QUAD_STRIP || mode == GL_POLYGON;
@@ -69,6 +73,22 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
     default:
       break;
   }
+}
+
+// The segments of a line primitive as (first, second) vertex pairs; the
+// second is provoking. Both of the reference's paths emit them in this
+// order (lp_setup_vbuf.c, draw_decompose_tmp.h), and a loop that the draw
+// module splits still closes with (last, first), so no segment boundary
+// shows. An odd GL_LINES vertex is dropped (draw_pt_trim_count).
+template <class Emit>
+void for_each_line(GLenum mode, int n, Emit&& emit) {
+  if (n < 2) return;
+  if (mode == GL_LINES) {
+    for (int i = 1; i < n; i += 2) emit(i - 1, i);
+    return;
+  }
+  for (int i = 1; i < n; ++i) emit(i - 1, i);
+  if (mode == GL_LINE_LOOP) emit(n - 1, 0);
 }
 
 }  // namespace fgl::tnl

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "raster/triangle.h"
+#include "raster/rasterizer.h"
 #include "state/context.h"
 
 namespace fgl::tnl {

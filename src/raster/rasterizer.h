@@ -1,5 +1,7 @@
-// Triangle setup and rasterization, llvmpipe's rules to the bit
-// (lp_setup_tri.c, lp_state_setup.c, lp_bld_interp.c).
+// The rasterizer's interface: triangles, lines and points in window space,
+// set up by llvmpipe's rules to the bit (lp_setup_tri.c, lp_setup_line.c,
+// lp_setup_point.c, lp_state_setup.c) and shaded by one set of fragment
+// kernels (lp_bld_interp.c and the per-fragment operations).
 #pragma once
 
 #include <GL/gl.h>
@@ -20,9 +22,10 @@ struct RasterVertex {
   std::array<float, 4> spec;
 };
 
-// The per-draw pipeline key for triangles: everything the kernels branch on
-// is resolved here once, never per pixel.
-struct TriangleKey {
+// The per-draw pipeline key: everything setup and the kernels branch on is
+// resolved here once, never per pixel. Lines and points read the fragment
+// state and ignore facing, culling and polygon offset.
+struct RasterKey {
   bool fused_mul_add = false;  // the CPU's llvm.fmuladd semantics
   bool flat = false;           // GL_FLAT: the provoking vertex's colour
   // The fragment colour is a constant (unlit, colour not a vertex attribute:
@@ -79,7 +82,18 @@ struct DrawTarget {
 
 // Rasterizes one triangle; v2 is the provoking vertex (GL's last-vertex
 // convention), whose colour flat shading uses.
-void draw_triangle(const TriangleKey& key, const DrawTarget& target, const RasterVertex& v0,
+void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& v2);
+
+// Rasterizes one line segment from v1 to v2 (v2 provoking) of the given
+// width (already clamped to [1, 255]), llvmpipe's non-rectangular lines:
+// a parallelogram whose ends follow the diamond-exit rule.
+void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVertex& v1,
+               const RasterVertex& v2, float width);
+
+// Rasterizes one point of the given size (already clamped to [1, 255]) by
+// GL's legacy square-point rule (GL 2.1 3.3.1, lp_setup_point.c).
+void draw_point(const RasterKey& key, const DrawTarget& target, const RasterVertex& v,
+                float size);
 
 }  // namespace fgl::raster

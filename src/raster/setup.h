@@ -1,0 +1,85 @@
+// What primitive setup hands the fragment kernels: up to four edge
+// functions that decide coverage and the attribute planes the kernels
+// interpolate. Triangles (three edges), lines (four: llvmpipe draws them as
+// parallelograms) and points (none: a box) all end in fill_primitive, so
+// every primitive gets the same per-pixel arithmetic, as in llvmpipe, where
+// all three are binned as lp_rast_triangle or lp_rast_rectangle.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "raster/rasterizer.h"
+
+namespace fgl::raster {
+
+// One half-plane: a pixel centre (px, py) is inside when
+// c - dcdx*256*px + dcdy*256*py > 0 (lp_setup_tri.c do_triangle_ccw with
+// bottom_edge_rule; mesa-reference.md "Edge test", verified).
+struct Edge {
+  int64_t c, dcdx, dcdy;
+};
+
+// a(px, py) = a0 + dadx*px + dady*py, evaluated per pixel.
+struct Plane {
+  float a0, dadx, dady;
+};
+
+struct PrimitiveSetup {
+  Edge edge[4];
+  int num_edges = 0;
+  int x0, y0, x1, y1;  // inclusive pixel bounds, already clipped to the target
+  Plane z, w;          // w is the 1/w_clip plane
+  float z_offset = 0;  // glPolygonOffset, added to the interpolated z
+  Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
+  Plane spec[3];       // secondary colour, the same way
+  int face = 0;        // 0 front, 1 back: which stencil state applies
+};
+
+// The edges of the convex polygon (x[i], y[i]) in 8-bit fixed point, in
+// llvmpipe's winding, with its fill convention: left edges, and bottom edges
+// in GL's y-up sense, own the pixel centres they pass through.
+inline void setup_edges(const int32_t* x, const int32_t* y, int n, PrimitiveSetup& s) {
+  s.num_edges = n;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    Edge& e = s.edge[i];
+    e.dcdx = int64_t(y[i]) - y[j];
+    e.dcdy = int64_t(x[i]) - x[j];
+    e.c = e.dcdx * x[i] - e.dcdy * y[i];
+    if (e.dcdx < 0 || (e.dcdx == 0 && e.dcdy < 0)) e.c++;
+  }
+}
+
+// Window coordinates the 8-bit sub-pixel grid holds without overflow in the
+// 64-bit edge arithmetic (2^23 pixels). Clipping keeps real geometry far
+// inside; only NaN/Inf or absurd viewports reach past it.
+inline bool representable(const RasterVertex& v) {
+  constexpr float kLimit = 8388608.0f;
+  return std::fabs(v.x) < kLimit && std::fabs(v.y) < kLimit;  // false for NaN too
+}
+
+// The colour planes every primitive shares: the key's constant colour (an
+// unlit draw without a colour attribute), the provoking vertex's colour
+// under flat shading (LP_INTERP_CONSTANT), otherwise the primitive's own
+// interpolation, plane_of(&RasterVertex::color or ::spec, channel). The
+// secondary colour only exists with GL_SEPARATE_SPECULAR_COLOR.
+template <class PlaneOf>
+void setup_color_planes(const RasterKey& key, const RasterVertex& provoking, PrimitiveSetup& s,
+                        PlaneOf&& plane_of) {
+  auto plane = [&](std::array<float, 4> RasterVertex::*attr, int c) -> Plane {
+    if (key.flat) return {(provoking.*attr)[size_t(c)], 0.0f, 0.0f};
+    return plane_of(attr, c);
+  };
+  for (int c = 0; c < 4; ++c)
+    s.color[c] = key.constant_color ? Plane{key.constant_rgba[size_t(c)], 0.0f, 0.0f}
+                                    : plane(&RasterVertex::color, c);
+  if (key.separate_specular)
+    for (int c = 0; c < 3; ++c) s.spec[c] = plane(&RasterVertex::spec, c);
+}
+
+// Shades the covered pixels of `s` with the kernel the key selects and runs
+// the per-fragment operations on them.
+void fill_primitive(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s);
+
+}  // namespace fgl::raster
