@@ -26,7 +26,13 @@ endif()
 
 file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
      src/api/*.cpp src/state/*.cpp src/tnl/*.cpp src/raster/*.cpp
-     src/numerics/*.cpp src/winsys/*.cpp src/lists/*.cpp)
+     src/numerics/*.cpp src/winsys/*.cpp src/winsys/glx/*.cpp src/lists/*.cpp)
+# The GLX layer, written once over the OSMesa API (winsys/glx/backend.h):
+# built into libfixedgl with FixedGL's OSMesa, and into the Mesa shim below.
+file(GLOB FIXEDGL_GLX_SOURCES CONFIGURE_DEPENDS src/winsys/glx/*.cpp)
+
+set(FIXEDGL_MESA_OSMESA_LIBRARY /usr/lib/x86_64-linux-gnu/libOSMesa.so.8
+    CACHE FILEPATH "Mesa's libOSMesa, the reference FixedGL is compared with")
 
 # The library's code as objects: linked into libfixedgl.so, and into the unit
 # tests, which reach internals the shared library does not export.
@@ -57,6 +63,33 @@ foreach(alias libGL.so.1 libGL.so libOSMesa.so.8 libOSMesa.so)
     COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE_NAME:fixedgl> ${alias}
     WORKING_DIRECTORY $<TARGET_FILE_DIR:fixedgl>)
 endforeach()
+
+# The reference for windowed programs: the same GLX layer over Mesa's
+# libOSMesa.so.8 (not installed). build/mesa-glx/libGL.so.1 names it, so
+# LD_LIBRARY_PATH=build/mesa-glx runs a program's GL on Mesa through the
+# same windowing code FixedGL's runs through (scripts/run --mesa).
+if(EXISTS ${FIXEDGL_MESA_OSMESA_LIBRARY})
+  add_library(glx_over_mesa_osmesa SHARED ${FIXEDGL_GLX_SOURCES}
+              src/winsys/glx/mesa_shim/backend_mesa.cpp)
+  target_include_directories(glx_over_mesa_osmesa PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(glx_over_mesa_osmesa PRIVATE ${FIXEDGL_COMMON_FLAGS})
+  target_compile_definitions(glx_over_mesa_osmesa PRIVATE
+    FGL_GLX_VENDOR="FixedGL GLX over Mesa OSMesa")
+  set_target_properties(glx_over_mesa_osmesa PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  set(shim_map ${CMAKE_CURRENT_SOURCE_DIR}/src/winsys/glx/mesa_shim/shim.map)
+  target_link_options(glx_over_mesa_osmesa PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined
+    -Wl,--version-script=${shim_map})
+  set_property(TARGET glx_over_mesa_osmesa APPEND PROPERTY LINK_DEPENDS ${shim_map})
+  target_link_libraries(glx_over_mesa_osmesa PRIVATE ${FIXEDGL_MESA_OSMESA_LIBRARY}
+                        ${CMAKE_DL_LIBS} pthread)
+  add_custom_command(TARGET glx_over_mesa_osmesa POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory mesa-glx
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ../$<TARGET_FILE_NAME:glx_over_mesa_osmesa>
+            mesa-glx/libGL.so.1
+    WORKING_DIRECTORY $<TARGET_FILE_DIR:glx_over_mesa_osmesa>)
+endif()
 
 # --- install: headers, library, drop-in names, CMake package, pkg-config ---
 install(TARGETS fixedgl EXPORT FixedGLTargets

@@ -7,7 +7,8 @@ JOBS=${JOBS:-$(nproc)}
 
 # Debian packages the build, the tests and the reference need.
 PACKAGES=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev
-          libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev)
+          libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev
+          libx11-dev libxext-dev xvfb x11-utils mesa-utils apitrace freeglut3-dev imagemagick)
 
 ensure_packages() {
   local missing=()

@@ -15,9 +15,6 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 include(GoogleTest)
 
-set(FIXEDGL_MESA_OSMESA_LIBRARY /usr/lib/x86_64-linux-gnu/libOSMesa.so.8
-    CACHE FILEPATH "Mesa's libOSMesa, the reference the unit tests compare with")
-
 add_executable(fixedgl_internal_tests
   raster_rules_test.cpp
   clip_test.cpp)

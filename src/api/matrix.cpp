@@ -233,6 +233,7 @@ FGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei h
     ctx->record_error(GL_INVALID_VALUE);
     return;
   }
+  if (ctx->viewport_changed) ctx->viewport_changed(*ctx);
   ViewportState& vp = ctx->viewport;
   width = std::min(width, kMaxViewportDim);
   height = std::min(height, kMaxViewportDim);

@@ -357,6 +357,10 @@ struct Context {
   Framebuffer* draw_buffer = nullptr;
   // What glFlush/glFinish do with the finished image (winsys/).
   void (*present)(Context&) = nullptr;
+  // What glViewport tells the window system: GLX re-reads its drawable's
+  // size there, as Mesa's xlib driver does, because programs (glretrace)
+  // resize the window after making the context current.
+  void (*viewport_changed)(Context&) = nullptr;
   void* winsys = nullptr;
 
   // Validation: setters that affect derived state set `dirty`.

@@ -11,6 +11,7 @@
 #include "api/api.h"
 #include "api/procs.h"
 #include "state/context.h"
+#include "winsys/osmesa_hooks.h"
 #include "tnl/assembly.h"
 
 struct osmesa_context {
@@ -25,6 +26,7 @@ struct osmesa_context {
   bool y_up = true;    // OSMESA_Y_UP
   // OSMesaGetDepthBuffer's copy, refreshed at every flush once asked for.
   std::vector<uint8_t> depth_copy;
+  fgl::winsys::OSMesaHooks hooks;  // a window system's, see osmesa_hooks.h
 };
 
 namespace {
@@ -123,6 +125,12 @@ void present(fgl::Context& gl) {
   if (!c.buffer) return;
   copy_color_to_user(c);
   if (!c.depth_copy.empty()) copy_depth(c);
+  if (c.hooks.after_present) c.hooks.after_present();
+}
+
+void viewport_changed(fgl::Context& gl) {
+  auto& c = *static_cast<osmesa_context*>(gl.winsys);
+  if (c.hooks.viewport_changed) c.hooks.viewport_changed();
 }
 
 bool valid_format(GLenum format) {
@@ -139,6 +147,11 @@ bool valid_format(GLenum format) {
 }
 
 }  // namespace
+
+void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
+  c->hooks = hooks;
+  c->gl.viewport_changed = hooks.viewport_changed ? &viewport_changed : nullptr;
+}
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
                                                                OSMesaContext /*sharelist*/) {

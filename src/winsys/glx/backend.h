@@ -1,0 +1,37 @@
+// The offscreen renderer under the GLX layer. The GLX layer renders through
+// the OSMesa API (OSMesaCreateContextExt, OSMesaMakeCurrent into a buffer it
+// owns, OSMesaPixelStore, OSMesaDestroyContext, OSMesaGetProcAddress), which
+// FixedGL and Mesa's libOSMesa.so.8 both implement; what differs is here:
+//   - libfixedgl.so: FixedGL's OSMesa, whose contexts take hooks
+//     (winsys/glx_backend_fixedgl.cpp);
+//   - the reference shim libglx_over_mesa_osmesa.so: Mesa's OSMesa, with
+//     glFlush/glFinish/glViewport wrapped (winsys/glx/mesa_shim/backend_mesa.cpp).
+// The same GLX source builds both, so FixedGL and Mesa are compared through
+// the same windowing code.
+#pragma once
+
+#include <GL/glx.h>
+#include <GL/osmesa.h>
+
+namespace fgl::glx {
+
+// Called by the backend after the current context's glFlush/glFinish has put
+// the image into its OSMesa buffer: single-buffered windows show it then.
+void after_flush();
+// Called by the backend when glViewport is called: the drawable's size is
+// re-read, as Mesa's xlib driver does.
+void viewport_changed();
+
+namespace backend {
+
+// Makes `c`'s glFlush/glFinish and glViewport reach the two functions above.
+void observe(OSMesaContext c);
+// The backend's own glFinish: the image drawn so far lands in the buffer.
+void finish();
+// The backend's function for a GL name where it differs from what
+// OSMesaGetProcAddress returns (the shim's wrappers), else nullptr.
+__GLXextFuncPtr override_proc(const char* name);
+
+}  // namespace backend
+
+}  // namespace fgl::glx

@@ -1,0 +1,225 @@
+#include "winsys/glx/configs.h"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "winsys/glx/xlib.h"
+
+namespace fgl::glx {
+
+namespace {
+
+// RGBA8 colour always (the only colour format FixedGL renders); depth 24
+// with and without stencil 8, and no depth, each double- and single-buffered.
+// Depth 24 + stencil 8 first: it is the config a visual without a remembered
+// choice falls back to.
+const Config kConfigs[] = {
+    {1, true, 24, 8},  {2, true, 24, 0},  {3, false, 24, 8},
+    {4, false, 24, 0}, {5, true, 0, 0},   {6, false, 0, 0},
+};
+
+constexpr int kColorBits = 8;
+constexpr int kMaxPbufferSize = 16384;  // llvmpipe's largest texture, as OSMesa's
+constexpr int kDrawableTypes = GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT;
+
+using Requirement = std::pair<int, int>;  // attribute, value
+
+std::vector<XVisualInfo> truecolor_visuals(const Xlib& x, Display* dpy, int screen) {
+  XVisualInfo tmpl{};
+  tmpl.screen = screen;
+  tmpl.depth = 24;
+  tmpl.c_class = TrueColor;
+  int n = 0;
+  XVisualInfo* list = x.XGetVisualInfo(
+      dpy, VisualScreenMask | VisualDepthMask | VisualClassMask, &tmpl, &n);
+  std::vector<XVisualInfo> visuals(list, list + (list ? n : 0));
+  if (list) x.XFree(list);
+  std::sort(visuals.begin(), visuals.end(),
+            [](const XVisualInfo& a, const XVisualInfo& b) { return a.visualid < b.visualid; });
+  return visuals;
+}
+
+// Only the table's values; what depends on the display is asked by caller.
+bool table_attrib(const Config& c, int attribute, int* value) {
+  switch (attribute) {
+    case GLX_USE_GL: *value = True; return true;
+    case GLX_BUFFER_SIZE: *value = 4 * kColorBits; return true;
+    case GLX_LEVEL: *value = 0; return true;
+    case GLX_RGBA: *value = True; return true;
+    case GLX_DOUBLEBUFFER: *value = c.double_buffer; return true;
+    case GLX_STEREO: *value = False; return true;
+    case GLX_AUX_BUFFERS: *value = 0; return true;
+    case GLX_RED_SIZE:
+    case GLX_GREEN_SIZE:
+    case GLX_BLUE_SIZE:
+    case GLX_ALPHA_SIZE: *value = kColorBits; return true;
+    case GLX_DEPTH_SIZE: *value = c.depth_bits; return true;
+    case GLX_STENCIL_SIZE: *value = c.stencil_bits; return true;
+    case GLX_ACCUM_RED_SIZE:
+    case GLX_ACCUM_GREEN_SIZE:
+    case GLX_ACCUM_BLUE_SIZE:
+    case GLX_ACCUM_ALPHA_SIZE: *value = 0; return true;
+    case GLX_CONFIG_CAVEAT: *value = GLX_NONE; return true;
+    case GLX_X_VISUAL_TYPE: *value = GLX_TRUE_COLOR; return true;
+    case GLX_TRANSPARENT_TYPE: *value = GLX_NONE; return true;
+    case GLX_TRANSPARENT_INDEX_VALUE:
+    case GLX_TRANSPARENT_RED_VALUE:
+    case GLX_TRANSPARENT_GREEN_VALUE:
+    case GLX_TRANSPARENT_BLUE_VALUE:
+    case GLX_TRANSPARENT_ALPHA_VALUE: *value = 0; return true;
+    case GLX_DRAWABLE_TYPE: *value = kDrawableTypes; return true;
+    case GLX_RENDER_TYPE: *value = GLX_RGBA_BIT; return true;
+    case GLX_X_RENDERABLE: *value = True; return true;
+    case GLX_FBCONFIG_ID: *value = c.id; return true;
+    case GLX_MAX_PBUFFER_WIDTH:
+    case GLX_MAX_PBUFFER_HEIGHT: *value = kMaxPbufferSize; return true;
+    case GLX_MAX_PBUFFER_PIXELS: *value = kMaxPbufferSize * kMaxPbufferSize; return true;
+    case GLX_SAMPLE_BUFFERS:
+    case GLX_SAMPLES: *value = 0; return true;
+    default: return false;
+  }
+}
+
+// Whether one requirement of an attribute list holds (GLX 1.4 table 3.4's
+// selection criteria). Attributes the table does not know are ignored.
+bool satisfies(const Config& c, const Requirement& r) {
+  const auto [attribute, wanted] = r;
+  if (unsigned(wanted) == GLX_DONT_CARE) return true;
+  int have = 0;
+  if (!table_attrib(c, attribute, &have)) return true;
+  switch (attribute) {
+    case GLX_DRAWABLE_TYPE:
+    case GLX_RENDER_TYPE: return (wanted & ~have) == 0;  // a mask: all bits wanted
+    case GLX_BUFFER_SIZE:
+    case GLX_AUX_BUFFERS:
+    case GLX_RED_SIZE:
+    case GLX_GREEN_SIZE:
+    case GLX_BLUE_SIZE:
+    case GLX_ALPHA_SIZE:
+    case GLX_DEPTH_SIZE:
+    case GLX_STENCIL_SIZE:
+    case GLX_ACCUM_RED_SIZE:
+    case GLX_ACCUM_GREEN_SIZE:
+    case GLX_ACCUM_BLUE_SIZE:
+    case GLX_ACCUM_ALPHA_SIZE:
+    case GLX_SAMPLE_BUFFERS:
+    case GLX_SAMPLES: return have >= wanted;  // a minimum
+    case GLX_TRANSPARENT_INDEX_VALUE:
+    case GLX_TRANSPARENT_RED_VALUE:
+    case GLX_TRANSPARENT_GREEN_VALUE:
+    case GLX_TRANSPARENT_BLUE_VALUE:
+    case GLX_TRANSPARENT_ALPHA_VALUE: return true;  // only with a transparent type
+    default: return have == wanted;  // exact
+  }
+}
+
+bool satisfies_all(const Config& c, const std::vector<Requirement>& reqs) {
+  return std::all_of(reqs.begin(), reqs.end(),
+                     [&](const Requirement& r) { return satisfies(c, r); });
+}
+
+std::vector<const Config*> matching(const std::vector<Requirement>& reqs) {
+  std::vector<const Config*> out;
+  for (const Config* c : all_configs())
+    if (satisfies_all(*c, reqs)) out.push_back(c);
+  return out;
+}
+
+// Mesa's PREFER_LARGER_OR_ZERO: no buffer first, then the largest.
+bool larger_or_zero_first(int a, int b) { return a == 0 ? b != 0 : (b != 0 && a > b); }
+
+// glXChooseFBConfig's order among configs that differ only where the table
+// does: single-buffered first, depth larger-or-zero, stencil smaller.
+bool fbconfig_before(const Config* a, const Config* b) {
+  if (a->double_buffer != b->double_buffer) return !a->double_buffer;
+  if (a->depth_bits != b->depth_bits) return larger_or_zero_first(a->depth_bits, b->depth_bits);
+  return a->stencil_bits < b->stencil_bits;
+}
+
+bool takes_no_value(int attribute) {
+  return attribute == GLX_USE_GL || attribute == GLX_RGBA || attribute == GLX_DOUBLEBUFFER ||
+         attribute == GLX_STEREO;
+}
+
+}  // namespace
+
+const std::vector<const Config*>& all_configs() {
+  static const std::vector<const Config*> configs = [] {
+    std::vector<const Config*> v;
+    for (const Config& c : kConfigs) v.push_back(&c);
+    return v;
+  }();
+  return configs;
+}
+
+VisualID config_visual(const Xlib& x, Display* dpy, int screen, const Config& c) {
+  const std::vector<XVisualInfo> visuals = truecolor_visuals(x, dpy, screen);
+  if (visuals.empty()) return 0;
+  return visuals[size_t(&c - kConfigs) % visuals.size()].visualid;
+}
+
+const Config* visual_config(const Xlib& x, Display* dpy, const XVisualInfo& vis) {
+  for (const Config* c : all_configs())
+    if (config_visual(x, dpy, vis.screen, *c) == vis.visualid) return c;
+  return nullptr;
+}
+
+bool config_attrib(const Xlib& x, Display* dpy, int screen, const Config& c, int attribute,
+                   int* value) {
+  switch (attribute) {
+    case GLX_VISUAL_ID: *value = int(config_visual(x, dpy, screen, c)); return true;
+    case GLX_SCREEN: *value = screen; return true;
+    default: return table_attrib(c, attribute, value);
+  }
+}
+
+const Config* choose_visual_config(const int* attrib_list) {
+  // glXChooseVisual's defaults: colour index and single-buffered unless asked.
+  std::vector<Requirement> reqs;
+  bool rgba = false, double_buffer = false;
+  int depth_wanted = 0;
+  for (int i = 0; attrib_list && attrib_list[i] != None; ++i) {
+    const int attribute = attrib_list[i];
+    if (attribute == GLX_RGBA) rgba = true;
+    if (attribute == GLX_DOUBLEBUFFER) double_buffer = true;
+    if (attribute == GLX_STEREO) reqs.push_back({GLX_STEREO, True});
+    if (takes_no_value(attribute)) continue;
+    const int value = attrib_list[++i];
+    if (attribute == GLX_DEPTH_SIZE) depth_wanted = value;
+    reqs.push_back({attribute, value});
+  }
+  if (!rgba) return nullptr;  // no colour-index visuals
+  reqs.push_back({GLX_DOUBLEBUFFER, double_buffer});
+  std::vector<const Config*> found = matching(reqs);
+  // The smallest depth buffer when none is asked for, else the largest; the
+  // smallest stencil buffer (glXChooseVisual's man page).
+  auto before = [depth_wanted](const Config* a, const Config* b) {
+    if (a->depth_bits != b->depth_bits)
+      return depth_wanted == 0 ? a->depth_bits < b->depth_bits : a->depth_bits > b->depth_bits;
+    return a->stencil_bits < b->stencil_bits;
+  };
+  std::stable_sort(found.begin(), found.end(), before);
+  return found.empty() ? nullptr : found.front();
+}
+
+std::vector<const Config*> choose_fbconfigs(const int* attrib_list) {
+  // Table 3.4's defaults that select anything, overridden by the list.
+  std::map<int, int> asked = {{GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT},
+                              {GLX_RENDER_TYPE, GLX_RGBA_BIT}};
+  for (int i = 0; attrib_list && attrib_list[i] != None; i += 2)
+    asked[attrib_list[i]] = attrib_list[i + 1];
+  if (auto id = asked.find(GLX_FBCONFIG_ID);
+      id != asked.end() && unsigned(id->second) != GLX_DONT_CARE) {
+    // A config ID selects that config alone, whatever else is asked.
+    for (const Config* c : all_configs())
+      if (c->id == id->second) return {c};
+    return {};
+  }
+  asked.erase(GLX_VISUAL_ID);  // not a selection attribute (table 3.4)
+  std::vector<const Config*> found = matching({asked.begin(), asked.end()});
+  std::stable_sort(found.begin(), found.end(), fbconfig_before);
+  return found;
+}
+
+}  // namespace fgl::glx

@@ -1,0 +1,227 @@
+// GLX contexts: creation over the backend's OSMesa, binding to drawables per
+// thread, buffer swaps and the drawable size that follows the window.
+#include <set>
+
+#include "winsys/glx/backend.h"
+#include "winsys/glx/state.h"
+
+namespace fgl::glx {
+
+namespace {
+
+// GLX 1.3 section 3.3.7: a context is current to one thread at a time.
+thread_local GLXContext t_current = nullptr;
+
+std::set<GLXContext>& contexts() {
+  static std::set<GLXContext> registry;
+  return registry;
+}
+
+GLXContext create_context(Display* dpy, int screen, const Config* config, GLXContext share) {
+  if (share && !is_context(share)) return nullptr;  // GLXBadContext
+  OSMesaContext osmesa = OSMesaCreateContextExt(OSMESA_RGBA, config->depth_bits,
+                                                config->stencil_bits, 0,
+                                                share ? share->osmesa : nullptr);
+  if (!osmesa) return nullptr;
+  backend::observe(osmesa);
+  auto* ctx = new __GLXcontextRec;
+  ctx->dpy = dpy;
+  ctx->screen = screen;
+  ctx->config = config;
+  ctx->osmesa = osmesa;
+  std::lock_guard lock(registry_mutex());
+  contexts().insert(ctx);
+  return ctx;
+}
+
+void destroy_now(GLXContext ctx) {
+  {
+    std::lock_guard lock(registry_mutex());
+    contexts().erase(ctx);
+  }
+  OSMesaDestroyContext(ctx->osmesa);
+  delete ctx;
+}
+
+// Points OSMesa at a buffer of the drawable's current size. OSMesa keeps
+// the context's state (and its viewport) across buffers, as a resized X
+// window keeps them under Mesa's xlib driver.
+bool bind_buffer(GLXContext ctx) {
+  const GlxDrawable& d = *ctx->draw;
+  if (d.width < 1 || d.height < 1) return false;
+  if (d.width != ctx->width || d.height != ctx->height || ctx->buffer.empty()) {
+    ctx->buffer.assign(size_t(d.width) * size_t(d.height) * 4, 0);
+    ctx->width = d.width;
+    ctx->height = d.height;
+  }
+  if (!OSMesaMakeCurrent(ctx->osmesa, ctx->buffer.data(), GL_UNSIGNED_BYTE, ctx->width,
+                         ctx->height))
+    return false;
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
+  return true;
+}
+
+// Re-reads the drawable's size and follows it (Mesa's xlib driver checks at
+// glViewport and at swaps: xmesa_check_and_update_buffer_size).
+void follow_drawable_size(GLXContext ctx) {
+  const Xlib* x = x_for(ctx->dpy);
+  if (!x || !ctx->draw || !refresh_size(*x, *ctx->draw)) return;
+  if (ctx->draw->width != ctx->width || ctx->draw->height != ctx->height) bind_buffer(ctx);
+}
+
+// Drops the thread's binding; a context whose destruction was asked for
+// while bound goes now (GLX 1.3 section 3.3.7).
+void unbind_current() {
+  GLXContext old = t_current;
+  if (!old) return;
+  t_current = nullptr;
+  old->bound = false;
+  old->draw.reset();
+  old->read.reset();
+  if (old->destroy_requested) destroy_now(old);
+}
+
+bool release_current() {
+  if (t_current) backend::finish();  // the implicit glFlush of a context switch
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  unbind_current();
+  return true;
+}
+
+bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx) {
+  if (!ctx) return draw == None && read == None && release_current();  // else BadMatch
+  const Xlib* x = x_for(dpy);
+  std::lock_guard lock(registry_mutex());
+  if (!x || !is_context(ctx) || ctx->destroy_requested) return false;  // GLXBadContext
+  if (ctx->bound && ctx != t_current) return false;                    // BadAccess
+  if (draw == None || read == None) return false;                      // BadMatch
+  DrawablePtr d = drawable_for_binding(dpy, draw, ctx->config);
+  DrawablePtr r = read == draw ? d : drawable_for_binding(dpy, read, ctx->config);
+  if (!refresh_size(*x, *d) || !refresh_size(*x, *r)) {
+    debug_note("glXMakeCurrent: the drawable does not exist");
+    return false;  // GLXBadDrawable
+  }
+  if (t_current && t_current != ctx) backend::finish();
+  DrawablePtr keep_old = ctx->draw;
+  ctx->draw = d;
+  ctx->read = r;
+  if (!bind_buffer(ctx)) {
+    ctx->draw = keep_old;
+    return false;
+  }
+  if (t_current != ctx) unbind_current();
+  t_current = ctx;
+  ctx->bound = true;
+  return true;
+}
+
+}  // namespace
+
+std::recursive_mutex& registry_mutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+
+const Xlib* x_for(Display* dpy) { return dpy ? xlib() : nullptr; }
+
+bool is_context(GLXContext ctx) {
+  std::lock_guard lock(registry_mutex());
+  return ctx && contexts().count(ctx) != 0;
+}
+
+GLXContext current_context() { return t_current; }
+
+void after_flush() {
+  GLXContext ctx = t_current;
+  if (!ctx || ctx->config->double_buffer) return;
+  present(ctx);  // single-buffered: the front buffer is the window
+}
+
+void viewport_changed() {
+  if (GLXContext ctx = t_current) follow_drawable_size(ctx);
+}
+
+}  // namespace fgl::glx
+
+using namespace fgl::glx;
+
+FGL_GLX_EXPORT GLXContext glXCreateContext(Display* dpy, XVisualInfo* vis, GLXContext share_list,
+                                           Bool /*direct: always, rendering is client-side*/) {
+  const Xlib* x = x_for(dpy);
+  const Config* config = x && vis ? visual_config(*x, dpy, *vis) : nullptr;
+  if (!config) return nullptr;  // BadValue: not a GLX visual
+  return create_context(dpy, vis->screen, config, share_list);
+}
+
+FGL_GLX_EXPORT GLXContext glXCreateNewContext(Display* dpy, GLXFBConfig config, int render_type,
+                                              GLXContext share_list, Bool /*direct*/) {
+  const Xlib* x = x_for(dpy);
+  if (!x || render_type != GLX_RGBA_TYPE) return nullptr;
+  for (const Config* c : all_configs())
+    if (c == config) return create_context(dpy, x->XDefaultScreen(dpy), c, share_list);
+  return nullptr;  // GLXBadFBConfig
+}
+
+FGL_GLX_EXPORT void glXDestroyContext(Display* /*dpy*/, GLXContext ctx) {
+  std::lock_guard lock(registry_mutex());
+  if (!is_context(ctx)) return;  // GLXBadContext
+  if (ctx->bound)
+    ctx->destroy_requested = true;
+  else
+    destroy_now(ctx);
+}
+
+FGL_GLX_EXPORT Bool glXMakeCurrent(Display* dpy, GLXDrawable drawable, GLXContext ctx) {
+  return make_current(dpy, drawable, drawable, ctx);
+}
+
+FGL_GLX_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDrawable read,
+                                          GLXContext ctx) {
+  return make_current(dpy, draw, read, ctx);
+}
+
+FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
+  GLXContext ctx = t_current;
+  // Only this thread's context has a buffer for the drawable to show.
+  if (!ctx || ctx->dpy != dpy || !ctx->draw || ctx->draw->id != drawable) return;
+  if (!ctx->config->double_buffer) return;  // no back buffer: no effect
+  backend::finish();
+  present(ctx);
+  follow_drawable_size(ctx);
+}
+
+FGL_GLX_EXPORT GLXContext glXGetCurrentContext(void) { return t_current; }
+
+FGL_GLX_EXPORT Display* glXGetCurrentDisplay(void) { return t_current ? t_current->dpy : nullptr; }
+
+FGL_GLX_EXPORT GLXDrawable glXGetCurrentDrawable(void) {
+  return t_current && t_current->draw ? t_current->draw->id : None;
+}
+
+FGL_GLX_EXPORT GLXDrawable glXGetCurrentReadDrawable(void) {
+  return t_current && t_current->read ? t_current->read->id : None;
+}
+
+FGL_GLX_EXPORT Bool glXIsDirect(Display* /*dpy*/, GLXContext ctx) { return is_context(ctx); }
+
+FGL_GLX_EXPORT int glXQueryContext(Display* /*dpy*/, GLXContext ctx, int attribute, int* value) {
+  if (!is_context(ctx)) return GLX_BAD_CONTEXT;
+  switch (attribute) {
+    case GLX_FBCONFIG_ID: *value = ctx->config->id; return Success;
+    case GLX_RENDER_TYPE: *value = GLX_RGBA_TYPE; return Success;
+    case GLX_SCREEN: *value = ctx->screen; return Success;
+    default: return GLX_BAD_ATTRIBUTE;
+  }
+}
+
+FGL_GLX_EXPORT void glXCopyContext(Display*, GLXContext, GLXContext, unsigned long) {
+  debug_note("glXCopyContext is not implemented");
+}
+
+FGL_GLX_EXPORT void glXWaitGL(void) {
+  if (t_current) backend::finish();
+}
+
+FGL_GLX_EXPORT void glXWaitX(void) {
+  if (const Xlib* x = t_current ? x_for(t_current->dpy) : nullptr) x->XSync(t_current->dpy, False);
+}

@@ -1,0 +1,69 @@
+// The GLX layer's backend in the reference shim libglx_over_mesa_osmesa.so:
+// Mesa's libOSMesa.so.8. Mesa's OSMesa takes no hooks, so the shim exports
+// glFlush, glFinish and glViewport ahead of Mesa's (it precedes libOSMesa in
+// symbol search order) and calls Mesa's own after telling the GLX layer.
+#include <dlfcn.h>
+
+#include <cstring>
+
+#include "winsys/glx/backend.h"
+
+namespace {
+
+using FlushFn = void(GLAPIENTRY*)(void);
+using ViewportFn = void(GLAPIENTRY*)(GLint, GLint, GLsizei, GLsizei);
+
+// Mesa's function: OSMesaGetProcAddress answers from Mesa's own table, so
+// it never returns the wrappers below.
+template <class F>
+F mesa_proc(const char* name) {
+  return reinterpret_cast<F>(OSMesaGetProcAddress(name));
+}
+
+FlushFn mesa_flush() {
+  static const FlushFn f = mesa_proc<FlushFn>("glFlush");
+  return f;
+}
+FlushFn mesa_finish() {
+  static const FlushFn f = mesa_proc<FlushFn>("glFinish");
+  return f;
+}
+ViewportFn mesa_viewport() {
+  static const ViewportFn f = mesa_proc<ViewportFn>("glViewport");
+  return f;
+}
+
+}  // namespace
+
+#define FGL_SHIM_EXPORT extern "C" __attribute__((visibility("default")))
+
+FGL_SHIM_EXPORT void GLAPIENTRY glFlush(void) {
+  mesa_flush()();
+  fgl::glx::after_flush();
+}
+
+FGL_SHIM_EXPORT void GLAPIENTRY glFinish(void) {
+  mesa_finish()();
+  fgl::glx::after_flush();
+}
+
+FGL_SHIM_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  fgl::glx::viewport_changed();
+  mesa_viewport()(x, y, width, height);
+}
+
+namespace fgl::glx::backend {
+
+void observe(OSMesaContext) {}  // the wrappers above see every context
+
+void finish() { mesa_finish()(); }
+
+__GLXextFuncPtr override_proc(const char* name) {
+  if (std::strcmp(name, "glFlush") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFlush);
+  if (std::strcmp(name, "glFinish") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFinish);
+  if (std::strcmp(name, "glViewport") == 0)
+    return reinterpret_cast<__GLXextFuncPtr>(&glViewport);
+  return nullptr;
+}
+
+}  // namespace fgl::glx::backend

@@ -1,0 +1,19 @@
+// What a window system built on FixedGL's OSMesa (winsys/glx) hooks into an
+// OSMesa context: Mesa's OSMesa has no such hooks, so the GLX shim over Mesa
+// wraps glFlush/glFinish/glViewport instead (winsys/glx/backend.h).
+#pragma once
+
+#include <GL/osmesa.h>
+
+namespace fgl::winsys {
+
+struct OSMesaHooks {
+  // After glFlush/glFinish copied the image into the OSMesa buffer.
+  void (*after_present)() = nullptr;
+  // When glViewport is called, before it takes effect.
+  void (*viewport_changed)() = nullptr;
+};
+
+void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
+
+}  // namespace fgl::winsys
