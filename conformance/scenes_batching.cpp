@@ -35,8 +35,10 @@ float wave(float x, float y) { return 0.35f * std::sin(1.7f * x) * std::cos(1.3f
 // whole grid; smooth colours show which diagonal each quad was split along.
 // With `redundant_state`, calls that leave the state as it is (which must not
 // end the merge) stand between the cells, and every 50th cell a real change.
+// With `texcoords`, every vertex also carries texture coordinates, which
+// enlarge Mesa's vertex and so move where the buffer wraps.
 void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool flat, bool cull,
-               bool redundant_state = false) {
+               bool redundant_state = false, bool texcoords = false) {
   perspective_setup(gl, w, h);
   gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
   if (cull) gl.Enable(GL_CULL_FACE);
@@ -64,6 +66,7 @@ void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool f
       for (int k = 0; k < 4; ++k) {
         gl.Color4f(0.5f + 0.5f * std::sin(3.1f * xs[k]), 0.5f + 0.5f * std::cos(2.3f * ys[k]),
                    float((i + j + k) % 3) * 0.5f, 1.0f);
+        if (texcoords) gl.TexCoord4f(xs[k], ys[k], 0.0f, 1.0f);
         gl.Vertex3f(xs[k], ys[k], wave(xs[k], ys[k]));
       }
       if (!one_begin) gl.End();
@@ -75,8 +78,10 @@ void quad_grid(const GLDispatch& gl, int w, int h, int n, bool one_begin, bool f
 }
 
 // Long strips: each is cut when the vertex buffer fills, with the last two
-// (or three) vertices copied into the continuation.
-void long_strips(const GLDispatch& gl, int w, int h, GLenum mode) {
+// (or three) vertices copied into the continuation. Texture coordinates and
+// edge flags (drawn with nothing, but part of Mesa's vertex format) move
+// the cut points.
+void long_strips(const GLDispatch& gl, int w, int h, GLenum mode, bool texcoords = false) {
   perspective_setup(gl, w, h);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   const int rows = 6, columns = 6000;
@@ -87,6 +92,10 @@ void long_strips(const GLDispatch& gl, int w, int h, GLenum mode) {
       for (int e = 0; e < 2; ++e) {
         const float y = -4.0f + 8.0f * float(r + e) / float(rows) + 0.01f * float(c % 7);
         gl.Color3f(0.5f + 0.5f * std::sin(40.0f * x), float(e), float(c % 5) * 0.25f);
+        if (texcoords) {
+          gl.TexCoord3f(x, y, 0.5f);
+          if (r >= 3) gl.EdgeFlag(GLboolean(c % 2));
+        }
         gl.Vertex3f(x, y, wave(x, y));
       }
     }
@@ -94,8 +103,9 @@ void long_strips(const GLDispatch& gl, int w, int h, GLenum mode) {
   }
 }
 
-// Colour and position formats change between and inside primitives.
-void format_changes(const GLDispatch& gl, int w, int h) {
+// Colour and position formats change between and inside primitives; with
+// `texcoords`, texture coordinates of growing size join the format too.
+void format_changes(const GLDispatch& gl, int w, int h, bool texcoords = false) {
   perspective_setup(gl, w, h);
   clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
   std::mt19937 rng(77);
@@ -110,6 +120,8 @@ void format_changes(const GLDispatch& gl, int w, int h) {
         case 2: gl.Color4ub(GLubyte(p), GLubyte(v * 40), 200, 128); break;
         default: break;  // keep the previous colour
       }
+      if (texcoords && (p + v) % 13 == 0) gl.TexCoord1f(float(v));
+      if (texcoords && p % 37 == 5 && v == 2) gl.TexCoord4f(1.0f, 2.0f, 3.0f, 4.0f);
       const float x = u(rng), y = u(rng);
       if ((p + v) % 3 == 0)
         gl.Vertex4f(2.0f * x, 2.0f * y, 2.0f * wave(x, y), 2.0f);
@@ -150,5 +162,16 @@ void add_batching_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("batch_long_quadstrips", 256, 192, [](const GLDispatch& gl, int w, int h) {
     long_strips(gl, w, h, GL_QUAD_STRIP);
   }));
-  scenes.push_back(make("batch_format_changes", 128, 96, format_changes));
+  scenes.push_back(make("batch_format_changes", 128, 96,
+                        [](const GLDispatch& gl, int w, int h) { format_changes(gl, w, h); }));
+  scenes.push_back(make("batch_format_changes_texcoord", 128, 96,
+                        [](const GLDispatch& gl, int w, int h) { format_changes(gl, w, h, true); }));
+  scenes.push_back(make("batch_long_quadstrips_texcoord", 256, 192,
+                        [](const GLDispatch& gl, int w, int h) {
+                          long_strips(gl, w, h, GL_QUAD_STRIP, true);
+                        }));
+  scenes.push_back(make("batch_quads_wrapping_texcoord", 256, 192,
+                        [](const GLDispatch& gl, int w, int h) {
+                          quad_grid(gl, w, h, 160, true, false, false, false, true);
+                        }));
 }

@@ -402,6 +402,30 @@ void logic_ops(const GLDispatch& gl, int w, int h) {
 
 }  // namespace
 
+// glDrawBuffer(GL_NONE): colour writes and colour clears stop, depth and
+// stencil still update (a later draw with GL_LEQUAL shows the depth).
+void draw_buffer_none(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  gl.DrawBuffer(GL_FRONT);
+  clear_all(gl, 0.2f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DrawBuffer(GL_NONE);
+  gl.ClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  fan(gl);
+  gl.DrawBuffer(GL_BACK);  // single-buffered: the front buffer again
+  gl.DepthFunc(GL_LEQUAL);
+  gl.Begin(GL_TRIANGLES);
+  gl.Color3f(0.0f, 0.0f, 1.0f);
+  gl.Vertex3f(-1.0f, -1.0f, 0.0f);
+  gl.Vertex3f(1.0f, -1.0f, 0.0f);
+  gl.Vertex3f(0.0f, 1.0f, 0.0f);
+  gl.End();
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.DrawBuffer(GL_FRONT);
+}
+
 void add_fragment_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("scissor_clears_and_draws", 97, 61, scissored));
   scenes.push_back(make("scissor_clears_and_draws_128", 128, 128, scissored));
@@ -469,6 +493,7 @@ void add_fragment_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(scene);
   }
   scenes.push_back(make("logic_ops", 128, 64, logic_ops));
+  scenes.push_back(make("draw_buffer_none", 64, 64, draw_buffer_none));
   scenes.push_back(make("stencil_counting", 97, 61, stencil_counting));
   Scene s8 = make("stencil_counting_s8_only", 97, 61, stencil_counting);
   s8.depth_bits = 0;  // OSMesa gives a stencil-only S8 buffer

@@ -823,5 +823,100 @@ TEST(ApiErrorsVsMesa, PolygonOffsetStateIsQueriedAndSavedWithThePolygonBit) {
               }}});
 }
 
+// OSMesa's buffer is single-buffered: the back-buffer names select the front
+// one and stay as given; right, aux and attachment names name buffers that
+// do not exist (GL_INVALID_OPERATION), anything else is GL_INVALID_ENUM.
+TEST(ApiErrorsVsMesa, DrawAndReadBufferNamesValidateAsOnASingleBufferedDrawable) {
+  run_table({{"glDrawBuffer and glReadBuffer", [](Trace& t) {
+                t.integers(GL_DRAW_BUFFER, 1, "initial draw buffer");
+                t.integers(GL_READ_BUFFER, 1, "initial read buffer");
+                t.booleans(GL_DOUBLEBUFFER, 1, "GL_DOUBLEBUFFER");
+                t.integers(GL_AUX_BUFFERS, 1, "GL_AUX_BUFFERS");
+                const GLenum names[] = {GL_FRONT, GL_BACK, GL_LEFT, GL_RIGHT, GL_FRONT_LEFT,
+                                        GL_FRONT_RIGHT, GL_BACK_LEFT, GL_BACK_RIGHT,
+                                        GL_FRONT_AND_BACK, GL_NONE, GL_AUX0, GL_AUX3,
+                                        GL_AUX3 + 1, 0x8CE0, 0x8CFF, 0x8D00, kBadEnum};
+                for (GLenum name : names) {
+                  t.gl.DrawBuffer(name);
+                  t.error("glDrawBuffer(" + error_name(name) + ")");
+                  t.integers(GL_DRAW_BUFFER, 1, "draw buffer after " + error_name(name));
+                  t.gl.ReadBuffer(name);
+                  t.error("glReadBuffer(" + error_name(name) + ")");
+                  t.integers(GL_READ_BUFFER, 1, "read buffer after " + error_name(name));
+                }
+                t.gl.DrawBuffer(GL_BACK);
+                t.gl.ReadBuffer(GL_BACK);
+                t.gl.PushAttrib(GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT);
+                t.gl.DrawBuffer(GL_NONE);
+                t.gl.ReadBuffer(GL_NONE);
+                GLubyte pixel[4];
+                t.gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+                t.error("glReadPixels with no read buffer", GL_INVALID_OPERATION);
+                t.gl.PopAttrib();
+                t.integers(GL_DRAW_BUFFER, 1, "restored draw buffer");
+                t.integers(GL_READ_BUFFER, 1, "restored read buffer");
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.DrawBuffer(GL_FRONT);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// Texture coordinates take (0, 0, 1) for the components a call omits; the
+// edge flag is a float attribute that reads back true only when it is 1.
+TEST(ApiErrorsVsMesa, TexCoordAndEdgeFlagAreCurrentState) {
+  run_table({{"glTexCoord and glEdgeFlag", [](Trace& t) {
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "initial");
+                t.gl.TexCoord2f(0.5f, 0.25f);
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "glTexCoord2f");
+                t.gl.TexCoord4d(1.0, 2.0, 3.0, 4.0);
+                t.gl.TexCoord1i(9);
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "glTexCoord4d then glTexCoord1i");
+                const GLshort sv[3] = {-3, 7, 11};
+                t.gl.TexCoord3sv(sv);
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "glTexCoord3sv");
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.TexCoord4f(1.0f, 2.0f, 3.0f, 4.0f);
+                t.gl.TexCoord2f(7.0f, 8.0f);
+                t.gl.Vertex2f(0.0f, 0.0f);
+                t.gl.End();
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "inside glBegin/glEnd");
+                t.booleans(GL_EDGE_FLAG, 1, "initial edge flag");
+                t.gl.EdgeFlag(GL_FALSE);
+                t.booleans(GL_EDGE_FLAG, 1, "glEdgeFlag(GL_FALSE)");
+                t.gl.EdgeFlag(7);
+                t.booleans(GL_EDGE_FLAG, 1, "glEdgeFlag(7)");
+                const GLboolean on = GL_TRUE;
+                t.gl.EdgeFlagv(&on);
+                t.booleans(GL_EDGE_FLAG, 1, "glEdgeFlagv(GL_TRUE)");
+                t.gl.PushAttrib(GL_CURRENT_BIT);
+                t.gl.TexCoord2f(-1.0f, -1.0f);
+                t.gl.EdgeFlag(GL_FALSE);
+                t.gl.PopAttrib();
+                t.floats(GL_CURRENT_TEXTURE_COORDS, 4, "restored texcoord");
+                t.booleans(GL_EDGE_FLAG, 1, "restored edge flag");
+                t.error("no errors", GL_NO_ERROR);
+              }}});
+}
+
+// Entry points FixedGL exports but does not implement yet still follow the
+// glBegin/glEnd rule, so a program's error checks behave.
+TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
+  run_table({{"pending entry points inside glBegin/glEnd", [](Trace& t) {
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                t.gl.End();
+                t.error("glPolygonMode", GL_INVALID_OPERATION);
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.Fogf(GL_FOG_DENSITY, 0.5f);
+                t.gl.End();
+                t.error("glFogf", GL_INVALID_OPERATION);
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.Indexf(1.0f);  // legal there
+                t.gl.End();
+                t.error("glIndexf", GL_NO_ERROR);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -50,6 +50,27 @@ void set_normal(float x, float y, float z) {
   ctx->current.normal = {x, y, z};
 }
 
+// glTexCoord with n components (vbo_attrib_tmp.h sends exactly n, so the
+// vertex format grows with n); the others take their defaults (0, 0, 1).
+// Texture coordinates and edge flags inside a list being compiled are not
+// kept per vertex yet (nothing reads them), so there they are only recorded
+// outside glBegin/glEnd.
+void set_texcoord(int n, float s, float t, float r, float q) {
+  Context* ctx = context();
+  if (!ctx) return;
+  if (lists::record_attribute(*ctx, [=] { set_texcoord(n, s, t, r, q); })) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kTexCoord, n);
+  ctx->current.texcoord = {s, n > 1 ? t : 0.0f, n > 2 ? r : 0.0f, n > 3 ? q : 1.0f};
+}
+
+void set_edge_flag(GLboolean flag) {
+  Context* ctx = context();
+  if (!ctx) return;
+  if (lists::record_attribute(*ctx, [=] { set_edge_flag(flag); })) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kEdgeFlag, 1);
+  ctx->current.edge_flag = float(flag);
+}
+
 // Component conversions (Mesa's macros.h): colours and normals of integer
 // types are normalized; vertex coordinates are converted as values.
 float normalized(GLbyte v) { return numerics::byte_to_float(v); }
@@ -68,6 +89,7 @@ using fgl::api::emit_vertex;
 using fgl::api::normalized;
 using fgl::api::set_color;
 using fgl::api::set_normal;
+using fgl::api::set_texcoord;
 
 FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
   // Not context_outside_begin_end(): glBegin does not flush Mesa's vertex format.
@@ -187,6 +209,35 @@ FGL_NORMAL_VARIANTS(f, GLfloat)
 FGL_NORMAL_VARIANTS(d, GLdouble)
 #undef FGL_NORMAL_VARIANTS
 
+// glTexCoord{1,2,3,4}{s,i,f,d}[v]: values converted, not normalized.
+#define FGL_TEXCOORD_VARIANTS(sfx, T)                                                         \
+  FGL_EXPORT void GLAPIENTRY glTexCoord1##sfx(T s) { set_texcoord(1, float(s), 0, 0, 1); }    \
+  FGL_EXPORT void GLAPIENTRY glTexCoord2##sfx(T s, T t) {                                     \
+    set_texcoord(2, float(s), float(t), 0, 1);                                                \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glTexCoord3##sfx(T s, T t, T r) {                                \
+    set_texcoord(3, float(s), float(t), float(r), 1);                                         \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glTexCoord4##sfx(T s, T t, T r, T q) {                           \
+    set_texcoord(4, float(s), float(t), float(r), float(q));                                  \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glTexCoord1##sfx##v(const T* v) { glTexCoord1##sfx(v[0]); }      \
+  FGL_EXPORT void GLAPIENTRY glTexCoord2##sfx##v(const T* v) { glTexCoord2##sfx(v[0], v[1]); } \
+  FGL_EXPORT void GLAPIENTRY glTexCoord3##sfx##v(const T* v) {                                \
+    glTexCoord3##sfx(v[0], v[1], v[2]);                                                       \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glTexCoord4##sfx##v(const T* v) {                                \
+    glTexCoord4##sfx(v[0], v[1], v[2], v[3]);                                                 \
+  }
+FGL_TEXCOORD_VARIANTS(s, GLshort)
+FGL_TEXCOORD_VARIANTS(i, GLint)
+FGL_TEXCOORD_VARIANTS(f, GLfloat)
+FGL_TEXCOORD_VARIANTS(d, GLdouble)
+#undef FGL_TEXCOORD_VARIANTS
+
+FGL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag) { fgl::api::set_edge_flag(flag); }
+FGL_EXPORT void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { fgl::api::set_edge_flag(*flag); }
+
 namespace {
 
 // glArrayElement replays an element through the immediate-mode commands
@@ -215,6 +266,13 @@ void replay_vertex(int size, const void* p) {
   T v[4] = {T(0), T(0), T(0), T(1)};
   std::memcpy(v, p, sizeof(T) * size_t(size));
   emit_vertex(size, float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+}
+
+template <class T>
+void replay_texcoord(int size, const void* p) {
+  T v[4] = {T(0), T(0), T(0), T(1)};
+  std::memcpy(v, p, sizeof(T) * size_t(size));
+  set_texcoord(size, float(v[0]), float(v[1]), float(v[2]), float(v[3]));
 }
 
 template <class Fn>
@@ -246,6 +304,13 @@ FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
     by_type(a.color.type, [&](auto t) {
       replay_color<decltype(t)>(a.color.size, a.color.element_ptr(size_t(i), sizeof t));
     });
+  if (a.texcoord.enabled && a.texcoord.pointer)
+    by_type(a.texcoord.type, [&](auto t) {
+      replay_texcoord<decltype(t)>(a.texcoord.size,
+                                   a.texcoord.element_ptr(size_t(i), sizeof t));
+    });
+  if (a.edge_flag.enabled && a.edge_flag.pointer)
+    fgl::api::set_edge_flag(*static_cast<const GLboolean*>(a.edge_flag.element_ptr(size_t(i), 1)));
   if (a.vertex.enabled && a.vertex.pointer)
     by_type(a.vertex.type, [&](auto t) {
       replay_vertex<decltype(t)>(a.vertex.size, a.vertex.element_ptr(size_t(i), sizeof t));

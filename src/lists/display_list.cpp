@@ -103,6 +103,13 @@ bool record(Context& ctx, Closure closure) {
   return skip_execution(*c);
 }
 
+bool record_attribute(Context& ctx, Closure closure) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  if (c->inside_begin_end) return skip_execution(*c);
+  return record(ctx, std::move(closure));
+}
+
 bool record_begin(Context& ctx, GLenum mode) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;

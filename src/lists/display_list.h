@@ -70,6 +70,12 @@ bool compiling(const Context& ctx);
 // now (GL_COMPILE).
 bool record(Context& ctx, Closure closure);
 
+// An attribute command FixedGL does not keep per vertex in lists yet
+// (glTexCoord, glEdgeFlag): recorded as a closure outside glBegin/glEnd,
+// dropped inside, where a closure would split the vertex node. Returns true
+// when execution is to be skipped.
+bool record_attribute(Context& ctx, Closure closure);
+
 // Vertex commands while compiling; each returns true when execution is to
 // be skipped (GL_COMPILE).
 bool record_begin(Context& ctx, GLenum mode);

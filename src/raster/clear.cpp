@@ -33,10 +33,7 @@ void for_each_pixel(const Framebuffer& fb, const DrawTarget& t, F&& f) {
 // A scissor box that leaves part of the buffer out, or a partial colour
 // mask, makes the state tracker clear by drawing a quad.
 void clear_color(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scissored) {
-  const auto& wm = ctx.color_buffer.write_mask;
-  uint32_t mask = 0;
-  for (int i = 0; i < 4; ++i)
-    if (wm[i]) mask |= 0xffu << (8 * i);
+  const uint32_t mask = ctx.color_buffer.color_write_bits();
   if (mask == 0) return;
   const uint32_t value =
       pack_clear_color(ctx.color_buffer.clear, scissored || mask != 0xffffffffu);

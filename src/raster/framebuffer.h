@@ -18,6 +18,9 @@ struct Framebuffer {
   // RGBA8, byte order R, G, B, A in memory.
   std::vector<uint32_t> color;
   DepthFormat depth_format = DepthFormat::kNone;
+  // A back buffer exists beside the front one (GLX double-buffered
+  // visuals); OSMesa's buffers are single.
+  bool double_buffered = false;
   std::vector<uint16_t> depth16;  // kZ16
   std::vector<uint32_t> depth32;  // kZ24X8 / kZ24S8 (depth in the low 24 bits) / kS8
 

@@ -168,6 +168,7 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   if (type_size(type) == 0) return GL_INVALID_ENUM;
   const Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return GL_INVALID_OPERATION;
+  if (layout && ctx.pixel_mode.read_buffer == GL_NONE) return GL_INVALID_OPERATION;  // no colour read buffer
   if ((is_depth && !fb->has_depth()) || (is_stencil && !fb->has_stencil()))
     return GL_INVALID_OPERATION;
   if (!pixels || width == 0 || height == 0) return GL_NO_ERROR;

@@ -24,6 +24,7 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_HINT_BIT), &AttribSnapshot::hint, &Context::hint);
   f(GLbitfield(GL_LINE_BIT), &AttribSnapshot::line, &Context::line);
   f(GLbitfield(GL_POINT_BIT), &AttribSnapshot::point, &Context::point);
+  f(GLbitfield(GL_PIXEL_MODE_BIT), &AttribSnapshot::pixel_mode, &Context::pixel_mode);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ struct AttribSnapshot {
   HintState hint;
   LineState line;
   PointState point;
+  PixelModeState pixel_mode;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

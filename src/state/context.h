@@ -28,6 +28,11 @@ using Vec4 = std::array<float, 4>;
 struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
+  Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0; nothing samples it yet
+  // Mesa keeps the edge flag as a float attribute (glEdgeFlag(b) stores
+  // (float)b) and glGet(GL_EDGE_FLAG) compares it with 1.0: glEdgeFlag(7)
+  // reads back false.
+  float edge_flag = 1.0f;
 };
 
 // Mesa's immediate-mode vertex store (src/mesa/vbo/vbo_exec_*.c), modelled
@@ -41,7 +46,11 @@ struct VboState {
   int color_size = 0;
   int color_active_size = 0;  // vtx.attr[].active_size: may lag behind size
   int normal_size = 0;
-  int vertex_size() const { return position_size + color_size + normal_size; }
+  int texcoord_size = 0;
+  int edge_flag_size = 0;
+  int vertex_size() const {
+    return position_size + color_size + normal_size + texcoord_size + edge_flag_size;
+  }
 
   size_t buffer_used = 0;  // bytes of the 512 KiB buffer taken by earlier flushes
   size_t vert_count = 0;   // vertices stored since the last flush
@@ -108,6 +117,23 @@ struct ColorBufferState {
   GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
   GLenum blend_equation_rgb = GL_FUNC_ADD, blend_equation_alpha = GL_FUNC_ADD;
   Vec4 blend_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped: the buffers are fixed point
+  // glDrawBuffer as given (GL_BACK stays GL_BACK on a single-buffered
+  // drawable, where it names the front buffer). A double-buffered drawable's
+  // window system sets GL_BACK at its first bind.
+  GLenum draw_buffer = GL_FRONT;
+  // The colour bytes a fragment or clear may write: the write mask, or
+  // nothing with glDrawBuffer(GL_NONE).
+  uint32_t color_write_bits() const {
+    uint32_t bits = 0;
+    for (int c = 0; c < 4; ++c)
+      if (write_mask[size_t(c)]) bits |= 0xffu << (8 * c);
+    return draw_buffer == GL_NONE ? 0u : bits;
+  }
+};
+
+// GL_PIXEL_MODE_BIT (the read buffer so far).
+struct PixelModeState {
+  GLenum read_buffer = GL_FRONT;
 };
 
 // GL_STENCIL_BUFFER_BIT (only the clear value so far)
@@ -348,6 +374,7 @@ struct Context {
   PointState point;
   PixelStoreState pack;
   PixelStoreState unpack;
+  PixelModeState pixel_mode;
   ClientArrayState arrays;
 
   // Capabilities accepted but not implemented yet (state/enables.cpp).

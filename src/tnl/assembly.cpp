@@ -121,6 +121,8 @@ int& format_size(VboState& vbo, VboAttrib a) {
   switch (a) {
     case VboAttrib::kPosition: return vbo.position_size;
     case VboAttrib::kColor: return vbo.color_size;
+    case VboAttrib::kTexCoord: return vbo.texcoord_size;
+    case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
     default: return vbo.normal_size;
   }
 }
@@ -130,6 +132,7 @@ void reset_format(Context& ctx) {
   VboState& vbo = ctx.vbo;
   if (vbo.color_size == 3) ctx.current.color[3] = 1.0f;
   vbo.position_size = vbo.color_size = vbo.color_active_size = vbo.normal_size = 0;
+  vbo.texcoord_size = vbo.edge_flag_size = 0;
 }
 
 // vbo_exec_wrap_upgrade_vertex: the format grows, which flushes first.

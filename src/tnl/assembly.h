@@ -14,9 +14,9 @@
 namespace fgl::tnl {
 
 // The vertex attributes whose size is part of the vertex format.
-enum class VboAttrib { kPosition, kColor, kNormal };
+enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag };
 
-// Called by glVertex/glColor/glNormal with the number of components they
+// Called by glVertex/glColor/glNormal/glTexCoord/glEdgeFlag with the number of components they
 // send, before the value is stored (vbo_exec_fixup_vertex and
 // vbo_exec_wrap_upgrade_vertex). Returns the components that keep their old
 // value: for colours, when the attribute's active size lags behind.

@@ -119,9 +119,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
     key.blend_equation[size_t(c)] = c < 3 ? cb.blend_equation_rgb : cb.blend_equation_alpha;
     key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
   }
-  key.color_write_mask = 0;
-  for (int c = 0; c < 4; ++c)
-    if (ctx.color_buffer.write_mask[c]) key.color_write_mask |= 0xffu << (8 * c);
+  key.color_write_mask = cb.color_write_bits();
   // st_atom_rasterizer.c: front_ccw = (FrontFace == GL_CCW), flipped only
   // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
   // the y-flipped viewport already turns GL's winding into llvmpipe's.
