@@ -30,3 +30,34 @@ build() {
   cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
   cmake --build "$dir" -j"$JOBS"
 }
+
+# start_xvfb: when DISPLAY is unset, starts Xvfb on a display it picks itself
+# (-displayfd, so parallel tests never race for one) and exports DISPLAY;
+# stop_xvfb ends it. Callers put stop_xvfb in their EXIT trap.
+XVFB_PID=""
+start_xvfb() {
+  [ -n "${DISPLAY:-}" ] && return 0
+  local out
+  out=$(mktemp)
+  Xvfb -displayfd 1 -screen 0 1024x768x24 -nolisten tcp >"$out" 2>/dev/null &
+  XVFB_PID=$!
+  local _
+  for _ in $(seq 200); do
+    if [ -s "$out" ]; then
+      export DISPLAY=":$(head -n1 "$out")"
+      rm -f "$out"
+      return 0
+    fi
+    kill -0 "$XVFB_PID" 2>/dev/null || break
+    sleep 0.05
+  done
+  rm -f "$out"
+  echo "Xvfb did not start" >&2
+  return 1
+}
+
+stop_xvfb() {
+  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null && wait "$XVFB_PID" 2>/dev/null
+  XVFB_PID=""
+  return 0
+}

@@ -67,3 +67,53 @@ target_include_directories(refgl_tests PRIVATE
 target_compile_options(refgl_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(refgl_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(refgl_tests TEST_PREFIX "unit.")
+
+# --- GLX: real X programs under Xvfb (tests/glx) ---
+# Each runs in its own Xvfb (glx/xvfb_run.sh) with FixedGL put in place by
+# linking or LD_LIBRARY_PATH, and the reference, Mesa's OSMesa behind the same
+# GLX layer, by LD_LIBRARY_PATH=build/mesa-glx.
+find_package(X11)
+set(glx_asan_env "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=0")
+
+# libfixedgl must not need X: headless OSMesa programs run without it.
+add_test(NAME glx.no_libx11_needed
+  COMMAND sh -c "! readelf -d \"$1\" | grep -q 'NEEDED.*libX' && echo 'no NEEDED libX*'"
+          sh $<TARGET_FILE:fixedgl>)
+
+add_executable(ppm_diff glx/ppm_diff.cpp)
+target_compile_options(ppm_diff PRIVATE ${FIXEDGL_COMMON_FLAGS})
+
+if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
+  # The GLX unit test: an X program linked with FixedGL's libGL.
+  add_executable(glx_test glx/glx_test.c)
+  target_compile_options(glx_test PRIVATE ${FIXEDGL_COMMON_FLAGS})
+  target_link_libraries(glx_test PRIVATE fixedgl X11::X11 ${CMAKE_DL_LIBS})
+  add_test(NAME glx.unit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
+           $<TARGET_FILE:glx_test>)
+  set_tests_properties(glx.unit PROPERTIES ENVIRONMENT "${glx_asan_env}")
+
+  # A freeglut program built as any would be (system headers, -lglut -lGL).
+  find_library(GLUT_LIBRARY_SO glut)
+  find_library(SYSTEM_GL_LIBRARY GL)
+  if(GLUT_LIBRARY_SO AND SYSTEM_GL_LIBRARY)
+    add_executable(glut_shapes glx/glut_shapes.c)
+    target_link_libraries(glut_shapes PRIVATE ${GLUT_LIBRARY_SO} ${SYSTEM_GL_LIBRARY})
+    add_test(NAME glx.freeglut_vs_mesa
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
+              ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_glut.sh $<TARGET_FILE_DIR:fixedgl>
+              $<TARGET_FILE:glut_shapes> $<TARGET_FILE:ppm_diff>)
+    set_tests_properties(glx.freeglut_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
+    add_dependencies(glut_shapes fixedgl glx_over_mesa_osmesa)
+  endif()
+
+  find_program(GLXGEARS glxgears)
+  find_program(APITRACE apitrace)
+  find_program(GLRETRACE glretrace)
+  if(GLXGEARS AND APITRACE AND GLRETRACE)
+    add_test(NAME glx.glxgears_retrace_vs_mesa
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
+              ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_gears_trace.sh
+              $<TARGET_FILE_DIR:fixedgl> $<TARGET_FILE:ppm_diff>)
+    set_tests_properties(glx.glxgears_retrace_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
+  endif()
+endif()

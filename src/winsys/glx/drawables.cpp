@@ -10,9 +10,11 @@ namespace fgl::glx {
 
 namespace {
 
+// Never destroyed: at exit the program has closed its displays, and a
+// drawable's presenter would talk to a closed one.
 std::map<std::pair<Display*, XID>, DrawablePtr>& drawables() {
-  static std::map<std::pair<Display*, XID>, DrawablePtr> registry;
-  return registry;
+  static auto* registry = new std::map<std::pair<Display*, XID>, DrawablePtr>;
+  return *registry;
 }
 
 const Config* known_config(GLXFBConfig config) {

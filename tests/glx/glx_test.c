@@ -1,0 +1,366 @@
+/* GLX unit test: a real X program linked with -lGL, run on FixedGL under
+ * Xvfb. Checks visuals, FBConfigs and their attributes, binding, drawing and
+ * presentation (read back from the window with XGetImage), the framebuffer
+ * following a resized window, single-buffered windows, pixmaps, pbuffers,
+ * glXGetProcAddress against dlsym, and X errors (no display, a window
+ * destroyed under a current context) that must not crash. */
+#define _GNU_SOURCE
+#include <GL/glx.h>
+#include <dlfcn.h>
+#include <stdio.h>
+#include <string.h>
+
+static int failures = 0;
+
+#define CHECK(cond)                                                   \
+  do {                                                                \
+    if (!(cond)) {                                                    \
+      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+      ++failures;                                                     \
+    }                                                                 \
+  } while (0)
+
+static Display *dpy;
+
+static int config_attrib(GLXFBConfig c, int attribute) {
+  int value = -12345;
+  CHECK(glXGetFBConfigAttrib(dpy, c, attribute, &value) == Success);
+  return value;
+}
+
+static int visual_attrib(XVisualInfo *vis, int attribute) {
+  int value = -12345;
+  CHECK(glXGetConfig(dpy, vis, attribute, &value) == Success);
+  return value;
+}
+
+static Window make_window(XVisualInfo *vis, int w, int h) {
+  XSetWindowAttributes attrs;
+  Window root = RootWindow(dpy, vis->screen);
+  attrs.colormap = XCreateColormap(dpy, root, vis->visual, AllocNone);
+  attrs.border_pixel = 0;
+  attrs.background_pixel = 0;
+  Window win = XCreateWindow(dpy, root, 0, 0, (unsigned)w, (unsigned)h, 0, vis->depth,
+                             InputOutput, vis->visual,
+                             CWColormap | CWBorderPixel | CWBackPixel, &attrs);
+  XMapWindow(dpy, win);
+  XSync(dpy, False);
+  return win;
+}
+
+/* The pixel X shows at (x, y) (top-left origin), as 0xRRGGBB. */
+static unsigned long shown_pixel(Drawable d, int x, int y) {
+  XImage *img = XGetImage(dpy, d, x, y, 1, 1, AllPlanes, ZPixmap);
+  unsigned long p;
+  if (!img) return 0xdeadbeef;
+  p = XGetPixel(img, 0, 0) & 0xffffff;
+  XDestroyImage(img);
+  return p;
+}
+
+static void clear_to(float r, float g, float b) {
+  glClearColor(r, g, b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+/* A green quad over the left half, in window coordinates of a w x h window. */
+static void draw_left_half_green(int w, int h) {
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, w, 0, h, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glBegin(GL_QUADS);
+  glVertex2i(0, 0);
+  glVertex2i(w / 2, 0);
+  glVertex2i(w / 2, h);
+  glVertex2i(0, h);
+  glEnd();
+}
+
+static void check_versions(void) {
+  int major = 0, minor = 0, error_base, event_base;
+  const char *ext = glXQueryExtensionsString(dpy, DefaultScreen(dpy));
+  CHECK(glXQueryExtension(dpy, &error_base, &event_base));
+  CHECK(glXQueryVersion(dpy, &major, &minor));
+  CHECK(major == 1 && minor >= 3);
+  CHECK(ext && strstr(ext, "GLX_ARB_get_proc_address"));
+  CHECK(ext && !strstr(ext, "GLX_ARB_create_context"));
+  CHECK(glXGetClientString(dpy, GLX_VENDOR) != NULL);
+  CHECK(glXQueryServerString(dpy, DefaultScreen(dpy), GLX_VERSION) != NULL);
+}
+
+static void check_no_display(void) {
+  int attribs[] = {GLX_RGBA, None}, n = -1, major;
+  CHECK(glXChooseVisual(NULL, 0, attribs) == NULL);
+  CHECK(!glXQueryVersion(NULL, &major, &major));
+  CHECK(!glXQueryExtension(NULL, NULL, NULL));
+  CHECK(glXGetFBConfigs(NULL, 0, &n) == NULL && n == 0);
+  CHECK(glXCreateNewContext(NULL, NULL, GLX_RGBA_TYPE, NULL, True) == NULL);
+  CHECK(!glXMakeCurrent(NULL, 1234, (GLXContext)8));
+}
+
+static void check_visuals(void) {
+  int dbl[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 1, GLX_DEPTH_SIZE, 1,
+               GLX_STENCIL_SIZE, 1, None};
+  int sgl[] = {GLX_RGBA, None};
+  int ci[] = {GLX_BUFFER_SIZE, 8, None};
+  XVisualInfo *vis = glXChooseVisual(dpy, DefaultScreen(dpy), dbl);
+  CHECK(vis != NULL);
+  if (vis) {
+    CHECK(vis->depth == 24 && vis->class == TrueColor);
+    CHECK(visual_attrib(vis, GLX_USE_GL) == True);
+    CHECK(visual_attrib(vis, GLX_RGBA) == True);
+    CHECK(visual_attrib(vis, GLX_DOUBLEBUFFER) == True);
+    CHECK(visual_attrib(vis, GLX_RED_SIZE) == 8);
+    CHECK(visual_attrib(vis, GLX_ALPHA_SIZE) == 8);
+    CHECK(visual_attrib(vis, GLX_DEPTH_SIZE) == 24);
+    CHECK(visual_attrib(vis, GLX_STENCIL_SIZE) == 8);
+    XFree(vis);
+  }
+  vis = glXChooseVisual(dpy, DefaultScreen(dpy), sgl);
+  CHECK(vis != NULL);
+  if (vis) {
+    CHECK(visual_attrib(vis, GLX_DOUBLEBUFFER) == False);
+    CHECK(visual_attrib(vis, GLX_DEPTH_SIZE) == 0);
+    XFree(vis);
+  }
+  CHECK(glXChooseVisual(dpy, DefaultScreen(dpy), ci) == NULL); /* no colour index */
+}
+
+static void check_fbconfig(GLXFBConfig c, int *ids_seen) {
+  XVisualInfo *vis = glXGetVisualFromFBConfig(dpy, c);
+  const int id = config_attrib(c, GLX_FBCONFIG_ID);
+  CHECK(id > 0 && id < 64 && !ids_seen[id]);
+  if (id > 0 && id < 64) ids_seen[id] = 1;
+  CHECK(config_attrib(c, GLX_RENDER_TYPE) & GLX_RGBA_BIT);
+  CHECK(config_attrib(c, GLX_DRAWABLE_TYPE) & GLX_WINDOW_BIT);
+  CHECK(config_attrib(c, GLX_DRAWABLE_TYPE) & GLX_PBUFFER_BIT);
+  CHECK(config_attrib(c, GLX_X_RENDERABLE) == True);
+  CHECK(config_attrib(c, GLX_X_VISUAL_TYPE) == GLX_TRUE_COLOR);
+  CHECK(config_attrib(c, GLX_CONFIG_CAVEAT) == GLX_NONE);
+  CHECK(config_attrib(c, GLX_RED_SIZE) == 8 && config_attrib(c, GLX_BLUE_SIZE) == 8);
+  CHECK(vis != NULL);
+  if (!vis) return;
+  CHECK((int)vis->visualid == config_attrib(c, GLX_VISUAL_ID));
+  /* The visual names this config back: glXGetConfig agrees with it. */
+  CHECK(visual_attrib(vis, GLX_DOUBLEBUFFER) == config_attrib(c, GLX_DOUBLEBUFFER));
+  CHECK(visual_attrib(vis, GLX_STENCIL_SIZE) == config_attrib(c, GLX_STENCIL_SIZE));
+  XFree(vis);
+}
+
+static void check_fbconfigs(void) {
+  int n = 0, i, ids_seen[64] = {0}, dont_care_depth = 0;
+  int depth24 = 0, stencil8 = 0, no_stencil = 0, singles = 0, doubles = 0;
+  /* glretrace's request: RGBA8 with depth and stencil, double-buffered. */
+  const int retrace[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
+                         GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
+                         GLX_ALPHA_SIZE, 8, GLX_DEPTH_SIZE, 1, GLX_STENCIL_SIZE, 1,
+                         GLX_DOUBLEBUFFER, True, None};
+  GLXFBConfig *all = glXGetFBConfigs(dpy, DefaultScreen(dpy), &n), *chosen;
+  CHECK(all != NULL && n >= 4);
+  for (i = 0; all && i < n; ++i) {
+    check_fbconfig(all[i], ids_seen);
+    depth24 += config_attrib(all[i], GLX_DEPTH_SIZE) == 24;
+    stencil8 += config_attrib(all[i], GLX_STENCIL_SIZE) == 8;
+    no_stencil += config_attrib(all[i], GLX_STENCIL_SIZE) == 0;
+    doubles += config_attrib(all[i], GLX_DOUBLEBUFFER) == True;
+    singles += config_attrib(all[i], GLX_DOUBLEBUFFER) == False;
+  }
+  CHECK(depth24 >= 4 && stencil8 >= 2 && no_stencil >= 2 && singles >= 2 && doubles >= 2);
+  if (all) XFree(all);
+  chosen = glXChooseFBConfig(dpy, DefaultScreen(dpy), retrace, &n);
+  CHECK(chosen != NULL && n >= 1);
+  if (chosen) {
+    CHECK(config_attrib(chosen[0], GLX_DOUBLEBUFFER) == True);
+    CHECK(config_attrib(chosen[0], GLX_DEPTH_SIZE) == 24);
+    CHECK(config_attrib(chosen[0], GLX_STENCIL_SIZE) == 8);
+    XFree(chosen);
+  }
+  {
+    const int any_depth[] = {GLX_DEPTH_SIZE, (int)GLX_DONT_CARE, None};
+    chosen = glXChooseFBConfig(dpy, DefaultScreen(dpy), any_depth, &dont_care_depth);
+    CHECK(chosen != NULL && dont_care_depth >= 4);
+    if (chosen) XFree(chosen);
+  }
+}
+
+static GLXFBConfig pick_config(int double_buffer) {
+  const int attribs[] = {GLX_DOUBLEBUFFER, double_buffer, GLX_DEPTH_SIZE, 24,
+                         GLX_STENCIL_SIZE, 8, None};
+  int n = 0;
+  GLXFBConfig *list = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n), c = NULL;
+  if (list && n > 0) c = list[0];
+  if (list) XFree(list);
+  return c;
+}
+
+static void check_procs(void) {
+  static const char *names[] = {"glBegin", "glVertex3f", "glClear", "glDrawElements",
+                                "glReadPixels", "glXSwapBuffers", "glXGetProcAddressARB",
+                                "glXCreateNewContext"};
+  size_t i;
+  for (i = 0; i < sizeof names / sizeof names[0]; ++i) {
+    void *by_dlsym = dlsym(RTLD_DEFAULT, names[i]);
+    void (*by_glx)(void) = glXGetProcAddress((const GLubyte *)names[i]);
+    CHECK(by_dlsym != NULL);
+    CHECK((void *)by_glx == by_dlsym);
+    CHECK((void *)glXGetProcAddressARB((const GLubyte *)names[i]) == by_dlsym);
+  }
+  CHECK(glXGetProcAddress((const GLubyte *)"glNoSuchFunctionAnywhere") == NULL);
+}
+
+/* Draw, swap, read back both through GL and from the window. */
+static void check_double_buffered(Window win, GLXContext ctx, int w, int h) {
+  GLubyte px[4] = {0};
+  CHECK(glXMakeContextCurrent(dpy, win, win, ctx));
+  CHECK(glXGetCurrentContext() == ctx);
+  CHECK(glXGetCurrentDrawable() == win && glXGetCurrentReadDrawable() == win);
+  CHECK(glXGetCurrentDisplay() == dpy);
+  CHECK(glXIsDirect(dpy, ctx));
+  clear_to(1.0f, 0.0f, 0.0f);
+  draw_left_half_green(w, h);
+  glReadPixels(w / 4, h / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[0] == 0 && px[1] == 255 && px[2] == 0);
+  glReadPixels(3 * w / 4, h / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[0] == 255 && px[1] == 0 && px[2] == 0);
+  glXSwapBuffers(dpy, win);
+  CHECK(shown_pixel(win, w / 4, h / 2) == 0x00ff00);
+  CHECK(shown_pixel(win, 3 * w / 4, h / 2) == 0xff0000);
+  /* Row 0 of the window is the top: a quad over the bottom rows in GL shows
+   * at the bottom of the window. */
+  glColor3f(0.0f, 0.0f, 1.0f);
+  glRecti(0, 0, w, 2);
+  glXSwapBuffers(dpy, win);
+  CHECK(shown_pixel(win, 3 * w / 4, h - 1) == 0x0000ff);
+  CHECK(shown_pixel(win, 3 * w / 4, 0) == 0xff0000);
+  CHECK(glGetError() == GL_NO_ERROR);
+}
+
+/* The framebuffer follows the window: at glViewport, and at a swap. */
+static void check_resize(Window win, int w, int h) {
+  const int w2 = w + 60, h2 = h + 40, w3 = w + 10, h3 = h + 90;
+  unsigned int qw = 0, qh = 0;
+  GLubyte px[4] = {0};
+  XResizeWindow(dpy, win, (unsigned)w2, (unsigned)h2);
+  XSync(dpy, False);
+  glXQueryDrawable(dpy, win, GLX_WIDTH, &qw);
+  glXQueryDrawable(dpy, win, GLX_HEIGHT, &qh);
+  CHECK(qw == (unsigned)w2 && qh == (unsigned)h2);
+  glViewport(0, 0, w2, h2); /* glretrace's order: resize, then glViewport */
+  clear_to(0.0f, 0.0f, 1.0f);
+  glReadPixels(w2 - 1, h2 - 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[2] == 255 && px[0] == 0);
+  glXSwapBuffers(dpy, win);
+  CHECK(shown_pixel(win, w2 - 1, h2 - 1) == 0x0000ff);
+  /* Without glViewport: the swap notices, and the next frame has the size. */
+  XResizeWindow(dpy, win, (unsigned)w3, (unsigned)h3);
+  XSync(dpy, False);
+  glXSwapBuffers(dpy, win);
+  clear_to(1.0f, 1.0f, 0.0f);
+  glXSwapBuffers(dpy, win);
+  CHECK(shown_pixel(win, w3 - 1, h3 - 1) == 0xffff00);
+}
+
+static void check_single_buffered(void) {
+  GLXFBConfig c = pick_config(False);
+  XVisualInfo *vis = c ? glXGetVisualFromFBConfig(dpy, c) : NULL;
+  GLXContext ctx = c ? glXCreateNewContext(dpy, c, GLX_RGBA_TYPE, NULL, True) : NULL;
+  Window win;
+  CHECK(vis && ctx);
+  if (!vis || !ctx) return;
+  win = make_window(vis, 64, 48);
+  CHECK(glXMakeCurrent(dpy, win, ctx));
+  clear_to(0.0f, 1.0f, 1.0f);
+  glFlush(); /* single-buffered: glFlush shows the image */
+  CHECK(shown_pixel(win, 10, 10) == 0x00ffff);
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  CHECK(glXGetCurrentContext() == NULL);
+  glXDestroyContext(dpy, ctx);
+  XDestroyWindow(dpy, win);
+  XFree(vis);
+}
+
+static void check_pixmap_and_pbuffer(void) {
+  GLXFBConfig c = pick_config(False);
+  const int pb_attribs[] = {GLX_PBUFFER_WIDTH, 40, GLX_PBUFFER_HEIGHT, 30, None};
+  GLXContext ctx = c ? glXCreateNewContext(dpy, c, GLX_RGBA_TYPE, NULL, True) : NULL;
+  Pixmap pixmap;
+  GLXPixmap glx_pixmap;
+  GLXPbuffer pbuffer;
+  unsigned int width = 0;
+  GLubyte px[4] = {0};
+  CHECK(ctx != NULL);
+  if (!ctx) return;
+  pixmap = XCreatePixmap(dpy, RootWindow(dpy, DefaultScreen(dpy)), 32, 16, 24);
+  glx_pixmap = glXCreatePixmap(dpy, c, pixmap, NULL);
+  CHECK(glx_pixmap != None);
+  CHECK(glXMakeCurrent(dpy, glx_pixmap, ctx));
+  clear_to(1.0f, 0.0f, 1.0f);
+  glFinish();
+  CHECK(shown_pixel(pixmap, 31, 15) == 0xff00ff);
+  pbuffer = glXCreatePbuffer(dpy, c, pb_attribs);
+  CHECK(pbuffer != None);
+  CHECK(glXMakeCurrent(dpy, pbuffer, ctx));
+  glXQueryDrawable(dpy, pbuffer, GLX_WIDTH, &width);
+  CHECK(width == 40);
+  clear_to(0.0f, 0.5f, 0.0f);
+  glReadPixels(39, 29, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[1] == 128 && px[0] == 0);
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  glXDestroyPbuffer(dpy, pbuffer);
+  glXDestroyPixmap(dpy, glx_pixmap);
+  XFreePixmap(dpy, pixmap);
+  glXDestroyContext(dpy, ctx);
+}
+
+/* A window destroyed under a current context: drawing and swapping go on
+ * without a crash, binding it again fails, releasing works. */
+static void check_destroyed_window(Window win, GLXContext ctx) {
+  XDestroyWindow(dpy, win);
+  XSync(dpy, False);
+  clear_to(0.5f, 0.5f, 0.5f);
+  draw_left_half_green(10, 10);
+  glXSwapBuffers(dpy, win);
+  glFinish();
+  CHECK(!glXMakeCurrent(dpy, win, ctx));
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  glXDestroyContext(dpy, ctx);
+}
+
+int main(void) {
+  const int w = 96, h = 72;
+  GLXFBConfig c;
+  XVisualInfo *vis;
+  GLXContext ctx;
+  Window win;
+  check_no_display();
+  dpy = XOpenDisplay(NULL);
+  if (!dpy) {
+    fprintf(stderr, "no X display\n");
+    return 2;
+  }
+  check_versions();
+  check_visuals();
+  check_fbconfigs();
+  check_procs();
+  c = pick_config(True);
+  vis = c ? glXGetVisualFromFBConfig(dpy, c) : NULL;
+  ctx = c ? glXCreateNewContext(dpy, c, GLX_RGBA_TYPE, NULL, True) : NULL;
+  CHECK(vis && ctx);
+  if (vis && ctx) {
+    win = make_window(vis, w, h);
+    check_double_buffered(win, ctx, w, h);
+    check_resize(win, w, h);
+    check_destroyed_window(win, ctx);
+  }
+  check_single_buffered();
+  check_pixmap_and_pbuffer();
+  if (vis) XFree(vis);
+  XCloseDisplay(dpy);
+  printf("%s (%d failures) on %s\n", failures ? "FAIL" : "PASS", failures,
+         glXGetClientString(NULL, GLX_VENDOR));
+  return failures ? 1 : 0;
+}
