@@ -87,7 +87,7 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
   # The GLX unit test: an X program linked with FixedGL's libGL.
   add_executable(glx_test glx/glx_test.c)
   target_compile_options(glx_test PRIVATE ${FIXEDGL_COMMON_FLAGS})
-  target_link_libraries(glx_test PRIVATE fixedgl X11::X11 ${CMAKE_DL_LIBS})
+  target_link_libraries(glx_test PRIVATE fixedgl X11::X11 Threads::Threads ${CMAKE_DL_LIBS})
   add_test(NAME glx.unit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
            $<TARGET_FILE:glx_test>)
   set_tests_properties(glx.unit PROPERTIES ENVIRONMENT "${glx_asan_env}")

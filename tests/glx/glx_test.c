@@ -7,6 +7,7 @@
 #define _GNU_SOURCE
 #include <GL/glx.h>
 #include <dlfcn.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -316,6 +317,44 @@ static void check_pixmap_and_pbuffer(void) {
   glXDestroyContext(dpy, ctx);
 }
 
+/* Contexts are current per thread (GLX 1.3 section 3.3.7). */
+struct thread_args {
+  GLXContext main_ctx;
+  GLXFBConfig config;
+};
+
+static void *other_thread(void *p) {
+  struct thread_args *a = p;
+  const int pb_attribs[] = {GLX_PBUFFER_WIDTH, 8, GLX_PBUFFER_HEIGHT, 8, None};
+  GLXPbuffer pb = glXCreatePbuffer(dpy, a->config, pb_attribs);
+  GLXContext mine = glXCreateNewContext(dpy, a->config, GLX_RGBA_TYPE, NULL, True);
+  GLubyte px[4] = {0};
+  CHECK(glXGetCurrentContext() == NULL);
+  CHECK(!glXMakeCurrent(dpy, pb, a->main_ctx)); /* current on the main thread */
+  CHECK(glXMakeCurrent(dpy, pb, mine));
+  clear_to(0.0f, 0.0f, 1.0f);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[2] == 255);
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  glXDestroyContext(dpy, mine);
+  glXDestroyPbuffer(dpy, pb);
+  return NULL;
+}
+
+static void check_threads(Window win, GLXContext ctx, GLXFBConfig config) {
+  struct thread_args a;
+  pthread_t t;
+  GLubyte px[4] = {0};
+  a.main_ctx = ctx;
+  a.config = config;
+  clear_to(1.0f, 0.0f, 0.0f);
+  CHECK(pthread_create(&t, NULL, other_thread, &a) == 0);
+  pthread_join(t, NULL);
+  CHECK(glXGetCurrentContext() == ctx && glXGetCurrentDrawable() == win);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  CHECK(px[0] == 255 && px[2] == 0);
+}
+
 /* A window destroyed under a current context: drawing and swapping go on
  * without a crash, binding it again fails, releasing works. */
 static void check_destroyed_window(Window win, GLXContext ctx) {
@@ -337,6 +376,7 @@ int main(void) {
   GLXContext ctx;
   Window win;
   check_no_display();
+  XInitThreads();
   dpy = XOpenDisplay(NULL);
   if (!dpy) {
     fprintf(stderr, "no X display\n");
@@ -354,6 +394,7 @@ int main(void) {
     win = make_window(vis, w, h);
     check_double_buffered(win, ctx, w, h);
     check_resize(win, w, h);
+    check_threads(win, ctx, c);
     check_destroyed_window(win, ctx);
   }
   check_single_buffered();

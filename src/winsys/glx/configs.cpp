@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <utility>
 
 #include "winsys/glx/xlib.h"
@@ -137,6 +138,14 @@ bool fbconfig_before(const Config* a, const Config* b) {
   return a->stencil_bits < b->stencil_bits;
 }
 
+// The config each XVisualInfo we handed out was chosen for, with its visual
+// ID (a freed and reused pointer then no longer matches): on a server with
+// a single TrueColor visual all configs share it, and only this tells a
+// single-buffered choice from the double-buffered config the visual falls
+// back to.
+std::mutex g_choices_mutex;
+std::map<const XVisualInfo*, std::pair<VisualID, const Config*>> g_choices;
+
 bool takes_no_value(int attribute) {
   return attribute == GLX_USE_GL || attribute == GLX_RGBA || attribute == GLX_DOUBLEBUFFER ||
          attribute == GLX_STEREO;
@@ -159,7 +168,17 @@ VisualID config_visual(const Xlib& x, Display* dpy, int screen, const Config& c)
   return visuals[size_t(&c - kConfigs) % visuals.size()].visualid;
 }
 
+void remember_visual_choice(const XVisualInfo* vis, const Config* c) {
+  std::lock_guard lock(g_choices_mutex);
+  g_choices[vis] = {vis->visualid, c};
+}
+
 const Config* visual_config(const Xlib& x, Display* dpy, const XVisualInfo& vis) {
+  {
+    std::lock_guard lock(g_choices_mutex);
+    auto it = g_choices.find(&vis);
+    if (it != g_choices.end() && it->second.first == vis.visualid) return it->second.second;
+  }
   for (const Config* c : all_configs())
     if (config_visual(x, dpy, vis.screen, *c) == vis.visualid) return c;
   return nullptr;

@@ -28,8 +28,12 @@ const std::vector<const Config*>& all_configs();
 // names one config. 0 when the screen has no such visual.
 VisualID config_visual(const Xlib& x, Display* dpy, int screen, const Config& c);
 
-// The config of a visual, as glXCreateContext and glXGetConfig need: the
-// first config whose visual it is, nullptr when none.
+// Records that glXChooseVisual/glXGetVisualFromFBConfig returned `vis` for `c`.
+void remember_visual_choice(const XVisualInfo* vis, const Config* c);
+
+// The config of a visual, as glXCreateContext and glXGetConfig need: the one
+// it was handed out for, else the first config whose visual it is, nullptr
+// when none.
 const Config* visual_config(const Xlib& x, Display* dpy, const XVisualInfo& vis);
 
 // glXGetFBConfigAttrib's value of `attribute`; false for an unknown one.

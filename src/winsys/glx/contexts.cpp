@@ -49,15 +49,18 @@ void destroy_now(GLXContext ctx) {
 bool bind_buffer(GLXContext ctx) {
   const GlxDrawable& d = *ctx->draw;
   if (d.width < 1 || d.height < 1) return false;
-  if (d.width != ctx->width || d.height != ctx->height || ctx->buffer.empty()) {
-    ctx->buffer.assign(size_t(d.width) * size_t(d.height) * 4, 0);
+  const bool resized = d.width != ctx->width || d.height != ctx->height || ctx->buffer.empty();
+  // A new buffer is bound before the old one is freed: OSMesa may still
+  // flush into the buffer it has while switching.
+  std::vector<uint8_t> fresh(resized ? size_t(d.width) * size_t(d.height) * 4 : 0);
+  uint8_t* pixels = resized ? fresh.data() : ctx->buffer.data();
+  if (!OSMesaMakeCurrent(ctx->osmesa, pixels, GL_UNSIGNED_BYTE, d.width, d.height)) return false;
+  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
+  if (resized) {
+    ctx->buffer.swap(fresh);
     ctx->width = d.width;
     ctx->height = d.height;
   }
-  if (!OSMesaMakeCurrent(ctx->osmesa, ctx->buffer.data(), GL_UNSIGNED_BYTE, ctx->width,
-                         ctx->height))
-    return false;
-  OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
   return true;
 }
 

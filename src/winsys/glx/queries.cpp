@@ -37,8 +37,10 @@ XVisualInfo* visual_info(const Xlib& x, Display* dpy, int screen, const Config* 
   tmpl.visualid = config_visual(x, dpy, screen, *c);
   tmpl.screen = screen;
   int n = 0;
-  return tmpl.visualid ? x.XGetVisualInfo(dpy, VisualIDMask | VisualScreenMask, &tmpl, &n)
-                       : nullptr;
+  XVisualInfo* vis =
+      tmpl.visualid ? x.XGetVisualInfo(dpy, VisualIDMask | VisualScreenMask, &tmpl, &n) : nullptr;
+  if (vis) remember_visual_choice(vis, c);
+  return vis;
 }
 
 // A malloc()ed array of configs, as glXGetFBConfigs hands out for XFree.
