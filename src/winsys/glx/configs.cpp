@@ -41,77 +41,81 @@ std::vector<XVisualInfo> truecolor_visuals(const Xlib& x, Display* dpy, int scre
   return visuals;
 }
 
-// Only the table's values; what depends on the display is asked by caller.
-bool table_attrib(const Config& c, int attribute, int* value) {
-  switch (attribute) {
-    case GLX_USE_GL: *value = True; return true;
-    case GLX_BUFFER_SIZE: *value = 4 * kColorBits; return true;
-    case GLX_LEVEL: *value = 0; return true;
-    case GLX_RGBA: *value = True; return true;
-    case GLX_DOUBLEBUFFER: *value = c.double_buffer; return true;
-    case GLX_STEREO: *value = False; return true;
-    case GLX_AUX_BUFFERS: *value = 0; return true;
-    case GLX_RED_SIZE:
-    case GLX_GREEN_SIZE:
-    case GLX_BLUE_SIZE:
-    case GLX_ALPHA_SIZE: *value = kColorBits; return true;
-    case GLX_DEPTH_SIZE: *value = c.depth_bits; return true;
-    case GLX_STENCIL_SIZE: *value = c.stencil_bits; return true;
-    case GLX_ACCUM_RED_SIZE:
-    case GLX_ACCUM_GREEN_SIZE:
-    case GLX_ACCUM_BLUE_SIZE:
-    case GLX_ACCUM_ALPHA_SIZE: *value = 0; return true;
-    case GLX_CONFIG_CAVEAT: *value = GLX_NONE; return true;
-    case GLX_X_VISUAL_TYPE: *value = GLX_TRUE_COLOR; return true;
-    case GLX_TRANSPARENT_TYPE: *value = GLX_NONE; return true;
-    case GLX_TRANSPARENT_INDEX_VALUE:
-    case GLX_TRANSPARENT_RED_VALUE:
-    case GLX_TRANSPARENT_GREEN_VALUE:
-    case GLX_TRANSPARENT_BLUE_VALUE:
-    case GLX_TRANSPARENT_ALPHA_VALUE: *value = 0; return true;
-    case GLX_DRAWABLE_TYPE: *value = kDrawableTypes; return true;
-    case GLX_RENDER_TYPE: *value = GLX_RGBA_BIT; return true;
-    case GLX_X_RENDERABLE: *value = True; return true;
-    case GLX_FBCONFIG_ID: *value = c.id; return true;
-    case GLX_MAX_PBUFFER_WIDTH:
-    case GLX_MAX_PBUFFER_HEIGHT: *value = kMaxPbufferSize; return true;
-    case GLX_MAX_PBUFFER_PIXELS: *value = kMaxPbufferSize * kMaxPbufferSize; return true;
-    case GLX_SAMPLE_BUFFERS:
-    case GLX_SAMPLES: *value = 0; return true;
-    default: return false;
-  }
+// How glXChooseFBConfig selects on an attribute (GLX 1.4 table 3.4).
+enum class Rule { kExact, kMinimum, kMask, kIgnore };
+
+struct Attribute {
+  int name;
+  Rule rule;
+  int (*value)(const Config&);
+};
+
+constexpr int zero(const Config&) { return 0; }
+constexpr int yes(const Config&) { return True; }
+constexpr int none(const Config&) { return GLX_NONE; }
+constexpr int color_bits(const Config&) { return kColorBits; }
+
+// Every attribute a config answers, with its selection rule: the one table
+// behind glXGetConfig, glXGetFBConfigAttrib, glXChooseVisual and
+// glXChooseFBConfig. GLX_VISUAL_ID and GLX_SCREEN depend on the display and
+// are answered by config_attrib.
+const Attribute kAttributes[] = {
+    {GLX_USE_GL, Rule::kExact, yes},
+    {GLX_BUFFER_SIZE, Rule::kMinimum, [](const Config&) { return 4 * kColorBits; }},
+    {GLX_LEVEL, Rule::kExact, zero},
+    {GLX_RGBA, Rule::kExact, yes},
+    {GLX_DOUBLEBUFFER, Rule::kExact, [](const Config& c) { return int(c.double_buffer); }},
+    {GLX_STEREO, Rule::kExact, zero},
+    {GLX_AUX_BUFFERS, Rule::kMinimum, zero},
+    {GLX_RED_SIZE, Rule::kMinimum, color_bits},
+    {GLX_GREEN_SIZE, Rule::kMinimum, color_bits},
+    {GLX_BLUE_SIZE, Rule::kMinimum, color_bits},
+    {GLX_ALPHA_SIZE, Rule::kMinimum, color_bits},
+    {GLX_DEPTH_SIZE, Rule::kMinimum, [](const Config& c) { return c.depth_bits; }},
+    {GLX_STENCIL_SIZE, Rule::kMinimum, [](const Config& c) { return c.stencil_bits; }},
+    {GLX_ACCUM_RED_SIZE, Rule::kMinimum, zero},
+    {GLX_ACCUM_GREEN_SIZE, Rule::kMinimum, zero},
+    {GLX_ACCUM_BLUE_SIZE, Rule::kMinimum, zero},
+    {GLX_ACCUM_ALPHA_SIZE, Rule::kMinimum, zero},
+    {GLX_CONFIG_CAVEAT, Rule::kExact, none},
+    {GLX_X_VISUAL_TYPE, Rule::kExact, [](const Config&) { return GLX_TRUE_COLOR; }},
+    {GLX_TRANSPARENT_TYPE, Rule::kExact, none},
+    // Transparent values select only with a transparent type, which no config has.
+    {GLX_TRANSPARENT_INDEX_VALUE, Rule::kIgnore, zero},
+    {GLX_TRANSPARENT_RED_VALUE, Rule::kIgnore, zero},
+    {GLX_TRANSPARENT_GREEN_VALUE, Rule::kIgnore, zero},
+    {GLX_TRANSPARENT_BLUE_VALUE, Rule::kIgnore, zero},
+    {GLX_TRANSPARENT_ALPHA_VALUE, Rule::kIgnore, zero},
+    {GLX_DRAWABLE_TYPE, Rule::kMask, [](const Config&) { return kDrawableTypes; }},
+    {GLX_RENDER_TYPE, Rule::kMask, [](const Config&) { return int(GLX_RGBA_BIT); }},
+    {GLX_X_RENDERABLE, Rule::kExact, yes},
+    {GLX_FBCONFIG_ID, Rule::kExact, [](const Config& c) { return c.id; }},
+    {GLX_MAX_PBUFFER_WIDTH, Rule::kIgnore, [](const Config&) { return kMaxPbufferSize; }},
+    {GLX_MAX_PBUFFER_HEIGHT, Rule::kIgnore, [](const Config&) { return kMaxPbufferSize; }},
+    {GLX_MAX_PBUFFER_PIXELS, Rule::kIgnore,
+     [](const Config&) { return kMaxPbufferSize * kMaxPbufferSize; }},
+    {GLX_SAMPLE_BUFFERS, Rule::kMinimum, zero},
+    {GLX_SAMPLES, Rule::kMinimum, zero},
+};
+
+const Attribute* find_attribute(int name) {
+  for (const Attribute& a : kAttributes)
+    if (a.name == name) return &a;
+  return nullptr;
 }
 
-// Whether one requirement of an attribute list holds (GLX 1.4 table 3.4's
-// selection criteria). Attributes the table does not know are ignored.
+// Whether one requirement of an attribute list holds. Attributes the table
+// does not know are ignored.
 bool satisfies(const Config& c, const Requirement& r) {
-  const auto [attribute, wanted] = r;
-  if (unsigned(wanted) == GLX_DONT_CARE) return true;
-  int have = 0;
-  if (!table_attrib(c, attribute, &have)) return true;
-  switch (attribute) {
-    case GLX_DRAWABLE_TYPE:
-    case GLX_RENDER_TYPE: return (wanted & ~have) == 0;  // a mask: all bits wanted
-    case GLX_BUFFER_SIZE:
-    case GLX_AUX_BUFFERS:
-    case GLX_RED_SIZE:
-    case GLX_GREEN_SIZE:
-    case GLX_BLUE_SIZE:
-    case GLX_ALPHA_SIZE:
-    case GLX_DEPTH_SIZE:
-    case GLX_STENCIL_SIZE:
-    case GLX_ACCUM_RED_SIZE:
-    case GLX_ACCUM_GREEN_SIZE:
-    case GLX_ACCUM_BLUE_SIZE:
-    case GLX_ACCUM_ALPHA_SIZE:
-    case GLX_SAMPLE_BUFFERS:
-    case GLX_SAMPLES: return have >= wanted;  // a minimum
-    case GLX_TRANSPARENT_INDEX_VALUE:
-    case GLX_TRANSPARENT_RED_VALUE:
-    case GLX_TRANSPARENT_GREEN_VALUE:
-    case GLX_TRANSPARENT_BLUE_VALUE:
-    case GLX_TRANSPARENT_ALPHA_VALUE: return true;  // only with a transparent type
-    default: return have == wanted;  // exact
+  const auto [name, wanted] = r;
+  const Attribute* a = find_attribute(name);
+  if (!a || unsigned(wanted) == GLX_DONT_CARE) return true;
+  const int have = a->value(c);
+  switch (a->rule) {
+    case Rule::kExact: return have == wanted;
+    case Rule::kMinimum: return have >= wanted;
+    case Rule::kMask: return (wanted & ~have) == 0;  // every bit asked for
+    default: return true;
   }
 }
 
@@ -189,7 +193,11 @@ bool config_attrib(const Xlib& x, Display* dpy, int screen, const Config& c, int
   switch (attribute) {
     case GLX_VISUAL_ID: *value = int(config_visual(x, dpy, screen, c)); return true;
     case GLX_SCREEN: *value = screen; return true;
-    default: return table_attrib(c, attribute, value);
+    default: {
+      const Attribute* a = find_attribute(attribute);
+      if (a) *value = a->value(c);
+      return a != nullptr;
+    }
   }
 }
 
