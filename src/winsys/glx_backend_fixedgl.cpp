@@ -4,8 +4,9 @@
 
 namespace fgl::glx::backend {
 
-void observe(OSMesaContext c) {
+void observe(OSMesaContext c, bool double_buffered) {
   winsys::OSMesaHooks hooks;
+  hooks.double_buffered = double_buffered;
   hooks.after_present = &after_flush;
   hooks.viewport_changed = &glx::viewport_changed;
   winsys::set_osmesa_hooks(c, hooks);

@@ -151,6 +151,10 @@ bool valid_format(GLenum format) {
 void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
   c->hooks = hooks;
   c->gl.viewport_changed = hooks.viewport_changed ? &viewport_changed : nullptr;
+  c->fb.double_buffered = hooks.double_buffered;
+  const GLenum initial = hooks.double_buffered ? GL_BACK : GL_FRONT;
+  c->gl.color_buffer.draw_buffer = initial;
+  c->gl.pixel_mode.read_buffer = initial;
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,

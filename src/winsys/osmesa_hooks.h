@@ -12,7 +12,13 @@ struct OSMesaHooks {
   void (*after_present)() = nullptr;
   // When glViewport is called, before it takes effect.
   void (*viewport_changed)() = nullptr;
+  // A GLX double-buffered drawable: GL_BACK exists and is the initial draw
+  // and read buffer (GLX 1.4 section 3.3.7), where an OSMesa buffer has only
+  // GL_FRONT. The pixels still live in one buffer, shown at glXSwapBuffers.
+  bool double_buffered = false;
 };
+
+// Set before the context is first made current.
 
 void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
 

@@ -9,35 +9,50 @@ build_dir=$1 ppm_diff=$2 frames=${3:-30} work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
-# The library a run really loaded, by ld.so's account.
-loaded() {  # loaded LOG LIBDIR
-  grep -q "calling init: $2/libGL.so.1" "$1" || { echo "libGL.so.1 of $2 not loaded"; exit 1; }
+# Runs a command with ld.so's account of what it loads kept in NAME.ld.*,
+# then requires that LIBDIR's libGL.so.1 was the one.
+traced() {  # traced NAME LIBDIR COMMAND...
+  local name=$1 libdir=$2
+  shift 2
+  LD_DEBUG=files LD_DEBUG_OUTPUT="$PWD/$name.ld" LD_LIBRARY_PATH="$libdir" "$@" || true
+  cat "$name".ld.* | grep -q "calling init: $libdir/libGL.so.1" ||
+    { echo "$name: libGL.so.1 of $libdir not loaded"; exit 1; }
 }
 
 # glxgears itself, on each, for a second: its first frame has angle 0 (the
 # animation starts from the first frame's time), the rest follow the clock.
+# (Longer when a loaded machine showed no frame in time.)
 direct() {  # direct LIBDIR NAME
-  mkdir -p "$2"
-  LD_DEBUG=files FIXEDGL_CAPTURE="$PWD/$2" LD_LIBRARY_PATH="$1" timeout -s INT 1 glxgears \
-    >/dev/null 2>"$2.log" || true
-  loaded "$2.log" "$1"
+  local seconds
+  for seconds in 1 3 6; do
+    rm -rf "$2" && mkdir -p "$2"
+    FIXEDGL_CAPTURE="$PWD/$2" traced "$2" "$1" timeout -s INT "$seconds" glxgears >/dev/null
+    [ -e "$2/frame_00000.ppm" ] && return 0
+  done
+  echo "$2: glxgears showed no frame"
+  exit 1
 }
 direct "$build_dir/mesa-glx" gears.mesa
 direct "$build_dir" gears.fixedgl
 echo "glxgears ran $(ls gears.fixedgl | wc -l) frames on FixedGL, $(ls gears.mesa | wc -l) on Mesa"
-"$ppm_diff" --expect-equal --first 1 --label glxgears-first-frame gears.fixedgl gears.mesa
+"$ppm_diff" --expect-equal --label glxgears-first-frame gears.fixedgl/frame_00000.ppm \
+  gears.mesa/frame_00000.ppm
 
-# glxgears has no frame limit: let it run until it has drawn enough frames.
-LD_LIBRARY_PATH="$build_dir/mesa-glx" timeout -s INT 2 \
-  apitrace trace -o full.trace glxgears >/dev/null 2>&1 || true
-apitrace trim --frames="0-$((frames - 1))" -o gears.trace full.trace >/dev/null
+# glxgears has no frame limit: let it run until it has drawn enough frames
+# (longer when a loaded machine gave too few; apitrace flushes on SIGINT).
+swaps() { apitrace dump --calls=0- "$1" 2>/dev/null | grep -c glXSwapBuffers || true; }
+for seconds in 2 4 8; do
+  rm -f full.trace
+  LD_LIBRARY_PATH="$build_dir/mesa-glx" timeout -s INT "$seconds" \
+    apitrace trace -o full.trace glxgears >/dev/null 2>&1 || true
+  [ -s full.trace ] && [ "$(swaps full.trace)" -gt "$frames" ] && break
+done
+apitrace trim --frames="0-$((frames - 1))" -o gears.trace full.trace >/dev/null 2>&1
 
 # Snapshots (glretrace reads them with glReadPixels) and the presented frames.
 replay() {  # replay LIBDIR NAME
   mkdir -p "$2.presented"
-  LD_DEBUG=files FIXEDGL_CAPTURE="$PWD/$2.presented" LD_LIBRARY_PATH="$1" \
-    glretrace -s - gears.trace >"$2.pnm" 2>"$2.log"
-  loaded "$2.log" "$1"
+  FIXEDGL_CAPTURE="$PWD/$2.presented" traced "$2" "$1" glretrace -s - gears.trace >"$2.pnm"
 }
 replay "$build_dir/mesa-glx" mesa
 replay "$build_dir" fixedgl

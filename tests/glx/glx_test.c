@@ -221,6 +221,17 @@ static void check_double_buffered(Window win, GLXContext ctx, int w, int h) {
   CHECK(glXGetCurrentDrawable() == win && glXGetCurrentReadDrawable() == win);
   CHECK(glXGetCurrentDisplay() == dpy);
   CHECK(glXIsDirect(dpy, ctx));
+  {
+    GLint draw = 0, read = 0;
+    GLboolean dbl = GL_FALSE;
+    glGetIntegerv(GL_DRAW_BUFFER, &draw);
+    glGetIntegerv(GL_READ_BUFFER, &read);
+    glGetBooleanv(GL_DOUBLEBUFFER, &dbl);
+    CHECK(draw == GL_BACK && read == GL_BACK && dbl);
+    glDrawBuffer(GL_FRONT);
+    glDrawBuffer(GL_BACK);
+    CHECK(glGetError() == GL_NO_ERROR);
+  }
   clear_to(1.0f, 0.0f, 0.0f);
   draw_left_half_green(w, h);
   glReadPixels(w / 4, h / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
@@ -274,6 +285,11 @@ static void check_single_buffered(void) {
   if (!vis || !ctx) return;
   win = make_window(vis, 64, 48);
   CHECK(glXMakeCurrent(dpy, win, ctx));
+  {
+    GLint draw = 0;
+    glGetIntegerv(GL_DRAW_BUFFER, &draw);
+    CHECK(draw == GL_FRONT);
+  }
   clear_to(0.0f, 1.0f, 1.0f);
   glFlush(); /* single-buffered: glFlush shows the image */
   CHECK(shown_pixel(win, 10, 10) == 0x00ffff);

@@ -4,12 +4,10 @@
 // (glretrace -s -). Exit status: 0 when both have the same frames and sizes
 // and, with --expect-equal, no pixel differs; 1 otherwise; 2 on bad input.
 //
-//   ppm_diff [--expect-equal] [--label NAME] [--first N] A B
-// --first N compares only the first N frames of each.
+//   ppm_diff [--expect-equal] [--label NAME] A B
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -105,21 +103,18 @@ long mismatches(const Image& a, const Image& b) {
 int main(int argc, char** argv) {
   bool expect_equal = false;
   std::string label = "frames";
-  size_t first = 0;  // 0: all
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--expect-equal") == 0) expect_equal = true;
     else if (std::strcmp(argv[i], "--label") == 0 && i + 1 < argc) label = argv[++i];
-    else if (std::strcmp(argv[i], "--first") == 0 && i + 1 < argc) first = size_t(std::atol(argv[++i]));
     else paths.push_back(argv[i]);
   }
   if (paths.size() != 2) {
-    std::fprintf(stderr, "usage: ppm_diff [--expect-equal] [--label NAME] [--first N] A B\n");
+    std::fprintf(stderr, "usage: ppm_diff [--expect-equal] [--label NAME] A B\n");
     return 2;
   }
   std::vector<Image> a, b;
   if (!load(paths[0], a) || !load(paths[1], b)) return 2;
-  if (first && a.size() >= first && b.size() >= first) a.resize(first), b.resize(first);
   bool ok = a.size() == b.size() && !a.empty();
   long differing_frames = 0;
   for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {

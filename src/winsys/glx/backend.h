@@ -24,8 +24,10 @@ void viewport_changed();
 
 namespace backend {
 
-// Makes `c`'s glFlush/glFinish and glViewport reach the two functions above.
-void observe(OSMesaContext c);
+// Makes `c`'s glFlush/glFinish and glViewport reach the two functions above,
+// and gives it a back buffer where the config has one (FixedGL; Mesa's OSMesa
+// contexts stay front-only, which changes queries, not pixels).
+void observe(OSMesaContext c, bool double_buffered);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
 // The backend's function for a GL name where it differs from what

@@ -23,7 +23,7 @@ GLXContext create_context(Display* dpy, int screen, const Config* config, GLXCon
                                                 config->stencil_bits, 0,
                                                 share ? share->osmesa : nullptr);
   if (!osmesa) return nullptr;
-  backend::observe(osmesa);
+  backend::observe(osmesa, config->double_buffer);
   auto* ctx = new __GLXcontextRec;
   ctx->dpy = dpy;
   ctx->screen = screen;

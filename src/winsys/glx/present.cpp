@@ -159,7 +159,10 @@ void capture_frame(const uint8_t* rgba, int width, int height) {
   if (!dir || !*dir) return;
   char name[32];
   std::snprintf(name, sizeof name, "/frame_%05d.ppm", next_frame.fetch_add(1));
-  FILE* f = std::fopen((std::string(dir) + name).c_str(), "wb");
+  // Written under a temporary name and renamed: a program killed mid-frame
+  // (glxgears has no frame limit) leaves no torn frame behind.
+  const std::string path = std::string(dir) + name, partial = path + ".partial";
+  FILE* f = std::fopen(partial.c_str(), "wb");
   if (!f) return;
   std::fprintf(f, "P6\n%d %d\n255\n", width, height);
   std::vector<uint8_t> row(size_t(width) * 3);
@@ -169,7 +172,7 @@ void capture_frame(const uint8_t* rgba, int width, int height) {
       for (int c = 0; c < 3; ++c) row[size_t(x) * 3 + size_t(c)] = src[4 * x + c];
     std::fwrite(row.data(), 1, row.size(), f);
   }
-  std::fclose(f);
+  if (std::fclose(f) == 0) std::rename(partial.c_str(), path.c_str());
 }
 
 }  // namespace fgl::glx

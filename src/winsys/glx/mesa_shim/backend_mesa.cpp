@@ -54,7 +54,7 @@ FGL_SHIM_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsi
 
 namespace fgl::glx::backend {
 
-void observe(OSMesaContext) {}  // the wrappers above see every context
+void observe(OSMesaContext, bool) {}  // the wrappers above see every context
 
 void finish() { mesa_finish()(); }
 
