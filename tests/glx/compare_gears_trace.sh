@@ -9,6 +9,11 @@ build_dir=$1 ppm_diff=$2 frames=${3:-30} work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 
+# Under an ASan build the libraries need the ASan runtime loaded first: the
+# programs (glxgears, apitrace's wrapper, glretrace) are not instrumented.
+asan=$(ldd "$build_dir/libGL.so.1" | awk '/libasan/ {print $3}')
+if [ -n "$asan" ]; then export LD_PRELOAD="$asan${LD_PRELOAD:+:$LD_PRELOAD}"; fi
+
 # Runs a command with ld.so's account of what it loads kept in NAME.ld.*,
 # then requires that LIBDIR's libGL.so.1 was the one.
 traced() {  # traced NAME LIBDIR COMMAND...

@@ -1,5 +1,7 @@
 #include "winsys/glx/present.h"
 
+#include "winsys/glx/state.h"
+
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
@@ -112,6 +114,7 @@ bool Presenter::ensure_image(int width, int height) {
   if (image_ && image_->width == width && image_->height == height) return true;
   destroy_image();
   if (try_shm_ && create_shm_image(width, height)) return true;
+  if (try_shm_) debug_note("MIT-SHM refused; presenting with XPutImage");
   try_shm_ = false;  // refused once: the server will not attach later either
   return create_plain_image(width, height);
 }
