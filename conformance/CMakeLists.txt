@@ -33,7 +33,8 @@ add_executable(fixedgl_conformance
   scenes_stress.cpp
   scenes_lists.cpp
   scenes_fragment.cpp
-  scenes_lines.cpp)
+  scenes_lines.cpp
+  scenes_bitmap.cpp)
 # The double-precision reference behind --exact-reference.
 target_sources(fixedgl_conformance PRIVATE reference/refgl.cpp reference/exact_compare.cpp)
 target_include_directories(fixedgl_conformance PRIVATE

@@ -918,5 +918,57 @@ TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
               }}});
 }
 
+// The raster position: transformed, clip-tested and coloured as Mesa's
+// fixed-function glRasterPos does; glWindowPos; glBitmap's move and errors.
+TEST(ApiErrorsVsMesa, RasterPositionStateMatches) {
+  auto raster_state = [](Trace& t, const std::string& label) {
+    t.floats(GL_CURRENT_RASTER_POSITION, 4, label + " position");
+    t.booleans(GL_CURRENT_RASTER_POSITION_VALID, 1, label + " valid");
+    t.floats(GL_CURRENT_RASTER_COLOR, 4, label + " colour");
+    t.floats(GL_CURRENT_RASTER_DISTANCE, 1, label + " distance");
+    t.floats(GL_CURRENT_RASTER_TEXTURE_COORDS, 4, label + " texcoords");
+  };
+  run_table({{"glRasterPos, glWindowPos, glBitmap", [&](Trace& t) {
+                raster_state(t, "initial");
+                t.gl.MatrixMode(GL_PROJECTION);
+                t.gl.Frustum(-1.0, 1.0, -0.75, 0.75, 1.0, 20.0);
+                t.gl.MatrixMode(GL_MODELVIEW);
+                t.gl.Translatef(0.3f, -0.2f, -5.0f);
+                t.gl.Rotatef(33.0f, 0.2f, 1.0f, 0.1f);
+                t.gl.Color4f(1.5f, -0.25f, 0.5f, 0.75f);
+                t.gl.TexCoord2f(0.25f, 0.5f);
+                t.gl.RasterPos3f(0.7f, 0.1f, -0.3f);
+                raster_state(t, "transformed");
+                t.gl.RasterPos4i(1, 2, 3, 2);
+                raster_state(t, "glRasterPos4i");
+                t.gl.RasterPos3f(0.0f, 0.0f, 10.0f);
+                raster_state(t, "behind the eye");
+                const GLubyte bits[4] = {0xff, 0x81, 0x81, 0xff};
+                t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
+                raster_state(t, "glBitmap at an invalid position");
+                t.gl.WindowPos3f(10.5f, -3.0f, 1.5f);
+                raster_state(t, "glWindowPos3f");
+                t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
+                raster_state(t, "moved by glBitmap");
+                t.gl.Bitmap(0, 0, 0.0f, 0.0f, -2.5f, 0.25f, nullptr);
+                raster_state(t, "moved by an empty glBitmap");
+                t.gl.Bitmap(-1, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
+                t.error("negative width", GL_INVALID_VALUE);
+                raster_state(t, "after the error");
+                t.gl.PushAttrib(GL_CURRENT_BIT);
+                t.gl.WindowPos2i(1, 1);
+                t.gl.PopAttrib();
+                raster_state(t, "restored");
+                t.gl.Begin(GL_POINTS);
+                t.gl.RasterPos2f(0.0f, 0.0f);
+                t.gl.End();
+                t.error("glRasterPos inside glBegin/glEnd", GL_INVALID_OPERATION);
+                t.gl.Begin(GL_POINTS);
+                t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
+                t.gl.End();
+                t.error("glBitmap inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

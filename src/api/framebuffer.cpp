@@ -1,5 +1,6 @@
 // Whole-framebuffer commands: clears, pixel store, readback, flush.
 #include "api/api.h"
+#include "raster/bitmap.h"
 #include "raster/clear.h"
 #include "raster/readback.h"
 
@@ -122,6 +123,7 @@ void select_color_buffer(Context* ctx, GLenum name, bool read) {
 
 void present(Context& ctx) {
   api::flush_vertices(ctx);
+  raster::flush_bitmap_cache(ctx);  // st_glFlush
   if (ctx.present) ctx.present(ctx);
 }
 
@@ -147,6 +149,7 @@ FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   api::flush_vertices(*ctx);
+  raster::flush_bitmap_cache(*ctx);  // st_ReadPixels
   const GLenum err = raster::read_pixels(*ctx, x, y, width, height, format, type, pixels);
   if (err != GL_NO_ERROR) ctx->record_error(err);
 }

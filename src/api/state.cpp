@@ -3,6 +3,7 @@
 #include <array>
 
 #include "api/api.h"
+#include "raster/bitmap.h"
 #include "state/attrib_stack.h"
 #include "state/enables.h"
 #include "tnl/lighting.h"
@@ -21,6 +22,8 @@ void set_enable(GLenum cap, bool value) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
+  // Switching the scissor test draws the bitmap cache first (enable.c).
+  if (cap == GL_SCISSOR_TEST && ctx->scissor.test != value) raster::flush_bitmap_cache(*ctx);
   api::set_state(*ctx, enable_flag(*ctx, *entry), value);
   // Enabling colour material copies the current colour in at once; either
   // way later vertices need a fresh material snapshot.

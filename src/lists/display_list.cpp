@@ -21,8 +21,27 @@ void close_node(Compiler& c) {
     c.node->final_normal_set = c.normal_set;
     c.node->final_normal = c.normal;
     c.list->commands.emplace_back(std::move(*c.node));
+    c.attribs_pending = false;
   }
   c.node.reset();
+}
+
+// Makes the attributes the list has given current before the next command.
+void apply_pending_attribs(Compiler& c) {
+  if (!c.attribs_pending) return;
+  c.attribs_pending = false;
+  const bool color_set = c.color_set, normal_set = c.normal_set;
+  const Vec4 color = c.color;
+  const Vec3 normal = c.normal;
+  c.list->commands.emplace_back(Closure([=] {
+    Context* ctx = current_context();
+    if (!ctx) return;
+    if (color_set) {
+      ctx->current.color = color;
+      if (ctx->lighting.color_material) tnl::track_color_material(*ctx);
+    }
+    if (normal_set) ctx->current.normal = normal;
+  }));
 }
 
 VertexNode& open_node(Compiler& c) {
@@ -99,6 +118,7 @@ bool record(Context& ctx, Closure closure) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
   close_node(*c);
+  apply_pending_attribs(*c);
   c->list->commands.emplace_back(std::move(closure));
   return skip_execution(*c);
 }
@@ -149,6 +169,7 @@ bool record_color(Context& ctx, const Vec4& color) {
   if (!c) return false;
   c->color = color;
   c->color_set = true;
+  c->attribs_pending = true;
   return skip_execution(*c);
 }
 
@@ -157,6 +178,7 @@ bool record_normal(Context& ctx, const Vec3& normal) {
   if (!c) return false;
   c->normal = normal;
   c->normal_set = true;
+  c->attribs_pending = true;
   return skip_execution(*c);
 }
 

@@ -52,6 +52,10 @@ struct Compiler {
   bool color_set = false, normal_set = false;
   Vec4 color{};
   Vec3 normal{};
+  // A colour or normal was given since the list last made its attributes
+  // current (at a vertex node's end): a state command recorded now must see
+  // them current, as Mesa's ATTR opcodes are.
+  bool attribs_pending = false;
 };
 
 struct ListState {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "numerics/numerics.h"
+#include "raster/bitmap.h"
 #include "raster/draw_target.h"
 
 namespace fgl::raster {
@@ -49,9 +50,7 @@ void clear_color(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scisso
 // path's clamp and conversion.
 uint32_t quad_depth_value(const Context& ctx, DepthFormat format) {
   const float z_ndc = float(ctx.depth.clear * 2.0f - 1.0f);
-  const float z = numerics::clamp01_nan_to_one(ctx.derived.fused_mul_add
-                                        ? numerics::mul_add<true>(z_ndc, 0.5f, 0.5f)
-                                        : numerics::mul_add<false>(z_ndc, 0.5f, 0.5f));
+  const float z = numerics::clamp01_nan_to_one(meta_quad_window_z(ctx, z_ndc));
   return format == DepthFormat::kZ16 ? numerics::float_to_z16(z) : numerics::float_to_z24(z);
 }
 
@@ -90,9 +89,15 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, boo
 
 }  // namespace
 
+float meta_quad_window_z(const Context& ctx, float z_ndc) {
+  return ctx.derived.fused_mul_add ? numerics::mul_add<true>(z_ndc, 0.5f, 0.5f)
+                                   : numerics::mul_add<false>(z_ndc, 0.5f, 0.5f);
+}
+
 void clear(Context& ctx, GLbitfield mask) {
   Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return;
+  flush_bitmap_cache(ctx);  // st_Clear
   const DrawTarget t = draw_target(ctx);
   const bool scissored = scissor_cuts(ctx);
   if (scissored) ctx.validate();  // the quad path needs the FMA policy

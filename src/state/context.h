@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "raster/framebuffer.h"
+#include "raster/rasterizer.h"
 #include "state/matrix.h"
 
 namespace fgl {
@@ -33,6 +34,29 @@ struct CurrentState {
   // (float)b) and glGet(GL_EDGE_FLAG) compares it with 1.0: glEdgeFlag(7)
   // reads back false.
   float edge_flag = 1.0f;
+  // The raster position (GL 1.x 2.13): window x, y (y up), z, and clip w.
+  Vec4 raster_pos{0.0f, 0.0f, 0.0f, 1.0f};
+  bool raster_pos_valid = true;
+  Vec4 raster_color{1.0f, 1.0f, 1.0f, 1.0f};
+  Vec4 raster_secondary_color{0.0f, 0.0f, 0.0f, 1.0f};
+  float raster_distance = 0.0f;
+  Vec4 raster_texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+};
+
+// Mesa's glBitmap cache (st_cb_bitmap.c): consecutive bitmaps of one colour
+// and depth collect in a 512x32 mask that is drawn as one quad only when
+// something next draws, clears, reads or presents. It is drawn with the
+// fragment state the state tracker last validated, which is the state of
+// the last glBitmap that joined it. Overlapping bitmaps cover a pixel once.
+struct BitmapCache {
+  static constexpr int kWidth = 512, kHeight = 32;
+  bool empty = true;
+  int x = 0, y = 0;  // window position (y up) of the mask's first pixel
+  float z = 0.0f;
+  Vec4 color{};
+  raster::RasterKey key;
+  raster::DrawTarget target;
+  std::array<uint8_t, size_t(kWidth) * kHeight> mask{};  // row-major, bottom row first
 };
 
 // Mesa's immediate-mode vertex store (src/mesa/vbo/vbo_exec_*.c), modelled
@@ -375,6 +399,7 @@ struct Context {
   PixelStoreState pack;
   PixelStoreState unpack;
   PixelModeState pixel_mode;
+  BitmapCache bitmap_cache;
   ClientArrayState arrays;
 
   // Capabilities accepted but not implemented yet (state/enables.cpp).

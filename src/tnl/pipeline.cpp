@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "numerics/numerics.h"
+#include "raster/bitmap.h"
 #include "raster/draw_target.h"
 #include "raster/rasterizer.h"
 #include "tnl/assembly.h"
@@ -76,9 +77,8 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
 }
 
 raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& lighting,
-                                      bool color_varying) {
-  raster::RasterKey key;
-  key.fused_mul_add = ctx.derived.fused_mul_add;
+                                  bool color_varying) {
+  raster::RasterKey key = fragment_key(ctx);
   key.flat = ctx.lighting.shade_model == GL_FLAT;
   if (!lighting.enabled && !color_varying) {
     key.constant_color = true;
@@ -86,13 +86,6 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
     clamp_color(vertex_color(ctx), key.constant_rgba);  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED
   }
   key.separate_specular = lighting.enabled && lighting.separate_specular;
-  key.depth_test = ctx.depth.test;
-  key.depth_func = ctx.depth.func;
-  key.depth_write = ctx.depth.write_mask;
-  key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
-  key.alpha_func = ctx.color_buffer.alpha_func;
-  key.alpha_ref =
-      numerics::float_to_unorm8(numerics::clamp01_nan_to_one(ctx.color_buffer.alpha_ref));
   const PolygonState& poly = ctx.polygon;
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
@@ -103,23 +96,6 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
     key.offset_units = float(double(poly.offset_units) * mrd * 2.0);
     key.offset_scale = poly.offset_factor;
   }
-  key.stencil_test = ctx.stencil.test && ctx.draw_buffer && ctx.draw_buffer->has_stencil();
-  for (size_t i = 0; i < 2; ++i) {
-    const StencilFace& f = ctx.stencil.face[i];
-    key.stencil[i] = {f.func,  f.fail, f.zfail, f.zpass, uint32_t(std::clamp(f.ref, 0, 255)),
-                      f.value_mask & 0xffu, f.write_mask & 0xffu};
-  }
-  const ColorBufferState& cb = ctx.color_buffer;
-  key.logic_op = cb.logic_op;
-  key.logic_op_mode = cb.logic_op_mode;
-  key.blend = cb.blend;
-  for (int c = 0; c < 4; ++c) {
-    key.blend_src[size_t(c)] = c < 3 ? cb.blend_src_rgb : cb.blend_src_alpha;
-    key.blend_dst[size_t(c)] = c < 3 ? cb.blend_dst_rgb : cb.blend_dst_alpha;
-    key.blend_equation[size_t(c)] = c < 3 ? cb.blend_equation_rgb : cb.blend_equation_alpha;
-    key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
-  }
-  key.color_write_mask = cb.color_write_bits();
   // st_atom_rasterizer.c: front_ccw = (FrontFace == GL_CCW), flipped only
   // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
   // the y-flipped viewport already turns GL's winding into llvmpipe's.
@@ -263,8 +239,39 @@ void draw_points(const Context& ctx, const LightingSetup& lighting,
 
 }  // namespace
 
+raster::RasterKey fragment_key(const Context& ctx) {
+  raster::RasterKey key;
+  key.fused_mul_add = ctx.derived.fused_mul_add;
+  key.depth_test = ctx.depth.test;
+  key.depth_func = ctx.depth.func;
+  key.depth_write = ctx.depth.write_mask;
+  key.alpha_test = ctx.color_buffer.alpha_test && ctx.color_buffer.alpha_func != GL_ALWAYS;
+  key.alpha_func = ctx.color_buffer.alpha_func;
+  key.alpha_ref =
+      numerics::float_to_unorm8(numerics::clamp01_nan_to_one(ctx.color_buffer.alpha_ref));
+  key.stencil_test = ctx.stencil.test && ctx.draw_buffer && ctx.draw_buffer->has_stencil();
+  for (size_t i = 0; i < 2; ++i) {
+    const StencilFace& f = ctx.stencil.face[i];
+    key.stencil[i] = {f.func,  f.fail, f.zfail, f.zpass, uint32_t(std::clamp(f.ref, 0, 255)),
+                      f.value_mask & 0xffu, f.write_mask & 0xffu};
+  }
+  const ColorBufferState& cb = ctx.color_buffer;
+  key.logic_op = cb.logic_op;
+  key.logic_op_mode = cb.logic_op_mode;
+  key.blend = cb.blend;
+  for (int c = 0; c < 4; ++c) {
+    key.blend_src[size_t(c)] = c < 3 ? cb.blend_src_rgb : cb.blend_src_alpha;
+    key.blend_dst[size_t(c)] = c < 3 ? cb.blend_dst_rgb : cb.blend_dst_alpha;
+    key.blend_equation[size_t(c)] = c < 3 ? cb.blend_equation_rgb : cb.blend_equation_alpha;
+    key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
+  }
+  key.color_write_mask = cb.color_write_bits();
+  return key;
+}
+
 void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool color_varying) {
   if (!ctx.draw_buffer || count == 0) return;
+  raster::flush_bitmap_cache(ctx);  // prepare_draw: the bitmaps before this draw
   const DerivedState& d = ctx.validate();
   Viewport vp;
   for (int k = 0; k < 3; ++k) {

@@ -13,6 +13,11 @@ namespace fgl::tnl {
 // 1024-index segments), which decompose quads differently.
 enum class DrawKind { kLinear, kIndexed };
 
+// The per-fragment part of the rasterizer key (depth, stencil, alpha test,
+// blending, logic op, write masks) from the current state; primitives add
+// shading, offset and facing. Call after ctx.validate().
+raster::RasterKey fragment_key(const Context& ctx);
+
 // Transforms, clips and rasterizes the first `count` vertices of ctx.batch
 // as one primitive of `mode`. `color_varying`: the colour is a per-vertex
 // attribute of this draw (in the vbo format, or an enabled colour array);

@@ -1,0 +1,31 @@
+// glBitmap (GL 1.x 3.6.5), as Mesa's state tracker draws it (st_cb_bitmap.c):
+// a quad over the bitmap's pixels whose fragment program kills the unset
+// ones, with the raster colour and depth, through the fragment operations.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "state/context.h"
+
+namespace fgl::raster {
+
+// A GL_BITMAP image read with the unpack state (_mesa_expand_bitmap):
+// width*height bytes, 1 where the bit is set, bottom row first.
+std::vector<uint8_t> unpack_bitmap(const PixelStoreState& unpack, int width, int height,
+                                   const GLubyte* bitmap);
+
+// Draws a `width` x `height` mask with its lower left pixel at window (x, y),
+// in the current raster colour and depth. Bitmaps that fit join the cache
+// (BitmapCache); `from_list` bitmaps (Mesa keeps them as textures) never do.
+void draw_bitmap(Context& ctx, int x, int y, int width, int height, const uint8_t* mask,
+                 bool from_list);
+
+// Draws what the bitmap cache holds, if anything. Called where Mesa calls
+// st_flush_bitmap_cache: before draws, clears, reads and presents, and when
+// the scissor test is switched.
+void flush_bitmap_cache(Context& ctx);
+
+}  // namespace fgl::raster
