@@ -16,14 +16,25 @@ else()
   set(FIXEDGL_OIIO_TARGET OpenImageIO::OpenImageIO)
 endif()
 
-add_executable(fixedgl_conformance
-  runner.cpp
+# The harness: everything a program needs to render scenes through both
+# libraries and compare them (and through refgl, the double-precision
+# reference). The runner and bench/ link it, so it is compiled once.
+add_library(fixedgl_harness STATIC
   gl_dispatch.cpp
   render.cpp
   compare.cpp
   images.cpp
-  scenes.cpp
   scene_util.cpp
+  reference/refgl.cpp
+  reference/exact_compare.cpp)
+target_include_directories(fixedgl_harness PUBLIC
+  ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(fixedgl_harness PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_harness PUBLIC ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})
+
+add_executable(fixedgl_conformance
+  runner.cpp
+  scenes.cpp
   scenes_raster.cpp
   scenes_transform.cpp
   scenes_random.cpp
@@ -33,12 +44,8 @@ add_executable(fixedgl_conformance
   scenes_stress.cpp
   scenes_lists.cpp
   scenes_fragment.cpp)
-# The double-precision reference behind --exact-reference.
-target_sources(fixedgl_conformance PRIVATE reference/refgl.cpp reference/exact_compare.cpp)
-target_include_directories(fixedgl_conformance PRIVATE
-  ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
-target_link_libraries(fixedgl_conformance PRIVATE ${FIXEDGL_OIIO_TARGET} ${CMAKE_DL_LIBS})
+target_link_libraries(fixedgl_conformance PRIVATE fixedgl_harness)
 
 # The default --fixedgl is the library built alongside; without the fixedgl
 # target (this directory built on its own) --fixedgl must be given.
