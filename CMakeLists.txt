@@ -11,6 +11,7 @@ endif()
 
 option(FIXEDGL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FIXEDGL_BUILD_TESTS "Build unit tests and the conformance runner" ON)
+option(FIXEDGL_BUILD_BENCH "Build bench/ (fixedgl_bench, the kernel microbenchmarks) without the tests" OFF)
 
 include(GNUInstallDirs)
 
@@ -81,8 +82,12 @@ configure_file(cmake/fixedgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-if(FIXEDGL_BUILD_TESTS)
+# bench/ reuses the conformance harness, so either option brings in conformance/.
+if(FIXEDGL_BUILD_TESTS OR FIXEDGL_BUILD_BENCH)
   enable_testing()
-  add_subdirectory(tests)
   add_subdirectory(conformance)
+  add_subdirectory(bench)
+endif()
+if(FIXEDGL_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()

@@ -208,17 +208,9 @@ bool run_scene(Run& run, const Scene& scene) {
   run.rows.push_back(std::move(row));
   if (run.exact) {
     // Rendered after the comparison; refgl shares no state with either library.
-    Frame exact_frame = render_frame(*run.exact, scene);
-    const refgl::ExactImage& exact = refgl::last_image();
-    ExactRow er{&scene, {}, {}, mine.color == reference.color && mine.depth == reference.depth};
-    if (!exact_frame.failure.empty()) {
-      er.fixedgl.failure = er.osmesa.failure = "refgl: " + exact_frame.failure;
-    } else if (!exact.unsupported.empty()) {
-      er.fixedgl.failure = er.osmesa.failure = "refgl does not model " + exact.unsupported;
-    } else {
-      er.fixedgl = measure_exact_error(scene, mine, exact, "FixedGL");
-      er.osmesa = measure_exact_error(scene, reference, exact, "OSMesa");
-    }
+    ExactErrors errors = measure_against_refgl(*run.exact, scene, mine, reference);
+    ExactRow er{&scene, std::move(errors.fixedgl), std::move(errors.osmesa),
+                mine.color == reference.color && mine.depth == reference.depth};
     run.exact_rows.push_back(std::move(er));
   }
   return passed;

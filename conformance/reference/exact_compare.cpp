@@ -166,3 +166,20 @@ ExactError measure_exact_error(const Scene& scene, const Frame& frame,
   }
   return e;
 }
+
+ExactErrors measure_against_refgl(const GLDispatch& refgl, const Scene& scene,
+                                  const Frame& fixedgl, const Frame& osmesa) {
+  ExactErrors e;
+  // render_frame destroys its context, and refgl keeps that context's image.
+  const Frame exact_frame = render_frame(refgl, scene);
+  const refgl::ExactImage& exact = refgl::last_image();
+  if (!exact_frame.failure.empty()) {
+    e.fixedgl.failure = e.osmesa.failure = "refgl: " + exact_frame.failure;
+  } else if (!exact.unsupported.empty()) {
+    e.fixedgl.failure = e.osmesa.failure = "refgl does not model " + exact.unsupported;
+  } else {
+    e.fixedgl = measure_exact_error(scene, fixedgl, exact, "FixedGL");
+    e.osmesa = measure_exact_error(scene, osmesa, exact, "OSMesa");
+  }
+  return e;
+}

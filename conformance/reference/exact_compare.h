@@ -49,3 +49,13 @@ struct ExactError {
 // stderr, labelled with `library`.
 ExactError measure_exact_error(const Scene& scene, const Frame& frame,
                                const refgl::ExactImage& exact, const char* library = "");
+
+// Both libraries' frames of one scene against refgl's exact image: renders
+// the scene through `refgl` (a fresh context, sharing no state with either
+// library) and measures each frame; when refgl fails or does not model the
+// scene, both errors carry the reason as their failure.
+struct ExactErrors {
+  ExactError fixedgl, osmesa;
+};
+ExactErrors measure_against_refgl(const GLDispatch& refgl, const Scene& scene,
+                                  const Frame& fixedgl, const Frame& osmesa);

@@ -1,0 +1,20 @@
+# fixedgl_bench: the bench scenes on FixedGL and Mesa's OSMesa, through the
+# conformance harness (both libraries dlopen()ed, so like the runner it must
+# not link fixedgl). scripts/bench builds and runs it.
+add_executable(fixedgl_bench
+  main.cpp
+  bench_scenes.cpp
+  geometry.cpp
+  measure.cpp
+  report.cpp)
+target_compile_options(fixedgl_bench PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_bench PRIVATE fixedgl_harness)
+add_dependencies(fixedgl_bench fixedgl)
+target_compile_definitions(fixedgl_bench PRIVATE
+  FIXEDGL_DEFAULT_LIBRARY="$<TARGET_FILE:fixedgl>")
+
+# Smoke test: one scene, one frame; fails on a non-zero exit or a CSV without
+# the scene's row. No timing is checked.
+add_test(NAME bench.smoke
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench>
+          -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)

@@ -1,0 +1,37 @@
+// Measuring one bench scene: exactness (FixedGL against OSMesa, pixel by
+// pixel), time (render.h's time_scene: the libraries alternate, medians), and
+// optionally both libraries' error against refgl's double-precision image.
+#pragma once
+
+#include "bench_scenes.h"
+#include "compare.h"
+#include "gl_dispatch.h"
+#include "reference/exact_compare.h"
+#include "render.h"
+
+#include <string>
+#include <vector>
+
+struct Libraries {
+  const GLDispatch& fixedgl;
+  const GLDispatch& osmesa;
+  const GLDispatch* exact = nullptr;  // refgl, when errors against it are wanted
+};
+
+struct BenchResult {
+  const BenchScene* bench = nullptr;
+  Diff diff;      // FixedGL against OSMesa, fresh contexts
+  Timing timing;  // median ms per frame
+  // Against refgl; failure says why not measured (not asked, or refgl does
+  // not model the scene, e.g. display lists).
+  ExactError fixedgl_error, osmesa_error;
+  // The fresh FixedGL frame, kept for the feature-off pairs' image check.
+  Frame fixedgl_frame;
+
+  bool failed() const { return !diff.problems.empty(); }
+  double speedup() const {
+    return timing.fixedgl_ms > 0 ? timing.osmesa_ms / timing.fixedgl_ms : 0.0;
+  }
+};
+
+BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int frames);
