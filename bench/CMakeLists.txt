@@ -18,3 +18,17 @@ target_compile_definitions(fixedgl_bench PRIVATE
 add_test(NAME bench.smoke
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench>
           -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
+
+# fixedgl_kernels: Google Benchmark microbenchmarks of the hot kernels, linked
+# with the library's objects like fixedgl_internal_tests (so internal
+# functions are callable). Run by scripts/bench, never by ctest.
+find_package(benchmark QUIET)
+find_package(Threads REQUIRED)
+if(benchmark_FOUND)
+  add_executable(fixedgl_kernels micro/kernels.cpp)
+  target_compile_options(fixedgl_kernels PRIVATE ${FIXEDGL_COMMON_FLAGS})
+  target_link_libraries(fixedgl_kernels PRIVATE
+    fixedgl_core benchmark::benchmark Threads::Threads m ${CMAKE_DL_LIBS})
+else()
+  message(STATUS "Google Benchmark (libbenchmark-dev) not found: no fixedgl_kernels")
+endif()
