@@ -1,5 +1,6 @@
 #include "bench_scenes.h"
 
+#include "gears.h"
 #include "geometry.h"
 #include "scene_util.h"
 
@@ -181,12 +182,7 @@ BenchScene eight_lights() {
 BenchScene fill_quads(std::string name, std::string what, bool depth_test) {
   return bench_scene(std::move(name), 1024, std::move(what),
                      [=](const GLDispatch& gl, int w, int h) {
-                       gl.Viewport(0, 0, w, h);
-                       gl.MatrixMode(GL_PROJECTION);
-                       gl.LoadIdentity();
-                       gl.Ortho(-1.0, 1.0, -1.0, 1.0, -2.0, 2.0);
-                       gl.MatrixMode(GL_MODELVIEW);
-                       gl.LoadIdentity();
+                       scene::setup_ndc(gl, w, h);
                        scene::clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
                        depth_test ? gl.Enable(GL_DEPTH_TEST) : gl.Disable(GL_DEPTH_TEST);
                        lights_on(gl, 3, 3);
@@ -206,63 +202,18 @@ BenchScene fill_quads(std::string name, std::string what, bool depth_test) {
                      });
 }
 
-// glxgears: three gears compiled into display lists (flat-shaded quad
-// strips and quads), called with the same transforms as glxgears.
-struct Gear {
-  bench::GearShape shape;
-  Rgba color;
-  float x, y, angle_scale, angle_offset;
-};
-
-void compile_gears(const GLDispatch& gl, const std::array<Gear, 3>& gears) {
-  for (size_t i = 0; i < gears.size(); ++i) {
-    gl.NewList(GLuint(i + 1), GL_COMPILE);
-    gl.Materialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, gears[i].color.data());
-    bench::draw_gear(gl, gears[i].shape);
-    gl.EndList();
-  }
-}
-
+// glxgears (conformance/gears.h), its lists compiled once per context.
 BenchScene gears() {
-  static const std::array<Gear, 3> kGears = {{
-      {{1.0f, 4.0f, 1.0f, 20, 0.7f}, {0.8f, 0.1f, 0.0f, 1.0f}, -3.0f, -2.0f, 1.0f, 0.0f},
-      {{0.5f, 2.0f, 2.0f, 10, 0.7f}, {0.0f, 0.8f, 0.2f, 1.0f}, 3.1f, -2.0f, -2.0f, -9.0f},
-      {{1.3f, 2.0f, 0.5f, 10, 0.7f}, {0.2f, 0.2f, 1.0f, 1.0f}, -3.1f, 4.2f, -2.0f, -25.0f},
-  }};
-  return bench_scene(
-      "gears_display_lists", 300, "glxgears: 3 gears in display lists, flat shaded, 1 light",
-      [](const GLDispatch& gl, int w, int h) {
-        // Compiled on a context's first frame, as glxgears does at start-up:
-        // warm-up frames pay for it, timed frames only call the lists.
-        if (!gl.IsList(1)) compile_gears(gl, kGears);
-        gl.Viewport(0, 0, w, h);
-        gl.MatrixMode(GL_PROJECTION);
-        gl.LoadIdentity();
-        const double aspect = double(h) / double(w);
-        gl.Frustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
-        gl.MatrixMode(GL_MODELVIEW);
-        gl.LoadIdentity();
-        const Rgba light_position{5.0f, 5.0f, 10.0f, 0.0f};
-        gl.Lightfv(GL_LIGHT0, GL_POSITION, light_position.data());
-        gl.Enable(GL_CULL_FACE);
-        gl.Enable(GL_LIGHTING);
-        gl.Enable(GL_LIGHT0);
-        gl.Enable(GL_DEPTH_TEST);
-        gl.Enable(GL_NORMALIZE);
-        gl.ClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        gl.Translatef(0.0f, 0.0f, -40.0f);
-        gl.Rotatef(20.0f, 1.0f, 0.0f, 0.0f);
-        gl.Rotatef(30.0f, 0.0f, 1.0f, 0.0f);
-        const float angle = 17.0f;  // one fixed frame of the animation
-        for (size_t i = 0; i < kGears.size(); ++i) {
-          gl.PushMatrix();
-          gl.Translatef(kGears[i].x, kGears[i].y, 0.0f);
-          gl.Rotatef(kGears[i].angle_scale * angle + kGears[i].angle_offset, 0.0f, 0.0f, 1.0f);
-          gl.CallList(GLuint(i + 1));
-          gl.PopMatrix();
-        }
-      });
+  return bench_scene("gears_display_lists", 300,
+                     "glxgears: 3 gears in display lists, flat shaded, 1 light",
+                     [](const GLDispatch& gl, int w, int h) {
+                       constexpr GLuint kBase = 1;
+                       scene::gears_state(gl, w, h);
+                       // As glxgears at start-up: the warm-up frames pay for
+                       // compiling, the timed frames only call the lists.
+                       if (!gl.IsList(kBase)) scene::compile_gears(gl, kBase);
+                       scene::call_gears(gl, kBase);
+                     });
 }
 
 // A 32k-triangle rippled mesh from vertex and normal arrays, one

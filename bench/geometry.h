@@ -46,14 +46,4 @@ void draw_triangles(const GLDispatch& gl, const Grid& grid, const std::vector<GL
 // GL_UNSIGNED_INT); the arrays are disabled again afterwards.
 void draw_elements(const GLDispatch& gl, const Grid& grid, const std::vector<GLuint>& indices);
 
-// One gear as glxgears draws it (Brian Paul's gear(): flat-shaded front and
-// back faces and teeth as quad strips and quads, a smooth inner cylinder),
-// centred on the origin in the z = 0 plane.
-struct GearShape {
-  float inner_radius, outer_radius, width;
-  int teeth;
-  float tooth_depth;
-};
-void draw_gear(const GLDispatch& gl, const GearShape& shape);
-
 }  // namespace bench

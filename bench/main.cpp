@@ -87,19 +87,7 @@ std::vector<BenchScene> select_scenes(const std::string& filter) {
   return selected;
 }
 
-bool load(GLDispatch& gl, const std::string& path) {
-  std::string err;
-  if (gl.load(path, &err)) return true;
-  std::fprintf(stderr, "error: %s\n", err.c_str());
-  return false;
-}
-
 }  // namespace
-
-// Mesa's OSMesa leaks per context by design (see conformance/runner.cpp).
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:x86_64-linux-gnu/libOSMesa.so\n";
-}
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -117,8 +105,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   GLDispatch fixedgl, osmesa, exact;
-  bool loaded = load(fixedgl, options.fixedgl);
-  if (!load(osmesa, options.reference) || !loaded) return kExitSetup;
+  bool loaded = load_reporting(fixedgl, options.fixedgl);
+  if (!load_reporting(osmesa, options.reference) || !loaded) return kExitSetup;
   if (options.exact_reference) refgl::fill_dispatch(exact);
   const Libraries libs{fixedgl, osmesa, options.exact_reference ? &exact : nullptr};
 

@@ -18,13 +18,14 @@ endif()
 
 # The harness: everything a program needs to render scenes through both
 # libraries and compare them (and through refgl, the double-precision
-# reference). The runner and bench/ link it, so it is compiled once.
+# reference), with the scene helpers bench/ shares (scene_util, gears). The runner and bench/ link it, so it is compiled once.
 add_library(fixedgl_harness STATIC
   gl_dispatch.cpp
   render.cpp
   compare.cpp
   images.cpp
   scene_util.cpp
+  gears.cpp
   reference/refgl.cpp
   reference/exact_compare.cpp)
 target_include_directories(fixedgl_harness PUBLIC

@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 #include <link.h>
 
+#include <cstdio>
+
 namespace {
 
 // The link map of the object that defines `address`, or nullptr.
@@ -68,4 +70,21 @@ bool GLDispatch::load(const std::string& library_path, std::string* err) {
 #undef FGL_OSMESA
   if (!ok) *err = library_path + ": " + *err;
   return ok;
+}
+
+bool load_reporting(GLDispatch& gl, const std::string& path) {
+  std::string err;
+  if (gl.load(path, &err)) return true;
+  std::fprintf(stderr, "error: %s\n", err.c_str());
+  return false;
+}
+
+// Mesa's OSMesaDestroyContext never frees the buffer object OSMesaMakeCurrent
+// allocated for the context, so a sanitizer build of any program that loads
+// Mesa through GLDispatch (the runner, the bench) would fail at exit on the
+// reference library's own leaks. Only allocations made inside the system's
+// libOSMesa are suppressed; FixedGL's leaks are still reported. (Unused
+// unless built with -fsanitize=address.)
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:x86_64-linux-gnu/libOSMesa.so\n";
 }

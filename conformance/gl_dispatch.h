@@ -41,3 +41,6 @@ struct GLDispatch {
   // and LLVM state that do not survive dlclose() reliably.
   bool load(const std::string& path, std::string* err);
 };
+
+// gl.load(path), printing the reason to stderr when it fails.
+bool load_reporting(GLDispatch& gl, const std::string& path);

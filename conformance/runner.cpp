@@ -282,23 +282,7 @@ void print_exact_report(const Run& run) {
       total_o.background_max);
 }
 
-bool load_library(GLDispatch& gl, const std::string& path) {
-  std::string err;
-  if (gl.load(path, &err)) return true;
-  std::fprintf(stderr, "error: %s\n", err.c_str());
-  return false;
-}
-
 }  // namespace
-
-// Mesa's OSMesaDestroyContext never frees the buffer object OSMesaMakeCurrent
-// allocated for the context, so a sanitizer build of the runner would fail at
-// exit on the reference library's own leaks. Only allocations made inside the
-// system's libOSMesa are suppressed; FixedGL's leaks are still reported.
-// (Unused unless the runner is built with -fsanitize=address.)
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:x86_64-linux-gnu/libOSMesa.so\n";
-}
 
 int main(int argc, char** argv) {
   // Line-buffered, so the table streams under ctest and survives a crash.
@@ -315,8 +299,8 @@ int main(int argc, char** argv) {
   }
 
   GLDispatch fixedgl, osmesa;
-  bool loaded = load_library(fixedgl, options.fixedgl);
-  loaded = load_library(osmesa, options.reference) && loaded;
+  bool loaded = load_reporting(fixedgl, options.fixedgl);
+  loaded = load_reporting(osmesa, options.reference) && loaded;
   if (!loaded) {
     std::printf("0 passed, %zu failed\n", scenes.size());
     return kExitSetup;
