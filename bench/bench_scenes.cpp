@@ -185,16 +185,17 @@ BenchScene fill_quads(std::string name, std::string what, bool depth_test) {
                        scene::setup_ndc(gl, w, h);
                        scene::clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
                        depth_test ? gl.Enable(GL_DEPTH_TEST) : gl.Disable(GL_DEPTH_TEST);
-                       lights_on(gl, 3, 3);
-                       material(gl, GL_FRONT, kGrey, kShine, 20.0f);
+                       // One light, no specular: the shading stays below white.
+                       lights_on(gl, 1, 1);
+                       material(gl, GL_FRONT, kGrey, kNoShine, 0.0f);
                        gl.Begin(GL_QUADS);
                        for (int q = 0; q < 12; ++q) {
                          const float s = 0.05f * float(q % 4), z = q % 2 ? 0.5f : -0.5f;
                          const float zq = z * float(q) / 12.0f;
                          const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
                          for (const auto& c : corners) {
-                           // Normals lean outward at the corners so the shading varies.
-                           gl.Normal3f(0.4f * c[0], 0.3f * c[1], 1.0f);
+                           // Normals lean apart at the corners so the shading varies.
+                           gl.Normal3f(0.8f * c[0] - 0.3f, 0.6f * c[1] + 0.2f * float(q % 3), 1.0f);
                            gl.Vertex3f(c[0] * 0.9f + s * c[1], c[1] * 0.9f - s, zq + 0.2f * c[0]);
                          }
                        }
@@ -242,28 +243,29 @@ BenchScene feature_off(BenchScene scene, std::string baseline, bool same_image) 
 }  // namespace
 
 std::vector<BenchScene> bench_scenes() {
+  // Each feature-off scene right after its baseline, so that on a shared
+  // machine the two are timed as close together as possible.
   std::vector<BenchScene> s;
   s.push_back(tiny_triangles());
   s.push_back(sphere_scene("sphere_20k_specular",
                            "20k-triangle sphere, strips, 1 directional light with specular", {}));
-  s.push_back(eight_lights());
-  s.push_back(fill_quads("fill_quads_1024", "12 overlapping lit quads at 1024x1024, depth test",
-                         true));
-  s.push_back(gears());
-  s.push_back(draw_elements_mesh());
-  // Feature-off pairs: the first scene of each against its baseline.
   s.push_back(feature_off(
       sphere_scene("sphere_20k_8defined_1on", "sphere_20k_specular with lights 1-7 defined, off",
                    {true, true, 8}),
       "sphere_20k_specular", true));
+  s.push_back(eight_lights());
+  s.push_back(fill_quads("fill_quads_1024", "12 overlapping lit quads at 1024x1024, depth test",
+                         true));
+  s.push_back(feature_off(
+      fill_quads("fill_quads_1024_no_depth", "fill_quads_1024 with the depth test off", false),
+      "fill_quads_1024", false));
+  s.push_back(gears());
+  s.push_back(draw_elements_mesh());
   s.push_back(sphere_scene("sphere_20k_never_lit",
                            "the sphere, unlit, lighting never set up (baseline)", {false, false}));
   s.push_back(feature_off(
       sphere_scene("sphere_20k_lighting_off", "the sphere, lights set up, GL_LIGHTING off",
                    {true, false}),
       "sphere_20k_never_lit", true));
-  s.push_back(feature_off(
-      fill_quads("fill_quads_1024_no_depth", "fill_quads_1024 with the depth test off", false),
-      "fill_quads_1024", false));
   return s;
 }

@@ -3,12 +3,14 @@
 // of each, the speed-up (OSMesa time / FixedGL time) and how many pixels
 // differ. See --help; scripts/bench runs it once per OSMesa configuration.
 #include "bench_scenes.h"
+#include "images.h"
 #include "measure.h"
 #include "reference/refgl.h"
 #include "report.h"
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -24,7 +26,7 @@ constexpr int kExitSetup = 2;   // bad arguments, or a library did not load
 struct Options {
   std::string fixedgl = FIXEDGL_DEFAULT_LIBRARY;
   std::string reference = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
-  std::string filter, csv, run_label;
+  std::string filter, csv, run_label, images;
   int frames = 10;
   bool exact_reference = false;
   bool list = false;
@@ -36,6 +38,7 @@ void print_usage(const char* program) {
       "  --frames N        timed frames per library and scene (default 10)\n"
       "  --filter TEXT     only scenes whose name contains TEXT\n"
       "  --csv PATH        append one row per scene to PATH (header when new)\n"
+      "  --images DIR      write each scene's FixedGL and OSMesa frames (and diffs) as PNG\n"
       "  --exact-reference also measure both libraries' error against refgl, the\n"
       "                    double-precision reference (mean |byte - 255*exact|)\n"
       "  --run LABEL       the run's label in the CSV (default: from GALLIUM_DRIVER\n"
@@ -50,7 +53,7 @@ void print_usage(const char* program) {
 bool parse_options(int argc, char** argv, Options& o) {
   const std::pair<const char*, std::string*> text_options[] = {
       {"--fixedgl", &o.fixedgl}, {"--reference", &o.reference}, {"--filter", &o.filter},
-      {"--csv", &o.csv},         {"--run", &o.run_label}};
+      {"--csv", &o.csv},         {"--run", &o.run_label},        {"--images", &o.images}};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -87,6 +90,16 @@ std::vector<BenchScene> select_scenes(const std::string& filter) {
   return selected;
 }
 
+// The fresh-context frames as PNGs (images.h), for looking at a scene.
+void write_images(const std::string& dir, const BenchResult& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  std::string err;
+  if (ec || !write_scene_images(dir, r.bench->scene, r.fixedgl_frame, r.osmesa_frame, &err))
+    std::fprintf(stderr, "cannot write images to %s: %s\n", dir.c_str(),
+                 ec ? ec.message().c_str() : err.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,6 +131,7 @@ int main(int argc, char** argv) {
   for (const BenchScene& s : scenes) {
     results.push_back(measure_scene(libs, s, options.frames));
     print_row(results.back());
+    if (!options.images.empty()) write_images(options.images, results.back());
     failed = failed || results.back().failed();
   }
   print_pairs(results);

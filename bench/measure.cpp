@@ -5,14 +5,15 @@ BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int fr
   r.bench = &bench;
   const Scene& scene = bench.scene;
   r.fixedgl_frame = render_frame(libs.fixedgl, scene);
-  const Frame osmesa_frame = render_frame(libs.osmesa, scene);
-  r.diff = compare_frames(scene, r.fixedgl_frame, osmesa_frame);
+  r.osmesa_frame = render_frame(libs.osmesa, scene);
+  r.diff = compare_frames(scene, r.fixedgl_frame, r.osmesa_frame);
   r.fixedgl_error.failure = r.osmesa_error.failure = "not asked";
   if (r.failed()) return r;
-  r.timing = time_scene(libs.fixedgl, libs.osmesa, scene, frames, r.fixedgl_frame, osmesa_frame);
+  r.timing = time_scene(libs.fixedgl, libs.osmesa, scene, frames, r.fixedgl_frame, r.osmesa_frame);
   if (!r.timing.failure.empty()) r.diff.problems.push_back(r.timing.failure);
   if (libs.exact) {
-    ExactErrors errors = measure_against_refgl(*libs.exact, scene, r.fixedgl_frame, osmesa_frame);
+    ExactErrors errors =
+        measure_against_refgl(*libs.exact, scene, r.fixedgl_frame, r.osmesa_frame);
     r.fixedgl_error = std::move(errors.fixedgl);
     r.osmesa_error = std::move(errors.osmesa);
   }

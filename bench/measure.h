@@ -25,8 +25,8 @@ struct BenchResult {
   // Against refgl; failure says why not measured (not asked, or refgl does
   // not model the scene, e.g. display lists).
   ExactError fixedgl_error, osmesa_error;
-  // The fresh FixedGL frame, kept for the feature-off pairs' image check.
-  Frame fixedgl_frame;
+  // The fresh-context frames: the feature-off pairs' image check and --images.
+  Frame fixedgl_frame, osmesa_frame;
 
   bool failed() const { return !diff.problems.empty(); }
   double speedup() const {

@@ -114,7 +114,7 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
   if (fresh)
     out << "scene,mode,run,osmesa_driver,osmesa_threads,fixedgl_threads,frames,fixedgl_ms,"
            "osmesa_ms,speedup,mismatching_color_pixels,mismatching_depth_pixels,"
-           "fixedgl_error_mean,fixedgl_error_max,osmesa_error_mean\n";
+           "fixedgl_error_mean,fixedgl_error_max,osmesa_error_mean,baseline\n";
   for (const BenchResult& r : results) {
     if (r.failed()) continue;
     // Empty error cells: refgl did not measure the scene.
@@ -127,7 +127,7 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
         << r.diff.color_mismatches << ',' << r.diff.depth_mismatches << ','
         << cell(r.fixedgl_error, r.fixedgl_error.mean_all()) << ','
         << cell(r.fixedgl_error, r.fixedgl_error.max_all()) << ','
-        << cell(r.osmesa_error, r.osmesa_error.mean_all()) << '\n';
+        << cell(r.osmesa_error, r.osmesa_error.mean_all()) << ',' << r.bench->baseline << '\n';
   }
   if (!out) *err = "error writing " + path;
   return bool(out);

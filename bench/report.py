@@ -75,6 +75,30 @@ def print_table(rows):
         print("| " + " | ".join(cells) + " |")
 
 
+def print_pairs(rows):
+    """Feature-off scenes against their baselines, per run: 1.00 costs nothing."""
+    by_key = {(r["scene"], r["mode"], r["run"]): r for r in rows}
+    pairs = [r for r in rows if r.get("baseline")]
+    if not pairs:
+        return
+    print("\nFeature-off pairs: ms of the scene / ms of its baseline, FixedGL and OSMesa "
+          "(1.00: the feature costs nothing).\n")
+    print("| scene | baseline | " + " | ".join(runs_in(rows)) + " |")
+    print("|" + "---|" * (2 + len(runs_in(rows))))
+    for scene, mode, baseline in OrderedDict(((r["scene"], r["mode"], r["baseline"]), None)
+                                             for r in pairs):
+        cells = [scene, baseline]
+        for run in runs_in(rows):
+            a, b = by_key.get((scene, mode, run)), by_key.get((baseline, mode, run))
+            if a is None or b is None:
+                cells.append("-")
+                continue
+            f = float(a["fixedgl_ms"]) / float(b["fixedgl_ms"])
+            o = float(a["osmesa_ms"]) / float(b["osmesa_ms"])
+            cells.append(f"{f:.2f} / {o:.2f}")
+        print("| " + " | ".join(cells) + " |")
+
+
 # --- The SVG plot -----------------------------------------------------------
 
 WIDTH, HEIGHT = 900, 560
@@ -204,6 +228,7 @@ def main():
     if not rows:
         sys.exit(f"{args.csv} has no rows")
     print_table(rows)
+    print_pairs(rows)
     if args.svg:
         write_svg(rows, args.svg)
 
