@@ -15,6 +15,13 @@ using Rgba = std::array<float, 4>;
 
 // --- Frame setup ------------------------------------------------------------
 
+void set_depth_test(const GLDispatch& gl, bool on) {
+  if (on)
+    gl.Enable(GL_DEPTH_TEST);
+  else
+    gl.Disable(GL_DEPTH_TEST);
+}
+
 // Viewport, a perspective projection (the origin 4 units away shows
 // +-1.33 vertically), an identity modelview (so glLight positions given next
 // are in eye space), cleared buffers and the depth test as asked.
@@ -27,10 +34,7 @@ void perspective_frame(const GLDispatch& gl, int width, int height, bool depth_t
   gl.MatrixMode(GL_MODELVIEW);
   gl.LoadIdentity();
   scene::clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
-  if (depth_test)
-    gl.Enable(GL_DEPTH_TEST);
-  else
-    gl.Disable(GL_DEPTH_TEST);
+  set_depth_test(gl, depth_test);
 }
 
 // Moves the object to the origin 4 units in front of the eye, tilted about x.
@@ -132,9 +136,10 @@ BenchScene tiny_triangles() {
                      });
 }
 
-// The 20k-triangle sphere drawn as one triangle strip per stack; `defined`
-// lights are defined, only light 0 is enabled; `lit` false draws it unlit
-// after (set_up_lighting) or without ever setting up lighting.
+// The 20k-triangle sphere drawn as one triangle strip per stack, with light
+// 0 enabled out of `defined_lights` defined; with `lit` false it is drawn
+// unlit, after setting lighting up (`set_up_lighting`) or without ever
+// touching it.
 struct SphereLighting {
   bool set_up_lighting = true;
   bool lit = true;
@@ -177,29 +182,32 @@ BenchScene eight_lights() {
 }
 
 // Fill bound: twelve lit quads, each covering most of a 1024x1024 window,
-// at interleaved depths (with the depth test, about half the fragments of
-// the later quads fail it).
+// at interleaved depths (with the depth test, many fragments of the later
+// quads fail it). One light, no specular, so the shading stays below white.
+void draw_fill_quads(const GLDispatch& gl, int width, int height, bool depth_test) {
+  scene::setup_ndc(gl, width, height);
+  scene::clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  set_depth_test(gl, depth_test);
+  lights_on(gl, 1, 1);
+  material(gl, GL_FRONT, kGrey, kNoShine, 0.0f);
+  constexpr float kCorners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  gl.Begin(GL_QUADS);
+  for (int q = 0; q < 12; ++q) {
+    const float shear = 0.05f * float(q % 4);
+    const float depth = (q % 2 ? 0.5f : -0.5f) * float(q) / 12.0f;
+    for (const auto& c : kCorners) {
+      // Normals lean apart at the corners so the shading varies across a quad.
+      gl.Normal3f(0.8f * c[0] - 0.3f, 0.6f * c[1] + 0.2f * float(q % 3), 1.0f);
+      gl.Vertex3f(0.9f * c[0] + shear * c[1], 0.9f * c[1] - shear, depth + 0.2f * c[0]);
+    }
+  }
+  gl.End();
+}
+
 BenchScene fill_quads(std::string name, std::string what, bool depth_test) {
   return bench_scene(std::move(name), 1024, std::move(what),
                      [=](const GLDispatch& gl, int w, int h) {
-                       scene::setup_ndc(gl, w, h);
-                       scene::clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
-                       depth_test ? gl.Enable(GL_DEPTH_TEST) : gl.Disable(GL_DEPTH_TEST);
-                       // One light, no specular: the shading stays below white.
-                       lights_on(gl, 1, 1);
-                       material(gl, GL_FRONT, kGrey, kNoShine, 0.0f);
-                       gl.Begin(GL_QUADS);
-                       for (int q = 0; q < 12; ++q) {
-                         const float s = 0.05f * float(q % 4), z = q % 2 ? 0.5f : -0.5f;
-                         const float zq = z * float(q) / 12.0f;
-                         const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-                         for (const auto& c : corners) {
-                           // Normals lean apart at the corners so the shading varies.
-                           gl.Normal3f(0.8f * c[0] - 0.3f, 0.6f * c[1] + 0.2f * float(q % 3), 1.0f);
-                           gl.Vertex3f(c[0] * 0.9f + s * c[1], c[1] * 0.9f - s, zq + 0.2f * c[0]);
-                         }
-                       }
-                       gl.End();
+                       draw_fill_quads(gl, w, h, depth_test);
                      });
 }
 

@@ -169,15 +169,14 @@ void BM_TriangleSetup(benchmark::State& state) {
 }
 BENCHMARK(BM_TriangleSetup);
 
-// Two triangles covering the whole target: flat without depth (range 0) or
-// smooth with the depth test (range 1).
+// Two triangles covering the whole target: range 0 flat without depth, 1
+// smooth with the depth test, 2 smooth without it (1 - 2 is the depth test's
+// share, 2 - 0 the colour interpolation's).
 void BM_SpanFill(benchmark::State& state) {
   Target t;
   fgl::raster::TriangleKey key = smooth_depth_key();
-  if (state.range(0) == 0) {
-    key.flat = true;
-    key.depth_test = key.depth_write = false;
-  }
+  key.flat = state.range(0) == 0;
+  if (state.range(0) != 1) key.depth_test = key.depth_write = false;
   const float s = float(kSize);
   const fgl::raster::RasterVertex a = raster_vertex(0, 0, 0.5f, 0.1f);
   const fgl::raster::RasterVertex b = raster_vertex(s, 0, 0.4f, 0.5f);
@@ -192,7 +191,7 @@ void BM_SpanFill(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kSize * kSize);
 }
-BENCHMARK(BM_SpanFill)->Arg(0)->Arg(1);
+BENCHMARK(BM_SpanFill)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 
