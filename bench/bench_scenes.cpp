@@ -181,33 +181,43 @@ BenchScene eight_lights() {
                      });
 }
 
-// Fill bound: twelve lit quads, each covering most of a 1024x1024 window,
-// at interleaved depths (with the depth test, many fragments of the later
-// quads fail it). One light, no specular, so the shading stays below white.
-void draw_fill_quads(const GLDispatch& gl, int width, int height, bool depth_test) {
+// Fill bound: twelve lit quads, each covering most of a 1024x1024 window.
+// Interleaved: tilted quads at alternating depths, so with the depth test
+// many fragments of the later quads fail it. Back to front: flat quads, each
+// nearer than the last, so every fragment passes the depth test and the
+// image is the same with it off: the pair measures the depth test alone.
+// One light, no specular, so the shading stays below white.
+enum class QuadOrder { kInterleaved, kBackToFront };
+
+void draw_fill_quads(const GLDispatch& gl, int width, int height, QuadOrder order,
+                     bool depth_test) {
   scene::setup_ndc(gl, width, height);
   scene::clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   set_depth_test(gl, depth_test);
   lights_on(gl, 1, 1);
   material(gl, GL_FRONT, kGrey, kNoShine, 0.0f);
+  const bool interleaved = order == QuadOrder::kInterleaved;
   constexpr float kCorners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   gl.Begin(GL_QUADS);
   for (int q = 0; q < 12; ++q) {
     const float shear = 0.05f * float(q % 4);
-    const float depth = (q % 2 ? 0.5f : -0.5f) * float(q) / 12.0f;
+    // Window depth grows with NDC z: GL_LESS keeps the smaller.
+    const float depth = interleaved ? (q % 2 ? 0.5f : -0.5f) * float(q) / 12.0f
+                                    : 0.5f - 0.08f * float(q);
+    const float tilt = interleaved ? 0.2f : 0.0f;
     for (const auto& c : kCorners) {
       // Normals lean apart at the corners so the shading varies across a quad.
       gl.Normal3f(0.8f * c[0] - 0.3f, 0.6f * c[1] + 0.2f * float(q % 3), 1.0f);
-      gl.Vertex3f(0.9f * c[0] + shear * c[1], 0.9f * c[1] - shear, depth + 0.2f * c[0]);
+      gl.Vertex3f(0.9f * c[0] + shear * c[1], 0.9f * c[1] - shear, depth + tilt * c[0]);
     }
   }
   gl.End();
 }
 
-BenchScene fill_quads(std::string name, std::string what, bool depth_test) {
+BenchScene fill_quads(std::string name, std::string what, QuadOrder order, bool depth_test) {
   return bench_scene(std::move(name), 1024, std::move(what),
                      [=](const GLDispatch& gl, int w, int h) {
-                       draw_fill_quads(gl, w, h, depth_test);
+                       draw_fill_quads(gl, w, h, order, depth_test);
                      });
 }
 
@@ -262,11 +272,16 @@ std::vector<BenchScene> bench_scenes() {
                    {true, true, 8}),
       "sphere_20k_specular", true));
   s.push_back(eight_lights());
-  s.push_back(fill_quads("fill_quads_1024", "12 overlapping lit quads at 1024x1024, depth test",
-                         true));
-  s.push_back(feature_off(
-      fill_quads("fill_quads_1024_no_depth", "fill_quads_1024 with the depth test off", false),
-      "fill_quads_1024", false));
+  s.push_back(fill_quads("fill_quads_1024",
+                         "12 overlapping lit quads at 1024x1024, depth test rejecting many",
+                         QuadOrder::kInterleaved, true));
+  s.push_back(fill_quads("fill_quads_1024_ordered",
+                         "12 lit quads back to front, depth test on, every fragment passes",
+                         QuadOrder::kBackToFront, true));
+  s.push_back(feature_off(fill_quads("fill_quads_1024_no_depth",
+                                     "the back-to-front quads with the depth test off",
+                                     QuadOrder::kBackToFront, false),
+                          "fill_quads_1024_ordered", true));
   s.push_back(gears());
   s.push_back(draw_elements_mesh());
   s.push_back(sphere_scene("sphere_20k_never_lit",

@@ -15,7 +15,7 @@ struct BenchScene {
   // frame with the feature absent (or, for the depth pair, present), so
   // their time ratio is what the feature costs.
   std::string baseline;
-  // Whether the pair must render the same image (a disabled feature that
+  // Whether the pair must render the same colours (a disabled feature that
   // changes nothing); false where the feature changes the picture.
   bool same_image_as_baseline = false;
 };

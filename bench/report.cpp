@@ -95,9 +95,9 @@ void print_pairs(const std::vector<BenchResult>& results) {
                 base->bench->scene.name.c_str(), r.timing.fixedgl_ms / base->timing.fixedgl_ms,
                 r.timing.osmesa_ms / base->timing.osmesa_ms);
     if (r.bench->same_image_as_baseline) {
-      const bool same = r.fixedgl_frame.color == base->fixedgl_frame.color &&
-                        r.fixedgl_frame.depth == base->fixedgl_frame.depth;
-      std::printf("  %s", same ? "same image" : "IMAGES DIFFER (the pair is not like for like)");
+      // Colour only: with the depth test off the depth buffer is not written.
+      const bool same = r.fixedgl_frame.color == base->fixedgl_frame.color;
+      std::printf("  %s", same ? "same colour" : "COLOURS DIFFER (the pair is not like for like)");
     }
     std::printf("\n");
   }
