@@ -15,10 +15,19 @@ namespace fgl::numerics {
 // (u_cpu_detect.c: has_fma needs AVX too). Decided once per process.
 bool cpu_has_fma();
 
+// The fused kernels are compiled for FMA (and the AVX it comes with) so that
+// mul_add<true> is one vfmadd instead of a call into libm's fmaf; they run
+// only when cpu_has_fma(). The kernel bodies are FGL_ALWAYS_INLINE templates
+// instantiated twice, inside an FGL_FMA_KERNEL wrapper and a plain one, so
+// the unfused path keeps running on CPUs without AVX. -ffp-contract=off
+// still keeps the compiler from fusing anything mul_add does not.
+#define FGL_FMA_KERNEL __attribute__((target("avx2,fma")))
+#define FGL_ALWAYS_INLINE __attribute__((always_inline)) inline
+
 // a*b + c, fused when kFused (the reference's fmuladd on FMA CPUs), else two
 // rounded operations. Templated so the hot kernels carry no run-time test.
 template <bool kFused>
-inline float mul_add(float a, float b, float c) {
+FGL_ALWAYS_INLINE float mul_add(float a, float b, float c) {
   if constexpr (kFused)
     return __builtin_fmaf(a, b, c);
   else
@@ -151,7 +160,7 @@ inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
 // lp_build_polynomial: even and odd coefficients by Horner steps in x^2,
 // then mad(odd, x, even); every mad is llvm.fmuladd.
 template <bool kFused, size_t N>
-inline float polynomial(float x, const float (&c)[N]) {
+FGL_ALWAYS_INLINE float polynomial(float x, const float (&c)[N]) {
   const float x2 = x * x;
   float even = 0.0f, odd = 0.0f;
   bool have_even = false, have_odd = false;
@@ -169,7 +178,7 @@ inline float polynomial(float x, const float (&c)[N]) {
 
 // lp_build_log2_approx with edge cases (lp_build_log2_safe).
 template <bool kFused>
-inline float log2_llvmpipe(float x) {
+FGL_ALWAYS_INLINE float log2_llvmpipe(float x) {
   static constexpr float kLog2Poly[] = {
       2.88539009343309178325f, 0.961791550404184197881f, 0.577440339438736392009f,
       0.403343858251329912514f, 0.406718052498846252698f};
@@ -191,7 +200,7 @@ inline float log2_llvmpipe(float x) {
 // lp_build_exp2: clamp, split at floor, 2^i from the exponent bits times a
 // polynomial in the fraction.
 template <bool kFused>
-inline float exp2_llvmpipe(float x) {
+FGL_ALWAYS_INLINE float exp2_llvmpipe(float x) {
   static constexpr float kExp2Poly[] = {
       1.000000000000000000000f, 0.693153073200168932794f,  0.240153617044375388211f,
       0.0558263180532956664775f, 0.00898934009049466391101f, 0.00187757667519147912699f};
@@ -209,7 +218,7 @@ inline float exp2_llvmpipe(float x) {
 
 // lp_build_pow: x == 0 ? 0 : exp2(log2(x) * y). Verified (mesa-reference.md).
 template <bool kFused>
-inline float pow_llvmpipe(float x, float y) {
+FGL_ALWAYS_INLINE float pow_llvmpipe(float x, float y) {
   if (x == 0.0f) return 0.0f;
   return exp2_llvmpipe<kFused>(log2_llvmpipe<kFused>(x) * y);
 }

@@ -16,7 +16,7 @@ using numerics::mul_add;
 
 // Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
 template <bool kFused>
-inline float eval(const Plane& p, float px, float py) {
+FGL_ALWAYS_INLINE float eval(const Plane& p, float px, float py) {
   return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
 }
 
@@ -165,12 +165,12 @@ inline uint32_t stencil_op(GLenum op, uint32_t s, uint32_t ref) {
 // The fragment's depth in buffer units: interpolated z plus the polygon
 // offset, clamped as lp_build_clamp does (restrict_depth_values).
 template <bool kFused, int kDepthBits>
-inline uint32_t fragment_depth(const PrimitiveSetup& s, float fx, float fy) {
+FGL_ALWAYS_INLINE uint32_t fragment_depth(const PrimitiveSetup& s, float fx, float fy) {
   return depth_value<kDepthBits>(numerics::clamp01_nan_to_one(eval<kFused>(s.z, fx, fy) + s.z_offset));
 }
 
 template <bool kFused, int kDepthBits>
-inline bool stencil_depth_test(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
+FGL_ALWAYS_INLINE bool stencil_depth_test(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
                                size_t idx, float fx, float fy, int shift) {
   const RasterKey::Stencil& st = key.stencil[size_t(s.face)];
   const uint32_t word = fb.depth32[idx];
@@ -197,7 +197,7 @@ inline bool stencil_depth_test(const RasterKey& key, const PrimitiveSetup& s, Fr
 // reads kDepthBits (0: off). True when the fragment goes on to the colour
 // buffer. Stencil exists only in 32-bit words (OSMesa has no Z16 + stencil).
 template <bool kFused, int kDepthBits>
-inline bool depth_stencil_passes(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
+FGL_ALWAYS_INLINE bool depth_stencil_passes(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
                                  size_t idx, float fx, float fy) {
   if constexpr (kDepthBits == 16) {
     const uint32_t zv = fragment_depth<kFused, 16>(s, fx, fy);
@@ -246,7 +246,8 @@ inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
 }
 
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
-void fill(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
+FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
+                            const PrimitiveSetup& s) {
   Framebuffer& fb = *target.fb;
   const uint32_t keep = ~key.color_write_mask;
   uint32_t flat_rgba = 0;
@@ -303,10 +304,31 @@ using FillFn = void (*)(const RasterKey&, const DrawTarget&, const PrimitiveSetu
 
 // The kernel for a key: one instantiation per combination of the bits that
 // change the per-pixel work, chosen once per triangle batch.
+// The kernel entry points: fill inlined into an FMA-compiled wrapper for
+// the fused path, a plain one otherwise (see FGL_FMA_KERNEL).
+template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+FGL_FMA_KERNEL void fill_fused(const RasterKey& key, const DrawTarget& target,
+                               const PrimitiveSetup& s) {
+  fill<true, kFlat, kSpec, kDepthBits, kAlphaTest>(key, target, s);
+}
+
+template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+void fill_unfused(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
+  fill<false, kFlat, kSpec, kDepthBits, kAlphaTest>(key, target, s);
+}
+
+template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+FillFn kernel() {
+  if constexpr (kFused)
+    return &fill_fused<kFlat, kSpec, kDepthBits, kAlphaTest>;
+  else
+    return &fill_unfused<kFlat, kSpec, kDepthBits, kAlphaTest>;
+}
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
 FillFn pick_alpha(bool alpha_test) {
-  return alpha_test ? &fill<kFused, kFlat, kSpec, kDepthBits, true>
-                    : &fill<kFused, kFlat, kSpec, kDepthBits, false>;
+  return alpha_test ? kernel<kFused, kFlat, kSpec, kDepthBits, true>()
+                    : kernel<kFused, kFlat, kSpec, kDepthBits, false>();
 }
 
 template <bool kFused, bool kFlat, bool kSpec>

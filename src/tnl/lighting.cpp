@@ -209,7 +209,7 @@ Vec4 scene_color(const Vec4& ambient, const Material& m, int face) {
 
 // prog_to_nir's LIT: (1, max(x,0), x <= 0 ? 0 : pow(max(y,0), clamp(w)), 1).
 template <bool kFused>
-Vec4 lit(float x, float y, float w) {
+FGL_ALWAYS_INLINE Vec4 lit(float x, float y, float w) {
   const float ly = x > 0.0f ? x : 0.0f;
   const float wc = std::fmax(std::fmin(w, 128.0f), -128.0f);
   const float lz = (0.0f >= x) ? 0.0f : numerics::pow_llvmpipe<kFused>(y > 0.0f ? y : 0.0f, wc);
@@ -246,7 +246,7 @@ enum KernelFlag : unsigned {
 
 // One face's contribution of one light (the MAD chain of build_lighting).
 template <bool kFused, unsigned kFlags>
-void accumulate(bool has_att, float att, float dx, float dy, float shin, const Vec4& ambient,
+FGL_ALWAYS_INLINE void accumulate(bool has_att, float att, float dx, float dy, float shin, const Vec4& ambient,
                 const Vec4& diffuse, const Vec4& specular, Vec4& col0, Vec4& col1) {
   Vec4 l;
   if (has_att) {
@@ -269,8 +269,9 @@ void accumulate(bool has_att, float att, float dx, float dy, float shin, const V
 // The per-vertex kernel for one combination of the key's bits: what the
 // scene does not use is compiled out, not tested per vertex.
 template <bool kFused, unsigned kFlags>
-void light_vertex_kernel(const LightingSetup& s, const Vec4& position, const Vec3& normal,
-                         const Material& base, const Vec4& color, LitColors& out) {
+FGL_ALWAYS_INLINE void light_vertex_body(const LightingSetup& s, const Vec4& position,
+                                         const Vec3& normal, const Material& base,
+                                         const Vec4& color, LitColors& out) {
   constexpr bool two_side = kFlags & kTwoSide;
   constexpr bool shininess_zero = kFlags & kShininessZero;
   const Material m = effective_material(s, base, color);
@@ -345,10 +346,32 @@ void light_vertex_kernel(const LightingSetup& s, const Vec4& position, const Vec
   out.back1 = bcol1;
 }
 
+// The kernel entry points, the fused ones compiled for FMA (FGL_FMA_KERNEL).
+template <unsigned kFlags>
+FGL_FMA_KERNEL void light_vertex_fused(const LightingSetup& s, const Vec4& position,
+                                       const Vec3& normal, const Material& base,
+                                       const Vec4& color, LitColors& out) {
+  light_vertex_body<true, kFlags>(s, position, normal, base, color, out);
+}
+
+template <unsigned kFlags>
+void light_vertex_unfused(const LightingSetup& s, const Vec4& position, const Vec3& normal,
+                          const Material& base, const Vec4& color, LitColors& out) {
+  light_vertex_body<false, kFlags>(s, position, normal, base, color, out);
+}
+
+template <bool kFused, unsigned kFlags>
+constexpr LightVertexFn light_vertex_kernel() {
+  if constexpr (kFused)
+    return &light_vertex_fused<kFlags>;
+  else
+    return &light_vertex_unfused<kFlags>;
+}
+
 template <bool kFused, unsigned... kFlags>
 constexpr std::array<LightVertexFn, sizeof...(kFlags)> kernel_table(
     std::integer_sequence<unsigned, kFlags...>) {
-  return {&light_vertex_kernel<kFused, kFlags>...};
+  return {light_vertex_kernel<kFused, kFlags>()...};
 }
 
 LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {

@@ -34,7 +34,7 @@ uint32_t compute_clipmask(const Vec4& c) {
 // draw_llvm.c generate_viewport: w' = 1/w (a true division), then
 // fmuladd(x*w', scale, translate).
 template <bool kFused>
-void viewport_map(const Vec4& clip, const Viewport& vp, raster::RasterVertex& win) {
+FGL_ALWAYS_INLINE void viewport_map(const Vec4& clip, const Viewport& vp, raster::RasterVertex& win) {
   const float oow = 1.0f / clip[3];
   win.x = mul_add<kFused>(clip[0] * oow, vp.scale[0], vp.translate[0]);
   win.y = mul_add<kFused>(clip[1] * oow, vp.scale[1], vp.translate[1]);
@@ -49,8 +49,9 @@ void clamp_color(const Vec4& in, std::array<float, 4>& out) {
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
-void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t count,
-                      const Viewport& vp, std::vector<ClipVertex>& out) {
+FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
+                                        size_t count, const Viewport& vp,
+                                        std::vector<ClipVertex>& out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
   out.resize(count);
@@ -74,6 +75,19 @@ void run_vertex_stage(const Context& ctx, const LightingSetup& lighting, size_t 
     clamp_color(lit.back0, v.back_color);
     clamp_color(lit.back1, v.back_spec);
   }
+}
+
+// The vertex stage's entry points (FGL_FMA_KERNEL: the fused one is compiled
+// for FMA).
+FGL_FMA_KERNEL void run_vertex_stage_fused(const Context& ctx, const LightingSetup& lighting,
+                                           size_t count, const Viewport& vp,
+                                           std::vector<ClipVertex>& out) {
+  run_vertex_stage<true>(ctx, lighting, count, vp, out);
+}
+
+void run_vertex_stage_unfused(const Context& ctx, const LightingSetup& lighting, size_t count,
+                              const Viewport& vp, std::vector<ClipVertex>& out) {
+  run_vertex_stage<false>(ctx, lighting, count, vp, out);
 }
 
 raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& lighting,
@@ -282,9 +296,9 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
   const LightingSetup lighting = setup_lighting(ctx);
   const numerics::DenormalsAreZero daz;  // from here on, as inside draw_vbo
   if (d.fused_mul_add)
-    run_vertex_stage<true>(ctx, lighting, count, vp, verts);
+    run_vertex_stage_fused(ctx, lighting, count, vp, verts);
   else
-    run_vertex_stage<false>(ctx, lighting, count, vp, verts);
+    run_vertex_stage_unfused(ctx, lighting, count, vp, verts);
   if (mode == GL_POINTS)
     draw_points(ctx, lighting, verts, color_varying);
   else if (is_line_mode(mode))
