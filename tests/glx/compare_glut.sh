@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The freeglut program on FixedGL and on Mesa's OSMesa behind the same GLX
 # layer (build/mesa-glx): captured frames compared pixel by pixel. Lit solid
-# shapes, double- and single-buffered, must match exactly; bitmap text
-# (glBitmap) is reported only.
+# shapes, double- and single-buffered, and bitmap text (glutBitmapString:
+# glRasterPos + glBitmap) must match exactly.
 set -euo pipefail
 build_dir=$1 program=$2 ppm_diff=$3 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -28,4 +28,4 @@ compare() {  # compare LABEL DIFF-OPTIONS ARGS...
 
 compare shapes-double --expect-equal
 compare shapes-single --expect-equal --single
-compare shapes-text "" --text || true  # glBitmap: reported, not required yet
+compare shapes-text --expect-equal --text
