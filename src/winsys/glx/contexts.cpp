@@ -12,9 +12,11 @@ namespace {
 // GLX 1.3 section 3.3.7: a context is current to one thread at a time.
 thread_local GLXContext t_current = nullptr;
 
+// Never destroyed, like the drawables: programs destroy contexts from
+// atexit handlers (freeglut), after static destructors may have run.
 std::set<GLXContext>& contexts() {
-  static std::set<GLXContext> registry;
-  return registry;
+  static auto* registry = new std::set<GLXContext>;
+  return *registry;
 }
 
 GLXContext create_context(Display* dpy, int screen, const Config* config, GLXContext share) {
@@ -121,8 +123,8 @@ bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext c
 }  // namespace
 
 std::recursive_mutex& registry_mutex() {
-  static std::recursive_mutex m;
-  return m;
+  static auto* m = new std::recursive_mutex;
+  return *m;
 }
 
 const Xlib* x_for(Display* dpy) { return dpy ? xlib() : nullptr; }
