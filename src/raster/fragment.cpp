@@ -245,6 +245,92 @@ inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
   return std::isnan(alpha) ? 255u : rgba >> 24;
 }
 
+// Eight pixels at a time, for the fused kernels (compiled for AVX2 + FMA):
+// the same per-pixel arithmetic as the scalar loop below, lane by lane
+// (vfmadd for fmuladd, vdivps for 1/w, vcvtps2dq for the round-to-even
+// conversions, max-then-min and min-then-max for the two clamps), so the
+// results are bit-identical. It covers the common case: no stencil,
+// blending, logic op or alpha test, depth off or 24-bit. Returns the first
+// pixel it left to the scalar loop.
+namespace simd {
+
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 eval8(const Plane& p, __m256 fx, __m256 fy) {
+  return _mm256_fmadd_ps(_mm256_set1_ps(p.dady), fy,
+                         _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), fx, _mm256_set1_ps(p.a0)));
+}
+
+// round_even(clamp01(v) * 255): NaN becomes 0 (maxps returns its second operand).
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i unorm8(__m256 v) {
+  const __m256 clamped = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+  return _mm256_cvtps_epi32(_mm256_mul_ps(clamped, _mm256_set1_ps(255.0f)));
+}
+
+// test_passes for eight fragment/stored pairs (both below 2^24, so the
+// signed compares are exact).
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag, __m256i stored) {
+  const __m256i ones = _mm256_set1_epi32(-1);
+  switch (func) {
+    case GL_NEVER: return _mm256_setzero_si256();
+    case GL_LESS: return _mm256_cmpgt_epi32(stored, frag);
+    case GL_EQUAL: return _mm256_cmpeq_epi32(frag, stored);
+    case GL_LEQUAL: return _mm256_xor_si256(_mm256_cmpgt_epi32(frag, stored), ones);
+    case GL_GREATER: return _mm256_cmpgt_epi32(frag, stored);
+    case GL_NOTEQUAL: return _mm256_xor_si256(_mm256_cmpeq_epi32(frag, stored), ones);
+    case GL_GEQUAL: return _mm256_xor_si256(_mm256_cmpgt_epi32(stored, frag), ones);
+    default: return ones;  // GL_ALWAYS
+  }
+}
+
+template <bool kFlat, bool kSpec, int kDepthBits>
+FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
+                           size_t row, int xl, int xr, float y, uint32_t flat_rgba) {
+  const __m256 fy = _mm256_set1_ps(y);
+  const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+  const __m256i write = _mm256_set1_epi32(int(key.color_write_mask));
+  int px = xl;
+  for (; px + 7 <= xr; px += 8) {
+    const __m256 fx = _mm256_add_ps(_mm256_set1_ps(float(px)), lanes);
+    __m256i pass = _mm256_set1_epi32(-1);
+    if constexpr (kDepthBits == 24) {
+      __m256 z = _mm256_add_ps(eval8(s.z, fx, fy), _mm256_set1_ps(s.z_offset));
+      z = _mm256_max_ps(_mm256_min_ps(z, one), zero);  // clamp01_nan_to_one
+      const __m256i frag = _mm256_cvtps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(16777215.0f)));
+      __m256i* depth = reinterpret_cast<__m256i*>(&fb.depth32[row + size_t(px)]);
+      const __m256i stored = _mm256_loadu_si256(depth);
+      pass = depth_passes(key.depth_func, frag,
+                          _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff)));
+      if (_mm256_testz_si256(pass, pass)) continue;
+      if (key.depth_write) {
+        const __m256i updated =
+            _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(int(0xff000000u))), frag);
+        _mm256_storeu_si256(depth, _mm256_blendv_epi8(stored, updated, pass));
+      }
+    }
+    __m256i rgba;
+    if constexpr (kFlat) {
+      rgba = _mm256_set1_epi32(int(flat_rgba));
+    } else {
+      const __m256 w = _mm256_div_ps(one, eval8(s.w, fx, fy));
+      rgba = _mm256_setzero_si256();
+      for (int c = 0; c < 4; ++c) {
+        __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
+        if constexpr (kSpec) {
+          if (c < 3) v = _mm256_add_ps(v, _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
+        }
+        rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
+      }
+    }
+    __m256i* color = reinterpret_cast<__m256i*>(&fb.color[row + size_t(px)]);
+    const __m256i dst = _mm256_loadu_si256(color);
+    const __m256i out = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
+    _mm256_storeu_si256(color, _mm256_blendv_epi8(dst, out, pass));
+  }
+  return px;
+}
+
+}  // namespace simd
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
                             const PrimitiveSetup& s) {
@@ -259,12 +345,18 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       if (!test_passes(key.alpha_func, alpha_test_byte(color[3], flat_rgba), key.alpha_ref)) return;
     }
   }
+  // The eight-wide path needs none of the per-pixel read-modify-write stages.
+  [[maybe_unused]] const bool wide = !key.stencil_test && !key.blend && !key.logic_op;
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
     if (!row_span(s, py, xl, xr)) continue;
     const float fy = float(py);
     const size_t row = size_t(py) * size_t(fb.width);
-    for (int px = xl; px <= xr; ++px) {
+    int px = xl;
+    if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
+      if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba);
+    }
+    for (; px <= xr; ++px) {
       const float fx = float(px);
       const size_t idx = row + size_t(px);
       float alpha = 0.0f;  // the unclamped fragment alpha
