@@ -1,4 +1,5 @@
 // Vertex arrays: pointers, client state and the array draws (GL 1.1 2.8).
+#include <algorithm>
 #include <vector>
 
 #include "api/api.h"
@@ -39,7 +40,8 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
 // Draws the batch built from the arrays, then leaves it empty again.
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
-  tnl::draw_batch(ctx, mode, ctx.batch.size(), kind, ctx.arrays.color.enabled);
+  const size_t count = ctx.batch.elements.empty() ? ctx.batch.size() : ctx.batch.elements.size();
+  tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
   ctx.batch.clear();
 }
 
@@ -57,10 +59,30 @@ bool begin_array_draw(Context& ctx, GLenum mode, GLsizei count) {
   return count > 0 && ctx.arrays.vertex.enabled && ctx.arrays.vertex.pointer;
 }
 
+// Fetches each distinct index once and records the element list. A slot
+// table indexed by the array index needs the largest index to be modest;
+// beyond that every element is fetched as it comes.
 template <class Index>
 void fetch_indexed(Context& ctx, GLsizei count, const void* indices) {
   const Index* idx = static_cast<const Index*>(indices);
-  for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
+  uint32_t max_index = 0;
+  for (GLsizei i = 0; i < count; ++i) max_index = std::max(max_index, uint32_t(idx[i]));
+  if (size_t(max_index) > 4 * size_t(count) + 65536) {
+    for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
+    return;
+  }
+  thread_local std::vector<uint32_t> slot_of;  // batch slot + 1, 0 when not fetched yet
+  slot_of.assign(size_t(max_index) + 1, 0);
+  std::vector<uint32_t>& elements = ctx.batch.elements;
+  elements.resize(size_t(count));
+  for (GLsizei i = 0; i < count; ++i) {
+    uint32_t& slot = slot_of[idx[i]];
+    if (slot == 0) {
+      tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
+      slot = uint32_t(ctx.batch.size());
+    }
+    elements[size_t(i)] = slot - 1;
+  }
 }
 
 // Inside a display list the arrays are read now and compiled as the

@@ -323,8 +323,12 @@ struct VertexBatch {
   std::vector<Material> materials;
   uint64_t material_serial = ~uint64_t(0);  // of materials.back()
   bool varying_shininess = false;           // glMaterial(GL_SHININESS) inside glBegin/glEnd
+  // An indexed array draw's element list into the vertices above (each
+  // index fetched once); empty for every other draw.
+  std::vector<uint32_t> elements;
 
   void clear() {
+    elements.clear();
     position.clear();
     color.clear();
     normal.clear();

@@ -121,6 +121,18 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   return key;
 }
 
+// The vertices of one draw in primitive order: the vertex stage's output,
+// through the element list of an indexed draw, whose repeated indices were
+// transformed and lit once (as the draw module's vertex cache does; a
+// vertex's results do not depend on how often it is used).
+struct DrawVertices {
+  const std::vector<ClipVertex>& processed;
+  const uint32_t* elements;  // nullptr: the i-th processed vertex is the i-th
+  size_t count;
+  const ClipVertex& operator[](size_t i) const { return processed[elements ? elements[i] : i]; }
+  size_t size() const { return count; }
+};
+
 // The float determinant of the draw module's cull stage (draw_pipe_cull.c),
 // on window positions: e = v0 - v2, f = v1 - v2, det = ex*fy - ey*fx.
 float draw_determinant(const raster::RasterVertex& v0, const raster::RasterVertex& v1,
@@ -171,7 +183,7 @@ struct TriangleSink {
 
 // One segment (tnl/segments.h): it takes the draw pipeline when any of its
 // vertices needs clipping, which changes how it is decomposed and culled.
-void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<ClipVertex>& verts,
+void draw_triangle_segment(const Context& ctx, GLenum mode, const DrawVertices& verts,
                            const std::vector<int>& indices, const raster::RasterKey& key,
                            const raster::DrawTarget& target, const Viewport& vp, bool two_side,
                            DrawKind kind) {
@@ -204,7 +216,7 @@ void draw_triangle_segment(const Context& ctx, GLenum mode, const std::vector<Cl
 }
 
 void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
-                    const std::vector<ClipVertex>& verts, const Viewport& vp, DrawKind kind,
+                    const DrawVertices& verts, const Viewport& vp, DrawKind kind,
                     bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
@@ -222,7 +234,7 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
 float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
 
 void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
-                const std::vector<ClipVertex>& verts, const Viewport& vp, bool color_varying) {
+                const DrawVertices& verts, const Viewport& vp, bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
@@ -242,13 +254,13 @@ void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
 // clip_point: a point whose centre is outside any plane is dropped whole
 // (no guard band with a depth buffer, as OSMesa's contexts have).
 void draw_points(const Context& ctx, const LightingSetup& lighting,
-                 const std::vector<ClipVertex>& verts, bool color_varying) {
+                 const DrawVertices& verts, bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
   const float size = clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize);
-  for (const ClipVertex& v : verts)
-    if (v.clipmask == 0) raster::draw_point(key, target, v.win, size);
+  for (size_t i = 0; i < verts.size(); ++i)
+    if (verts[i].clipmask == 0) raster::draw_point(key, target, verts[i].win, size);
 }
 
 }  // namespace
@@ -292,13 +304,17 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
     vp.scale[k] = d.scale[k];
     vp.translate[k] = d.translate[k];
   }
-  thread_local std::vector<ClipVertex> verts;
+  thread_local std::vector<ClipVertex> processed;
+  const VertexBatch& batch = ctx.batch;
+  const bool indexed = !batch.elements.empty();
+  const size_t unique = indexed ? batch.size() : count;
   const LightingSetup lighting = setup_lighting(ctx);
   const numerics::DenormalsAreZero daz;  // from here on, as inside draw_vbo
   if (d.fused_mul_add)
-    run_vertex_stage_fused(ctx, lighting, count, vp, verts);
+    run_vertex_stage_fused(ctx, lighting, unique, vp, processed);
   else
-    run_vertex_stage_unfused(ctx, lighting, count, vp, verts);
+    run_vertex_stage_unfused(ctx, lighting, unique, vp, processed);
+  const DrawVertices verts{processed, indexed ? batch.elements.data() : nullptr, count};
   if (mode == GL_POINTS)
     draw_points(ctx, lighting, verts, color_varying);
   else if (is_line_mode(mode))
