@@ -970,5 +970,49 @@ TEST(ApiErrorsVsMesa, RasterPositionStateMatches) {
               }}});
 }
 
+// glClipPlane keeps the eye-space plane (the inverse modelview of the call),
+// eight planes exist, and they travel with GL_TRANSFORM_BIT and
+// GL_ENABLE_BIT.
+TEST(ApiErrorsVsMesa, ClipPlanesAreEyeSpaceStateWithErrors) {
+  auto planes = [](Trace& t, const std::string& label) {
+    for (GLenum p = GL_CLIP_PLANE0; p < GL_CLIP_PLANE0 + 8; ++p) {
+      GLdouble eq[4] = {-7, -7, -7, -7};
+      t.gl.GetClipPlane(p, eq);
+      const std::string name = label + " plane " + std::to_string(p - GL_CLIP_PLANE0);
+      for (int i = 0; i < 4; ++i) t.note(name, double_bits(eq[i]));
+      t.is_enabled(p, name + " enabled");
+    }
+  };
+  run_table({{"glClipPlane", [&](Trace& t) {
+                t.integers(GL_MAX_CLIP_PLANES, 1, "GL_MAX_CLIP_PLANES");
+                planes(t, "initial");
+                t.gl.Translatef(1.0f, 2.0f, -3.0f);
+                t.gl.Rotatef(30.0f, 0.2f, 0.5f, 1.0f);
+                t.gl.Scalef(2.0f, 0.5f, 1.0f);
+                const GLdouble eq[4] = {1.0, -2.0, 0.5, 3.0};
+                t.gl.ClipPlane(GL_CLIP_PLANE0, eq);
+                t.gl.ClipPlane(GL_CLIP_PLANE0 + 7, eq);
+                t.gl.Enable(GL_CLIP_PLANE0 + 7);
+                planes(t, "set under a modelview");
+                t.gl.ClipPlane(GL_CLIP_PLANE0 + 8, eq);
+                t.error("GL_CLIP_PLANE8", GL_INVALID_ENUM);
+                t.gl.ClipPlane(GL_CLIP_PLANE0 - 1, eq);
+                t.error("below GL_CLIP_PLANE0", GL_INVALID_ENUM);
+                GLdouble out[4];
+                t.gl.GetClipPlane(GL_CLIP_PLANE0 + 8, out);
+                t.error("glGetClipPlane(GL_CLIP_PLANE8)", GL_INVALID_ENUM);
+                t.gl.PushAttrib(GL_TRANSFORM_BIT);
+                const GLdouble other[4] = {0.0, 0.0, 1.0, 0.0};
+                t.gl.ClipPlane(GL_CLIP_PLANE0, other);
+                t.gl.Disable(GL_CLIP_PLANE0 + 7);
+                t.gl.PopAttrib();
+                planes(t, "restored");
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.ClipPlane(GL_CLIP_PLANE1, eq);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -248,6 +248,9 @@ FGL_ENTRY(void, TexCoord4dv, (const GLdouble *v), (v))
 FGL_ENTRY(void, TexCoord4fv, (const GLfloat *v), (v))
 FGL_ENTRY(void, TexCoord4iv, (const GLint *v), (v))
 FGL_ENTRY(void, TexCoord4sv, (const GLshort *v), (v))
+/* User clip planes. */
+FGL_ENTRY(void, ClipPlane, (GLenum plane, const GLdouble *equation), (plane, equation))
+FGL_ENTRY(void, GetClipPlane, (GLenum plane, GLdouble *equation), (plane, equation))
 /* The raster position and glBitmap (glWindowPos: GL 1.4). */
 FGL_ENTRY(void, RasterPos2d, (GLdouble x, GLdouble y), (x, y))
 FGL_ENTRY(void, RasterPos2f, (GLfloat x, GLfloat y), (x, y))
@@ -300,8 +303,6 @@ FGL_PENDING(void, LineStipple, (GLint factor, GLushort pattern), (factor, patter
 FGL_PENDING(void, PolygonMode, (GLenum face, GLenum mode), (face, mode), false)
 FGL_PENDING(void, PolygonStipple, (const GLubyte *mask), (mask), false)
 FGL_PENDING(void, GetPolygonStipple, (GLubyte *mask), (mask), false)
-FGL_PENDING(void, ClipPlane, (GLenum plane, const GLdouble *equation), (plane, equation), false)
-FGL_PENDING(void, GetClipPlane, (GLenum plane, GLdouble *equation), (plane, equation), false)
 FGL_PENDING(GLint, RenderMode, (GLenum mode), (mode), false)
 FGL_PENDING(void, ClearAccum, (GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha), (red, green, blue, alpha), false)
 FGL_PENDING(void, Accum, (GLenum op, GLfloat value), (op, value), false)

@@ -258,3 +258,37 @@ FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
   ctx->viewport.far_val = far_val;
   ctx->dirty = true;
 }
+
+// glClipPlane (GL 1.x 2.11): the plane is taken to eye space by the inverse
+// modelview at the time of the call (_mesa_ClipPlane); the clip-space form
+// follows the projection (DerivedState::user_clip_plane).
+FGL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
+  using namespace fgl;
+  Context* ctx = api::context();
+  if (!ctx) return;
+  if (lists::compiling(*ctx)) {
+    const std::array<GLdouble, 4> eq = {equation[0], equation[1], equation[2], equation[3]};
+    if (lists::record(*ctx, [=] { glClipPlane(plane, eq.data()); })) return;
+  }
+  ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const int p = int(plane) - int(GL_CLIP_PLANE0);
+  if (p < 0 || p >= kMaxClipPlanes) return ctx->record_error(GL_INVALID_ENUM);
+  TrackedMatrix& modelview = ctx->modelview.top();
+  modelview.analyse();
+  const Vec4 eq = {float(equation[0]), float(equation[1]), float(equation[2]), float(equation[3])};
+  const Vec4 eye = transform_vector(eq, modelview.inv);
+  if (eye == ctx->transform.clip_plane[size_t(p)]) return;
+  api::flush_vertices(*ctx);
+  ctx->transform.clip_plane[size_t(p)] = eye;
+  ctx->dirty = true;
+}
+
+FGL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation) {
+  using namespace fgl;
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const int p = int(plane) - int(GL_CLIP_PLANE0);
+  if (p < 0 || p >= kMaxClipPlanes) return ctx->record_error(GL_INVALID_ENUM);
+  for (size_t i = 0; i < 4; ++i) equation[i] = GLdouble(ctx->transform.clip_plane[size_t(p)][i]);
+}

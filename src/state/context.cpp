@@ -52,6 +52,13 @@ const DerivedState& Context::validate() {
   modelview.top().analyse();
   projection.top().analyse();
   derived.mvp = multiply(projection.top(), modelview.top()).m;
+  derived.user_clip_mask = 0;
+  for (int i = 0; i < kMaxClipPlanes; ++i) {
+    if (!transform.clip_plane_enabled[size_t(i)]) continue;
+    derived.user_clip_mask |= 1u << i;
+    derived.user_clip_plane[size_t(i)] =
+        transform_vector(transform.clip_plane[size_t(i)], projection.top().inv);
+  }
 
   // _mesa_get_viewport_xform: half extents in float, depth terms in double;
   // then the y flip of st_atom_viewport.c for a y-top framebuffer.

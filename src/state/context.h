@@ -103,10 +103,15 @@ struct MatrixStack {
 };
 
 // GL_TRANSFORM_BIT
+constexpr int kMaxClipPlanes = 8;  // llvmpipe's MaxClipPlanes (GLSL >= 1.30)
+
 struct TransformState {
   GLenum matrix_mode = GL_MODELVIEW;
   bool normalize = false;
   bool rescale_normal = false;
+  // glClipPlane equations in eye space (EyeUserPlane) and their enables.
+  std::array<Vec4, kMaxClipPlanes> clip_plane{};
+  std::array<bool, kMaxClipPlanes> clip_plane_enabled{};
 };
 
 // GL_VIEWPORT_BIT
@@ -350,6 +355,10 @@ struct VertexBatch {
 // Derived at validate time from the state above.
 struct DerivedState {
   Mat4 mvp;
+  // The enabled user clip planes in clip space (_ClipUserPlane: the eye
+  // plane times the projection's inverse), bit i for GL_CLIP_PLANEi.
+  uint32_t user_clip_mask = 0;
+  std::array<Vec4, kMaxClipPlanes> user_clip_plane{};
   // Viewport transform in the framebuffer's y-down orientation
   // (st_atom_viewport.c flips y for window-system framebuffers).
   float scale[3];

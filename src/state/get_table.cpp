@@ -54,6 +54,7 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_SCISSOR_BOX, kInteger,
             (out.push(c.scissor.x), out.push(c.scissor.y), out.push(c.scissor.width),
              out.push(c.scissor.height))),
+    FGL_GET(GL_MAX_CLIP_PLANES, kInteger, out.push(kMaxClipPlanes)),
     FGL_GET(GL_MAX_VIEWPORT_DIMS, kInteger, (out.push(kMaxViewportDim), out.push(kMaxViewportDim))),
     FGL_GET(GL_DEPTH_RANGE, kNormalized, (out.push(c.viewport.near_val), out.push(c.viewport.far_val))),
     // Stored unclamped, reported clamped (fixed-point buffers clamp colours).

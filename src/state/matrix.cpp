@@ -452,6 +452,14 @@ void TrackedMatrix::ortho(float left, float right, float bottom, float top, floa
   multiply_by(*this, o, kMatGeneralScale | kMatTranslation);
 }
 
+std::array<float, 4> transform_vector(const std::array<float, 4>& v, const Mat4& m) {
+  const float* M = m.m.data();  // M[row + 4*col]
+  std::array<float, 4> u;
+  for (int c = 0; c < 4; ++c)
+    u[size_t(c)] = v[0] * M[0 + 4 * c] + v[1] * M[1 + 4 * c] + v[2] * M[2 + 4 * c] + v[3] * M[3 + 4 * c];
+  return u;
+}
+
 TrackedMatrix multiply(const TrackedMatrix& a, const TrackedMatrix& b) {
   TrackedMatrix r;
   r.flags = a.flags | b.flags | kMatDirtyType | kMatDirtyInverse;

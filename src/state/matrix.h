@@ -65,6 +65,10 @@ struct TrackedMatrix {
   void ortho(float left, float right, float bottom, float top, float near_val, float far_val);
 };
 
+// _mesa_transform_vector: the row vector v times m (planes transform by the
+// inverse this way), in Mesa's float order.
+std::array<float, 4> transform_vector(const std::array<float, 4>& v, const Mat4& m);
+
 // _math_matrix_mul_matrix: a * b with the flags of both.
 TrackedMatrix multiply(const TrackedMatrix& a, const TrackedMatrix& b);
 

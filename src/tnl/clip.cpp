@@ -12,6 +12,12 @@ constexpr float kPlanes[kNumFrustumPlanes][4] = {
     {-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1},
 };
 
+// The plane of clip-mask bit `bit`: the frustum's six, then the user planes.
+const float* plane_of(int bit, const Viewport& vp) {
+  if (bit < kNumFrustumPlanes) return kPlanes[bit];
+  return (*vp.user_planes)[size_t(bit - kNumFrustumPlanes)].data();
+}
+
 // Written out in C order, so 0*inf gives NaN and the triangle is dropped,
 // as in the reference (dot4 + util_is_inf_or_nan).
 float plane_distance(const Vec4& c, const float* p) {
@@ -59,9 +65,8 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
   int n = 3;
 
   while (clipmask && n >= 3) {
-    const int plane = __builtin_ctz(clipmask);
+    const float* p = plane_of(__builtin_ctz(clipmask), vp);
     clipmask &= clipmask - 1;
-    const float* p = kPlanes[plane];
 
     const ClipVertex* prev = in[0];
     float dp_prev = plane_distance(prev->clip, p);
@@ -119,7 +124,7 @@ bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask, co
                bool flat, ClipVertex out[2]) {
   float t0 = 0.0f, t1 = 0.0f;
   while (clipmask) {
-    const float* p = kPlanes[__builtin_ctz(clipmask)];
+    const float* p = plane_of(__builtin_ctz(clipmask), vp);
     clipmask &= clipmask - 1;
     const float dp0 = plane_distance(v0.clip, p);
     const float dp1 = plane_distance(v1.clip, p);

@@ -1,4 +1,5 @@
-// Geometric clipping of triangles and lines against the view volume, as Mesa's draw
+// Geometric clipping of triangles and lines against the view volume and the
+// user clip planes, as Mesa's draw
 // module does it (draw_pipe_clip.c): no guard band, new vertices
 // out + t*(in - out) in clip space, the result fanned with the provoking
 // vertex kept last.
@@ -8,13 +9,16 @@
 
 namespace fgl::tnl {
 
+// What clipping needs besides the vertices: the window mapping of new
+// vertices, and the enabled user clip planes in clip space.
 struct Viewport {
   float scale[3];
   float translate[3];
+  const std::array<Vec4, kMaxUserClipPlanes>* user_planes = nullptr;
 };
 
 // A triangle grows by at most one vertex per plane.
-constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + 1;
+constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;
 
 // Clips the triangle (v0, v1, v2; v2 provoking) whose vertices' outcodes OR
 // to `clipmask`. Writes the clipped convex polygon to `polygon` and returns

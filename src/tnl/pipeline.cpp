@@ -31,6 +31,23 @@ uint32_t compute_clipmask(const Vec4& c) {
   return mask;
 }
 
+// generate_clipmask's user planes: a multiply, then fmuladd for y, z, w;
+// unordered, so a NaN distance clips.
+template <bool kFused>
+FGL_ALWAYS_INLINE uint32_t user_clipmask(const DerivedState& d, const Vec4& c) {
+  uint32_t mask = 0;
+  for (uint32_t m = d.user_clip_mask; m; m &= m - 1) {
+    const int i = __builtin_ctz(m);
+    const Vec4& p = d.user_clip_plane[size_t(i)];
+    float sum = p[0] * c[0];
+    sum = mul_add<kFused>(p[1], c[1], sum);
+    sum = mul_add<kFused>(p[2], c[2], sum);
+    sum = mul_add<kFused>(p[3], c[3], sum);
+    if (!(sum >= 0.0f)) mask |= 1u << (kNumFrustumPlanes + i);
+  }
+  return mask;
+}
+
 // draw_llvm.c generate_viewport: w' = 1/w (a true division), then
 // fmuladd(x*w', scale, translate).
 template <bool kFused>
@@ -60,7 +77,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     // ((x*c0 + y*c1) + z*c2) + w*c3 with the MVP's columns: the fixed-function
     // program's MUL/MAD chain with MAD split (ffvertex_prog.c, lower_ffma32).
     v.clip = transform_point(mvp, batch.position[i].data());
-    v.clipmask = compute_clipmask(v.clip);
+    v.clipmask = compute_clipmask(v.clip) | user_clipmask<kFused>(ctx.derived, v.clip);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -300,6 +317,7 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
   raster::flush_bitmap_cache(ctx);  // prepare_draw: the bitmaps before this draw
   const DerivedState& d = ctx.validate();
   Viewport vp;
+  vp.user_planes = &d.user_clip_plane;
   for (int k = 0; k < 3; ++k) {
     vp.scale[k] = d.scale[k];
     vp.translate[k] = d.translate[k];

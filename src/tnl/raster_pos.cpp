@@ -17,6 +17,16 @@ bool inside_view_volume(const Vec4& c) {
   return !(c[0] > c[3] || c[0] < -c[3] || c[1] > c[3] || c[1] < -c[3]);
 }
 
+// userclip_point: a C dot product with each enabled clip-space plane; only
+// a negative one (not NaN) fails.
+bool inside_user_planes(const DerivedState& d, const Vec4& c) {
+  for (uint32_t m = d.user_clip_mask; m; m &= m - 1) {
+    const Vec4& p = d.user_clip_plane[size_t(__builtin_ctz(m))];
+    if (c[0] * p[0] + c[1] * p[1] + c[2] * p[2] + c[3] * p[3] < 0.0f) return false;
+  }
+  return true;
+}
+
 // Mesa's CLAMP(x, 0, 1): a NaN becomes 0.
 float clamp01(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
 
@@ -40,7 +50,7 @@ void set_raster_pos(Context& ctx, const Vec4& object) {
   const Vec4 eye = transform_point(ctx.modelview.top().m, object.data());
   const Vec4 clip = transform_point(ctx.projection.top().m, eye.data());
   CurrentState& cur = ctx.current;
-  cur.raster_pos_valid = inside_view_volume(clip);
+  cur.raster_pos_valid = inside_view_volume(clip) && inside_user_planes(ctx.validate(), clip);
   if (!cur.raster_pos_valid) return;
   // _mesa_get_viewport_xform in GL's y-up window space.
   const ViewportState& vp = ctx.viewport;

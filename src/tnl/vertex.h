@@ -19,6 +19,9 @@ enum ClipBit : uint32_t {
   kClipFar = 1u << 5,     // z > w
 };
 constexpr int kNumFrustumPlanes = 6;
+// User clip plane i (glClipPlane) is bit kNumFrustumPlanes + i, after the
+// frustum's, as in the draw module.
+constexpr int kMaxUserClipPlanes = kMaxClipPlanes;
 
 struct ClipVertex {
   Vec4 clip;                 // clip coordinates
