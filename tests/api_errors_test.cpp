@@ -943,7 +943,8 @@ TEST(ApiErrorsVsMesa, RasterPositionStateMatches) {
                 raster_state(t, "glRasterPos4i");
                 t.gl.RasterPos3f(0.0f, 0.0f, 10.0f);
                 raster_state(t, "behind the eye");
-                const GLubyte bits[4] = {0xff, 0x81, 0x81, 0xff};
+                // Rows start every 4 bytes (GL_UNPACK_ALIGNMENT 4): 16 bytes.
+                const GLubyte bits[16] = {0xff, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0, 0xff};
                 t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
                 raster_state(t, "glBitmap at an invalid position");
                 t.gl.WindowPos3f(10.5f, -3.0f, 1.5f);
