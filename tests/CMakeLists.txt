@@ -91,6 +91,10 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
   add_test(NAME glx.unit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
            $<TARGET_FILE:glx_test>)
   set_tests_properties(glx.unit PROPERTIES ENVIRONMENT "${glx_asan_env}")
+  add_test(NAME glx.getprocaddress_every_export
+    COMMAND sh -c "nm -D --defined-only \"$1\" | awk '{print $3}' | \"$2\" --every-export-from-stdin"
+            sh $<TARGET_FILE:fixedgl> $<TARGET_FILE:glx_test>)
+  set_tests_properties(glx.getprocaddress_every_export PROPERTIES ENVIRONMENT "${glx_asan_env}")
 
   # A freeglut program built as any would be (system headers, -lglut -lGL).
   find_library(GLUT_LIBRARY_SO glut)

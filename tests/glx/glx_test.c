@@ -385,12 +385,34 @@ static void check_destroyed_window(Window win, GLXContext ctx) {
   glXDestroyContext(dpy, ctx);
 }
 
-int main(void) {
+/* glXGetProcAddress gives the exported function itself for every gl* and
+ * glX* name read from stdin (nm -D of the library): no display needed. */
+static int check_every_export(void) {
+  char name[256];
+  int checked = 0;
+  while (scanf("%255s", name) == 1) {
+    void *by_dlsym;
+    if (strncmp(name, "gl", 2) != 0) continue;
+    by_dlsym = dlsym(RTLD_DEFAULT, name);
+    CHECK(by_dlsym != NULL);
+    if ((void *)glXGetProcAddressARB((const GLubyte *)name) != by_dlsym) {
+      fprintf(stderr, "glXGetProcAddressARB(\"%s\") is not the exported function\n", name);
+      ++failures;
+    }
+    ++checked;
+  }
+  CHECK(checked > 500);
+  printf("%s: %d exported names checked\n", failures ? "FAIL" : "PASS", checked);
+  return failures ? 1 : 0;
+}
+
+int main(int argc, char **argv) {
   const int w = 96, h = 72;
   GLXFBConfig c;
   XVisualInfo *vis;
   GLXContext ctx;
   Window win;
+  if (argc > 1 && strcmp(argv[1], "--every-export-from-stdin") == 0) return check_every_export();
   check_no_display();
   XInitThreads();
   dpy = XOpenDisplay(NULL);
