@@ -47,6 +47,8 @@ void add_lighting_scenes(std::vector<Scene>& scenes);
 void add_stress_scenes(std::vector<Scene>& scenes);
 // Display lists (scenes_lists.cpp).
 void add_list_scenes(std::vector<Scene>& scenes);
+// glPolygonMode and edge flags (scenes_polygon_mode.cpp).
+void add_polygon_mode_scenes(std::vector<Scene>& scenes);
 // User clip planes (scenes_clip_planes.cpp).
 void add_clip_plane_scenes(std::vector<Scene>& scenes);
 // The raster position and glBitmap (scenes_bitmap.cpp).

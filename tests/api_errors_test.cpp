@@ -904,9 +904,9 @@ TEST(ApiErrorsVsMesa, TexCoordAndEdgeFlagAreCurrentState) {
 TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
   run_table({{"pending entry points inside glBegin/glEnd", [](Trace& t) {
                 t.gl.Begin(GL_TRIANGLES);
-                t.gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+                t.gl.LineStipple(2, 0xf0f0);
                 t.gl.End();
-                t.error("glPolygonMode", GL_INVALID_OPERATION);
+                t.error("glLineStipple", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.Fogf(GL_FOG_DENSITY, 0.5f);
                 t.gl.End();
@@ -1009,6 +1009,33 @@ TEST(ApiErrorsVsMesa, ClipPlanesAreEyeSpaceStateWithErrors) {
                 planes(t, "restored");
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.ClipPlane(GL_CLIP_PLANE1, eq);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// glPolygonMode checks the mode before the face, both GL_INVALID_ENUM, and
+// saves with GL_POLYGON_BIT.
+TEST(ApiErrorsVsMesa, PolygonModeValidatesAndIsSavedWithThePolygonBit) {
+  run_table({{"glPolygonMode", [](Trace& t) {
+                t.integers(GL_POLYGON_MODE, 2, "initial");
+                t.gl.PolygonMode(GL_FRONT, GL_LINE);
+                t.integers(GL_POLYGON_MODE, 2, "front line");
+                t.gl.PolygonMode(GL_BACK, GL_POINT);
+                t.integers(GL_POLYGON_MODE, 2, "back point");
+                t.gl.PolygonMode(GL_FRONT_AND_BACK, kBadEnum);
+                t.error("bad mode", GL_INVALID_ENUM);
+                t.gl.PolygonMode(kBadEnum, GL_FILL);
+                t.error("bad face", GL_INVALID_ENUM);
+                t.gl.PolygonMode(GL_LEFT, GL_LINE);
+                t.error("GL_LEFT", GL_INVALID_ENUM);
+                t.integers(GL_POLYGON_MODE, 2, "kept");
+                t.gl.PushAttrib(GL_POLYGON_BIT);
+                t.gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+                t.gl.PopAttrib();
+                t.integers(GL_POLYGON_MODE, 2, "restored");
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.PolygonMode(GL_FRONT, GL_FILL);
                 t.gl.End();
                 t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
               }}});

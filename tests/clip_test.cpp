@@ -73,7 +73,8 @@ ClipResult clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, b
   ClipResult r;
   if (mask == ~0u) mask = a.clipmask | b.clipmask | c.clipmask;
   ClipVertex polygon[kMaxClippedVertices];
-  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, polygon);
+  bool edges[kMaxClippedVertices];
+  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, tnl::kAllEdges, polygon, edges);
   for (int i = 0; i < r.n; ++i) r.polygon[i] = polygon[i].win;
   return r;
 }

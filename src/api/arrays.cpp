@@ -41,7 +41,9 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 // Draws the batch built from the arrays, then leaves it empty again.
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
   const size_t count = ctx.batch.elements.empty() ? ctx.batch.size() : ctx.batch.elements.size();
+  ctx.batch.edge_varying = ctx.arrays.edge_flag.enabled && ctx.arrays.edge_flag.pointer;
   tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
+  tnl::flush_draw_module(ctx);
   ctx.batch.clear();
 }
 

@@ -83,6 +83,21 @@ FGL_EXPORT void GLAPIENTRY glCullFace(GLenum mode) {
   set_enum_state(mode, is_face, [](Context& c) -> GLenum& { return c.polygon.cull_face; });
 }
 
+// glPolygonMode (Mesa's polygon.c): the mode is checked before the face;
+// an unchanged mode neither flushes nor errs.
+FGL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPolygonMode(face, mode));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)
+    return ctx->record_error(GL_INVALID_ENUM);
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
+    return ctx->record_error(GL_INVALID_ENUM);
+  PolygonState& p = ctx->polygon;
+  if (face != GL_BACK) api::set_state(*ctx, p.front_mode, mode);
+  if (face != GL_FRONT) api::set_state(*ctx, p.back_mode, mode);
+}
+
 FGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glFrontFace(mode));
   set_enum_state(mode, [](GLenum m) { return m == GL_CW || m == GL_CCW; },

@@ -22,6 +22,7 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   b.position.push_back({x, y, z, w});
   b.color.push_back(tnl::vertex_color(*ctx));
   b.normal.push_back(ctx->current.normal);
+  b.edge.push_back(ctx->current.edge_flag == 1.0f);
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);
     b.material_serial = ctx->lighting.material_serial;

@@ -98,11 +98,13 @@ void play_node(Context& ctx, const VertexNode& node) {
       b.position.push_back(node.position[i]);
       b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
       b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
+      b.edge.push_back(ctx.current.edge_flag == 1.0f);
       b.material_index.push_back(0);
     }
     tnl::draw_batch(ctx, m.mode, b.size(), tnl::DrawKind::kIndexed, node.color_varying);
     b.clear();
   }
+  tnl::flush_draw_module(ctx);  // the node was one draw
   if (node.final_color_set) {
     ctx.current.color = node.final_color;
     if (ctx.lighting.color_material) tnl::track_color_material(ctx);

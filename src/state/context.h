@@ -194,6 +194,8 @@ struct PolygonState {
   GLenum front_face = GL_CCW;
   bool offset_fill = false, offset_line = false, offset_point = false;
   float offset_factor = 0.0f, offset_units = 0.0f;
+  GLenum front_mode = GL_FILL, back_mode = GL_FILL;  // glPolygonMode
+  bool unfilled() const { return front_mode != GL_FILL || back_mode != GL_FILL; }
 };
 
 // One light source (Mesa's gl_light_uniforms + gl_light). Position and spot
@@ -325,6 +327,13 @@ struct VertexBatch {
   std::vector<Vec4> color;
   std::vector<Vec3> normal;
   std::vector<uint32_t> material_index;
+  // The vertex's edge flag as the draw module sees it: the float attribute
+  // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
+  std::vector<uint8_t> edge;
+  // The edge flag is a per-vertex attribute of this draw (st_update_edgeflags:
+  // in the vbo format, or an enabled array); otherwise every vertex's edge
+  // is drawn, and a current edge flag of 0 culls the unfilled faces.
+  bool edge_varying = false;
   std::vector<Material> materials;
   uint64_t material_serial = ~uint64_t(0);  // of materials.back()
   bool varying_shininess = false;           // glMaterial(GL_SHININESS) inside glBegin/glEnd
@@ -337,6 +346,8 @@ struct VertexBatch {
     position.clear();
     color.clear();
     normal.clear();
+    edge.clear();
+    edge_varying = false;
     material_index.clear();
     materials.clear();
     material_serial = ~uint64_t(0);
@@ -347,6 +358,7 @@ struct VertexBatch {
     position.erase(position.begin(), position.begin() + ptrdiff_t(n));
     color.erase(color.begin(), color.begin() + ptrdiff_t(n));
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
+    edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
     material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }
   size_t size() const { return position.size(); }
@@ -413,6 +425,10 @@ struct Context {
   PixelStoreState unpack;
   PixelModeState pixel_mode;
   BitmapCache bitmap_cache;
+  // What the draw module's stages keep between the primitives of one of
+  // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's
+  // first-triangle decision (-1: none yet). tnl::flush_draw_module resets it.
+  int draw_offset_decision = -1;
   ClientArrayState arrays;
 
   // Capabilities accepted but not implemented yet (state/enables.cpp).

@@ -109,6 +109,8 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_SHADE_MODEL, kInteger, out.push(c.lighting.shade_model)),
     FGL_GET(GL_CULL_FACE_MODE, kInteger, out.push(c.polygon.cull_face)),
     FGL_GET(GL_FRONT_FACE, kInteger, out.push(c.polygon.front_face)),
+    FGL_GET(GL_POLYGON_MODE, kInteger,
+            (out.push(c.polygon.front_mode), out.push(c.polygon.back_mode))),
     FGL_GET(GL_CURRENT_COLOR, kNormalized, push_vec4(tnl::vertex_color(c), out)),
     FGL_GET(GL_CURRENT_TEXTURE_COORDS, kFloat, push_vec4(c.current.texcoord, out)),
     FGL_GET(GL_CURRENT_RASTER_POSITION, kFloat, push_vec4(c.current.raster_pos, out)),

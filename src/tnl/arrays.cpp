@@ -80,6 +80,10 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
   } else {
     b.normal.push_back(ctx.current.normal);
   }
+  if (arrays.edge_flag.enabled && arrays.edge_flag.pointer)
+    b.edge.push_back(*arrays.edge_flag.element_ptr(index, 1) == 1);
+  else
+    b.edge.push_back(ctx.current.edge_flag == 1.0f);
   if (b.material_serial != ctx.lighting.material_serial) {
     b.materials.push_back(ctx.lighting.material);
     b.material_serial = ctx.lighting.material_serial;

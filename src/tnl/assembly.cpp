@@ -40,6 +40,7 @@ size_t compute_max_vert(const VboState& vbo) {
 
 void draw_pending(Context& ctx) {
   if (ctx.pending_count == 0) return;
+  ctx.batch.edge_varying = ctx.vbo.edge_flag_size != 0;
   draw_batch(ctx, ctx.pending_mode, ctx.pending_count, DrawKind::kLinear, ctx.vbo.color_size != 0);
   ctx.batch.erase_front(ctx.pending_count);
   ctx.pending_count = 0;
@@ -47,7 +48,9 @@ void draw_pending(Context& ctx) {
 
 // vbo_exec_vtx_flush with a persistent mapping: the stored vertices are
 // consumed; a new buffer is started once less than 1 KiB is left.
-void account_flush(VboState& vbo) {
+void account_flush(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  flush_draw_module(ctx);  // every prim of the flushed buffer was one draw
   vbo.buffer_used += vbo.vert_count * size_t(vbo.vertex_size()) * sizeof(float);
   if (!(kBufferBytes > vbo.buffer_used + 1024)) vbo.buffer_used = 0;
   vbo.max_vert = compute_max_vert(vbo);
@@ -93,11 +96,12 @@ void wrap_buffers(Context& ctx) {
   VboState& vbo = ctx.vbo;
   draw_pending(ctx);
   if (!ctx.inside_begin_end) {
-    account_flush(vbo);
+    account_flush(ctx);
     return;
   }
   const size_t count = ctx.batch.size();
   const WrapCut cut = wrap_cut(ctx.begin_mode, count);
+  ctx.batch.edge_varying = vbo.edge_flag_size != 0;
   draw_batch(ctx, ctx.begin_mode, cut.drawn, DrawKind::kLinear, vbo.color_size != 0);
   VertexBatch rest;
   rest.materials = ctx.batch.materials;
@@ -107,12 +111,13 @@ void wrap_buffers(Context& ctx) {
     rest.position.push_back(ctx.batch.position[i]);
     rest.color.push_back(ctx.batch.color[i]);
     rest.normal.push_back(ctx.batch.normal[i]);
+    rest.edge.push_back(ctx.batch.edge[i]);
     rest.material_index.push_back(ctx.batch.material_index[i]);
   };
   if (cut.copy_first) keep(0);
   for (size_t i = cut.copied_from; i < count; ++i) keep(i);
   ctx.batch = std::move(rest);
-  account_flush(vbo);
+  account_flush(ctx);
   vbo.prim_count = 1;
   vbo.vert_count = ctx.batch.size();
 }
@@ -168,7 +173,7 @@ void begin_primitive(Context& ctx, GLenum mode) {
   VboState& vbo = ctx.vbo;
   if (vbo.vertex_size() != 0 && vbo.position_size == 0) {
     draw_pending(ctx);
-    if (vbo.vert_count) account_flush(vbo);
+    if (vbo.vert_count) account_flush(ctx);
     reset_format(ctx);
     vbo.stored = false;
   }
@@ -198,7 +203,7 @@ void end_primitive(Context& ctx) {
   }
   if (vbo.prim_count == kMaxPrims) {
     draw_pending(ctx);
-    account_flush(vbo);
+    account_flush(ctx);
   }
 }
 
@@ -206,7 +211,7 @@ void flush_vertices(Context& ctx) {
   if (!ctx.vbo.stored) return;
   draw_pending(ctx);
   ctx.batch.clear();
-  account_flush(ctx.vbo);
+  account_flush(ctx);
   reset_format(ctx);
   ctx.vbo.stored = false;
 }

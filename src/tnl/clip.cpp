@@ -52,26 +52,34 @@ bool is_inf_or_nan(float x) { return !std::isfinite(x); }
 }  // namespace
 
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
-                  uint32_t clipmask, const Viewport& vp, bool flat,
-                  ClipVertex polygon[kMaxClippedVertices]) {
+                  uint32_t clipmask, const Viewport& vp, bool flat, uint32_t edge_flags,
+                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices]) {
   std::array<ClipVertex, 2 * kMaxPolygon> created;  // storage for new vertices
   int num_created = 0;
   std::array<const ClipVertex*, kMaxPolygon + 1> list_a, list_b;
+  std::array<bool, kMaxPolygon + 1> edges_a, edges_b;  // edge i runs from vertex i to i+1
   const ClipVertex** in = list_a.data();
   const ClipVertex** out = list_b.data();
+  bool* in_edges = edges_a.data();
+  bool* out_edges = edges_b.data();
   in[0] = &v0;
   in[1] = &v1;
   in[2] = &v2;
+  for (int i = 0; i < 3; ++i) in_edges[i] = edge_flags & (1u << i);
   int n = 3;
 
   while (clipmask && n >= 3) {
-    const float* p = plane_of(__builtin_ctz(clipmask), vp);
+    const int plane = __builtin_ctz(clipmask);
+    const float* p = plane_of(plane, vp);
+    const bool user_plane = plane >= kNumFrustumPlanes;
     clipmask &= clipmask - 1;
 
     const ClipVertex* prev = in[0];
+    bool edge_prev = in_edges[0];
     float dp_prev = plane_distance(prev->clip, p);
     if (is_inf_or_nan(dp_prev)) return 0;
     in[n] = in[0];  // close the loop without rotating the vertices
+    in_edges[n] = in_edges[0];
     int count = 0;
     for (int i = 1; i <= n; ++i) {
       const ClipVertex* cur = in[i];
@@ -79,6 +87,7 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
       if (is_inf_or_nan(dp)) return 0;
       bool crosses;
       if (dp_prev >= 0.0f) {
+        out_edges[count] = edge_prev;
         out[count++] = prev;
         crosses = dp < 0.0f;
       } else {
@@ -95,22 +104,33 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
             nv = interpolate(dp / denom, *cur, *prev, vp);
           else
             nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
+          // Going out: the edge along a user plane is drawn, one along the
+          // frustum is not (do_clip_tri copies NVIDIA's behaviour).
+          nv.edge = user_plane;
+          out_edges[count] = user_plane ? true : edge_prev;
         } else {
           if (-dp_prev < dp)
             nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
           else
             nv = interpolate(dp / denom, *cur, *prev, vp);
+          nv.edge = prev->edge;  // coming back in
+          out_edges[count] = edge_prev;
         }
         out[count++] = &nv;
       }
       prev = cur;
+      edge_prev = in_edges[i];
       dp_prev = dp;
     }
     std::swap(in, out);
+    std::swap(in_edges, out_edges);
     n = count;
   }
   if (n < 3) return 0;
-  for (int i = 0; i < n; ++i) polygon[i] = *in[i];
+  for (int i = 0; i < n; ++i) {
+    polygon[i] = *in[i];
+    edges[i] = in_edges[i];
+  }
   if (flat) {
     polygon[0].win.color = v2.win.color;
     polygon[0].win.spec = v2.win.spec;
@@ -118,6 +138,17 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
     polygon[0].back_spec = v2.back_spec;
   }
   return n;
+}
+
+uint32_t clipped_triangle_edges(const bool* edges, int n, int i) {
+  // emit_poly with the last vertex provoking: triangle (i-1, i, 0) owns
+  // polygon edge i-1 as its edge 0, the polygon's first edge (0 to 1) as its
+  // edge 2 when it is the first triangle, and the closing edge as its edge 1
+  // when it is the last.
+  uint32_t flags = edges[i - 1] ? kEdge0 : 0;
+  if (i == 2 && edges[0]) flags |= kEdge2;
+  if (i == n - 1 && edges[i]) flags |= kEdge1;
+  return flags;
 }
 
 bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask, const Viewport& vp,

@@ -17,6 +17,10 @@ struct Viewport {
   const std::array<Vec4, kMaxUserClipPlanes>* user_planes = nullptr;
 };
 
+// A triangle's edges as the draw pipeline names them: 0 is v0 to v1, 1 is v1
+// to v2, 2 is v2 to v0 (DRAW_PIPE_EDGE_FLAG_*).
+constexpr uint32_t kEdge0 = 1, kEdge1 = 2, kEdge2 = 4, kAllEdges = 7;
+
 // A triangle grows by at most one vertex per plane.
 constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;
 
@@ -25,9 +29,16 @@ constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes +
 // its vertex count (0 when nothing is left). polygon[0] is the vertex the
 // fan (i-1, i, 0) ends every triangle on; under flat shading it carries the
 // provoking vertex's colour (copy_flat).
+// `edge_flags` (kEdge0..2) are the triangle's edges a polygon-mode outline
+// may draw (draw_decompose_tmp.h); edges[i] says the same of the clipped
+// polygon's edge from vertex i to i+1, with do_clip_tri's rules for the
+// edges clipping creates.
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
-                  uint32_t clipmask, const Viewport& viewport, bool flat,
-                  ClipVertex polygon[kMaxClippedVertices]);
+                  uint32_t clipmask, const Viewport& viewport, bool flat, uint32_t edge_flags,
+                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices]);
+
+// The edge flags of the clipped polygon's triangle (i-1, i, 0), 2 <= i < n.
+uint32_t clipped_triangle_edges(const bool* edges, int n, int i);
 
 // Clips the segment (v0, v1; v1 provoking) whose outcodes OR to `clipmask`
 // as do_clip_line does: each plane moves the end it cuts by the largest

@@ -78,6 +78,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     // program's MUL/MAD chain with MAD split (ffvertex_prog.c, lower_ffma32).
     v.clip = transform_point(mvp, batch.position[i].data());
     v.clipmask = compute_clipmask(v.clip) | user_clipmask<kFused>(ctx.derived, v.clip);
+    v.edge = !batch.edge_varying || batch.edge[i];
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -107,6 +108,15 @@ void run_vertex_stage_unfused(const Context& ctx, const LightingSetup& lighting,
   run_vertex_stage<false>(ctx, lighting, count, vp, out);
 }
 
+// glPolygonOffset's units in window z: units * mrd * 2 in double
+// (util_get_depth_format_mrd: 1 / (2^bits - 1), 24 bits without a depth
+// buffer), as llvmpipe's setup and the draw module's offset stage take it.
+float offset_units_in_depth(const Context& ctx, float units) {
+  const int bits = ctx.draw_buffer && ctx.draw_buffer->depth_bits() == 16 ? 16 : 24;
+  const double mrd = 1.0 / double((1u << bits) - 1);
+  return float(double(units) * mrd * 2.0);
+}
+
 raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& lighting,
                                   bool color_varying) {
   raster::RasterKey key = fragment_key(ctx);
@@ -121,10 +131,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
   if (key.polygon_offset) {
-    // util_get_depth_format_mrd: 1 / (2^bits - 1), 24 bits without a depth buffer.
-    const int bits = ctx.draw_buffer && ctx.draw_buffer->depth_bits() == 16 ? 16 : 24;
-    const double mrd = 1.0 / double((1u << bits) - 1);
-    key.offset_units = float(double(poly.offset_units) * mrd * 2.0);
+    key.offset_units = offset_units_in_depth(ctx, poly.offset_units);
     key.offset_scale = poly.offset_factor;
   }
   // st_atom_rasterizer.c: front_ccw = (FrontFace == GL_CCW), flipped only
@@ -169,70 +176,173 @@ bool draw_cull_rejects(const raster::RasterKey& key, float det) {
   return front ? !key.draw_front : !key.draw_back;
 }
 
-// What the draw pipeline does with a triangle before llvmpipe's setup: the
-// cull stage, then two-sided lighting's colour swap (draw_pipe_twoside.c:
-// back-facing when det * (front_ccw ? -1 : 1) < 0).
-struct TriangleSink {
-  const raster::RasterKey& key;
-  const raster::DrawTarget& target;
-  bool run_cull_stage;
-  bool two_side;
-  void operator()(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) const {
-    if (!run_cull_stage && !two_side) {
-      raster::draw_triangle(key, target, a.win, b.win, c.win);
+// Mesa's CLAMP (util/macros.h), as st_atom_rasterizer.c applies it to the
+// line width and point size: a NaN becomes the minimum.
+float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
+
+// SATURATE: CLAMP(x, 0, 1), a NaN becomes 0.
+float saturate(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
+
+// The draw pipeline's stages for the triangles of one draw, in
+// draw_pipe_validate.c's order: cull (which computes the determinant), two-
+// sided colour, polygon offset, flat shading and the unfilled stage, then
+// llvmpipe's setup. Without glPolygonMode only cull and two-sided colour can
+// be present, and only on the pipeline path. llvmpipe flushes the draw
+// module after every draw, so the offset stage's first-triangle decision
+// (offset_first_tri) holds for the rest of that draw (ctx state, since one
+// Mesa draw can be several draw_batch calls: the prims of one vbo flush).
+class TriangleStages {
+ public:
+  TriangleStages(Context& ctx, const raster::RasterKey& key, const raster::DrawTarget& target,
+                 bool two_side, bool constant_interp)
+      : key_(key), target_(target), offset_decision_(ctx.draw_offset_decision),
+        two_side_(two_side), constant_interp_(constant_interp),
+        cull_(ctx.polygon.cull),
+        line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
+        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)) {
+    const PolygonState& poly = ctx.polygon;
+    // st_atom_rasterizer.c: a culled face takes the other face's mode.
+    GLenum front = poly.front_mode, back = poly.back_mode;
+    if (poly.cull && poly.cull_face != GL_BACK) front = back;
+    if (poly.cull && poly.cull_face != GL_FRONT) back = front;
+    unfilled_ = front != GL_FILL || back != GL_FILL;
+    if (!unfilled_) return;
+    // st_update_edgeflags: without per-vertex edge flags, a current edge
+    // flag of 0 hides every edge, so the unfilled faces are culled.
+    if (!ctx.batch.edge_varying && ctx.current.edge_flag == 0.0f) {
+      if (front != GL_FILL) key_.draw_front = false;
+      if (back != GL_FILL) key_.draw_back = false;
+      cull_ = true;
+    }
+    // The pipeline does the offsetting (lp_state_rasterizer.c clear_flags):
+    // llvmpipe's setup gets none, the offset stage runs when any enable is on.
+    key_.polygon_offset = false;
+    offset_stage_ = poly.offset_fill || poly.offset_line || poly.offset_point;
+    offset_enable_[0] = poly.offset_fill;  // by mode: fill, line, point
+    offset_enable_[1] = poly.offset_line;
+    offset_enable_[2] = poly.offset_point;
+    offset_scale_ = poly.offset_factor;
+    offset_units_ = offset_units_in_depth(ctx, poly.offset_units);
+    // unfilled_first_tri: [0] for det < 0 (ccw), [1] for det >= 0.
+    mode_[0] = key.ccw_is_front ? front : back;
+    mode_[1] = key.ccw_is_front ? back : front;
+  }
+
+  bool unfilled() const { return unfilled_; }
+
+  // One triangle; `pipeline`: its segment takes the draw pipeline.
+  void operator()(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t edges,
+                  bool pipeline) {
+    if (!pipeline || (!cull_ && !two_side_ && !unfilled_)) {
+      raster::draw_triangle(key_, target_, a.win, b.win, c.win);
       return;
     }
     const float det = draw_determinant(a.win, b.win, c.win);
-    if (run_cull_stage && draw_cull_rejects(key, det)) return;
-    if (two_side && det * (key.ccw_is_front ? -1.0f : 1.0f) < 0.0f) {
-      raster::RasterVertex v[3] = {a.win, b.win, c.win};
-      const ClipVertex* src[3] = {&a, &b, &c};
+    if (cull_ && draw_cull_rejects(key_, det)) return;
+    const ClipVertex* src[3] = {&a, &b, &c};
+    raster::RasterVertex v[3] = {a.win, b.win, c.win};
+    // draw_pipe_twoside.c: back-facing when det * (front_ccw ? -1 : 1) < 0.
+    if (two_side_ && det * (key_.ccw_is_front ? -1.0f : 1.0f) < 0.0f) {
       for (int i = 0; i < 3; ++i) {
         v[i].color = src[i]->back_color;
         v[i].spec = src[i]->back_spec;
       }
-      raster::draw_triangle(key, target, v[0], v[1], v[2]);
+    }
+    if (!unfilled_) {
+      raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
       return;
     }
-    raster::draw_triangle(key, target, a.win, b.win, c.win);
+    const GLenum mode = mode_[det >= 0.0f ? 1 : 0];
+    if (offset_stage_) apply_offset(v, det, mode);
+    if (constant_interp_) {  // draw_pipe_flatshade.c: the provoking colour everywhere
+      for (int i = 0; i < 2; ++i) {
+        v[i].color = v[2].color;
+        v[i].spec = v[2].spec;
+      }
+    }
+    unfilled(v, src, edges, mode);
   }
+
+ private:
+  // do_offset_tri on the window z of the three vertices; whether it offsets
+  // at all was decided by the draw's first triangle and its facing.
+  void apply_offset(raster::RasterVertex (&v)[3], float det, GLenum mode) {
+    if (offset_decision_ < 0) {
+      const int index = mode == GL_FILL ? 0 : mode == GL_LINE ? 1 : 2;
+      offset_decision_ = offset_enable_[index] ? 1 : 0;
+    }
+    const float scale = offset_decision_ ? offset_scale_ : 0.0f;
+    const float units = offset_decision_ ? offset_units_ : 0.0f;
+    const float inv_det = 1.0f / det;
+    const float ex = v[0].x - v[2].x, ey = v[0].y - v[2].y, ez = v[0].z - v[2].z;
+    const float fx = v[1].x - v[2].x, fy = v[1].y - v[2].y, fz = v[1].z - v[2].z;
+    const float a = ey * fz - ez * fy, b = ez * fx - ex * fz;
+    const float dzdx = std::fabs(a * inv_det), dzdy = std::fabs(b * inv_det);
+    const float zoffset = units + (dzdx > dzdy ? dzdx : dzdy) * scale;  // MAX2
+    for (raster::RasterVertex& w : v) w.z = saturate(w.z + zoffset);
+  }
+
+  // draw_pipe_unfilled.c: the outline edges (and their start vertex's edge
+  // flag) as lines v2-v0, v0-v1, v1-v2, or the flagged vertices as points.
+  void unfilled(const raster::RasterVertex (&v)[3], const ClipVertex* const (&src)[3],
+                uint32_t edges, GLenum mode) {
+    if (mode == GL_FILL) {
+      raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
+    } else if (mode == GL_LINE) {
+      if ((edges & kEdge2) && src[2]->edge) raster::draw_line(key_, target_, v[2], v[0], line_width_);
+      if ((edges & kEdge0) && src[0]->edge) raster::draw_line(key_, target_, v[0], v[1], line_width_);
+      if ((edges & kEdge1) && src[1]->edge) raster::draw_line(key_, target_, v[1], v[2], line_width_);
+    } else {
+      for (int i = 0; i < 3; ++i)
+        if ((edges & (1u << i)) && src[i]->edge) raster::draw_point(key_, target_, v[i], point_size_);
+    }
+  }
+
+  raster::RasterKey key_;
+  const raster::DrawTarget& target_;
+  int& offset_decision_;  // -1: not decided yet this draw
+  bool two_side_, constant_interp_, cull_, unfilled_ = false;
+  float line_width_, point_size_;
+  bool offset_stage_ = false;
+  bool offset_enable_[3] = {false, false, false};
+  float offset_scale_ = 0.0f, offset_units_ = 0.0f;
+  GLenum mode_[2] = {GL_FILL, GL_FILL};
 };
 
 // One segment (tnl/segments.h): it takes the draw pipeline when any of its
 // vertices needs clipping, which changes how it is decomposed and culled.
-void draw_triangle_segment(const Context& ctx, GLenum mode, const DrawVertices& verts,
-                           const std::vector<int>& indices, const raster::RasterKey& key,
-                           const raster::DrawTarget& target, const Viewport& vp, bool two_side,
-                           DrawKind kind) {
-  // llvmpipe's uses_constant_interp: a flat-shaded colour the fragment
-  // program actually reads; it decides the quad split and copy_flat.
-  const bool constant_interp = key.flat && !key.constant_color;
+void draw_triangle_segment(GLenum mode, const DrawVertices& verts, const std::vector<int>& indices,
+                           TriangleStages& stages, const Viewport& vp, bool two_side,
+                           bool constant_interp, DrawKind kind, bool split_before,
+                           bool split_after) {
   uint32_t any_clipped = 0;
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
-  // Two-sided lighting always needs the pipeline (draw_need_pipeline).
-  const bool pipeline = any_clipped != 0 || two_side;
-  const TriangleSink sink{key, target, pipeline && ctx.polygon.cull, two_side};
+  // Two-sided lighting and polygon modes always need the pipeline
+  // (draw_need_pipeline, llvmpipe's need_pipeline).
+  const bool pipeline = any_clipped != 0 || two_side || stages.unfilled();
   const DrawPath path = pipeline                   ? DrawPath::kPipeline
                         : kind == DrawKind::kIndexed ? DrawPath::kPassThroughIndexed
                                                      : DrawPath::kPassThrough;
-
-  for_each_triangle(mode, int(indices.size()), path, constant_interp, [&](int i0, int i1, int i2) {
+  auto triangle = [&](int i0, int i1, int i2, uint32_t edges) {
     const ClipVertex& a = verts[size_t(indices[size_t(i0)])];
     const ClipVertex& b = verts[size_t(indices[size_t(i1)])];
     const ClipVertex& c = verts[size_t(indices[size_t(i2)])];
     const uint32_t mask_or = a.clipmask | b.clipmask | c.clipmask;
-    if (mask_or == 0) {
-      sink(a, b, c);
-      return;
-    }
+    if (mask_or == 0) return stages(a, b, c, edges, pipeline);
     if (a.clipmask & b.clipmask & c.clipmask) return;  // wholly outside one plane
     ClipVertex polygon[kMaxClippedVertices];
-    const int n = clip_triangle(a, b, c, mask_or, vp, constant_interp, polygon);
-    for (int i = 2; i < n; ++i) sink(polygon[i - 1], polygon[i], polygon[0]);
-  });
+    bool polygon_edges[kMaxClippedVertices];
+    const int n =
+        clip_triangle(a, b, c, mask_or, vp, constant_interp, edges, polygon, polygon_edges);
+    for (int i = 2; i < n; ++i)
+      stages(polygon[i - 1], polygon[i], polygon[0], clipped_triangle_edges(polygon_edges, n, i),
+             true);
+  };
+  for_each_triangle(mode, int(indices.size()), path, constant_interp, triangle, split_before,
+                    split_after);
 }
 
-void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mode,
+void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
                     const DrawVertices& verts, const Viewport& vp, DrawKind kind,
                     bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
@@ -240,15 +350,18 @@ void draw_triangles(const Context& ctx, const LightingSetup& lighting, GLenum mo
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
   const bool two_side = lighting.enabled && lighting.two_side;
+  // llvmpipe's uses_constant_interp: a flat-shaded colour the fragment
+  // program actually reads; it decides the quad split and copy_flat.
+  const bool constant_interp = key.flat && !key.constant_color;
+  TriangleStages stages(ctx, key, target, two_side, constant_interp);
   const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
-  for_each_segment(mode, int(verts.size()), max_segment, [&](const std::vector<int>& indices) {
-    draw_triangle_segment(ctx, mode, verts, indices, key, target, vp, two_side, kind);
-  });
+  for_each_segment(mode, int(verts.size()), max_segment,
+                   [&](const std::vector<int>& indices, bool split_before, bool split_after) {
+                     draw_triangle_segment(mode, verts, indices, stages, vp, two_side,
+                                           constant_interp, kind, split_before, split_after);
+                   });
 }
 
-// Mesa's CLAMP (util/macros.h), as st_atom_rasterizer.c applies it to the
-// line width and point size: a NaN becomes the minimum.
-float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
 
 void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
                 const DrawVertices& verts, const Viewport& vp, bool color_varying) {

@@ -18,6 +18,10 @@ enum class DrawKind { kLinear, kIndexed };
 // shading, offset and facing. Call after ctx.validate().
 raster::RasterKey fragment_key(const Context& ctx);
 
+// llvmpipe's draw_flush at the end of one of Mesa's draws (a vbo flush, an
+// array draw, a list's vertex node): the draw module's stages start over.
+inline void flush_draw_module(Context& ctx) { ctx.draw_offset_decision = -1; }
+
 // Transforms, clips and rasterizes the first `count` vertices of ctx.batch
 // as one primitive of `mode`. `color_varying`: the colour is a per-vertex
 // attribute of this draw (in the vbo format, or an enabled colour array);

@@ -14,6 +14,8 @@
 
 #include <GL/gl.h>
 
+#include <cstdint>
+
 namespace fgl::tnl {
 
 inline bool is_line_mode(GLenum mode) {
@@ -29,46 +31,59 @@ inline bool is_triangle_mode(GLenum mode) {
 // (no rect() pairs), like pass-through for quad strips.
 enum class DrawPath { kPipeline, kPassThrough, kPassThroughIndexed };
 
+// emit(i0, i1, i2, edges): `edges` (clip.h kEdge0..2) are the triangle's
+// edges that belong to the primitive's outline, as the pipeline's
+// decomposition flags them for glPolygonMode (draw_decompose_tmp.h): a quad's
+// diagonal and a polygon's inner fan edges are not. A GL_POLYGON cut into
+// segments has no closing edge before a cut (`split_after`) and no first
+// edge after one (`split_before`). Pass-through paths never need them.
 template <class Emit>
-void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit) {
+void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit,
+                       bool split_before = false, bool split_after = false) {
   const bool pass_through = path != DrawPath::kPipeline;
   const bool rect_pairs = path == DrawPath::kPassThrough && !flat;
+  constexpr uint32_t kAll = 7, kE0 = 1, kE1 = 2, kE2 = 4;
   switch (mode) {
     case GL_TRIANGLES:
-      for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i);
+      for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i, kAll);
       break;
     case GL_TRIANGLE_STRIP:
       // Odd triangles swap their first two vertices to keep the winding.
-      for (int i = 2; i < n; ++i) emit(i + (i & 1) - 2, i - (i & 1) - 1, i);
+      for (int i = 2; i < n; ++i) emit(i + (i & 1) - 2, i - (i & 1) - 1, i, kAll);
       break;
     case GL_TRIANGLE_FAN:
-      for (int i = 2; i < n; ++i) emit(0, i - 1, i);
+      for (int i = 2; i < n; ++i) emit(0, i - 1, i, kAll);
       break;
     case GL_QUADS:
       for (int i = 3; i < n; i += 4) {
         if (rect_pairs) {
-          emit(i - 3, i - 2, i - 1);
-          emit(i - 3, i - 1, i);
+          emit(i - 3, i - 2, i - 1, kAll);
+          emit(i - 3, i - 1, i, kAll);
         } else {
-          emit(i - 3, i - 2, i);
-          emit(i - 2, i - 1, i);
+          emit(i - 3, i - 2, i, kE0 | kE2);
+          emit(i - 2, i - 1, i, kE0 | kE1);
         }
       }
       break;
     case GL_QUAD_STRIP:
       for (int i = 3; i < n; i += 2) {
         if (pass_through) {
-          emit(i - 3, i - 2, i);
-          emit(i - 1, i - 3, i);
+          emit(i - 3, i - 2, i, kAll);
+          emit(i - 1, i - 3, i, kAll);
         } else {
-          emit(i - 1, i - 3, i);
-          emit(i - 3, i - 2, i);
+          emit(i - 1, i - 3, i, kE0 | kE2);
+          emit(i - 3, i - 2, i, kE0 | kE1);
         }
       }
       break;
     case GL_POLYGON:
       // GL_POLYGON's flat colour comes from its first vertex: it ends each.
-      for (int i = 2; i < n; ++i) emit(i - 1, i, 0);
+      for (int i = 2; i < n; ++i) {
+        uint32_t edges = kE0;
+        if (i == 2 && !split_before) edges |= kE2;
+        if (i == n - 1 && !split_after) edges |= kE1;
+        emit(i - 1, i, 0, edges);
+      }
       break;
     default:
       break;

@@ -38,9 +38,10 @@ inline int trim_count(int count, SplitRule r) {
   return count - (count - r.first) % r.incr;
 }
 
-// Calls segment(indices) for each segment of a `count`-vertex draw of `mode`;
-// indices are into the draw's vertices. `max_override` (when non-zero) is
-// the segment limit of indexed draws.
+// Calls segment(indices, split_before, split_after) for each segment of a
+// `count`-vertex draw of `mode` (DRAW_SPLIT_BEFORE/AFTER: a segment follows
+// or precedes a cut); indices are into the draw's vertices. `max_override`
+// (when non-zero) is the segment limit of indexed draws.
 template <class Segment>
 void for_each_segment(GLenum mode, int count, int max_override, Segment&& segment) {
   const SplitRule rule = split_rule(mode);
@@ -53,7 +54,7 @@ void for_each_segment(GLenum mode, int count, int max_override, Segment&& segmen
     indices.clear();
     // Fan segments after the first restart from the hub vertex.
     for (int i = 0; i < n; ++i) indices.push_back(fan && start > 0 && i == 0 ? 0 : start + i);
-    segment(indices);
+    segment(indices, start > 0, start + n < count);
   };
   if (count <= max) {
     emit(0, count);

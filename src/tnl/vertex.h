@@ -30,6 +30,7 @@ struct ClipVertex {
   // swaps them in for back-facing triangles.
   Vec4 back_color, back_spec;
   uint32_t clipmask;
+  bool edge = true;  // the vertex's edge flag (glPolygonMode's lines and points)
 };
 
 }  // namespace fgl::tnl
