@@ -11,6 +11,12 @@ endif()
 
 option(FIXEDGL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FIXEDGL_BUILD_TESTS "Build unit tests and the conformance runner" ON)
+# The GL-call fuzzer (tests/fuzz/): clang only; the library's objects get
+# libFuzzer's coverage instrumentation, ASan and UBSan. Build its one target,
+# fixedgl_fuzzer (scripts/fuzz does), not the whole tree.
+option(FIXEDGL_FUZZ "Build the libFuzzer GL-call fuzzer (clang)" OFF)
+# ThreadSanitizer for the thread tests (scripts/test builds only those).
+option(FIXEDGL_TSAN "Build with ThreadSanitizer" OFF)
 
 include(GNUInstallDirs)
 
@@ -22,6 +28,14 @@ if(FIXEDGL_SANITIZE)
   list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
        -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FIXEDGL_FUZZ)
+  list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
+if(FIXEDGL_TSAN)
+  list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 
 file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
@@ -81,6 +95,9 @@ configure_file(cmake/fixedgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+if(FIXEDGL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(FIXEDGL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

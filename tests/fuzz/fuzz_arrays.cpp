@@ -1,0 +1,395 @@
+// Generators for what reads or writes application memory: client arrays,
+// the array draws, glReadPixels. Every pointer points into a buffer the
+// harness sized for the call (GL 1.1 2.8: reading past a client array is the
+// application's fault), so any out-of-bounds access ASan sees is FixedGL's.
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "fuzz.h"
+#include "fuzz_ops.h"
+
+namespace fuzz {
+
+namespace {
+
+GLint get_int(GLenum pname) {
+  GLint v = 0;
+  glGetIntegerv(pname, &v);
+  return v;
+}
+
+int type_bytes(GLenum type) {
+  switch (type) {
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT: return 2;
+    case GL_DOUBLE: return 8;
+    default: return 4;
+  }
+}
+
+// How to ask GL about one client array (GL 1.1 table 6.6).
+struct ArrayQuery {
+  GLenum cap, pointer, size, type, stride;  // size/type 0: fixed_size/fixed_type
+  int fixed_size;
+  GLenum fixed_type;
+};
+
+constexpr ArrayQuery kArrays[] = {
+    {GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_POINTER, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE,
+     GL_VERTEX_ARRAY_STRIDE, 0, 0},
+    {GL_NORMAL_ARRAY, GL_NORMAL_ARRAY_POINTER, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, 3, 0},
+    {GL_COLOR_ARRAY, GL_COLOR_ARRAY_POINTER, GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE,
+     GL_COLOR_ARRAY_STRIDE, 0, 0},
+    {GL_TEXTURE_COORD_ARRAY, GL_TEXTURE_COORD_ARRAY_POINTER, GL_TEXTURE_COORD_ARRAY_SIZE,
+     GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, 0, 0},
+    {GL_EDGE_FLAG_ARRAY, GL_EDGE_FLAG_ARRAY_POINTER, 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, 1, GL_UNSIGNED_BYTE},
+    {GL_INDEX_ARRAY, GL_INDEX_ARRAY_POINTER, 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, 1, 0},
+};
+
+constexpr int64_t kNoArrayLimit = 1 << 20;
+
+// The highest index at which `q`'s array, if enabled, lies inside the arena.
+int64_t array_limit(const Harness& h, const ArrayQuery& q) {
+  if (!glIsEnabled(q.cap)) return kNoArrayLimit;
+  GLvoid* p = nullptr;
+  glGetPointerv(q.pointer, &p);
+  const auto* ptr = static_cast<const uint8_t*>(p);
+  const uint8_t* begin = h.arena.data();
+  const uint8_t* end = begin + h.arena.size();
+  if (ptr < begin || ptr >= end) return -1;
+  const int size = q.size ? get_int(q.size) : q.fixed_size;
+  const GLenum type = q.type ? GLenum(get_int(q.type)) : q.fixed_type;
+  const int64_t element = int64_t(size) * type_bytes(type);
+  const int64_t stride = get_int(q.stride);
+  const int64_t step = stride ? stride : element;
+  const int64_t room = end - ptr;
+  if (room < element) return -1;
+  return step ? (room - element) / step : kNoArrayLimit;
+}
+
+}  // namespace
+
+int64_t client_array_limit(const Harness& h) {
+  int64_t limit = kNoArrayLimit;
+  for (const ArrayQuery& q : kArrays) limit = std::min(limit, array_limit(h, q));
+  return limit;
+}
+
+namespace {
+
+// Where draws may read: asked now when outside glBegin/glEnd, as cached at
+// glBegin inside (array state cannot change there).
+int64_t read_limit(Harness& h) {
+  FuzzContext* c = h.ctx();
+  if (!c) return 0;  // nothing is read without a context
+  return c->inside ? c->begin_array_limit : client_array_limit(h);
+}
+
+ErrorSet outside_only(Harness& h, ErrorSet outside) {
+  FuzzContext* c = h.ctx();
+  if (!c || c->compiling) return kAnyError;
+  return c->inside ? kInvalidOperation : outside;
+}
+
+GLenum pick_mode(Input& in) {
+  if (in.chance(8)) return in.chance(2) ? GL_POLYGON + 1 : in.any_enum();
+  return GLenum(in.below(GL_POLYGON + 1));
+}
+
+bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
+
+bool one_of(GLenum v, std::initializer_list<GLenum> set) {
+  return std::find(set.begin(), set.end(), v) != set.end();
+}
+
+// --- pointers and client state ---------------------------------------------------------
+
+GLenum pick_array_type(Input& in) {
+  static const GLenum kTypes[] = {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                                  GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE, GL_FLOAT, 0x1234, GL_2_BYTES};
+  return kTypes[in.below(11)];
+}
+
+GLsizei pick_stride(Input& in) {
+  static const GLsizei kStrides[] = {0, 0, 0, 1, 2, 3, 4, 8, 12, 16, 24, 32, 64, 255, -1, 4096};
+  return kStrides[in.below(16)];
+}
+
+const GLvoid* arena_pointer(Harness& h) { return h.arena.data() + h.in.below(64); }
+
+void op_array_pointer(Harness& h) {
+  Input& in = h.in;
+  const int which = in.below(6);
+  const GLint size = GLint(in.below(7)) - 1;
+  const GLenum type = pick_array_type(in);
+  const GLsizei stride = pick_stride(in);
+  const GLvoid* p = arena_pointer(h);
+  bool size_ok = true, type_ok = true;
+  switch (which) {
+    case 0:
+      size_ok = size >= 2 && size <= 4;
+      type_ok = one_of(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+      break;
+    case 1: type_ok = one_of(type, {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}); break;
+    case 2:
+      size_ok = size == 3 || size == 4;
+      type_ok = one_of(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                              GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
+      break;
+    case 3:
+      size_ok = size >= 1 && size <= 4;
+      type_ok = one_of(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
+      break;
+    case 5: type_ok = one_of(type, {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}); break;
+    default: break;  // the edge flag array has neither size nor type
+  }
+  h.expect(outside_only(h, Checks()
+                               .fail_if(!type_ok, kInvalidEnum)
+                               .fail_if(!size_ok || stride < 0, kInvalidValue)
+                               .result()));
+  switch (which) {
+    case 0: glVertexPointer(size, type, stride, p); break;
+    case 1: glNormalPointer(type, stride, p); break;
+    case 2: glColorPointer(size, type, stride, p); break;
+    case 3: glTexCoordPointer(size, type, stride, p); break;
+    case 4: glEdgeFlagPointer(stride, p); break;
+    default: glIndexPointer(type, stride, p); break;
+  }
+  if (in.chance(2)) {
+    h.expect(outside_only(h, kNoError));
+    glEnableClientState(kArrays[which].cap);
+  }
+}
+
+void op_client_state(Harness& h) {
+  const int which = h.in.below(7);
+  const GLenum cap = which < 6 ? kArrays[which].cap : GLenum(0x1234);
+  h.expect(outside_only(h, which < 6 ? kNoError : kInvalidEnum));
+  if (h.in.chance(2))
+    glEnableClientState(cap);
+  else
+    glDisableClientState(cap);
+}
+
+void op_interleaved(Harness& h) {
+  static const GLenum kFormats[] = {GL_V2F, GL_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_C3F_V3F,
+                                    GL_N3F_V3F, GL_C4F_N3F_V3F, GL_T2F_V3F, GL_T4F_V4F,
+                                    GL_T2F_C4UB_V3F, GL_T2F_C3F_V3F, GL_T2F_N3F_V3F,
+                                    GL_T2F_C4F_N3F_V3F, GL_T4F_C4F_N3F_V4F, 0x1234, GL_RGBA};
+  const int i = h.in.below(16);
+  const GLsizei stride = pick_stride(h.in);
+  h.expect(outside_only(h, Checks().fail_if(i >= 14, kInvalidEnum).fail_if(stride < 0, kInvalidValue).result()));
+  glInterleavedArrays(kFormats[i], stride, arena_pointer(h));
+}
+
+// --- draws ---------------------------------------------------------------------------------
+
+// A first/count pair reading only elements up to `limit`, or a bogus one
+// (negative) that must be refused without reading.
+struct Range {
+  GLint first;
+  GLsizei count;
+};
+
+Range pick_range(Input& in, int64_t limit) {
+  if (in.chance(8)) return {in.chance(2) ? -1 : 0, in.chance(2) ? -1 : 0};
+  if (limit < 0) return {0, 0};
+  const int64_t span = std::min<int64_t>(limit, 1000);
+  const GLint first = GLint(in.u16() % (span + 1));
+  const GLsizei count = GLsizei(in.u16() % (span - first + 2));
+  return {first, count};
+}
+
+void op_draw_arrays(Harness& h) {
+  const GLenum mode = pick_mode(h.in);
+  const Range r = pick_range(h.in, read_limit(h));
+  h.expect(outside_only(h, Checks()
+                               .fail_if(!valid_mode(mode), kInvalidEnum)
+                               .fail_if(r.first < 0 || r.count < 0, kInvalidValue)
+                               .result()));
+  glDrawArrays(mode, r.first, r.count);
+}
+
+void op_array_element(Harness& h) {
+  const int64_t limit = read_limit(h);
+  const GLint i = h.in.chance(8) || limit < 0 ? -1 : GLint(h.in.u16() % (std::min<int64_t>(limit, 65535) + 1));
+  FuzzContext* c = h.ctx();
+  // Allowed between glBegin and glEnd, as glVertex is.
+  h.expect(!c || c->compiling ? kAnyError : i < 0 ? kInvalidValue : kNoError);
+  glArrayElement(i);
+}
+
+// `count` indices of `type` (GL_UNSIGNED_BYTE/SHORT/INT, or a bogus type
+// stored as ints), each at most `limit`.
+std::vector<uint8_t> make_indices(Input& in, GLenum type, GLsizei count, int64_t limit) {
+  const int bytes = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+  const int64_t max_index = std::min<int64_t>(limit, bytes == 1 ? 255 : bytes == 2 ? 65535 : 1 << 20);
+  std::vector<uint8_t> out(size_t(std::max(count, 0)) * size_t(bytes));
+  for (GLsizei i = 0; i < count; ++i) {
+    const uint32_t v = max_index >= 0 ? uint32_t(in.u16() % (max_index + 1)) : 0;
+    std::memcpy(out.data() + size_t(i) * size_t(bytes), &v, size_t(bytes));
+  }
+  return out;
+}
+
+GLenum pick_index_type(Input& in) {
+  static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT,
+                                  GL_UNSIGNED_INT, GL_INT, 0x1234};
+  return kTypes[in.below(6)];
+}
+
+bool valid_index_type(GLenum t) { return one_of(t, {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT}); }
+
+// With no element readable only empty or bogus counts are passed.
+GLsizei pick_index_count(Input& in, int64_t limit) {
+  if (in.chance(8)) return -1;
+  return limit < 0 ? 0 : GLsizei(in.u16() % 257);
+}
+
+void op_draw_elements(Harness& h) {
+  Input& in = h.in;
+  const GLenum mode = pick_mode(in), type = pick_index_type(in);
+  const int64_t limit = read_limit(h);
+  const GLsizei count = pick_index_count(in, limit);
+  const std::vector<uint8_t> indices = make_indices(in, type, count, limit);
+  const bool ranged = in.chance(2);
+  const GLuint start = in.below(4), end = in.chance(8) ? 0 : GLuint(std::max<int64_t>(limit, 0));
+  h.expect(outside_only(h, Checks()
+                               .fail_if(!valid_mode(mode) || !valid_index_type(type), kInvalidEnum)
+                               .fail_if(count < 0 || (ranged && end < start), kInvalidValue)
+                               .result()));
+  if (ranged)
+    glDrawRangeElements(mode, start, end, count, type, indices.data());
+  else
+    glDrawElements(mode, count, type, indices.data());
+}
+
+void op_multi_draw_arrays(Harness& h) {
+  const GLenum mode = pick_mode(h.in);
+  const GLsizei drawcount = GLsizei(h.in.below(6)) - 1;
+  const int64_t limit = read_limit(h);
+  std::vector<GLint> first;
+  std::vector<GLsizei> count;
+  bool negative = false;
+  for (GLsizei i = 0; i < drawcount; ++i) {
+    const Range r = pick_range(h.in, limit);
+    first.push_back(r.first);
+    count.push_back(r.count);
+    negative |= r.count < 0;
+    // Mesa checks every count first, then draws each range as glDrawArrays
+    // would: a negative first fails only its own draw.
+    negative |= r.first < 0 && r.count > 0;
+  }
+  h.expect(outside_only(h, Checks()
+                               .fail_if(!valid_mode(mode), kInvalidEnum)
+                               .fail_if(drawcount < 0 || negative, kInvalidValue)
+                               .result()));
+  glMultiDrawArrays(mode, first.data(), count.data(), drawcount);
+}
+
+void op_multi_draw_elements(Harness& h) {
+  Input& in = h.in;
+  const GLenum mode = pick_mode(in), type = pick_index_type(in);
+  const GLsizei drawcount = GLsizei(in.below(6)) - 1;
+  const int64_t limit = read_limit(h);
+  std::vector<std::vector<uint8_t>> lists;
+  std::vector<GLsizei> count;
+  std::vector<const GLvoid*> pointers;
+  for (GLsizei i = 0; i < drawcount; ++i) {
+    count.push_back(pick_index_count(in, limit));
+    lists.push_back(make_indices(in, type, count.back(), limit));
+  }
+  for (auto& l : lists) pointers.push_back(in.chance(16) ? nullptr : l.data());
+  const bool negative = std::any_of(count.begin(), count.end(), [](GLsizei n) { return n < 0; });
+  h.expect(outside_only(h, Checks()
+                               .fail_if(!valid_mode(mode) || !valid_index_type(type), kInvalidEnum)
+                               .fail_if(drawcount < 0 || negative, kInvalidValue)
+                               .result()));
+  glMultiDrawElements(mode, count.data(), type, pointers.data(), drawcount);
+}
+
+// --- glReadPixels ----------------------------------------------------------------------------
+
+int components(GLenum format) {
+  switch (format) {
+    case GL_RGBA:
+    case GL_BGRA: return 4;
+    case GL_RGB:
+    case GL_BGR: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    default: return 1;
+  }
+}
+
+// Bytes of one pixel of format/type; 16 (the most any has) when unknown.
+int pixel_bytes(GLenum format, GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE: return components(format);
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: return 2 * components(format);
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT: return 4 * components(format);
+    case GL_UNSIGNED_SHORT_5_6_5:
+    case GL_UNSIGNED_SHORT_4_4_4_4:
+    case GL_UNSIGNED_SHORT_5_5_5_1: return 2;
+    case GL_UNSIGNED_INT_8_8_8_8:
+    case GL_UNSIGNED_INT_8_8_8_8_REV: return 4;
+    default: return 16;
+  }
+}
+
+// The bytes glReadPixels may write under the current pack state (GL 1.x
+// 4.3.2 and 3.6.4: row length, alignment, skipped rows and pixels); 0 when
+// more than the harness wants to allocate.
+size_t read_pixels_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type) {
+  if (w <= 0 || h <= 0) return 0;
+  const int64_t bpp = pixel_bytes(format, type);
+  const int64_t row_length = get_int(GL_PACK_ROW_LENGTH) > 0 ? get_int(GL_PACK_ROW_LENGTH) : w;
+  const int64_t alignment = std::max(get_int(GL_PACK_ALIGNMENT), 1);
+  const int64_t row_bytes = (row_length * bpp + alignment - 1) / alignment * alignment;
+  const int64_t bytes = (int64_t(get_int(GL_PACK_SKIP_ROWS)) + h - 1) * row_bytes +
+                        (int64_t(get_int(GL_PACK_SKIP_PIXELS)) + w) * bpp;
+  return bytes > 0 && bytes <= (int64_t(8) << 20) ? size_t(bytes) : 0;
+}
+
+void op_read_pixels(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_ALPHA, GL_RED, GL_LUMINANCE,
+                                    GL_LUMINANCE_ALPHA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX,
+                                    GL_BGR, 0x1234, GL_RGBA};
+  static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                                  GL_UNSIGNED_INT, GL_INT, GL_FLOAT, GL_UNSIGNED_SHORT_5_6_5,
+                                  GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV, 0x1234,
+                                  GL_UNSIGNED_BYTE};
+  const GLenum format = kFormats[in.below(12)], type = kTypes[in.below(12)];
+  const GLint x = GLint(in.below(40)) - 8, y = GLint(in.below(40)) - 8;
+  const GLsizei w = GLsizei(in.below(70)) - 2, hgt = GLsizei(in.below(70)) - 2;
+  FuzzContext* c = h.ctx();
+  // Between glBegin and glEnd the pack state cannot be asked; the call must
+  // fail without writing, so it gets no buffer at all.
+  const bool can_ask = c && !c->inside;
+  std::vector<uint8_t> pixels(can_ask ? read_pixels_bytes(w, hgt, format, type) : 0);
+  if (can_ask && w > 0 && hgt > 0 && pixels.empty()) return;  // too large to bother
+  h.expect(outside_only(h, kAnyError));
+  glReadPixels(x, y, w, hgt, format, type, pixels.data());
+}
+
+}  // namespace
+
+void add_array_ops(std::vector<Op>& ops) {
+  const Op kOps[] = {
+      {"ArrayPointer", op_array_pointer},     {"ClientState", op_client_state},
+      {"InterleavedArrays", op_interleaved},  {"DrawArrays", op_draw_arrays},
+      {"ArrayElement", op_array_element},     {"DrawElements", op_draw_elements},
+      {"MultiDrawArrays", op_multi_draw_arrays}, {"MultiDrawElements", op_multi_draw_elements},
+      {"ReadPixels", op_read_pixels},
+  };
+  ops.insert(ops.end(), std::begin(kOps), std::end(kOps));
+}
+
+}  // namespace fuzz
