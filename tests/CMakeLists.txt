@@ -30,6 +30,7 @@ add_executable(fixedgl_vs_mesa_tests
   matrix_test.cpp
   api_errors_test.cpp
   api_state_test.cpp
+  fuzz_findings_test.cpp
   support/dual_gl.cpp
   ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
 target_include_directories(fixedgl_vs_mesa_tests PRIVATE

@@ -1,5 +1,6 @@
 // Whole-framebuffer commands: clears, pixel store, readback, flush.
 #include "api/api.h"
+#include "numerics/numerics.h"
 #include "raster/clear.h"
 #include "raster/readback.h"
 
@@ -65,7 +66,7 @@ void present(Context& ctx) {
 
 FGL_EXPORT void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) { pixel_store(pname, param); }
 FGL_EXPORT void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
-  pixel_store(pname, GLint(param + (param >= 0 ? 0.5f : -0.5f)));
+  pixel_store(pname, numerics::lround_to_int(param));
 }
 
 FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height,

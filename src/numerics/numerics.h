@@ -30,6 +30,16 @@ inline float mul_add(float a, float b, float c) {
 // lp_bld_conv.c colour conversion).
 inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x)); }
 
+// _mesa_PixelStoref's (int) lroundf(x) with glibc on x86-64: half away from
+// zero to a 64-bit long (LONG_MIN for NaN and beyond 2^63), then the low 32
+// bits. So 5e9 arrives as 705032704, NaN and infinities as 0 (measured
+// against libOSMesa). A plain cast would be undefined there.
+inline int32_t lround_to_int(float x) {
+  const bool in_range = std::fabs(x) < 9.2233720368547758e18f;  // false for NaN
+  const int64_t l = in_range ? int64_t(std::round(x)) : INT64_MIN;
+  return int32_t(uint32_t(uint64_t(l)));
+}
+
 // Denormals are zero (DAZ) and results flush to zero (FTZ) while a draw
 // runs: draw_vbo (draw_pt.c) and llvmpipe's rasterizer threads (lp_rast.c)
 // both call util_fpstate_set_denorms_to_zero. State validation before the

@@ -1,0 +1,53 @@
+// Regression tests for what the GL-call fuzzer (tests/fuzz/) found, each
+// compared with Mesa as api_errors_test.cpp does: the same calls on FixedGL
+// and on OSMesa, every error and query answer alike. The fuzzer saw these
+// as crashes or undefined behaviour; the tests pin down the defined answer.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kHuge = std::numeric_limits<float>::max();
+
+struct FindingCase {
+  std::string name;
+  Script script;
+};
+
+void run_table(const std::vector<FindingCase>& cases) {
+  for (const FindingCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    expect_same_as_mesa(c.script);
+  }
+}
+
+// glPixelStoref rounds through a 64-bit lroundf: NaN and infinities arrive
+// as 0, values beyond int wrap (5e9 is 705032704, -3e9 is 1294967296).
+TEST(FuzzFindingsVsMesa, PixelStorefOutOfIntRange) {
+  run_table({{"glPixelStoref(NaN, inf, huge)", [](Trace& t) {
+                for (float v : {kNaN, kInf, -kInf, kHuge, -kHuge, 3e9f, 5e9f, -3e9f, 2.5f, -2.5f, 0.49999997f}) {
+                  const std::string value = float_bits(v);
+                  t.gl.PixelStoref(GL_PACK_SWAP_BYTES, 0.0f);
+                  t.gl.PixelStoref(GL_PACK_SWAP_BYTES, v);
+                  t.error("GL_PACK_SWAP_BYTES " + value);
+                  t.integers(GL_PACK_SWAP_BYTES, 1, "GL_PACK_SWAP_BYTES after " + value);
+                  t.gl.PixelStoref(GL_UNPACK_ROW_LENGTH, v);
+                  t.error("GL_UNPACK_ROW_LENGTH " + value);
+                  t.gl.PixelStoref(GL_PACK_ALIGNMENT, v);
+                  t.error("GL_PACK_ALIGNMENT " + value);
+                }
+                t.integers(GL_UNPACK_ROW_LENGTH, 1, "GL_UNPACK_ROW_LENGTH");
+                t.integers(GL_PACK_ALIGNMENT, 1, "GL_PACK_ALIGNMENT");
+              }}});
+}
+
+}  // namespace
+}  // namespace fgltest
