@@ -49,5 +49,21 @@ TEST(FuzzFindingsVsMesa, PixelStorefOutOfIntRange) {
               }}});
 }
 
+// Light names far from GL_LIGHT0 (the subtraction overflowed an int).
+TEST(FuzzFindingsVsMesa, LightNamesFarFromLight0) {
+  run_table({{"glLight*(0x80000000 and others)", [](Trace& t) {
+                for (GLenum light : {0x80000000u, 0xffffffffu, 0x7fffffffu, GLenum(GL_LIGHT0 - 1),
+                                     GLenum(GL_LIGHT0 + 8)}) {
+                  const std::string name = error_name(light);
+                  t.gl.Lightf(light, GL_SPOT_EXPONENT, 1.0f);
+                  t.error("glLightf(" + name + ")", GL_INVALID_ENUM);
+                  GLfloat v[4] = {-7.0f, -7.0f, -7.0f, -7.0f};
+                  t.gl.GetLightfv(light, GL_AMBIENT, v);
+                  t.error("glGetLightfv(" + name + ")", GL_INVALID_ENUM);
+                  t.note("glGetLightfv(" + name + ") wrote", float_bits(v[0]));
+                }
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -20,8 +20,9 @@ void ints_to_floats(const GLint* in, int n, bool color, GLfloat* out) {
 }
 
 LightSource* light_for(Context& ctx, GLenum light) {
-  const GLint i = GLint(light) - GLint(GL_LIGHT0);
-  if (i < 0 || i >= kMaxLights) {
+  // Unsigned: names below GL_LIGHT0 wrap past the end, and no name overflows.
+  const GLuint i = light - GL_LIGHT0;
+  if (i >= GLuint(kMaxLights)) {
     ctx.record_error(GL_INVALID_ENUM);
     return nullptr;
   }
