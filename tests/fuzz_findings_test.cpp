@@ -65,5 +65,26 @@ TEST(FuzzFindingsVsMesa, LightNamesFarFromLight0) {
               }}});
 }
 
+// glCallLists(GL_FLOAT): names are the floats cast to GLint (truncated;
+// NaN and out-of-range values become 0x80000000). Each candidate name holds
+// a list setting its own line width, so the width tells which one ran.
+TEST(FuzzFindingsVsMesa, CallListsFloatNamesOutOfRange) {
+  run_table({{"glCallLists(GL_FLOAT, NaN, -2.7, 4e9, ...)", [](Trace& t) {
+                const GLuint names[] = {0xfffffffdu, 0xfffffffeu, 0x80000000u, 4000000000u, 2u, 3u};
+                for (size_t i = 0; i < 6; ++i) {
+                  t.gl.NewList(names[i], GL_COMPILE);
+                  t.gl.LineWidth(float(2 + i));
+                  t.gl.EndList();
+                }
+                t.error("setup");
+                for (float v : {-2.7f, 2.7f, kNaN, kHuge, -kHuge, 4e9f, -3e9f, -0.5f, kInf}) {
+                  t.gl.LineWidth(1.0f);
+                  t.gl.CallLists(1, GL_FLOAT, &v);
+                  t.error("glCallLists(" + float_bits(v) + ")");
+                  t.floats(GL_LINE_WIDTH, 1, "list run for " + float_bits(v));
+                }
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -1,5 +1,6 @@
 // Display-list commands (GL 1.x spec 5.4): names, compilation, execution.
 #include "api/api.h"
+#include "numerics/numerics.h"
 
 using namespace fgl;
 
@@ -78,7 +79,8 @@ bool list_name(GLenum type, const void* lists, GLsizei i, GLuint& name) {
     case GL_UNSIGNED_SHORT: name = reinterpret_cast<const GLushort*>(b)[i]; return true;
     case GL_INT: name = GLuint(reinterpret_cast<const GLint*>(b)[i]); return true;
     case GL_UNSIGNED_INT: name = reinterpret_cast<const GLuint*>(b)[i]; return true;
-    case GL_FLOAT: name = GLuint(reinterpret_cast<const GLfloat*>(b)[i]); return true;
+    // dlist.c translate_id: (GLint) of the float, so NaN and huge are 0x80000000.
+    case GL_FLOAT: name = GLuint(numerics::truncate_to_int(reinterpret_cast<const GLfloat*>(b)[i])); return true;
     case GL_2_BYTES: name = GLuint(b[2 * i]) * 256u + b[2 * i + 1]; return true;
     case GL_3_BYTES: name = (GLuint(b[3 * i]) * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; return true;
     case GL_4_BYTES:
