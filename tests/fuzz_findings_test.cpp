@@ -86,5 +86,35 @@ TEST(FuzzFindingsVsMesa, CallListsFloatNamesOutOfRange) {
               }}});
 }
 
+// glCallList between a compiled glBegin and glEnd (legal, GL 1.x 2.6.3):
+// the primitive is split around the called list, as in Mesa, and both
+// parts are drawn. Compiling this used to index the empty primitive list of
+// the node after the split.
+TEST(FuzzFindingsVsMesa, CallListInsideCompiledBeginEnd) {
+  run_table({{"glNewList; glBegin; glVertex x3; glCallList; glVertex x3; glEnd", [](Trace& t) {
+                t.gl.NewList(2, GL_COMPILE);
+                t.gl.EndList();
+                t.gl.NewList(1, GL_COMPILE);
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.Vertex2f(-1.0f, -1.0f);
+                t.gl.Vertex2f(0.0f, -1.0f);
+                t.gl.Vertex2f(-1.0f, 0.0f);
+                t.gl.CallList(2);
+                t.gl.Vertex2f(0.0f, 0.0f);
+                t.gl.Vertex2f(1.0f, 0.0f);
+                t.gl.Vertex2f(0.0f, 1.0f);
+                t.gl.End();
+                t.gl.EndList();
+                t.error("compile");
+                t.gl.CallList(1);
+                t.error("execute");
+                std::vector<uint32_t> pixels(16 * 16, 0);
+                t.gl.ReadPixels(0, 0, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+                std::string image;
+                for (uint32_t p : pixels) image += p == 0 ? '.' : p == 0xffffffffu ? 'w' : '?';
+                t.note("pixels", image);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -15,6 +15,10 @@ Compiler* active_compiler(const Context& ctx) {
 // Closes the open vertex node: later commands come after its drawing.
 void close_node(Compiler& c) {
   if (!c.node) return;
+  // A command between a compiled glBegin and glEnd splits the primitive:
+  // this node ends the part before it, record_vertex starts the rest.
+  if (c.inside_begin_end && !c.node->prims.empty())
+    c.node->prims.back().count = c.node->position.size() - c.node->prims.back().start;
   if (!c.node->prims.empty()) {
     c.node->final_color_set = c.color_set;
     c.node->final_color = c.color;
@@ -109,13 +113,14 @@ bool record_begin(Context& ctx, GLenum mode) {
   VertexNode& n = open_node(*c);
   n.prims.push_back({mode, n.position.size(), 0});
   c->inside_begin_end = true;
+  c->begin_mode = mode;
   return skip_execution(*c);
 }
 
 bool record_end(Context& ctx) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  if (c->node && c->inside_begin_end)
+  if (c->node && c->inside_begin_end && !c->node->prims.empty())
     c->node->prims.back().count = c->node->position.size() - c->node->prims.back().start;
   c->inside_begin_end = false;
   return skip_execution(*c);
@@ -126,6 +131,7 @@ bool record_vertex(Context& ctx, const Vec4& position) {
   if (!c) return false;
   if (c->inside_begin_end) {
     VertexNode& n = open_node(*c);
+    if (n.prims.empty()) n.prims.push_back({c->begin_mode, 0, 0});  // the rest of a split one
     n.position.push_back(position);
     n.color.push_back(c->color);
     n.color_set.push_back(c->color_set);

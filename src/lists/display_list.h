@@ -49,6 +49,7 @@ struct Compiler {
   std::unique_ptr<DisplayList> list;
   std::unique_ptr<VertexNode> node;  // the open vertex node, if any
   bool inside_begin_end = false;
+  GLenum begin_mode = 0;  // of the compiled glBegin in progress
   bool color_set = false, normal_set = false;
   Vec4 color{};
   Vec3 normal{};
