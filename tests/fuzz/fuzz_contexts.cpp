@@ -251,7 +251,7 @@ void Contexts::make_current(Input& in) {
     return;
   }
   GLenum type = type_for(c->format);
-  if (in.chance(16)) type = in.chance(2) ? GL_FLOAT : GL_UNSIGNED_SHORT;
+  if (in.chance(64)) type = in.chance(2) ? GL_FLOAT : GL_UNSIGNED_SHORT;  // refused, and printed
   bind(*c, width, height, type, pitch_extra);
 }
 
