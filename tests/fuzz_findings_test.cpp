@@ -116,5 +116,23 @@ TEST(FuzzFindingsVsMesa, CallListInsideCompiledBeginEnd) {
               }}});
 }
 
+// GL_LIST_BASE and GL_LIST_INDEX of names past INT_MAX (converting them
+// to GLint was undefined).
+TEST(FuzzFindingsVsMesa, ListNamesPastIntMax) {
+  run_table({{"glListBase / glNewList(0xdb25e900)", [](Trace& t) {
+                for (GLuint name : {0x80000000u, 0xdb25e900u, 0xffffffffu}) {
+                  t.gl.ListBase(name);
+                  t.integers(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.floats(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.doubles(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.gl.NewList(name, GL_COMPILE);
+                  t.integers(GL_LIST_INDEX, 1, "GL_LIST_INDEX");
+                  t.floats(GL_LIST_INDEX, 1, "GL_LIST_INDEX");
+                  t.gl.EndList();
+                  t.error("queries");
+                }
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

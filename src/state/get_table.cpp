@@ -140,8 +140,10 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_EDGE_FLAG_ARRAY_STRIDE, kInteger, out.push(c.arrays.edge_flag.stride)),
     FGL_GET(GL_INDEX_ARRAY_TYPE, kInteger, out.push(c.arrays.index.type)),
     FGL_GET(GL_INDEX_ARRAY_STRIDE, kInteger, out.push(c.arrays.index.stride)),
-    FGL_GET(GL_LIST_BASE, kInteger, out.push(c.lists->base)),
-    FGL_GET(GL_LIST_INDEX, kInteger, out.push(c.lists->compiler ? c.lists->compiler->name : 0)),
+    // Mesa keeps these names in GLint fields (get_hash_params.py CONTEXT_INT):
+    // names past INT_MAX come back negative, from every glGet*v.
+    FGL_GET(GL_LIST_BASE, kInteger, out.push(GLint(c.lists->base))),
+    FGL_GET(GL_LIST_INDEX, kInteger, out.push(GLint(c.lists->compiler ? c.lists->compiler->name : 0))),
     FGL_GET(GL_LIST_MODE, kInteger, out.push(c.lists->compiler ? c.lists->compiler->mode : 0)),
     FGL_GET(GL_LIGHT_MODEL_AMBIENT, kNormalized, push_vec4(c.lighting.model_ambient, out)),
     FGL_GET(GL_LIGHT_MODEL_LOCAL_VIEWER, kBoolean, out.push(c.lighting.local_viewer ? 1 : 0)),
