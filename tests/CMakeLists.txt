@@ -3,6 +3,10 @@
 #  fixedgl_internal_tests  the rasterizer and the clipper through their C++
 #                          API, linked with the library's objects; expectations
 #                          come from the GL spec's rules, computed in the test.
+#  fixedgl_thread_tests    contexts on several threads at once and leak-free
+#                          create/draw/destroy cycles, through the public API
+#                          of the library's objects (no Mesa in the process);
+#                          scripts/test also runs it under ThreadSanitizer.
 #  fixedgl_vs_mesa_tests   GL calls on FixedGL and on Mesa's OSMesa side by side
 #                          (dlopen()ed through conformance/gl_dispatch.cpp);
 #                          Mesa's answer in the same run is the expectation.
@@ -26,6 +30,11 @@ target_compile_options(fixedgl_internal_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_internal_tests PRIVATE
   fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
 
+add_executable(fixedgl_thread_tests thread_test.cpp)
+target_compile_options(fixedgl_thread_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_thread_tests PRIVATE
+  fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
+
 add_executable(fixedgl_vs_mesa_tests
   matrix_test.cpp
   api_errors_test.cpp
@@ -43,6 +52,7 @@ target_link_libraries(fixedgl_vs_mesa_tests PRIVATE GTest::gtest_main ${CMAKE_DL
 add_dependencies(fixedgl_vs_mesa_tests fixedgl)
 
 gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
+gtest_discover_tests(fixedgl_thread_tests TEST_PREFIX "unit.")
 # Mesa's llvmpipe keeps LLVM allocations for the life of the process; under
 # LeakSanitizer those are suppressed by library name (FixedGL's are not).
 gtest_discover_tests(fixedgl_vs_mesa_tests TEST_PREFIX "unit."
