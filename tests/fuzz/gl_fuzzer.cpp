@@ -136,6 +136,15 @@ void run_program(Input& in) {
 
 }  // namespace fuzz
 
+// FIXEDGL_FUZZ_LIST_OPS=1 prints the op table ("index name" per line) and
+// exits: tests/fuzz/make_corpus.py writes seeds by op name from it.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (!std::getenv("FIXEDGL_FUZZ_LIST_OPS")) return 0;
+  const std::vector<fuzz::Op>& table = fuzz::ops();
+  for (size_t i = 0; i < table.size(); ++i) std::printf("%zu %s\n", i, table[i].name);
+  std::exit(0);
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::Input in(data, size);
   fuzz::run_program(in);
