@@ -134,5 +134,22 @@ TEST(FuzzFindingsVsMesa, ListNamesPastIntMax) {
               }}});
 }
 
+// GL_LIGHT_MODEL_COLOR_CONTROL given as a float that is no enum: negative,
+// NaN, a fraction next to a valid value.
+TEST(FuzzFindingsVsMesa, LightModelColorControlFloats) {
+  run_table({{"glLightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, ...)", [](Trace& t) {
+                const float kSeparate = float(GL_SEPARATE_SPECULAR_COLOR);
+                for (float v : {-2147483648.0f, kNaN, kInf, kSeparate + 0.5f, kSeparate - 0.25f, kSeparate,
+                                float(GL_SINGLE_COLOR)}) {
+                  t.gl.LightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, v);
+                  t.error("glLightModelf(" + float_bits(v) + ")");
+                  t.integers(GL_LIGHT_MODEL_COLOR_CONTROL, 1, "after " + float_bits(v));
+                }
+                const GLint bad[] = {-2147483647 - 1};
+                t.gl.LightModeliv(GL_LIGHT_MODEL_COLOR_CONTROL, bad);
+                t.error("glLightModeliv(INT_MIN)");
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -114,8 +114,14 @@ void set_light_model(GLenum pname, const GLfloat* params) {
     case GL_LIGHT_MODEL_LOCAL_VIEWER: api::set_state(*ctx, lt.local_viewer, params[0] != 0.0f); break;
     case GL_LIGHT_MODEL_TWO_SIDE: api::set_state(*ctx, lt.two_side, params[0] != 0.0f); break;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
-      const GLenum mode = GLenum(params[0]);
-      if (mode != GL_SINGLE_COLOR && mode != GL_SEPARATE_SPECULAR_COLOR)
+      // _mesa_LightModelfv compares the float with each enum as a float: a
+      // fraction or NaN is no enum (converting them first was undefined).
+      GLenum mode;
+      if (params[0] == GLfloat(GL_SINGLE_COLOR))
+        mode = GL_SINGLE_COLOR;
+      else if (params[0] == GLfloat(GL_SEPARATE_SPECULAR_COLOR))
+        mode = GL_SEPARATE_SPECULAR_COLOR;
+      else
         return ctx->record_error(GL_INVALID_ENUM);
       api::set_state(*ctx, lt.color_control, mode);
       break;
