@@ -151,5 +151,25 @@ TEST(FuzzFindingsVsMesa, LightModelColorControlFloats) {
               }}});
 }
 
+// glGetLightiv of positions and directions beyond int (the cast was
+// undefined; Mesa's (GLint) cast gives INT_MIN on x86).
+TEST(FuzzFindingsVsMesa, GetLightivBeyondInt) {
+  run_table({{"glGetLightiv(GL_POSITION, GL_SPOT_DIRECTION) of huge values", [](Trace& t) {
+                const GLfloat position[] = {1e30f, kNaN, -3e9f, 2.5f};
+                const GLfloat direction[] = {-kInf, 2147483520.0f, -2.7f, 0.0f};
+                t.gl.Lightfv(GL_LIGHT1, GL_POSITION, position);
+                t.gl.Lightfv(GL_LIGHT1, GL_SPOT_DIRECTION, direction);
+                t.error("setup");
+                GLint v[4] = {7, 7, 7, 7};
+                t.gl.GetLightiv(GL_LIGHT1, GL_POSITION, v);
+                t.note("GL_POSITION", std::to_string(v[0]) + " " + std::to_string(v[1]) + " " +
+                                          std::to_string(v[2]) + " " + std::to_string(v[3]));
+                t.gl.GetLightiv(GL_LIGHT1, GL_SPOT_DIRECTION, v);
+                t.note("GL_SPOT_DIRECTION", std::to_string(v[0]) + " " + std::to_string(v[1]) + " " +
+                                                std::to_string(v[2]));
+                t.error("queries");
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

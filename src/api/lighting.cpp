@@ -267,7 +267,8 @@ FGL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* param
   if (!l) return;
   if (!get_light(*l, pname, v)) return ctx->record_error(GL_INVALID_ENUM);
   for (int i = 0; i < light_param_count(pname); ++i)
-    params[i] = is_light_color(pname) ? numerics::float_to_int_color(v[i]) : GLint(v[i]);
+    // _mesa_GetLightiv casts with (GLint): NaN and huge values give INT_MIN.
+    params[i] = is_light_color(pname) ? numerics::float_to_int_color(v[i]) : numerics::truncate_to_int(v[i]);
 }
 
 FGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
