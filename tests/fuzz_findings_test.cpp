@@ -171,5 +171,20 @@ TEST(FuzzFindingsVsMesa, GetLightivBeyondInt) {
               }}});
 }
 
+// glGetIntegerv of float state beyond int rounds as Mesa's IROUND
+// (lroundf): 5e9 wraps, NaN and infinities give 0.
+TEST(FuzzFindingsVsMesa, GetIntegervOfHugeFloats) {
+  run_table({{"glPolygonOffset / glLineWidth huge, then glGetIntegerv", [](Trace& t) {
+                for (float v : {2.5f, -2.5f, 0.49999997f, 3e9f, 5e9f, -3e9f, kNaN, kInf, -kHuge}) {
+                  t.gl.PolygonOffset(v, -v);
+                  t.integers(GL_POLYGON_OFFSET_FACTOR, 1, "factor " + float_bits(v));
+                  t.integers(GL_POLYGON_OFFSET_UNITS, 1, "units " + float_bits(-v));
+                  t.gl.LineWidth(v);
+                  t.integers(GL_LINE_WIDTH, 1, "line width " + float_bits(v));
+                  t.error("after " + float_bits(v));
+                }
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "api/api.h"
+#include "numerics/numerics.h"
 #include "state/get_table.h"
 
 using namespace fgl;
@@ -23,7 +24,9 @@ GLint to_integer(GetKind kind, double v) {
       const double d = 2147483647.0 * v;
       return (d >= -2147483648.0 && d < 2147483648.0) ? GLint(d) : GLint(-2147483647 - 1);
     }
-    case GetKind::kFloat: return GLint(v >= 0.0 ? v + 0.5 : v - 0.5);  // IROUND
+    // IROUND of the float state: Mesa's lroundf (0.49999997 gives 0, 5e9
+    // wraps, NaN gives 0); v holds the float exactly.
+    case GetKind::kFloat: return numerics::lround_to_int(float(v));
     default: return GLint(v);
   }
 }

@@ -35,7 +35,8 @@ inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x))
 // undefined. Mesa's (GLint) casts of floats compile to this.
 inline int32_t truncate_to_int(float x) { return _mm_cvtt_ss2si(_mm_set_ss(x)); }
 
-// _mesa_PixelStoref's (int) lroundf(x) with glibc on x86-64: half away from
+// Mesa's IROUND, as in _mesa_PixelStoref and glGetIntegerv of float state:
+// (int) lroundf(x) with glibc on x86-64: half away from
 // zero to a 64-bit long (LONG_MIN for NaN and beyond 2^63), then the low 32
 // bits. So 5e9 arrives as 705032704, NaN and infinities as 0 (measured
 // against libOSMesa). A plain cast would be undefined there.
