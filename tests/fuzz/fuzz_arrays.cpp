@@ -13,12 +13,6 @@ namespace fuzz {
 
 namespace {
 
-GLint get_int(GLenum pname) {
-  GLint v = 0;
-  glGetIntegerv(pname, &v);
-  return v;
-}
-
 int type_bytes(GLenum type) {
   switch (type) {
     case GL_BYTE:
@@ -86,17 +80,6 @@ int64_t read_limit(Harness& h) {
   FuzzContext* c = h.ctx();
   if (!c) return 0;  // nothing is read without a context
   return c->inside ? c->begin_array_limit : client_array_limit(h);
-}
-
-ErrorSet outside_only(Harness& h, ErrorSet outside) {
-  FuzzContext* c = h.ctx();
-  if (!c || c->compiling) return kAnyError;
-  return c->inside ? kInvalidOperation : outside;
-}
-
-GLenum pick_mode(Input& in) {
-  if (in.chance(8)) return in.chance(2) ? GL_POLYGON + 1 : in.any_enum();
-  return GLenum(in.below(GL_POLYGON + 1));
 }
 
 bool valid_mode(GLenum mode) { return mode <= GL_POLYGON; }
@@ -381,15 +364,15 @@ void op_read_pixels(Harness& h) {
 
 }  // namespace
 
-void add_array_ops(std::vector<Op>& ops) {
-  const Op kOps[] = {
+std::span<const Op> array_ops() {
+  static const Op kOps[] = {
       {"ArrayPointer", op_array_pointer},     {"ClientState", op_client_state},
       {"InterleavedArrays", op_interleaved},  {"DrawArrays", op_draw_arrays},
       {"ArrayElement", op_array_element},     {"DrawElements", op_draw_elements},
       {"MultiDrawArrays", op_multi_draw_arrays}, {"MultiDrawElements", op_multi_draw_elements},
       {"ReadPixels", op_read_pixels},
   };
-  ops.insert(ops.end(), std::begin(kOps), std::end(kOps));
+  return kOps;
 }
 
 }  // namespace fuzz

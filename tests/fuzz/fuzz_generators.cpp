@@ -10,28 +10,27 @@
 #include "fuzz_ops.h"
 
 namespace fuzz {
-namespace {
 
 GLint get_int(GLenum pname) {
-  GLint v = -1;
+  GLint v = 0;
   glGetIntegerv(pname, &v);
   return v;
 }
 
-// What a command illegal between glBegin and glEnd expects, given the
-// errors its arguments would cause outside.
 ErrorSet outside_only(Harness& h, ErrorSet outside) {
   FuzzContext* c = h.ctx();
   if (!c || c->compiling) return kAnyError;
   return c->inside ? kInvalidOperation : outside;
 }
 
-// --- glBegin / glEnd ---------------------------------------------------------------
-
 GLenum pick_mode(Input& in) {
   if (in.chance(8)) return in.chance(2) ? GL_POLYGON + 1 : in.any_enum();
   return GLenum(in.below(GL_POLYGON + 1));
 }
+
+namespace {
+
+// --- glBegin / glEnd ---------------------------------------------------------------
 
 void op_begin(Harness& h) {
   const GLenum mode = pick_mode(h.in);
@@ -407,8 +406,8 @@ void op_read_back(Harness& h) { h.contexts.read_back_buffers(); }
 
 }  // namespace
 
-void add_state_ops(std::vector<Op>& ops) {
-  const Op kOps[] = {
+std::span<const Op> state_ops() {
+  static const Op kOps[] = {
       {"CreateContext", op_create_context},     {"MakeCurrent", op_make_current},
       {"DestroyContext", op_destroy_context},   {"Begin", op_begin},
       {"End", op_end},                          {"Vertices", op_vertices},
@@ -425,7 +424,7 @@ void add_state_ops(std::vector<Op>& ops) {
       {"ErrorThenSwitch", op_error_then_switch}, {"OSMesaPixelStore", op_pixel_store},
       {"OSMesaGetBuffers", op_read_back},
   };
-  ops.insert(ops.end(), std::begin(kOps), std::end(kOps));
+  return kOps;
 }
 
 }  // namespace fuzz

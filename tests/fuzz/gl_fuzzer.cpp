@@ -58,8 +58,7 @@ ErrorSet generic_expectation(Harness& h, const char* name) {
 
 std::vector<Op> build_ops() {
   std::vector<Op> table;
-  add_state_ops(table);
-  add_array_ops(table);
+  for (std::span<const Op> hand : {state_ops(), array_ops()}) table.insert(table.end(), hand.begin(), hand.end());
   for (const EntryPoint& e : entry_points()) {
     if (has_hand_generator(e.name)) continue;
     if (e.needs_hand_generator) fail("gl%s takes a raw buffer: give it a hand-written generator", e.name);
