@@ -5,9 +5,11 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 JOBS=${JOBS:-$(nproc)}
 
-# Debian packages the build, the tests and the reference need.
+# Debian packages the build, the tests and the reference need; clang and its
+# runtimes (libFuzzer, its sanitizers) build the GL-call fuzzer.
 PACKAGES=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev
-          libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev)
+          libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev
+          clang libclang-rt-14-dev)
 
 ensure_packages() {
   local missing=()
@@ -28,4 +30,13 @@ build() {
   shift
   cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
   cmake --build "$dir" -j"$JOBS"
+}
+
+# build_target DIR TARGET [cmake args...]: configures DIR, builds only TARGET
+# (the fuzzer and TSan builds need one executable, not the whole tree).
+build_target() {
+  local dir=$1 target=$2
+  shift 2
+  cmake -S "$ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+  cmake --build "$dir" -j"$JOBS" --target "$target"
 }
