@@ -31,8 +31,15 @@ class Input {
   bool empty() const { return pos_ >= size_; }
 
   uint8_t u8() { return pos_ < size_ ? data_[pos_++] : 0; }
-  uint16_t u16() { return uint16_t(u8() | u8() << 8); }
-  uint32_t u32() { return uint32_t(u16()) | uint32_t(u16()) << 16; }
+  // Little-endian. One read per statement: the operands of | have no order.
+  uint16_t u16() {
+    const uint16_t lo = u8();
+    return uint16_t(lo | u8() << 8);
+  }
+  uint32_t u32() {
+    const uint32_t lo = u16();
+    return lo | uint32_t(u16()) << 16;
+  }
   // Uniform-ish in [0, n), n <= 256.
   int below(int n) { return u8() % n; }
   bool chance(int one_in) { return below(one_in) == 0; }

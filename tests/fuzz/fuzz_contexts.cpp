@@ -53,7 +53,8 @@ double Input::any_double() {
     return kSpecial[sel % 4];
   }
   if (sel < 24) {
-    const uint64_t bits = uint64_t(u32()) | uint64_t(u32()) << 32;
+    const uint64_t lo = u32();
+    const uint64_t bits = lo | uint64_t(u32()) << 32;
     double d;
     std::memcpy(&d, &bits, sizeof d);
     return d;

@@ -65,15 +65,45 @@ void op_vertices(Harness& h) {
   FuzzContext* c = h.ctx();
   h.expect(c && c->compiling ? kAnyError : kNoError);
   const int n = in.below(33);
+  // Operands go through braced arrays, which evaluate left to right
+  // (function arguments have no fixed order), so make_corpus.py can write them.
   for (int i = 0; i < n; ++i) {
     switch (in.below(8)) {
-      case 0: glColor4f(in.any_float(), in.any_float(), in.any_float(), in.any_float()); break;
-      case 1: glColor3ub(in.u8(), in.u8(), in.u8()); break;
-      case 2: glNormal3f(in.any_float(), in.any_float(), in.any_float()); break;
-      case 3: glVertex4f(in.any_float(), in.any_float(), in.any_float(), in.any_float()); break;
-      case 4: glVertex3d(in.any_double(), in.any_double(), in.any_double()); break;
-      case 5: glVertex2i(in.any_int(), in.any_int()); break;
-      default: glVertex3f(in.any_float(), in.any_float(), in.any_float()); break;
+      case 0: {
+        const GLfloat rgba[4] = {in.any_float(), in.any_float(), in.any_float(), in.any_float()};
+        glColor4fv(rgba);
+        break;
+      }
+      case 1: {
+        const GLubyte rgb[3] = {in.u8(), in.u8(), in.u8()};
+        glColor3ubv(rgb);
+        break;
+      }
+      case 2: {
+        const GLfloat n3[3] = {in.any_float(), in.any_float(), in.any_float()};
+        glNormal3fv(n3);
+        break;
+      }
+      case 3: {
+        const GLfloat v4[4] = {in.any_float(), in.any_float(), in.any_float(), in.any_float()};
+        glVertex4fv(v4);
+        break;
+      }
+      case 4: {
+        const GLdouble v3[3] = {in.any_double(), in.any_double(), in.any_double()};
+        glVertex3dv(v3);
+        break;
+      }
+      case 5: {
+        const GLint v2[2] = {in.any_int(), in.any_int()};
+        glVertex2iv(v2);
+        break;
+      }
+      default: {
+        const GLfloat v3[3] = {in.any_float(), in.any_float(), in.any_float()};
+        glVertex3fv(v3);
+        break;
+      }
     }
   }
 }
