@@ -20,8 +20,9 @@ void ints_to_floats(const GLint* in, int n, bool color, GLfloat* out) {
 }
 
 LightSource* light_for(Context& ctx, GLenum light) {
-  const GLint i = GLint(light) - GLint(GL_LIGHT0);
-  if (i < 0 || i >= kMaxLights) {
+  // Unsigned: names below GL_LIGHT0 wrap past the end, and no name overflows.
+  const GLuint i = light - GL_LIGHT0;
+  if (i >= GLuint(kMaxLights)) {
     ctx.record_error(GL_INVALID_ENUM);
     return nullptr;
   }
@@ -113,8 +114,14 @@ void set_light_model(GLenum pname, const GLfloat* params) {
     case GL_LIGHT_MODEL_LOCAL_VIEWER: api::set_state(*ctx, lt.local_viewer, params[0] != 0.0f); break;
     case GL_LIGHT_MODEL_TWO_SIDE: api::set_state(*ctx, lt.two_side, params[0] != 0.0f); break;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
-      const GLenum mode = GLenum(params[0]);
-      if (mode != GL_SINGLE_COLOR && mode != GL_SEPARATE_SPECULAR_COLOR)
+      // _mesa_LightModelfv compares the float with each enum as a float: a
+      // fraction or NaN is no enum (converting them first was undefined).
+      GLenum mode;
+      if (params[0] == GLfloat(GL_SINGLE_COLOR))
+        mode = GL_SINGLE_COLOR;
+      else if (params[0] == GLfloat(GL_SEPARATE_SPECULAR_COLOR))
+        mode = GL_SEPARATE_SPECULAR_COLOR;
+      else
         return ctx->record_error(GL_INVALID_ENUM);
       api::set_state(*ctx, lt.color_control, mode);
       break;
@@ -260,7 +267,8 @@ FGL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* param
   if (!l) return;
   if (!get_light(*l, pname, v)) return ctx->record_error(GL_INVALID_ENUM);
   for (int i = 0; i < light_param_count(pname); ++i)
-    params[i] = is_light_color(pname) ? numerics::float_to_int_color(v[i]) : GLint(v[i]);
+    // _mesa_GetLightiv casts with (GLint): NaN and huge values give INT_MIN.
+    params[i] = is_light_color(pname) ? numerics::float_to_int_color(v[i]) : numerics::truncate_to_int(v[i]);
 }
 
 FGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {

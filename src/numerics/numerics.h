@@ -39,11 +39,27 @@ FGL_ALWAYS_INLINE float mul_add(float a, float b, float c) {
 // lp_bld_conv.c colour conversion).
 inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x)); }
 
-// util_iround as Mesa builds it on x86-64: +-0.5 added in float, then C's
-// truncating conversion (cvttss2si: INT32_MIN for NaN and out-of-range).
-// Line and point setup round with it (lp_setup_line.c, lp_setup_point.c).
+// C's (int) cast of a float as x86 compiles it (cvttss2si): truncation, and
+// INT32_MIN for NaN and out-of-range values, where C++ leaves the cast
+// undefined. Mesa's (GLint) casts of floats compile to this.
+inline int32_t truncate_to_int(float x) { return _mm_cvtt_ss2si(_mm_set_ss(x)); }
+
+// util_iround as Mesa builds it on x86-64: +-0.5 added in float, then the
+// truncating conversion. Line and point setup round with it
+// (lp_setup_line.c, lp_setup_point.c).
 inline int32_t round_half_away_to_int(float x) {
-  return _mm_cvttss_si32(_mm_set_ss(x >= 0.0f ? x + 0.5f : x - 0.5f));
+  return truncate_to_int(x >= 0.0f ? x + 0.5f : x - 0.5f);
+}
+
+// Mesa's IROUND, as in _mesa_PixelStoref and glGetIntegerv of float state:
+// (int) lroundf(x) with glibc on x86-64: half away from
+// zero to a 64-bit long (LONG_MIN for NaN and beyond 2^63), then the low 32
+// bits. So 5e9 arrives as 705032704, NaN and infinities as 0 (measured
+// against libOSMesa). A plain cast would be undefined there.
+inline int32_t lround_to_int(float x) {
+  const bool in_range = std::fabs(x) < 9.2233720368547758e18f;  // false for NaN
+  const int64_t l = in_range ? int64_t(std::round(x)) : INT64_MIN;
+  return int32_t(uint32_t(uint64_t(l)));
 }
 
 // Denormals are zero (DAZ) and results flush to zero (FTZ) while a draw

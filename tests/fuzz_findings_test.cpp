@@ -1,0 +1,190 @@
+// Regression tests for what the GL-call fuzzer (tests/fuzz/) found, each
+// compared with Mesa as api_errors_test.cpp does: the same calls on FixedGL
+// and on OSMesa, every error and query answer alike. The fuzzer saw these
+// as crashes or undefined behaviour; the tests pin down the defined answer.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kHuge = std::numeric_limits<float>::max();
+
+struct FindingCase {
+  std::string name;
+  Script script;
+};
+
+void run_table(const std::vector<FindingCase>& cases) {
+  for (const FindingCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    expect_same_as_mesa(c.script);
+  }
+}
+
+// glPixelStoref rounds through a 64-bit lroundf: NaN and infinities arrive
+// as 0, values beyond int wrap (5e9 is 705032704, -3e9 is 1294967296).
+TEST(FuzzFindingsVsMesa, PixelStorefOutOfIntRange) {
+  run_table({{"glPixelStoref(NaN, inf, huge)", [](Trace& t) {
+                for (float v : {kNaN, kInf, -kInf, kHuge, -kHuge, 3e9f, 5e9f, -3e9f, 2.5f, -2.5f, 0.49999997f}) {
+                  const std::string value = float_bits(v);
+                  t.gl.PixelStoref(GL_PACK_SWAP_BYTES, 0.0f);
+                  t.gl.PixelStoref(GL_PACK_SWAP_BYTES, v);
+                  t.error("GL_PACK_SWAP_BYTES " + value);
+                  t.integers(GL_PACK_SWAP_BYTES, 1, "GL_PACK_SWAP_BYTES after " + value);
+                  t.gl.PixelStoref(GL_UNPACK_ROW_LENGTH, v);
+                  t.error("GL_UNPACK_ROW_LENGTH " + value);
+                  t.gl.PixelStoref(GL_PACK_ALIGNMENT, v);
+                  t.error("GL_PACK_ALIGNMENT " + value);
+                }
+                t.integers(GL_UNPACK_ROW_LENGTH, 1, "GL_UNPACK_ROW_LENGTH");
+                t.integers(GL_PACK_ALIGNMENT, 1, "GL_PACK_ALIGNMENT");
+              }}});
+}
+
+// Light names far from GL_LIGHT0 (the subtraction overflowed an int).
+TEST(FuzzFindingsVsMesa, LightNamesFarFromLight0) {
+  run_table({{"glLight*(0x80000000 and others)", [](Trace& t) {
+                for (GLenum light : {0x80000000u, 0xffffffffu, 0x7fffffffu, GLenum(GL_LIGHT0 - 1),
+                                     GLenum(GL_LIGHT0 + 8)}) {
+                  const std::string name = error_name(light);
+                  t.gl.Lightf(light, GL_SPOT_EXPONENT, 1.0f);
+                  t.error("glLightf(" + name + ")", GL_INVALID_ENUM);
+                  GLfloat v[4] = {-7.0f, -7.0f, -7.0f, -7.0f};
+                  t.gl.GetLightfv(light, GL_AMBIENT, v);
+                  t.error("glGetLightfv(" + name + ")", GL_INVALID_ENUM);
+                  t.note("glGetLightfv(" + name + ") wrote", float_bits(v[0]));
+                }
+              }}});
+}
+
+// glCallLists(GL_FLOAT): names are the floats cast to GLint (truncated;
+// NaN and out-of-range values become 0x80000000). Each candidate name holds
+// a list setting its own line width, so the width tells which one ran.
+TEST(FuzzFindingsVsMesa, CallListsFloatNamesOutOfRange) {
+  run_table({{"glCallLists(GL_FLOAT, NaN, -2.7, 4e9, ...)", [](Trace& t) {
+                const GLuint names[] = {0xfffffffdu, 0xfffffffeu, 0x80000000u, 4000000000u, 2u, 3u};
+                for (size_t i = 0; i < 6; ++i) {
+                  t.gl.NewList(names[i], GL_COMPILE);
+                  t.gl.LineWidth(float(2 + i));
+                  t.gl.EndList();
+                }
+                t.error("setup");
+                for (float v : {-2.7f, 2.7f, kNaN, kHuge, -kHuge, 4e9f, -3e9f, -0.5f, kInf}) {
+                  t.gl.LineWidth(1.0f);
+                  t.gl.CallLists(1, GL_FLOAT, &v);
+                  t.error("glCallLists(" + float_bits(v) + ")");
+                  t.floats(GL_LINE_WIDTH, 1, "list run for " + float_bits(v));
+                }
+              }}});
+}
+
+// glCallList between a compiled glBegin and glEnd (legal, GL 1.x 2.6.3):
+// the primitive is split around the called list, as in Mesa, and both
+// parts are drawn. Compiling this used to index the empty primitive list of
+// the node after the split.
+TEST(FuzzFindingsVsMesa, CallListInsideCompiledBeginEnd) {
+  run_table({{"glNewList; glBegin; glVertex x3; glCallList; glVertex x3; glEnd", [](Trace& t) {
+                t.gl.NewList(2, GL_COMPILE);
+                t.gl.EndList();
+                t.gl.NewList(1, GL_COMPILE);
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.Vertex2f(-1.0f, -1.0f);
+                t.gl.Vertex2f(0.0f, -1.0f);
+                t.gl.Vertex2f(-1.0f, 0.0f);
+                t.gl.CallList(2);
+                t.gl.Vertex2f(0.0f, 0.0f);
+                t.gl.Vertex2f(1.0f, 0.0f);
+                t.gl.Vertex2f(0.0f, 1.0f);
+                t.gl.End();
+                t.gl.EndList();
+                t.error("compile");
+                t.gl.CallList(1);
+                t.error("execute");
+                std::vector<uint32_t> pixels(16 * 16, 0);
+                t.gl.ReadPixels(0, 0, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+                std::string image;
+                for (uint32_t p : pixels) image += p == 0 ? '.' : p == 0xffffffffu ? 'w' : '?';
+                t.note("pixels", image);
+              }}});
+}
+
+// GL_LIST_BASE and GL_LIST_INDEX of names past INT_MAX (converting them
+// to GLint was undefined).
+TEST(FuzzFindingsVsMesa, ListNamesPastIntMax) {
+  run_table({{"glListBase / glNewList(0xdb25e900)", [](Trace& t) {
+                for (GLuint name : {0x80000000u, 0xdb25e900u, 0xffffffffu}) {
+                  t.gl.ListBase(name);
+                  t.integers(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.floats(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.doubles(GL_LIST_BASE, 1, "GL_LIST_BASE");
+                  t.gl.NewList(name, GL_COMPILE);
+                  t.integers(GL_LIST_INDEX, 1, "GL_LIST_INDEX");
+                  t.floats(GL_LIST_INDEX, 1, "GL_LIST_INDEX");
+                  t.gl.EndList();
+                  t.error("queries");
+                }
+              }}});
+}
+
+// GL_LIGHT_MODEL_COLOR_CONTROL given as a float that is no enum: negative,
+// NaN, a fraction next to a valid value.
+TEST(FuzzFindingsVsMesa, LightModelColorControlFloats) {
+  run_table({{"glLightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, ...)", [](Trace& t) {
+                const float kSeparate = float(GL_SEPARATE_SPECULAR_COLOR);
+                for (float v : {-2147483648.0f, kNaN, kInf, kSeparate + 0.5f, kSeparate - 0.25f, kSeparate,
+                                float(GL_SINGLE_COLOR)}) {
+                  t.gl.LightModelf(GL_LIGHT_MODEL_COLOR_CONTROL, v);
+                  t.error("glLightModelf(" + float_bits(v) + ")");
+                  t.integers(GL_LIGHT_MODEL_COLOR_CONTROL, 1, "after " + float_bits(v));
+                }
+                const GLint bad[] = {-2147483647 - 1};
+                t.gl.LightModeliv(GL_LIGHT_MODEL_COLOR_CONTROL, bad);
+                t.error("glLightModeliv(INT_MIN)");
+              }}});
+}
+
+// glGetLightiv of positions and directions beyond int (the cast was
+// undefined; Mesa's (GLint) cast gives INT_MIN on x86).
+TEST(FuzzFindingsVsMesa, GetLightivBeyondInt) {
+  run_table({{"glGetLightiv(GL_POSITION, GL_SPOT_DIRECTION) of huge values", [](Trace& t) {
+                const GLfloat position[] = {1e30f, kNaN, -3e9f, 2.5f};
+                const GLfloat direction[] = {-kInf, 2147483520.0f, -2.7f, 0.0f};
+                t.gl.Lightfv(GL_LIGHT1, GL_POSITION, position);
+                t.gl.Lightfv(GL_LIGHT1, GL_SPOT_DIRECTION, direction);
+                t.error("setup");
+                GLint v[4] = {7, 7, 7, 7};
+                t.gl.GetLightiv(GL_LIGHT1, GL_POSITION, v);
+                t.note("GL_POSITION", std::to_string(v[0]) + " " + std::to_string(v[1]) + " " +
+                                          std::to_string(v[2]) + " " + std::to_string(v[3]));
+                t.gl.GetLightiv(GL_LIGHT1, GL_SPOT_DIRECTION, v);
+                t.note("GL_SPOT_DIRECTION", std::to_string(v[0]) + " " + std::to_string(v[1]) + " " +
+                                                std::to_string(v[2]));
+                t.error("queries");
+              }}});
+}
+
+// glGetIntegerv of float state beyond int rounds as Mesa's IROUND
+// (lroundf): 5e9 wraps, NaN and infinities give 0.
+TEST(FuzzFindingsVsMesa, GetIntegervOfHugeFloats) {
+  run_table({{"glPolygonOffset / glLineWidth huge, then glGetIntegerv", [](Trace& t) {
+                for (float v : {2.5f, -2.5f, 0.49999997f, 3e9f, 5e9f, -3e9f, kNaN, kInf, -kHuge}) {
+                  t.gl.PolygonOffset(v, -v);
+                  t.integers(GL_POLYGON_OFFSET_FACTOR, 1, "factor " + float_bits(v));
+                  t.integers(GL_POLYGON_OFFSET_UNITS, 1, "units " + float_bits(-v));
+                  t.gl.LineWidth(v);
+                  t.integers(GL_LINE_WIDTH, 1, "line width " + float_bits(v));
+                  t.error("after " + float_bits(v));
+                }
+              }}});
+}
+
+}  // namespace
+}  // namespace fgltest
