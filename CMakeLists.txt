@@ -12,6 +12,12 @@ endif()
 option(FIXEDGL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(FIXEDGL_BUILD_TESTS "Build unit tests and the conformance runner" ON)
 option(FIXEDGL_BUILD_BENCH "Build bench/ (fixedgl_bench, the kernel microbenchmarks) without the tests" OFF)
+# The GL-call fuzzer (tests/fuzz/): clang only; the library's objects get
+# libFuzzer's coverage instrumentation, ASan and UBSan. Build its one target,
+# fixedgl_fuzzer (scripts/fuzz does), not the whole tree.
+option(FIXEDGL_FUZZ "Build the libFuzzer GL-call fuzzer (clang)" OFF)
+# ThreadSanitizer for the thread tests (scripts/test builds only those).
+option(FIXEDGL_TSAN "Build with ThreadSanitizer" OFF)
 
 include(GNUInstallDirs)
 
@@ -23,6 +29,14 @@ if(FIXEDGL_SANITIZE)
   list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
        -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FIXEDGL_FUZZ)
+  list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+endif()
+if(FIXEDGL_TSAN)
+  list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=thread)
+  add_link_options(-fsanitize=thread)
 endif()
 
 file(GLOB FIXEDGL_SOURCES CONFIGURE_DEPENDS
@@ -115,6 +129,9 @@ configure_file(cmake/fixedgl.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fixedgl.pc
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+if(FIXEDGL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 # bench/ reuses the conformance harness, so either option brings in conformance/.
 if(FIXEDGL_BUILD_TESTS OR FIXEDGL_BUILD_BENCH)
   enable_testing()

@@ -15,6 +15,10 @@ Compiler* active_compiler(const Context& ctx) {
 // Closes the open vertex node: later commands come after its drawing.
 void close_node(Compiler& c) {
   if (!c.node) return;
+  // A command between a compiled glBegin and glEnd splits the primitive:
+  // this node ends the part before it, record_vertex starts the rest.
+  if (c.inside_begin_end && !c.node->prims.empty())
+    c.node->prims.back().count = c.node->position.size() - c.node->prims.back().start;
   if (!c.node->prims.empty()) {
     c.node->final_color_set = c.color_set;
     c.node->final_color = c.color;
@@ -98,11 +102,13 @@ void play_node(Context& ctx, const VertexNode& node) {
       b.position.push_back(node.position[i]);
       b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
       b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
+      b.edge.push_back(ctx.current.edge_flag == 1.0f);
       b.material_index.push_back(0);
     }
     tnl::draw_batch(ctx, m.mode, b.size(), tnl::DrawKind::kIndexed, node.color_varying);
     b.clear();
   }
+  tnl::flush_draw_module(ctx);  // the node was one draw
   if (node.final_color_set) {
     ctx.current.color = node.final_color;
     if (ctx.lighting.color_material) tnl::track_color_material(ctx);
@@ -136,13 +142,14 @@ bool record_begin(Context& ctx, GLenum mode) {
   VertexNode& n = open_node(*c);
   n.prims.push_back({mode, n.position.size(), 0});
   c->inside_begin_end = true;
+  c->begin_mode = mode;
   return skip_execution(*c);
 }
 
 bool record_end(Context& ctx) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  if (c->node && c->inside_begin_end)
+  if (c->node && c->inside_begin_end && !c->node->prims.empty())
     c->node->prims.back().count = c->node->position.size() - c->node->prims.back().start;
   c->inside_begin_end = false;
   return skip_execution(*c);
@@ -153,6 +160,7 @@ bool record_vertex(Context& ctx, const Vec4& position) {
   if (!c) return false;
   if (c->inside_begin_end) {
     VertexNode& n = open_node(*c);
+    if (n.prims.empty()) n.prims.push_back({c->begin_mode, 0, 0});  // the rest of a split one
     n.position.push_back(position);
     n.color.push_back(c->color);
     n.color_set.push_back(c->color_set);
