@@ -186,5 +186,29 @@ TEST(FuzzFindingsVsMesa, GetIntegervOfHugeFloats) {
               }}});
 }
 
+// A list whose last commands are attributes (glColor, glNormal) outside
+// glBegin/glEnd still makes them current when it runs, as Mesa's ATTR
+// opcodes do; so does one with a state command after them.
+TEST(FuzzFindingsVsMesa, AttributeOnlyListsSetCurrentValues) {
+  run_table({{"attribute-only lists", [](Trace& t) {
+                t.gl.NewList(1, GL_COMPILE);
+                t.gl.Color3f(1.0f, 0.0f, 0.0f);
+                t.gl.Normal3f(0.0f, 1.0f, 0.0f);
+                t.gl.EndList();
+                t.gl.NewList(2, GL_COMPILE);
+                t.gl.Color4f(0.0f, 0.5f, 1.0f, 0.25f);
+                t.gl.ShadeModel(GL_FLAT);
+                t.gl.EndList();
+                t.floats(GL_CURRENT_COLOR, 4, "before");
+                t.gl.CallList(1);
+                t.floats(GL_CURRENT_COLOR, 4, "after list 1");
+                t.floats(GL_CURRENT_NORMAL, 3, "normal after list 1");
+                t.gl.CallList(2);
+                t.floats(GL_CURRENT_COLOR, 4, "after list 2");
+                t.integers(GL_SHADE_MODEL, 1, "shade model after list 2");
+                t.error("no errors", GL_NO_ERROR);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

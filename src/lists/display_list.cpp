@@ -193,6 +193,7 @@ bool record_normal(Context& ctx, const Vec3& normal) {
 void finish_compile(Context& ctx) {
   Compiler& c = *ctx.lists->compiler;
   close_node(c);
+  apply_pending_attribs(c);  // a list that ends on glColor still sets it
   ctx.lists->lists[c.name] = std::shared_ptr<const DisplayList>(std::move(c.list));
   ctx.lists->compiler.reset();
 }
