@@ -307,6 +307,88 @@ void hostile_lines_points(const GLDispatch& gl, int w, int h) {
   gl.PointSize(1.0f);
 }
 
+// Line stipple: patterns and factors on strips (continuing), separate lines
+// (each restarting), a loop, clipped lines in perspective, wide lines, and
+// outlines of unfilled polygons (continuing around a quad).
+void stippled(const GLDispatch& gl, int w, int h, float width, GLenum shade) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_LINE_STIPPLE);
+  gl.LineWidth(width);
+  gl.ShadeModel(shade);
+  const struct {
+    GLint factor;
+    GLushort pattern;
+  } styles[] = {{1, 0x0f0f}, {2, 0xaaaa}, {3, 0x1c47}, {1, 0x0001}, {7, 0xff00}, {1, 0xffff}};
+  for (int s = 0; s < 6; ++s) {
+    gl.LineStipple(styles[s].factor, styles[s].pattern);
+    const float y = 6.0f + 14.0f * float(s);
+    gl.Begin(GL_LINE_STRIP);
+    for (int i = 0; i < 6; ++i) {
+      const Color c = palette(i + s);
+      gl.Color3f(c.r, c.g, c.b);
+      gl.Vertex2f(3.3f + 9.7f * float(i), y + (i % 2 ? 6.3f : 0.0f));
+    }
+    gl.End();
+    gl.Begin(GL_LINES);
+    for (int i = 0; i < 4; ++i) {
+      gl.Color3f(1.0f, 1.0f, float(i) / 4.0f);
+      gl.Vertex2f(64.5f + 8.0f * float(i), y);
+      gl.Vertex2f(70.25f + 8.0f * float(i), y + 9.0f);
+    }
+    gl.End();
+  }
+  gl.LineStipple(2, 0x3f07);
+  gl.Begin(GL_LINE_LOOP);
+  for (int i = 0; i < 9; ++i) {
+    const float a = float(i) * 0.6981317f;
+    gl.Color3f(0.5f + 0.5f * std::cos(a), 0.5f, 0.5f + 0.5f * std::sin(a));
+    gl.Vertex2f(float(w) * 0.82f + 14.0f * std::cos(a), float(h) * 0.5f + 30.0f * std::sin(a));
+  }
+  gl.End();
+  // Unfilled quads and a polygon: the pattern runs on around each outline.
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  gl.LineStipple(1, 0x33ff);
+  gl.Begin(GL_QUADS);
+  for (int q = 0; q < 3; ++q) {
+    gl.Color3f(0.3f, 1.0f, 0.3f);
+    gl.Vertex2f(100.0f + 8.0f * float(q), 4.0f + 20.0f * float(q));
+    gl.Vertex2f(118.0f + 8.0f * float(q), 4.0f + 20.0f * float(q));
+    gl.Color3f(1.0f, 0.3f, 0.3f);
+    gl.Vertex2f(118.0f + 8.0f * float(q), 20.0f + 20.0f * float(q));
+    gl.Vertex2f(100.0f + 8.0f * float(q), 20.0f + 20.0f * float(q));
+  }
+  gl.End();
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.LineStipple(1, 0xffff);
+  gl.Disable(GL_LINE_STIPPLE);
+  gl.LineWidth(1.0f);
+  gl.ShadeModel(GL_SMOOTH);
+}
+
+// Stippled lines clipped by the frustum in perspective.
+void stippled_clipped(const GLDispatch& gl, int w, int h) {
+  gl.Viewport(0, 0, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_LINE_STIPPLE);
+  gl.LineStipple(2, 0x27ff);
+  gl.Begin(GL_LINE_STRIP);
+  for (int i = 0; i < 30; ++i) {
+    const float a = float(i) * 0.41f;
+    const Color c = palette(i);
+    gl.Color3f(c.r, c.g, c.b);
+    gl.Vertex3f(3.0f * std::cos(a), 2.0f * std::sin(a * 1.3f), -2.0f - 0.2f * float(i % 7));
+  }
+  gl.End();
+  gl.LineStipple(1, 0xffff);
+  gl.Disable(GL_LINE_STIPPLE);
+}
+
 }  // namespace
 
 void add_line_scenes(std::vector<Scene>& scenes) {
@@ -364,4 +446,11 @@ void add_line_scenes(std::vector<Scene>& scenes) {
     perspective_points(gl, w, h, GL_FLAT);
   }));
   scenes.push_back(make("lines_points_hostile", 64, 64, hostile_lines_points));
+  scenes.push_back(make("lines_stipple", 160, 96, [](const GLDispatch& gl, int w, int h) {
+    stippled(gl, w, h, 1.0f, GL_SMOOTH);
+  }));
+  scenes.push_back(make("lines_stipple_wide_flat", 160, 96, [](const GLDispatch& gl, int w, int h) {
+    stippled(gl, w, h, 3.0f, GL_FLAT);
+  }));
+  scenes.push_back(make("lines_stipple_clipped", 96, 96, stippled_clipped));
 }

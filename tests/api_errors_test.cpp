@@ -904,9 +904,10 @@ TEST(ApiErrorsVsMesa, TexCoordAndEdgeFlagAreCurrentState) {
 TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
   run_table({{"pending entry points inside glBegin/glEnd", [](Trace& t) {
                 t.gl.Begin(GL_TRIANGLES);
-                t.gl.LineStipple(2, 0xf0f0);
+                const GLubyte mask[128] = {};
+                t.gl.PolygonStipple(mask);
                 t.gl.End();
-                t.error("glLineStipple", GL_INVALID_OPERATION);
+                t.error("glPolygonStipple", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.Fogf(GL_FOG_DENSITY, 0.5f);
                 t.gl.End();
@@ -1036,6 +1037,30 @@ TEST(ApiErrorsVsMesa, PolygonModeValidatesAndIsSavedWithThePolygonBit) {
                 t.integers(GL_POLYGON_MODE, 2, "restored");
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.PolygonMode(GL_FRONT, GL_FILL);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// glLineStipple clamps the factor to [1, 256]; GL_LINE_BIT saves the
+// pattern, factor and enable.
+TEST(ApiErrorsVsMesa, LineStippleClampsAndIsSavedWithTheLineBit) {
+  run_table({{"glLineStipple", [](Trace& t) {
+                t.integers(GL_LINE_STIPPLE_PATTERN, 1, "initial pattern");
+                t.integers(GL_LINE_STIPPLE_REPEAT, 1, "initial factor");
+                for (GLint factor : {0, -5, 1, 256, 257, 1 << 30}) {
+                  t.gl.LineStipple(factor, 0x1234);
+                  t.integers(GL_LINE_STIPPLE_REPEAT, 1, "factor " + std::to_string(factor));
+                }
+                t.gl.Enable(GL_LINE_STIPPLE);
+                t.gl.PushAttrib(GL_LINE_BIT);
+                t.gl.LineStipple(3, 0xff00);
+                t.gl.Disable(GL_LINE_STIPPLE);
+                t.gl.PopAttrib();
+                t.integers(GL_LINE_STIPPLE_PATTERN, 1, "restored pattern");
+                t.is_enabled(GL_LINE_STIPPLE, "restored enable");
+                t.gl.Begin(GL_LINES);
+                t.gl.LineStipple(2, 0xf0f0);
                 t.gl.End();
                 t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
               }}});

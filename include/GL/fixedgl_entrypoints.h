@@ -248,6 +248,8 @@ FGL_ENTRY(void, TexCoord4dv, (const GLdouble *v), (v))
 FGL_ENTRY(void, TexCoord4fv, (const GLfloat *v), (v))
 FGL_ENTRY(void, TexCoord4iv, (const GLint *v), (v))
 FGL_ENTRY(void, TexCoord4sv, (const GLshort *v), (v))
+/* Line stipple. */
+FGL_ENTRY(void, LineStipple, (GLint factor, GLushort pattern), (factor, pattern))
 /* Polygon rasterization mode. */
 FGL_ENTRY(void, PolygonMode, (GLenum face, GLenum mode), (face, mode))
 /* User clip planes. */
@@ -301,7 +303,6 @@ FGL_ENTRY(void, ReadBuffer, (GLenum mode), (mode))
 /* Exported, not implemented yet (see FGL_PENDING above; README lists them). */
 FGL_PENDING(void, ClearIndex, (GLfloat c), (c), false)
 FGL_PENDING(void, IndexMask, (GLuint mask), (mask), false)
-FGL_PENDING(void, LineStipple, (GLint factor, GLushort pattern), (factor, pattern), false)
 FGL_PENDING(void, PolygonStipple, (const GLubyte *mask), (mask), false)
 FGL_PENDING(void, GetPolygonStipple, (GLubyte *mask), (mask), false)
 FGL_PENDING(GLint, RenderMode, (GLenum mode), (mode), false)

@@ -291,6 +291,16 @@ FGL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width) {
     set_size(*ctx, ctx->line.width, width);
 }
 
+// glLineStipple (lines.c): the factor clamped to [1, 256] before the
+// no-change test.
+FGL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glLineStipple(factor, pattern));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  api::set_state(*ctx, ctx->line.stipple_factor, std::clamp(factor, 1, 256));
+  api::set_state(*ctx, ctx->line.stipple_pattern, pattern);
+}
+
 FGL_EXPORT void GLAPIENTRY glPointSize(GLfloat size) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPointSize(size));
   if (Context* ctx = api::context_outside_begin_end())

@@ -251,6 +251,11 @@ struct LightingState {
 // drawn (README, "Not yet").
 struct LineState {
   float width = 1.0f;
+  bool stipple = false;  // GL_LINE_STIPPLE
+  int stipple_factor = 1;  // glLineStipple, clamped to [1, 256]
+  uint16_t stipple_pattern = 0xffff;
+  // st_atom_rasterizer.c: an all-ones pattern is no stipple.
+  bool stippled() const { return stipple && stipple_pattern != 0xffff; }
 };
 struct PointState {
   float size = 1.0f;

@@ -43,7 +43,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_CLIP_PLANE0 + 6, transform.clip_plane_enabled[6]),
     FGL_CAP(GL_CLIP_PLANE0 + 7, transform.clip_plane_enabled[7]),
     FGL_PENDING_CAP(GL_LINE_SMOOTH),
-    FGL_PENDING_CAP(GL_LINE_STIPPLE),
+    FGL_CAP(GL_LINE_STIPPLE, line.stipple),
     FGL_PENDING_CAP(GL_POINT_SMOOTH),
     FGL_PENDING_CAP(GL_POLYGON_SMOOTH),
     FGL_PENDING_CAP(GL_POLYGON_STIPPLE),

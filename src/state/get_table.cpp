@@ -65,6 +65,8 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_DEPTH_CLEAR_VALUE, kNormalized, out.push(c.depth.clear)),
     FGL_GET(GL_DEPTH_FUNC, kInteger, out.push(c.depth.func)),
     FGL_GET(GL_LINE_WIDTH, kFloat, out.push(c.line.width)),
+    FGL_GET(GL_LINE_STIPPLE_PATTERN, kInteger, out.push(c.line.stipple_pattern)),
+    FGL_GET(GL_LINE_STIPPLE_REPEAT, kInteger, out.push(c.line.stipple_factor)),
     FGL_GET(GL_POINT_SIZE, kFloat, out.push(c.point.size)),
     // The sizes the rasterizer takes; smooth and aliased ranges are equal.
     FGL_GET(GL_LINE_WIDTH_RANGE, kFloat, (out.push(kMinLineWidth), out.push(kMaxLineWidth))),

@@ -146,6 +146,7 @@ uint32_t clipped_triangle_edges(const bool* edges, int n, int i) {
   // edge 2 when it is the first triangle, and the closing edge as its edge 1
   // when it is the last.
   uint32_t flags = edges[i - 1] ? kEdge0 : 0;
+  if (i == 2) flags |= kResetStipple;  // emit_poly's first triangle, always
   if (i == 2 && edges[0]) flags |= kEdge2;
   if (i == n - 1 && edges[i]) flags |= kEdge1;
   return flags;

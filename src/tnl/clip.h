@@ -20,6 +20,9 @@ struct Viewport {
 // A triangle's edges as the draw pipeline names them: 0 is v0 to v1, 1 is v1
 // to v2, 2 is v2 to v0 (DRAW_PIPE_EDGE_FLAG_*).
 constexpr uint32_t kEdge0 = 1, kEdge1 = 2, kEdge2 = 4, kAllEdges = 7;
+// DRAW_PIPE_RESET_STIPPLE: the triangle starts a primitive's outline, where
+// the line stipple pattern starts over.
+constexpr uint32_t kResetStipple = 8;
 
 // A triangle grows by at most one vertex per plane.
 constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;

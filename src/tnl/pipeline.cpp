@@ -180,6 +180,66 @@ bool draw_cull_rejects(const raster::RasterKey& key, float det) {
 // line width and point size: a NaN becomes the minimum.
 float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
 
+// draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
+// per run of set pattern bits along the major axis, the ends interpolated
+// in window space. The pattern position carries over from line to line
+// until a primitive starts it over.
+class LineStipple {
+ public:
+  explicit LineStipple(const LineState& line)
+      : enabled_(line.stippled()), pattern_(line.stipple_pattern),
+        factor_(unsigned(line.stipple_factor)) {}
+
+  void reset() { counter_ = 0; }
+
+  template <class Draw>
+  void operator()(const raster::RasterVertex& v0, const raster::RasterVertex& v1, Draw&& draw) {
+    if (!enabled_) return draw(v0, v1);
+    const float dx = v0.x > v1.x ? v0.x - v1.x : v1.x - v0.x;
+    const float dy = v0.y > v1.y ? v0.y - v1.y : v1.y - v0.y;
+    const float length = dx > dy ? dx : dy;  // MAX2: not rectangular lines
+    const int pixels = std::isfinite(length) ? numerics::truncate_to_int(std::ceil(length)) : 0;
+    float start = 0.0f;
+    bool on = false;
+    for (int i = 0; i < pixels; ++i) {
+      const bool bit = (pattern_ >> (((counter_ + unsigned(i)) / factor_) & 0xfu)) & 1u;
+      if (bit == on) continue;
+      if (on)
+        segment(v0, v1, start / length, float(i) / length, draw);
+      else
+        start = float(i);
+      on = bit;
+    }
+    if (on && start < length) segment(v0, v1, start / length, 1.0f, draw);
+    counter_ += unsigned(pixels);
+  }
+
+ private:
+  // screen_interp: every attribute linearly, a + t * (b - a).
+  static raster::RasterVertex lerp(const raster::RasterVertex& a, const raster::RasterVertex& b,
+                                   float t) {
+    auto mix = [t](float p, float q) { return p + t * (q - p); };
+    raster::RasterVertex v;
+    v.x = mix(a.x, b.x), v.y = mix(a.y, b.y), v.z = mix(a.z, b.z), v.oow = mix(a.oow, b.oow);
+    for (size_t c = 0; c < 4; ++c) {
+      v.color[c] = mix(a.color[c], b.color[c]);
+      v.spec[c] = mix(a.spec[c], b.spec[c]);
+    }
+    return v;
+  }
+
+  template <class Draw>
+  static void segment(const raster::RasterVertex& v0, const raster::RasterVertex& v1, float t0,
+                      float t1, Draw&& draw) {
+    draw(t0 > 0.0f ? lerp(v0, v1, t0) : v0, t1 < 1.0f ? lerp(v0, v1, t1) : v1);
+  }
+
+  bool enabled_;
+  uint16_t pattern_;
+  unsigned factor_;
+  unsigned counter_ = 0;
+};
+
 // SATURATE: CLAMP(x, 0, 1), a NaN becomes 0.
 float saturate(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
 
@@ -199,7 +259,8 @@ class TriangleStages {
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
         line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
-        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)) {
+        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)),
+        stipple_(ctx.line) {
     const PolygonState& poly = ctx.polygon;
     // st_atom_rasterizer.c: a culled face takes the other face's mode.
     GLenum front = poly.front_mode, back = poly.back_mode;
@@ -289,9 +350,13 @@ class TriangleStages {
     if (mode == GL_FILL) {
       raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
     } else if (mode == GL_LINE) {
-      if ((edges & kEdge2) && src[2]->edge) raster::draw_line(key_, target_, v[2], v[0], line_width_);
-      if ((edges & kEdge0) && src[0]->edge) raster::draw_line(key_, target_, v[0], v[1], line_width_);
-      if ((edges & kEdge1) && src[1]->edge) raster::draw_line(key_, target_, v[1], v[2], line_width_);
+      if (edges & kResetStipple) stipple_.reset();
+      auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
+        raster::draw_line(key_, target_, p, q, line_width_);
+      };
+      if ((edges & kEdge2) && src[2]->edge) stipple_(v[2], v[0], line);
+      if ((edges & kEdge0) && src[0]->edge) stipple_(v[0], v[1], line);
+      if ((edges & kEdge1) && src[1]->edge) stipple_(v[1], v[2], line);
     } else {
       for (int i = 0; i < 3; ++i)
         if ((edges & (1u << i)) && src[i]->edge) raster::draw_point(key_, target_, v[i], point_size_);
@@ -303,6 +368,7 @@ class TriangleStages {
   int& offset_decision_;  // -1: not decided yet this draw
   bool two_side_, constant_interp_, cull_, unfilled_ = false;
   float line_width_, point_size_;
+  LineStipple stipple_;
   bool offset_stage_ = false;
   bool offset_enable_[3] = {false, false, false};
   float offset_scale_ = 0.0f, offset_units_ = 0.0f;
@@ -370,14 +436,31 @@ void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
   const float width = clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth);
   const bool constant_interp = key.flat && !key.constant_color;
+  LineStipple stipple(ctx.line);
+  // The draw pipeline's flatshade stage precedes the stipple stage: a flat
+  // line's first vertex takes the provoking (second) vertex's colour, so the
+  // stipple segments interpolate nothing.
+  const bool flatshade_stage = constant_interp && ctx.line.stippled();
+  auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
+    raster::draw_line(key, target, p, q, width);
+  };
+  auto stippled = [&](raster::RasterVertex p, const raster::RasterVertex& q) {
+    if (flatshade_stage) {
+      p.color = q.color;
+      p.spec = q.spec;
+    }
+    stipple(p, q, line);
+  };
   for_each_line(mode, int(verts.size()), [&](int i0, int i1) {
+    // DRAW_PIPE_RESET_STIPPLE: every GL_LINES segment, a strip's first.
+    if (mode == GL_LINES || (i0 == 0 && i1 == 1)) stipple.reset();
     const ClipVertex& a = verts[size_t(i0)];
     const ClipVertex& b = verts[size_t(i1)];
-    if ((a.clipmask | b.clipmask) == 0) return raster::draw_line(key, target, a.win, b.win, width);
+    if ((a.clipmask | b.clipmask) == 0) return stippled(a.win, b.win);
     if (a.clipmask & b.clipmask) return;  // wholly outside one plane
     ClipVertex ends[2];
     if (clip_line(a, b, a.clipmask | b.clipmask, vp, constant_interp, ends))
-      raster::draw_line(key, target, ends[0].win, ends[1].win, width);
+      stippled(ends[0].win, ends[1].win);
   });
 }
 

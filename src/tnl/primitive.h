@@ -31,7 +31,7 @@ inline bool is_triangle_mode(GLenum mode) {
 // (no rect() pairs), like pass-through for quad strips.
 enum class DrawPath { kPipeline, kPassThrough, kPassThroughIndexed };
 
-// emit(i0, i1, i2, edges): `edges` (clip.h kEdge0..2) are the triangle's
+// emit(i0, i1, i2, edges): `edges` (clip.h kEdge0..2, kResetStipple) are the triangle's
 // edges that belong to the primitive's outline, as the pipeline's
 // decomposition flags them for glPolygonMode (draw_decompose_tmp.h): a quad's
 // diagonal and a polygon's inner fan edges are not. A GL_POLYGON cut into
@@ -42,7 +42,8 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
                        bool split_before = false, bool split_after = false) {
   const bool pass_through = path != DrawPath::kPipeline;
   const bool rect_pairs = path == DrawPath::kPassThrough && !flat;
-  constexpr uint32_t kAll = 7, kE0 = 1, kE1 = 2, kE2 = 4;
+  // Edge bits and the stipple reset bit as in clip.h (kEdge0..2, kResetStipple).
+  constexpr uint32_t kE0 = 1, kE1 = 2, kE2 = 4, kReset = 8, kAll = kE0 | kE1 | kE2 | kReset;
   switch (mode) {
     case GL_TRIANGLES:
       for (int i = 2; i < n; i += 3) emit(i - 2, i - 1, i, kAll);
@@ -60,7 +61,7 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
           emit(i - 3, i - 2, i - 1, kAll);
           emit(i - 3, i - 1, i, kAll);
         } else {
-          emit(i - 3, i - 2, i, kE0 | kE2);
+          emit(i - 3, i - 2, i, kReset | kE0 | kE2);
           emit(i - 2, i - 1, i, kE0 | kE1);
         }
       }
@@ -71,7 +72,7 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
           emit(i - 3, i - 2, i, kAll);
           emit(i - 1, i - 3, i, kAll);
         } else {
-          emit(i - 1, i - 3, i, kE0 | kE2);
+          emit(i - 1, i - 3, i, kReset | kE0 | kE2);
           emit(i - 3, i - 2, i, kE0 | kE1);
         }
       }
@@ -80,6 +81,7 @@ void for_each_triangle(GLenum mode, int n, DrawPath path, bool flat, Emit&& emit
       // GL_POLYGON's flat colour comes from its first vertex: it ends each.
       for (int i = 2; i < n; ++i) {
         uint32_t edges = kE0;
+        if (i == 2) edges |= kReset;
         if (i == 2 && !split_before) edges |= kE2;
         if (i == n - 1 && !split_after) edges |= kE1;
         emit(i - 1, i, 0, edges);
