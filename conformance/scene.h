@@ -47,6 +47,8 @@ void add_lighting_scenes(std::vector<Scene>& scenes);
 void add_stress_scenes(std::vector<Scene>& scenes);
 // Display lists (scenes_lists.cpp).
 void add_list_scenes(std::vector<Scene>& scenes);
+// GL_FOG (scenes_fog.cpp).
+void add_fog_scenes(std::vector<Scene>& scenes);
 // glPolygonMode and edge flags (scenes_polygon_mode.cpp).
 void add_polygon_mode_scenes(std::vector<Scene>& scenes);
 // User clip planes (scenes_clip_planes.cpp).

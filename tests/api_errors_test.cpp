@@ -909,9 +909,9 @@ TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
                 t.gl.End();
                 t.error("glPolygonStipple", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
-                t.gl.Fogf(GL_FOG_DENSITY, 0.5f);
+                t.gl.Accum(GL_ACCUM, 0.5f);
                 t.gl.End();
-                t.error("glFogf", GL_INVALID_OPERATION);
+                t.error("glAccum", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.Indexf(1.0f);  // legal there
                 t.gl.End();
@@ -1061,6 +1061,56 @@ TEST(ApiErrorsVsMesa, LineStippleClampsAndIsSavedWithTheLineBit) {
                 t.is_enabled(GL_LINE_STIPPLE, "restored enable");
                 t.gl.Begin(GL_LINES);
                 t.gl.LineStipple(2, 0xf0f0);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// glFog: Mesa's checks and conversions, queries, GL_FOG_BIT.
+TEST(ApiErrorsVsMesa, FogValidatesConvertsAndIsSavedWithTheFogBit) {
+  auto fog_state = [](Trace& t, const std::string& label) {
+    t.integers(GL_FOG_MODE, 1, label + " mode");
+    t.floats(GL_FOG_DENSITY, 1, label + " density");
+    t.floats(GL_FOG_START, 1, label + " start");
+    t.floats(GL_FOG_END, 1, label + " end");
+    t.floats(GL_FOG_COLOR, 4, label + " colour");
+    t.integers(GL_FOG_COLOR, 4, label + " colour as integers");
+    t.integers(GL_FOG_COORD_SRC, 1, label + " coordinate source");
+    t.integers(GL_FOG_DISTANCE_MODE_NV, 1, label + " distance mode");
+    t.is_enabled(GL_FOG, label + " enabled");
+  };
+  run_table({{"glFog", [&](Trace& t) {
+                fog_state(t, "initial");
+                t.gl.Fogi(GL_FOG_MODE, GL_LINEAR);
+                t.gl.Fogf(GL_FOG_DENSITY, 0.5f);
+                t.gl.Fogf(GL_FOG_START, -3.0f);
+                t.gl.Fogf(GL_FOG_END, 7.5f);
+                const GLint icolor[4] = {0x7fffffff, 0, -0x7fffffff, 0x40000000};
+                t.gl.Fogiv(GL_FOG_COLOR, icolor);
+                t.gl.Enable(GL_FOG);
+                fog_state(t, "set");
+                const float hot[4] = {2.0f, -1.0f, 0.25f, 0.5f};
+                t.gl.Fogfv(GL_FOG_COLOR, hot);
+                fog_state(t, "out-of-range colour");
+                t.gl.Fogi(GL_FOG_MODE, GL_NEAREST);
+                t.error("bad mode", GL_INVALID_ENUM);
+                t.gl.Fogf(GL_FOG_MODE, std::numeric_limits<float>::quiet_NaN());
+                t.error("NaN mode", GL_INVALID_ENUM);
+                t.gl.Fogf(GL_FOG_DENSITY, -1.0f);
+                t.error("negative density", GL_INVALID_VALUE);
+                t.gl.Fogi(kBadEnum, 1);
+                t.error("bad pname", GL_INVALID_ENUM);
+                t.gl.Fogi(GL_FOG_COORD_SRC, GL_LINEAR);
+                t.error("bad coordinate source", GL_INVALID_ENUM);
+                t.gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_RADIAL_NV);
+                fog_state(t, "after the errors");
+                t.gl.PushAttrib(GL_FOG_BIT);
+                t.gl.Fogi(GL_FOG_MODE, GL_EXP2);
+                t.gl.Disable(GL_FOG);
+                t.gl.PopAttrib();
+                fog_state(t, "restored");
+                t.gl.Begin(GL_POINTS);
+                t.gl.Fogf(GL_FOG_START, 1.0f);
                 t.gl.End();
                 t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
               }}});

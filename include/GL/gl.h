@@ -615,6 +615,15 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_SMOOTH_LINE_WIDTH_GRANULARITY         0x0B23
 #define GL_ALIASED_POINT_SIZE_RANGE              0x846D
 #define GL_ALIASED_LINE_WIDTH_RANGE              0x846E
+#define GL_FOG_COORDINATE_SOURCE                 0x8450
+#define GL_FOG_COORD_SRC                         0x8450
+#define GL_FOG_COORDINATE                        0x8451
+#define GL_FOG_COORD                             0x8451
+#define GL_FRAGMENT_DEPTH                        0x8452
+#define GL_CURRENT_FOG_COORD                     0x8453
+#define GL_FOG_DISTANCE_MODE_NV                  0x855A
+#define GL_EYE_RADIAL_NV                         0x855B
+#define GL_EYE_PLANE_ABSOLUTE_NV                 0x855C
 #define GL_PACK_SKIP_IMAGES                      0x806B
 #define GL_PACK_IMAGE_HEIGHT                     0x806C
 #define GL_UNPACK_SKIP_IMAGES                    0x806D

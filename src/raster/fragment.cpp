@@ -87,6 +87,45 @@ inline uint32_t pack_fragment(const float (&color)[4], const float (&spec)[3]) {
   return rgba;
 }
 
+// GL_FOG on the colour sum (emit_fog_instructions): the factor from the
+// perspective-interpolated fog coordinate, saturated (NaN to 0), then
+// fog_colour * (1 - f) + colour * f, all unfused; alpha keeps its value.
+template <bool kFused>
+FGL_ALWAYS_INLINE float fog_factor(const RasterKey& key, float z) {
+  const std::array<float, 4>& p = key.fog_params;
+  float f;
+  if (key.fog_mode == kFogLinear) {
+    f = z * p[0] + p[1];
+  } else if (key.fog_mode == kFogExp) {
+    f = numerics::exp2_llvmpipe<kFused>(-(z * p[2]));
+  } else {
+    const float t = z * p[3];
+    f = numerics::exp2_llvmpipe<kFused>(-(t * t));
+  }
+  return numerics::clamp01(f);
+}
+
+// The fragment colour with fog, for flat or interpolated colours.
+template <bool kFused, bool kFlat, bool kSpec>
+FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSetup& s, float fx, float fy,
+                      float& alpha) {
+  const float w = 1.0f / eval<kFused>(s.w, fx, fy);
+  float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+  for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
+  if constexpr (kSpec) {
+    for (int c = 0; c < 3; ++c) spec[c] = kFlat ? s.spec[c].a0 : eval<kFused>(s.spec[c], fx, fy) * w;
+  }
+  alpha = color[3];
+  const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);
+  uint32_t rgba = uint32_t(numerics::float_to_unorm8(color[3])) << 24;
+  for (int c = 0; c < 3; ++c) {
+    const float sum = kSpec ? color[c] + spec[c] : color[c];
+    const float v = key.fog_color[size_t(c)] * (1.0f - f) + sum * f;
+    rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
+  }
+  return rgba;
+}
+
 // Blending as llvmpipe does it for 8-bit buffers (lp_bld_blend_aos.c,
 // lp_bld_blend.c): in bytes, each product rounded as lp_build_mul_norm
 // computes a*b/255, sums and differences saturating. GL_MIN and GL_MAX take
@@ -345,8 +384,10 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       if (!test_passes(key.alpha_func, alpha_test_byte(color[3], flat_rgba), key.alpha_ref)) return;
     }
   }
-  // The eight-wide path needs none of the per-pixel read-modify-write stages.
-  [[maybe_unused]] const bool wide = !key.stencil_test && !key.blend && !key.logic_op;
+  // The eight-wide path needs none of the per-pixel read-modify-write
+  // stages, and no fog.
+  const bool fogged = key.fog_mode != kFogNone;
+  [[maybe_unused]] const bool wide = !key.stencil_test && !key.blend && !key.logic_op && !fogged;
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
     if (!row_span(s, py, xl, xr)) continue;
@@ -361,6 +402,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       const size_t idx = row + size_t(px);
       float alpha = 0.0f;  // the unclamped fragment alpha
       auto shade = [&]() -> uint32_t {
+        if (fogged) return shade_fogged<kFused, kFlat, kSpec>(key, s, fx, fy, alpha);
         if constexpr (kFlat) {
           return flat_rgba;
         } else {

@@ -50,6 +50,7 @@ void draw_point(const RasterKey& key, const DrawTarget& target, const RasterVert
   // by 1/w, which the fragment stage divides out again per pixel.
   s.z = {v.z, 0.0f, 0.0f};
   s.w = {v.oow, 0.0f, 0.0f};
+  s.fog = {v.fog * v.oow, 0.0f, 0.0f};
   setup_color_planes(key, v, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return Plane{(v.*attr)[size_t(c)] * v.oow, 0.0f, 0.0f};
   });

@@ -20,6 +20,7 @@ struct RasterVertex {
   float x, y, z, oow;
   std::array<float, 4> color;
   std::array<float, 4> spec;
+  float fog = 0.0f;  // the fog coordinate (GL_FOG only)
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is
@@ -67,11 +68,20 @@ struct RasterKey {
   bool blend = false;
   std::array<GLenum, 4> blend_src{}, blend_dst{}, blend_equation{};
   std::array<uint8_t, 4> blend_constant{};
+  // GL_FOG as the fixed-function fragment program applies it
+  // (ff_fragment_shader.cpp emit_fog_instructions) to the colour sum:
+  // kFogNone or the mode; fog_params are STATE_FOG_PARAMS_OPTIMIZED
+  // (-1/(end-start), end/(end-start), density/ln 2, density/sqrt(ln 2)).
+  int fog_mode = 0;
+  std::array<float, 4> fog_params{};
+  std::array<float, 3> fog_color{};
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;
   bool draw_back = true;
 };
+
+enum FogMode { kFogNone = 0, kFogLinear = 1, kFogExp = 2, kFogExp2 = 3 };
 
 struct DrawTarget {
   Framebuffer* fb = nullptr;

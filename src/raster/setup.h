@@ -33,6 +33,7 @@ struct PrimitiveSetup {
   float z_offset = 0;  // glPolygonOffset, added to the interpolated z
   Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
   Plane spec[3];       // secondary colour, the same way
+  Plane fog{0.0f, 0.0f, 0.0f};  // fog coordinate * (1/w)
   int face = 0;        // 0 front, 1 back: which stencil state applies
 };
 

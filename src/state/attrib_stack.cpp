@@ -25,6 +25,7 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_LINE_BIT), &AttribSnapshot::line, &Context::line);
   f(GLbitfield(GL_POINT_BIT), &AttribSnapshot::point, &Context::point);
   f(GLbitfield(GL_PIXEL_MODE_BIT), &AttribSnapshot::pixel_mode, &Context::pixel_mode);
+  f(GLbitfield(GL_FOG_BIT), &AttribSnapshot::fog, &Context::fog);
 }
 
 }  // namespace

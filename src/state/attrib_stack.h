@@ -29,6 +29,7 @@ struct AttribSnapshot {
   LineState line;
   PointState point;
   PixelModeState pixel_mode;
+  FogState fog;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

@@ -160,6 +160,17 @@ struct ColorBufferState {
   }
 };
 
+// GL_FOG_BIT (Mesa's gl_fog_attrib).
+struct FogState {
+  bool enabled = false;
+  GLenum mode = GL_EXP;
+  float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
+  Vec4 color{0.0f, 0.0f, 0.0f, 0.0f};            // clamped to [0, 1]
+  Vec4 color_unclamped{0.0f, 0.0f, 0.0f, 0.0f};  // as given
+  GLenum coordinate_source = GL_FRAGMENT_DEPTH;
+  GLenum distance_mode = GL_EYE_PLANE_ABSOLUTE_NV;  // NV_fog_distance
+};
+
 // GL_PIXEL_MODE_BIT (the read buffer so far).
 struct PixelModeState {
   GLenum read_buffer = GL_FRONT;
@@ -429,6 +440,7 @@ struct Context {
   PixelStoreState pack;
   PixelStoreState unpack;
   PixelModeState pixel_mode;
+  FogState fog;
   BitmapCache bitmap_cache;
   // What the draw module's stages keep between the primitives of one of
   // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's

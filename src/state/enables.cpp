@@ -24,7 +24,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_ALPHA_TEST, color_buffer.alpha_test),
     FGL_CAP(GL_BLEND, color_buffer.blend),
     FGL_CAP(GL_STENCIL_TEST, stencil.test),
-    FGL_PENDING_CAP(GL_FOG),
+    FGL_CAP(GL_FOG, fog.enabled),
     FGL_CAP(GL_COLOR_MATERIAL, lighting.color_material),
     FGL_CAP(GL_LIGHT0, lighting.lights[0].enabled),
     FGL_CAP(GL_LIGHT1, lighting.lights[1].enabled),

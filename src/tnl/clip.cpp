@@ -38,6 +38,7 @@ ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, con
   v.win.y = v.clip[1] * oow * vp.scale[1] + vp.translate[1];
   v.win.z = v.clip[2] * oow * vp.scale[2] + vp.translate[2];
   v.win.oow = oow;
+  v.win.fog = lerp(out.win.fog, in.win.fog);
   for (int k = 0; k < 4; ++k) {
     v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
     v.win.spec[k] = lerp(out.win.spec[k], in.win.spec[k]);

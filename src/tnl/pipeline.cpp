@@ -65,12 +65,65 @@ void clamp_color(const Vec4& in, std::array<float, 4>& out) {
 
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
+// The fog coordinate the fixed-function vertex program writes (build_fog):
+// |eye z| by default (GL_EYE_PLANE_ABSOLUTE_NV), the signed eye z
+// (GL_EYE_PLANE), the eye distance (GL_EYE_RADIAL_NV), or |glFogCoord|
+// (GL_FOG_COORD; glFogCoord is not implemented, so the current value is 0).
+enum class FogDistance { kNone, kPlaneAbsolute, kPlane, kRadial, kFromAttribute };
+
+struct FogCoordinate {
+  FogDistance distance = FogDistance::kNone;
+  // get_eye_position_z reuses the eye position when lighting computed it
+  // (MUL/MAD chain); otherwise it is one DP4 with the modelview's third row.
+  bool eye_position_computed = false;
+  const Mat4* modelview = nullptr;
+};
+
+FogCoordinate fog_coordinate_setup(const Context& ctx, const LightingSetup& lighting) {
+  FogCoordinate f;
+  if (!ctx.fog.enabled) return f;
+  f.modelview = &ctx.modelview.top().m;
+  f.eye_position_computed = lighting.enabled && lighting.needs_eye_position;
+  if (ctx.fog.coordinate_source != GL_FRAGMENT_DEPTH)
+    f.distance = FogDistance::kFromAttribute;
+  else if (ctx.fog.distance_mode == GL_EYE_RADIAL_NV)
+    f.distance = FogDistance::kRadial;
+  else if (ctx.fog.distance_mode == GL_EYE_PLANE)
+    f.distance = FogDistance::kPlane;
+  else
+    f.distance = FogDistance::kPlaneAbsolute;
+  return f;
+}
+
+float fog_coordinate(const FogCoordinate& f, const Vec4& position) {
+  const float* m = f.modelview->m.data();
+  switch (f.distance) {
+    case FogDistance::kRadial: {
+      // DP3, RSQ, RCP: frcp(frsq(x)) folds to fsqrt(|x|).
+      const Vec4 eye = transform_point(*f.modelview, position.data());
+      return std::sqrt(std::fabs(numerics::dot3_reversed(eye.data(), eye.data())));
+    }
+    case FogDistance::kPlane:
+    case FogDistance::kPlaneAbsolute: {
+      // fdot4 summed from the last component (nir_lower_alu_width.c).
+      const float z = f.eye_position_computed
+                          ? transform_point(*f.modelview, position.data())[2]
+                          : ((position[3] * m[14] + position[2] * m[10]) + position[1] * m[6]) +
+                                position[0] * m[2];
+      return f.distance == FogDistance::kPlane ? z : std::fabs(z);
+    }
+    case FogDistance::kFromAttribute: return 0.0f;
+    default: return 0.0f;
+  }
+}
+
 template <bool kFused>
 FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
                                         size_t count, const Viewport& vp,
                                         std::vector<ClipVertex>& out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
+  const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -79,6 +132,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.clip = transform_point(mvp, batch.position[i].data());
     v.clipmask = compute_clipmask(v.clip) | user_clipmask<kFused>(ctx.derived, v.clip);
     v.edge = !batch.edge_varying || batch.edge[i];
+    v.win.fog = fog.distance == FogDistance::kNone ? 0.0f : fog_coordinate(fog, batch.position[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -221,6 +275,7 @@ class LineStipple {
     auto mix = [t](float p, float q) { return p + t * (q - p); };
     raster::RasterVertex v;
     v.x = mix(a.x, b.x), v.y = mix(a.y, b.y), v.z = mix(a.z, b.z), v.oow = mix(a.oow, b.oow);
+    v.fog = mix(a.fog, b.fog);
     for (size_t c = 0; c < 4; ++c) {
       v.color[c] = mix(a.color[c], b.color[c]);
       v.spec[c] = mix(a.spec[c], b.spec[c]);
@@ -505,6 +560,17 @@ raster::RasterKey fragment_key(const Context& ctx) {
     key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
   }
   key.color_write_mask = cb.color_write_bits();
+  if (ctx.fog.enabled) {
+    const FogState& f = ctx.fog;
+    key.fog_mode = f.mode == GL_LINEAR ? raster::kFogLinear
+                   : f.mode == GL_EXP2 ? raster::kFogExp2
+                                       : raster::kFogExp;
+    // STATE_FOG_PARAMS_OPTIMIZED (prog_statevars.c), float and double as there.
+    const float scale = f.end == f.start ? 1.0f : float(-1.0f / (f.end - f.start));
+    key.fog_params = {scale, f.end * -scale, float(double(f.density) * 1.4426950408889634),
+                      float(double(f.density) * 1.2011224087864498)};
+    for (size_t c = 0; c < 3; ++c) key.fog_color[c] = f.color[c];
+  }
   return key;
 }
 
