@@ -160,6 +160,17 @@ struct ColorBufferState {
   }
 };
 
+// GL_FOG_BIT (Mesa's gl_fog_attrib).
+struct FogState {
+  bool enabled = false;
+  GLenum mode = GL_EXP;
+  float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
+  Vec4 color{0.0f, 0.0f, 0.0f, 0.0f};            // clamped to [0, 1]
+  Vec4 color_unclamped{0.0f, 0.0f, 0.0f, 0.0f};  // as given
+  GLenum coordinate_source = GL_FRAGMENT_DEPTH;
+  GLenum distance_mode = GL_EYE_PLANE_ABSOLUTE_NV;  // NV_fog_distance
+};
+
 // GL_PIXEL_MODE_BIT (the read buffer so far).
 struct PixelModeState {
   GLenum read_buffer = GL_FRONT;
@@ -251,6 +262,11 @@ struct LightingState {
 // drawn (README, "Not yet").
 struct LineState {
   float width = 1.0f;
+  bool stipple = false;  // GL_LINE_STIPPLE
+  int stipple_factor = 1;  // glLineStipple, clamped to [1, 256]
+  uint16_t stipple_pattern = 0xffff;
+  // st_atom_rasterizer.c: an all-ones pattern is no stipple.
+  bool stippled() const { return stipple && stipple_pattern != 0xffff; }
 };
 struct PointState {
   float size = 1.0f;
@@ -424,6 +440,7 @@ struct Context {
   PixelStoreState pack;
   PixelStoreState unpack;
   PixelModeState pixel_mode;
+  FogState fog;
   BitmapCache bitmap_cache;
   // What the draw module's stages keep between the primitives of one of
   // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's

@@ -38,6 +38,7 @@ ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, con
   v.win.y = v.clip[1] * oow * vp.scale[1] + vp.translate[1];
   v.win.z = v.clip[2] * oow * vp.scale[2] + vp.translate[2];
   v.win.oow = oow;
+  v.win.fog = lerp(out.win.fog, in.win.fog);
   for (int k = 0; k < 4; ++k) {
     v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
     v.win.spec[k] = lerp(out.win.spec[k], in.win.spec[k]);
@@ -146,6 +147,7 @@ uint32_t clipped_triangle_edges(const bool* edges, int n, int i) {
   // edge 2 when it is the first triangle, and the closing edge as its edge 1
   // when it is the last.
   uint32_t flags = edges[i - 1] ? kEdge0 : 0;
+  if (i == 2) flags |= kResetStipple;  // emit_poly's first triangle, always
   if (i == 2 && edges[0]) flags |= kEdge2;
   if (i == n - 1 && edges[i]) flags |= kEdge1;
   return flags;

@@ -65,12 +65,65 @@ void clamp_color(const Vec4& in, std::array<float, 4>& out) {
 
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
+// The fog coordinate the fixed-function vertex program writes (build_fog):
+// |eye z| by default (GL_EYE_PLANE_ABSOLUTE_NV), the signed eye z
+// (GL_EYE_PLANE), the eye distance (GL_EYE_RADIAL_NV), or |glFogCoord|
+// (GL_FOG_COORD; glFogCoord is not implemented, so the current value is 0).
+enum class FogDistance { kNone, kPlaneAbsolute, kPlane, kRadial, kFromAttribute };
+
+struct FogCoordinate {
+  FogDistance distance = FogDistance::kNone;
+  // get_eye_position_z reuses the eye position when lighting computed it
+  // (MUL/MAD chain); otherwise it is one DP4 with the modelview's third row.
+  bool eye_position_computed = false;
+  const Mat4* modelview = nullptr;
+};
+
+FogCoordinate fog_coordinate_setup(const Context& ctx, const LightingSetup& lighting) {
+  FogCoordinate f;
+  if (!ctx.fog.enabled) return f;
+  f.modelview = &ctx.modelview.top().m;
+  f.eye_position_computed = lighting.enabled && lighting.needs_eye_position;
+  if (ctx.fog.coordinate_source != GL_FRAGMENT_DEPTH)
+    f.distance = FogDistance::kFromAttribute;
+  else if (ctx.fog.distance_mode == GL_EYE_RADIAL_NV)
+    f.distance = FogDistance::kRadial;
+  else if (ctx.fog.distance_mode == GL_EYE_PLANE)
+    f.distance = FogDistance::kPlane;
+  else
+    f.distance = FogDistance::kPlaneAbsolute;
+  return f;
+}
+
+float fog_coordinate(const FogCoordinate& f, const Vec4& position) {
+  const float* m = f.modelview->m.data();
+  switch (f.distance) {
+    case FogDistance::kRadial: {
+      // DP3, RSQ, RCP: frcp(frsq(x)) folds to fsqrt(|x|).
+      const Vec4 eye = transform_point(*f.modelview, position.data());
+      return std::sqrt(std::fabs(numerics::dot3_reversed(eye.data(), eye.data())));
+    }
+    case FogDistance::kPlane:
+    case FogDistance::kPlaneAbsolute: {
+      // fdot4 summed from the last component (nir_lower_alu_width.c).
+      const float z = f.eye_position_computed
+                          ? transform_point(*f.modelview, position.data())[2]
+                          : ((position[3] * m[14] + position[2] * m[10]) + position[1] * m[6]) +
+                                position[0] * m[2];
+      return f.distance == FogDistance::kPlane ? z : std::fabs(z);
+    }
+    case FogDistance::kFromAttribute: return 0.0f;
+    default: return 0.0f;
+  }
+}
+
 template <bool kFused>
 FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
                                         size_t count, const Viewport& vp,
                                         std::vector<ClipVertex>& out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
+  const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -79,6 +132,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.clip = transform_point(mvp, batch.position[i].data());
     v.clipmask = compute_clipmask(v.clip) | user_clipmask<kFused>(ctx.derived, v.clip);
     v.edge = !batch.edge_varying || batch.edge[i];
+    v.win.fog = fog.distance == FogDistance::kNone ? 0.0f : fog_coordinate(fog, batch.position[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -180,6 +234,67 @@ bool draw_cull_rejects(const raster::RasterKey& key, float det) {
 // line width and point size: a NaN becomes the minimum.
 float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
 
+// draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
+// per run of set pattern bits along the major axis, the ends interpolated
+// in window space. The pattern position carries over from line to line
+// until a primitive starts it over.
+class LineStipple {
+ public:
+  explicit LineStipple(const LineState& line)
+      : enabled_(line.stippled()), pattern_(line.stipple_pattern),
+        factor_(unsigned(line.stipple_factor)) {}
+
+  void reset() { counter_ = 0; }
+
+  template <class Draw>
+  void operator()(const raster::RasterVertex& v0, const raster::RasterVertex& v1, Draw&& draw) {
+    if (!enabled_) return draw(v0, v1);
+    const float dx = v0.x > v1.x ? v0.x - v1.x : v1.x - v0.x;
+    const float dy = v0.y > v1.y ? v0.y - v1.y : v1.y - v0.y;
+    const float length = dx > dy ? dx : dy;  // MAX2: not rectangular lines
+    const int pixels = std::isfinite(length) ? numerics::truncate_to_int(std::ceil(length)) : 0;
+    float start = 0.0f;
+    bool on = false;
+    for (int i = 0; i < pixels; ++i) {
+      const bool bit = (pattern_ >> (((counter_ + unsigned(i)) / factor_) & 0xfu)) & 1u;
+      if (bit == on) continue;
+      if (on)
+        segment(v0, v1, start / length, float(i) / length, draw);
+      else
+        start = float(i);
+      on = bit;
+    }
+    if (on && start < length) segment(v0, v1, start / length, 1.0f, draw);
+    counter_ += unsigned(pixels);
+  }
+
+ private:
+  // screen_interp: every attribute linearly, a + t * (b - a).
+  static raster::RasterVertex lerp(const raster::RasterVertex& a, const raster::RasterVertex& b,
+                                   float t) {
+    auto mix = [t](float p, float q) { return p + t * (q - p); };
+    raster::RasterVertex v;
+    v.x = mix(a.x, b.x), v.y = mix(a.y, b.y), v.z = mix(a.z, b.z), v.oow = mix(a.oow, b.oow);
+    v.fog = mix(a.fog, b.fog);
+    for (size_t c = 0; c < 4; ++c) {
+      v.color[c] = mix(a.color[c], b.color[c]);
+      v.spec[c] = mix(a.spec[c], b.spec[c]);
+    }
+    return v;
+  }
+
+  template <class Draw>
+  static void segment(const raster::RasterVertex& v0, const raster::RasterVertex& v1, float t0,
+                      float t1, Draw&& draw) {
+    draw(t0 > 0.0f ? lerp(v0, v1, t0) : v0, t1 < 1.0f ? lerp(v0, v1, t1) : v1);
+  }
+
+  bool enabled_;
+  uint16_t pattern_;
+  unsigned factor_;
+  unsigned counter_ = 0;
+};
+
 // SATURATE: CLAMP(x, 0, 1), a NaN becomes 0.
 float saturate(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
 
@@ -199,7 +314,8 @@ class TriangleStages {
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
         line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
-        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)) {
+        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)),
+        stipple_(ctx.line) {
     const PolygonState& poly = ctx.polygon;
     // st_atom_rasterizer.c: a culled face takes the other face's mode.
     GLenum front = poly.front_mode, back = poly.back_mode;
@@ -289,9 +405,13 @@ class TriangleStages {
     if (mode == GL_FILL) {
       raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
     } else if (mode == GL_LINE) {
-      if ((edges & kEdge2) && src[2]->edge) raster::draw_line(key_, target_, v[2], v[0], line_width_);
-      if ((edges & kEdge0) && src[0]->edge) raster::draw_line(key_, target_, v[0], v[1], line_width_);
-      if ((edges & kEdge1) && src[1]->edge) raster::draw_line(key_, target_, v[1], v[2], line_width_);
+      if (edges & kResetStipple) stipple_.reset();
+      auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
+        raster::draw_line(key_, target_, p, q, line_width_);
+      };
+      if ((edges & kEdge2) && src[2]->edge) stipple_(v[2], v[0], line);
+      if ((edges & kEdge0) && src[0]->edge) stipple_(v[0], v[1], line);
+      if ((edges & kEdge1) && src[1]->edge) stipple_(v[1], v[2], line);
     } else {
       for (int i = 0; i < 3; ++i)
         if ((edges & (1u << i)) && src[i]->edge) raster::draw_point(key_, target_, v[i], point_size_);
@@ -303,6 +423,7 @@ class TriangleStages {
   int& offset_decision_;  // -1: not decided yet this draw
   bool two_side_, constant_interp_, cull_, unfilled_ = false;
   float line_width_, point_size_;
+  LineStipple stipple_;
   bool offset_stage_ = false;
   bool offset_enable_[3] = {false, false, false};
   float offset_scale_ = 0.0f, offset_units_ = 0.0f;
@@ -370,14 +491,31 @@ void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
   const float width = clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth);
   const bool constant_interp = key.flat && !key.constant_color;
+  LineStipple stipple(ctx.line);
+  // The draw pipeline's flatshade stage precedes the stipple stage: a flat
+  // line's first vertex takes the provoking (second) vertex's colour, so the
+  // stipple segments interpolate nothing.
+  const bool flatshade_stage = constant_interp && ctx.line.stippled();
+  auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
+    raster::draw_line(key, target, p, q, width);
+  };
+  auto stippled = [&](raster::RasterVertex p, const raster::RasterVertex& q) {
+    if (flatshade_stage) {
+      p.color = q.color;
+      p.spec = q.spec;
+    }
+    stipple(p, q, line);
+  };
   for_each_line(mode, int(verts.size()), [&](int i0, int i1) {
+    // DRAW_PIPE_RESET_STIPPLE: every GL_LINES segment, a strip's first.
+    if (mode == GL_LINES || (i0 == 0 && i1 == 1)) stipple.reset();
     const ClipVertex& a = verts[size_t(i0)];
     const ClipVertex& b = verts[size_t(i1)];
-    if ((a.clipmask | b.clipmask) == 0) return raster::draw_line(key, target, a.win, b.win, width);
+    if ((a.clipmask | b.clipmask) == 0) return stippled(a.win, b.win);
     if (a.clipmask & b.clipmask) return;  // wholly outside one plane
     ClipVertex ends[2];
     if (clip_line(a, b, a.clipmask | b.clipmask, vp, constant_interp, ends))
-      raster::draw_line(key, target, ends[0].win, ends[1].win, width);
+      stippled(ends[0].win, ends[1].win);
   });
 }
 
@@ -422,6 +560,17 @@ raster::RasterKey fragment_key(const Context& ctx) {
     key.blend_constant[size_t(c)] = numerics::float_to_unorm8(cb.blend_color[size_t(c)]);
   }
   key.color_write_mask = cb.color_write_bits();
+  if (ctx.fog.enabled) {
+    const FogState& f = ctx.fog;
+    key.fog_mode = f.mode == GL_LINEAR ? raster::kFogLinear
+                   : f.mode == GL_EXP2 ? raster::kFogExp2
+                                       : raster::kFogExp;
+    // STATE_FOG_PARAMS_OPTIMIZED (prog_statevars.c), float and double as there.
+    const float scale = f.end == f.start ? 1.0f : float(-1.0f / (f.end - f.start));
+    key.fog_params = {scale, f.end * -scale, float(double(f.density) * 1.4426950408889634),
+                      float(double(f.density) * 1.2011224087864498)};
+    for (size_t c = 0; c < 3; ++c) key.fog_color[c] = f.color[c];
+  }
   return key;
 }
 
