@@ -265,6 +265,50 @@ void lit_two_sided(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_LIGHT0);
 }
 
+// GL_POLYGON_STIPPLE: a pattern over filled primitives in a window whose
+// height is not a multiple of 32 (the pattern is anchored at GL's bottom
+// row), killed fragments writing no depth, lines and points not stippled,
+// and polygon-mode outlines after a filled triangle of the same draw (the
+// pstipple stage's shader is bound by then).
+void polygon_stipple(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  GLubyte pattern[128];
+  for (int row = 0; row < 32; ++row)
+    for (int b = 0; b < 4; ++b)
+      pattern[row * 4 + b] = GLubyte(((row / 4 + b) % 2 ? 0xf0 : 0x0f) ^ (row % 3 ? 0x00 : 0x81));
+  gl.PolygonStipple(pattern);
+  gl.Enable(GL_POLYGON_STIPPLE);
+  gl.Enable(GL_DEPTH_TEST);
+  primitives(gl);
+  // Behind the stippled ones: shows through where they were killed.
+  gl.Disable(GL_POLYGON_STIPPLE);
+  gl.Begin(GL_QUADS);
+  gl.Color3f(0.25f, 0.25f, 0.6f);
+  gl.Vertex3f(-1.0f, -1.0f, 0.5f);
+  gl.Vertex3f(1.0f, -1.0f, 0.5f);
+  gl.Vertex3f(1.0f, 1.0f, 0.5f);
+  gl.Vertex3f(-1.0f, 1.0f, 0.5f);
+  gl.End();
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Enable(GL_POLYGON_STIPPLE);
+  gl.Begin(GL_LINES);
+  gl.Color3f(1.0f, 1.0f, 1.0f);
+  gl.Vertex2f(-0.95f, 0.95f);
+  gl.Vertex2f(0.95f, 0.9f);
+  gl.End();
+  gl.PolygonMode(GL_FRONT, GL_FILL);
+  gl.PolygonMode(GL_BACK, GL_LINE);
+  gl.Begin(GL_TRIANGLE_STRIP);  // alternating facing: fills and outlines
+  for (int i = 0; i < 10; ++i) {
+    gl.Color3f(1.0f, float(i) / 10.0f, 0.2f);
+    gl.Vertex2f(-0.9f + 0.2f * float(i), (i % 2) ? 0.8f : 0.35f + 0.02f * float(i));
+  }
+  gl.End();
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  gl.Disable(GL_POLYGON_STIPPLE);
+}
+
 }  // namespace
 
 void add_polygon_mode_scenes(std::vector<Scene>& scenes) {
@@ -290,4 +334,6 @@ void add_polygon_mode_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("polygon_mode_clipped", 128, 96, clipped));
   scenes.push_back(make("polygon_mode_offsets", 128, 96, offsets));
   scenes.push_back(make("polygon_mode_lit_two_sided", 128, 96, lit_two_sided));
+  scenes.push_back(make("polygon_stipple", 128, 97, polygon_stipple));
+  scenes.push_back(make("polygon_stipple_tall", 61, 133, polygon_stipple));
 }

@@ -904,10 +904,9 @@ TEST(ApiErrorsVsMesa, TexCoordAndEdgeFlagAreCurrentState) {
 TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
   run_table({{"pending entry points inside glBegin/glEnd", [](Trace& t) {
                 t.gl.Begin(GL_TRIANGLES);
-                const GLubyte mask[128] = {};
-                t.gl.PolygonStipple(mask);
+                t.gl.PixelZoom(2.0f, 2.0f);
                 t.gl.End();
-                t.error("glPolygonStipple", GL_INVALID_OPERATION);
+                t.error("glPixelZoom", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.Accum(GL_ACCUM, 0.5f);
                 t.gl.End();
@@ -1113,6 +1112,39 @@ TEST(ApiErrorsVsMesa, FogValidatesConvertsAndIsSavedWithTheFogBit) {
                 t.gl.Fogf(GL_FOG_START, 1.0f);
                 t.gl.End();
                 t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// glPolygonStipple reads the pattern with the unpack state and
+// glGetPolygonStipple writes it with the pack state; GL_POLYGON_STIPPLE_BIT.
+TEST(ApiErrorsVsMesa, PolygonStippleUnpacksPacksAndIsSaved) {
+  run_table({{"glPolygonStipple", [](Trace& t) {
+                auto readback = [&t](const std::string& label) {
+                  GLubyte out[256];
+                  for (GLubyte& b : out) b = 0x5a;
+                  t.gl.GetPolygonStipple(out);
+                  std::string bytes;
+                  for (GLubyte b : out) bytes += std::to_string(b) + ",";
+                  t.note(label, bytes);
+                };
+                readback("initial");
+                GLubyte pattern[256];
+                for (int i = 0; i < 256; ++i) pattern[i] = GLubyte(i * 37 + 11);
+                t.gl.PolygonStipple(pattern);
+                readback("set");
+                t.gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
+                t.gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
+                t.gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 40);
+                t.gl.PolygonStipple(pattern);
+                readback("unpacked LSB first, skipped, row length 40");
+                t.gl.PixelStorei(GL_PACK_LSB_FIRST, 1);
+                t.gl.PixelStorei(GL_PACK_ALIGNMENT, 8);
+                readback("packed LSB first, alignment 8");
+                t.gl.PushAttrib(GL_POLYGON_STIPPLE_BIT);
+                t.gl.PolygonStipple(pattern + 7);
+                t.gl.PopAttrib();
+                readback("restored");
+                t.error("no errors", GL_NO_ERROR);
               }}});
 }
 

@@ -255,7 +255,9 @@ FGL_ENTRY(void, Fogfv, (GLenum pname, const GLfloat *params), (pname, params))
 FGL_ENTRY(void, Fogiv, (GLenum pname, const GLint *params), (pname, params))
 /* Line stipple. */
 FGL_ENTRY(void, LineStipple, (GLint factor, GLushort pattern), (factor, pattern))
-/* Polygon rasterization mode. */
+/* Polygon rasterization mode and stipple. */
+FGL_ENTRY(void, PolygonStipple, (const GLubyte *mask), (mask))
+FGL_ENTRY(void, GetPolygonStipple, (GLubyte *mask), (mask))
 FGL_ENTRY(void, PolygonMode, (GLenum face, GLenum mode), (face, mode))
 /* User clip planes. */
 FGL_ENTRY(void, ClipPlane, (GLenum plane, const GLdouble *equation), (plane, equation))
@@ -308,8 +310,6 @@ FGL_ENTRY(void, ReadBuffer, (GLenum mode), (mode))
 /* Exported, not implemented yet (see FGL_PENDING above; README lists them). */
 FGL_PENDING(void, ClearIndex, (GLfloat c), (c), false)
 FGL_PENDING(void, IndexMask, (GLuint mask), (mask), false)
-FGL_PENDING(void, PolygonStipple, (const GLubyte *mask), (mask), false)
-FGL_PENDING(void, GetPolygonStipple, (GLubyte *mask), (mask), false)
 FGL_PENDING(GLint, RenderMode, (GLenum mode), (mode), false)
 FGL_PENDING(void, ClearAccum, (GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha), (red, green, blue, alpha), false)
 FGL_PENDING(void, Accum, (GLenum op, GLfloat value), (op, value), false)

@@ -1,6 +1,7 @@
 // Enables and the rasterization / per-fragment state commands.
 #include <algorithm>
 #include <array>
+#include <vector>
 
 #include "api/api.h"
 #include "raster/bitmap.h"
@@ -96,6 +97,48 @@ FGL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
   PolygonState& p = ctx->polygon;
   if (face != GL_BACK) api::set_state(*ctx, p.front_mode, mode);
   if (face != GL_FRONT) api::set_state(*ctx, p.back_mode, mode);
+}
+
+// glPolygonStipple (polygon.c): the 32x32 pattern read with the unpack
+// state as a GL_BITMAP image (_mesa_unpack_polygon_stipple), at once when a
+// list is compiled; a null pattern changes nothing.
+namespace {
+
+std::array<uint32_t, 32> stipple_rows(const PixelStoreState& unpack, const GLubyte* pattern) {
+  const std::vector<uint8_t> bits = raster::unpack_bitmap(unpack, 32, 32, pattern);
+  std::array<uint32_t, 32> rows{};
+  for (size_t y = 0; y < 32; ++y)
+    for (size_t x = 0; x < 32; ++x)
+      if (bits[y * 32 + x]) rows[y] |= 0x80000000u >> x;
+  return rows;
+}
+
+void set_polygon_stipple(Context* ctx, const std::array<uint32_t, 32>& rows) {
+  if (!ctx) return;
+  api::set_state(*ctx, ctx->polygon_stipple.rows, rows);
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
+  Context* ctx = api::context();
+  if (!ctx || !mask) return;
+  const std::array<uint32_t, 32> rows = stipple_rows(ctx->unpack, mask);
+  if (lists::record(*ctx, [=] { set_polygon_stipple(api::context_outside_begin_end(), rows); }))
+    return;
+  set_polygon_stipple(api::context_outside_begin_end(), rows);
+}
+
+// glGetPolygonStipple: written back with the pack state, as a GL_BITMAP
+// image (_mesa_pack_polygon_stipple).
+FGL_EXPORT void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !mask) return;
+  std::vector<uint8_t> bits(32 * 32);
+  for (size_t y = 0; y < 32; ++y)
+    for (size_t x = 0; x < 32; ++x)
+      bits[y * 32 + x] = (ctx->polygon_stipple.rows[y] >> (31 - x)) & 1u;
+  raster::pack_bitmap(ctx->pack, 32, 32, bits.data(), mask);
 }
 
 FGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode) {

@@ -126,6 +126,24 @@ std::vector<uint8_t> unpack_bitmap(const PixelStoreState& unpack, int width, int
   return mask;
 }
 
+void pack_bitmap(const PixelStoreState& pack, int width, int height, const uint8_t* mask,
+                 GLubyte* bitmap) {
+  const size_t stride = bitmap_row_stride(pack, width);
+  GLubyte* first = bitmap + size_t(pack.skip_rows) * stride + size_t(pack.skip_pixels / 8);
+  const int first_bit = pack.skip_pixels & 7;
+  for (int j = 0; j < height; ++j) {
+    GLubyte* row = first + size_t(j) * stride;
+    for (int i = 0; i < width; ++i) {
+      const int bit = first_bit + i;
+      const GLubyte m = GLubyte(1u << (pack.lsb_first ? bit & 7 : 7 - (bit & 7)));
+      if (mask[size_t(j * width + i)])
+        row[bit / 8] |= m;
+      else
+        row[bit / 8] &= GLubyte(~m);
+    }
+  }
+}
+
 void draw_bitmap(Context& ctx, int x, int y, int width, int height, const uint8_t* mask,
                  bool from_list) {
   if (!ctx.draw_buffer) return;

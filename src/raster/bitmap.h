@@ -17,6 +17,11 @@ namespace fgl::raster {
 std::vector<uint8_t> unpack_bitmap(const PixelStoreState& unpack, int width, int height,
                                    const GLubyte* bitmap);
 
+// The inverse: writes the mask as a GL_BITMAP image with the pack state,
+// changing only the image's bits.
+void pack_bitmap(const PixelStoreState& pack, int width, int height, const uint8_t* mask,
+                 GLubyte* bitmap);
+
 // Draws a `width` x `height` mask with its lower left pixel at window (x, y),
 // in the current raster colour and depth. Bitmaps that fit join the cache
 // (BitmapCache); `from_list` bitmaps (Mesa keeps them as textures) never do.

@@ -387,7 +387,9 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   // The eight-wide path needs none of the per-pixel read-modify-write
   // stages, and no fog.
   const bool fogged = key.fog_mode != kFogNone;
-  [[maybe_unused]] const bool wide = !key.stencil_test && !key.blend && !key.logic_op && !fogged;
+  const bool stippled = key.polygon_stipple;
+  [[maybe_unused]] const bool wide =
+      !key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled;
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
     if (!row_span(s, py, xl, xr)) continue;
@@ -397,7 +399,10 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
     if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
       if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba);
     }
+    // The stipple row of this framebuffer row, in GL's y-up order.
+    const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
     for (; px <= xr; ++px) {
+      if (stippled && !((stipple_row >> (31 - (px & 31))) & 1u)) continue;
       const float fx = float(px);
       const size_t idx = row + size_t(px);
       float alpha = 0.0f;  // the unclamped fragment alpha

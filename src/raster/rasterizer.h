@@ -73,6 +73,10 @@ struct RasterKey {
   // kFogNone or the mode; fog_params are STATE_FOG_PARAMS_OPTIMIZED
   // (-1/(end-start), end/(end-start), density/ln 2, density/sqrt(ln 2)).
   int fog_mode = 0;
+  // GL_POLYGON_STIPPLE (triangles only): the draw module's pstipple stage
+  // kills fragments whose pattern bit is clear, before every other test.
+  bool polygon_stipple = false;
+  std::array<uint32_t, 32> stipple_rows{};
   std::array<float, 4> fog_params{};
   std::array<float, 3> fog_color{};
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.

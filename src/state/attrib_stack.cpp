@@ -26,6 +26,8 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_POINT_BIT), &AttribSnapshot::point, &Context::point);
   f(GLbitfield(GL_PIXEL_MODE_BIT), &AttribSnapshot::pixel_mode, &Context::pixel_mode);
   f(GLbitfield(GL_FOG_BIT), &AttribSnapshot::fog, &Context::fog);
+  f(GLbitfield(GL_POLYGON_STIPPLE_BIT), &AttribSnapshot::polygon_stipple,
+    &Context::polygon_stipple);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ struct AttribSnapshot {
   PointState point;
   PixelModeState pixel_mode;
   FogState fog;
+  PolygonStippleState polygon_stipple;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

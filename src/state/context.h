@@ -160,6 +160,13 @@ struct ColorBufferState {
   }
 };
 
+// GL_POLYGON_STIPPLE_BIT: row i is window row y with y % 32 == i, bit 31
+// the pixel with x % 32 == 0 (Mesa's PolygonStipple); all set at first.
+struct PolygonStippleState {
+  std::array<uint32_t, 32> rows;
+  PolygonStippleState() { rows.fill(0xffffffffu); }
+};
+
 // GL_FOG_BIT (Mesa's gl_fog_attrib).
 struct FogState {
   bool enabled = false;
@@ -206,6 +213,7 @@ struct PolygonState {
   bool offset_fill = false, offset_line = false, offset_point = false;
   float offset_factor = 0.0f, offset_units = 0.0f;
   GLenum front_mode = GL_FILL, back_mode = GL_FILL;  // glPolygonMode
+  bool stipple = false;  // GL_POLYGON_STIPPLE (the pattern is its own group)
   bool unfilled() const { return front_mode != GL_FILL || back_mode != GL_FILL; }
 };
 
@@ -441,11 +449,15 @@ struct Context {
   PixelStoreState unpack;
   PixelModeState pixel_mode;
   FogState fog;
+  PolygonStippleState polygon_stipple;
   BitmapCache bitmap_cache;
   // What the draw module's stages keep between the primitives of one of
   // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's
   // first-triangle decision (-1: none yet). tnl::flush_draw_module resets it.
   int draw_offset_decision = -1;
+  // The pstipple stage binds its fragment shader at the draw's first filled
+  // triangle; polygon-mode lines and points after it are stippled too.
+  bool draw_stipple_bound = false;
   ClientArrayState arrays;
 
   // Capabilities accepted but not implemented yet (state/enables.cpp).

@@ -46,7 +46,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_LINE_STIPPLE, line.stipple),
     FGL_PENDING_CAP(GL_POINT_SMOOTH),
     FGL_PENDING_CAP(GL_POLYGON_SMOOTH),
-    FGL_PENDING_CAP(GL_POLYGON_STIPPLE),
+    FGL_CAP(GL_POLYGON_STIPPLE, polygon.stipple),
     FGL_CAP(GL_POLYGON_OFFSET_FILL, polygon.offset_fill),
     FGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     FGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),

@@ -311,12 +311,18 @@ class TriangleStages {
   TriangleStages(Context& ctx, const raster::RasterKey& key, const raster::DrawTarget& target,
                  bool two_side, bool constant_interp)
       : key_(key), target_(target), offset_decision_(ctx.draw_offset_decision),
+        stipple_bound_(ctx.draw_stipple_bound),
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
         line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
         point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)),
         stipple_(ctx.line) {
     const PolygonState& poly = ctx.polygon;
+    stippling_ = poly.stipple;
+    if (stippling_) {
+      key_.polygon_stipple = true;
+      key_.stipple_rows = ctx.polygon_stipple.rows;
+    }
     // st_atom_rasterizer.c: a culled face takes the other face's mode.
     GLenum front = poly.front_mode, back = poly.back_mode;
     if (poly.cull && poly.cull_face != GL_BACK) front = back;
@@ -344,12 +350,15 @@ class TriangleStages {
     mode_[1] = key.ccw_is_front ? back : front;
   }
 
-  bool unfilled() const { return unfilled_; }
+  // Polygon modes and polygon stipple take the draw pipeline (llvmpipe's
+  // need_pipeline).
+  bool needs_pipeline() const { return unfilled_ || stippling_; }
 
   // One triangle; `pipeline`: its segment takes the draw pipeline.
   void operator()(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t edges,
                   bool pipeline) {
     if (!pipeline || (!cull_ && !two_side_ && !unfilled_)) {
+      stipple_bound_ = stipple_bound_ || stippling_;
       raster::draw_triangle(key_, target_, a.win, b.win, c.win);
       return;
     }
@@ -404,24 +413,31 @@ class TriangleStages {
                 uint32_t edges, GLenum mode) {
     if (mode == GL_FILL) {
       raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
-    } else if (mode == GL_LINE) {
+      stipple_bound_ = stipple_bound_ || stippling_;
+      return;
+    }
+    raster::RasterKey outline_key = key_;
+    outline_key.polygon_stipple = stipple_bound_;
+    if (mode == GL_LINE) {
       if (edges & kResetStipple) stipple_.reset();
       auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
-        raster::draw_line(key_, target_, p, q, line_width_);
+        raster::draw_line(outline_key, target_, p, q, line_width_);
       };
       if ((edges & kEdge2) && src[2]->edge) stipple_(v[2], v[0], line);
       if ((edges & kEdge0) && src[0]->edge) stipple_(v[0], v[1], line);
       if ((edges & kEdge1) && src[1]->edge) stipple_(v[1], v[2], line);
     } else {
       for (int i = 0; i < 3; ++i)
-        if ((edges & (1u << i)) && src[i]->edge) raster::draw_point(key_, target_, v[i], point_size_);
+        if ((edges & (1u << i)) && src[i]->edge)
+          raster::draw_point(outline_key, target_, v[i], point_size_);
     }
   }
 
   raster::RasterKey key_;
   const raster::DrawTarget& target_;
   int& offset_decision_;  // -1: not decided yet this draw
-  bool two_side_, constant_interp_, cull_, unfilled_ = false;
+  bool& stipple_bound_;   // a stippled filled triangle was drawn this draw
+  bool two_side_, constant_interp_, cull_, unfilled_ = false, stippling_ = false;
   float line_width_, point_size_;
   LineStipple stipple_;
   bool offset_stage_ = false;
@@ -440,7 +456,7 @@ void draw_triangle_segment(GLenum mode, const DrawVertices& verts, const std::ve
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
   // Two-sided lighting and polygon modes always need the pipeline
   // (draw_need_pipeline, llvmpipe's need_pipeline).
-  const bool pipeline = any_clipped != 0 || two_side || stages.unfilled();
+  const bool pipeline = any_clipped != 0 || two_side || stages.needs_pipeline();
   const DrawPath path = pipeline                   ? DrawPath::kPipeline
                         : kind == DrawKind::kIndexed ? DrawPath::kPassThroughIndexed
                                                      : DrawPath::kPassThrough;

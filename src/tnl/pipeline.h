@@ -20,7 +20,10 @@ raster::RasterKey fragment_key(const Context& ctx);
 
 // llvmpipe's draw_flush at the end of one of Mesa's draws (a vbo flush, an
 // array draw, a list's vertex node): the draw module's stages start over.
-inline void flush_draw_module(Context& ctx) { ctx.draw_offset_decision = -1; }
+inline void flush_draw_module(Context& ctx) {
+  ctx.draw_offset_decision = -1;
+  ctx.draw_stipple_bound = false;
+}
 
 // Transforms, clips and rasterizes the first `count` vertices of ctx.batch
 // as one primitive of `mode`. `color_varying`: the colour is a per-vertex
