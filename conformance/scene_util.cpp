@@ -31,6 +31,16 @@ void setup_window_ortho(const GLDispatch& gl, int width, int height) {
   gl.LoadIdentity();
 }
 
+void setup_frustum(const GLDispatch& gl, int width, int height, double half_width,
+                   double half_height, double near_val, double far_val) {
+  gl.Viewport(0, 0, width, height);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Frustum(-half_width, half_width, -half_height, half_height, near_val, far_val);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+}
+
 void clear_all(const GLDispatch& gl, float r, float g, float b, float a, double depth,
               int stencil) {
   gl.ClearColor(r, g, b, a);

@@ -34,6 +34,11 @@ void setup_ndc(const GLDispatch& gl, int width, int height);
 // pixel centres.
 void setup_window_ortho(const GLDispatch& gl, int width, int height);
 
+// Viewport covering the whole window, glFrustum(-half_width, half_width,
+// -half_height, half_height, near, far) and an identity modelview.
+void setup_frustum(const GLDispatch& gl, int width, int height, double half_width,
+                   double half_height, double near_val, double far_val);
+
 // glClearColor/glClearDepth/glClearStencil then clears all three buffers.
 void clear_all(const GLDispatch& gl, float r, float g, float b, float a, double depth = 1.0,
               int stencil = 0);

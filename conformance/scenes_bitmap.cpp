@@ -201,12 +201,7 @@ void bitmap_fragment_ops(const GLDispatch& gl, int w, int h) {
 // of compile time.
 void bitmap_transforms_lists(const GLDispatch& gl, int w, int h) {
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  gl.Viewport(0, 0, w, h);
-  gl.MatrixMode(GL_PROJECTION);
-  gl.LoadIdentity();
-  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
-  gl.MatrixMode(GL_MODELVIEW);
-  gl.LoadIdentity();
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 10.0);
   clear_all(gl, 0.05f, 0.05f, 0.05f, 1.0f);
   for (int i = 0; i < 7; ++i) {
     gl.PushMatrix();

@@ -12,12 +12,7 @@ namespace {
 using namespace scene;
 
 void perspective(const GLDispatch& gl, int w, int h) {
-  gl.Viewport(0, 0, w, h);
-  gl.MatrixMode(GL_PROJECTION);
-  gl.LoadIdentity();
-  gl.Frustum(-0.6, 0.6, -0.45, 0.45, 1.0, 20.0);
-  gl.MatrixMode(GL_MODELVIEW);
-  gl.LoadIdentity();
+  setup_frustum(gl, w, h, 0.6, 0.45, 1.0, 20.0);
 }
 
 // A wavy smooth-shaded grid of quads in front of the eye.

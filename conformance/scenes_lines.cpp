@@ -112,12 +112,7 @@ void strip_and_loop(const GLDispatch& gl, int w, int h, GLenum shade) {
 // Lines through the side planes and the near plane in perspective: clipped
 // ends, perspective-correct colour, flat colour kept through clipping.
 void clipped_lines(const GLDispatch& gl, int w, int h, GLenum shade) {
-  gl.Viewport(0, 0, w, h);
-  gl.MatrixMode(GL_PROJECTION);
-  gl.LoadIdentity();
-  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
-  gl.MatrixMode(GL_MODELVIEW);
-  gl.LoadIdentity();
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 10.0);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   gl.Enable(GL_DEPTH_TEST);
   gl.ShadeModel(shade);
@@ -247,12 +242,7 @@ void point_sizes(const GLDispatch& gl, int w, int h) {
 // edges (boxes cut by the window, centres outside dropped), depth tested,
 // flat and smooth.
 void perspective_points(const GLDispatch& gl, int w, int h, GLenum shade) {
-  gl.Viewport(0, 0, w, h);
-  gl.MatrixMode(GL_PROJECTION);
-  gl.LoadIdentity();
-  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
-  gl.MatrixMode(GL_MODELVIEW);
-  gl.LoadIdentity();
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 10.0);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   gl.Enable(GL_DEPTH_TEST);
   gl.ShadeModel(shade);
@@ -368,12 +358,7 @@ void stippled(const GLDispatch& gl, int w, int h, float width, GLenum shade) {
 
 // Stippled lines clipped by the frustum in perspective.
 void stippled_clipped(const GLDispatch& gl, int w, int h) {
-  gl.Viewport(0, 0, w, h);
-  gl.MatrixMode(GL_PROJECTION);
-  gl.LoadIdentity();
-  gl.Frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0);
-  gl.MatrixMode(GL_MODELVIEW);
-  gl.LoadIdentity();
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 10.0);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   gl.Enable(GL_LINE_STIPPLE);
   gl.LineStipple(2, 0x27ff);
