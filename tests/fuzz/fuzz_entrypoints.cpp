@@ -28,6 +28,8 @@ T value(Input& in) {
     return in.any_enum();
   } else if constexpr (std::is_same_v<T, GLint>) {  // also GLsizei
     return in.any_int();
+  } else if constexpr (std::is_same_v<T, GLsizeiptr>) {  // also GLintptr (glBufferData)
+    return GLsizeiptr(in.any_int());
   } else if constexpr (std::is_same_v<T, GLshort>) {
     return in.chance(2) ? GLshort(in.any_int()) : GLshort(int8_t(in.u8()));
   } else if constexpr (std::is_same_v<T, GLushort>) {
