@@ -1129,8 +1129,10 @@ TEST(ApiErrorsVsMesa, PolygonStippleUnpacksPacksAndIsSaved) {
                   t.note(label, bytes);
                 };
                 readback("initial");
-                GLubyte pattern[256];
-                for (int i = 0; i < 256; ++i) pattern[i] = GLubyte(i * 37 + 11);
+                // 8 spare bytes: pattern + 7 below is read with row length 40
+                // (8-byte rows at alignment 4), 253 bytes from there.
+                GLubyte pattern[264];
+                for (int i = 0; i < 264; ++i) pattern[i] = GLubyte(i * 37 + 11);
                 t.gl.PolygonStipple(pattern);
                 readback("set");
                 t.gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
