@@ -342,7 +342,88 @@ void interleaved(const GLDispatch& gl, int w, int h) {
 
 }  // namespace
 
+// Arrays and indices from buffer objects (GL 1.5): interleaved positions,
+// normals and colours in one buffer at an offset, indices in another,
+// updated with glBufferSubData and through glMapBuffer between draws, a
+// client array mixed in, lit, drawn with glDrawElements and glDrawArrays.
+void buffer_objects(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 10.0);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.Enable(GL_COLOR_MATERIAL);
+  constexpr int kN = 9;  // grid of kN x kN vertices
+  std::vector<GLfloat> interleaved;  // x y z, nx ny nz, r g b
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      const float x = -1.0f + 2.0f * float(i) / (kN - 1), y = -1.0f + 2.0f * float(j) / (kN - 1);
+      const float z = 0.3f * std::sin(2.0f * x) * std::cos(2.0f * y);
+      interleaved.insert(interleaved.end(), {x, y, z, -0.6f * std::cos(2.0f * x), 0.3f, 1.0f,
+                                             0.5f + 0.5f * x, 0.5f + 0.5f * y, 0.8f});
+    }
+  std::vector<GLushort> indices;
+  for (int j = 0; j + 1 < kN; ++j)
+    for (int i = 0; i + 1 < kN; ++i) {
+      const GLushort a = GLushort(j * kN + i);
+      indices.insert(indices.end(), {a, GLushort(a + 1), GLushort(a + kN), GLushort(a + 1),
+                                     GLushort(a + kN + 1), GLushort(a + kN)});
+    }
+  GLuint buffers[2] = {0, 0};
+  gl.GenBuffers(2, buffers);
+  const GLsizei stride = 9 * sizeof(GLfloat);
+  const size_t lead = 64;  // the data starts at an offset into the buffer
+  gl.BindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+  gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(lead + interleaved.size() * sizeof(GLfloat)), nullptr,
+                GL_STATIC_DRAW);
+  gl.BufferSubData(GL_ARRAY_BUFFER, GLintptr(lead), GLsizeiptr(interleaved.size() * sizeof(GLfloat)),
+                   interleaved.data());
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(GLushort)),
+                indices.data(), GL_STATIC_DRAW);
+  auto offset = [](size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_NORMAL_ARRAY);
+  gl.EnableClientState(GL_COLOR_ARRAY);
+  gl.VertexPointer(3, GL_FLOAT, stride, offset(lead));
+  gl.NormalPointer(GL_FLOAT, stride, offset(lead + 3 * sizeof(GLfloat)));
+  gl.ColorPointer(3, GL_FLOAT, stride, offset(lead + 6 * sizeof(GLfloat)));
+  gl.Translatef(-0.55f, 0.0f, -4.0f);
+  gl.Rotatef(-40.0f, 1.0f, 0.0f, 0.0f);
+  gl.Scalef(0.5f, 0.5f, 0.5f);
+  gl.DrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_SHORT, offset(0));
+  // Rewrite some colours through a mapping, then draw half the indices again.
+  auto* mapped = static_cast<GLfloat*>(gl.MapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY));
+  if (mapped) {
+    GLfloat* v = reinterpret_cast<GLfloat*>(reinterpret_cast<char*>(mapped) + lead);
+    for (int k = 0; k < kN * kN; k += 2) v[k * 9 + 6] = 1.0f, v[k * 9 + 7] = 0.1f;
+    gl.UnmapBuffer(GL_ARRAY_BUFFER);
+  }
+  gl.LoadIdentity();
+  gl.Translatef(0.55f, 0.0f, -4.0f);
+  gl.Rotatef(30.0f, 0.0f, 1.0f, 0.0f);
+  gl.Scalef(0.5f, 0.5f, 0.5f);
+  gl.DrawElements(GL_TRIANGLES, GLsizei(indices.size() / 2), GL_UNSIGNED_SHORT,
+                  offset(indices.size()));  // the second half, by byte offset
+  // A client colour array beside buffer positions, with glDrawArrays.
+  gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+  std::vector<GLfloat> colors(kN * kN * 3, 0.9f);
+  gl.ColorPointer(3, GL_FLOAT, 0, colors.data());
+  gl.Translatef(0.0f, 0.0f, 0.5f);
+  gl.DrawArrays(GL_POINTS, 0, kN * kN);
+  gl.DisableClientState(GL_VERTEX_ARRAY);
+  gl.DisableClientState(GL_NORMAL_ARRAY);
+  gl.DisableClientState(GL_COLOR_ARRAY);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  gl.DeleteBuffers(2, buffers);
+  gl.Disable(GL_COLOR_MATERIAL);
+  gl.Disable(GL_LIGHT0);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 void add_array_scenes(std::vector<Scene>& scenes) {
+  scenes.push_back(make("array_buffer_objects", 128, 96, buffer_objects));
   scenes.push_back(make("array_sphere_elements_unlit", 96, 96, [](const GLDispatch& gl, int w, int h) {
     sphere_elements(gl, w, h, false);
   }));

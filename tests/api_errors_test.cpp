@@ -1148,5 +1148,73 @@ TEST(ApiErrorsVsMesa, PolygonStippleUnpacksPacksAndIsSaved) {
               }}});
 }
 
+// Buffer objects: Mesa's errors for each command, names reserved by
+// glGenBuffers but buffers only once bound, bindings reverting on delete.
+TEST(ApiErrorsVsMesa, BufferObjectsValidateLikeMesa) {
+  run_table({{"buffer objects", [](Trace& t) {
+                auto parameters = [&t](GLenum target, const std::string& label) {
+                  for (GLenum p : {GL_BUFFER_SIZE, GL_BUFFER_USAGE, GL_BUFFER_ACCESS, GL_BUFFER_MAPPED}) {
+                    GLint v = -7;
+                    t.gl.GetBufferParameteriv(target, p, &v);
+                    t.note(label + " " + std::to_string(p), std::to_string(v));
+                  }
+                  t.error(label + " errors");
+                };
+                GLuint names[3] = {0, 0, 0};
+                t.gl.GenBuffers(3, names);
+                t.note("names", std::to_string(names[0]) + "," + std::to_string(names[1]) + "," +
+                                    std::to_string(names[2]));
+                t.note("glIsBuffer before bind", std::to_string(t.gl.IsBuffer(names[0])));
+                t.gl.BufferData(GL_ARRAY_BUFFER, 16, nullptr, GL_STATIC_DRAW);
+                t.error("glBufferData with nothing bound", GL_INVALID_OPERATION);
+                t.gl.BindBuffer(0x1234, names[0]);
+                t.error("glBindBuffer(bad target)", GL_INVALID_ENUM);
+                t.gl.BindBuffer(GL_ARRAY_BUFFER, names[0]);
+                t.note("glIsBuffer after bind", std::to_string(t.gl.IsBuffer(names[0])));
+                t.integers(GL_ARRAY_BUFFER_BINDING, 1, "GL_ARRAY_BUFFER_BINDING");
+                parameters(GL_ARRAY_BUFFER, "fresh");
+                t.gl.BufferData(GL_ARRAY_BUFFER, -1, nullptr, GL_STATIC_DRAW);
+                t.error("negative size", GL_INVALID_VALUE);
+                t.gl.BufferData(GL_ARRAY_BUFFER, 16, nullptr, GL_FLOAT);
+                t.error("bad usage", GL_INVALID_ENUM);
+                const GLubyte bytes[16] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+                t.gl.BufferData(GL_ARRAY_BUFFER, 16, bytes, GL_DYNAMIC_DRAW);
+                parameters(GL_ARRAY_BUFFER, "filled");
+                t.gl.BufferSubData(GL_ARRAY_BUFFER, 12, 8, bytes);
+                t.error("glBufferSubData past the end", GL_INVALID_VALUE);
+                t.gl.BufferSubData(GL_ARRAY_BUFFER, -1, 2, bytes);
+                t.error("negative offset", GL_INVALID_VALUE);
+                t.gl.BufferSubData(GL_ARRAY_BUFFER, 4, 4, bytes + 8);
+                GLubyte back[16] = {};
+                t.gl.GetBufferSubData(GL_ARRAY_BUFFER, 0, 16, back);
+                std::string read;
+                for (GLubyte b : back) read += std::to_string(b) + ",";
+                t.note("contents", read);
+                t.note("map", t.gl.MapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY) ? "pointer" : "null");
+                parameters(GL_ARRAY_BUFFER, "mapped");
+                t.note("map twice", t.gl.MapBuffer(GL_ARRAY_BUFFER, GL_READ_ONLY) ? "pointer" : "null");
+                t.error("mapped twice", GL_INVALID_OPERATION);
+                t.gl.BufferSubData(GL_ARRAY_BUFFER, 0, 4, bytes);
+                t.error("glBufferSubData while mapped", GL_INVALID_OPERATION);
+                t.note("unmap", std::to_string(t.gl.UnmapBuffer(GL_ARRAY_BUFFER)));
+                t.note("unmap again", std::to_string(t.gl.UnmapBuffer(GL_ARRAY_BUFFER)));
+                t.error("unmapped twice", GL_INVALID_OPERATION);
+                t.note("map bad access", t.gl.MapBuffer(GL_ARRAY_BUFFER, GL_STATIC_DRAW) ? "pointer" : "null");
+                t.error("bad access", GL_INVALID_ENUM);
+                t.gl.VertexPointer(3, GL_FLOAT, 0, nullptr);
+                t.integers(GL_VERTEX_ARRAY_BUFFER_BINDING, 1, "GL_VERTEX_ARRAY_BUFFER_BINDING");
+                t.gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, names[1]);
+                t.integers(GL_ELEMENT_ARRAY_BUFFER_BINDING, 1, "GL_ELEMENT_ARRAY_BUFFER_BINDING");
+                t.gl.DeleteBuffers(2, names);
+                t.integers(GL_ARRAY_BUFFER_BINDING, 1, "array binding after delete");
+                t.integers(GL_ELEMENT_ARRAY_BUFFER_BINDING, 1, "element binding after delete");
+                t.note("glIsBuffer after delete", std::to_string(t.gl.IsBuffer(names[0])));
+                t.gl.GenBuffers(-1, names);
+                t.error("glGenBuffers(-1)", GL_INVALID_VALUE);
+                t.gl.DeleteBuffers(-1, names);
+                t.error("glDeleteBuffers(-1)", GL_INVALID_VALUE);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

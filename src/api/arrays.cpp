@@ -26,6 +26,8 @@ void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsi
   array.type = type;
   array.stride = stride;
   array.pointer = pointer;
+  array.buffer_name = ctx.arrays.array_buffer;
+  array.buffer = array.buffer_name ? ctx.buffers[array.buffer_name] : nullptr;
 }
 
 void set_client_state(GLenum cap, bool enabled) {
@@ -102,6 +104,19 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indice
   if (!ctx) return;
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
     return ctx->record_error(GL_INVALID_ENUM);
+  // With GL_ELEMENT_ARRAY_BUFFER bound, `indices` is an offset into it; a
+  // range past its end draws nothing.
+  if (ctx->arrays.element_array_buffer) {
+    const std::shared_ptr<BufferObject>& b = ctx->buffers[ctx->arrays.element_array_buffer];
+    const size_t size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+    const size_t offset = reinterpret_cast<uintptr_t>(indices);
+    if (!b || count < 0 || offset > b->data.size() ||
+        (b->data.size() - offset) / size < size_t(count)) {
+      if (!lists::compiling(*ctx)) begin_array_draw(*ctx, mode, count);  // its errors still apply
+      return;
+    }
+    indices = b->data.data() + offset;
+  }
   if (lists::compiling(*ctx) && count > 0 && indices) {
     std::vector<GLuint> idx(static_cast<size_t>(count));
     for (GLsizei i = 0; i < count; ++i)

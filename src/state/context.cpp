@@ -9,6 +9,8 @@ namespace {
 thread_local Context* t_current = nullptr;
 }
 
+const uint8_t kZeroElement[64] = {};
+
 Context* current_context() { return t_current; }
 void set_current_context(Context* ctx) { t_current = ctx; }
 

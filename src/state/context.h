@@ -323,17 +323,39 @@ inline constexpr PixelStoreParam kPixelStoreParams[] = {
 };
 
 // One client vertex array (glVertexPointer and friends).
+// A buffer object (GL 1.5 2.9): the data store arrays and element indices
+// can be read from.
+struct BufferObject {
+  std::vector<uint8_t> data;
+  GLenum usage = GL_STATIC_DRAW;
+  GLenum access = GL_READ_WRITE;
+  bool mapped = false;
+};
+
+// What a read past the end of a buffer object yields (the draw module's
+// bounds-checked fetch gives zeros); large enough for any one element.
+extern const uint8_t kZeroElement[64];
+
 struct ClientArray {
   bool enabled = false;
   int size = 4;
   GLenum type = GL_FLOAT;
   int stride = 0;  // as given; 0 means tightly packed
-  const void* pointer = nullptr;
+  const void* pointer = nullptr;  // an offset into `buffer` when there is one
+  // The GL_ARRAY_BUFFER bound when the pointer was given, kept alive even if
+  // it is deleted later (so a stale binding never reads freed memory).
+  std::shared_ptr<BufferObject> buffer = nullptr;
+  GLuint buffer_name = 0;
 
-  // The first byte of element `index`, components `component_bytes` wide.
+  // The first byte of element `index`, components `component_bytes` wide;
+  // inside a buffer object, zeros when the element runs past its end.
   const uint8_t* element_ptr(size_t index, int component_bytes) const {
     const size_t step = stride ? size_t(stride) : size_t(component_bytes) * size_t(size);
-    return static_cast<const uint8_t*>(pointer) + index * step;
+    if (!buffer) return static_cast<const uint8_t*>(pointer) + index * step;
+    const size_t offset = reinterpret_cast<uintptr_t>(pointer) + index * step;
+    const size_t bytes = size_t(component_bytes) * size_t(size);
+    if (offset > buffer->data.size() || buffer->data.size() - offset < bytes) return kZeroElement;
+    return buffer->data.data() + offset;
   }
 };
 
@@ -341,6 +363,7 @@ struct ClientArray {
 struct ClientArrayState {
   ClientArray vertex, normal{false, 3}, color, texcoord, edge_flag{false, 1, GL_UNSIGNED_BYTE},
       index{false, 1};
+  GLuint array_buffer = 0, element_array_buffer = 0;  // the buffer bindings
 };
 
 // Vertices collected between glBegin and glEnd, structure of arrays.
@@ -450,6 +473,10 @@ struct Context {
   PixelModeState pixel_mode;
   FogState fog;
   PolygonStippleState polygon_stipple;
+  // Buffer objects by name (glGenBuffers reserves names with null objects
+  // until they are first bound).
+  std::map<GLuint, std::shared_ptr<BufferObject>> buffers;
+  GLuint next_buffer_name = 1;
   BitmapCache bitmap_cache;
   // What the draw module's stages keep between the primitives of one of
   // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's
