@@ -943,7 +943,8 @@ TEST(ApiErrorsVsMesa, RasterPositionStateMatches) {
                 raster_state(t, "glRasterPos4i");
                 t.gl.RasterPos3f(0.0f, 0.0f, 10.0f);
                 raster_state(t, "behind the eye");
-                const GLubyte bits[4] = {0xff, 0x81, 0x81, 0xff};
+                // Four rows of one byte each, padded to the default unpack alignment 4.
+                const GLubyte bits[16] = {0xff, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0, 0xff, 0, 0, 0};
                 t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
                 raster_state(t, "glBitmap at an invalid position");
                 t.gl.WindowPos3f(10.5f, -3.0f, 1.5f);
@@ -1128,8 +1129,10 @@ TEST(ApiErrorsVsMesa, PolygonStippleUnpacksPacksAndIsSaved) {
                   t.note(label, bytes);
                 };
                 readback("initial");
-                GLubyte pattern[256];
-                for (int i = 0; i < 256; ++i) pattern[i] = GLubyte(i * 37 + 11);
+                // Room for the largest layout read below (row length 40, 8 bytes a
+                // row) from an offset of 7.
+                GLubyte pattern[512];
+                for (int i = 0; i < 512; ++i) pattern[i] = GLubyte(i * 37 + 11);
                 t.gl.PolygonStipple(pattern);
                 readback("set");
                 t.gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
