@@ -173,6 +173,9 @@ struct Context {
   // The first thing the frame used that refgl does not model (its image is
   // then not the exact one), or empty.
   std::string unsupported;
+  // A buffer object was bound: array pointers may be buffer offsets, which
+  // refgl (no buffer objects) must never read as addresses.
+  bool buffer_objects = false;
 
   // Transformation state.
   MatrixStack modelview{32}, projection{32}, texture{10};
@@ -1052,6 +1055,7 @@ void vertex(double x, double y, double z, double w);
 // of the enabled arrays.
 void GLAPIENTRY ArrayElement(GLint i) {
   CTX;
+  if (c.buffer_objects) return;
   if (c.color_array.enabled && c.color_array.pointer) {
     const ClientArray& a = c.color_array;
     color(array_value(a, i, 0, true), array_value(a, i, 1, true), array_value(a, i, 2, true),
@@ -1126,6 +1130,7 @@ void GLAPIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
 
 void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (!outside_begin()) return;
+  if (current && current->buffer_objects) return;  // indices may be an offset
   if (count < 0) return set_error(GL_INVALID_VALUE);
   if (mode > GL_POLYGON) return set_error(GL_INVALID_ENUM);
   if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT)
@@ -1150,6 +1155,22 @@ void GLAPIENTRY DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei
                                   GLenum type, const GLvoid* indices) {
   if (end < start) return set_error(GL_INVALID_VALUE);
   draw_elements(mode, count, type, indices);
+}
+
+// Buffer objects are not modelled: naming or binding one makes the frame
+// unsupported and stops refgl from reading array memory for the rest of it
+// (pointers may then be offsets).
+void note_buffer_objects() {
+  if (!current) return;
+  note_unsupported("buffer objects");
+  current->buffer_objects = true;
+}
+void GLAPIENTRY GenBuffers(GLsizei n, GLuint* names) {
+  note_buffer_objects();
+  for (GLsizei i = 0; i < n; ++i) names[i] = GLuint(i + 1);
+}
+void GLAPIENTRY BindBuffer(GLenum, GLuint buffer) {
+  if (buffer != 0) note_buffer_objects();
 }
 
 // --- Lighting state ----------------------------------------------------------
@@ -1942,7 +1963,8 @@ void fill_dispatch(GLDispatch& gl) {
   REF(Enable) REF(Disable) REF(IsEnabled)
   REF(Clear) REF(ClearColor) REF(ClearDepth) REF(Flush) REF(Finish)
   REF(VertexPointer) REF(NormalPointer) REF(ColorPointer) REF(EnableClientState)
-  REF(DisableClientState) REF(ArrayElement) REF(DrawArrays) REF(DrawElements)
+  REF(DisableClientState) REF(ArrayElement) REF(DrawArrays) REF(DrawElements) REF(GenBuffers)
+  REF(BindBuffer)
   REF(DrawRangeElements)
   REF(GenLists) REF(DeleteLists) REF(IsList) REF(NewList) REF(EndList) REF(CallList)
   REF(CallLists) REF(ListBase)
