@@ -210,5 +210,25 @@ TEST(FuzzFindingsVsMesa, AttributeOnlyListsSetCurrentValues) {
               }}});
 }
 
+// glClipPlane/glGetClipPlane with enums far from GL_CLIP_PLANE0 (the
+// subtraction overflowed an int), and glPolygonStipple(NULL) between
+// glBegin and glEnd, which must still be GL_INVALID_OPERATION.
+TEST(FuzzFindingsVsMesa, ClipPlaneNamesAndNullStippleInsideBeginEnd) {
+  run_table({{"far clip plane names, null stipple", [](Trace& t) {
+                const GLdouble eq[4] = {1.0, 0.0, 0.0, 0.0};
+                for (GLenum plane : {GLenum(0x80000000u), GLenum(0xffffffffu), GLenum(0x7fffffffu)}) {
+                  t.gl.ClipPlane(plane, eq);
+                  t.error("glClipPlane(" + std::to_string(plane) + ")", GL_INVALID_ENUM);
+                  GLdouble out[4];
+                  t.gl.GetClipPlane(plane, out);
+                  t.error("glGetClipPlane(" + std::to_string(plane) + ")", GL_INVALID_ENUM);
+                }
+                t.gl.Begin(GL_TRIANGLES);
+                t.gl.PolygonStipple(nullptr);
+                t.gl.End();
+                t.error("glPolygonStipple(NULL) inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

@@ -273,8 +273,8 @@ FGL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
   }
   ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  const int p = int(plane) - int(GL_CLIP_PLANE0);
-  if (p < 0 || p >= kMaxClipPlanes) return ctx->record_error(GL_INVALID_ENUM);
+  const GLuint p = plane - GL_CLIP_PLANE0;  // unsigned: any enum, no overflow
+  if (p >= GLuint(kMaxClipPlanes)) return ctx->record_error(GL_INVALID_ENUM);
   TrackedMatrix& modelview = ctx->modelview.top();
   modelview.analyse();
   const Vec4 eq = {float(equation[0]), float(equation[1]), float(equation[2]), float(equation[3])};
@@ -289,7 +289,7 @@ FGL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation) {
   using namespace fgl;
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
-  const int p = int(plane) - int(GL_CLIP_PLANE0);
-  if (p < 0 || p >= kMaxClipPlanes) return ctx->record_error(GL_INVALID_ENUM);
+  const GLuint p = plane - GL_CLIP_PLANE0;  // unsigned: any enum, no overflow
+  if (p >= GLuint(kMaxClipPlanes)) return ctx->record_error(GL_INVALID_ENUM);
   for (size_t i = 0; i < 4; ++i) equation[i] = GLdouble(ctx->transform.clip_plane[size_t(p)][i]);
 }

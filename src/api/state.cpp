@@ -122,11 +122,15 @@ void set_polygon_stipple(Context* ctx, const std::array<uint32_t, 32>& rows) {
 
 FGL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
   Context* ctx = api::context();
+  if (!ctx) return;
+  if (lists::compiling(*ctx) && mask) {
+    const std::array<uint32_t, 32> rows = stipple_rows(ctx->unpack, mask);
+    if (lists::record(*ctx, [=] { set_polygon_stipple(api::context_outside_begin_end(), rows); }))
+      return;
+  }
+  ctx = api::context_outside_begin_end();  // the glBegin/glEnd error comes first
   if (!ctx || !mask) return;
-  const std::array<uint32_t, 32> rows = stipple_rows(ctx->unpack, mask);
-  if (lists::record(*ctx, [=] { set_polygon_stipple(api::context_outside_begin_end(), rows); }))
-    return;
-  set_polygon_stipple(api::context_outside_begin_end(), rows);
+  set_polygon_stipple(ctx, stipple_rows(ctx->unpack, mask));
 }
 
 // glGetPolygonStipple: written back with the pack state, as a GL_BITMAP

@@ -362,6 +362,109 @@ void op_read_pixels(Harness& h) {
   glReadPixels(x, y, w, hgt, format, type, pixels.data());
 }
 
+// The bytes a GL_BITMAP image of w x h takes with the pack or unpack state
+// (the layout of raster/bitmap.cpp's unpack_bitmap), generously rounded; 0
+// when too large to bother.
+size_t bitmap_bytes(GLsizei w, GLsizei h, bool pack) {
+  if (w <= 0 || h <= 0) return 0;
+  const int64_t row_length = get_int(pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH);
+  const int64_t pixels = row_length > 0 ? row_length : w;
+  const int64_t alignment = std::max(get_int(pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT), 1);
+  const int64_t stride = ((pixels + 7) / 8 + alignment - 1) / alignment * alignment;
+  const int64_t skip_rows = get_int(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS);
+  const int64_t skip_pixels = get_int(pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS);
+  const int64_t bytes = (skip_rows + h) * stride + (skip_pixels + w + 7) / 8 + 8;
+  return bytes > 0 && bytes <= (int64_t(8) << 20) ? size_t(bytes) : 0;
+}
+
+// glBitmap, glPolygonStipple and glGetPolygonStipple with images sized for
+// the current pixel store state (between glBegin and glEnd the state cannot
+// be asked, and the calls fail without touching memory: no buffer then).
+std::vector<uint8_t> image_for(Harness& h, GLsizei w, GLsizei hgt, bool pack) {
+  FuzzContext* c = h.ctx();
+  std::vector<uint8_t> image(c && !c->inside ? bitmap_bytes(w, hgt, pack) : 0);
+  for (size_t i = 0; i < image.size(); ++i) image[i] = h.arena[i % h.arena.size()];
+  return image;
+}
+
+void op_bitmap(Harness& h) {
+  Input& in = h.in;
+  const GLsizei w = GLsizei(in.below(70)) - 2, hgt = GLsizei(in.below(40)) - 2;
+  const float xorig = in.any_float(), yorig = in.any_float();
+  const float xmove = in.any_float(), ymove = in.any_float();
+  const std::vector<uint8_t> image = image_for(h, w, hgt, false);
+  if (w > 0 && hgt > 0 && image.empty() && h.ctx() && !h.ctx()->inside) return;
+  h.expect(outside_only(h, kAnyError));
+  glBitmap(w, hgt, xorig, yorig, xmove, ymove, image.empty() ? nullptr : image.data());
+}
+
+void op_polygon_stipple(Harness& h) {
+  const std::vector<uint8_t> image = image_for(h, 32, 32, false);
+  h.expect(outside_only(h, kAnyError));
+  glPolygonStipple(image.empty() ? nullptr : image.data());
+}
+
+void op_get_polygon_stipple(Harness& h) {
+  std::vector<uint8_t> image = image_for(h, 32, 32, true);
+  h.expect(outside_only(h, kAnyError));
+  glGetPolygonStipple(image.empty() ? nullptr : image.data());
+}
+
+// Buffer objects: stores filled from the arena (16 KiB, more than any size
+// drawn here), bad targets, usages, sizes and ranges. While a buffer is
+// bound, the array ops' pointers become offsets into it, which FixedGL must
+// bound-check.
+GLenum buffer_target(Input& in) {
+  static const GLenum kTargets[] = {GL_ARRAY_BUFFER, GL_ELEMENT_ARRAY_BUFFER, 0x1234};
+  return kTargets[in.below(3)];
+}
+
+GLsizeiptr buffer_extent(Input& in) { return in.chance(8) ? -1 : GLsizeiptr(in.below(4096)); }
+
+// glGenBuffers and glDeleteBuffers with arrays as long as the count says
+// (the generic generator's 16-value block cannot follow n).
+void op_gen_delete_buffers(Harness& h) {
+  Input& in = h.in;
+  const GLsizei n = GLsizei(in.below(40)) - 2;
+  std::vector<GLuint> names(64);
+  for (GLuint& name : names) name = in.chance(4) ? in.u32() : in.below(8);
+  h.expect(outside_only(h, kAnyError));
+  if (in.chance(2))
+    glGenBuffers(n, names.data());
+  else
+    glDeleteBuffers(n, names.data());
+}
+
+void op_buffer_data(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kUsages[] = {GL_STATIC_DRAW, GL_DYNAMIC_DRAW, GL_STREAM_READ, 0x1234};
+  const GLenum target = buffer_target(in);
+  const GLsizeiptr size = buffer_extent(in);
+  const GLenum usage = kUsages[in.below(4)];
+  const void* data = in.chance(2) ? h.arena.data() : nullptr;
+  h.expect(outside_only(h, kAnyError));
+  glBufferData(target, size, data, usage);
+}
+
+void op_buffer_sub_data(Harness& h) {
+  Input& in = h.in;
+  const GLenum target = buffer_target(in);
+  const GLintptr offset = buffer_extent(in);
+  const GLsizeiptr size = buffer_extent(in);
+  h.expect(outside_only(h, kAnyError));
+  glBufferSubData(target, offset, size, h.arena.data());
+}
+
+void op_get_buffer_sub_data(Harness& h) {
+  Input& in = h.in;
+  const GLenum target = buffer_target(in);
+  const GLintptr offset = buffer_extent(in);
+  const GLsizeiptr size = buffer_extent(in);
+  std::vector<uint8_t> out(size > 0 ? size_t(size) : 0);
+  h.expect(outside_only(h, kAnyError));
+  glGetBufferSubData(target, offset, size, out.data());
+}
+
 }  // namespace
 
 std::span<const Op> array_ops() {
@@ -370,7 +473,11 @@ std::span<const Op> array_ops() {
       {"InterleavedArrays", op_interleaved},  {"DrawArrays", op_draw_arrays},
       {"ArrayElement", op_array_element},     {"DrawElements", op_draw_elements},
       {"MultiDrawArrays", op_multi_draw_arrays}, {"MultiDrawElements", op_multi_draw_elements},
-      {"ReadPixels", op_read_pixels},
+      {"ReadPixels", op_read_pixels},         {"BufferData", op_buffer_data},
+      {"BufferSubData", op_buffer_sub_data},  {"GetBufferSubData", op_get_buffer_sub_data},
+      {"Bitmap", op_bitmap},                  {"PolygonStipple", op_polygon_stipple},
+      {"GenDeleteBuffers", op_gen_delete_buffers},
+      {"GetPolygonStipple", op_get_polygon_stipple},
   };
   return kOps;
 }

@@ -98,12 +98,17 @@ void call_generic(Harness& h) {
 
 }  // namespace
 
+// Entry points FixedGL only stubs (FGL_PENDING) are left out: they change
+// no state and read no memory (their glBegin/glEnd rule has a unit test),
+// and the op byte has room for 256 ops only.
 const std::vector<EntryPoint>& entry_points() {
 #define FGL_ENTRY(ret, name, params, args) \
   {#name, &call_generic<&gl##name>, takes_raw_buffer(&gl##name)},
+#define FGL_PENDING(ret, name, params, args, in_begin_end)
   static const std::vector<EntryPoint> table = {
 #include <GL/fixedgl_entrypoints.h>
   };
+#undef FGL_PENDING
 #undef FGL_ENTRY
   return table;
 }

@@ -21,6 +21,8 @@ constexpr const char* kHandGenerated[] = {
     "VertexPointer", "NormalPointer", "ColorPointer", "TexCoordPointer", "EdgeFlagPointer",
     "IndexPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
+    "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
+    "GetPolygonStipple", "GenBuffers", "DeleteBuffers",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
@@ -56,6 +58,16 @@ ErrorSet generic_expectation(Harness& h, const char* name) {
   return kAnyError;
 }
 
+// An op is one byte, or 255 and a second byte for ops 255..510, so the
+// first 255 ops keep their one-byte inputs as the table grows past them
+// (tests/fuzz/make_corpus.py writes the same encoding).
+constexpr size_t kMaxOpIndex = 255 + 255;
+
+size_t read_op_index(Input& in) {
+  const size_t first = in.u8();
+  return first == 255 ? first + in.u8() : first;
+}
+
 std::vector<Op> build_ops() {
   std::vector<Op> table;
   for (std::span<const Op> hand : {state_ops(), array_ops()}) table.insert(table.end(), hand.begin(), hand.end());
@@ -64,7 +76,7 @@ std::vector<Op> build_ops() {
     if (e.needs_hand_generator) fail("gl%s takes a raw buffer: give it a hand-written generator", e.name);
     table.push_back({e.name, e.call, true});
   }
-  if (table.size() > 256) fail("%zu ops do not fit in an op byte", table.size());
+  if (table.size() > kMaxOpIndex + 1) fail("%zu ops do not fit in the op encoding", table.size());
   return table;
 }
 
@@ -125,7 +137,7 @@ void run_program(Input& in) {
   h.contexts.make_current(in);
   after_op(h.contexts);
   for (int n = 0; n < kMaxOps && !in.empty(); ++n) {
-    const Op& op = table[in.u8() % table.size()];
+    const Op& op = table[read_op_index(in) % table.size()];
     if (tracing()) std::fprintf(stderr, "op %d: %s\n", n, op.name);
     if (op.generic) h.expect(generic_expectation(h, op.name));
     op.run(h);

@@ -41,7 +41,10 @@ class Program:
         return self
 
     def op(self, name, *operands):
-        return self.raw(self.ops[name], *operands)
+        # One byte, or 255 and the rest for ops past 254 (gl_fuzzer.cpp read_op_index).
+        index = self.ops[name]
+        code = (index,) if index < 255 else (255, index - 255)
+        return self.raw(*code, *operands)
 
     @staticmethod
     def f(x):  # a scene value: Input::any_float's int16 / 8192 branch
