@@ -235,6 +235,21 @@ TEST(StateVsMesa, PixelStoreValuesMatch) {
          t.integers(GL_PACK_ROW_LENGTH, 1, "GL_PACK_ROW_LENGTH");
          t.integers(GL_PACK_SKIP_ROWS, 1, "GL_PACK_SKIP_ROWS");
        }},
+      // GL 1.2's 3D-image parameters: glretrace's snapshots query them.
+      {"image height and skip images",
+       [](Trace& t) {
+         for (GLenum p : {GL_PACK_IMAGE_HEIGHT, GL_PACK_SKIP_IMAGES, GL_UNPACK_IMAGE_HEIGHT,
+                          GL_UNPACK_SKIP_IMAGES})
+           t.integers(p, 1, "default " + error_name(p));
+         t.gl.PixelStorei(GL_PACK_IMAGE_HEIGHT, 9);
+         t.gl.PixelStoref(GL_UNPACK_SKIP_IMAGES, 3.6f);
+         t.error("glPixelStore calls", GL_NO_ERROR);
+         t.gl.PixelStorei(GL_UNPACK_IMAGE_HEIGHT, -1);
+         t.error("glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, -1)", GL_INVALID_VALUE);
+         all_types(t, GL_PACK_IMAGE_HEIGHT, 1, "GL_PACK_IMAGE_HEIGHT");
+         all_types(t, GL_UNPACK_SKIP_IMAGES, 1, "GL_UNPACK_SKIP_IMAGES");
+         t.integers(GL_UNPACK_IMAGE_HEIGHT, 1, "GL_UNPACK_IMAGE_HEIGHT after the error");
+       }},
   });
 }
 

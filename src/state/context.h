@@ -296,6 +296,8 @@ struct PixelStoreState {
   int row_length = 0;
   int skip_rows = 0;
   int skip_pixels = 0;
+  int image_height = 0;  // GL 1.2's 3D images: stored and answered only
+  int skip_images = 0;
   int swap_bytes = 0;
   int lsb_first = 0;
 };
@@ -314,12 +316,16 @@ inline constexpr PixelStoreParam kPixelStoreParams[] = {
     {GL_PACK_SKIP_ROWS, true, &PixelStoreState::skip_rows, false},
     {GL_PACK_SKIP_PIXELS, true, &PixelStoreState::skip_pixels, false},
     {GL_PACK_ALIGNMENT, true, &PixelStoreState::alignment, false},
+    {GL_PACK_IMAGE_HEIGHT, true, &PixelStoreState::image_height, false},
+    {GL_PACK_SKIP_IMAGES, true, &PixelStoreState::skip_images, false},
     {GL_UNPACK_SWAP_BYTES, false, &PixelStoreState::swap_bytes, true},
     {GL_UNPACK_LSB_FIRST, false, &PixelStoreState::lsb_first, true},
     {GL_UNPACK_ROW_LENGTH, false, &PixelStoreState::row_length, false},
     {GL_UNPACK_SKIP_ROWS, false, &PixelStoreState::skip_rows, false},
     {GL_UNPACK_SKIP_PIXELS, false, &PixelStoreState::skip_pixels, false},
     {GL_UNPACK_ALIGNMENT, false, &PixelStoreState::alignment, false},
+    {GL_UNPACK_IMAGE_HEIGHT, false, &PixelStoreState::image_height, false},
+    {GL_UNPACK_SKIP_IMAGES, false, &PixelStoreState::skip_images, false},
 };
 
 // One client vertex array (glVertexPointer and friends).
