@@ -230,5 +230,141 @@ TEST(FuzzFindingsVsMesa, ClipPlaneNamesAndNullStippleInsideBeginEnd) {
               }}});
 }
 
+// What a list holds of glBegin/glEnd misuse, as Mesa's dlist.c/vbo_save
+// compile it: a command illegal between a compiled glBegin and glEnd is
+// compiled as GL_INVALID_OPERATION (raised each time the list runs, and at
+// once under GL_COMPILE_AND_EXECUTE); a bad glBegin mode as
+// GL_INVALID_ENUM; loose vertices and a glEnd outside a compiled glBegin
+// as themselves, so such lists continue the primitive they are called in;
+// a list that draws, called between glBegin and glEnd, is an error.
+std::string probe_image(Trace& t) {
+  std::vector<uint32_t> pixels(16 * 16, 0);
+  t.gl.ReadPixels(0, 0, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  std::string image;
+  for (uint32_t p : pixels) image += p == 0 ? '.' : p == 0xff00ff00u ? 'g' : p == 0xff0000ffu ? 'r' : '?';
+  return image;
+}
+
+void loose_green_quad(Trace& t) {
+  t.gl.Color4f(0.0f, 1.0f, 0.0f, 1.0f);
+  t.gl.Vertex2f(-1.0f, -1.0f);
+  t.gl.Vertex2f(1.0f, -1.0f);
+  t.gl.Vertex2f(1.0f, 1.0f);
+  t.gl.Vertex2f(-1.0f, 1.0f);
+}
+
+TEST(FuzzFindingsVsMesa, ListsCompileBeginEndMisuseAsMesa) {
+  run_table({
+      {"illegal commands compiled between glBegin and glEnd", [](Trace& t) {
+         for (GLenum mode : {GLenum(GL_COMPILE), GLenum(GL_COMPILE_AND_EXECUTE)}) {
+           t.gl.NewList(1, mode);
+           t.gl.Begin(GL_POINTS);
+           t.gl.LineWidth(5.0f);
+           t.gl.Clear(GL_COLOR_BUFFER_BIT);
+           t.gl.Rectf(0.0f, 0.0f, 1.0f, 1.0f);
+           t.gl.ClearAccum(0.0f, 0.0f, 0.0f, 0.0f);  // not implemented, its error is
+           t.gl.End();
+           t.gl.EndList();
+           t.error("compile " + error_name(mode));
+           t.gl.CallList(1);
+           t.error("run " + error_name(mode));
+           t.floats(GL_LINE_WIDTH, 1, "line width");
+         }
+       }},
+      {"a list of commands called between glBegin and glEnd", [](Trace& t) {
+         t.gl.NewList(1, GL_COMPILE);
+         t.gl.AlphaFunc(GL_LESS, 0.5f);
+         t.gl.EndList();
+         t.gl.Begin(GL_POINTS);
+         t.gl.CallList(1);
+         t.gl.End();
+         t.error("glCallList inside glBegin/glEnd");
+         t.integers(GL_ALPHA_TEST_FUNC, 1, "alpha func");
+       }},
+      {"loose vertices called between glBegin and glEnd", [](Trace& t) {
+         t.gl.NewList(1, GL_COMPILE);
+         loose_green_quad(t);
+         t.gl.EndList();
+         t.gl.Begin(GL_QUADS);
+         t.gl.CallList(1);
+         t.gl.End();
+         t.error("called inside");
+         t.note("pixels", probe_image(t));
+         t.gl.Clear(GL_COLOR_BUFFER_BIT);
+         t.gl.NewList(2, GL_COMPILE_AND_EXECUTE);  // nested: glCallList in a compiled glBegin
+         t.gl.Begin(GL_QUADS);
+         t.gl.CallList(1);
+         t.gl.End();
+         t.gl.EndList();
+         t.note("pixels compiling", probe_image(t));
+         t.gl.Clear(GL_COLOR_BUFFER_BIT);
+         t.gl.CallList(2);
+         t.error("list 2");
+         t.note("pixels of list 2", probe_image(t));
+       }},
+      {"a drawing list called between glBegin and glEnd", [](Trace& t) {
+         t.gl.NewList(1, GL_COMPILE);
+         loose_green_quad(t);
+         t.gl.Color4f(1.0f, 0.0f, 0.0f, 1.0f);
+         t.gl.Rectf(-1.0f, -1.0f, 1.0f, 1.0f);
+         t.gl.EndList();
+         t.gl.Begin(GL_QUADS);
+         t.gl.CallList(1);
+         t.gl.End();
+         t.error("glRect in a list called inside glBegin/glEnd");
+         t.note("pixels", probe_image(t));
+       }},
+      {"glBegin, vertices and glEnd in separate lists", [](Trace& t) {
+         t.gl.NewList(1, GL_COMPILE);
+         t.gl.Begin(GL_QUADS);
+         t.gl.EndList();
+         t.gl.NewList(2, GL_COMPILE);
+         loose_green_quad(t);
+         t.gl.EndList();
+         t.gl.NewList(3, GL_COMPILE);
+         t.gl.End();
+         t.gl.EndList();
+         t.error("compile");
+         t.gl.Begin(GL_QUADS);
+         t.gl.CallList(1);
+         t.error("list 1 inside glBegin");
+         t.gl.CallList(2);
+         t.gl.CallList(3);
+         t.error("lists 2 and 3");
+         t.note("pixels", probe_image(t));
+       }},
+      {"bad glBegin mode in a list", [](Trace& t) {
+         t.gl.NewList(1, GL_COMPILE_AND_EXECUTE);
+         t.gl.Begin(10000);
+         loose_green_quad(t);
+         t.gl.End();
+         t.gl.EndList();
+         t.error("compile and execute");
+         t.gl.Clear(GL_COLOR_BUFFER_BIT);
+         t.gl.CallList(1);
+         t.error("run");
+         t.note("pixels", probe_image(t));
+       }},
+      {"the fuzzer's reproducer: glLineWidth list called in a compiled triangle", [](Trace& t) {
+         t.gl.NewList(2, GL_COMPILE);
+         t.gl.LineWidth(5.0f);
+         t.gl.EndList();
+         t.gl.NewList(1, GL_COMPILE);
+         t.gl.Begin(GL_TRIANGLES);
+         t.gl.Color4f(0.0f, 1.0f, 0.0f, 1.0f);
+         t.gl.Vertex2f(-1.0f, -1.0f);
+         t.gl.Vertex2f(1.0f, -1.0f);
+         t.gl.CallList(2);
+         t.gl.Vertex2f(0.0f, 1.0f);
+         t.gl.End();
+         t.gl.EndList();
+         t.gl.CallList(1);
+         t.error("run");
+         t.floats(GL_LINE_WIDTH, 1, "line width");
+         t.note("pixels", probe_image(t));
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

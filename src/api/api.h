@@ -20,6 +20,11 @@
   do {                                                                     \
     if (::fgl::lists::record(*(ctx), [=] { __VA_ARGS__; })) return;        \
   } while (0)
+// glCallList and glCallLists, legal between glBegin and glEnd.
+#define FGL_COMPILE_CALL(ctx, ...)                                         \
+  do {                                                                     \
+    if (::fgl::lists::record_call(*(ctx), [=] { __VA_ARGS__; })) return;   \
+  } while (0)
 
 namespace fgl::api {
 
@@ -28,8 +33,28 @@ namespace fgl::api {
 inline Context* context() { return current_context(); }
 
 // The current context for a command that is illegal between glBegin and
-// glEnd: records GL_INVALID_OPERATION and returns nullptr there.
+// glEnd: records GL_INVALID_OPERATION and returns nullptr there. Between a
+// glBegin and glEnd being compiled into a list the error is compiled into
+// the list instead (and raised now under GL_COMPILE_AND_EXECUTE), as for
+// every command a list records.
 inline Context* context_outside_begin_end() {
+  Context* ctx = current_context();
+  if (ctx && lists::inside_compiled_begin_end(*ctx)) {
+    lists::compile_error(*ctx, GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  if (ctx && ctx->inside_begin_end) {
+    ctx->record_error(GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  return ctx;
+}
+
+// The same for the commands a list never records, which execute at once
+// even while a list is compiled (GL 1.5 spec 5.4: glGet*, glIsEnabled,
+// pointers and client state, glPixelStore, glReadPixels, glFlush, list and
+// buffer object management).
+inline Context* immediate_context_outside_begin_end() {
   Context* ctx = current_context();
   if (ctx && ctx->inside_begin_end) {
     ctx->record_error(GL_INVALID_OPERATION);

@@ -31,7 +31,7 @@ void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsi
 }
 
 void set_client_state(GLenum cap, bool enabled) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   ClientArray* a = find_client_array(ctx->arrays, cap);
   if (!a) return ctx->record_error(GL_INVALID_ENUM);
@@ -187,20 +187,20 @@ void set_interleaved(ClientArray& array, GLint size, GLenum type, GLsizei stride
 
 FGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride,
                                            const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.vertex, size, type, stride, pointer, size >= 2 && size <= 4,
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
 FGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.normal, 3, type, stride, pointer, true,
                 valid_type(type, {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
 FGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride,
                                           const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.color, size, type, stride, pointer, size == 3 || size == 4,
                 valid_type(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
                                   GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}));
@@ -209,18 +209,18 @@ FGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei strid
 FGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride,
                                              const GLvoid* pointer) {
   // Stored for queries and glPushClientAttrib; texturing is not implemented.
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.texcoord, size, type, stride, pointer, size >= 1 && size <= 4,
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
 FGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.edge_flag, 1, GL_UNSIGNED_BYTE, stride, pointer, true, true);
 }
 
 FGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.index, 1, type, stride, pointer, true,
                 valid_type(type, {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
@@ -229,7 +229,7 @@ FGL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { set_client_state(ca
 FGL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { set_client_state(cap, false); }
 
 FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !params) return;
   const ClientArrayState& a = ctx->arrays;
   switch (pname) {
@@ -304,7 +304,7 @@ FGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count
 // interleaved block and disables the edge-flag and index arrays.
 FGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride,
                                                const GLvoid* pointer) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (stride < 0) return ctx->record_error(GL_INVALID_VALUE);
   const InterleavedLayout* l = interleaved_layout(format);

@@ -56,7 +56,7 @@ bool in_range(Context& ctx, const BufferObject& b, GLintptr offset, GLsizeiptr s
 }  // namespace
 
 FGL_EXPORT void GLAPIENTRY glGenBuffers(GLsizei n, GLuint* buffers) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (n < 0) return ctx->record_error(GL_INVALID_VALUE);
   for (GLsizei i = 0; i < n; ++i) {
@@ -67,7 +67,7 @@ FGL_EXPORT void GLAPIENTRY glGenBuffers(GLsizei n, GLuint* buffers) {
 }
 
 FGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (n < 0) return ctx->record_error(GL_INVALID_VALUE);
   api::flush_vertices(*ctx);
@@ -81,14 +81,14 @@ FGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY glIsBuffer(GLuint buffer) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   const auto it = ctx->buffers.find(buffer);
   return it != ctx->buffers.end() && it->second ? GL_TRUE : GL_FALSE;
 }
 
 FGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   GLuint* b = binding(*ctx, target);
   if (!b) return ctx->record_error(GL_INVALID_ENUM);
@@ -101,7 +101,7 @@ FGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
 
 FGL_EXPORT void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const void* data,
                                         GLenum usage) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (!binding(*ctx, target)) return ctx->record_error(GL_INVALID_ENUM);
   if (size < 0) return ctx->record_error(GL_INVALID_VALUE);
@@ -122,7 +122,7 @@ FGL_EXPORT void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const vo
 
 FGL_EXPORT void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size,
                                            const void* data) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   BufferObject* b = bound_buffer(*ctx, target);
   if (!b || !in_range(*ctx, *b, offset, size)) return;
@@ -133,7 +133,7 @@ FGL_EXPORT void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsiz
 
 FGL_EXPORT void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size,
                                               void* data) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   BufferObject* b = bound_buffer(*ctx, target);
   if (!b || !in_range(*ctx, *b, offset, size)) return;
@@ -142,7 +142,7 @@ FGL_EXPORT void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GL
 }
 
 FGL_EXPORT void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return nullptr;
   if (!binding(*ctx, target)) {
     ctx->record_error(GL_INVALID_ENUM);
@@ -164,7 +164,7 @@ FGL_EXPORT void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   BufferObject* b = bound_buffer(*ctx, target);
   if (!b) return GL_FALSE;
@@ -177,7 +177,7 @@ FGL_EXPORT GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
 }
 
 FGL_EXPORT void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   BufferObject* b = bound_buffer(*ctx, target);
   if (!b) return;
@@ -191,7 +191,7 @@ FGL_EXPORT void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, G
 }
 
 FGL_EXPORT void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void** params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (pname != GL_BUFFER_MAP_POINTER) return ctx->record_error(GL_INVALID_ENUM);
   BufferObject* b = bound_buffer(*ctx, target);

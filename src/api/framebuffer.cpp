@@ -41,7 +41,7 @@ FGL_EXPORT void GLAPIENTRY glClearStencil(GLint s) {
 namespace {
 
 void pixel_store(GLenum pname, GLint value) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   for (const PixelStoreParam& p : kPixelStoreParams) {
     if (p.pname != pname) continue;
@@ -147,7 +147,7 @@ FGL_EXPORT void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) {
 
 FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height,
                                         GLenum format, GLenum type, GLvoid* pixels) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   api::flush_vertices(*ctx);
   raster::flush_bitmap_cache(*ctx);  // st_ReadPixels
@@ -156,9 +156,9 @@ FGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
 }
 
 FGL_EXPORT void GLAPIENTRY glFlush(void) {
-  if (Context* ctx = api::context_outside_begin_end()) present(*ctx);
+  if (Context* ctx = api::immediate_context_outside_begin_end()) present(*ctx);
 }
 
 FGL_EXPORT void GLAPIENTRY glFinish(void) {
-  if (Context* ctx = api::context_outside_begin_end()) present(*ctx);
+  if (Context* ctx = api::immediate_context_outside_begin_end()) present(*ctx);
 }

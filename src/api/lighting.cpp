@@ -181,7 +181,7 @@ void set_material(GLenum face, GLenum pname, const GLfloat* params) {
 }
 
 void get_material(GLenum face, GLenum pname, GLfloat* params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !params) return;
   if (face != GL_FRONT && face != GL_BACK) return ctx->record_error(GL_INVALID_ENUM);
   const int side = face == GL_BACK ? 1 : 0;
@@ -229,7 +229,7 @@ bool compile_material(GLenum face, GLenum pname, const GLfloat* params) {
   if (!ctx || !params || !lists::compiling(*ctx)) return false;
   std::array<GLfloat, 4> v{};
   for (int i = 0; i < material_param_count(pname); ++i) v[size_t(i)] = params[i];
-  return lists::record(*ctx, [=] { glMaterialfv(face, pname, v.data()); });
+  return lists::record_anywhere(*ctx, [=] { glMaterialfv(face, pname, v.data()); });
 }
 
 }  // namespace
@@ -254,13 +254,13 @@ FGL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param) {
 }
 
 FGL_EXPORT void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat* params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !params) return;
   const LightSource* l = light_for(*ctx, light);
   if (l && !get_light(*l, pname, params)) ctx->record_error(GL_INVALID_ENUM);
 }
 FGL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !params) return;
   const LightSource* l = light_for(*ctx, light);
   GLfloat v[4];

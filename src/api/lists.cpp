@@ -5,7 +5,7 @@
 using namespace fgl;
 
 FGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return 0;
   if (range < 0) {
     ctx->record_error(GL_INVALID_VALUE);
@@ -25,7 +25,7 @@ FGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range) {
 }
 
 FGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (range < 0) return ctx->record_error(GL_INVALID_VALUE);
   auto& lists = ctx->lists->lists;
@@ -34,13 +34,13 @@ FGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   return ctx->lists->lists.count(list) ? GL_TRUE : GL_FALSE;
 }
 
 FGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (list == 0) return ctx->record_error(GL_INVALID_VALUE);
   if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return ctx->record_error(GL_INVALID_ENUM);
@@ -54,7 +54,7 @@ FGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
 }
 
 FGL_EXPORT void GLAPIENTRY glEndList(void) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (!ctx->lists->compiler) return ctx->record_error(GL_INVALID_OPERATION);
   lists::finish_compile(*ctx);
@@ -63,7 +63,7 @@ FGL_EXPORT void GLAPIENTRY glEndList(void) {
 FGL_EXPORT void GLAPIENTRY glCallList(GLuint list) {
   Context* ctx = api::context();
   if (!ctx) return;
-  FGL_COMPILE(ctx, glCallList(list));
+  FGL_COMPILE_CALL(ctx, glCallList(list));
   lists::execute(*ctx, list);
 }
 
@@ -100,7 +100,7 @@ FGL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lis
   for (GLsizei i = 0; i < n; ++i)
     if (!lists || !list_name(type, lists, i, names[size_t(i)])) return ctx->record_error(GL_INVALID_ENUM);
   // Compiled as the names themselves; the base applies when the list runs.
-  FGL_COMPILE(ctx, glCallLists(GLsizei(names.size()), GL_UNSIGNED_INT, names.data()));
+  FGL_COMPILE_CALL(ctx, glCallLists(GLsizei(names.size()), GL_UNSIGNED_INT, names.data()));
   for (GLuint name : names) lists::execute(*ctx, ctx->lists->base + name);
 }
 

@@ -287,7 +287,7 @@ FGL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
 
 FGL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble* equation) {
   using namespace fgl;
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   const GLuint p = plane - GL_CLIP_PLANE0;  // unsigned: any enum, no overflow
   if (p >= GLuint(kMaxClipPlanes)) return ctx->record_error(GL_INVALID_ENUM);

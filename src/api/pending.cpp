@@ -26,13 +26,26 @@ void report_once(const char* name) {
     std::fprintf(stderr, "FixedGL: gl%s is not implemented yet; the call does nothing\n", name);
 }
 
+// The pending commands a list never records (GL 1.5 spec 5.4), by name.
+bool never_listed(const std::string& name) {
+  static const char* const kPrefixes[] = {"Get", "Is", "Gen", "Delete", "AreTextures",
+                                          "RenderMode", "FeedbackBuffer", "SelectBuffer"};
+  for (const char* p : kPrefixes)
+    if (name.rfind(p, 0) == 0) return true;
+  return false;
+}
+
 void pending_call(const char* name, bool allowed_in_begin_end) {
   Context* ctx = current_context();
   if (!ctx) return;
-  if (!allowed_in_begin_end && ctx->inside_begin_end) {
-    ctx->record_error(GL_INVALID_OPERATION);
+  // A list records the call as a command that does nothing but keep its
+  // error between glBegin and glEnd when the list runs there; the vertex
+  // attribute commands among them are recorded as glTexCoord is.
+  const auto replay = [=] { pending_call(name, allowed_in_begin_end); };
+  if (!never_listed(name) && (allowed_in_begin_end ? lists::record_attribute(*ctx, replay)
+                                                   : lists::record(*ctx, replay)))
     return;
-  }
+  if (!allowed_in_begin_end && !context_outside_begin_end()) return;
   report_once(name);
 }
 

@@ -34,7 +34,7 @@ GLint to_integer(GetKind kind, double v) {
 // Runs the query and hands each value to `store`; errors as the spec says.
 template <class Store>
 void get(GLenum pname, Store&& store) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   GetKind kind;
   GetValues values;
@@ -49,7 +49,7 @@ void get(GLenum pname, Store&& store) {
 
 FGL_EXPORT GLenum GLAPIENTRY glGetError(void) {
   // Inside glBegin/glEnd: returns 0 and records GL_INVALID_OPERATION.
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_NO_ERROR;
   const GLenum e = ctx->error;
   ctx->error = GL_NO_ERROR;
@@ -57,7 +57,7 @@ FGL_EXPORT GLenum GLAPIENTRY glGetError(void) {
 }
 
 FGL_EXPORT const GLubyte* GLAPIENTRY glGetString(GLenum name) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return nullptr;
   const char* s = nullptr;
   switch (name) {

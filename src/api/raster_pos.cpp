@@ -85,7 +85,7 @@ FGL_EXPORT void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig
   Context* ctx = api::context();
   if (!ctx) return;
   // A list keeps the bits unpacked with the unpack state of compile time.
-  if (lists::compiling(*ctx) && !ctx->inside_begin_end) {
+  if (lists::compiling(*ctx)) {
     auto mask = std::make_shared<const std::vector<uint8_t>>(
         raster::unpack_bitmap(ctx->unpack, std::max(width, 0), std::max(height, 0), bitmap));
     auto replay = [=] {

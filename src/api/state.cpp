@@ -61,7 +61,7 @@ FGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) {
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
   if (const ClientArray* array = find_client_array(ctx->arrays, cap))
     return array->enabled ? GL_TRUE : GL_FALSE;
@@ -136,7 +136,7 @@ FGL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
 // glGetPolygonStipple: written back with the pack state, as a GL_BITMAP
 // image (_mesa_pack_polygon_stipple).
 FGL_EXPORT void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !mask) return;
   std::vector<uint8_t> bits(32 * 32);
   for (size_t y = 0; y < 32; ++y)
@@ -416,7 +416,7 @@ FGL_EXPORT void GLAPIENTRY glPopAttrib(void) {
 
 // Client state is not compiled into display lists.
 FGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (ctx->client_attrib_stack.size() >= size_t(kMaxClientAttribStackDepth))
     return ctx->record_error(GL_STACK_OVERFLOW);
@@ -425,7 +425,7 @@ FGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
 }
 
 FGL_EXPORT void GLAPIENTRY glPopClientAttrib(void) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (ctx->client_attrib_stack.empty()) return ctx->record_error(GL_STACK_UNDERFLOW);
   restore_client_attribs(*ctx, *ctx->client_attrib_stack.back());

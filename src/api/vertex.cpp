@@ -95,7 +95,7 @@ using fgl::api::set_texcoord;
 FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
   // Not context_outside_begin_end(): glBegin does not flush Mesa's vertex format.
   fgl::Context* ctx = fgl::api::context();
-  if (!ctx) return;
+  if (!ctx || fgl::lists::record_begin(*ctx, mode)) return;
   if (ctx->inside_begin_end) {
     ctx->record_error(GL_INVALID_OPERATION);
     return;
@@ -104,7 +104,6 @@ FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
     ctx->record_error(GL_INVALID_ENUM);
     return;
   }
-  if (fgl::lists::record_begin(*ctx, mode)) return;
   fgl::tnl::begin_primitive(*ctx, mode);
 }
 
@@ -122,9 +121,7 @@ FGL_EXPORT void GLAPIENTRY glEnd(void) {
 // consecutive rectangles merge into one batch like any glBegin/glEnd pairs.
 // Coordinates of every type are converted to float first, as Mesa does.
 FGL_EXPORT void GLAPIENTRY glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
-  fgl::Context* ctx = fgl::api::context();
-  if (!ctx) return;
-  if (ctx->inside_begin_end) return ctx->record_error(GL_INVALID_OPERATION);
+  if (!fgl::api::context_outside_begin_end()) return;
   glBegin(GL_QUADS);
   glVertex2f(x1, y1);
   glVertex2f(x2, y1);

@@ -31,6 +31,8 @@ void close_node(Compiler& c) {
 }
 
 // Makes the attributes the list has given current before the next command.
+// Replayed inside glBegin/glEnd (a list of loose vertices called there),
+// they are the attribute commands themselves, for the vertices that follow.
 void apply_pending_attribs(Compiler& c) {
   if (!c.attribs_pending) return;
   c.attribs_pending = false;
@@ -40,6 +42,11 @@ void apply_pending_attribs(Compiler& c) {
   c.list->commands.emplace_back(Closure([=] {
     Context* ctx = current_context();
     if (!ctx) return;
+    if (ctx->inside_begin_end) {
+      if (color_set) glColor4fv(color.data());
+      if (normal_set) glNormal3fv(normal.data());
+      return;
+    }
     if (color_set) {
       ctx->current.color = color;
       if (ctx->lighting.color_material) tnl::track_color_material(*ctx);
@@ -88,10 +95,28 @@ std::vector<MergedPrim> merge_prims(const VertexNode& node) {
   return merged;
 }
 
+// vbo_save_playback_vertex_list_loopback: the node's vertices as the
+// immediate-mode commands, the last primitive left open.
+void loop_back_node(const VertexNode& node) {
+  for (size_t p = 0; p < node.prims.size(); ++p) {
+    const VertexNode::Prim& prim = node.prims[p];
+    glBegin(prim.mode);
+    for (size_t i = prim.start; i < prim.start + prim.count; ++i) {
+      if (node.color_set[i]) glColor4fv(node.color[i].data());
+      if (node.normal_set[i]) glNormal3fv(node.normal[i].data());
+      glVertex4fv(node.position[i].data());
+    }
+    if (p + 1 < node.prims.size()) glEnd();
+  }
+}
+
 // vbo_save_playback_vertex_list: the node's primitives as indexed draws,
 // unset attributes from the current state, then the node's final
 // attributes become current.
 void play_node(Context& ctx, const VertexNode& node) {
+  // A node starts with its glBegin, which cannot nest (Mesa's draw_begins).
+  if (ctx.inside_begin_end) return ctx.record_error(GL_INVALID_OPERATION);
+  if (node.loopback) return loop_back_node(node);
   tnl::flush_vertices(ctx);
   const Vec4 current_color = tnl::vertex_color(ctx);
   for (const MergedPrim& m : merge_prims(node)) {
@@ -120,7 +145,33 @@ void play_node(Context& ctx, const VertexNode& node) {
 
 bool compiling(const Context& ctx) { return active_compiler(ctx) != nullptr; }
 
+bool inside_compiled_begin_end(const Context& ctx) {
+  const Compiler* c = active_compiler(ctx);
+  return c && c->inside_begin_end;
+}
+
+void compile_error(Context& ctx, GLenum error) {
+  Compiler& c = *active_compiler(ctx);
+  // Not a split of the open vertex node: Mesa's error opcode goes into the
+  // list ahead of the node, which is emitted when it is closed.
+  c.list->commands.emplace_back(Closure([error] {
+    if (Context* x = current_context()) x->record_error(error);
+  }));
+  if (c.mode == GL_COMPILE_AND_EXECUTE) ctx.record_error(error);
+}
+
 bool record(Context& ctx, Closure closure) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  // ASSERT_OUTSIDE_SAVE_BEGIN_END: illegal between a compiled glBegin/glEnd.
+  if (c->inside_begin_end) {
+    compile_error(ctx, GL_INVALID_OPERATION);
+    return true;
+  }
+  return record_anywhere(ctx, std::move(closure));
+}
+
+bool record_anywhere(Context& ctx, Closure closure) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
   close_node(*c);
@@ -129,16 +180,32 @@ bool record(Context& ctx, Closure closure) {
   return skip_execution(*c);
 }
 
+bool record_call(Context& ctx, Closure closure) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  if (c->inside_begin_end) {
+    if (c->node && !c->node->prims.empty()) c->node->loopback = true;
+    close_node(*c);
+    c->inside_begin_end = false;
+  }
+  return record_anywhere(ctx, std::move(closure));
+}
+
 bool record_attribute(Context& ctx, Closure closure) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
   if (c->inside_begin_end) return skip_execution(*c);
-  return record(ctx, std::move(closure));
+  return record_anywhere(ctx, std::move(closure));
 }
 
 bool record_begin(Context& ctx, GLenum mode) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
+  // save_Begin: a bad mode or a nested glBegin is compiled as the error.
+  if (mode > GL_POLYGON || c->inside_begin_end) {
+    compile_error(ctx, mode > GL_POLYGON ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
+    return true;
+  }
   VertexNode& n = open_node(*c);
   n.prims.push_back({mode, n.position.size(), 0});
   c->inside_begin_end = true;
@@ -149,6 +216,9 @@ bool record_begin(Context& ctx, GLenum mode) {
 bool record_end(Context& ctx) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
+  // save_End outside a compiled glBegin: a glEnd for the glBegin that will
+  // be current when the list runs.
+  if (!c->inside_begin_end) return record_anywhere(ctx, [] { glEnd(); });
   if (c->node && c->inside_begin_end && !c->node->prims.empty())
     c->node->prims.back().count = c->node->position.size() - c->node->prims.back().start;
   c->inside_begin_end = false;
@@ -158,7 +228,11 @@ bool record_end(Context& ctx) {
 bool record_vertex(Context& ctx, const Vec4& position) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  if (c->inside_begin_end) {
+  // A loose vertex (save_Attr32bit of the position) is replayed as glVertex,
+  // so a list of them called between glBegin and glEnd adds to that primitive.
+  if (!c->inside_begin_end)
+    return record_anywhere(ctx, [position] { glVertex4fv(position.data()); });
+  {
     VertexNode& n = open_node(*c);
     if (n.prims.empty()) n.prims.push_back({c->begin_mode, 0, 0});  // the rest of a split one
     n.position.push_back(position);

@@ -29,6 +29,11 @@ struct VertexNode {
   std::vector<uint8_t> color_set, normal_set;  // per vertex: set in the list?
   std::vector<Prim> prims;
   bool color_varying = false;  // some vertex takes its colour from the list
+  // The node's last primitive is left open: a glCallList came between its
+  // glBegin and glEnd. Replayed as Mesa's loopback does, through glBegin
+  // and the vertex commands, so the called list's vertices and a later
+  // glEnd continue it.
+  bool loopback = false;
   // The attribute values at the node's end, which become current after it.
   bool final_color_set = false, final_normal_set = false;
   Vec4 final_color{};
@@ -71,9 +76,23 @@ constexpr int kMaxListNesting = 64;
 
 // True while commands are being recorded (and not replayed from a list).
 bool compiling(const Context& ctx);
+// True between a glBegin and its glEnd of the list being compiled.
+bool inside_compiled_begin_end(const Context& ctx);
 // Records a closure; returns true when the command must not also execute
-// now (GL_COMPILE).
+// now (GL_COMPILE). Between a compiled glBegin and glEnd the command is
+// illegal: the list gets GL_INVALID_OPERATION in its place (Mesa's
+// _mesa_compile_error), raised now too under GL_COMPILE_AND_EXECUTE.
 bool record(Context& ctx, Closure closure);
+// The same for the commands legal between glBegin and glEnd (glCallList,
+// glMaterial): recorded wherever they come.
+bool record_anywhere(Context& ctx, Closure closure);
+// glCallList/glCallLists: recorded anywhere; between a compiled glBegin and
+// glEnd they leave the primitive's state unknown, so a following glEnd is
+// compiled as the command itself (Mesa's PRIM_UNKNOWN after save_CallList).
+bool record_call(Context& ctx, Closure closure);
+// An error compiled into the list: raised each time the list runs, and now
+// under GL_COMPILE_AND_EXECUTE.
+void compile_error(Context& ctx, GLenum error);
 
 // An attribute command FixedGL does not keep per vertex in lists yet
 // (glTexCoord, glEdgeFlag): recorded as a closure outside glBegin/glEnd,
