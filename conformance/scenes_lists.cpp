@@ -145,6 +145,41 @@ void attrib_stack(const GLDispatch& gl, int w, int h) {
   }
 }
 
+// glMaterial between a compiled glBegin and glEnd is per-vertex material
+// (piglit's gl-1.0-dlist-materials): a lit strip whose vertices change the
+// material, set on every vertex or on a few, flat and smooth; and a second
+// call of the list starting from the material the first one left.
+void list_vertex_materials(const GLDispatch& gl, int w, int h, GLenum shade, bool every_vertex) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const GLfloat white[4] = {1, 1, 1, 1}, black[4] = {0, 0, 0, 1};
+  const GLfloat palette[3][4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0.2f, 0.4f, 1, 1}};
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.Lightfv(GL_LIGHT0, GL_SPECULAR, white);
+  for (GLenum pname : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION})
+    gl.Materialfv(GL_FRONT_AND_BACK, pname, black);
+  gl.ShadeModel(shade);
+  const GLenum pnames[] = {GL_DIFFUSE, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE, GL_SPECULAR};
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  for (int row = 0; row < 4; ++row) {
+    gl.Begin(GL_TRIANGLE_STRIP);
+    gl.Normal3f(0.2f, 0.3f, 0.9f);
+    for (int i = 0; i < 8; ++i) {
+      if (every_vertex || i % 3 == 2) gl.Materialfv(GL_FRONT_AND_BACK, pnames[row], palette[(i / 3) % 3]);
+      if (row == 3 && i == 4) gl.Materialf(GL_FRONT, GL_SHININESS, 90.0f);
+      gl.Vertex2f(-0.9f + 0.25f * float(i / 2), -0.9f + 0.22f * float(row) + 0.2f * float(i % 2));
+    }
+    gl.End();
+  }
+  gl.EndList();
+  gl.CallList(list);
+  gl.Translatef(0.0f, 0.95f, 0.0f);
+  gl.CallList(list);  // starts from the material the first call left current
+  gl.DeleteLists(list, 1);
+}
+
 }  // namespace
 
 void add_list_scenes(std::vector<Scene>& scenes) {
@@ -156,4 +191,12 @@ void add_list_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("list_mixed_compile_and_execute", 96, 96, [](const GLDispatch& gl, int w, int h) {
     mixed_lists(gl, w, h, GL_COMPILE_AND_EXECUTE);
   }));
+  for (GLenum shade : {GL_FLAT, GL_SMOOTH})
+    for (bool every_vertex : {false, true}) {
+      const std::string name = std::string("list_vertex_materials_") +
+                               (shade == GL_FLAT ? "flat" : "smooth") + (every_vertex ? "_every" : "_some");
+      scenes.push_back(make(name, 96, 96, [=](const GLDispatch& gl, int w, int h) {
+        list_vertex_materials(gl, w, h, shade, every_vertex);
+      }));
+    }
 }

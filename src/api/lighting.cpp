@@ -229,7 +229,7 @@ bool compile_material(GLenum face, GLenum pname, const GLfloat* params) {
   if (!ctx || !params || !lists::compiling(*ctx)) return false;
   std::array<GLfloat, 4> v{};
   for (int i = 0; i < material_param_count(pname); ++i) v[size_t(i)] = params[i];
-  return lists::record_anywhere(*ctx, [=] { glMaterialfv(face, pname, v.data()); });
+  return lists::record_material(*ctx, face, pname, v);
 }
 
 }  // namespace

@@ -102,12 +102,43 @@ void loop_back_node(const VertexNode& node) {
     const VertexNode::Prim& prim = node.prims[p];
     glBegin(prim.mode);
     for (size_t i = prim.start; i < prim.start + prim.count; ++i) {
+      for (const VertexNode::MaterialChange& m : node.materials)
+        if (m.vertex == i) glMaterialfv(m.face, m.pname, m.params.data());
       if (node.color_set[i]) glColor4fv(node.color[i].data());
       if (node.normal_set[i]) glNormal3fv(node.normal[i].data());
       glVertex4fv(node.position[i].data());
     }
     if (p + 1 < node.prims.size()) glEnd();
   }
+}
+
+// The node's materials in order of use: the current one, then one after
+// each change. Applying the changes leaves the last one current, as
+// Mesa's copy to current after the node does.
+std::vector<Material> vertex_materials(Context& ctx, const VertexNode& node) {
+  std::vector<Material> materials{ctx.lighting.material};
+  for (const VertexNode::MaterialChange& m : node.materials) {
+    glMaterialfv(m.face, m.pname, m.params.data());
+    materials.push_back(ctx.lighting.material);
+  }
+  return materials;
+}
+
+// Index into vertex_materials of each vertex's material.
+std::vector<uint32_t> material_of_vertex(const VertexNode& node) {
+  std::vector<uint32_t> index(node.position.size(), 0);
+  size_t applied = 0;
+  for (size_t i = 0; i < index.size(); ++i) {
+    while (applied < node.materials.size() && node.materials[applied].vertex <= i) ++applied;
+    index[i] = uint32_t(applied);
+  }
+  return index;
+}
+
+bool varies_shininess(const VertexNode& node) {
+  for (const VertexNode::MaterialChange& m : node.materials)
+    if (m.pname == GL_SHININESS) return true;
+  return false;
 }
 
 // vbo_save_playback_vertex_list: the node's primitives as indexed draws,
@@ -119,16 +150,19 @@ void play_node(Context& ctx, const VertexNode& node) {
   if (node.loopback) return loop_back_node(node);
   tnl::flush_vertices(ctx);
   const Vec4 current_color = tnl::vertex_color(ctx);
+  const std::vector<Material> materials = vertex_materials(ctx, node);
+  const std::vector<uint32_t> material_index = material_of_vertex(node);
   for (const MergedPrim& m : merge_prims(node)) {
     VertexBatch& b = ctx.batch;
     b.clear();
-    b.materials.push_back(ctx.lighting.material);
+    b.materials = materials;
+    b.varying_shininess = materials.size() > 1 && varies_shininess(node);
     for (uint32_t i : m.indices) {
       b.position.push_back(node.position[i]);
       b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
       b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
       b.edge.push_back(ctx.current.edge_flag == 1.0f);
-      b.material_index.push_back(0);
+      b.material_index.push_back(material_index[i]);
     }
     tnl::draw_batch(ctx, m.mode, b.size(), tnl::DrawKind::kIndexed, node.color_varying);
     b.clear();
@@ -261,6 +295,16 @@ bool record_normal(Context& ctx, const Vec3& normal) {
   c->normal = normal;
   c->normal_set = true;
   c->attribs_pending = true;
+  return skip_execution(*c);
+}
+
+bool record_material(Context& ctx, GLenum face, GLenum pname, const std::array<GLfloat, 4>& params) {
+  Compiler* c = active_compiler(ctx);
+  if (!c) return false;
+  if (!c->inside_begin_end)
+    return record_anywhere(ctx, [=] { glMaterialfv(face, pname, params.data()); });
+  VertexNode& n = open_node(*c);
+  n.materials.push_back({n.position.size(), face, pname, params});
   return skip_execution(*c);
 }
 

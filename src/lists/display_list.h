@@ -7,6 +7,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -28,6 +29,15 @@ struct VertexNode {
   std::vector<Vec3> normal;
   std::vector<uint8_t> color_set, normal_set;  // per vertex: set in the list?
   std::vector<Prim> prims;
+  // glMaterial between glBegin and glEnd: per-vertex material, as Mesa's
+  // vbo_save keeps it (a vertex attribute, not a command splitting the
+  // node); each change applies from vertex `vertex` on.
+  struct MaterialChange {
+    size_t vertex;
+    GLenum face, pname;
+    std::array<GLfloat, 4> params;
+  };
+  std::vector<MaterialChange> materials;
   bool color_varying = false;  // some vertex takes its colour from the list
   // The node's last primitive is left open: a glCallList came between its
   // glBegin and glEnd. Replayed as Mesa's loopback does, through glBegin
@@ -107,6 +117,7 @@ bool record_end(Context& ctx);
 bool record_vertex(Context& ctx, const Vec4& position);
 bool record_color(Context& ctx, const Vec4& color);
 bool record_normal(Context& ctx, const Vec3& normal);
+bool record_material(Context& ctx, GLenum face, GLenum pname, const std::array<GLfloat, 4>& params);
 
 void execute(Context& ctx, GLuint name);
 void finish_compile(Context& ctx);
