@@ -10,7 +10,8 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(cmake g++ make pkg-config libgtest-dev libgmock-dev libbenchmark-dev
           libglm-dev libopenimageio-dev libosmesa6 libosmesa6-dev
           clang libclang-rt-14-dev
-          libx11-dev libxext-dev xvfb x11-utils mesa-utils apitrace freeglut3-dev imagemagick)
+          libx11-dev libxext-dev xvfb x11-utils mesa-utils apitrace freeglut3-dev imagemagick
+          piglit python3)
 
 ensure_packages() {
   local missing=()

@@ -13,7 +13,7 @@ namespace {
 // today; see README for the coverage behind it.
 constexpr const char* kVendor = "FixedGL";
 constexpr const char* kRenderer = "FixedGL software rasterizer";
-constexpr const char* kVersion = "1.0 FixedGL 0.1.0";
+constexpr const char* kVersion = "1.3 FixedGL 0.1.0";
 constexpr const char* kExtensions = "";
 
 // GL's conversions when the query type differs from the state's type.
