@@ -49,6 +49,8 @@ void add_stress_scenes(std::vector<Scene>& scenes);
 void add_list_scenes(std::vector<Scene>& scenes);
 // GL_FOG (scenes_fog.cpp).
 void add_fog_scenes(std::vector<Scene>& scenes);
+// GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.
+void add_gl14_scenes(std::vector<Scene>& scenes);
 // glPolygonMode and edge flags (scenes_polygon_mode.cpp).
 void add_polygon_mode_scenes(std::vector<Scene>& scenes);
 // User clip planes (scenes_clip_planes.cpp).

@@ -274,5 +274,106 @@ TEST(StateVsMesa, MatrixQueriesConvertLikeMesa) {
               }}});
 }
 
+
+// GL 1.4's secondary colour and fog coordinate: current values with each
+// command's conversion, the arrays' pointer state and errors, the enables,
+// and the attribute groups that save them.
+TEST(StateVsMesa, SecondaryColorAndFogCoordMatch) {
+  run_table({
+      {"current values",
+       [](Trace& t) {
+         all_types(t, GL_CURRENT_SECONDARY_COLOR, 4, "default GL_CURRENT_SECONDARY_COLOR");
+         all_types(t, GL_CURRENT_FOG_COORD, 1, "default GL_CURRENT_FOG_COORD");
+         t.gl.SecondaryColor3ub(255, 128, 7);
+         all_types(t, GL_CURRENT_SECONDARY_COLOR, 4, "after glSecondaryColor3ub");
+         t.gl.SecondaryColor3s(-32768, 16384, 32767);
+         t.floats(GL_CURRENT_SECONDARY_COLOR, 4, "after glSecondaryColor3s");
+         const GLdouble d[3] = {1.5, -0.25, 0.125};
+         t.gl.SecondaryColor3dv(d);
+         t.floats(GL_CURRENT_SECONDARY_COLOR, 4, "after glSecondaryColor3dv (unclamped)");
+         t.gl.SecondaryColor3ui(0xffffffffu, 0u, 0x80000000u);
+         t.floats(GL_CURRENT_SECONDARY_COLOR, 4, "after glSecondaryColor3ui");
+         t.gl.FogCoordf(-3.5f);
+         all_types(t, GL_CURRENT_FOG_COORD, 1, "after glFogCoordf");
+         t.gl.FogCoordd(1e40);
+         t.floats(GL_CURRENT_FOG_COORD, 1, "after glFogCoordd(1e40)");
+         t.gl.Begin(GL_POINTS);
+         t.gl.SecondaryColor3f(0.25f, 0.5f, 0.75f);  // legal inside glBegin/glEnd
+         t.gl.FogCoordf(2.0f);
+         t.gl.End();
+         t.error("inside glBegin/glEnd", GL_NO_ERROR);
+         t.floats(GL_CURRENT_SECONDARY_COLOR, 4, "after glBegin/glEnd");
+         t.floats(GL_CURRENT_FOG_COORD, 1, "fog coordinate after glBegin/glEnd");
+       }},
+      {"arrays and enables",
+       [](Trace& t) {
+         for (GLenum p : {GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE,
+                          GL_SECONDARY_COLOR_ARRAY_STRIDE, GL_FOG_COORD_ARRAY_TYPE,
+                          GL_FOG_COORD_ARRAY_STRIDE, GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING,
+                          GL_FOG_COORD_ARRAY_BUFFER_BINDING})
+           t.integers(p, 1, "default " + error_name(p));
+         static const GLubyte data[64] = {};
+         t.gl.SecondaryColorPointer(4, GL_UNSIGNED_BYTE, 8, data);
+         t.gl.FogCoordPointer(GL_DOUBLE, 16, data);
+         t.error("valid pointers", GL_NO_ERROR);
+         t.integers(GL_SECONDARY_COLOR_ARRAY_SIZE, 1, "secondary size");
+         t.integers(GL_SECONDARY_COLOR_ARRAY_TYPE, 1, "secondary type");
+         t.integers(GL_SECONDARY_COLOR_ARRAY_STRIDE, 1, "secondary stride");
+         t.integers(GL_FOG_COORD_ARRAY_TYPE, 1, "fog type");
+         t.integers(GL_FOG_COORD_ARRAY_STRIDE, 1, "fog stride");
+         GLvoid* p = nullptr;
+         t.gl.GetPointerv(GL_SECONDARY_COLOR_ARRAY_POINTER, &p);
+         t.note("secondary pointer", p == data ? "data" : "other");
+         t.gl.GetPointerv(GL_FOG_COORD_ARRAY_POINTER, &p);
+         t.note("fog pointer", p == data ? "data" : "other");
+         t.gl.SecondaryColorPointer(2, GL_FLOAT, 0, data);
+         t.error("glSecondaryColorPointer(size 2)", GL_INVALID_VALUE);
+         t.gl.SecondaryColorPointer(3, GL_2_BYTES, 0, data);
+         t.error("glSecondaryColorPointer(GL_2_BYTES)", GL_INVALID_ENUM);
+         t.integers(GL_SECONDARY_COLOR_ARRAY_SIZE, 1, "secondary size after the errors");
+         // Mesa 22 raises GL_INVALID_VALUE for a negative stride but stores
+         // the array anyway (validate_array's errors do not stop
+         // update_array); FixedGL keeps the old one, as the spec says, so
+         // the state is not compared after this one.
+         t.gl.SecondaryColorPointer(3, GL_FLOAT, -4, data);
+         t.error("glSecondaryColorPointer(stride -4)", GL_INVALID_VALUE);
+         t.gl.FogCoordPointer(GL_INT, 0, data);
+         t.error("glFogCoordPointer(GL_INT)", GL_INVALID_ENUM);
+         t.gl.FogCoordPointer(GL_FLOAT, -1, data);
+         t.error("glFogCoordPointer(stride -1)", GL_INVALID_VALUE);
+         for (GLenum cap : {GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY, GL_COLOR_SUM}) {
+           t.is_enabled(cap, "default " + error_name(cap));
+           if (cap == GL_COLOR_SUM)
+             t.gl.Enable(cap);
+           else
+             t.gl.EnableClientState(cap);
+           t.is_enabled(cap, "enabled " + error_name(cap));
+           t.booleans(cap, 1, "glGet " + error_name(cap));
+         }
+         t.error("enables", GL_NO_ERROR);
+       }},
+      {"attribute groups",
+       [](Trace& t) {
+         t.gl.SecondaryColor3f(0.1f, 0.2f, 0.3f);
+         t.gl.FogCoordf(4.0f);
+         t.gl.PushAttrib(GL_CURRENT_BIT | GL_FOG_BIT);
+         t.gl.SecondaryColor3f(0.9f, 0.9f, 0.9f);
+         t.gl.FogCoordf(-1.0f);
+         t.gl.Enable(GL_COLOR_SUM);
+         t.gl.PopAttrib();
+         t.floats(GL_CURRENT_SECONDARY_COLOR, 4, "secondary colour after glPopAttrib");
+         t.floats(GL_CURRENT_FOG_COORD, 1, "fog coordinate after glPopAttrib");
+         t.is_enabled(GL_COLOR_SUM, "GL_COLOR_SUM after glPopAttrib(GL_FOG_BIT)");
+         t.gl.PushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+         t.gl.EnableClientState(GL_FOG_COORD_ARRAY);
+         t.gl.SecondaryColorPointer(3, GL_SHORT, 6, nullptr);
+         t.gl.PopClientAttrib();
+         t.is_enabled(GL_FOG_COORD_ARRAY, "fog array after glPopClientAttrib");
+         t.integers(GL_SECONDARY_COLOR_ARRAY_TYPE, 1, "secondary type after glPopClientAttrib");
+         t.error("attribute groups", GL_NO_ERROR);
+       }},
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

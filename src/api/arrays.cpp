@@ -44,6 +44,7 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
   const size_t count = ctx.batch.elements.empty() ? ctx.batch.size() : ctx.batch.elements.size();
   ctx.batch.edge_varying = ctx.arrays.edge_flag.enabled && ctx.arrays.edge_flag.pointer;
+  ctx.batch.secondary_color_varying = ctx.arrays.secondary_color.enabled;
   tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
   tnl::flush_draw_module(ctx);
   ctx.batch.clear();
@@ -214,6 +215,22 @@ FGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei st
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
+FGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride,
+                                                   const GLvoid* pointer) {
+  // Mesa takes 3 or 4 components (compatibility profile), read as three.
+  if (Context* ctx = api::immediate_context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.secondary_color, size, type, stride, pointer,
+                size == 3 || size == 4,
+                valid_type(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                                  GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
+  if (Context* ctx = api::immediate_context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.fog_coord, 1, type, stride, pointer, true,
+                valid_type(type, {GL_FLOAT, GL_DOUBLE}));
+}
+
 FGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* pointer) {
   if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.edge_flag, 1, GL_UNSIGNED_BYTE, stride, pointer, true, true);
@@ -239,6 +256,10 @@ FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texcoord.pointer); break;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(a.edge_flag.pointer); break;
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(a.index.pointer); break;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER:
+      *params = const_cast<void*>(a.secondary_color.pointer);
+      break;
+    case GL_FOG_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.fog_coord.pointer); break;
     default: ctx->record_error(GL_INVALID_ENUM);
   }
 }

@@ -22,6 +22,8 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   b.position.push_back({x, y, z, w});
   b.color.push_back(tnl::vertex_color(*ctx));
   b.normal.push_back(ctx->current.normal);
+  b.secondary_color.push_back(ctx->current.secondary_color);
+  b.fog_coord.push_back(ctx->current.fog_coord);
   b.edge.push_back(ctx->current.edge_flag == 1.0f);
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);
@@ -64,6 +66,25 @@ void set_texcoord(int n, float s, float t, float r, float q) {
   ctx->current.texcoord = {s, n > 1 ? t : 0.0f, n > 2 ? r : 0.0f, n > 3 ? q : 1.0f};
 }
 
+// glSecondaryColor3* (GL 1.4): always three components (ATTR3F); like
+// texture coordinates, kept per vertex in lists only outside glBegin/glEnd.
+void set_secondary_color(float r, float g, float b) {
+  Context* ctx = context();
+  if (!ctx) return;
+  if (lists::record_attribute(*ctx, [=] { set_secondary_color(r, g, b); })) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kSecondaryColor, 3);
+  ctx->current.secondary_color = {r, g, b, 1.0f};
+}
+
+// glFogCoord* (GL 1.4), the same way.
+void set_fog_coord(float f) {
+  Context* ctx = context();
+  if (!ctx) return;
+  if (lists::record_attribute(*ctx, [=] { set_fog_coord(f); })) return;
+  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kFogCoord, 1);
+  ctx->current.fog_coord = f;
+}
+
 void set_edge_flag(GLboolean flag) {
   Context* ctx = context();
   if (!ctx) return;
@@ -90,6 +111,7 @@ using fgl::api::emit_vertex;
 using fgl::api::normalized;
 using fgl::api::set_color;
 using fgl::api::set_normal;
+using fgl::api::set_secondary_color;
 using fgl::api::set_texcoord;
 
 FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
@@ -194,6 +216,31 @@ FGL_COLOR_VARIANTS(us, GLushort, 4)
 FGL_COLOR_VARIANTS(ui, GLuint, 4)
 #undef FGL_COLOR_VARIANTS
 
+// glSecondaryColor3{b,s,i,f,d,ub,us,ui}[v], normalized as glColor.
+#define FGL_SECONDARY_COLOR_VARIANTS(sfx, T)                                       \
+  FGL_EXPORT void GLAPIENTRY glSecondaryColor3##sfx(T r, T g, T b) {               \
+    fgl::api::set_secondary_color(normalized(r), normalized(g), normalized(b));    \
+  }                                                                                \
+  FGL_EXPORT void GLAPIENTRY glSecondaryColor3##sfx##v(const T* v) {               \
+    glSecondaryColor3##sfx(v[0], v[1], v[2]);                                      \
+  }
+FGL_SECONDARY_COLOR_VARIANTS(b, GLbyte)
+FGL_SECONDARY_COLOR_VARIANTS(s, GLshort)
+FGL_SECONDARY_COLOR_VARIANTS(i, GLint)
+FGL_SECONDARY_COLOR_VARIANTS(f, GLfloat)
+FGL_SECONDARY_COLOR_VARIANTS(d, GLdouble)
+FGL_SECONDARY_COLOR_VARIANTS(ub, GLubyte)
+FGL_SECONDARY_COLOR_VARIANTS(us, GLushort)
+FGL_SECONDARY_COLOR_VARIANTS(ui, GLuint)
+#undef FGL_SECONDARY_COLOR_VARIANTS
+
+FGL_EXPORT void GLAPIENTRY glFogCoordf(GLfloat coord) { fgl::api::set_fog_coord(coord); }
+FGL_EXPORT void GLAPIENTRY glFogCoordfv(const GLfloat* coord) { fgl::api::set_fog_coord(*coord); }
+FGL_EXPORT void GLAPIENTRY glFogCoordd(GLdouble coord) { fgl::api::set_fog_coord(float(coord)); }
+FGL_EXPORT void GLAPIENTRY glFogCoorddv(const GLdouble* coord) {
+  fgl::api::set_fog_coord(float(*coord));
+}
+
 // glNormal3{b,s,i,f,d}[v]
 #define FGL_NORMAL_VARIANTS(sfx, T)                                                          \
   FGL_EXPORT void GLAPIENTRY glNormal3##sfx(T x, T y, T z) {                                 \
@@ -253,6 +300,13 @@ void replay_color(int size, const void* p) {
 }
 
 template <class T>
+void replay_secondary_color(const void* p) {
+  T v[3];
+  std::memcpy(v, p, sizeof v);
+  set_secondary_color(normalized(v[0]), normalized(v[1]), normalized(v[2]));
+}
+
+template <class T>
 void replay_normal(const void* p) {
   T v[3];
   std::memcpy(v, p, sizeof v);
@@ -301,6 +355,16 @@ FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
   if (a.color.enabled && a.color.pointer)
     by_type(a.color.type, [&](auto t) {
       replay_color<decltype(t)>(a.color.size, a.color.element_ptr(size_t(i), sizeof t));
+    });
+  if (a.secondary_color.enabled && a.secondary_color.pointer)
+    by_type(a.secondary_color.type, [&](auto t) {
+      replay_secondary_color<decltype(t)>(a.secondary_color.element_ptr(size_t(i), sizeof t));
+    });
+  if (a.fog_coord.enabled && a.fog_coord.pointer)
+    by_type(a.fog_coord.type, [&](auto t) {
+      decltype(t) f;
+      std::memcpy(&f, a.fog_coord.element_ptr(size_t(i), sizeof t), sizeof f);
+      fgl::api::set_fog_coord(float(f));
     });
   if (a.texcoord.enabled && a.texcoord.pointer)
     by_type(a.texcoord.type, [&](auto t) {

@@ -161,6 +161,8 @@ void play_node(Context& ctx, const VertexNode& node) {
       b.position.push_back(node.position[i]);
       b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
       b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
+      b.secondary_color.push_back(ctx.current.secondary_color);
+      b.fog_coord.push_back(ctx.current.fog_coord);
       b.edge.push_back(ctx.current.edge_flag == 1.0f);
       b.material_index.push_back(material_index[i]);
     }

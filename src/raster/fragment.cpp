@@ -105,6 +105,14 @@ FGL_ALWAYS_INLINE float fog_factor(const RasterKey& key, float z) {
   return numerics::clamp01(f);
 }
 
+// The secondary colour channel c at a pixel: the flat or constant value, or
+// the interpolated one (w is the pixel's 1/(1/w)).
+template <bool kFused, bool kFlat>
+FGL_ALWAYS_INLINE float secondary_at(const PrimitiveSetup& s, int c, float fx, float fy, float w) {
+  if (kFlat || s.spec_constant) return s.spec[c].a0;
+  return eval<kFused>(s.spec[c], fx, fy) * w;
+}
+
 // The fragment colour with fog, for flat or interpolated colours.
 template <bool kFused, bool kFlat, bool kSpec>
 FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSetup& s, float fx, float fy,
@@ -113,7 +121,7 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
   for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
   if constexpr (kSpec) {
-    for (int c = 0; c < 3; ++c) spec[c] = kFlat ? s.spec[c].a0 : eval<kFused>(s.spec[c], fx, fy) * w;
+    for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, kFlat>(s, c, fx, fy, w);
   }
   alpha = color[3];
   const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);
@@ -355,7 +363,9 @@ FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuff
       for (int c = 0; c < 4; ++c) {
         __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
         if constexpr (kSpec) {
-          if (c < 3) v = _mm256_add_ps(v, _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
+          if (c < 3)
+            v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
+                                                 : _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
         }
         rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
       }
@@ -415,7 +425,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
           float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
           for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
           if constexpr (kSpec) {
-            for (int c = 0; c < 3; ++c) spec[c] = eval<kFused>(s.spec[c], fx, fy) * w;
+            for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, false>(s, c, fx, fy, w);
           }
           alpha = color[3];
           return pack_fragment<kSpec>(color, spec);

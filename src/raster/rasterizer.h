@@ -35,6 +35,10 @@ struct RasterKey {
   bool constant_color = false;
   std::array<float, 4> constant_rgba{};
   bool separate_specular = false;  // add the secondary colour's rgb per pixel
+  // The secondary colour is the constant below (GL_COLOR_SUM without a
+  // secondary colour attribute: llvmpipe reads a constant, not a varying).
+  bool constant_spec = false;
+  std::array<float, 4> constant_spec_rgb{};
   bool depth_test = false;
   GLenum depth_func = GL_LESS;
   bool depth_write = false;

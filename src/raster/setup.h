@@ -33,6 +33,7 @@ struct PrimitiveSetup {
   float z_offset = 0;  // glPolygonOffset, added to the interpolated z
   Plane color[4];      // colour * (1/w) planes, or the flat colour in a0
   Plane spec[3];       // secondary colour, the same way
+  bool spec_constant = false;  // spec[c].a0 is the secondary colour at every pixel
   Plane fog{0.0f, 0.0f, 0.0f};  // fog coordinate * (1/w)
   int face = 0;        // 0 front, 1 back: which stencil state applies
 };
@@ -64,7 +65,8 @@ inline bool representable(const RasterVertex& v) {
 // unlit draw without a colour attribute), the provoking vertex's colour
 // under flat shading (LP_INTERP_CONSTANT), otherwise the primitive's own
 // interpolation, plane_of(&RasterVertex::color or ::spec, channel). The
-// secondary colour only exists with GL_SEPARATE_SPECULAR_COLOR.
+// secondary colour only exists with GL_SEPARATE_SPECULAR_COLOR or
+// GL_COLOR_SUM, where it may be the key's constant.
 template <class PlaneOf>
 void setup_color_planes(const RasterKey& key, const RasterVertex& provoking, PrimitiveSetup& s,
                         PlaneOf&& plane_of) {
@@ -76,7 +78,10 @@ void setup_color_planes(const RasterKey& key, const RasterVertex& provoking, Pri
     s.color[c] = key.constant_color ? Plane{key.constant_rgba[size_t(c)], 0.0f, 0.0f}
                                     : plane(&RasterVertex::color, c);
   if (key.separate_specular)
-    for (int c = 0; c < 3; ++c) s.spec[c] = plane(&RasterVertex::spec, c);
+    for (int c = 0; c < 3; ++c)
+      s.spec[c] = key.constant_spec ? Plane{key.constant_spec_rgb[size_t(c)], 0.0f, 0.0f}
+                                    : plane(&RasterVertex::spec, c);
+  s.spec_constant = key.constant_spec;
 }
 
 // Shades the covered pixels of `s` with the kernel the key selects and runs

@@ -40,18 +40,22 @@ AttribSnapshot save_attribs(Context& ctx, GLbitfield mask) {
   });
   if (mask & GL_LIST_BIT) s.list_base = ctx.lists->base;
   if (mask & GL_ENABLE_BIT)
-    for (const EnableCap& cap : enable_caps()) s.enables.push_back(enable_flag(ctx, cap));
+    for (const EnableCap& cap : enable_caps())
+      if (cap.saved) s.enables.push_back(enable_flag(ctx, cap));
   return s;
 }
 
 void restore_attribs(Context& ctx, const AttribSnapshot& s) {
+  const bool color_sum = ctx.fog.color_sum;  // not part of GL_FOG_BIT in Mesa
   for_each_group([&](GLbitfield bit, auto snap_member, auto ctx_member) {
     if (s.mask & bit) ctx.*ctx_member = s.*snap_member;
   });
+  ctx.fog.color_sum = color_sum;
   if (s.mask & GL_LIST_BIT) ctx.lists->base = s.list_base;
   if (s.mask & GL_ENABLE_BIT) {
     size_t i = 0;
-    for (const EnableCap& cap : enable_caps()) enable_flag(ctx, cap) = s.enables[i++];
+    for (const EnableCap& cap : enable_caps())
+      if (cap.saved) enable_flag(ctx, cap) = s.enables[i++];
   }
   // Restored materials must reach vertices stored from now on.
   ++ctx.lighting.material_serial;

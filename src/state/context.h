@@ -30,6 +30,8 @@ struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
   Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0; nothing samples it yet
+  Vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};  // GL 1.4 glSecondaryColor (alpha unused)
+  float fog_coord = 0.0f;                        // GL 1.4 glFogCoord
   // Mesa keeps the edge flag as a float attribute (glEdgeFlag(b) stores
   // (float)b) and glGet(GL_EDGE_FLAG) compares it with 1.0: glEdgeFlag(7)
   // reads back false.
@@ -72,8 +74,11 @@ struct VboState {
   int normal_size = 0;
   int texcoord_size = 0;
   int edge_flag_size = 0;
+  int secondary_color_size = 0;
+  int fog_coord_size = 0;
   int vertex_size() const {
-    return position_size + color_size + normal_size + texcoord_size + edge_flag_size;
+    return position_size + color_size + normal_size + texcoord_size + edge_flag_size +
+           secondary_color_size + fog_coord_size;
   }
 
   size_t buffer_used = 0;  // bytes of the 512 KiB buffer taken by earlier flushes
@@ -176,6 +181,9 @@ struct FogState {
   Vec4 color_unclamped{0.0f, 0.0f, 0.0f, 0.0f};  // as given
   GLenum coordinate_source = GL_FRAGMENT_DEPTH;
   GLenum distance_mode = GL_EYE_PLANE_ABSOLUTE_NV;  // NV_fog_distance
+  // GL_COLOR_SUM: add the secondary colour (Mesa's Fog.ColorSumEnabled;
+  // glPopAttrib leaves it alone, as Mesa's attrib.c saves it nowhere).
+  bool color_sum = false;
 };
 
 // GL_PIXEL_MODE_BIT (the read buffer so far).
@@ -368,7 +376,7 @@ struct ClientArray {
 // GL_CLIENT_VERTEX_ARRAY_BIT
 struct ClientArrayState {
   ClientArray vertex, normal{false, 3}, color, texcoord, edge_flag{false, 1, GL_UNSIGNED_BYTE},
-      index{false, 1};
+      index{false, 1}, secondary_color{false, 3}, fog_coord{false, 1};
   GLuint array_buffer = 0, element_array_buffer = 0;  // the buffer bindings
 };
 
@@ -379,6 +387,8 @@ struct VertexBatch {
   std::vector<Vec4> position;  // object coordinates
   std::vector<Vec4> color;
   std::vector<Vec3> normal;
+  std::vector<Vec4> secondary_color;
+  std::vector<float> fog_coord;
   std::vector<uint32_t> material_index;
   // The vertex's edge flag as the draw module sees it: the float attribute
   // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
@@ -387,6 +397,9 @@ struct VertexBatch {
   // in the vbo format, or an enabled array); otherwise every vertex's edge
   // is drawn, and a current edge flag of 0 culls the unfilled faces.
   bool edge_varying = false;
+  // The secondary colour is a per-vertex attribute of this draw (in the vbo
+  // format, or an enabled array); otherwise the current one is a constant.
+  bool secondary_color_varying = false;
   std::vector<Material> materials;
   uint64_t material_serial = ~uint64_t(0);  // of materials.back()
   bool varying_shininess = false;           // glMaterial(GL_SHININESS) inside glBegin/glEnd
@@ -399,8 +412,11 @@ struct VertexBatch {
     position.clear();
     color.clear();
     normal.clear();
+    secondary_color.clear();
+    fog_coord.clear();
     edge.clear();
     edge_varying = false;
+    secondary_color_varying = false;
     material_index.clear();
     materials.clear();
     material_serial = ~uint64_t(0);
@@ -411,6 +427,8 @@ struct VertexBatch {
     position.erase(position.begin(), position.begin() + ptrdiff_t(n));
     color.erase(color.begin(), color.begin() + ptrdiff_t(n));
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
+    secondary_color.erase(secondary_color.begin(), secondary_color.begin() + ptrdiff_t(n));
+    fog_coord.erase(fog_coord.begin(), fog_coord.begin() + ptrdiff_t(n));
     edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
     material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }

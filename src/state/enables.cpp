@@ -25,6 +25,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_BLEND, color_buffer.blend),
     FGL_CAP(GL_STENCIL_TEST, stencil.test),
     FGL_CAP(GL_FOG, fog.enabled),
+    EnableCap{GL_COLOR_SUM, "GL_COLOR_SUM", [](Context& c) -> bool& { return c.fog.color_sum; }, false},
     FGL_CAP(GL_COLOR_MATERIAL, lighting.color_material),
     FGL_CAP(GL_LIGHT0, lighting.lights[0].enabled),
     FGL_CAP(GL_LIGHT1, lighting.lights[1].enabled),
@@ -77,6 +78,8 @@ ClientArray* find_client_array(ClientArrayState& a, GLenum cap) {
     case GL_TEXTURE_COORD_ARRAY: return &a.texcoord;
     case GL_EDGE_FLAG_ARRAY: return &a.edge_flag;
     case GL_INDEX_ARRAY: return &a.index;
+    case GL_SECONDARY_COLOR_ARRAY: return &a.secondary_color;
+    case GL_FOG_COORD_ARRAY: return &a.fog_coord;
     default: return nullptr;
   }
 }

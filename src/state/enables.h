@@ -16,6 +16,9 @@ struct EnableCap {
   // Where the flag lives; nullptr for capabilities FixedGL accepts and
   // remembers but does not implement yet (see README, "Not yet").
   bool& (*flag)(Context&);
+  // Saved by glPushAttrib(GL_ENABLE_BIT). Mesa's attrib.c saves every
+  // capability but GL_COLOR_SUM (in neither GL_ENABLE_BIT nor GL_FOG_BIT).
+  bool saved = true;
 };
 
 std::span<const EnableCap> enable_caps();

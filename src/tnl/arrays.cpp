@@ -80,6 +80,11 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
   } else {
     b.normal.push_back(ctx.current.normal);
   }
+  b.secondary_color.push_back(arrays.secondary_color.enabled
+                                  ? element(arrays.secondary_color, index, true)
+                                  : ctx.current.secondary_color);
+  b.fog_coord.push_back(arrays.fog_coord.enabled ? element(arrays.fog_coord, index, false)[0]
+                                                 : ctx.current.fog_coord);
   if (arrays.edge_flag.enabled && arrays.edge_flag.pointer)
     b.edge.push_back(*arrays.edge_flag.element_ptr(index, 1) == 1);
   else

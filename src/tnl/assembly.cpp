@@ -38,9 +38,16 @@ size_t compute_max_vert(const VboState& vbo) {
   return n == 0 ? 0 : n - 1;
 }
 
+// The attributes that are per vertex in a draw of the stored vertices: the
+// ones in the vertex format.
+void mark_varying_attributes(Context& ctx) {
+  ctx.batch.edge_varying = ctx.vbo.edge_flag_size != 0;
+  ctx.batch.secondary_color_varying = ctx.vbo.secondary_color_size != 0;
+}
+
 void draw_pending(Context& ctx) {
   if (ctx.pending_count == 0) return;
-  ctx.batch.edge_varying = ctx.vbo.edge_flag_size != 0;
+  mark_varying_attributes(ctx);
   draw_batch(ctx, ctx.pending_mode, ctx.pending_count, DrawKind::kLinear, ctx.vbo.color_size != 0);
   ctx.batch.erase_front(ctx.pending_count);
   ctx.pending_count = 0;
@@ -101,7 +108,7 @@ void wrap_buffers(Context& ctx) {
   }
   const size_t count = ctx.batch.size();
   const WrapCut cut = wrap_cut(ctx.begin_mode, count);
-  ctx.batch.edge_varying = vbo.edge_flag_size != 0;
+  mark_varying_attributes(ctx);
   draw_batch(ctx, ctx.begin_mode, cut.drawn, DrawKind::kLinear, vbo.color_size != 0);
   VertexBatch rest;
   rest.materials = ctx.batch.materials;
@@ -111,6 +118,8 @@ void wrap_buffers(Context& ctx) {
     rest.position.push_back(ctx.batch.position[i]);
     rest.color.push_back(ctx.batch.color[i]);
     rest.normal.push_back(ctx.batch.normal[i]);
+    rest.secondary_color.push_back(ctx.batch.secondary_color[i]);
+    rest.fog_coord.push_back(ctx.batch.fog_coord[i]);
     rest.edge.push_back(ctx.batch.edge[i]);
     rest.material_index.push_back(ctx.batch.material_index[i]);
   };
@@ -128,6 +137,8 @@ int& format_size(VboState& vbo, VboAttrib a) {
     case VboAttrib::kColor: return vbo.color_size;
     case VboAttrib::kTexCoord: return vbo.texcoord_size;
     case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
+    case VboAttrib::kSecondaryColor: return vbo.secondary_color_size;
+    case VboAttrib::kFogCoord: return vbo.fog_coord_size;
     default: return vbo.normal_size;
   }
 }
@@ -137,7 +148,7 @@ void reset_format(Context& ctx) {
   VboState& vbo = ctx.vbo;
   if (vbo.color_size == 3) ctx.current.color[3] = 1.0f;
   vbo.position_size = vbo.color_size = vbo.color_active_size = vbo.normal_size = 0;
-  vbo.texcoord_size = vbo.edge_flag_size = 0;
+  vbo.texcoord_size = vbo.edge_flag_size = vbo.secondary_color_size = vbo.fog_coord_size = 0;
 }
 
 // vbo_exec_wrap_upgrade_vertex: the format grows, which flushes first.

@@ -14,7 +14,7 @@
 namespace fgl::tnl {
 
 // The vertex attributes whose size is part of the vertex format.
-enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag };
+enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag, kSecondaryColor, kFogCoord };
 
 // Called by glVertex/glColor/glNormal/glTexCoord/glEdgeFlag with the number of components they
 // send, before the value is stored (vbo_exec_fixup_vertex and

@@ -67,8 +67,8 @@ void clamp_color(const Vec4& in, std::array<float, 4>& out) {
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 // The fog coordinate the fixed-function vertex program writes (build_fog):
 // |eye z| by default (GL_EYE_PLANE_ABSOLUTE_NV), the signed eye z
-// (GL_EYE_PLANE), the eye distance (GL_EYE_RADIAL_NV), or |glFogCoord|
-// (GL_FOG_COORD; glFogCoord is not implemented, so the current value is 0).
+// (GL_EYE_PLANE), the eye distance (GL_EYE_RADIAL_NV), or the vertex's
+// |glFogCoord| (GL_FOG_COORD; the current one when it is no attribute).
 enum class FogDistance { kNone, kPlaneAbsolute, kPlane, kRadial, kFromAttribute };
 
 struct FogCoordinate {
@@ -95,7 +95,7 @@ FogCoordinate fog_coordinate_setup(const Context& ctx, const LightingSetup& ligh
   return f;
 }
 
-float fog_coordinate(const FogCoordinate& f, const Vec4& position) {
+float fog_coordinate(const FogCoordinate& f, const Vec4& position, float fog_coord) {
   const float* m = f.modelview->m.data();
   switch (f.distance) {
     case FogDistance::kRadial: {
@@ -112,7 +112,7 @@ float fog_coordinate(const FogCoordinate& f, const Vec4& position) {
                                 position[0] * m[2];
       return f.distance == FogDistance::kPlane ? z : std::fabs(z);
     }
-    case FogDistance::kFromAttribute: return 0.0f;
+    case FogDistance::kFromAttribute: return std::fabs(fog_coord);
     default: return 0.0f;
   }
 }
@@ -132,10 +132,15 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.clip = transform_point(mvp, batch.position[i].data());
     v.clipmask = compute_clipmask(v.clip) | user_clipmask<kFused>(ctx.derived, v.clip);
     v.edge = !batch.edge_varying || batch.edge[i];
-    v.win.fog = fog.distance == FogDistance::kNone ? 0.0f : fog_coordinate(fog, batch.position[i]);
+    v.win.fog = fog.distance == FogDistance::kNone
+                    ? 0.0f
+                    : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
+      // GL_COLOR_SUM's secondary colour, passed through when it is an
+      // attribute of the draw (otherwise the key holds it as a constant).
+      if (batch.secondary_color_varying) clamp_color(batch.secondary_color[i], v.win.spec);
       continue;
     }
     LitColors lit;
@@ -180,7 +185,12 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
     key.flat = true;
     clamp_color(vertex_color(ctx), key.constant_rgba);  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED
   }
-  key.separate_specular = lighting.enabled && lighting.separate_specular;
+  // texenv_doing_secondary_color: the lit secondary colour, or GL_COLOR_SUM's.
+  key.separate_specular = (lighting.enabled && lighting.separate_specular) || ctx.fog.color_sum;
+  if (ctx.fog.color_sum && !lighting.enabled && !ctx.batch.secondary_color_varying) {
+    key.constant_spec = true;  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED of COLOR1
+    clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
+  }
   const PolygonState& poly = ctx.polygon;
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);

@@ -61,12 +61,14 @@ void set_raster_pos(Context& ctx, const Vec4& object) {
   const float d = clip[3] == 0.0f ? 1.0f : 1.0f / clip[3];
   for (size_t k = 0; k < 3; ++k) cur.raster_pos[k] = clip[k] * d * scale[k] + translate[k];
   cur.raster_pos[3] = clip[3];
-  cur.raster_distance = std::sqrt(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
+  cur.raster_distance = ctx.fog.coordinate_source == GL_FOG_COORD
+                            ? cur.fog_coord
+                            : std::sqrt(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
   if (ctx.lighting.lighting) {
     light_raster_color(ctx, object);
   } else {
-    cur.raster_color = vertex_color(ctx);  // unclamped, as Mesa copies it
-    cur.raster_secondary_color = {0.0f, 0.0f, 0.0f, 1.0f};
+    cur.raster_color = vertex_color(ctx);  // unclamped, as Mesa copies them
+    cur.raster_secondary_color = cur.secondary_color;
   }
   cur.raster_texcoord = transform_point(ctx.texture.top().m, cur.texcoord.data());
 }
@@ -76,10 +78,12 @@ void set_window_pos(Context& ctx, float x, float y, float z) {
   const ViewportState& vp = ctx.viewport;
   cur.raster_pos = {x, y, clamp01(z) * (vp.far_val - vp.near_val) + vp.near_val, 1.0f};
   cur.raster_pos_valid = true;
-  cur.raster_distance = 0.0f;
+  cur.raster_distance = ctx.fog.coordinate_source == GL_FOG_COORD ? cur.fog_coord : 0.0f;
   const Vec4 color = vertex_color(ctx);
-  for (size_t c = 0; c < 4; ++c) cur.raster_color[c] = clamp01(color[c]);
-  cur.raster_secondary_color = {0.0f, 0.0f, 0.0f, 1.0f};
+  for (size_t c = 0; c < 4; ++c) {
+    cur.raster_color[c] = clamp01(color[c]);
+    cur.raster_secondary_color[c] = clamp01(cur.secondary_color[c]);
+  }
   cur.raster_texcoord = cur.texcoord;
 }
 

@@ -4,6 +4,7 @@
 // application's fault), so any out-of-bounds access ASan sees is FixedGL's.
 #include <algorithm>
 #include <cstring>
+#include <iterator>
 #include <limits>
 
 #include "fuzz.h"
@@ -41,6 +42,10 @@ constexpr ArrayQuery kArrays[] = {
      GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, 0, 0},
     {GL_EDGE_FLAG_ARRAY, GL_EDGE_FLAG_ARRAY_POINTER, 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, 1, GL_UNSIGNED_BYTE},
     {GL_INDEX_ARRAY, GL_INDEX_ARRAY_POINTER, 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, 1, 0},
+    {GL_SECONDARY_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY_POINTER, GL_SECONDARY_COLOR_ARRAY_SIZE,
+     GL_SECONDARY_COLOR_ARRAY_TYPE, GL_SECONDARY_COLOR_ARRAY_STRIDE, 0, 0},
+    {GL_FOG_COORD_ARRAY, GL_FOG_COORD_ARRAY_POINTER, 0, GL_FOG_COORD_ARRAY_TYPE,
+     GL_FOG_COORD_ARRAY_STRIDE, 1, 0},
 };
 
 constexpr int64_t kNoArrayLimit = 1 << 20;
@@ -105,7 +110,7 @@ const GLvoid* arena_pointer(Harness& h) { return h.arena.data() + h.in.below(64)
 
 void op_array_pointer(Harness& h) {
   Input& in = h.in;
-  const int which = in.below(6);
+  const int which = in.below(int(std::size(kArrays)));
   const GLint size = GLint(in.below(7)) - 1;
   const GLenum type = pick_array_type(in);
   const GLsizei stride = pick_stride(in);
@@ -118,10 +123,12 @@ void op_array_pointer(Harness& h) {
       break;
     case 1: type_ok = one_of(type, {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}); break;
     case 2:
+    case 6:  // the secondary colour takes the colour's sizes and types
       size_ok = size == 3 || size == 4;
       type_ok = one_of(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
                               GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE});
       break;
+    case 7: type_ok = one_of(type, {GL_FLOAT, GL_DOUBLE}); break;
     case 3:
       size_ok = size >= 1 && size <= 4;
       type_ok = one_of(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE});
@@ -139,7 +146,9 @@ void op_array_pointer(Harness& h) {
     case 2: glColorPointer(size, type, stride, p); break;
     case 3: glTexCoordPointer(size, type, stride, p); break;
     case 4: glEdgeFlagPointer(stride, p); break;
-    default: glIndexPointer(type, stride, p); break;
+    case 5: glIndexPointer(type, stride, p); break;
+    case 6: glSecondaryColorPointer(size, type, stride, p); break;
+    default: glFogCoordPointer(type, stride, p); break;
   }
   if (in.chance(2)) {
     h.expect(outside_only(h, kNoError));
@@ -148,9 +157,10 @@ void op_array_pointer(Harness& h) {
 }
 
 void op_client_state(Harness& h) {
-  const int which = h.in.below(7);
-  const GLenum cap = which < 6 ? kArrays[which].cap : GLenum(0x1234);
-  h.expect(outside_only(h, which < 6 ? kNoError : kInvalidEnum));
+  constexpr int kCount = int(std::size(kArrays));
+  const int which = h.in.below(kCount + 1);
+  const GLenum cap = which < kCount ? kArrays[which].cap : GLenum(0x1234);
+  h.expect(outside_only(h, which < kCount ? kNoError : kInvalidEnum));
   if (h.in.chance(2))
     glEnableClientState(cap);
   else

@@ -19,7 +19,7 @@ namespace {
 constexpr const char* kHandGenerated[] = {
     "Begin", "End", "NewList", "EndList", "CallList", "CallLists", "GenLists", "GetError",
     "VertexPointer", "NormalPointer", "ColorPointer", "TexCoordPointer", "EdgeFlagPointer",
-    "IndexPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
+    "IndexPointer", "SecondaryColorPointer", "FogCoordPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
     "GetPolygonStipple", "GenBuffers", "DeleteBuffers",
