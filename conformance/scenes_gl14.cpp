@@ -2,7 +2,9 @@
 // vertex in immediate mode and from an array, a constant current value, with
 // and without lighting, under fog) and the fog coordinate
 // (GL_FOG_COORD_SRC = GL_FOG_COORD: per vertex, from an array, negative
-// values, the current value) over lines and points too.
+// values, the current value) over lines and points too. Point parameters:
+// distance attenuation with its min/max clamp, the clamp without
+// attenuation, attenuated points from polygon mode and clipped triangles.
 #include "scene.h"
 #include "scene_util.h"
 
@@ -194,6 +196,114 @@ void fog_coord(const GLDispatch& gl, int w, int h, const FogCoordCase& c) {
   gl.Fogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
 }
 
+struct PointParamCase {
+  const char* name;
+  GLfloat attenuation[3];
+  GLfloat size, min_size, max_size;
+  bool lit;  // lighting computes the eye position the distance reuses
+};
+
+// Points on a spiral going into the screen, so the attenuated size shrinks
+// with depth; depth tested, a colour each.
+void point_attenuation(const GLDispatch& gl, int w, int h, const PointParamCase& c) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 30.0);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  if (c.lit) {
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_LIGHT0);
+    gl.Enable(GL_COLOR_MATERIAL);
+  }
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, c.attenuation);
+  gl.PointParameterf(GL_POINT_SIZE_MIN, c.min_size);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, c.max_size);
+  gl.PointSize(c.size);
+  gl.Begin(GL_POINTS);
+  for (int i = 0; i < 90; ++i) {
+    const float a = float(i) * 0.41f, z = -1.1f - 0.3f * float(i);
+    const Color col = palette(i);
+    gl.Color3f(col.r, col.g, col.b);
+    gl.Normal3f(std::cos(a), std::sin(a), 1.0f);
+    const float r = (0.05f + 0.005f * float(i)) * -z;  // the projected radius grows
+    gl.Vertex3f(r * std::cos(a), r * std::sin(a), z);
+  }
+  gl.End();
+  const GLfloat none[3] = {1.0f, 0.0f, 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, none);
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 255.0f);
+  gl.PointSize(1.0f);
+}
+
+// Without attenuation the size is clamped to [min, max] as well: sizes
+// across rows, limits across columns, min above max in the last one.
+void point_size_clamp(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const float sizes[] = {0.5f, 1.0f, 2.5f, 4.0f, 7.0f, 12.0f};
+  const float limits[][2] = {{0.0f, 255.0f}, {3.0f, 255.0f}, {0.0f, 2.0f}, {2.5f, 5.5f}, {6.0f, 3.0f}};
+  for (int l = 0; l < 5; ++l) {
+    gl.PointParameterf(GL_POINT_SIZE_MIN, limits[l][0]);
+    gl.PointParameteri(GL_POINT_SIZE_MAX, GLint(limits[l][1]));  // integer entry point
+    for (int s = 0; s < 6; ++s) {
+      gl.PointSize(sizes[s]);
+      const Color col = palette(l * 6 + s);
+      gl.Color3f(col.r, col.g, col.b);
+      gl.Begin(GL_POINTS);
+      gl.Vertex2f(10.0f + 18.0f * float(l), 8.0f + 15.0f * float(s));
+      gl.End();
+    }
+  }
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 255.0f);
+  gl.PointSize(1.0f);
+}
+
+// Attenuated points from polygon mode: a fan through the near plane, so
+// the clipper makes vertices whose sizes are interpolated; then hostile
+// factors (a negative sum gives NaN, which the MAX turns into the minimum;
+// zero gives infinity, clamped to the maximum) from a display list.
+void point_attenuation_polygon_mode(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 30.0);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const GLint factors[3] = {0, 1, 0};
+  gl.PointParameteriv(GL_POINT_DISTANCE_ATTENUATION, factors);
+  gl.PointSize(14.0f);
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+  gl.Begin(GL_TRIANGLE_FAN);
+  gl.Color3f(1.0f, 1.0f, 1.0f);
+  gl.Vertex3f(0.0f, 0.0f, -4.0f);
+  for (int i = 0; i <= 10; ++i) {
+    const float a = 0.6283f * float(i);
+    const Color col = palette(i);
+    gl.Color3f(col.r, col.g, col.b);
+    gl.Vertex3f(1.5f * std::cos(a), 1.5f * std::sin(a), i % 2 ? -0.5f : -2.0f);
+  }
+  gl.End();
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  const GLfloat negative[3] = {-1.0f, 0.0f, 0.0f}, zero[3] = {0.0f, 0.0f, 0.0f};
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 3.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 9.0f);
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, negative);
+  gl.Begin(GL_POINTS);
+  gl.Vertex3f(-1.0f, 1.2f, -3.0f);
+  gl.End();
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, zero);
+  gl.Begin(GL_POINTS);
+  gl.Vertex3f(1.0f, 1.2f, -3.0f);
+  gl.End();
+  gl.EndList();
+  gl.CallList(list);
+  gl.DeleteLists(list, 1);
+  const GLfloat none[3] = {1.0f, 0.0f, 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, none);
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 255.0f);
+  gl.PointSize(1.0f);
+}
+
 }  // namespace
 
 void add_gl14_scenes(std::vector<Scene>& scenes) {
@@ -225,4 +335,15 @@ void add_gl14_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(make(c.name, 96, 96, [c](const GLDispatch& gl, int w, int h) {
       fog_coord(gl, w, h, c);
     }));
+  static const PointParamCase kPointParams[] = {
+      {"point_attenuation_quadratic", {0.0f, 0.0f, 0.02f}, 4.0f, 0.0f, 255.0f, false},
+      {"point_attenuation_clamped", {0.5f, 0.3f, 0.01f}, 30.0f, 2.5f, 9.0f, false},
+      {"point_attenuation_lit", {0.2f, 0.25f, 0.0f}, 20.0f, 1.5f, 16.0f, true},
+  };
+  for (const PointParamCase& c : kPointParams)
+    scenes.push_back(make(c.name, 96, 96, [c](const GLDispatch& gl, int w, int h) {
+      point_attenuation(gl, w, h, c);
+    }));
+  scenes.push_back(make("point_size_min_max", 96, 96, point_size_clamp));
+  scenes.push_back(make("point_attenuation_polygon_mode", 96, 96, point_attenuation_polygon_mode));
 }

@@ -6,6 +6,7 @@
 // and are not compared.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -371,6 +372,75 @@ TEST(StateVsMesa, SecondaryColorAndFogCoordMatch) {
          t.is_enabled(GL_FOG_COORD_ARRAY, "fog array after glPopClientAttrib");
          t.integers(GL_SECONDARY_COLOR_ARRAY_TYPE, 1, "secondary type after glPopClientAttrib");
          t.error("attribute groups", GL_NO_ERROR);
+       }},
+  });
+}
+
+TEST(StateVsMesa, PointParametersMatch) {
+  run_table({
+      {"values and errors",
+       [](Trace& t) {
+         for (GLenum p : {GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE})
+           all_types(t, p, 1, "default " + error_name(p));
+         all_types(t, GL_POINT_DISTANCE_ATTENUATION, 3, "default attenuation");
+         const GLfloat f[3] = {0.5f, -0.25f, 1e-3f};
+         t.gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, f);
+         t.floats(GL_POINT_DISTANCE_ATTENUATION, 3, "attenuation from floats");
+         const GLint i[3] = {2, 0, -7};
+         t.gl.PointParameteriv(GL_POINT_DISTANCE_ATTENUATION, i);
+         all_types(t, GL_POINT_DISTANCE_ATTENUATION, 3, "attenuation from integers");
+         t.gl.PointParameterf(GL_POINT_SIZE_MIN, 2.5f);
+         t.gl.PointParameteri(GL_POINT_SIZE_MAX, 1000);
+         t.gl.PointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 0.0f);
+         t.error("valid values", GL_NO_ERROR);
+         for (GLenum p : {GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE})
+           t.floats(p, 1, "set " + error_name(p));
+         for (GLenum p : {GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE}) {
+           t.gl.PointParameterf(p, -0.5f);
+           t.error("negative " + error_name(p), GL_INVALID_VALUE);
+           t.floats(p, 1, error_name(p) + " after the error");
+         }
+         const float nan = std::numeric_limits<float>::quiet_NaN();
+         t.gl.PointParameterf(GL_POINT_SIZE_MAX, nan);
+         t.error("NaN maximum", GL_NO_ERROR);
+         t.gl.PointParameterf(GL_POINT_SIZE_MAX, 64.0f);
+         t.gl.PointParameterf(GL_POINT_SIZE, 3.0f);
+         t.error("glPointParameterf(GL_POINT_SIZE)", GL_INVALID_ENUM);
+         t.gl.PointParameteri(GL_FOG_START, 3);
+         t.error("glPointParameteri(GL_FOG_START)", GL_INVALID_ENUM);
+         t.gl.Begin(GL_POINTS);
+         t.gl.PointParameterf(GL_POINT_SIZE_MIN, 1.0f);
+         t.gl.End();
+         t.error("glPointParameterf inside glBegin/glEnd", GL_INVALID_OPERATION);
+         t.floats(GL_POINT_SIZE_MIN, 1, "minimum after the call inside glBegin/glEnd");
+       }},
+      {"display lists and attribute groups",
+       [](Trace& t) {
+         const GLuint list = t.gl.GenLists(1);
+         t.gl.NewList(list, GL_COMPILE);
+         const GLfloat f[3] = {0.0f, 1.0f, 0.5f};
+         t.gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, f);
+         t.gl.PointParameterf(GL_POINT_SIZE_MAX, 8.0f);
+         t.gl.PointParameterf(GL_POINT_SIZE_MIN, -1.0f);  // the error is raised at execution
+         t.gl.EndList();
+         t.error("compiled", GL_NO_ERROR);
+         t.floats(GL_POINT_DISTANCE_ATTENUATION, 3, "attenuation after compiling");
+         t.gl.CallList(list);
+         t.error("executed", GL_INVALID_VALUE);
+         t.floats(GL_POINT_DISTANCE_ATTENUATION, 3, "attenuation after glCallList");
+         t.floats(GL_POINT_SIZE_MAX, 1, "maximum after glCallList");
+         t.gl.PushAttrib(GL_POINT_BIT);
+         const GLfloat g[3] = {3.0f, 2.0f, 1.0f};
+         t.gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, g);
+         t.gl.PointParameterf(GL_POINT_SIZE_MIN, 4.0f);
+         t.gl.PointParameterf(GL_POINT_SIZE_MAX, 5.0f);
+         t.gl.PointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, 6.0f);
+         t.gl.PopAttrib();
+         t.floats(GL_POINT_DISTANCE_ATTENUATION, 3, "attenuation after glPopAttrib");
+         for (GLenum p : {GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX, GL_POINT_FADE_THRESHOLD_SIZE})
+           t.floats(p, 1, error_name(p) + " after glPopAttrib");
+         t.gl.DeleteLists(list, 1);
+         t.error("lists and groups", GL_NO_ERROR);
        }},
   });
 }

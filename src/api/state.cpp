@@ -354,6 +354,57 @@ FGL_EXPORT void GLAPIENTRY glPointSize(GLfloat size) {
     set_size(*ctx, ctx->point.size, size);
 }
 
+namespace {
+
+// glPointParameter (points.c): one value, or three for the attenuation.
+void point_parameter(GLenum pname, const GLfloat* params) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx || !params) return;
+  PointState& p = ctx->point;
+  float* field = nullptr;
+  switch (pname) {
+    case GL_POINT_DISTANCE_ATTENUATION:
+      return api::set_state(*ctx, p.attenuation, Vec3{params[0], params[1], params[2]});
+    case GL_POINT_SIZE_MIN: field = &p.min_size; break;
+    case GL_POINT_SIZE_MAX: field = &p.max_size; break;
+    case GL_POINT_FADE_THRESHOLD_SIZE: field = &p.fade_threshold; break;
+    default: return ctx->record_error(GL_INVALID_ENUM);
+  }
+  if (params[0] < 0.0f) return ctx->record_error(GL_INVALID_VALUE);
+  api::set_state(*ctx, *field, params[0]);
+}
+
+// A list keeps as many values as the name takes (save_PointParameterfv).
+void compiled_point_parameter(GLenum pname, const GLfloat* params) {
+  Context* ctx = api::context();
+  if (!ctx || !params) return;
+  const std::array<GLfloat, 3> v{params[0], pname == GL_POINT_DISTANCE_ATTENUATION ? params[1] : 0.0f,
+                                 pname == GL_POINT_DISTANCE_ATTENUATION ? params[2] : 0.0f};
+  if (lists::record(*ctx, [=] { point_parameter(pname, v.data()); })) return;
+  point_parameter(pname, v.data());
+}
+
+}  // namespace
+
+FGL_EXPORT void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat* params) {
+  compiled_point_parameter(pname, params);
+}
+FGL_EXPORT void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param) {
+  const GLfloat v[3] = {param, 0.0f, 0.0f};
+  compiled_point_parameter(pname, v);
+}
+FGL_EXPORT void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint* params) {
+  if (!params) return;
+  const bool three = pname == GL_POINT_DISTANCE_ATTENUATION;
+  const GLfloat v[3] = {GLfloat(params[0]), three ? GLfloat(params[1]) : 0.0f,
+                        three ? GLfloat(params[2]) : 0.0f};
+  compiled_point_parameter(pname, v);
+}
+FGL_EXPORT void GLAPIENTRY glPointParameteri(GLenum pname, GLint param) {
+  const GLfloat v[3] = {GLfloat(param), 0.0f, 0.0f};
+  compiled_point_parameter(pname, v);
+}
+
 FGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glPolygonOffset(factor, units));
   if (Context* ctx = api::context_outside_begin_end()) {

@@ -286,6 +286,14 @@ struct LineState {
 };
 struct PointState {
   float size = 1.0f;
+  // glPointParameter (GL 1.4). The maximum starts at Mesa's
+  // MAX2(MaxPointSize, MaxPointSizeAA); the fade threshold is only state,
+  // as in Mesa's gallium drivers.
+  float min_size = 0.0f, max_size = 255.0f, fade_threshold = 1.0f;
+  Vec3 attenuation{1.0f, 0.0f, 0.0f};  // GL_POINT_DISTANCE_ATTENUATION
+  bool attenuated() const {
+    return attenuation[0] != 1.0f || attenuation[1] != 0.0f || attenuation[2] != 0.0f;
+  }
 };
 
 // GL_HINT_BIT

@@ -63,8 +63,25 @@ void clamp_color(const Vec4& in, std::array<float, 4>& out) {
   for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01(in[size_t(c)]);
 }
 
-// The vertex stage: position, clip test, viewport map, then the colour,
-// lit or passed through. Colours are clamped here (clamp_vertex_color).
+// get_eye_position_z: the eye z the fog coordinate and the point size use.
+// It reuses the eye position when lighting computed it (MUL/MAD chain);
+// otherwise it is one DP4 with the modelview's third row.
+struct EyeZ {
+  bool eye_position_computed = false;
+  const Mat4* modelview = nullptr;
+
+  float operator()(const Vec4& position) const {
+    if (eye_position_computed) return transform_point(*modelview, position.data())[2];
+    const float* m = modelview->m.data();
+    // fdot4 summed from the last component (nir_lower_alu_width.c).
+    return ((position[3] * m[14] + position[2] * m[10]) + position[1] * m[6]) + position[0] * m[2];
+  }
+};
+
+EyeZ eye_z_setup(const Context& ctx, const LightingSetup& lighting) {
+  return {lighting.enabled && lighting.needs_eye_position, &ctx.modelview.top().m};
+}
+
 // The fog coordinate the fixed-function vertex program writes (build_fog):
 // |eye z| by default (GL_EYE_PLANE_ABSOLUTE_NV), the signed eye z
 // (GL_EYE_PLANE), the eye distance (GL_EYE_RADIAL_NV), or the vertex's
@@ -73,17 +90,13 @@ enum class FogDistance { kNone, kPlaneAbsolute, kPlane, kRadial, kFromAttribute 
 
 struct FogCoordinate {
   FogDistance distance = FogDistance::kNone;
-  // get_eye_position_z reuses the eye position when lighting computed it
-  // (MUL/MAD chain); otherwise it is one DP4 with the modelview's third row.
-  bool eye_position_computed = false;
-  const Mat4* modelview = nullptr;
+  EyeZ eye_z;
 };
 
 FogCoordinate fog_coordinate_setup(const Context& ctx, const LightingSetup& lighting) {
   FogCoordinate f;
   if (!ctx.fog.enabled) return f;
-  f.modelview = &ctx.modelview.top().m;
-  f.eye_position_computed = lighting.enabled && lighting.needs_eye_position;
+  f.eye_z = eye_z_setup(ctx, lighting);
   if (ctx.fog.coordinate_source != GL_FRAGMENT_DEPTH)
     f.distance = FogDistance::kFromAttribute;
   else if (ctx.fog.distance_mode == GL_EYE_RADIAL_NV)
@@ -96,27 +109,57 @@ FogCoordinate fog_coordinate_setup(const Context& ctx, const LightingSetup& ligh
 }
 
 float fog_coordinate(const FogCoordinate& f, const Vec4& position, float fog_coord) {
-  const float* m = f.modelview->m.data();
   switch (f.distance) {
     case FogDistance::kRadial: {
       // DP3, RSQ, RCP: frcp(frsq(x)) folds to fsqrt(|x|).
-      const Vec4 eye = transform_point(*f.modelview, position.data());
+      const Vec4 eye = transform_point(*f.eye_z.modelview, position.data());
       return std::sqrt(std::fabs(numerics::dot3_reversed(eye.data(), eye.data())));
     }
-    case FogDistance::kPlane:
-    case FogDistance::kPlaneAbsolute: {
-      // fdot4 summed from the last component (nir_lower_alu_width.c).
-      const float z = f.eye_position_computed
-                          ? transform_point(*f.modelview, position.data())[2]
-                          : ((position[3] * m[14] + position[2] * m[10]) + position[1] * m[6]) +
-                                position[0] * m[2];
-      return f.distance == FogDistance::kPlane ? z : std::fabs(z);
-    }
+    case FogDistance::kPlane: return f.eye_z(position);
+    case FogDistance::kPlaneAbsolute: return std::fabs(f.eye_z(position));
     case FogDistance::kFromAttribute: return std::fabs(fog_coord);
     default: return 0.0f;
   }
 }
 
+// build_atten_pointsize: size / sqrt(p1 + d * (p2 + d * p3)) with d = |eye z|
+// (MADs split, RSQ as 1/sqrt), then clamped to STATE_POINT_SIZE_CLAMPED's
+// min and max (MAX, then MIN). Only with GL_POINT_DISTANCE_ATTENUATION.
+struct PointAttenuation {
+  bool enabled = false;
+  EyeZ eye_z;
+  Vec3 factors{};
+  float size = 1.0f, min_size = 0.0f, max_size = 0.0f;
+};
+
+PointAttenuation point_attenuation_setup(const Context& ctx, const LightingSetup& lighting) {
+  PointAttenuation a;
+  const PointState& p = ctx.point;
+  if (!p.attenuated()) return a;
+  a.enabled = true;
+  a.eye_z = eye_z_setup(ctx, lighting);
+  a.factors = p.attenuation;
+  a.size = p.size;
+  // STATE_POINT_SIZE_CLAMPED: the limits within the implementation's.
+  a.min_size = p.min_size >= kMinPointSize ? p.min_size : kMinPointSize;
+  a.max_size = p.max_size <= kMaxPointSize ? p.max_size : kMaxPointSize;
+  return a;
+}
+
+// TGSI MAX/MIN as gallivm builds them: a NaN operand gives the other one.
+float max_nan_other(float a, float b) { return a != a ? b : (b != b ? a : (a > b ? a : b)); }
+float min_nan_other(float a, float b) { return a != a ? b : (b != b ? a : (a < b ? a : b)); }
+
+float attenuated_point_size(const PointAttenuation& a, const Vec4& position) {
+  const float d = std::fabs(a.eye_z(position));
+  float f = d * a.factors[2] + a.factors[1];
+  f = d * f + a.factors[0];
+  const float size = numerics::rsq(f) * a.size;
+  return min_nan_other(max_nan_other(size, a.min_size), a.max_size);
+}
+
+// The vertex stage: position, clip test, viewport map, then the colour,
+// lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
 FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
                                         size_t count, const Viewport& vp,
@@ -124,6 +167,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
+  const PointAttenuation point = point_attenuation_setup(ctx, lighting);
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -135,6 +179,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.win.fog = fog.distance == FogDistance::kNone
                     ? 0.0f
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
+    if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -244,6 +289,9 @@ bool draw_cull_rejects(const raster::RasterKey& key, float det) {
 // line width and point size: a NaN becomes the minimum.
 float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi ? hi : size) : lo; }
 
+// The size of points without attenuation (the rasterizer state's).
+float point_size(const PointState& p) { return clamp_size(p.size, p.min_size, p.max_size); }
+
 // draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
 // per run of set pattern bits along the major axis, the ends interpolated
 // in window space. The pattern position carries over from line to line
@@ -325,7 +373,7 @@ class TriangleStages {
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
         line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
-        point_size_(clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize)),
+        point_size_(point_size(ctx.point)), per_vertex_size_(ctx.point.attenuated()),
         stipple_(ctx.line) {
     const PolygonState& poly = ctx.polygon;
     stippling_ = poly.stipple;
@@ -439,7 +487,8 @@ class TriangleStages {
     } else {
       for (int i = 0; i < 3; ++i)
         if ((edges & (1u << i)) && src[i]->edge)
-          raster::draw_point(outline_key, target_, v[i], point_size_);
+          raster::draw_point(outline_key, target_, v[i],
+                             per_vertex_size_ ? v[i].point_size : point_size_);
     }
   }
 
@@ -449,6 +498,7 @@ class TriangleStages {
   bool& stipple_bound_;   // a stippled filled triangle was drawn this draw
   bool two_side_, constant_interp_, cull_, unfilled_ = false, stippling_ = false;
   float line_width_, point_size_;
+  bool per_vertex_size_;  // GL_POINT_DISTANCE_ATTENUATION: each vertex's own
   LineStipple stipple_;
   bool offset_stage_ = false;
   bool offset_enable_[3] = {false, false, false};
@@ -552,9 +602,11 @@ void draw_points(const Context& ctx, const LightingSetup& lighting,
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
-  const float size = clamp_size(ctx.point.size, kMinPointSize, kMaxPointSize);
+  const float size = point_size(ctx.point);
+  const bool per_vertex = ctx.point.attenuated();
   for (size_t i = 0; i < verts.size(); ++i)
-    if (verts[i].clipmask == 0) raster::draw_point(key, target, verts[i].win, size);
+    if (verts[i].clipmask == 0)
+      raster::draw_point(key, target, verts[i].win, per_vertex ? verts[i].win.point_size : size);
 }
 
 }  // namespace
