@@ -30,6 +30,12 @@ if(FIXEDGL_SANITIZE)
        -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The environment of tests that run Mesa's OSMesa in the same process: the
+# sanitizers leave Mesa's own leaks and memory errors to Mesa (by library
+# name, tests/*_mesa.supp); FixedGL's stay fatal.
+set(FIXEDGL_MESA_SANITIZER_ENV
+    "ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0:suppressions=${PROJECT_SOURCE_DIR}/tests/asan_mesa.supp"
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_mesa.supp")
 if(FIXEDGL_FUZZ)
   list(APPEND FIXEDGL_COMMON_FLAGS -fsanitize=fuzzer-no-link,address,undefined
        -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

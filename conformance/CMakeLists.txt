@@ -65,3 +65,4 @@ endif()
 
 add_test(NAME conformance
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)
+set_tests_properties(conformance PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")
