@@ -422,8 +422,53 @@ void buffer_objects(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Arrays at offset 0 of a buffer object (a null pointer is a valid offset
+// there): a store created empty and filled through glMapBuffer, the
+// pointers given while it is mapped (as piglit's drawarrays-vertex-count
+// does), drawn by glDrawArrays, glArrayElement and glDrawRangeElements.
+void buffer_objects_offset_zero(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  constexpr int kN = 24;  // vertices of a zig-zag strip
+  const GLsizeiptr position_bytes = kN * 2 * sizeof(GLfloat);
+  GLuint buffer = 0;
+  gl.GenBuffers(1, &buffer);
+  gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+  gl.BufferData(GL_ARRAY_BUFFER, position_bytes + kN * 4 * sizeof(GLfloat), nullptr, GL_STREAM_DRAW);
+  auto* data = static_cast<GLfloat*>(gl.MapBuffer(GL_ARRAY_BUFFER, GL_WRITE_ONLY));
+  gl.VertexPointer(2, GL_FLOAT, 0, nullptr);
+  gl.ColorPointer(4, GL_FLOAT, 0, reinterpret_cast<const void*>(position_bytes));
+  if (data) {
+    for (int i = 0; i < kN; ++i) {
+      data[2 * i] = -0.9f + 1.8f * float(i / 2) / (kN / 2 - 1);
+      data[2 * i + 1] = i % 2 ? -0.2f : -0.8f;
+      const Color c = palette(i);
+      GLfloat* rgba = data + 2 * kN + 4 * i;
+      rgba[0] = c.r, rgba[1] = c.g, rgba[2] = c.b, rgba[3] = 1.0f;
+    }
+    gl.UnmapBuffer(GL_ARRAY_BUFFER);
+  }
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.EnableClientState(GL_COLOR_ARRAY);
+  gl.DrawArrays(GL_TRIANGLE_STRIP, 0, kN);
+  gl.Translatef(0.0f, 0.7f, 0.0f);
+  gl.Begin(GL_LINE_STRIP);
+  for (int i = 0; i < kN; ++i) gl.ArrayElement(i);
+  gl.End();
+  gl.Translatef(0.0f, 0.45f, 0.0f);
+  const GLubyte indices[] = {0, 1, 2, 3, 4, 5, 10, 11, 12, 13};
+  gl.PointSize(3.0f);
+  gl.DrawRangeElements(GL_POINTS, 0, 13, 10, GL_UNSIGNED_BYTE, indices);
+  gl.PointSize(1.0f);
+  gl.DisableClientState(GL_VERTEX_ARRAY);
+  gl.DisableClientState(GL_COLOR_ARRAY);
+  gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+  gl.DeleteBuffers(1, &buffer);
+}
+
 void add_array_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("array_buffer_objects", 128, 96, buffer_objects));
+  scenes.push_back(make("array_buffer_offset_zero", 96, 96, buffer_objects_offset_zero));
   scenes.push_back(make("array_sphere_elements_unlit", 96, 96, [](const GLDispatch& gl, int w, int h) {
     sphere_elements(gl, w, h, false);
   }));

@@ -43,9 +43,9 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 // Draws the batch built from the arrays, then leaves it empty again.
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
   const size_t count = ctx.batch.elements.empty() ? ctx.batch.size() : ctx.batch.elements.size();
-  ctx.batch.edge_varying = ctx.arrays.edge_flag.enabled && ctx.arrays.edge_flag.pointer;
-  ctx.batch.secondary_color_varying = ctx.arrays.secondary_color.enabled;
-  tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
+  ctx.batch.edge_varying = ctx.arrays.edge_flag.active();
+  ctx.batch.secondary_color_varying = ctx.arrays.secondary_color.active();
+  tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.active());
   tnl::flush_draw_module(ctx);
   ctx.batch.clear();
 }
@@ -61,7 +61,7 @@ bool begin_array_draw(Context& ctx, GLenum mode, GLsizei count) {
     return false;
   }
   api::flush_vertices(ctx);  // FLUSH_FOR_DRAW
-  return count > 0 && ctx.arrays.vertex.enabled && ctx.arrays.vertex.pointer;
+  return count > 0 && ctx.arrays.vertex.active();
 }
 
 // Fetches each distinct index once and records the element list. A slot

@@ -348,32 +348,32 @@ FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
   if (!ctx) return;
   if (i < 0) return ctx->record_error(GL_INVALID_VALUE);
   const fgl::ClientArrayState& a = ctx->arrays;
-  if (a.normal.enabled && a.normal.pointer)
+  if (a.normal.active())
     by_type(a.normal.type, [&](auto t) {
       replay_normal<decltype(t)>(a.normal.element_ptr(size_t(i), sizeof t));
     });
-  if (a.color.enabled && a.color.pointer)
+  if (a.color.active())
     by_type(a.color.type, [&](auto t) {
       replay_color<decltype(t)>(a.color.size, a.color.element_ptr(size_t(i), sizeof t));
     });
-  if (a.secondary_color.enabled && a.secondary_color.pointer)
+  if (a.secondary_color.active())
     by_type(a.secondary_color.type, [&](auto t) {
       replay_secondary_color<decltype(t)>(a.secondary_color.element_ptr(size_t(i), sizeof t));
     });
-  if (a.fog_coord.enabled && a.fog_coord.pointer)
+  if (a.fog_coord.active())
     by_type(a.fog_coord.type, [&](auto t) {
       decltype(t) f;
       std::memcpy(&f, a.fog_coord.element_ptr(size_t(i), sizeof t), sizeof f);
       fgl::api::set_fog_coord(float(f));
     });
-  if (a.texcoord.enabled && a.texcoord.pointer)
+  if (a.texcoord.active())
     by_type(a.texcoord.type, [&](auto t) {
       replay_texcoord<decltype(t)>(a.texcoord.size,
                                    a.texcoord.element_ptr(size_t(i), sizeof t));
     });
-  if (a.edge_flag.enabled && a.edge_flag.pointer)
+  if (a.edge_flag.active())
     fgl::api::set_edge_flag(*static_cast<const GLboolean*>(a.edge_flag.element_ptr(size_t(i), 1)));
-  if (a.vertex.enabled && a.vertex.pointer)
+  if (a.vertex.active())
     by_type(a.vertex.type, [&](auto t) {
       replay_vertex<decltype(t)>(a.vertex.size, a.vertex.element_ptr(size_t(i), sizeof t));
     });

@@ -385,6 +385,11 @@ struct ClientArray {
   std::shared_ptr<BufferObject> buffer = nullptr;
   GLuint buffer_name = 0;
 
+  // Enabled and with somewhere to read from: a client pointer, or a buffer
+  // object, where a null pointer is offset 0. An enabled array with a null
+  // client pointer is ignored (Mesa would read address 0).
+  bool active() const { return enabled && (pointer || buffer); }
+
   // The first byte of element `index`, components `component_bytes` wide;
   // inside a buffer object, zeros when the element runs past its end.
   const uint8_t* element_ptr(size_t index, int component_bytes) const {

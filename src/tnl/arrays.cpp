@@ -73,19 +73,19 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
   const ClientArrayState& arrays = ctx.arrays;
   VertexBatch& b = ctx.batch;
   b.position.push_back(element(arrays.vertex, index, false));
-  b.color.push_back(arrays.color.enabled ? element(arrays.color, index, true) : vertex_color(ctx));
-  if (arrays.normal.enabled) {
+  b.color.push_back(arrays.color.active() ? element(arrays.color, index, true) : vertex_color(ctx));
+  if (arrays.normal.active()) {
     const Vec4 n = element(arrays.normal, index, true);
     b.normal.push_back({n[0], n[1], n[2]});
   } else {
     b.normal.push_back(ctx.current.normal);
   }
-  b.secondary_color.push_back(arrays.secondary_color.enabled
+  b.secondary_color.push_back(arrays.secondary_color.active()
                                   ? element(arrays.secondary_color, index, true)
                                   : ctx.current.secondary_color);
-  b.fog_coord.push_back(arrays.fog_coord.enabled ? element(arrays.fog_coord, index, false)[0]
+  b.fog_coord.push_back(arrays.fog_coord.active() ? element(arrays.fog_coord, index, false)[0]
                                                  : ctx.current.fog_coord);
-  if (arrays.edge_flag.enabled && arrays.edge_flag.pointer)
+  if (arrays.edge_flag.active())
     b.edge.push_back(*arrays.edge_flag.element_ptr(index, 1) == 1);
   else
     b.edge.push_back(ctx.current.edge_flag == 1.0f);
