@@ -425,7 +425,8 @@ void buffer_objects(const GLDispatch& gl, int w, int h) {
 // Arrays at offset 0 of a buffer object (a null pointer is a valid offset
 // there): a store created empty and filled through glMapBuffer, the
 // pointers given while it is mapped (as piglit's drawarrays-vertex-count
-// does), drawn by glDrawArrays, glArrayElement and glDrawRangeElements.
+// does), drawn by glDrawArrays, glArrayElement, glDrawRangeElements and
+// glMultiDrawElements with indices at offset 0 of an element buffer.
 void buffer_objects_offset_zero(const GLDispatch& gl, int w, int h) {
   setup_ndc(gl, w, h);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
@@ -460,6 +461,18 @@ void buffer_objects_offset_zero(const GLDispatch& gl, int w, int h) {
   gl.PointSize(3.0f);
   gl.DrawRangeElements(GL_POINTS, 0, 13, 10, GL_UNSIGNED_BYTE, indices);
   gl.PointSize(1.0f);
+  // Indices from an element buffer: glMultiDrawElements with the first
+  // draw's indices at offset 0, a null pointer there.
+  GLuint element_buffer = 0;
+  gl.GenBuffers(1, &element_buffer);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, element_buffer);
+  gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof indices, indices, GL_STATIC_DRAW);
+  const GLsizei counts[2] = {6, 4};
+  const GLvoid* const offsets[2] = {nullptr, reinterpret_cast<const void*>(6)};
+  gl.Translatef(0.05f, -1.3f, 0.0f);
+  gl.MultiDrawElements(GL_LINES, counts, GL_UNSIGNED_BYTE, offsets, 2);
+  gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  gl.DeleteBuffers(1, &element_buffer);
   gl.DisableClientState(GL_VERTEX_ARRAY);
   gl.DisableClientState(GL_COLOR_ARRAY);
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);

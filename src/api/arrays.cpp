@@ -313,9 +313,10 @@ FGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count
   if (drawcount > 0 && (!count || !indices)) return;
   for (GLsizei i = 0; i < drawcount; ++i)
     if (count[i] < 0) return ctx->record_error(GL_INVALID_VALUE);
-  // Mesa draws nothing at all, without an error, when any index pointer is
-  // null, even one whose count is 0.
-  for (GLsizei i = 0; i < drawcount; ++i)
+  // Without an element buffer Mesa draws nothing at all, without an error,
+  // when any index pointer is null, even one whose count is 0. With one, a
+  // null pointer is offset 0.
+  for (GLsizei i = 0; i < drawcount && !ctx->arrays.element_array_buffer; ++i)
     if (!indices[i]) return;
   for (GLsizei i = 0; i < drawcount; ++i)
     if (count[i] > 0) draw_elements(mode, count[i], type, indices[i]);
