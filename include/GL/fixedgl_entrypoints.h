@@ -10,12 +10,19 @@
  * link and run, but not implemented yet: each records nothing, returns
  * zero, and says so once on stderr when FIXEDGL_DEBUG is set (api/pending.cpp).
  * An includer that does not define FGL_PENDING gets them as FGL_ENTRY.
+ * FGL_ALIAS(return type, name, (parameters), (arguments), core name) is an
+ * extension's name for a core entry point (glBindBufferARB, glBindBuffer):
+ * the same function, exported under both names; FGL_ENTRY by default too.
  *
  * Deliberately without include guards.
  */
 #ifndef FGL_PENDING
 #define FGL_PENDING(ret, name, params, args, in_begin_end) FGL_ENTRY(ret, name, params, args)
 #define FGL_PENDING_DEFAULTED
+#endif
+#ifndef FGL_ALIAS
+#define FGL_ALIAS(ret, name, params, args, core) FGL_ENTRY(ret, name, params, args)
+#define FGL_ALIAS_DEFAULTED
 #endif
 /* Primitive assembly: glBegin/glEnd and the per-vertex attributes. */
 FGL_ENTRY(void, Begin, (GLenum mode), (mode))
@@ -559,7 +566,97 @@ FGL_ENTRY(void, EndQuery, (GLenum target), (target))
 FGL_ENTRY(void, GetQueryiv, (GLenum target, GLenum pname, GLint *params), (target, pname, params))
 FGL_ENTRY(void, GetQueryObjectiv, (GLuint id, GLenum pname, GLint *params), (id, pname, params))
 FGL_ENTRY(void, GetQueryObjectuiv, (GLuint id, GLenum pname, GLuint *params), (id, pname, params))
+/* Extension names of core entry points: the same functions under the names
+ * the extensions in GL_EXTENSIONS promise (api/extensions.cpp). */
+/* GL_ARB_occlusion_query */
+FGL_ALIAS(void, GenQueriesARB, (GLsizei n, GLuint *ids), (n, ids), GenQueries)
+FGL_ALIAS(void, DeleteQueriesARB, (GLsizei n, const GLuint *ids), (n, ids), DeleteQueries)
+FGL_ALIAS(GLboolean, IsQueryARB, (GLuint id), (id), IsQuery)
+FGL_ALIAS(void, BeginQueryARB, (GLenum target, GLuint id), (target, id), BeginQuery)
+FGL_ALIAS(void, EndQueryARB, (GLenum target), (target), EndQuery)
+FGL_ALIAS(void, GetQueryivARB, (GLenum target, GLenum pname, GLint *params), (target, pname, params), GetQueryiv)
+FGL_ALIAS(void, GetQueryObjectivARB, (GLuint id, GLenum pname, GLint *params), (id, pname, params), GetQueryObjectiv)
+FGL_ALIAS(void, GetQueryObjectuivARB, (GLuint id, GLenum pname, GLuint *params), (id, pname, params), GetQueryObjectuiv)
+/* GL_ARB_point_parameters */
+FGL_ALIAS(void, PointParameterfARB, (GLenum pname, GLfloat param), (pname, param), PointParameterf)
+FGL_ALIAS(void, PointParameterfvARB, (GLenum pname, const GLfloat *params), (pname, params), PointParameterfv)
+/* GL_ARB_transpose_matrix */
+FGL_ALIAS(void, LoadTransposeMatrixfARB, (const GLfloat *m), (m), LoadTransposeMatrixf)
+FGL_ALIAS(void, LoadTransposeMatrixdARB, (const GLdouble *m), (m), LoadTransposeMatrixd)
+FGL_ALIAS(void, MultTransposeMatrixfARB, (const GLfloat *m), (m), MultTransposeMatrixf)
+FGL_ALIAS(void, MultTransposeMatrixdARB, (const GLdouble *m), (m), MultTransposeMatrixd)
+/* GL_ARB_vertex_buffer_object */
+FGL_ALIAS(void, BindBufferARB, (GLenum target, GLuint buffer), (target, buffer), BindBuffer)
+FGL_ALIAS(void, DeleteBuffersARB, (GLsizei n, const GLuint *buffers), (n, buffers), DeleteBuffers)
+FGL_ALIAS(void, GenBuffersARB, (GLsizei n, GLuint *buffers), (n, buffers), GenBuffers)
+FGL_ALIAS(GLboolean, IsBufferARB, (GLuint buffer), (buffer), IsBuffer)
+FGL_ALIAS(void, BufferDataARB, (GLenum target, GLsizeiptr size, const void *data, GLenum usage), (target, size, data, usage), BufferData)
+FGL_ALIAS(void, BufferSubDataARB, (GLenum target, GLintptr offset, GLsizeiptr size, const void *data), (target, offset, size, data), BufferSubData)
+FGL_ALIAS(void, GetBufferSubDataARB, (GLenum target, GLintptr offset, GLsizeiptr size, void *data), (target, offset, size, data), GetBufferSubData)
+FGL_ALIAS(void *, MapBufferARB, (GLenum target, GLenum access), (target, access), MapBuffer)
+FGL_ALIAS(GLboolean, UnmapBufferARB, (GLenum target), (target), UnmapBuffer)
+FGL_ALIAS(void, GetBufferParameterivARB, (GLenum target, GLenum pname, GLint *params), (target, pname, params), GetBufferParameteriv)
+FGL_ALIAS(void, GetBufferPointervARB, (GLenum target, GLenum pname, void **params), (target, pname, params), GetBufferPointerv)
+/* GL_ARB_window_pos */
+FGL_ALIAS(void, WindowPos2dARB, (GLdouble x, GLdouble y), (x, y), WindowPos2d)
+FGL_ALIAS(void, WindowPos2dvARB, (const GLdouble *v), (v), WindowPos2dv)
+FGL_ALIAS(void, WindowPos2fARB, (GLfloat x, GLfloat y), (x, y), WindowPos2f)
+FGL_ALIAS(void, WindowPos2fvARB, (const GLfloat *v), (v), WindowPos2fv)
+FGL_ALIAS(void, WindowPos2iARB, (GLint x, GLint y), (x, y), WindowPos2i)
+FGL_ALIAS(void, WindowPos2ivARB, (const GLint *v), (v), WindowPos2iv)
+FGL_ALIAS(void, WindowPos2sARB, (GLshort x, GLshort y), (x, y), WindowPos2s)
+FGL_ALIAS(void, WindowPos2svARB, (const GLshort *v), (v), WindowPos2sv)
+FGL_ALIAS(void, WindowPos3dARB, (GLdouble x, GLdouble y, GLdouble z), (x, y, z), WindowPos3d)
+FGL_ALIAS(void, WindowPos3dvARB, (const GLdouble *v), (v), WindowPos3dv)
+FGL_ALIAS(void, WindowPos3fARB, (GLfloat x, GLfloat y, GLfloat z), (x, y, z), WindowPos3f)
+FGL_ALIAS(void, WindowPos3fvARB, (const GLfloat *v), (v), WindowPos3fv)
+FGL_ALIAS(void, WindowPos3iARB, (GLint x, GLint y, GLint z), (x, y, z), WindowPos3i)
+FGL_ALIAS(void, WindowPos3ivARB, (const GLint *v), (v), WindowPos3iv)
+FGL_ALIAS(void, WindowPos3sARB, (GLshort x, GLshort y, GLshort z), (x, y, z), WindowPos3s)
+FGL_ALIAS(void, WindowPos3svARB, (const GLshort *v), (v), WindowPos3sv)
+/* GL_EXT_blend_color */
+FGL_ALIAS(void, BlendColorEXT, (GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha), (red, green, blue, alpha), BlendColor)
+/* GL_EXT_blend_func_separate */
+FGL_ALIAS(void, BlendFuncSeparateEXT, (GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha), (sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha), BlendFuncSeparate)
+/* GL_EXT_blend_minmax */
+FGL_ALIAS(void, BlendEquationEXT, (GLenum mode), (mode), BlendEquation)
+/* GL_EXT_draw_range_elements */
+FGL_ALIAS(void, DrawRangeElementsEXT, (GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const GLvoid *indices), (mode, start, end, count, type, indices), DrawRangeElements)
+/* GL_EXT_fog_coord */
+FGL_ALIAS(void, FogCoordfEXT, (GLfloat coord), (coord), FogCoordf)
+FGL_ALIAS(void, FogCoordfvEXT, (const GLfloat *coord), (coord), FogCoordfv)
+FGL_ALIAS(void, FogCoorddEXT, (GLdouble coord), (coord), FogCoordd)
+FGL_ALIAS(void, FogCoorddvEXT, (const GLdouble *coord), (coord), FogCoorddv)
+FGL_ALIAS(void, FogCoordPointerEXT, (GLenum type, GLsizei stride, const void *pointer), (type, stride, pointer), FogCoordPointer)
+/* GL_EXT_multi_draw_arrays */
+FGL_ALIAS(void, MultiDrawArraysEXT, (GLenum mode, const GLint *first, const GLsizei *count, GLsizei drawcount), (mode, first, count, drawcount), MultiDrawArrays)
+FGL_ALIAS(void, MultiDrawElementsEXT, (GLenum mode, const GLsizei *count, GLenum type, const GLvoid *const *indices, GLsizei drawcount), (mode, count, type, indices, drawcount), MultiDrawElements)
+/* GL_EXT_point_parameters */
+FGL_ALIAS(void, PointParameterfEXT, (GLenum pname, GLfloat param), (pname, param), PointParameterf)
+FGL_ALIAS(void, PointParameterfvEXT, (GLenum pname, const GLfloat *params), (pname, params), PointParameterfv)
+/* GL_EXT_secondary_color */
+FGL_ALIAS(void, SecondaryColor3bEXT, (GLbyte red, GLbyte green, GLbyte blue), (red, green, blue), SecondaryColor3b)
+FGL_ALIAS(void, SecondaryColor3bvEXT, (const GLbyte *v), (v), SecondaryColor3bv)
+FGL_ALIAS(void, SecondaryColor3dEXT, (GLdouble red, GLdouble green, GLdouble blue), (red, green, blue), SecondaryColor3d)
+FGL_ALIAS(void, SecondaryColor3dvEXT, (const GLdouble *v), (v), SecondaryColor3dv)
+FGL_ALIAS(void, SecondaryColor3fEXT, (GLfloat red, GLfloat green, GLfloat blue), (red, green, blue), SecondaryColor3f)
+FGL_ALIAS(void, SecondaryColor3fvEXT, (const GLfloat *v), (v), SecondaryColor3fv)
+FGL_ALIAS(void, SecondaryColor3iEXT, (GLint red, GLint green, GLint blue), (red, green, blue), SecondaryColor3i)
+FGL_ALIAS(void, SecondaryColor3ivEXT, (const GLint *v), (v), SecondaryColor3iv)
+FGL_ALIAS(void, SecondaryColor3sEXT, (GLshort red, GLshort green, GLshort blue), (red, green, blue), SecondaryColor3s)
+FGL_ALIAS(void, SecondaryColor3svEXT, (const GLshort *v), (v), SecondaryColor3sv)
+FGL_ALIAS(void, SecondaryColor3ubEXT, (GLubyte red, GLubyte green, GLubyte blue), (red, green, blue), SecondaryColor3ub)
+FGL_ALIAS(void, SecondaryColor3ubvEXT, (const GLubyte *v), (v), SecondaryColor3ubv)
+FGL_ALIAS(void, SecondaryColor3uiEXT, (GLuint red, GLuint green, GLuint blue), (red, green, blue), SecondaryColor3ui)
+FGL_ALIAS(void, SecondaryColor3uivEXT, (const GLuint *v), (v), SecondaryColor3uiv)
+FGL_ALIAS(void, SecondaryColor3usEXT, (GLushort red, GLushort green, GLushort blue), (red, green, blue), SecondaryColor3us)
+FGL_ALIAS(void, SecondaryColor3usvEXT, (const GLushort *v), (v), SecondaryColor3usv)
+FGL_ALIAS(void, SecondaryColorPointerEXT, (GLint size, GLenum type, GLsizei stride, const void *pointer), (size, type, stride, pointer), SecondaryColorPointer)
 #ifdef FGL_PENDING_DEFAULTED
 #undef FGL_PENDING
 #undef FGL_PENDING_DEFAULTED
+#endif
+#ifdef FGL_ALIAS_DEFAULTED
+#undef FGL_ALIAS
+#undef FGL_ALIAS_DEFAULTED
 #endif

@@ -78,4 +78,7 @@ void set_state(Context& ctx, T& field, const U& value) {
   ctx.dirty = true;
 }
 
+// GL_EXTENSIONS: the advertised names, space-separated (api/extensions.cpp).
+const char* extension_string();
+
 }  // namespace fgl::api

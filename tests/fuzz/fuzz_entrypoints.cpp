@@ -105,9 +105,12 @@ const std::vector<EntryPoint>& entry_points() {
 #define FGL_ENTRY(ret, name, params, args) \
   {#name, &call_generic<&gl##name>, takes_raw_buffer(&gl##name)},
 #define FGL_PENDING(ret, name, params, args, in_begin_end)
+// An extension's name calls the same function as the core one.
+#define FGL_ALIAS(ret, name, params, args, core)
   static const std::vector<EntryPoint> table = {
 #include <GL/fixedgl_entrypoints.h>
   };
+#undef FGL_ALIAS
 #undef FGL_PENDING
 #undef FGL_ENTRY
   return table;
