@@ -421,6 +421,42 @@ void color_mask_depth_only(const GLDispatch& gl, int w, int h) {
         vtx(0.1f, 0.8f, 0.1f, palette(4))});
 }
 
+// A viewport inside the window: smooth triangles reaching past it (clipped
+// to the viewport), wide lines and big points crossing its edge (drawn
+// whole, cut only by the window), with the viewport's origin at fractional
+// and odd positions. Rendered into the buffer formats below, with and
+// without a depth buffer: llvmpipe changes its clipping (a guard band and a
+// viewport scissor) for a BGRA buffer without depth and stencil, and
+// scissors to the viewport when point sizes come from the vertices (here by
+// a distance attenuation that leaves the size as it is).
+void inset_viewport(const GLDispatch& gl, int w, int h, bool per_vertex_point_size) {
+  gl.Viewport(0, 0, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Viewport(13, 9, w - 30, h - 21);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  emit(gl, GL_TRIANGLES,
+       {vtx(-1.6f, -1.3f, 0.0f, kRed), vtx(1.4f, -0.6f, 0.0f, kGreen),
+        vtx(-0.2f, 1.7f, 0.0f, kBlue), vtx(0.6f, 0.2f, 0.0f, palette(3)),
+        vtx(2.5f, 0.5f, 0.0f, palette(4)), vtx(0.9f, 2.2f, 0.0f, palette(5))});
+  gl.LineWidth(5.0f);
+  emit(gl, GL_LINES,
+       {vtx(-0.9f, -0.98f, 0.0f, palette(6)), vtx(0.9f, -1.0f, 0.0f, palette(7)),
+        vtx(0.99f, -0.8f, 0.0f, palette(8)), vtx(1.0f, 0.7f, 0.0f, palette(9))});
+  gl.LineWidth(1.0f);
+  gl.PointSize(9.0f);
+  const GLfloat attenuation[3] = {1.0f, 0.0f, per_vertex_point_size ? 1e-6f : 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, attenuation);  // eye z 0: size 9
+  emit(gl, GL_POINTS,
+       {vtx(-0.97f, 0.2f, 0.0f, palette(10)), vtx(0.5f, 0.99f, 0.0f, palette(11)),
+        vtx(0.98f, 0.97f, 0.0f, palette(12))});
+  const GLfloat none[3] = {1.0f, 0.0f, 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, none);
+  gl.PointSize(1.0f);
+}
+
 // --- Buffer formats and errors -------------------------------------------------
 
 Scene with_format(Scene s, GLenum format, int depth_bits, int stencil_bits) {
@@ -582,6 +618,26 @@ void add_raster_scenes(std::vector<Scene>& scenes) {
 
   scenes.push_back(with_format(make("format_bgra", 97, 61, smooth_triangle), OSMESA_BGRA, 24, 8));
   scenes.push_back(with_format(make("format_argb", 97, 61, smooth_triangle), OSMESA_ARGB, 24, 8));
+  const struct {
+    const char* name;
+    GLenum format;
+    int depth_bits, stencil_bits;
+    bool per_vertex_point_size;
+  } inset_cases[] = {
+      {"inset_viewport_rgba", OSMESA_RGBA, 24, 8, false},
+      {"inset_viewport_bgra", OSMESA_BGRA, 24, 8, false},
+      {"inset_viewport_bgra_no_depth", OSMESA_BGRA, 0, 0, false},
+      {"inset_viewport_rgba_no_depth", OSMESA_RGBA, 0, 0, false},
+      {"inset_viewport_point_attenuation", OSMESA_RGBA, 24, 8, true},
+  };
+  for (const auto& c : inset_cases) {
+    const bool per_vertex = c.per_vertex_point_size;
+    scenes.push_back(with_format(make(c.name, 97, 61,
+                                      [per_vertex](const GLDispatch& gl, int w, int h) {
+                                        inset_viewport(gl, w, h, per_vertex);
+                                      }),
+                                 c.format, c.depth_bits, c.stencil_bits));
+  }
   // llvmpipe's R8G8B8 render target is corrupt (pixels come out rotated and
   // stray zeroes appear, even in clears), so FixedGL writes correct RGB and
   // this scene only reports the difference.
