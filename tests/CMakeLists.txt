@@ -38,6 +38,7 @@ add_executable(fixedgl_vs_mesa_tests
   api_state_test.cpp
   fuzz_findings_test.cpp
   occlusion_query_test.cpp
+  selection_feedback_test.cpp
   support/dual_gl.cpp
   ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
 target_include_directories(fixedgl_vs_mesa_tests PRIVATE

@@ -260,6 +260,8 @@ FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
       *params = const_cast<void*>(a.secondary_color.pointer);
       break;
     case GL_FOG_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.fog_coord.pointer); break;
+    case GL_SELECTION_BUFFER_POINTER: *params = ctx->selection.buffer; break;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = ctx->feedback.buffer; break;
     default: ctx->record_error(GL_INVALID_ENUM);
   }
 }

@@ -17,6 +17,31 @@
 #undef FGL_PENDING
 #undef FGL_ENTRY
 
+// GL_EXT_vertex_array's pointer commands: the count is ignored (varray.c).
+FGL_EXPORT void GLAPIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei,
+                                              const GLvoid* pointer) {
+  glVertexPointer(size, type, stride, pointer);
+}
+FGL_EXPORT void GLAPIENTRY glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei,
+                                              const GLvoid* pointer) {
+  glNormalPointer(type, stride, pointer);
+}
+FGL_EXPORT void GLAPIENTRY glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei,
+                                             const GLvoid* pointer) {
+  glColorPointer(size, type, stride, pointer);
+}
+FGL_EXPORT void GLAPIENTRY glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei,
+                                             const GLvoid* pointer) {
+  glIndexPointer(type, stride, pointer);
+}
+FGL_EXPORT void GLAPIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei,
+                                                const GLvoid* pointer) {
+  glTexCoordPointer(size, type, stride, pointer);
+}
+FGL_EXPORT void GLAPIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei, const GLboolean* pointer) {
+  glEdgeFlagPointer(stride, pointer);
+}
+
 namespace fgl::api {
 
 namespace {
@@ -29,7 +54,8 @@ constexpr const char* kExtensions[] = {
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax",        "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",           "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",    "GL_EXT_rescale_normal",      "GL_EXT_secondary_color",
-    "GL_EXT_separate_specular_color", "GL_EXT_stencil_wrap",    "GL_NV_fog_distance",
+    "GL_EXT_separate_specular_color", "GL_EXT_stencil_wrap",    "GL_EXT_vertex_array",
+    "GL_NV_fog_distance",
 };
 
 }  // namespace

@@ -18,7 +18,8 @@ FGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) {
     return;
   }
   api::flush_vertices(*ctx);
-  raster::clear(*ctx, mask);
+  // Selection and feedback clear nothing (Mesa's clear.c).
+  if (ctx->render_mode == GL_RENDER) raster::clear(*ctx, mask);
 }
 
 FGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {

@@ -28,8 +28,7 @@ void report_once(const char* name) {
 
 // The pending commands a list never records (GL 1.5 spec 5.4), by name.
 bool never_listed(const std::string& name) {
-  static const char* const kPrefixes[] = {"Get", "Is", "Gen", "Delete", "AreTextures",
-                                          "RenderMode", "FeedbackBuffer", "SelectBuffer"};
+  static const char* const kPrefixes[] = {"Get", "Is", "Gen", "Delete", "AreTextures"};
   for (const char* p : kPrefixes)
     if (name.rfind(p, 0) == 0) return true;
   return false;

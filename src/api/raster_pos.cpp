@@ -7,6 +7,7 @@
 
 #include "api/api.h"
 #include "raster/bitmap.h"
+#include "tnl/feedback.h"
 #include "tnl/raster_pos.h"
 
 using namespace fgl;
@@ -37,7 +38,13 @@ void bitmap_at_raster_pos(Context& ctx, int width, int height, float xorig, floa
   api::flush_vertices(ctx);
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   if (!ctx.current.raster_pos_valid) return;
-  if (width > 0 && height > 0) {
+  if (ctx.render_mode == GL_FEEDBACK) {
+    tnl::feedback_token(ctx, float(GL_BITMAP_TOKEN));
+    tnl::feedback_vertex(ctx, ctx.current.raster_pos, ctx.current.raster_color,
+                         ctx.current.raster_texcoord);
+  } else if (ctx.render_mode == GL_SELECT) {
+    // Nothing: GL 1.x appendix B, corollary 6.
+  } else if (width > 0 && height > 0) {
     const float epsilon = 0.0001f;
     const float fx = std::floor(ctx.current.raster_pos[0] + epsilon - xorig);
     const float fy = std::floor(ctx.current.raster_pos[1] + epsilon - yorig);

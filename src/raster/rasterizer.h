@@ -22,6 +22,7 @@ struct RasterVertex {
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
   float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
+  std::array<float, 4> texcoord{};  // under GL_FEEDBACK only
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is

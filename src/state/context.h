@@ -296,6 +296,29 @@ struct PointState {
   }
 };
 
+// glRenderMode's selection and feedback (GL 1.x 5.2, 5.3; Mesa's
+// feedback.c). Neither is pushed by glPushAttrib.
+constexpr int kMaxNameStackDepth = 64;  // MAX_NAME_STACK_DEPTH
+struct SelectionState {
+  GLuint* buffer = nullptr;
+  GLsizei size = 0;
+  size_t count = 0;  // values written or, past size, that would have been
+  GLint hits = 0;
+  std::array<GLuint, kMaxNameStackDepth> names{};
+  int depth = 0;
+  bool hit = false;
+  float min_z = 1.0f, max_z = 0.0f;  // window z of the hit primitives' vertices
+};
+struct FeedbackState {
+  GLfloat* buffer = nullptr;
+  GLsizei size = 0;
+  GLenum type = GL_2D;
+  size_t count = 0;
+  // The next line starts a polygon outline (GL_LINE_RESET_TOKEN instead
+  // of GL_LINE_TOKEN); the unfilled stage's reset_stipple_counter sets it.
+  bool line_reset = false;
+};
+
 // GL 1.5 occlusion queries (Mesa's queryobj.c): the objects by name, and
 // the count of the one GL_SAMPLES_PASSED query that may be active.
 struct QueryObject {
@@ -418,6 +441,9 @@ struct VertexBatch {
   std::vector<Vec3> normal;
   std::vector<Vec4> secondary_color;
   std::vector<float> fog_coord;
+  // Texture coordinates, kept only under GL_FEEDBACK (nothing else reads
+  // them yet); empty otherwise, and the current one is used.
+  std::vector<Vec4> texcoord;
   std::vector<uint32_t> material_index;
   // The vertex's edge flag as the draw module sees it: the float attribute
   // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
@@ -443,6 +469,7 @@ struct VertexBatch {
     normal.clear();
     secondary_color.clear();
     fog_coord.clear();
+    texcoord.clear();
     edge.clear();
     edge_varying = false;
     secondary_color_varying = false;
@@ -458,6 +485,7 @@ struct VertexBatch {
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
     secondary_color.erase(secondary_color.begin(), secondary_color.begin() + ptrdiff_t(n));
     fog_coord.erase(fog_coord.begin(), fog_coord.begin() + ptrdiff_t(n));
+    if (!texcoord.empty()) texcoord.erase(texcoord.begin(), texcoord.begin() + ptrdiff_t(n));
     edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
     material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }
@@ -527,6 +555,9 @@ struct Context {
   FogState fog;
   PolygonStippleState polygon_stipple;
   QueryState queries;
+  GLenum render_mode = GL_RENDER;
+  SelectionState selection;
+  FeedbackState feedback;
   // Buffer objects by name (glGenBuffers reserves names with null objects
   // until they are first bound).
   std::map<GLuint, std::shared_ptr<BufferObject>> buffers;

@@ -120,6 +120,7 @@ void wrap_buffers(Context& ctx) {
     rest.normal.push_back(ctx.batch.normal[i]);
     rest.secondary_color.push_back(ctx.batch.secondary_color[i]);
     rest.fog_coord.push_back(ctx.batch.fog_coord[i]);
+    if (!ctx.batch.texcoord.empty()) rest.texcoord.push_back(ctx.batch.texcoord[i]);
     rest.edge.push_back(ctx.batch.edge[i]);
     rest.material_index.push_back(ctx.batch.material_index[i]);
   };
@@ -163,6 +164,11 @@ void upgrade(Context& ctx, VboAttrib attrib, int components) {
   format_size(vbo, attrib) = components;
   if (attrib == VboAttrib::kColor) vbo.color_active_size = components;
   vbo.max_vert = compute_max_vert(vbo);
+  // vbo_exec_wrap_upgrade_vertex fills a new attribute of the vertices it
+  // kept from the current value, cut to the new size (the rest defaults).
+  if (attrib == VboAttrib::kTexCoord && old_size == 0)
+    for (Vec4& t : ctx.batch.texcoord)
+      for (int k = components; k < 4; ++k) t[size_t(k)] = k == 3 ? 1.0f : 0.0f;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "raster/rasterizer.h"
 #include "tnl/assembly.h"
 #include "tnl/clip.h"
+#include "tnl/feedback.h"
 #include "tnl/lighting.h"
 #include "tnl/primitive.h"
 #include "tnl/segments.h"
@@ -168,6 +169,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
+  // Feedback's texture coordinate: each vertex's, else the current one.
+  const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -180,6 +183,10 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
                     ? 0.0f
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
+    if (feedback_texcoords) {
+      const Vec4& t = batch.texcoord.size() == batch.size() ? batch.texcoord[i] : ctx.current.texcoord;
+      v.win.texcoord = {t[0], t[1], t[2], t[3]};
+    }
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
       clamp_color(batch.color[i], v.win.color);
@@ -292,6 +299,65 @@ float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi
 // The size of points without attenuation (the rasterizer state's).
 float point_size(const PointState& p) { return clamp_size(p.size, p.min_size, p.max_size); }
 
+// Where the primitives at the end of the pipeline go: the rasterizer, or,
+// under glRenderMode(GL_SELECT) and GL_FEEDBACK, Mesa's selection and
+// feedback stages (st_cb_feedback.c), which replace the rasterize stage of
+// the same pipeline.
+class PrimitiveOutput {
+ public:
+  PrimitiveOutput(Context& ctx, const raster::DrawTarget& target)
+      : ctx_(ctx), target_(target), mode_(ctx.render_mode) {}
+
+  bool rendering() const { return mode_ == GL_RENDER; }
+
+  void triangle(const raster::RasterKey& key, const raster::RasterVertex& a,
+                const raster::RasterVertex& b, const raster::RasterVertex& c) {
+    if (rendering()) return raster::draw_triangle(key, target_, a, b, c);
+    if (mode_ == GL_SELECT) return select(a), select(b), select(c);
+    feedback_token(ctx_, float(GL_POLYGON_TOKEN));
+    feedback_token(ctx_, 3.0f);
+    feedback(a), feedback(b), feedback(c);
+  }
+
+  void line(const raster::RasterKey& key, const raster::RasterVertex& p,
+            const raster::RasterVertex& q, float width) {
+    if (rendering()) return raster::draw_line(key, target_, p, q, width);
+    if (mode_ == GL_SELECT) return select(p), select(q);
+    FeedbackState& f = ctx_.feedback;
+    feedback_token(ctx_, float(f.line_reset ? GL_LINE_RESET_TOKEN : GL_LINE_TOKEN));
+    f.line_reset = false;
+    feedback(p), feedback(q);
+  }
+
+  void point(const raster::RasterKey& key, const raster::RasterVertex& v, float size) {
+    if (rendering()) return raster::draw_point(key, target_, v, size);
+    if (mode_ == GL_SELECT) return select(v);
+    feedback_token(ctx_, float(GL_POINT_TOKEN));
+    feedback(v);
+  }
+
+  // reset_stipple_counter, which only the unfilled stage calls in Mesa's
+  // feedback pipeline: a polygon outline starts (GL_LINE_RESET_TOKEN next).
+  void start_line_primitive() {
+    if (mode_ == GL_FEEDBACK) ctx_.feedback.line_reset = true;
+  }
+
+ private:
+  void select(const raster::RasterVertex& v) { select_hit(ctx_, v.z); }
+
+  // feedback_vertex: y back to GL's bottom-up window rows, w from 1/w.
+  void feedback(const raster::RasterVertex& v) {
+    const float height = float(ctx_.draw_buffer->height);
+    feedback_vertex(ctx_, {v.x, height - v.y, v.z, 1.0f / v.oow},
+                    {v.color[0], v.color[1], v.color[2], v.color[3]},
+                    {v.texcoord[0], v.texcoord[1], v.texcoord[2], v.texcoord[3]});
+  }
+
+  Context& ctx_;
+  const raster::DrawTarget& target_;
+  const GLenum mode_;
+};
+
 // draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
 // per run of set pattern bits along the major axis, the ends interpolated
 // in window space. The pattern position carries over from line to line
@@ -366,9 +432,9 @@ float saturate(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
 // Mesa draw can be several draw_batch calls: the prims of one vbo flush).
 class TriangleStages {
  public:
-  TriangleStages(Context& ctx, const raster::RasterKey& key, const raster::DrawTarget& target,
+  TriangleStages(Context& ctx, const raster::RasterKey& key, PrimitiveOutput& out,
                  bool two_side, bool constant_interp)
-      : key_(key), target_(target), offset_decision_(ctx.draw_offset_decision),
+      : key_(key), out_(out), offset_decision_(ctx.draw_offset_decision),
         stipple_bound_(ctx.draw_stipple_bound),
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
@@ -386,10 +452,12 @@ class TriangleStages {
     if (poly.cull && poly.cull_face != GL_BACK) front = back;
     if (poly.cull && poly.cull_face != GL_FRONT) back = front;
     unfilled_ = front != GL_FILL || back != GL_FILL;
-    if (!unfilled_) return;
+    // Selection and feedback take every triangle through the offset stage
+    // (there is no rasterizer setup to offset them).
+    if (!unfilled_ && out.rendering()) return;
     // st_update_edgeflags: without per-vertex edge flags, a current edge
     // flag of 0 hides every edge, so the unfilled faces are culled.
-    if (!ctx.batch.edge_varying && ctx.current.edge_flag == 0.0f) {
+    if (unfilled_ && !ctx.batch.edge_varying && ctx.current.edge_flag == 0.0f) {
       if (front != GL_FILL) key_.draw_front = false;
       if (back != GL_FILL) key_.draw_back = false;
       cull_ = true;
@@ -402,7 +470,12 @@ class TriangleStages {
     offset_enable_[1] = poly.offset_line;
     offset_enable_[2] = poly.offset_point;
     offset_scale_ = poly.offset_factor;
-    offset_units_ = offset_units_in_depth(ctx, poly.offset_units);
+    // st's own draw context never learns the depth format: its minimum
+    // resolvable depth is 0, so feedback and selection offset by the slope only.
+    offset_units_ = out.rendering() ? offset_units_in_depth(ctx, poly.offset_units) : 0.0f;
+    // ... and gets no per-vertex edge flags: with edge flags in the draw,
+    // every outline edge and vertex is hidden there.
+    hide_edges_ = !out.rendering() && ctx.batch.edge_varying;
     // unfilled_first_tri: [0] for det < 0 (ccw), [1] for det >= 0.
     mode_[0] = key.ccw_is_front ? front : back;
     mode_[1] = key.ccw_is_front ? back : front;
@@ -411,13 +484,14 @@ class TriangleStages {
   // Polygon modes and polygon stipple take the draw pipeline (llvmpipe's
   // need_pipeline).
   bool needs_pipeline() const { return unfilled_ || stippling_; }
+  bool rendering() const { return out_.rendering(); }
 
   // One triangle; `pipeline`: its segment takes the draw pipeline.
   void operator()(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t edges,
                   bool pipeline) {
-    if (!pipeline || (!cull_ && !two_side_ && !unfilled_)) {
+    if (!pipeline || (!cull_ && !two_side_ && !unfilled_ && !offset_stage_)) {
       stipple_bound_ = stipple_bound_ || stippling_;
-      raster::draw_triangle(key_, target_, a.win, b.win, c.win);
+      out_.triangle(key_, a.win, b.win, c.win);
       return;
     }
     const float det = draw_determinant(a.win, b.win, c.win);
@@ -432,7 +506,8 @@ class TriangleStages {
       }
     }
     if (!unfilled_) {
-      raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
+      if (offset_stage_) apply_offset(v, det, GL_FILL);
+      out_.triangle(key_, v[0], v[1], v[2]);
       return;
     }
     const GLenum mode = mode_[det >= 0.0f ? 1 : 0];
@@ -465,38 +540,43 @@ class TriangleStages {
     for (raster::RasterVertex& w : v) w.z = saturate(w.z + zoffset);
   }
 
+  bool shown(const ClipVertex& v) const { return v.edge && !hide_edges_; }
+
   // draw_pipe_unfilled.c: the outline edges (and their start vertex's edge
   // flag) as lines v2-v0, v0-v1, v1-v2, or the flagged vertices as points.
   void unfilled(const raster::RasterVertex (&v)[3], const ClipVertex* const (&src)[3],
                 uint32_t edges, GLenum mode) {
     if (mode == GL_FILL) {
-      raster::draw_triangle(key_, target_, v[0], v[1], v[2]);
+      out_.triangle(key_, v[0], v[1], v[2]);
       stipple_bound_ = stipple_bound_ || stippling_;
       return;
     }
     raster::RasterKey outline_key = key_;
     outline_key.polygon_stipple = stipple_bound_;
     if (mode == GL_LINE) {
-      if (edges & kResetStipple) stipple_.reset();
+      if (edges & kResetStipple) {
+        stipple_.reset();
+        out_.start_line_primitive();
+      }
       auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
-        raster::draw_line(outline_key, target_, p, q, line_width_);
+        out_.line(outline_key, p, q, line_width_);
       };
-      if ((edges & kEdge2) && src[2]->edge) stipple_(v[2], v[0], line);
-      if ((edges & kEdge0) && src[0]->edge) stipple_(v[0], v[1], line);
-      if ((edges & kEdge1) && src[1]->edge) stipple_(v[1], v[2], line);
+      if ((edges & kEdge2) && shown(*src[2])) stipple_(v[2], v[0], line);
+      if ((edges & kEdge0) && shown(*src[0])) stipple_(v[0], v[1], line);
+      if ((edges & kEdge1) && shown(*src[1])) stipple_(v[1], v[2], line);
     } else {
       for (int i = 0; i < 3; ++i)
-        if ((edges & (1u << i)) && src[i]->edge)
-          raster::draw_point(outline_key, target_, v[i],
-                             per_vertex_size_ ? v[i].point_size : point_size_);
+        if ((edges & (1u << i)) && shown(*src[i]))
+          out_.point(outline_key, v[i], per_vertex_size_ ? v[i].point_size : point_size_);
     }
   }
 
   raster::RasterKey key_;
-  const raster::DrawTarget& target_;
+  PrimitiveOutput& out_;
   int& offset_decision_;  // -1: not decided yet this draw
   bool& stipple_bound_;   // a stippled filled triangle was drawn this draw
   bool two_side_, constant_interp_, cull_, unfilled_ = false, stippling_ = false;
+  bool hide_edges_ = false;
   float line_width_, point_size_;
   bool per_vertex_size_;  // GL_POINT_DISTANCE_ATTENUATION: each vertex's own
   LineStipple stipple_;
@@ -516,7 +596,10 @@ void draw_triangle_segment(GLenum mode, const DrawVertices& verts, const std::ve
   for (int i : indices) any_clipped |= verts[size_t(i)].clipmask;
   // Two-sided lighting and polygon modes always need the pipeline
   // (draw_need_pipeline, llvmpipe's need_pipeline).
-  const bool pipeline = any_clipped != 0 || two_side || stages.needs_pipeline();
+  // Selection and feedback draw through st's own draw context, which has no
+  // render backend: always the pipeline (draw_pt.c).
+  const bool pipeline =
+      any_clipped != 0 || two_side || stages.needs_pipeline() || !stages.rendering();
   const DrawPath path = pipeline                   ? DrawPath::kPipeline
                         : kind == DrawKind::kIndexed ? DrawPath::kPassThroughIndexed
                                                      : DrawPath::kPassThrough;
@@ -545,12 +628,13 @@ void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
   const raster::DrawTarget target = raster::draw_target(ctx);
-  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
+  PrimitiveOutput out(ctx, target);
+  if (out.rendering() && (target.x0 >= target.x1 || target.y0 >= target.y1)) return;
   const bool two_side = lighting.enabled && lighting.two_side;
   // llvmpipe's uses_constant_interp: a flat-shaded colour the fragment
   // program actually reads; it decides the quad split and copy_flat.
   const bool constant_interp = key.flat && !key.constant_color;
-  TriangleStages stages(ctx, key, target, two_side, constant_interp);
+  TriangleStages stages(ctx, key, out, two_side, constant_interp);
   const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
   for_each_segment(mode, int(verts.size()), max_segment,
                    [&](const std::vector<int>& indices, bool split_before, bool split_after) {
@@ -560,11 +644,12 @@ void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
 }
 
 
-void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
+void draw_lines(Context& ctx, const LightingSetup& lighting, GLenum mode,
                 const DrawVertices& verts, const Viewport& vp, bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
-  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
+  PrimitiveOutput out(ctx, target);
+  if (out.rendering() && (target.x0 >= target.x1 || target.y0 >= target.y1)) return;
   const float width = clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth);
   const bool constant_interp = key.flat && !key.constant_color;
   LineStipple stipple(ctx.line);
@@ -573,7 +658,7 @@ void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
   // stipple segments interpolate nothing.
   const bool flatshade_stage = constant_interp && ctx.line.stippled();
   auto line = [&](const raster::RasterVertex& p, const raster::RasterVertex& q) {
-    raster::draw_line(key, target, p, q, width);
+    out.line(key, p, q, width);
   };
   auto stippled = [&](raster::RasterVertex p, const raster::RasterVertex& q) {
     if (flatshade_stage) {
@@ -597,16 +682,17 @@ void draw_lines(const Context& ctx, const LightingSetup& lighting, GLenum mode,
 
 // clip_point: a point whose centre is outside any plane is dropped whole
 // (no guard band with a depth buffer, as OSMesa's contexts have).
-void draw_points(const Context& ctx, const LightingSetup& lighting,
+void draw_points(Context& ctx, const LightingSetup& lighting,
                  const DrawVertices& verts, bool color_varying) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
-  if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
+  PrimitiveOutput out(ctx, target);
+  if (out.rendering() && (target.x0 >= target.x1 || target.y0 >= target.y1)) return;
   const float size = point_size(ctx.point);
   const bool per_vertex = ctx.point.attenuated();
   for (size_t i = 0; i < verts.size(); ++i)
     if (verts[i].clipmask == 0)
-      raster::draw_point(key, target, verts[i].win, per_vertex ? verts[i].win.point_size : size);
+      out.point(key, verts[i].win, per_vertex ? verts[i].win.point_size : size);
 }
 
 }  // namespace

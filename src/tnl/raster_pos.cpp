@@ -4,6 +4,7 @@
 
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
+#include "tnl/feedback.h"
 #include "tnl/lighting.h"
 
 namespace fgl::tnl {
@@ -71,6 +72,7 @@ void set_raster_pos(Context& ctx, const Vec4& object) {
     cur.raster_secondary_color = cur.secondary_color;
   }
   cur.raster_texcoord = transform_point(ctx.texture.top().m, cur.texcoord.data());
+  if (ctx.render_mode == GL_SELECT) select_hit(ctx, cur.raster_pos[2]);
 }
 
 void set_window_pos(Context& ctx, float x, float y, float z) {
@@ -85,6 +87,7 @@ void set_window_pos(Context& ctx, float x, float y, float z) {
     cur.raster_secondary_color[c] = clamp01(cur.secondary_color[c]);
   }
   cur.raster_texcoord = cur.texcoord;
+  if (ctx.render_mode == GL_SELECT) select_hit(ctx, cur.raster_pos[2]);
 }
 
 }  // namespace fgl::tnl

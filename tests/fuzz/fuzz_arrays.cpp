@@ -447,6 +447,22 @@ void op_gen_delete_names(Harness& h) {
   }
 }
 
+// glSelectBuffer and glFeedbackBuffer keep their pointer until the next
+// call: both point into the arena, which outlives every context, with a
+// size that fits it (or a null pointer, which FixedGL never writes).
+void op_select_feedback_buffer(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kTypes[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE,
+                                  GL_4D_COLOR_TEXTURE, 0x1234};
+  const GLsizei n = GLsizei(in.below(int(h.arena.size() / 4) + 2)) - 1;
+  void* p = in.chance(8) ? nullptr : h.arena.data();
+  h.expect(outside_only(h, kAnyError));
+  if (in.chance(2))
+    glSelectBuffer(n, static_cast<GLuint*>(p));
+  else
+    glFeedbackBuffer(n, kTypes[in.below(6)], static_cast<GLfloat*>(p));
+}
+
 void op_buffer_data(Harness& h) {
   Input& in = h.in;
   static const GLenum kUsages[] = {GL_STATIC_DRAW, GL_DYNAMIC_DRAW, GL_STREAM_READ, 0x1234};
@@ -489,6 +505,7 @@ std::span<const Op> array_ops() {
       {"BufferSubData", op_buffer_sub_data},  {"GetBufferSubData", op_get_buffer_sub_data},
       {"Bitmap", op_bitmap},                  {"PolygonStipple", op_polygon_stipple},
       {"GenDeleteNames", op_gen_delete_names},
+      {"SelectFeedbackBuffer", op_select_feedback_buffer},
       {"GetPolygonStipple", op_get_polygon_stipple},
   };
   return kOps;
