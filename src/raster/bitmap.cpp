@@ -13,15 +13,6 @@ namespace fgl::raster {
 
 namespace {
 
-// _mesa_image_row_stride for GL_BITMAP: whole bytes, padded to the alignment.
-size_t bitmap_row_stride(const PixelStoreState& unpack, int width) {
-  const int pixels = unpack.row_length > 0 ? unpack.row_length : width;
-  size_t bytes = size_t(pixels + 7) / 8;
-  const size_t align = size_t(unpack.alignment);
-  if (bytes % align) bytes += align - bytes % align;
-  return bytes;
-}
-
 // The fragment key of the bitmap quad: the current fragment state, a
 // constant colour that no vertex stage clamped, no offset, no culling.
 RasterKey bitmap_key(const Context& ctx, const Vec4& color) {
@@ -29,21 +20,6 @@ RasterKey bitmap_key(const Context& ctx, const Vec4& color) {
   key.flat = key.constant_color = true;
   for (size_t c = 0; c < 4; ++c) key.constant_rgba[c] = color[c];
   return key;
-}
-
-// One run of set pixels on framebuffer row `row`, as a box primitive.
-void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, int x1,
-              float window_z) {
-  PrimitiveSetup s;
-  s.num_edges = 0;
-  s.x0 = std::max(x0, target.x0);
-  s.x1 = std::min(x1, target.x1 - 1);
-  s.y0 = s.y1 = row;
-  if (s.x0 > s.x1) return;
-  s.z = {window_z, 0.0f, 0.0f};
-  s.w = {1.0f, 0.0f, 0.0f};
-  for (int c = 0; c < 4; ++c) s.color[c] = {key.constant_rgba[size_t(c)], 0.0f, 0.0f};
-  fill_primitive(key, target, s);
 }
 
 // The quad's pixels: (x + i, y + j) where mask[j * stride + i] is set.
@@ -63,7 +39,7 @@ void draw_mask(Context& ctx, const RasterKey& key, const DrawTarget& target, int
       }
       const int start = i;
       while (i < width && bits[i]) ++i;
-      fill_run(key, target, row, x + start, x + i - 1, window_z);
+      fill_run(key, target, row, x + start, x + i - 1, window_z, key.constant_rgba);
     }
   }
 }
@@ -107,22 +83,30 @@ bool accumulate(Context& ctx, int x, int y, int width, int height, const uint8_t
 
 }  // namespace
 
+size_t bitmap_row_stride(const PixelStoreState& unpack, int width) {
+  const int pixels = unpack.row_length > 0 ? unpack.row_length : width;
+  size_t bytes = size_t(pixels + 7) / 8;
+  const size_t align = size_t(unpack.alignment);
+  if (bytes % align) bytes += align - bytes % align;
+  return bytes;
+}
+
+bool bitmap_bit(const PixelStoreState& unpack, int width, const GLubyte* bitmap, int i, int j) {
+  const size_t stride = bitmap_row_stride(unpack, width);
+  const int bit = (unpack.skip_pixels & 7) + i;
+  const GLubyte* row = bitmap + size_t(unpack.skip_rows + j) * stride +
+                       size_t(unpack.skip_pixels / 8) + size_t(bit / 8);
+  const int shift = unpack.lsb_first ? bit & 7 : 7 - (bit & 7);
+  return (*row >> shift) & 1u;
+}
+
 std::vector<uint8_t> unpack_bitmap(const PixelStoreState& unpack, int width, int height,
                                    const GLubyte* bitmap) {
   std::vector<uint8_t> mask(size_t(width) * size_t(height), 0);
   if (!bitmap) return mask;
-  const size_t stride = bitmap_row_stride(unpack, width);
-  const GLubyte* first =
-      bitmap + size_t(unpack.skip_rows) * stride + size_t(unpack.skip_pixels / 8);
-  const int first_bit = unpack.skip_pixels & 7;
-  for (int j = 0; j < height; ++j) {
-    const GLubyte* row = first + size_t(j) * stride;
-    for (int i = 0; i < width; ++i) {
-      const int bit = first_bit + i;
-      const int shift = unpack.lsb_first ? bit & 7 : 7 - (bit & 7);
-      mask[size_t(j * width + i)] = (row[bit / 8] >> shift) & 1u;
-    }
-  }
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i)
+      mask[size_t(j * width + i)] = bitmap_bit(unpack, width, bitmap, i, j);
   return mask;
 }
 

@@ -12,6 +12,13 @@
 
 namespace fgl::raster {
 
+// _mesa_image_row_stride for GL_BITMAP: whole bytes, padded to the alignment.
+size_t bitmap_row_stride(const PixelStoreState& unpack, int width);
+
+// Bit (i, j) of a GL_BITMAP image (row j counted from the first) under the
+// unpack state: the one place bitmaps are addressed.
+bool bitmap_bit(const PixelStoreState& unpack, int width, const GLubyte* bitmap, int i, int j);
+
 // A GL_BITMAP image read with the unpack state (_mesa_expand_bitmap):
 // width*height bytes, 1 where the bit is set, bottom row first.
 std::vector<uint8_t> unpack_bitmap(const PixelStoreState& unpack, int width, int height,

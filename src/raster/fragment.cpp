@@ -14,12 +14,6 @@ namespace {
 
 using numerics::mul_add;
 
-// Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
-template <bool kFused>
-FGL_ALWAYS_INLINE float eval(const Plane& p, float px, float py) {
-  return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
-}
-
 // The depth and alpha tests' comparison of a fragment value with the stored
 // or reference one.
 inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
@@ -492,6 +486,20 @@ FillFn pick_fill(const RasterKey& key, int depth_bits) {
 }
 
 }  // namespace
+
+void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, int x1,
+              float window_z, const std::array<float, 4>& rgba) {
+  PrimitiveSetup s;
+  s.num_edges = 0;
+  s.x0 = std::max(x0, target.x0);
+  s.x1 = std::min(x1, target.x1 - 1);
+  s.y0 = s.y1 = row;
+  if (s.x0 > s.x1 || row < target.y0 || row >= target.y1) return;
+  s.z = {window_z, 0.0f, 0.0f};
+  s.w = {1.0f, 0.0f, 0.0f};
+  for (size_t c = 0; c < 4; ++c) s.color[c] = {rgba[c], 0.0f, 0.0f};
+  fill_primitive(key, target, s);
+}
 
 void fill_primitive(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
   const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;

@@ -3,29 +3,11 @@
 #include <algorithm>
 #include <cstring>
 
+#include "raster/image_layout.h"
+
 namespace fgl::raster {
 
 namespace {
-
-// Components of each readable colour format, as indices into RGBA; -1 is
-// luminance (R+G+B, clamped), per the GL 1.x pixel transfer rules.
-struct ColorLayout {
-  GLenum format;
-  int count;
-  int channel[4];
-};
-constexpr ColorLayout kColorLayouts[] = {
-    {GL_RGBA, 4, {0, 1, 2, 3}}, {GL_BGRA, 4, {2, 1, 0, 3}}, {GL_RGB, 3, {0, 1, 2}},
-    {GL_BGR, 3, {2, 1, 0}},     {GL_RED, 1, {0}},           {GL_GREEN, 1, {1}},
-    {GL_BLUE, 1, {2}},          {GL_ALPHA, 1, {3}},         {GL_LUMINANCE, 1, {-1}},
-    {GL_LUMINANCE_ALPHA, 2, {-1, 3}},
-};
-
-const ColorLayout* find_layout(GLenum format) {
-  for (const ColorLayout& l : kColorLayouts)
-    if (l.format == format) return &l;
-  return nullptr;
-}
 
 int type_size(GLenum type) {
   switch (type) {
@@ -72,23 +54,6 @@ void store(GLenum type, double f, uint8_t* dst) {
       break;
     }
   }
-}
-
-struct PackLayout {
-  size_t pixel_bytes, row_stride;
-  uint8_t* origin;
-};
-
-PackLayout pack_layout(const PixelStoreState& pack, int width, int components, int size,
-                       void* pixels) {
-  PackLayout l;
-  l.pixel_bytes = size_t(components) * size_t(size);
-  const size_t row_pixels = size_t(pack.row_length > 0 ? pack.row_length : width);
-  const size_t a = size_t(pack.alignment);
-  l.row_stride = (l.pixel_bytes * row_pixels + a - 1) / a * a;
-  l.origin = static_cast<uint8_t*>(pixels) + size_t(pack.skip_rows) * l.row_stride +
-             size_t(pack.skip_pixels) * l.pixel_bytes;
-  return l;
 }
 
 // Unpacked depth as a value in [0,1] (u_format_zs.c conversions).
@@ -174,12 +139,14 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   if (!pixels || width == 0 || height == 0) return GL_NO_ERROR;
 
   const int components = layout ? layout->count : 1;
-  const PackLayout pl = pack_layout(ctx.pack, width, components, type_size(type), pixels);
+  const ImageLayout pl =
+      image_layout(ctx.pack, width, size_t(components) * size_t(type_size(type)));
+  uint8_t* const origin = static_cast<uint8_t*>(pixels);
   // Pixels outside the framebuffer are left untouched.
   const int x0 = std::max(x, 0), x1 = std::min(x + width, fb->width);
   const int y0 = std::max(y, 0), y1 = std::min(y + height, fb->height);
   for (int wy = y0; wy < y1; ++wy) {
-    uint8_t* row = pl.origin + size_t(wy - y) * pl.row_stride;
+    uint8_t* row = origin + pl.offset(0, wy - y);
     const size_t fb_row = size_t(fb->height - 1 - wy) * size_t(fb->width);  // GL y is up
     for (int wx = x0; wx < x1; ++wx) {
       uint8_t* dst = row + size_t(wx - x) * pl.pixel_bytes;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "numerics/numerics.h"
 #include "raster/rasterizer.h"
 
 namespace fgl::raster {
@@ -78,6 +79,27 @@ void setup_color_planes(const RasterKey& key, const RasterVertex& provoking, Pri
   if (key.separate_specular)
     for (int c = 0; c < 3; ++c) s.spec[c] = plane(&RasterVertex::spec, c);
 }
+
+// Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
+template <bool kFused>
+FGL_ALWAYS_INLINE float eval(const Plane& p, float px, float py) {
+  return numerics::mul_add<kFused>(p.dady, py, numerics::mul_add<kFused>(p.dadx, px, p.a0));
+}
+
+// Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
+// init_args and calc_coef4), all float, nothing fused.
+struct PlaneBasis {
+  float dx01, dy01, dx20, dy20, ooa;  // edge vectors and 1 / (twice the area)
+  float dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa, x0_center, y0_center;
+};
+PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2);
+Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2);
+
+// One run of pixels [x0, x1] on framebuffer row `row` (cut to the target)
+// as a box primitive of one colour and depth: how glBitmap and glDrawPixels
+// hand their fragments to the kernels. Needs a key with `flat` set.
+void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, int x1,
+              float window_z, const std::array<float, 4>& rgba);
 
 // Shades the covered pixels of `s` with the kernel the key selects and runs
 // the per-fragment operations on them.

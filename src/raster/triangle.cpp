@@ -43,31 +43,6 @@ bool bounding_box(const FixedTriangle& t, const DrawTarget& target, PrimitiveSet
   return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
-// init_args and calc_coef4), all float, nothing fused.
-struct PlaneBasis {
-  float dx01, dy01, dx20, dy20, ooa;  // edge vectors and 1 / (twice the area)
-  float dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa, x0_center, y0_center;
-};
-
-PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
-  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
-  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
-  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-  return {dx01,        dy01,        dx20,        dy20,        ooa,        dx01 * ooa,
-          dy01 * ooa,  dx20 * ooa,  dy20 * ooa,  v0.x - 0.5f, v0.y - 0.5f};
-}
-
-Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
-  const float da01 = a0 - a1;
-  const float da20 = a2 - a0;
-  Plane p;
-  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
-  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
-  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
-  return p;
-}
-
 // lp_do_offset_tri: the depth slopes from the cross product of the edge
 // vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
 // unordered compare picks dz/dx when either slope is NaN.
@@ -97,6 +72,24 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
 }
 
 }  // namespace
+
+PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
+  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  return {dx01,        dy01,        dx20,        dy20,        ooa,        dx01 * ooa,
+          dy01 * ooa,  dx20 * ooa,  dy20 * ooa,  v0.x - 0.5f, v0.y - 0.5f};
+}
+
+Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
+  const float da01 = a0 - a1;
+  const float da20 = a2 - a0;
+  Plane p;
+  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
+  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
+  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
+  return p;
+}
 
 void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& v2) {
