@@ -50,7 +50,8 @@ add_executable(fixedgl_conformance
   scenes_bitmap.cpp
   scenes_clip_planes.cpp
   scenes_polygon_mode.cpp
-  scenes_fog.cpp)
+  scenes_fog.cpp
+  scenes_pixels.cpp)
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_conformance PRIVATE fixedgl_harness)
 

@@ -55,6 +55,8 @@ void add_polygon_mode_scenes(std::vector<Scene>& scenes);
 void add_clip_plane_scenes(std::vector<Scene>& scenes);
 // The raster position and glBitmap (scenes_bitmap.cpp).
 void add_bitmap_scenes(std::vector<Scene>& scenes);
+// glDrawPixels, glCopyPixels, glPixelZoom, glPixelTransfer (scenes_pixels.cpp).
+void add_pixel_scenes(std::vector<Scene>& scenes);
 // Lines and points (scenes_lines.cpp).
 void add_line_scenes(std::vector<Scene>& scenes);
 // Per-fragment operations: scissor (scenes_fragment.cpp).

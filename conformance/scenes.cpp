@@ -15,6 +15,7 @@ std::vector<Scene> all_scenes() {
   add_fragment_scenes(scenes);
   add_line_scenes(scenes);
   add_bitmap_scenes(scenes);
+  add_pixel_scenes(scenes);
   add_clip_plane_scenes(scenes);
   add_polygon_mode_scenes(scenes);
   add_fog_scenes(scenes);

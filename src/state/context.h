@@ -178,9 +178,22 @@ struct FogState {
   GLenum distance_mode = GL_EYE_PLANE_ABSOLUTE_NV;  // NV_fog_distance
 };
 
-// GL_PIXEL_MODE_BIT (the read buffer so far).
+// GL_PIXEL_MODE_BIT: the read buffer, glPixelZoom and glPixelTransfer
+// (Mesa's gl_pixel_attrib, minus the pixel maps, which are not kept yet).
 struct PixelModeState {
   GLenum read_buffer = GL_FRONT;
+  float zoom_x = 1.0f, zoom_y = 1.0f;
+  std::array<float, 4> scale{1.0f, 1.0f, 1.0f, 1.0f};  // GL_RED_SCALE .. GL_ALPHA_SCALE
+  std::array<float, 4> bias{0.0f, 0.0f, 0.0f, 0.0f};   // GL_RED_BIAS .. GL_ALPHA_BIAS
+  float depth_scale = 1.0f, depth_bias = 0.0f;
+  bool map_color = false, map_stencil = false;
+  int index_shift = 0, index_offset = 0;
+  // The colour scale and bias stage is on (get_color_fp_variant's
+  // key.scaleAndBias).
+  bool scale_bias() const {
+    return scale != std::array<float, 4>{1.0f, 1.0f, 1.0f, 1.0f} ||
+           bias != std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
+  }
 };
 
 // GL_STENCIL_BUFFER_BIT (only the clear value so far)

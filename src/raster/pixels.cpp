@@ -1,0 +1,852 @@
+#include "raster/pixels.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "numerics/numerics.h"
+#include "raster/bitmap.h"
+#include "raster/clear.h"
+#include "raster/draw_target.h"
+#include "raster/image_layout.h"
+#include "raster/setup.h"
+#include "tnl/pipeline.h"
+
+namespace fgl::raster {
+
+namespace {
+
+// GL 3.0 and extension names FixedGL's gl.h does not carry.
+constexpr GLenum kDepthStencil = 0x84F9, kUnsignedInt24_8 = 0x84FA;
+constexpr GLenum kFloat32UnsignedInt24_8Rev = 0x8DAD, kHalfFloat = 0x140B;
+constexpr GLenum kRG = 0x8227, kAbgrExt = 0x8000;
+constexpr GLenum kUnsignedInt10f11f11fRev = 0x8C3B, kUnsignedInt5999Rev = 0x8C3E;
+
+// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, to which st_DrawPixels clamps.
+constexpr int kMaxTextureSize = 16384;
+
+enum class PixelKind { kColor, kDepth, kStencil, kDepthStencil };
+
+// _mesa_is_enum_format_integer: glDrawPixels refuses them outright.
+bool is_integer_format(GLenum format) {
+  return (format >= 0x8D94 && format <= 0x8D9D) || format == 0x8228 /* GL_RG_INTEGER */;
+}
+
+bool is_base_type(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_SHORT: case GL_UNSIGNED_SHORT:
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case kHalfFloat: return true;
+    default: return false;
+  }
+}
+
+// One packed pixel type: its size and the bits of each component in the
+// format's order, the first in the high bits unless `reversed`. llvmpipe
+// widens the 5-6-5 and 5-5-5-1 textures to bytes by bit replication before
+// the float conversion (measured: 5-bit 3 samples as 24/255, 24 as 198/255);
+// the others convert from their own width.
+struct PackedType {
+  GLenum type;
+  int bytes;
+  int count;
+  int bits[4];
+  bool reversed;
+  bool replicate = false;
+};
+constexpr PackedType kPackedTypes[] = {
+    {GL_UNSIGNED_BYTE_3_3_2, 1, 3, {3, 3, 2}, false},
+    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, 3, {3, 3, 2}, true},
+    {GL_UNSIGNED_SHORT_5_6_5, 2, 3, {5, 6, 5}, false, true},
+    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, 3, {5, 6, 5}, true, true},
+    {GL_UNSIGNED_SHORT_4_4_4_4, 2, 4, {4, 4, 4, 4}, false},
+    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, 4, {4, 4, 4, 4}, true},
+    {GL_UNSIGNED_SHORT_5_5_5_1, 2, 4, {5, 5, 5, 1}, false, true},
+    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, 4, {5, 5, 5, 1}, true, true},
+    {GL_UNSIGNED_INT_8_8_8_8, 4, 4, {8, 8, 8, 8}, false},
+    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, {8, 8, 8, 8}, true},
+    {GL_UNSIGNED_INT_10_10_10_2, 4, 4, {10, 10, 10, 2}, false},
+    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, 4, {10, 10, 10, 2}, true},
+};
+
+const PackedType* find_packed(GLenum type) {
+  for (const PackedType& p : kPackedTypes)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
+// _mesa_error_check_format_and_type, desktop GL with llvmpipe's extensions:
+// first the packed types' formats, then each format's types.
+GLenum check_format_and_type(GLenum format, GLenum type) {
+  if (format == kDepthStencil && type != kUnsignedInt24_8 && type != kFloat32UnsignedInt24_8Rev)
+    return GL_INVALID_ENUM;
+  switch (type) {
+    case GL_BITMAP:
+      if (format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return GL_INVALID_ENUM;
+      break;
+    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV:
+    case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV:
+      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV:
+    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
+      return format == GL_RGBA || format == GL_BGRA || format == kAbgrExt ? GL_NO_ERROR
+                                                                          : GL_INVALID_OPERATION;
+    case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_1_5_5_5_REV:
+    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV:
+      return format == GL_RGBA || format == GL_BGRA ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case kUnsignedInt24_8:
+    case kFloat32UnsignedInt24_8Rev:
+      return format == kDepthStencil ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case kUnsignedInt10f11f11fRev:
+      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    default: break;
+  }
+  switch (format) {
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+      return is_base_type(type) || type == GL_BITMAP ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA: case GL_DEPTH_COMPONENT: case kRG: case GL_BGR:
+      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RGB:
+      return is_base_type(type) || type == kUnsignedInt5999Rev ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RGBA: case GL_BGRA: case kAbgrExt:
+      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    default: return GL_INVALID_ENUM;
+  }
+}
+
+PixelKind kind_of_format(GLenum format) {
+  switch (format) {
+    case GL_DEPTH_COMPONENT: return PixelKind::kDepth;
+    case GL_STENCIL_INDEX: return PixelKind::kStencil;
+    case kDepthStencil: return PixelKind::kDepthStencil;
+    default: return PixelKind::kColor;
+  }
+}
+
+// _mesa_dest_buffer_exists / _mesa_source_buffer_exists for depth and
+// stencil images (colour ones need no buffer).
+bool buffers_exist(const Framebuffer* fb, PixelKind kind) {
+  const bool depth = fb && fb->has_depth(), stencil = fb && fb->has_stencil();
+  switch (kind) {
+    case PixelKind::kDepth: return depth;
+    case PixelKind::kStencil: return stencil;
+    case PixelKind::kDepthStencil: return depth && stencil;
+    default: return true;
+  }
+}
+
+int base_type_bytes(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case kHalfFloat: return 2;
+    default: return 4;
+  }
+}
+
+int components_of(GLenum format) {
+  if (format == kRG || format == GL_LUMINANCE_ALPHA) return 2;
+  if (format == kAbgrExt) return 4;
+  if (const ColorLayout* l = find_layout(format)) return l->count;
+  return 1;  // colour index, depth, stencil
+}
+
+// Bytes per pixel of a non-bitmap image.
+size_t pixel_bytes(GLenum format, GLenum type) {
+  if (const PackedType* p = find_packed(type)) return size_t(p->bytes);
+  if (type == kUnsignedInt24_8 || type == kUnsignedInt10f11f11fRev || type == kUnsignedInt5999Rev)
+    return 4;
+  if (type == kFloat32UnsignedInt24_8Rev) return 8;
+  return size_t(components_of(format) * base_type_bytes(type));
+}
+
+// An unsigned element of `bytes` bytes, byte-swapped under GL_UNPACK_SWAP_BYTES.
+uint32_t read_unsigned(const uint8_t* p, int bytes, bool swap) {
+  uint8_t b[4] = {0, 0, 0, 0};
+  std::memcpy(b, p, size_t(bytes));
+  if (swap) std::reverse(b, b + bytes);
+  uint32_t v = 0;
+  if (bytes == 1) v = b[0];
+  else if (bytes == 2) { uint16_t s; std::memcpy(&s, b, 2); v = s; }
+  else std::memcpy(&v, b, 4);
+  return v;
+}
+
+float half_to_float(uint16_t h) {
+  const int exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
+  float v;
+  if (exponent == 0) v = std::ldexp(float(mantissa), -24);
+  else if (exponent == 31) v = mantissa ? NAN : INFINITY;
+  else v = std::ldexp(float(mantissa | 0x400), exponent - 25);
+  return (h & 0x8000) ? -v : v;
+}
+
+// lp_build_unsigned_norm_to_float for an n-bit unorm texel: one multiply by
+// the float reciprocal up to 24 bits; 32-bit texels keep their top 23 bits.
+float unorm_to_float(uint32_t x, int bits) {
+  if (bits <= 24) return float(x) * float(1.0 / double((1u << bits) - 1));
+  uint32_t u = (x >> 9) | 0x3f800000u;
+  float f;
+  std::memcpy(&f, &u, 4);
+  return (f - 1.0f) * float(double(1u << 23) / double((1u << 23) - 1));
+}
+
+// An n-bit value widened to 8 bits by repeating its bits.
+uint32_t replicate_to_byte(uint32_t x, int bits) {
+  uint32_t v = 0;
+  for (int filled = 0; filled < 8; filled += bits) v = (v << bits) | x;
+  return (v >> (((8 + bits - 1) / bits) * bits - 8)) & 0xffu;
+}
+
+// An snorm texel as llvmpipe samples it: x / max, clamped to -1.
+float snorm_to_float(int32_t x, int bits) {
+  return std::max(float(x) * float(1.0 / double((1 << (bits - 1)) - 1)), -1.0f);
+}
+
+// One colour element as the texture the state tracker chose holds and
+// samples it (internal_format, st_choose_matching_format): 8- and 16-bit
+// unorm and snorm textures as given, 32-bit integers cut to 16 bits
+// (_mesa_unorm_to_unorm), floats unchanged.
+float color_element(GLenum type, const uint8_t* p, bool swap) {
+  const int bytes = base_type_bytes(type);
+  const uint32_t u = read_unsigned(p, bytes, swap);
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return unorm_to_float(u, 8);
+    case GL_BYTE: return snorm_to_float(int8_t(u), 8);
+    case GL_UNSIGNED_SHORT: return unorm_to_float(u, 16);
+    case GL_SHORT: return snorm_to_float(int16_t(u), 16);
+    case GL_UNSIGNED_INT: return unorm_to_float(u >> 16, 16);
+    case GL_INT: return snorm_to_float(int32_t(u) >> 16, 16);
+    case kHalfFloat: return half_to_float(uint16_t(u));
+    default: {
+      float f;
+      std::memcpy(&f, &u, 4);
+      return f;
+    }
+  }
+}
+
+// What a texel gives the fragment: colour, depth or stencil reference.
+struct Texel {
+  std::array<float, 4> rgba{0.0f, 0.0f, 0.0f, 1.0f};
+  float depth = 0.0f;
+  uint32_t stencil = 0;
+};
+
+// Places the format's components into RGBA (missing ones 0, alpha 1).
+void place_components(GLenum format, const float* v, Texel& t) {
+  if (format == kRG) {
+    t.rgba[0] = v[0];
+    t.rgba[1] = v[1];
+    return;
+  }
+  if (format == kAbgrExt) {
+    for (int c = 0; c < 4; ++c) t.rgba[size_t(3 - c)] = v[c];
+    return;
+  }
+  const ColorLayout* l = find_layout(format);
+  if (!l) return;
+  for (int c = 0; c < l->count; ++c) {
+    if (l->channel[c] < 0)
+      t.rgba[0] = t.rgba[1] = t.rgba[2] = v[c];
+    else
+      t.rgba[size_t(l->channel[c])] = v[c];
+  }
+}
+
+void decode_color(const ClientImage& im, const uint8_t* p, Texel& t) {
+  float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  const bool swap = im.unpack.swap_bytes;
+  if (im.format == GL_COLOR_INDEX) {
+    // Every index maps through the one-entry I_TO_RGBA maps, all zero
+    // (glPixelMap is not kept yet, so they stay as initialised).
+    t.rgba = {0.0f, 0.0f, 0.0f, 0.0f};
+    return;
+  }
+  if (const PackedType* pk = find_packed(im.type)) {
+    const uint32_t word = read_unsigned(p, pk->bytes, swap);
+    int shift = pk->reversed ? 0 : pk->bytes * 8;
+    for (int c = 0; c < pk->count; ++c) {
+      const int bits = pk->bits[c];
+      if (!pk->reversed) shift -= bits;
+      const uint32_t x = (word >> shift) & ((1u << bits) - 1);
+      v[c] = pk->replicate ? unorm_to_float(replicate_to_byte(x, bits), 8) : unorm_to_float(x, bits);
+      if (pk->reversed) shift += bits;
+    }
+  } else if (is_base_type(im.type)) {
+    const int bytes = base_type_bytes(im.type);
+    for (int c = 0; c < components_of(im.format); ++c)
+      v[c] = color_element(im.type, p + c * bytes, swap);
+  } else {
+    return;  // the packed float formats are not drawn yet
+  }
+  place_components(im.format, v, t);
+}
+
+// A depth element as a value in [0, 1] (the *_TO_FLOAT macros), and the
+// depth texture it is stored in: Z16 for unsigned shorts, Z32 for unsigned
+// ints, Z32F for floats, Z24 otherwise.
+struct DepthElement {
+  float value;
+  uint32_t raw;
+  int bits;  // 16, 24 or 32; 0 for a float texture
+};
+
+DepthElement depth_element(GLenum type, const uint8_t* p, bool swap) {
+  const uint32_t u = read_unsigned(p, base_type_bytes(type), swap);
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return {numerics::ubyte_to_float(uint8_t(u)), u, 24};
+    case GL_BYTE: return {numerics::byte_to_float(int8_t(u)), u, 24};
+    case GL_UNSIGNED_SHORT: return {numerics::ushort_to_float(uint16_t(u)), u, 16};
+    case GL_SHORT: return {numerics::short_to_float(int16_t(u)), u, 24};
+    case GL_UNSIGNED_INT: return {numerics::uint_to_float(u), u, 32};
+    case GL_INT: return {numerics::int_to_float(int32_t(u)), u, 24};
+    case kHalfFloat: return {half_to_float(uint16_t(u)), u, 0};
+    default: {
+      float f;
+      std::memcpy(&f, &u, 4);
+      return {f, u, 0};
+    }
+  }
+}
+
+// The depth the texture returns: the stored value unchanged when no depth
+// scale or bias applies and the texture holds the client's bits; otherwise
+// _mesa_unpack_depth_span's float path (scale, bias, clamp, truncation to
+// the texture's bits).
+float sampled_depth(const PixelModeState& pm, const DepthElement& e) {
+  const bool transfer = pm.depth_scale != 1.0f || pm.depth_bias != 0.0f;
+  if (e.bits == 0) return transfer ? e.value * pm.depth_scale + pm.depth_bias : e.value;
+  if (!transfer && e.bits != 24) return unorm_to_float(e.raw, e.bits);
+  const float d = numerics::clamp01(e.value * pm.depth_scale + pm.depth_bias);
+  const double max = e.bits == 32 ? 4294967295.0 : double((1u << e.bits) - 1);
+  return unorm_to_float(uint32_t(double(d * float(max))), e.bits);
+}
+
+// A stencil index as the texture holds it: make_texture stores it with
+// _ImageTransferState cleared, so GL_INDEX_SHIFT and GL_INDEX_OFFSET do not
+// apply (measured); GL_MAP_STENCIL still maps it through the one-entry
+// S_TO_S map (zero). The 8-bit buffer keeps the low byte.
+uint32_t stencil_index(const PixelModeState& pm, uint32_t index) {
+  return pm.map_stencil ? 0u : index & 0xffu;
+}
+
+uint32_t stencil_element(GLenum type, const uint8_t* p, bool swap) {
+  const uint32_t u = read_unsigned(p, base_type_bytes(type), swap);
+  switch (type) {
+    case GL_BYTE: return uint32_t(int32_t(int8_t(u)));
+    case GL_SHORT: return uint32_t(int32_t(int16_t(u)));
+    case GL_FLOAT: {
+      float f;
+      std::memcpy(&f, &u, 4);
+      return uint32_t(numerics::truncate_to_int(f));
+    }
+    default: return u;
+  }
+}
+
+// Texel (i, j) of a client image, row j counted from the image's first row.
+Texel client_texel(const Context& ctx, const ClientImage& im, int i, int j) {
+  Texel t;
+  const PixelModeState& pm = ctx.pixel_mode;
+  const PixelKind kind = kind_of_format(im.format);
+  if (im.type == GL_BITMAP) {
+    const bool bit = bitmap_bit(im.unpack, im.width, im.pixels, i, j);
+    t.stencil = stencil_index(pm, bit);
+    if (kind == PixelKind::kColor) t.rgba = {0.0f, 0.0f, 0.0f, 0.0f};
+    return t;
+  }
+  const ImageLayout l = image_layout(im.unpack, im.width, pixel_bytes(im.format, im.type));
+  const uint8_t* p = im.pixels + l.offset(i, j);
+  const bool swap = im.unpack.swap_bytes;
+  if (kind == PixelKind::kColor) {
+    decode_color(im, p, t);
+  } else if (kind == PixelKind::kDepth) {
+    t.depth = sampled_depth(pm, depth_element(im.type, p, swap));
+  } else if (kind == PixelKind::kStencil) {
+    t.stencil = stencil_index(pm, stencil_element(im.type, p, swap));
+  } else if (im.type == kUnsignedInt24_8) {  // Z24S8: depth in the high bits
+    const uint32_t w = read_unsigned(p, 4, swap);
+    t.depth = unorm_to_float(w >> 8, 24);
+    t.stencil = stencil_index(pm, w & 0xffu);
+  } else {  // Z32F_S8X24: a float, then the stencil word
+    t.depth = color_element(GL_FLOAT, p, swap);
+    t.stencil = stencil_index(pm, read_unsigned(p + 4, 4, swap) & 0xffu);
+  }
+  return t;
+}
+
+// The rectangle llvmpipe rasterizes for the quad, and the texture
+// coordinate planes its pixels sample with.
+struct QuadVertex {
+  float x, y, s, t;
+};
+
+struct PixelRect {
+  int x0, y0, x1, y1;  // inclusive framebuffer pixels, inside the target
+  Plane s, t;
+};
+
+// lp_setup_rect.c winding(): the sign of the cross product, in float.
+int winding(const QuadVertex& a, const QuadVertex& b, const QuadVertex& c) {
+  const float ex = a.x - c.x, ey = a.y - c.y, fx = b.x - c.x, fy = b.y - c.y;
+  const float det = ex * fy - ey * fx;
+  return det < 0.0f ? 1 /* ccw */ : det > 0.0f ? 2 /* cw */ : 0;
+}
+
+bool same_pos(const QuadVertex& a, const QuadVertex& b) { return a.x == b.x && a.y == b.y; }
+
+// try_rect_cw: the box from the snapped corners, the planes from (v0, v1,
+// v2) by the triangle setup's arithmetic.
+bool try_rect_cw(const DrawTarget& target, const QuadVertex& v0, const QuadVertex& v1,
+                 const QuadVertex& v2, PixelRect& r) {
+  const QuadVertex* v[3] = {&v0, &v1, &v2};
+  int32_t x[3], y[3];
+  for (int i = 0; i < 3; ++i) {
+    x[i] = numerics::subpixel_snap(v[i]->x - 0.5f);
+    y[i] = numerics::subpixel_snap(v[i]->y - 0.5f);
+  }
+  if ((x[2] < x[1]) != (y[0] < y[2])) return false;  // clockwise: culled
+  const int one = numerics::kSubpixelOne;
+  r.x0 = std::max((std::min({x[0], x[1], x[2]}) + one - 1) >> numerics::kSubpixelBits, target.x0);
+  r.x1 = std::min(((std::max({x[0], x[1], x[2]}) + one - 1) >> numerics::kSubpixelBits) - 1,
+                  target.x1 - 1);
+  r.y0 = std::max((std::min({y[0], y[1], y[2]}) + one) >> numerics::kSubpixelBits, target.y0);
+  r.y1 = std::min(((std::max({y[0], y[1], y[2]}) + one) >> numerics::kSubpixelBits) - 1,
+                  target.y1 - 1);
+  if (r.x0 > r.x1 || r.y0 > r.y1) return false;
+  RasterVertex rv[3];
+  for (int i = 0; i < 3; ++i) rv[i] = {v[i]->x, v[i]->y, 0.0f, 1.0f, {}, {}, 0.0f};
+  const PlaneBasis b = plane_basis(rv[0], rv[1], rv[2]);
+  r.s = make_plane(b, v0.s, v1.s, v2.s);
+  r.t = make_plane(b, v0.t, v1.t, v2.t);
+  return true;
+}
+
+// do_rect_ccw: which of the six fan vertices are the rectangle's corners.
+bool rect_ccw(const DrawTarget& target, const QuadVertex* const v[6], PixelRect& r) {
+  // The nine ways two counter-clockwise triangles can share an edge, as
+  // (shared pair a, shared pair b, corners rv0..rv3) in vertex indices.
+  struct Join {
+    int a0, a1, b0, b1, rv[4];
+  };
+  static constexpr Join kJoins[] = {
+      {0, 3, 2, 4, {5, 0, 1, 2}}, {0, 3, 1, 5, {4, 1, 2, 0}}, {0, 5, 2, 3, {4, 0, 1, 2}},
+      {0, 5, 1, 4, {3, 1, 2, 0}}, {0, 4, 2, 5, {3, 0, 1, 2}}, {0, 4, 1, 3, {5, 1, 2, 0}},
+      {2, 3, 1, 4, {5, 2, 0, 1}}, {2, 5, 1, 3, {4, 2, 0, 1}}, {2, 4, 1, 5, {3, 2, 0, 1}},
+  };
+  // do_rect_ccw tests v0 against v3, v5, v4 first, then v2 against them.
+  // The first shared pair found decides; its alternatives are tried in turn.
+  const Join* join = nullptr;
+  const Join* shared = nullptr;
+  for (const Join& j : kJoins) {
+    if (shared && (j.a0 != shared->a0 || j.a1 != shared->a1)) break;
+    if (!shared && !same_pos(*v[j.a0], *v[j.a1])) continue;
+    shared = &j;
+    if (same_pos(*v[j.b0], *v[j.b1])) {
+      join = &j;
+      break;
+    }
+  }
+  if (!join) return false;
+  const QuadVertex* rv[4] = {v[join->rv[0]], v[join->rv[1]], v[join->rv[2]], v[join->rv[3]]};
+  if (rv[0]->y == rv[1]->y) std::rotate(rv, rv + 1, rv + 4);
+  if (!(rv[0]->x == rv[1]->x && rv[2]->x == rv[3]->x && rv[0]->y == rv[3]->y &&
+        rv[1]->y == rv[2]->y))
+    return false;
+  return try_rect_cw(target, *rv[0], *rv[2], *rv[1], r);
+}
+
+// st_draw_quad's fan (lower left, lower right, upper right, upper left in
+// clip space) through lp_setup_vbuf's rect() and setup_rect_both.
+bool setup_rect(const DrawTarget& target, const QuadVertex q[4], PixelRect& r) {
+  const QuadVertex* v[6] = {&q[0], &q[1], &q[2], &q[0], &q[2], &q[3]};
+  const int w0 = winding(*v[0], *v[1], *v[2]), w1 = winding(*v[3], *v[4], *v[5]);
+  if (w0 != w1 || w0 == 0) return false;
+  if (w0 == 2) {
+    std::swap(v[1], v[2]);
+    std::swap(v[4], v[5]);
+  }
+  return rect_ccw(target, v, r);
+}
+
+// draw_textured_quad: the quad from window (x, y) over width*zoom_x by
+// height*zoom_y pixels, in clip space for a viewport the size of the
+// framebuffer (y inverted), then mapped as the draw module maps vertices.
+// `invert` puts texture row 0 at the top (glCopyPixels' texture).
+bool quad_rect(const Context& ctx, const DrawTarget& target, int x, int y, int width,
+               int height, bool invert, PixelRect& r) {
+  const Framebuffer& fb = *target.fb;
+  const float fw = float(fb.width), fh = float(fb.height);
+  const float gx[2] = {float(x), float(x) + float(width) * ctx.pixel_mode.zoom_x};
+  const float gy[2] = {float(y), float(y) + float(height) * ctx.pixel_mode.zoom_y};
+  const bool fused = ctx.derived.fused_mul_add;
+  auto window = [&](float v, float size, float scale) {
+    const float clip = v / size * 2.0f - 1.0f;
+    return fused ? numerics::mul_add<true>(clip, scale, 0.5f * size)
+                 : numerics::mul_add<false>(clip, scale, 0.5f * size);
+  };
+  float wx[2], wy[2];
+  for (int i = 0; i < 2; ++i) {
+    wx[i] = window(gx[i], fw, fw * 0.5f);
+    wy[i] = window(gy[i], fh, fh * -0.5f);
+    // The sub-pixel grid's range (NaN fails too); beyond it nothing is drawn.
+    if (!(std::fabs(wx[i]) < 4194304.0f && std::fabs(wy[i]) < 4194304.0f)) return false;
+  }
+  const float t_bottom = invert ? 0.0f : 1.0f, t_top = invert ? 1.0f : 0.0f;
+  const QuadVertex q[4] = {{wx[0], wy[1], 0.0f, t_bottom},
+                           {wx[1], wy[1], 1.0f, t_bottom},
+                           {wx[1], wy[0], 1.0f, t_top},
+                           {wx[0], wy[0], 0.0f, t_top}};
+  return setup_rect(target, q, r);
+}
+
+// Nearest filtering with CLAMP_TO_EDGE: floor(coord * size), clamped.
+int nearest(float coord, int size) {
+  const float v = std::floor(coord * float(size));
+  if (!(v >= 0.0f)) return 0;
+  return v >= float(size - 1) ? size - 1 : int(v);
+}
+
+// The fragment state of the quad. Stencil images write through stencil
+// export: the test always passes and replaces under the write mask, colour
+// writes are off, and depth (with a depth-stencil image) always passes.
+RasterKey pixel_key(const Context& ctx, PixelKind kind) {
+  RasterKey key = tnl::fragment_key(ctx);
+  key.flat = true;
+  key.constant_color = false;
+  key.separate_specular = false;
+  key.polygon_stipple = false;
+  key.polygon_offset = false;
+  if (kind == PixelKind::kStencil || kind == PixelKind::kDepthStencil) {
+    key.stencil_test = ctx.draw_buffer->has_stencil();
+    const uint32_t write_mask = ctx.stencil.face[0].write_mask & 0xffu;
+    for (auto& st : key.stencil) st = {GL_ALWAYS, GL_KEEP, GL_KEEP, GL_REPLACE, 0, 0xffu, write_mask};
+    key.depth_test = kind == PixelKind::kDepthStencil;
+    key.depth_func = GL_ALWAYS;
+    key.color_write_mask = 0;
+    key.blend = key.logic_op = key.alpha_test = false;
+    key.fog_mode = kFogNone;
+  }
+  return key;
+}
+
+// What a texel makes of the fragment: colour through the pixel transfer
+// scale and bias (the drawpixels lowering's MAD, fused as llvmpipe fuses
+// it), depth and stencil from the texel for those images.
+struct FragmentSource {
+  PixelKind kind;
+  std::array<float, 4> color;  // the quad's vertex colour (depth and stencil images)
+  float window_z;              // the raster position's depth (colour images)
+  bool scale_bias, fused;
+  std::array<float, 4> scale, bias;
+};
+
+std::array<float, 4> fragment_color(const FragmentSource& f, const Texel& t) {
+  if (f.kind != PixelKind::kColor) return f.color;
+  if (!f.scale_bias) return t.rgba;
+  std::array<float, 4> c;
+  for (size_t i = 0; i < 4; ++i)
+    c[i] = f.fused ? numerics::mul_add<true>(t.rgba[i], f.scale[i], f.bias[i])
+                   : numerics::mul_add<false>(t.rgba[i], f.scale[i], f.bias[i]);
+  return c;
+}
+
+// Draws the rectangle: each pixel samples its texel at the texture
+// coordinate planes; runs of pixels sharing a texel go to the kernels as one
+// box of that colour, depth and stencil reference.
+template <class TexelAt>
+void draw_rect(const RasterKey& base, const DrawTarget& target, const PixelRect& r, int tex_w,
+               int tex_h, const FragmentSource& f, bool fused, TexelAt&& texel_at) {
+  RasterKey key = base;
+  const numerics::DenormalsAreZero daz;
+  for (int py = r.y0; py <= r.y1; ++py) {
+    int run_start = r.x0, run_i = -1, run_j = -1;
+    Texel texel;
+    auto flush = [&](int end) {
+      if (run_i < 0) return;
+      const float z = f.kind == PixelKind::kColor ? f.window_z : texel.depth;
+      if (f.kind == PixelKind::kStencil || f.kind == PixelKind::kDepthStencil)
+        for (auto& st : key.stencil) st.ref = texel.stencil;
+      fill_run(key, target, py, run_start, end, z, fragment_color(f, texel));
+    };
+    for (int px = r.x0; px <= r.x1; ++px) {
+      const float fx = float(px), fy = float(py);
+      const float s = fused ? eval<true>(r.s, fx, fy) : eval<false>(r.s, fx, fy);
+      const float t = fused ? eval<true>(r.t, fx, fy) : eval<false>(r.t, fx, fy);
+      const int i = nearest(s, tex_w), j = nearest(t, tex_h);
+      if (i == run_i && j == run_j) continue;
+      flush(px - 1);
+      run_start = px;
+      run_i = i;
+      run_j = j;
+      texel = texel_at(i, j);
+    }
+    flush(r.x1);
+  }
+}
+
+FragmentSource fragment_source(const Context& ctx, PixelKind kind, const Vec4& color) {
+  FragmentSource f;
+  f.kind = kind;
+  for (size_t c = 0; c < 4; ++c) f.color[c] = color[c];
+  f.window_z = meta_quad_window_z(ctx, ctx.current.raster_pos[2] * 2.0f - 1.0f);
+  f.scale_bias = ctx.pixel_mode.scale_bias();
+  f.fused = ctx.derived.fused_mul_add;
+  f.scale = ctx.pixel_mode.scale;
+  f.bias = ctx.pixel_mode.bias;
+  return f;
+}
+
+// _mesa_clip_drawpixels: with zoom 1 the image is cut to the target (the
+// framebuffer and scissor box, in GL's y-up window coordinates) first,
+// moving the skips. False when nothing is left.
+bool clip_to_target(const DrawTarget& t, int& x, int& y, int& width, int& height,
+                    PixelStoreState& unpack) {
+  const int height_fb = t.fb->height;
+  const int xmin = t.x0, xmax = t.x1, ymin = height_fb - t.y1, ymax = height_fb - t.y0;
+  if (unpack.row_length == 0) unpack.row_length = width;
+  if (x < xmin) {
+    unpack.skip_pixels += xmin - x;
+    width -= xmin - x;
+    x = xmin;
+  }
+  if (x + width > xmax) width -= x + width - xmax;
+  if (width <= 0) return false;
+  if (y < ymin) {
+    unpack.skip_rows += ymin - y;
+    height -= ymin - y;
+    y = ymin;
+  }
+  if (y + height > ymax) height -= y + height - ymax;
+  return height > 0;
+}
+
+// The window position glDrawPixels and glCopyPixels draw at: the raster
+// position rounded as lroundf rounds it.
+void raster_window_pos(const Context& ctx, int& x, int& y) {
+  x = numerics::lround_to_int(ctx.current.raster_pos[0]);
+  y = numerics::lround_to_int(ctx.current.raster_pos[1]);
+}
+
+bool zoom_is_one(const Context& ctx) {
+  return ctx.pixel_mode.zoom_x == 1.0f && ctx.pixel_mode.zoom_y == 1.0f;
+}
+
+// Source pixels of glCopyPixels, read before anything is drawn (the copy
+// into the temporary texture): texture row 0 is the region's top row;
+// pixels outside the framebuffer read as zero (Mesa leaves them undefined).
+struct SourceCopy {
+  int x = 0, y = 0, width = 0, height = 0;  // the region, GL window coordinates
+  int rx0 = 0, ry0 = 0, rx1 = 0, ry1 = 0;   // its part inside the framebuffer
+  std::vector<uint32_t> color, depth;
+
+  Texel texel(const Framebuffer& fb, PixelKind kind, int i, int j) const {
+    Texel t;
+    const int wx = x + i, wy = y + height - 1 - j;
+    if (wx < rx0 || wx >= rx1 || wy < ry0 || wy >= ry1) {
+      t.rgba = {0.0f, 0.0f, 0.0f, 0.0f};
+      return t;
+    }
+    const size_t k = size_t(wy - ry0) * size_t(rx1 - rx0) + size_t(wx - rx0);
+    if (kind == PixelKind::kColor) {
+      for (int c = 0; c < 4; ++c) t.rgba[size_t(c)] = unorm_to_float((color[k] >> (8 * c)) & 0xffu, 8);
+    } else if (fb.depth_format == DepthFormat::kZ16) {
+      t.depth = unorm_to_float(depth[k], 16);
+    } else {
+      t.depth = unorm_to_float(depth[k] & 0xffffffu, 24);
+      t.stencil = (depth[k] >> fb.stencil_shift()) & 0xffu;
+    }
+    return t;
+  }
+};
+
+SourceCopy read_source(const Framebuffer& fb, int x, int y, int width, int height) {
+  SourceCopy s;
+  s.x = x;
+  s.y = y;
+  s.width = width;
+  s.height = height;
+  s.rx0 = std::clamp(x, 0, fb.width);
+  s.rx1 = int(std::clamp(int64_t(x) + width, int64_t(0), int64_t(fb.width)));
+  s.ry0 = std::clamp(y, 0, fb.height);
+  s.ry1 = int(std::clamp(int64_t(y) + height, int64_t(0), int64_t(fb.height)));
+  for (int wy = s.ry0; wy < s.ry1; ++wy) {
+    const size_t row = size_t(fb.height - 1 - wy) * size_t(fb.width);
+    for (int wx = s.rx0; wx < s.rx1; ++wx) {
+      const size_t idx = row + size_t(wx);
+      s.color.push_back(fb.color[idx]);
+      if (fb.depth_format == DepthFormat::kZ16)
+        s.depth.push_back(fb.depth16[idx]);
+      else if (fb.depth_format != DepthFormat::kNone)
+        s.depth.push_back(fb.depth32[idx]);
+    }
+  }
+  return s;
+}
+
+// blit_copy_pixels: with zoom 1 and no fragment operation that changes a
+// colour copy, a copy between regions that do not overlap is a blit: the
+// pixels land as they are, clipped to the framebuffer and the scissor box,
+// whatever the colour write mask says. (Depth and stencil copies would
+// blit too, but llvmpipe cannot render to its depth formats as colour, so
+// they always take the quad; measured.)
+bool copy_is_blit(const Context& ctx, PixelKind kind, int sx, int sy, int dx, int dy, int w,
+                  int h) {
+  const ColorBufferState& cb = ctx.color_buffer;
+  const bool stencil_keeps = ctx.stencil.face[0].fail == GL_KEEP &&
+                             ctx.stencil.face[0].zfail == GL_KEEP &&
+                             ctx.stencil.face[0].zpass == GL_KEEP;
+  const bool no_ops =
+      !ctx.pixel_mode.scale_bias() && !ctx.pixel_mode.map_color && !cb.blend && !cb.alpha_test &&
+      (!cb.logic_op || cb.logic_op_mode == GL_COPY) &&
+      (!ctx.depth.test || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask)) &&
+      !ctx.fog.enabled && (!ctx.stencil.test || stencil_keeps) && cb.draw_buffer != GL_NONE;
+  if (kind != PixelKind::kColor || !zoom_is_one(ctx) || !no_ops) return false;
+  // _mesa_regions_overlap on the clipped regions: touching is no overlap.
+  const bool overlap = int64_t(sx) < int64_t(dx) + w && int64_t(dx) < int64_t(sx) + w &&
+                       int64_t(sy) < int64_t(dy) + h && int64_t(dy) < int64_t(sy) + h;
+  return !overlap;
+}
+
+// The blit itself: the colour word, or the depth bits or stencil byte of
+// the depth/stencil word (PIPE_MASK_Z, PIPE_MASK_S).
+void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
+  Framebuffer& fb = *ctx.draw_buffer;
+  const DrawTarget t = draw_target(ctx);
+  const bool z16 = fb.depth_format == DepthFormat::kZ16;
+  uint32_t keep = 0;  // the depth word bits the blit leaves
+  if (kind == PixelKind::kDepth) keep = fb.has_stencil() ? 0xffu << fb.stencil_shift() : 0;
+  if (kind == PixelKind::kStencil) keep = ~(0xffu << fb.stencil_shift());
+  for (int wy = src.ry0; wy < src.ry1; ++wy) {
+    const int64_t ty = int64_t(dy) + (wy - src.y);
+    const int64_t row = int64_t(fb.height) - 1 - ty;
+    if (row < t.y0 || row >= t.y1) continue;
+    for (int wx = src.rx0; wx < src.rx1; ++wx) {
+      const int64_t tx = int64_t(dx) + (wx - src.x);
+      if (tx < t.x0 || tx >= t.x1) continue;
+      const size_t k = size_t(wy - src.ry0) * size_t(src.rx1 - src.rx0) + size_t(wx - src.rx0);
+      const size_t idx = size_t(row) * size_t(fb.width) + size_t(tx);
+      if (kind == PixelKind::kColor)
+        fb.color[idx] = src.color[k];
+      else if (z16)
+        fb.depth16[idx] = uint16_t(src.depth[k]);
+      else
+        fb.depth32[idx] = (fb.depth32[idx] & keep) | (src.depth[k] & ~keep);
+    }
+  }
+}
+
+}  // namespace
+
+GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type) {
+  if (is_integer_format(format)) return GL_INVALID_OPERATION;
+  const GLenum err = check_format_and_type(format, type);
+  if (err != GL_NO_ERROR) return err;
+  if (!buffers_exist(ctx.draw_buffer, kind_of_format(format))) return GL_INVALID_OPERATION;
+  return GL_NO_ERROR;
+}
+
+ClientImage copy_client_image(const ClientImage& image) {
+  ClientImage copy = image;
+  copy.pixels = nullptr;
+  copy.owned.reset();
+  if (!image.pixels || image.width <= 0 || image.height <= 0 ||
+      is_integer_format(image.format) ||
+      check_format_and_type(image.format, image.type) != GL_NO_ERROR)
+    return copy;
+  // Each row's bytes, packed one after the other (a bitmap keeps the bit
+  // offset within its first byte); byte order and bit order stay as given.
+  const PixelStoreState& u = image.unpack;
+  const bool bitmap = image.type == GL_BITMAP;
+  const size_t stride = bitmap ? bitmap_row_stride(u, image.width)
+                               : image_layout(u, image.width, pixel_bytes(image.format, image.type)).row_stride;
+  const size_t first = bitmap ? size_t(u.skip_rows) * stride + size_t(u.skip_pixels / 8)
+                              : image_layout(u, image.width, pixel_bytes(image.format, image.type)).offset(0, 0);
+  const size_t row_bytes = bitmap ? size_t((u.skip_pixels & 7) + image.width + 7) / 8
+                                  : size_t(image.width) * pixel_bytes(image.format, image.type);
+  if (row_bytes * size_t(image.height) > (size_t(1) << 30)) return copy;  // as a failed malloc
+  auto data = std::make_shared<std::vector<uint8_t>>(row_bytes * size_t(image.height));
+  for (int j = 0; j < image.height; ++j)
+    std::memcpy(data->data() + size_t(j) * row_bytes, image.pixels + first + size_t(j) * stride,
+                row_bytes);
+  copy.unpack = PixelStoreState{};
+  copy.unpack.alignment = 1;
+  copy.unpack.swap_bytes = u.swap_bytes;
+  copy.unpack.lsb_first = u.lsb_first;
+  if (bitmap) {
+    copy.unpack.skip_pixels = u.skip_pixels & 7;
+    copy.unpack.row_length = int(row_bytes * 8);
+  }
+  copy.owned = data;
+  copy.pixels = data->data();
+  return copy;
+}
+
+GLenum draw_pixels(Context& ctx, const ClientImage& image) {
+  if (!ctx.current.raster_pos_valid || image.width == 0 || image.height == 0 || !ctx.draw_buffer)
+    return GL_NO_ERROR;
+  flush_bitmap_cache(ctx);  // st_DrawPixels
+  ctx.validate();
+  const DrawTarget target = draw_target(ctx);
+  ClientImage im = image;
+  int x, y;
+  raster_window_pos(ctx, x, y);
+  if (zoom_is_one(ctx) && !clip_to_target(target, x, y, im.width, im.height, im.unpack))
+    return GL_NO_ERROR;
+  // clamp_size: a wider image keeps its row length.
+  if (im.width > kMaxTextureSize) {
+    if (im.unpack.row_length == 0) im.unpack.row_length = im.width;
+    im.width = kMaxTextureSize;
+  }
+  im.height = std::min(im.height, kMaxTextureSize);
+  if (!im.pixels) return GL_OUT_OF_MEMORY;  // make_texture finds no image
+  const PixelKind kind = kind_of_format(im.format);
+  PixelRect r;
+  if (!quad_rect(ctx, target, x, y, im.width, im.height, false, r)) return GL_NO_ERROR;
+  const FragmentSource f = fragment_source(ctx, kind, ctx.current.raster_color);
+  draw_rect(pixel_key(ctx, kind), target, r, im.width, im.height, f, ctx.derived.fused_mul_add,
+            [&](int i, int j) { return client_texel(ctx, im, i, j); });
+  return GL_NO_ERROR;
+}
+
+GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum type) {
+  PixelKind kind;
+  switch (type) {
+    case GL_COLOR: kind = PixelKind::kColor; break;
+    case GL_DEPTH: kind = PixelKind::kDepth; break;
+    case GL_STENCIL: kind = PixelKind::kStencil; break;
+    case kDepthStencil: kind = PixelKind::kDepthStencil; break;
+    default: return GL_INVALID_ENUM;
+  }
+  const Framebuffer* fb = ctx.draw_buffer;
+  if (!fb) return GL_INVALID_OPERATION;
+  if (kind == PixelKind::kColor ? ctx.pixel_mode.read_buffer == GL_NONE
+                                : !buffers_exist(fb, kind))
+    return GL_INVALID_OPERATION;
+  if (!ctx.current.raster_pos_valid || width == 0 || height == 0) return GL_NO_ERROR;
+  flush_bitmap_cache(ctx);  // st_CopyPixels
+  ctx.validate();
+  int dx, dy;
+  raster_window_pos(ctx, dx, dy);
+  const SourceCopy src = read_source(*fb, x, y, width, height);
+  if (src.rx0 >= src.rx1 || src.ry0 >= src.ry1) return GL_NO_ERROR;  // all outside
+  if (kind != PixelKind::kDepthStencil &&
+      copy_is_blit(ctx, kind, src.rx0, src.ry0, dx + (src.rx0 - x), dy + (src.ry0 - y),
+                   src.rx1 - src.rx0, src.ry1 - src.ry0)) {
+    blit(ctx, kind, src, dx, dy);
+    return GL_NO_ERROR;
+  }
+  // The temporary texture cannot be that large: nothing is drawn.
+  if (width > kMaxTextureSize || height > kMaxTextureSize) return GL_NO_ERROR;
+  const DrawTarget target = draw_target(ctx);
+  PixelRect r;
+  if (!quad_rect(ctx, target, dx, dy, width, height, true, r)) return GL_NO_ERROR;
+  const FragmentSource f = fragment_source(ctx, kind, ctx.current.color);
+  draw_rect(pixel_key(ctx, kind), target, r, width, height, f, ctx.derived.fused_mul_add,
+            [&](int i, int j) { return src.texel(*fb, kind, i, j); });
+  return GL_NO_ERROR;
+}
+
+}  // namespace fgl::raster

@@ -1,0 +1,48 @@
+// glDrawPixels and glCopyPixels (GL 1.x 3.6.4, 4.3.3) as Mesa's state
+// tracker draws them (st_cb_drawpixels.c): the image becomes a temporary
+// texture, drawn as a window-aligned quad from the raster position, sized by
+// glPixelZoom, through llvmpipe's rectangle setup (lp_setup_rect.c) and the
+// per-fragment operations; each pixel samples its texel with nearest
+// filtering. Colour images pass through the pixel transfer scale and bias
+// (in the fragment program); depth and stencil images replace the
+// fragment's depth or stencil reference.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "state/context.h"
+
+namespace fgl::raster {
+
+// A client image: where its bytes are, read with the unpack state, or a
+// packed copy of them owned by a display list.
+struct ClientImage {
+  int width = 0, height = 0;
+  GLenum format = 0, type = 0;
+  PixelStoreState unpack;
+  const uint8_t* pixels = nullptr;
+  std::shared_ptr<const std::vector<uint8_t>> owned;  // a list's copy
+};
+
+// glDrawPixels' checks that need no drawing (drawpix.c): the GL error for
+// this format and type with the current buffers, or GL_NO_ERROR.
+GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type);
+
+// A copy of what a glDrawPixels of this image would read, packed, for a
+// display list (save_DrawPixels copies the client data at compile time).
+// An image whose format or type is invalid, or without pixels, copies none.
+ClientImage copy_client_image(const ClientImage& image);
+
+// Draws the checked image at the current raster position; returns the GL
+// error to record (GL_OUT_OF_MEMORY for a null image, as make_texture).
+GLenum draw_pixels(Context& ctx, const ClientImage& image);
+
+// glCopyPixels: the error for this type with the current buffers, or
+// GL_NO_ERROR once the copy is drawn.
+GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum type);
+
+}  // namespace fgl::raster
