@@ -903,10 +903,11 @@ TEST(ApiErrorsVsMesa, TexCoordAndEdgeFlagAreCurrentState) {
 // glBegin/glEnd rule, so a program's error checks behave.
 TEST(ApiErrorsVsMesa, UnimplementedEntryPointsStillRejectCallsInsideBeginEnd) {
   run_table({{"pending entry points inside glBegin/glEnd", [](Trace& t) {
+                const GLfloat map[1] = {0.5f};
                 t.gl.Begin(GL_TRIANGLES);
-                t.gl.PixelZoom(2.0f, 2.0f);
+                t.gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 1, map);
                 t.gl.End();
-                t.error("glPixelZoom", GL_INVALID_OPERATION);
+                t.error("glPixelMapfv", GL_INVALID_OPERATION);
                 t.gl.Begin(GL_TRIANGLES);
                 t.gl.Accum(GL_ACCUM, 0.5f);
                 t.gl.End();
@@ -968,6 +969,132 @@ TEST(ApiErrorsVsMesa, RasterPositionStateMatches) {
                 t.gl.Bitmap(8, 4, 0.0f, 0.0f, 5.0f, 6.0f, bits);
                 t.gl.End();
                 t.error("glBitmap inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }}});
+}
+
+// glDrawPixels and glCopyPixels: drawpix.c's checks in its order (size,
+// integer formats, _mesa_error_check_format_and_type, missing buffers),
+// nothing drawn at an invalid raster position, GL_OUT_OF_MEMORY for a null
+// image that would be drawn, and the pixel transfer and zoom errors.
+// (GL_STENCIL_INDEX with GL_BITMAP is not called: it passes Mesa's checks,
+// then make_texture asks _mesa_format_from_format_and_type for a format it
+// has none for and reaches unreachable(); the release build loops printing
+// "Unsupported format/type". FixedGL draws the bits as indices 0 and 1, as
+// GL 1.5 3.6.4 says.)
+TEST(ApiErrorsVsMesa, DrawAndCopyPixelsErrorsFollowMesa) {
+  const GLubyte pixels[64 * 4] = {};
+  run_table({{"glDrawPixels", [&](Trace& t) {
+                t.gl.WindowPos2i(2, 2);
+                t.gl.DrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+                t.error("negative width", GL_INVALID_VALUE);
+                t.gl.DrawPixels(2, -1, kBadEnum, GL_UNSIGNED_BYTE, pixels);
+                t.error("negative height before a bad format", GL_INVALID_VALUE);
+                t.gl.DrawPixels(2, 2, kBadEnum, GL_UNSIGNED_BYTE, pixels);
+                t.error("bad format", GL_INVALID_ENUM);
+                t.gl.DrawPixels(2, 2, GL_RGBA, kBadEnum, pixels);
+                t.error("bad type", GL_INVALID_ENUM);
+                t.gl.DrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, pixels);
+                t.error("5_6_5 with RGBA", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_RGB, GL_UNSIGNED_INT_8_8_8_8, pixels);
+                t.error("8_8_8_8 with RGB", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_LUMINANCE, GL_UNSIGNED_SHORT_4_4_4_4, pixels);
+                t.error("4_4_4_4 with luminance", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_BGR, GL_UNSIGNED_SHORT_5_6_5, pixels);
+                t.error("5_6_5 with BGR", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_RGBA, GL_BITMAP, pixels);
+                t.error("bitmap with RGBA", GL_INVALID_ENUM);
+                t.gl.DrawPixels(2, 2, 0x8D99 /* GL_RGBA_INTEGER */, GL_UNSIGNED_BYTE, pixels);
+                t.error("integer format", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, 0x84F9 /* GL_DEPTH_STENCIL */, GL_UNSIGNED_BYTE, pixels);
+                t.error("depth-stencil with bytes", GL_INVALID_ENUM);
+                t.gl.DrawPixels(2, 2, GL_RGBA, 0x84FA /* GL_UNSIGNED_INT_24_8 */, pixels);
+                t.error("24_8 with RGBA", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_COLOR_INDEX, GL_FLOAT, pixels);
+                t.error("colour index through the default maps");
+                t.gl.DrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+                t.error("empty and null", GL_NO_ERROR);
+                t.gl.DrawPixels(3, 3, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+                t.error("null pixels that would be drawn", GL_OUT_OF_MEMORY);
+                t.gl.WindowPos2i(200, 200);
+                t.gl.DrawPixels(3, 3, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+                t.error("null pixels clipped away", GL_NO_ERROR);
+                t.gl.RasterPos3f(0.0f, 0.0f, 5.0f);
+                t.gl.DrawPixels(3, 3, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+                t.error("invalid raster position", GL_NO_ERROR);
+                t.gl.DrawPixels(3, 3, kBadEnum, GL_UNSIGNED_BYTE, pixels);
+                t.error("invalid raster position, bad format", GL_INVALID_ENUM);
+                t.gl.Begin(GL_POINTS);
+                t.gl.DrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }},
+             {"glDrawPixels without depth or stencil", [&](Trace& t) {
+                t.gl.WindowPos2i(2, 2);
+                t.gl.DrawPixels(2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, pixels);
+                t.error("no depth buffer", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, pixels);
+                t.error("no stencil buffer", GL_INVALID_OPERATION);
+                t.gl.DrawPixels(2, 2, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT_5_6_5, pixels);
+                t.error("a packed type before the missing buffer", GL_INVALID_OPERATION);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_DEPTH);
+                t.error("glCopyPixels of depth", GL_INVALID_OPERATION);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_STENCIL);
+                t.error("glCopyPixels of stencil", GL_INVALID_OPERATION);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+                t.error("glCopyPixels of colour", GL_NO_ERROR);
+              }, ContextSpec{0, 0, 16, 16}},
+             {"glCopyPixels", [&](Trace& t) {
+                t.gl.WindowPos2i(2, 2);
+                t.gl.CopyPixels(0, 0, -1, 2, GL_COLOR);
+                t.error("negative width", GL_INVALID_VALUE);
+                t.gl.CopyPixels(0, 0, 2, -2, kBadEnum);
+                t.error("negative height before a bad type", GL_INVALID_VALUE);
+                t.gl.CopyPixels(0, 0, 2, 2, kBadEnum);
+                t.error("bad type", GL_INVALID_ENUM);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_RGBA);
+                t.error("a format as type", GL_INVALID_ENUM);
+                t.gl.CopyPixels(0, 0, 2, 2, 0x84F9 /* GL_DEPTH_STENCIL */);
+                t.error("depth and stencil");
+                t.gl.ReadBuffer(GL_NONE);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+                t.error("no read buffer", GL_INVALID_OPERATION);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_DEPTH);
+                t.error("depth without a colour read buffer", GL_NO_ERROR);
+                t.gl.ReadBuffer(GL_FRONT);
+                t.gl.CopyPixels(0, 0, 0, 0, GL_COLOR);
+                t.error("empty", GL_NO_ERROR);
+                t.gl.CopyPixels(-100000, 500000, 4, 4, GL_COLOR);
+                t.error("all outside", GL_NO_ERROR);
+                t.gl.Begin(GL_POINTS);
+                t.gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+                t.gl.End();
+                t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }},
+             {"glPixelTransfer and glPixelZoom", [&](Trace& t) {
+                t.gl.PixelTransferf(kBadEnum, 1.0f);
+                t.error("bad pname", GL_INVALID_ENUM);
+                t.gl.PixelTransferi(GL_UNPACK_ALIGNMENT, 1);
+                t.error("a pixel store name", GL_INVALID_ENUM);
+                t.gl.PixelTransferf(GL_INDEX_SHIFT, 2.7f);
+                t.integers(GL_INDEX_SHIFT, 1, "index shift truncated");
+                t.gl.PixelTransferf(GL_INDEX_OFFSET, -3.9f);
+                t.integers(GL_INDEX_OFFSET, 1, "index offset truncated");
+                t.gl.PixelTransferf(GL_MAP_COLOR, std::nanf(""));
+                t.booleans(GL_MAP_COLOR, 1, "NaN maps colours");
+                t.gl.PixelTransferi(GL_MAP_STENCIL, 7);
+                t.booleans(GL_MAP_STENCIL, 1, "7 maps stencil");
+                t.gl.PixelZoom(std::nanf(""), -1e30f);
+                t.floats(GL_ZOOM_X, 1, "NaN zoom");
+                t.floats(GL_ZOOM_Y, 1, "huge zoom");
+                t.gl.Begin(GL_POINTS);
+                t.gl.PixelTransferf(GL_RED_SCALE, 2.0f);
+                t.gl.End();
+                t.error("glPixelTransfer inside glBegin/glEnd", GL_INVALID_OPERATION);
+                t.floats(GL_RED_SCALE, 1, "unchanged");
+                t.gl.Begin(GL_POINTS);
+                t.gl.PixelZoom(2.0f, 2.0f);
+                t.gl.End();
+                t.error("glPixelZoom inside glBegin/glEnd", GL_INVALID_OPERATION);
               }}});
 }
 

@@ -6,6 +6,7 @@
 // and are not compared.
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -234,6 +235,60 @@ TEST(StateVsMesa, PixelStoreValuesMatch) {
          t.error("glPixelStoref calls", GL_NO_ERROR);
          t.integers(GL_PACK_ROW_LENGTH, 1, "GL_PACK_ROW_LENGTH");
          t.integers(GL_PACK_SKIP_ROWS, 1, "GL_PACK_SKIP_ROWS");
+       }},
+  });
+}
+
+// glPixelZoom and glPixelTransfer: defaults, values after the calls through
+// every glGet, and GL_PIXEL_MODE_BIT saving and restoring them (also from
+// a display list).
+TEST(StateVsMesa, PixelZoomAndTransferMatch) {
+  const GLenum kFloats[] = {GL_ZOOM_X,     GL_ZOOM_Y,      GL_RED_SCALE,   GL_GREEN_SCALE,
+                            GL_BLUE_SCALE, GL_ALPHA_SCALE, GL_RED_BIAS,    GL_GREEN_BIAS,
+                            GL_BLUE_BIAS,  GL_ALPHA_BIAS,  GL_DEPTH_SCALE, GL_DEPTH_BIAS};
+  const GLenum kOthers[] = {GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET};
+  auto all = [&](Trace& t, const std::string& label) {
+    for (GLenum p : kFloats) all_types(t, p, 1, label + " " + error_name(p));
+    for (GLenum p : kOthers) all_types(t, p, 1, label + " " + error_name(p));
+  };
+  auto set_all = [&](const GLDispatch& gl) {
+    gl.PixelZoom(-2.5f, 0.3f);
+    float v = 0.25f;
+    for (size_t i = 2; i < std::size(kFloats); ++i, v += 0.5f) gl.PixelTransferf(kFloats[i], v);
+    gl.PixelTransferi(GL_MAP_COLOR, 1);
+    gl.PixelTransferf(GL_MAP_STENCIL, 0.5f);
+    gl.PixelTransferi(GL_INDEX_SHIFT, -3);
+    gl.PixelTransferf(GL_INDEX_OFFSET, 1e10f);
+  };
+  run_table({
+      {"defaults", [&](Trace& t) { all(t, "default"); }},
+      {"after the calls",
+       [&](Trace& t) {
+         set_all(t.gl);
+         t.error("the calls", GL_NO_ERROR);
+         all(t, "set");
+       }},
+      {"GL_PIXEL_MODE_BIT",
+       [&](Trace& t) {
+         t.gl.PushAttrib(GL_PIXEL_MODE_BIT);
+         set_all(t.gl);
+         t.gl.PopAttrib();
+         all(t, "restored");
+         t.gl.PushAttrib(GL_CURRENT_BIT);
+         set_all(t.gl);
+         t.gl.PopAttrib();
+         all(t, "kept by another bit");
+       }},
+      {"in a display list",
+       [&](Trace& t) {
+         const GLuint list = t.gl.GenLists(1);
+         t.gl.NewList(list, GL_COMPILE);
+         set_all(t.gl);
+         t.gl.EndList();
+         all(t, "compiled only");
+         t.gl.CallList(list);
+         all(t, "executed");
+         t.gl.DeleteLists(list, 1);
        }},
   });
 }
