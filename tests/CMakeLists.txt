@@ -37,6 +37,7 @@ add_executable(fixedgl_vs_mesa_tests
   api_errors_test.cpp
   api_state_test.cpp
   fuzz_findings_test.cpp
+  occlusion_query_test.cpp
   support/dual_gl.cpp
   ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
 target_include_directories(fixedgl_vs_mesa_tests PRIVATE
@@ -51,9 +52,9 @@ add_dependencies(fixedgl_vs_mesa_tests fixedgl)
 gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
 gtest_discover_tests(fixedgl_thread_tests TEST_PREFIX "unit.")
 # Mesa's llvmpipe keeps LLVM allocations for the life of the process; under
-# LeakSanitizer those are suppressed by library name (FixedGL's are not).
+# the sanitizers those are suppressed by library name (FixedGL's are not).
 gtest_discover_tests(fixedgl_vs_mesa_tests TEST_PREFIX "unit."
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+  PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")
 
 # The drop-in test: an unchanged OSMesa program linked with Mesa's
 # libOSMesa.so.8, run on Mesa and on FixedGL (LD_LIBRARY_PATH, LD_PRELOAD).

@@ -12,7 +12,7 @@ namespace fgl::raster {
 
 inline DrawTarget draw_target(const Context& ctx) {
   Framebuffer* fb = ctx.draw_buffer;
-  DrawTarget t{fb, 0, 0, fb->width, fb->height};
+  DrawTarget t{fb, 0, 0, fb->width, fb->height, ctx.queries.samples_passed_counter()};
   if (!ctx.scissor.test) return t;
   const ScissorState& s = ctx.scissor;
   t.x0 = std::clamp(s.x, 0, fb->width);

@@ -330,7 +330,8 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag,
 
 template <bool kFlat, bool kSpec, int kDepthBits>
 FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
-                           size_t row, int xl, int xr, float y, uint32_t flat_rgba) {
+                           size_t row, int xl, int xr, float y, uint32_t flat_rgba,
+                           uint64_t& passed) {
   const __m256 fy = _mm256_set1_ps(y);
   const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
@@ -370,6 +371,7 @@ FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuff
         rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
       }
     }
+    passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
     __m256i* color = reinterpret_cast<__m256i*>(&fb.color[row + size_t(px)]);
     const __m256i dst = _mm256_loadu_si256(color);
     const __m256i out = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
@@ -400,6 +402,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   const bool stippled = key.polygon_stipple;
   [[maybe_unused]] const bool wide =
       !key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled;
+  uint64_t passed = 0;  // fragments written, for an occlusion query
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
     if (!row_span(s, py, xl, xr)) continue;
@@ -407,7 +410,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
     const size_t row = size_t(py) * size_t(fb.width);
     int px = xl;
     if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
-      if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba);
+      if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba, passed);
     }
     // The stipple row of this framebuffer row, in GL's y-up order.
     const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
@@ -439,6 +442,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
         if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
       }
       if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
+      ++passed;
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
       if (key.logic_op)
         rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
@@ -447,6 +451,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
     }
   }
+  if (target.samples_passed) *target.samples_passed += passed;
 }
 
 using FillFn = void (*)(const RasterKey&, const DrawTarget&, const PrimitiveSetup&);

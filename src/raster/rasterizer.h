@@ -97,6 +97,9 @@ struct DrawTarget {
   // Pixels outside [x0,x1) x [y0,y1) are never touched (framebuffer bounds,
   // later the scissor), in framebuffer rows.
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  // The active GL_SAMPLES_PASSED query's count, or nullptr: each fragment
+  // that survives every test up to the colour write adds one.
+  uint64_t* samples_passed = nullptr;
 };
 
 // Rasterizes one triangle; v2 is the provoking vertex (GL's last-vertex

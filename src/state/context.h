@@ -296,6 +296,22 @@ struct PointState {
   }
 };
 
+// GL 1.5 occlusion queries (Mesa's queryobj.c): the objects by name, and
+// the count of the one GL_SAMPLES_PASSED query that may be active.
+struct QueryObject {
+  bool ever_bound = false;  // glIsQuery is false for a name glBeginQuery never used
+  uint64_t result = 0;
+};
+struct QueryState {
+  std::map<GLuint, QueryObject> objects;
+  GLuint max_name = 0;  // glGenQueries hands out names above the highest used
+  GLuint active = 0;    // the query counting, 0 for none
+  // Written by the fragment kernels through DrawTarget, which the draw
+  // paths build from a const Context.
+  mutable uint64_t samples_passed = 0;
+  uint64_t* samples_passed_counter() const { return active ? &samples_passed : nullptr; }
+};
+
 // GL_HINT_BIT
 struct HintState {
   GLenum perspective_correction = GL_DONT_CARE;
@@ -505,6 +521,7 @@ struct Context {
   PixelModeState pixel_mode;
   FogState fog;
   PolygonStippleState polygon_stipple;
+  QueryState queries;
   // Buffer objects by name (glGenBuffers reserves names with null objects
   // until they are first bound).
   std::map<GLuint, std::shared_ptr<BufferObject>> buffers;

@@ -431,18 +431,20 @@ GLenum buffer_target(Input& in) {
 
 GLsizeiptr buffer_extent(Input& in) { return in.chance(8) ? -1 : GLsizeiptr(in.below(4096)); }
 
-// glGenBuffers and glDeleteBuffers with arrays as long as the count says
-// (the generic generator's 16-value block cannot follow n).
-void op_gen_delete_buffers(Harness& h) {
+// glGen/glDelete of buffers and queries with arrays as long as the count
+// says (the generic generator's 16-value block cannot follow n).
+void op_gen_delete_names(Harness& h) {
   Input& in = h.in;
   const GLsizei n = GLsizei(in.below(40)) - 2;
   std::vector<GLuint> names(64);
   for (GLuint& name : names) name = in.chance(4) ? in.u32() : in.below(8);
   h.expect(outside_only(h, kAnyError));
-  if (in.chance(2))
-    glGenBuffers(n, names.data());
-  else
-    glDeleteBuffers(n, names.data());
+  switch (in.below(4)) {
+    case 0: glGenBuffers(n, names.data()); break;
+    case 1: glDeleteBuffers(n, names.data()); break;
+    case 2: glGenQueries(n, names.data()); break;
+    default: glDeleteQueries(n, names.data()); break;
+  }
 }
 
 void op_buffer_data(Harness& h) {
@@ -486,7 +488,7 @@ std::span<const Op> array_ops() {
       {"ReadPixels", op_read_pixels},         {"BufferData", op_buffer_data},
       {"BufferSubData", op_buffer_sub_data},  {"GetBufferSubData", op_get_buffer_sub_data},
       {"Bitmap", op_bitmap},                  {"PolygonStipple", op_polygon_stipple},
-      {"GenDeleteBuffers", op_gen_delete_buffers},
+      {"GenDeleteNames", op_gen_delete_names},
       {"GetPolygonStipple", op_get_polygon_stipple},
   };
   return kOps;

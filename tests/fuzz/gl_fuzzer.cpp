@@ -22,7 +22,7 @@ constexpr const char* kHandGenerated[] = {
     "IndexPointer", "SecondaryColorPointer", "FogCoordPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
-    "GetPolygonStipple", "GenBuffers", "DeleteBuffers",
+    "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
