@@ -37,6 +37,7 @@ add_executable(fixedgl_vs_mesa_tests
   api_errors_test.cpp
   api_state_test.cpp
   fuzz_findings_test.cpp
+  occlusion_query_test.cpp
   support/dual_gl.cpp
   ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
 target_include_directories(fixedgl_vs_mesa_tests PRIVATE
@@ -51,9 +52,9 @@ add_dependencies(fixedgl_vs_mesa_tests fixedgl)
 gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
 gtest_discover_tests(fixedgl_thread_tests TEST_PREFIX "unit.")
 # Mesa's llvmpipe keeps LLVM allocations for the life of the process; under
-# LeakSanitizer those are suppressed by library name (FixedGL's are not).
+# the sanitizers those are suppressed by library name (FixedGL's are not).
 gtest_discover_tests(fixedgl_vs_mesa_tests TEST_PREFIX "unit."
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mesa.supp")
+  PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")
 
 # The drop-in test: an unchanged OSMesa program linked with Mesa's
 # libOSMesa.so.8, run on Mesa and on FixedGL (LD_LIBRARY_PATH, LD_PRELOAD).
@@ -130,5 +131,20 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
               ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_gears_trace.sh
               $<TARGET_FILE_DIR:fixedgl> $<TARGET_FILE:ppm_diff>)
     set_tests_properties(glx.glxgears_retrace_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
+  endif()
+
+  # piglit's GL 1.x groups on FixedGL and on the Mesa shim, FixedGL's results
+  # held to tests/piglit/expected.txt (run_piglit.py). Release builds only:
+  # the piglit programs are not instrumented, and one run takes minutes.
+  set(PIGLIT_BIN /usr/lib/x86_64-linux-gnu/piglit/bin)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(EXISTS ${PIGLIT_BIN} AND Python3_FOUND AND NOT FIXEDGL_SANITIZE)
+    add_test(NAME glx.piglit_gl1x_vs_mesa
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
+              ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/piglit/run_piglit.py
+              --fixedgl $<TARGET_FILE_DIR:fixedgl>
+              --mesa $<TARGET_FILE_DIR:fixedgl>/mesa-glx
+              --expect ${CMAKE_CURRENT_SOURCE_DIR}/piglit/expected.txt)
+    set_tests_properties(glx.piglit_gl1x_vs_mesa PROPERTIES TIMEOUT 1500)
   endif()
 endif()

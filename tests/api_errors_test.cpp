@@ -1095,6 +1095,24 @@ TEST(ApiErrorsVsMesa, DrawAndCopyPixelsErrorsFollowMesa) {
                 t.gl.PixelZoom(2.0f, 2.0f);
                 t.gl.End();
                 t.error("glPixelZoom inside glBegin/glEnd", GL_INVALID_OPERATION);
+              }},
+             {"compiled between glBegin and glEnd", [&](Trace& t) {
+                for (GLenum mode : {GLenum(GL_COMPILE), GLenum(GL_COMPILE_AND_EXECUTE)}) {
+                  t.gl.WindowPos2i(2, 2);
+                  t.gl.NewList(1, mode);
+                  t.gl.Begin(GL_POINTS);
+                  t.gl.DrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+                  t.gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+                  t.gl.PixelZoom(2.0f, 3.0f);
+                  t.gl.PixelTransferf(GL_RED_SCALE, 2.0f);
+                  t.gl.End();
+                  t.gl.EndList();
+                  t.error("compile " + error_name(mode));
+                  t.gl.CallList(1);
+                  t.error("run " + error_name(mode));
+                  t.floats(GL_ZOOM_Y, 1, "zoom");
+                  t.floats(GL_RED_SCALE, 1, "red scale");
+                }
               }}});
 }
 

@@ -31,7 +31,7 @@ void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsi
 }
 
 void set_client_state(GLenum cap, bool enabled) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   ClientArray* a = find_client_array(ctx->arrays, cap);
   if (!a) return ctx->record_error(GL_INVALID_ENUM);
@@ -44,6 +44,7 @@ bool is_mode(GLenum mode) { return mode <= GL_POLYGON; }
 void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
   const size_t count = ctx.batch.elements.empty() ? ctx.batch.size() : ctx.batch.elements.size();
   ctx.batch.edge_varying = ctx.arrays.edge_flag.enabled && ctx.arrays.edge_flag.pointer;
+  ctx.batch.secondary_color_varying = ctx.arrays.secondary_color.enabled;
   tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
   tnl::flush_draw_module(ctx);
   ctx.batch.clear();
@@ -187,20 +188,20 @@ void set_interleaved(ClientArray& array, GLint size, GLenum type, GLsizei stride
 
 FGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride,
                                            const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.vertex, size, type, stride, pointer, size >= 2 && size <= 4,
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
 FGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.normal, 3, type, stride, pointer, true,
                 valid_type(type, {GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
 FGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride,
                                           const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.color, size, type, stride, pointer, size == 3 || size == 4,
                 valid_type(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
                                   GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}));
@@ -209,18 +210,34 @@ FGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei strid
 FGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride,
                                              const GLvoid* pointer) {
   // Stored for queries and glPushClientAttrib; texturing is not implemented.
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.texcoord, size, type, stride, pointer, size >= 1 && size <= 4,
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
+FGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride,
+                                                   const GLvoid* pointer) {
+  // Mesa takes 3 or 4 components (compatibility profile), read as three.
+  if (Context* ctx = api::immediate_context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.secondary_color, size, type, stride, pointer,
+                size == 3 || size == 4,
+                valid_type(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                                  GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}));
+}
+
+FGL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
+  if (Context* ctx = api::immediate_context_outside_begin_end())
+    set_pointer(*ctx, ctx->arrays.fog_coord, 1, type, stride, pointer, true,
+                valid_type(type, {GL_FLOAT, GL_DOUBLE}));
+}
+
 FGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.edge_flag, 1, GL_UNSIGNED_BYTE, stride, pointer, true, true);
 }
 
 FGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid* pointer) {
-  if (Context* ctx = api::context_outside_begin_end())
+  if (Context* ctx = api::immediate_context_outside_begin_end())
     set_pointer(*ctx, ctx->arrays.index, 1, type, stride, pointer, true,
                 valid_type(type, {GL_UNSIGNED_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
@@ -229,7 +246,7 @@ FGL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { set_client_state(ca
 FGL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { set_client_state(cap, false); }
 
 FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx || !params) return;
   const ClientArrayState& a = ctx->arrays;
   switch (pname) {
@@ -239,6 +256,10 @@ FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texcoord.pointer); break;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(a.edge_flag.pointer); break;
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(a.index.pointer); break;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER:
+      *params = const_cast<void*>(a.secondary_color.pointer);
+      break;
+    case GL_FOG_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.fog_coord.pointer); break;
     default: ctx->record_error(GL_INVALID_ENUM);
   }
 }
@@ -304,7 +325,7 @@ FGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count
 // interleaved block and disables the edge-flag and index arrays.
 FGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride,
                                                const GLvoid* pointer) {
-  Context* ctx = api::context_outside_begin_end();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (stride < 0) return ctx->record_error(GL_INVALID_VALUE);
   const InterleavedLayout* l = interleaved_layout(format);

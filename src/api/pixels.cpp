@@ -54,8 +54,9 @@ FGL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum fo
   image.type = type;
   image.unpack = ctx->unpack;
   image.pixels = static_cast<const uint8_t*>(pixels);
-  // A list keeps a copy of the pixels the unpack state selects now.
-  if (lists::compiling(*ctx) && !ctx->inside_begin_end) {
+  // A list keeps a copy of the pixels the unpack state selects now (between
+  // a compiled glBegin and glEnd the list gets the error instead, below).
+  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
     const raster::ClientImage copy = raster::copy_client_image(image);
     auto replay = [copy] {
       if (Context* c = api::context_outside_begin_end()) draw_pixels_now(*c, copy);

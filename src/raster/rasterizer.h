@@ -21,6 +21,7 @@ struct RasterVertex {
   std::array<float, 4> color;
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
+  float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is
@@ -35,6 +36,10 @@ struct RasterKey {
   bool constant_color = false;
   std::array<float, 4> constant_rgba{};
   bool separate_specular = false;  // add the secondary colour's rgb per pixel
+  // The secondary colour is the constant below (GL_COLOR_SUM without a
+  // secondary colour attribute: llvmpipe reads a constant, not a varying).
+  bool constant_spec = false;
+  std::array<float, 4> constant_spec_rgb{};
   bool depth_test = false;
   GLenum depth_func = GL_LESS;
   bool depth_write = false;
@@ -92,6 +97,9 @@ struct DrawTarget {
   // Pixels outside [x0,x1) x [y0,y1) are never touched (framebuffer bounds,
   // later the scissor), in framebuffer rows.
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  // The active GL_SAMPLES_PASSED query's count, or nullptr: each fragment
+  // that survives every test up to the colour write adds one.
+  uint64_t* samples_passed = nullptr;
 };
 
 // Rasterizes one triangle; v2 is the provoking vertex (GL's last-vertex

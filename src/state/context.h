@@ -30,6 +30,8 @@ struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
   Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0; nothing samples it yet
+  Vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};  // GL 1.4 glSecondaryColor (alpha unused)
+  float fog_coord = 0.0f;                        // GL 1.4 glFogCoord
   // Mesa keeps the edge flag as a float attribute (glEdgeFlag(b) stores
   // (float)b) and glGet(GL_EDGE_FLAG) compares it with 1.0: glEdgeFlag(7)
   // reads back false.
@@ -72,8 +74,11 @@ struct VboState {
   int normal_size = 0;
   int texcoord_size = 0;
   int edge_flag_size = 0;
+  int secondary_color_size = 0;
+  int fog_coord_size = 0;
   int vertex_size() const {
-    return position_size + color_size + normal_size + texcoord_size + edge_flag_size;
+    return position_size + color_size + normal_size + texcoord_size + edge_flag_size +
+           secondary_color_size + fog_coord_size;
   }
 
   size_t buffer_used = 0;  // bytes of the 512 KiB buffer taken by earlier flushes
@@ -176,6 +181,9 @@ struct FogState {
   Vec4 color_unclamped{0.0f, 0.0f, 0.0f, 0.0f};  // as given
   GLenum coordinate_source = GL_FRAGMENT_DEPTH;
   GLenum distance_mode = GL_EYE_PLANE_ABSOLUTE_NV;  // NV_fog_distance
+  // GL_COLOR_SUM: add the secondary colour (Mesa's Fog.ColorSumEnabled;
+  // glPopAttrib leaves it alone, as Mesa's attrib.c saves it nowhere).
+  bool color_sum = false;
 };
 
 // GL_PIXEL_MODE_BIT: the read buffer, glPixelZoom and glPixelTransfer
@@ -291,6 +299,30 @@ struct LineState {
 };
 struct PointState {
   float size = 1.0f;
+  // glPointParameter (GL 1.4). The maximum starts at Mesa's
+  // MAX2(MaxPointSize, MaxPointSizeAA); the fade threshold is only state,
+  // as in Mesa's gallium drivers.
+  float min_size = 0.0f, max_size = 255.0f, fade_threshold = 1.0f;
+  Vec3 attenuation{1.0f, 0.0f, 0.0f};  // GL_POINT_DISTANCE_ATTENUATION
+  bool attenuated() const {
+    return attenuation[0] != 1.0f || attenuation[1] != 0.0f || attenuation[2] != 0.0f;
+  }
+};
+
+// GL 1.5 occlusion queries (Mesa's queryobj.c): the objects by name, and
+// the count of the one GL_SAMPLES_PASSED query that may be active.
+struct QueryObject {
+  bool ever_bound = false;  // glIsQuery is false for a name glBeginQuery never used
+  uint64_t result = 0;
+};
+struct QueryState {
+  std::map<GLuint, QueryObject> objects;
+  GLuint max_name = 0;  // glGenQueries hands out names above the highest used
+  GLuint active = 0;    // the query counting, 0 for none
+  // Written by the fragment kernels through DrawTarget, which the draw
+  // paths build from a const Context.
+  mutable uint64_t samples_passed = 0;
+  uint64_t* samples_passed_counter() const { return active ? &samples_passed : nullptr; }
 };
 
 // GL_HINT_BIT
@@ -309,6 +341,8 @@ struct PixelStoreState {
   int row_length = 0;
   int skip_rows = 0;
   int skip_pixels = 0;
+  int image_height = 0;  // GL 1.2's 3D images: stored and answered only
+  int skip_images = 0;
   int swap_bytes = 0;
   int lsb_first = 0;
 };
@@ -327,12 +361,16 @@ inline constexpr PixelStoreParam kPixelStoreParams[] = {
     {GL_PACK_SKIP_ROWS, true, &PixelStoreState::skip_rows, false},
     {GL_PACK_SKIP_PIXELS, true, &PixelStoreState::skip_pixels, false},
     {GL_PACK_ALIGNMENT, true, &PixelStoreState::alignment, false},
+    {GL_PACK_IMAGE_HEIGHT, true, &PixelStoreState::image_height, false},
+    {GL_PACK_SKIP_IMAGES, true, &PixelStoreState::skip_images, false},
     {GL_UNPACK_SWAP_BYTES, false, &PixelStoreState::swap_bytes, true},
     {GL_UNPACK_LSB_FIRST, false, &PixelStoreState::lsb_first, true},
     {GL_UNPACK_ROW_LENGTH, false, &PixelStoreState::row_length, false},
     {GL_UNPACK_SKIP_ROWS, false, &PixelStoreState::skip_rows, false},
     {GL_UNPACK_SKIP_PIXELS, false, &PixelStoreState::skip_pixels, false},
     {GL_UNPACK_ALIGNMENT, false, &PixelStoreState::alignment, false},
+    {GL_UNPACK_IMAGE_HEIGHT, false, &PixelStoreState::image_height, false},
+    {GL_UNPACK_SKIP_IMAGES, false, &PixelStoreState::skip_images, false},
 };
 
 // One client vertex array (glVertexPointer and friends).
@@ -375,7 +413,7 @@ struct ClientArray {
 // GL_CLIENT_VERTEX_ARRAY_BIT
 struct ClientArrayState {
   ClientArray vertex, normal{false, 3}, color, texcoord, edge_flag{false, 1, GL_UNSIGNED_BYTE},
-      index{false, 1};
+      index{false, 1}, secondary_color{false, 3}, fog_coord{false, 1};
   GLuint array_buffer = 0, element_array_buffer = 0;  // the buffer bindings
 };
 
@@ -386,6 +424,8 @@ struct VertexBatch {
   std::vector<Vec4> position;  // object coordinates
   std::vector<Vec4> color;
   std::vector<Vec3> normal;
+  std::vector<Vec4> secondary_color;
+  std::vector<float> fog_coord;
   std::vector<uint32_t> material_index;
   // The vertex's edge flag as the draw module sees it: the float attribute
   // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
@@ -394,6 +434,9 @@ struct VertexBatch {
   // in the vbo format, or an enabled array); otherwise every vertex's edge
   // is drawn, and a current edge flag of 0 culls the unfilled faces.
   bool edge_varying = false;
+  // The secondary colour is a per-vertex attribute of this draw (in the vbo
+  // format, or an enabled array); otherwise the current one is a constant.
+  bool secondary_color_varying = false;
   std::vector<Material> materials;
   uint64_t material_serial = ~uint64_t(0);  // of materials.back()
   bool varying_shininess = false;           // glMaterial(GL_SHININESS) inside glBegin/glEnd
@@ -406,8 +449,11 @@ struct VertexBatch {
     position.clear();
     color.clear();
     normal.clear();
+    secondary_color.clear();
+    fog_coord.clear();
     edge.clear();
     edge_varying = false;
+    secondary_color_varying = false;
     material_index.clear();
     materials.clear();
     material_serial = ~uint64_t(0);
@@ -418,6 +464,8 @@ struct VertexBatch {
     position.erase(position.begin(), position.begin() + ptrdiff_t(n));
     color.erase(color.begin(), color.begin() + ptrdiff_t(n));
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
+    secondary_color.erase(secondary_color.begin(), secondary_color.begin() + ptrdiff_t(n));
+    fog_coord.erase(fog_coord.begin(), fog_coord.begin() + ptrdiff_t(n));
     edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
     material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }
@@ -486,6 +534,7 @@ struct Context {
   PixelModeState pixel_mode;
   FogState fog;
   PolygonStippleState polygon_stipple;
+  QueryState queries;
   // Buffer objects by name (glGenBuffers reserves names with null objects
   // until they are first bound).
   std::map<GLuint, std::shared_ptr<BufferObject>> buffers;

@@ -19,10 +19,10 @@ namespace {
 constexpr const char* kHandGenerated[] = {
     "Begin", "End", "NewList", "EndList", "CallList", "CallLists", "GenLists", "GetError",
     "VertexPointer", "NormalPointer", "ColorPointer", "TexCoordPointer", "EdgeFlagPointer",
-    "IndexPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
+    "IndexPointer", "SecondaryColorPointer", "FogCoordPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
-    "GetPolygonStipple", "GenBuffers", "DeleteBuffers",
+    "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
