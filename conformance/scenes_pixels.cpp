@@ -585,6 +585,59 @@ void pixels_fog(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_FOG);
 }
 
+// GL 1.4's colour sum and fog coordinate on pixel rectangles: glDrawPixels,
+// glCopyPixels and glBitmap with GL_COLOR_SUM and a current secondary colour
+// (unlit, lit with GL_SEPARATE_SPECULAR_COLOR), and fog from the raster
+// position's fog coordinate (GL_FOG_COORD_SRC = GL_FOG_COORD). The
+// secondary colour is set before the raster position: Mesa's glBitmap
+// reads ctx->Current, which a later glSecondaryColor reaches only at the
+// next FLUSH_CURRENT (glRasterPos, glGet); FixedGL takes the newest value.
+void pixels_gl14(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  reset_pixel_state(gl);
+  clear_all(gl, 0.1f, 0.1f, 0.2f, 1.0f);
+  const std::vector<GLubyte> img = gradient_rgba(12, 10);
+  const GLubyte mask[10 * 2] = {0xff, 0xc0, 0x81, 0x40, 0x5a, 0x80, 0xff, 0xc0, 0x24, 0x00,
+                                0x99, 0x40, 0xe7, 0x80, 0x18, 0x40, 0xff, 0xc0, 0x3c, 0x00};
+  auto draw_all = [&](int row) {
+    gl.RasterPos2i(2, 2 + 12 * row);
+    gl.DrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    gl.RasterPos2i(16, 2 + 12 * row);
+    gl.CopyPixels(2, 2, 12, 10, GL_COLOR);
+    gl.RasterPos2i(30, 2 + 12 * row);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // the mask's rows are 2 bytes
+    gl.Bitmap(10, 10, 0.0f, 0.0f, 0.0f, 0.0f, mask);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  };
+  gl.Color4f(0.3f, 0.4f, 0.2f, 1.0f);
+  gl.SecondaryColor3f(0.5f, 1.5f, -0.25f);
+  gl.Enable(GL_COLOR_SUM);
+  draw_all(0);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  const float spec[4] = {0.6f, 0.2f, 0.1f, 1.0f};
+  gl.Materialfv(GL_FRONT, GL_SPECULAR, spec);
+  gl.Normal3f(0.0f, 0.0f, 1.0f);
+  draw_all(1);
+  gl.Disable(GL_COLOR_SUM);
+  draw_all(2);
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  gl.Disable(GL_LIGHTING);
+  gl.Enable(GL_FOG);
+  gl.Fogi(GL_FOG_MODE, GL_LINEAR);
+  gl.Fogf(GL_FOG_START, 0.0f);
+  gl.Fogf(GL_FOG_END, 4.0f);
+  gl.Fogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+  gl.FogCoordf(1.5f);
+  draw_all(3);
+  gl.FogCoordf(-2.0f);
+  draw_all(4);
+  gl.Fogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+  gl.Disable(GL_FOG);
+  (void)h;
+}
+
 // NaN, infinite and huge zooms and positions: nothing may crash or write
 // outside the window.
 void pixels_stress(const GLDispatch& gl, int w, int h) {
@@ -652,4 +705,5 @@ void add_pixel_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("pixels_lists", 80, 60, pixels_lists));
   scenes.push_back(make("pixels_fog", 40, 20, pixels_fog));
   scenes.push_back(make("pixels_stress", 72, 48, pixels_stress));
+  scenes.push_back(make("pixels_gl14", 44, 62, pixels_gl14));
 }

@@ -14,11 +14,15 @@ namespace fgl::raster {
 namespace {
 
 // The fragment key of the bitmap quad: the current fragment state, a
-// constant colour that no vertex stage clamped, no offset, no culling.
+// constant colour that no vertex stage clamped, no offset, no culling. The
+// fragment program is the current one, so unlit GL_COLOR_SUM adds the
+// current secondary colour (lit, it adds the quad's unwritten secondary
+// varying: nothing; measured).
 RasterKey bitmap_key(const Context& ctx, const Vec4& color) {
   RasterKey key = tnl::fragment_key(ctx);
   key.flat = key.constant_color = true;
   for (size_t c = 0; c < 4; ++c) key.constant_rgba[c] = color[c];
+  if (!ctx.lighting.lighting) tnl::use_constant_secondary_color(ctx, key);
   return key;
 }
 

@@ -513,6 +513,12 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
   s.z = {window_z, 0.0f, 0.0f};
   s.w = {1.0f, 0.0f, 0.0f};
   for (size_t c = 0; c < 4; ++c) s.color[c] = {rgba[c], 0.0f, 0.0f};
+  // A box has no secondary colour of its own: with GL_COLOR_SUM unlit, the
+  // sum adds the key's constant (the current secondary colour); otherwise
+  // the quad's unwritten varying, zero.
+  for (size_t c = 0; c < 3; ++c)
+    s.spec[c] = {key.constant_spec ? key.constant_spec_rgb[c] : 0.0f, 0.0f, 0.0f};
+  s.spec_constant = true;
   fill_primitive(key, target, s);
 }
 

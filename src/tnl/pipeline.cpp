@@ -232,10 +232,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   }
   // texenv_doing_secondary_color: the lit secondary colour, or GL_COLOR_SUM's.
   key.separate_specular = (lighting.enabled && lighting.separate_specular) || ctx.fog.color_sum;
-  if (ctx.fog.color_sum && !lighting.enabled && !ctx.batch.secondary_color_varying) {
-    key.constant_spec = true;  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED of COLOR1
-    clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
-  }
+  if (!lighting.enabled && !ctx.batch.secondary_color_varying) use_constant_secondary_color(ctx, key);
   const PolygonState& poly = ctx.polygon;
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
@@ -610,6 +607,12 @@ void draw_points(const Context& ctx, const LightingSetup& lighting,
 }
 
 }  // namespace
+
+void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key) {
+  if (!ctx.fog.color_sum) return;
+  key.separate_specular = key.constant_spec = true;
+  clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
+}
 
 raster::RasterKey fragment_key(const Context& ctx) {
   raster::RasterKey key;

@@ -18,6 +18,12 @@ enum class DrawKind { kLinear, kIndexed };
 // shading, offset and facing. Call after ctx.validate().
 raster::RasterKey fragment_key(const Context& ctx);
 
+// GL_COLOR_SUM in an unlit draw without a secondary colour attribute: the
+// fixed-function fragment program reads the current secondary colour as a
+// constant (STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED of COLOR1), which the key
+// then carries. Nothing without GL_COLOR_SUM.
+void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key);
+
 // llvmpipe's draw_flush at the end of one of Mesa's draws (a vbo flush, an
 // array draw, a list's vertex node): the draw module's stages start over.
 inline void flush_draw_module(Context& ctx) {
