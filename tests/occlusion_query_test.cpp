@@ -185,6 +185,25 @@ TEST(QueriesVsMesa, SamplesPassedMatch) {
         gl.RasterPos2f(-0.5f, -0.5f);
         gl.Bitmap(8, 8, 0, 0, 0, 0, block);
         count(t, id, "a bitmap cached before glBeginQuery", [&] { quad(gl, 0.8f, 0.8f, 0.9f, 0.9f, 0.0f); });
+        // Pixel rectangles: glDrawPixels' quad counts, and so does a
+        // glCopyPixels quad (zoomed); a copy that is a blit draws no quad.
+        static const GLubyte image[6 * 5 * 4] = {};
+        static const GLfloat depths[6 * 5] = {};
+        gl.WindowPos2i(3, 4);
+        count(t, id, "glDrawPixels", [&] { gl.DrawPixels(6, 5, GL_RGBA, GL_UNSIGNED_BYTE, image); });
+        count(t, id, "glDrawPixels of depth", [&] { gl.DrawPixels(6, 5, GL_DEPTH_COMPONENT, GL_FLOAT, depths); });
+        gl.WindowPos2i(30, 20);
+        count(t, id, "glCopyPixels as a blit", [&] { gl.CopyPixels(0, 0, 7, 6, GL_COLOR); });
+        gl.WindowPos2i(60, 45);
+        gl.Enable(GL_SCISSOR_TEST);
+        gl.Scissor(0, 0, 62, 64);
+        count(t, id, "a blit cut by the scissor and the edge", [&] { gl.CopyPixels(0, 0, 7, 6, GL_COLOR); });
+        gl.Disable(GL_SCISSOR_TEST);
+        gl.WindowPos2i(30, 20);
+        gl.PixelZoom(2.0f, 1.5f);
+        count(t, id, "glCopyPixels zoomed", [&] { gl.CopyPixels(0, 0, 7, 6, GL_COLOR); });
+        gl.PixelZoom(1.0f, 1.0f);
+        count(t, id, "glCopyPixels of depth", [&] { gl.CopyPixels(0, 0, 7, 6, GL_DEPTH); });
         // A display list compiles glBeginQuery and glEndQuery.
         const GLuint list = gl.GenLists(1);
         gl.NewList(list, GL_COMPILE);

@@ -711,7 +711,9 @@ bool copy_is_blit(const Context& ctx, PixelKind kind, int sx, int sy, int dx, in
 }
 
 // The blit itself: the colour word, or the depth bits or stencil byte of
-// the depth/stencil word (PIPE_MASK_Z, PIPE_MASK_S).
+// the depth/stencil word (PIPE_MASK_Z, PIPE_MASK_S). llvmpipe blits by
+// drawing a quad with the blitter's shaders, so an active occlusion query
+// counts every pixel written (measured).
 void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
   Framebuffer& fb = *ctx.draw_buffer;
   const DrawTarget t = draw_target(ctx);
@@ -719,6 +721,7 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
   uint32_t keep = 0;  // the depth word bits the blit leaves
   if (kind == PixelKind::kDepth) keep = fb.has_stencil() ? 0xffu << fb.stencil_shift() : 0;
   if (kind == PixelKind::kStencil) keep = ~(0xffu << fb.stencil_shift());
+  uint64_t written = 0;
   for (int wy = src.ry0; wy < src.ry1; ++wy) {
     const int64_t ty = int64_t(dy) + (wy - src.y);
     const int64_t row = int64_t(fb.height) - 1 - ty;
@@ -728,6 +731,7 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
       if (tx < t.x0 || tx >= t.x1) continue;
       const size_t k = size_t(wy - src.ry0) * size_t(src.rx1 - src.rx0) + size_t(wx - src.rx0);
       const size_t idx = size_t(row) * size_t(fb.width) + size_t(tx);
+      ++written;
       if (kind == PixelKind::kColor)
         fb.color[idx] = src.color[k];
       else if (z16)
@@ -736,6 +740,7 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
         fb.depth32[idx] = (fb.depth32[idx] & keep) | (src.depth[k] & ~keep);
     }
   }
+  if (t.samples_passed) *t.samples_passed += written;
 }
 
 }  // namespace
