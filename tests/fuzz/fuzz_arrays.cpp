@@ -336,17 +336,20 @@ int pixel_bytes(GLenum format, GLenum type) {
   }
 }
 
-// The bytes glReadPixels may write under the current pack state (GL 1.x
-// 4.3.2 and 3.6.4: row length, alignment, skipped rows and pixels); 0 when
+// The bytes a w x h image of format/type spans under the current pack or
+// unpack state (GL 1.x 3.6.4 and 4.3.2: row length, alignment, skipped rows
+// and pixels): what glReadPixels may write, glDrawPixels may read. 0 when
 // more than the harness wants to allocate.
-size_t read_pixels_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type) {
+size_t image_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type, bool pack) {
   if (w <= 0 || h <= 0) return 0;
   const int64_t bpp = pixel_bytes(format, type);
-  const int64_t row_length = get_int(GL_PACK_ROW_LENGTH) > 0 ? get_int(GL_PACK_ROW_LENGTH) : w;
-  const int64_t alignment = std::max(get_int(GL_PACK_ALIGNMENT), 1);
-  const int64_t row_bytes = (row_length * bpp + alignment - 1) / alignment * alignment;
-  const int64_t bytes = (int64_t(get_int(GL_PACK_SKIP_ROWS)) + h - 1) * row_bytes +
-                        (int64_t(get_int(GL_PACK_SKIP_PIXELS)) + w) * bpp;
+  const GLint row_length = get_int(pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH);
+  const int64_t pixels = row_length > 0 ? row_length : w;
+  const int64_t alignment = std::max(get_int(pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT), 1);
+  const int64_t row_bytes = (pixels * bpp + alignment - 1) / alignment * alignment;
+  const int64_t skip_rows = get_int(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS);
+  const int64_t skip_pixels = get_int(pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS);
+  const int64_t bytes = (skip_rows + h - 1) * row_bytes + (skip_pixels + w) * bpp;
   return bytes > 0 && bytes <= (int64_t(8) << 20) ? size_t(bytes) : 0;
 }
 
@@ -366,7 +369,7 @@ void op_read_pixels(Harness& h) {
   // Between glBegin and glEnd the pack state cannot be asked; the call must
   // fail without writing, so it gets no buffer at all.
   const bool can_ask = c && !c->inside;
-  std::vector<uint8_t> pixels(can_ask ? read_pixels_bytes(w, hgt, format, type) : 0);
+  std::vector<uint8_t> pixels(can_ask ? image_bytes(w, hgt, format, type, true) : 0);
   if (can_ask && w > 0 && hgt > 0 && pixels.empty()) return;  // too large to bother
   h.expect(outside_only(h, kAnyError));
   glReadPixels(x, y, w, hgt, format, type, pixels.data());
@@ -387,14 +390,23 @@ size_t bitmap_bytes(GLsizei w, GLsizei h, bool pack) {
   return bytes > 0 && bytes <= (int64_t(8) << 20) ? size_t(bytes) : 0;
 }
 
-// glBitmap, glPolygonStipple and glGetPolygonStipple with images sized for
-// the current pixel store state (between glBegin and glEnd the state cannot
-// be asked, and the calls fail without touching memory: no buffer then).
-std::vector<uint8_t> image_for(Harness& h, GLsizei w, GLsizei hgt, bool pack) {
+// glBitmap, glPolygonStipple, glGetPolygonStipple and glDrawPixels with
+// images sized for the current pixel store state (between glBegin and glEnd
+// the state cannot be asked, and the calls fail without touching memory: no
+// buffer then), filled from the arena.
+bool can_ask_state(Harness& h) {
   FuzzContext* c = h.ctx();
-  std::vector<uint8_t> image(c && !c->inside ? bitmap_bytes(w, hgt, pack) : 0);
+  return c && !c->inside;
+}
+
+std::vector<uint8_t> arena_bytes(Harness& h, size_t n) {
+  std::vector<uint8_t> image(n);
   for (size_t i = 0; i < image.size(); ++i) image[i] = h.arena[i % h.arena.size()];
   return image;
+}
+
+std::vector<uint8_t> image_for(Harness& h, GLsizei w, GLsizei hgt, bool pack) {
+  return arena_bytes(h, can_ask_state(h) ? bitmap_bytes(w, hgt, pack) : 0);
 }
 
 void op_bitmap(Harness& h) {
@@ -418,6 +430,33 @@ void op_get_polygon_stipple(Harness& h) {
   std::vector<uint8_t> image = image_for(h, 32, 32, true);
   h.expect(outside_only(h, kAnyError));
   glGetPolygonStipple(image.empty() ? nullptr : image.data());
+}
+
+// glDrawPixels of every kind of image (colour, index, depth, stencil,
+// depth-stencil, bitmaps, packed types, bogus enums), sometimes with no
+// image at all.
+void op_draw_pixels(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                                    GL_ALPHA, GL_RED, GL_COLOR_INDEX, GL_DEPTH_COMPONENT,
+                                    GL_STENCIL_INDEX, 0x84F9 /* GL_DEPTH_STENCIL */, 0x1234};
+  static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                                  GL_UNSIGNED_INT, GL_INT, GL_FLOAT, 0x140B /* GL_HALF_FLOAT */,
+                                  GL_BITMAP, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_SHORT_5_6_5,
+                                  GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_INT_2_10_10_10_REV,
+                                  0x84FA /* GL_UNSIGNED_INT_24_8 */,
+                                  0x8DAD /* GL_FLOAT_32_UNSIGNED_INT_24_8_REV */, 0x1234};
+  const GLenum format = kFormats[in.below(12)], type = kTypes[in.below(16)];
+  const GLsizei w = GLsizei(in.below(70)) - 2, hgt = GLsizei(in.below(70)) - 2;
+  const bool no_image = in.chance(16);
+  const bool can_ask = can_ask_state(h);
+  size_t bytes = 0;
+  if (can_ask)
+    bytes = type == GL_BITMAP ? bitmap_bytes(w, hgt, false) : image_bytes(w, hgt, format, type, false);
+  if (can_ask && w > 0 && hgt > 0 && bytes == 0) return;  // too large to bother
+  const std::vector<uint8_t> image = arena_bytes(h, no_image ? 0 : bytes);
+  h.expect(outside_only(h, kAnyError));
+  glDrawPixels(w, hgt, format, type, image.empty() ? nullptr : image.data());
 }
 
 // Buffer objects: stores filled from the arena (16 KiB, more than any size
@@ -490,6 +529,7 @@ std::span<const Op> array_ops() {
       {"Bitmap", op_bitmap},                  {"PolygonStipple", op_polygon_stipple},
       {"GenDeleteNames", op_gen_delete_names},
       {"GetPolygonStipple", op_get_polygon_stipple},
+      {"DrawPixels", op_draw_pixels},
   };
   return kOps;
 }

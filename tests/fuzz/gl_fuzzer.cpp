@@ -23,6 +23,7 @@ constexpr const char* kHandGenerated[] = {
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
     "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries",
+    "DrawPixels",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }

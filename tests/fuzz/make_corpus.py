@@ -160,6 +160,12 @@ def seeds(ops):
                             .finish().op("OSMesaPixelStore", 1, 3, 3).finish())
     s["read-pixels"] = (P().triangle().op("ReadPixels", 0, 0, 8, 8, 18, 18).op("ReadPixels", 7, 6, 0, 0, 70, 3)
                         .op("ReadPixels", 8, 8, 4, 4, 1, 1).op("ReadPixels", 10, 10, 9, 9, 0, 30))
+    # DrawPixels(format, type, w + 2, h + 2, no image when 0): RGBA bytes, depth
+    # floats, a stencil bitmap, depth-stencil 24_8, a null image; then in a list.
+    s["draw-pixels"] = (P().triangle().op("DrawPixels", 0, 0, 12, 10, 1).op("DrawPixels", 8, 6, 9, 9, 1)
+                        .op("DrawPixels", 9, 8, 20, 6, 1).op("DrawPixels", 10, 13, 6, 6, 1)
+                        .op("DrawPixels", 0, 0, 5, 5, 0).new_list(1).op("DrawPixels", 1, 9, 8, 8, 1)
+                        .op("EndList").call_list(1).finish())
     s["clears"] = P().op("Clear", 0, 0xff, 0x47, 0, 0).op("Clear", 1, 0).triangle().finish()
     rng = random.Random(7)
     for i in range(4):  # unstructured: whatever the bytes say
