@@ -696,11 +696,16 @@ void add_pixel_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(z16);
   scenes.push_back(make("pixels_stencil_images", 72, 50, pixels_stencil_images));
   scenes.push_back(make("pixels_copy", 128, 64, pixels_copy));
-  // Approximate: 8 depth values of 8448 come out one step off after the
-  // Z24 -> float -> Z24 round trip of the depth copy (cause not found).
-  Scene copy_zs = make("pixels_copy_depth_stencil", 132, 64, pixels_copy_depth_stencil);
-  copy_zs.exact = false;
-  scenes.push_back(copy_zs);
+  scenes.push_back(make("pixels_copy_depth_stencil", 132, 64, pixels_copy_depth_stencil));
+  // Without a stencil buffer the depth blit into the temporary texture is a
+  // plain copy (Z24X8), and Z16 (below) always is.
+  Scene copy_z24x8 = make("pixels_copy_depth_z24x8", 132, 64, pixels_copy_depth_stencil);
+  copy_z24x8.stencil_bits = 0;
+  scenes.push_back(copy_z24x8);
+  Scene copy_z16 = make("pixels_copy_depth_z16", 132, 64, pixels_copy_depth_stencil);
+  copy_z16.depth_bits = 16;
+  copy_z16.stencil_bits = 0;
+  scenes.push_back(copy_z16);
   scenes.push_back(make("pixels_transfer", 64, 40, pixels_transfer));
   scenes.push_back(make("pixels_lists", 80, 60, pixels_lists));
   scenes.push_back(make("pixels_fog", 40, 20, pixels_fog));

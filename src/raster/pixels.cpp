@@ -634,6 +634,17 @@ bool zoom_is_one(const Context& ctx) {
   return ctx.pixel_mode.zoom_x == 1.0f && ctx.pixel_mode.zoom_y == 1.0f;
 }
 
+// A Z24 depth value as st_CopyPixels' temporary texture holds it. The
+// texture is filled by a blit of the depth bits only; from a depth-stencil
+// buffer that is not the whole format, so llvmpipe cannot copy the memory
+// and its blitter draws a quad that samples the depth and writes it back:
+// one trip through float more than the copy's own quad (measured: values
+// that the trip moves come out two steps off, not one).
+uint32_t temporary_texture_z24(const Framebuffer& fb, PixelKind kind, uint32_t z) {
+  if (kind != PixelKind::kDepth || fb.depth_format != DepthFormat::kZ24S8) return z;
+  return numerics::float_to_z24(unorm_to_float(z, 24));
+}
+
 // Source pixels of glCopyPixels, read before anything is drawn (the copy
 // into the temporary texture): texture row 0 is the region's top row;
 // pixels outside the framebuffer read as zero (Mesa leaves them undefined).
@@ -655,7 +666,7 @@ struct SourceCopy {
     } else if (fb.depth_format == DepthFormat::kZ16) {
       t.depth = unorm_to_float(depth[k], 16);
     } else {
-      t.depth = unorm_to_float(depth[k] & 0xffffffu, 24);
+      t.depth = unorm_to_float(temporary_texture_z24(fb, kind, depth[k] & 0xffffffu), 24);
       t.stencil = (depth[k] >> fb.stencil_shift()) & 0xffu;
     }
     return t;
