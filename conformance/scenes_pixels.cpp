@@ -675,15 +675,19 @@ void add_pixel_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("pixels_types", 80, 38, pixels_types));
   scenes.push_back(make("pixels_unpack", 64, 40, pixels_unpack));
   scenes.push_back(make("pixels_zoom", 128, 96, pixels_zoom));
-  // Approximate: where a sample point falls exactly on a texel boundary,
-  // llvmpipe's texture coordinate planes round to the lower texel in a few
-  // places FixedGL's do not (15 of 10560 pixels here, all at zoom 0.5 by
-  // 0.75); and a quad the draw module clips (past the left edge) gets
+  // Where a sample point falls exactly on a texel boundary, each of the
+  // quad's two triangles rounds its own texture coordinate planes.
+  scenes.push_back(make("pixels_zoom_ties", 132, 80, pixels_zoom_ties));
+  // A BGRA buffer without depth or stencil is what llvmpipe's linear
+  // rasterizer (and its rectangle path) asks for; OSMesa's quad is two
+  // triangles there too.
+  Scene ties_linear = make("pixels_zoom_ties_bgra_linear", 132, 80, pixels_zoom_ties);
+  ties_linear.format = OSMESA_BGRA;
+  ties_linear.depth_bits = ties_linear.stencil_bits = 0;
+  scenes.push_back(ties_linear);
+  // Approximate: a quad the draw module clips (past the left edge) gets
   // planes from the clipped triangles, which FixedGL does not reproduce
-  // (12 pixels in pixels_edges).
-  Scene ties = make("pixels_zoom_ties", 132, 80, pixels_zoom_ties);
-  ties.exact = false;
-  scenes.push_back(ties);
+  // (12 pixels).
   Scene edges = make("pixels_edges", 80, 60, pixels_edges);
   edges.exact = false;
   scenes.push_back(edges);

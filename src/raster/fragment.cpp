@@ -29,33 +29,6 @@ inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
   }
 }
 
-// Exact horizontal extent of the covered pixels of row py: each edge is a
-// linear function of px, so its sign change is found by integer division.
-bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
-  int64_t lo = s.x0, hi = s.x1;  // inclusive
-  for (int i = 0; i < s.num_edges; ++i) {
-    const Edge& e = s.edge[i];
-    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
-    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
-    if (d == 0) {
-      if (r <= 0) return false;
-    } else if (d > 0) {
-      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
-      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
-      const int64_t last = (r % d == 0) ? q - 1 : q;
-      hi = std::min(hi, last);
-    } else {
-      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
-      const int64_t nd = -d, nr = -r;
-      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
-      lo = std::max(lo, q + 1);
-    }
-  }
-  if (lo > hi) return false;
-  xl = int(lo);
-  xr = int(hi);
-  return true;
-}
 
 template <int kDepthBits>
 inline uint32_t depth_value(float z) {
@@ -501,6 +474,34 @@ FillFn pick_fill(const RasterKey& key, int depth_bits) {
 }
 
 }  // namespace
+
+// Exact horizontal extent of the covered pixels of row py: each edge is a
+// linear function of px, so its sign change is found by integer division.
+bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
+  int64_t lo = s.x0, hi = s.x1;  // inclusive
+  for (int i = 0; i < s.num_edges; ++i) {
+    const Edge& e = s.edge[i];
+    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
+    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
+    if (d == 0) {
+      if (r <= 0) return false;
+    } else if (d > 0) {
+      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
+      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
+      const int64_t last = (r % d == 0) ? q - 1 : q;
+      hi = std::min(hi, last);
+    } else {
+      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
+      const int64_t nd = -d, nr = -r;
+      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
+      lo = std::max(lo, q + 1);
+    }
+  }
+  if (lo > hi) return false;
+  xl = int(lo);
+  xr = int(hi);
+  return true;
+}
 
 void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, int x1,
               float window_z, const std::array<float, 4>& rgba) {

@@ -377,106 +377,57 @@ Texel client_texel(const Context& ctx, const ClientImage& im, int i, int j) {
   return t;
 }
 
-// The rectangle llvmpipe rasterizes for the quad, and the texture
-// coordinate planes its pixels sample with.
+// The quad of st_draw_quad: window position and texture coordinates of
+// each corner.
 struct QuadVertex {
   float x, y, s, t;
 };
 
-struct PixelRect {
-  int x0, y0, x1, y1;  // inclusive framebuffer pixels, inside the target
+// One of the quad's triangles as llvmpipe rasterizes it: its covered pixels
+// and the texture coordinate planes they sample with.
+struct QuadPiece {
+  PrimitiveSetup cover;
   Plane s, t;
 };
 
-// lp_setup_rect.c winding(): the sign of the cross product, in float.
-int winding(const QuadVertex& a, const QuadVertex& b, const QuadVertex& c) {
-  const float ex = a.x - c.x, ey = a.y - c.y, fx = b.x - c.x, fy = b.y - c.y;
-  const float det = ex * fy - ey * fx;
-  return det < 0.0f ? 1 /* ccw */ : det > 0.0f ? 2 /* cw */ : 0;
-}
-
-bool same_pos(const QuadVertex& a, const QuadVertex& b) { return a.x == b.x && a.y == b.y; }
-
-// try_rect_cw: the box from the snapped corners, the planes from (v0, v1,
-// v2) by the triangle setup's arithmetic.
-bool try_rect_cw(const DrawTarget& target, const QuadVertex& v0, const QuadVertex& v1,
-                 const QuadVertex& v2, PixelRect& r) {
-  const QuadVertex* v[3] = {&v0, &v1, &v2};
-  int32_t x[3], y[3];
-  for (int i = 0; i < 3; ++i) {
-    x[i] = numerics::subpixel_snap(v[i]->x - 0.5f);
-    y[i] = numerics::subpixel_snap(v[i]->y - 0.5f);
-  }
-  if ((x[2] < x[1]) != (y[0] < y[2])) return false;  // clockwise: culled
-  const int one = numerics::kSubpixelOne;
-  r.x0 = std::max((std::min({x[0], x[1], x[2]}) + one - 1) >> numerics::kSubpixelBits, target.x0);
-  r.x1 = std::min(((std::max({x[0], x[1], x[2]}) + one - 1) >> numerics::kSubpixelBits) - 1,
-                  target.x1 - 1);
-  r.y0 = std::max((std::min({y[0], y[1], y[2]}) + one) >> numerics::kSubpixelBits, target.y0);
-  r.y1 = std::min(((std::max({y[0], y[1], y[2]}) + one) >> numerics::kSubpixelBits) - 1,
-                  target.y1 - 1);
-  if (r.x0 > r.x1 || r.y0 > r.y1) return false;
+// One fan triangle through the triangle setup (no culling for the quad),
+// its texture coordinate planes from its corners in the setup's order. (The
+// coordinates are perspective-corrected, but every corner has 1/w = 1: the
+// premultiply and the per-pixel divide change nothing.)
+bool fan_triangle(const DrawTarget& target, const QuadVertex& a, const QuadVertex& b,
+                  const QuadVertex& c, QuadPiece& piece) {
+  const QuadVertex* q[3] = {&a, &b, &c};
   RasterVertex rv[3];
-  for (int i = 0; i < 3; ++i) rv[i] = {v[i]->x, v[i]->y, 0.0f, 1.0f, {}, {}, 0.0f};
-  const PlaneBasis b = plane_basis(rv[0], rv[1], rv[2]);
-  r.s = make_plane(b, v0.s, v1.s, v2.s);
-  r.t = make_plane(b, v0.t, v1.t, v2.t);
+  for (int i = 0; i < 3; ++i) rv[i] = {q[i]->x, q[i]->y, 0.0f, 1.0f, {}, {}, 0.0f};
+  const RasterVertex* order[3];
+  if (!setup_triangle(RasterKey{}, target, rv[0], rv[1], rv[2], piece.cover, order)) return false;
+  const QuadVertex& v0 = *q[order[0] - rv];
+  const QuadVertex& v1 = *q[order[1] - rv];
+  const QuadVertex& v2 = *q[order[2] - rv];
+  const PlaneBasis basis = plane_basis(*order[0], *order[1], *order[2]);
+  piece.s = make_plane(basis, v0.s, v1.s, v2.s);
+  piece.t = make_plane(basis, v0.t, v1.t, v2.t);
   return true;
 }
 
-// do_rect_ccw: which of the six fan vertices are the rectangle's corners.
-bool rect_ccw(const DrawTarget& target, const QuadVertex* const v[6], PixelRect& r) {
-  // The nine ways two counter-clockwise triangles can share an edge, as
-  // (shared pair a, shared pair b, corners rv0..rv3) in vertex indices.
-  struct Join {
-    int a0, a1, b0, b1, rv[4];
-  };
-  static constexpr Join kJoins[] = {
-      {0, 3, 2, 4, {5, 0, 1, 2}}, {0, 3, 1, 5, {4, 1, 2, 0}}, {0, 5, 2, 3, {4, 0, 1, 2}},
-      {0, 5, 1, 4, {3, 1, 2, 0}}, {0, 4, 2, 5, {3, 0, 1, 2}}, {0, 4, 1, 3, {5, 1, 2, 0}},
-      {2, 3, 1, 4, {5, 2, 0, 1}}, {2, 5, 1, 3, {4, 2, 0, 1}}, {2, 4, 1, 5, {3, 2, 0, 1}},
-  };
-  // do_rect_ccw tests v0 against v3, v5, v4 first, then v2 against them.
-  // The first shared pair found decides; its alternatives are tried in turn.
-  const Join* join = nullptr;
-  const Join* shared = nullptr;
-  for (const Join& j : kJoins) {
-    if (shared && (j.a0 != shared->a0 || j.a1 != shared->a1)) break;
-    if (!shared && !same_pos(*v[j.a0], *v[j.a1])) continue;
-    shared = &j;
-    if (same_pos(*v[j.b0], *v[j.b1])) {
-      join = &j;
-      break;
-    }
-  }
-  if (!join) return false;
-  const QuadVertex* rv[4] = {v[join->rv[0]], v[join->rv[1]], v[join->rv[2]], v[join->rv[3]]};
-  if (rv[0]->y == rv[1]->y) std::rotate(rv, rv + 1, rv + 4);
-  if (!(rv[0]->x == rv[1]->x && rv[2]->x == rv[3]->x && rv[0]->y == rv[3]->y &&
-        rv[1]->y == rv[2]->y))
-    return false;
-  return try_rect_cw(target, *rv[0], *rv[2], *rv[1], r);
-}
-
-// st_draw_quad's fan (lower left, lower right, upper right, upper left in
-// clip space) through lp_setup_vbuf's rect() and setup_rect_both.
-bool setup_rect(const DrawTarget& target, const QuadVertex q[4], PixelRect& r) {
-  const QuadVertex* v[6] = {&q[0], &q[1], &q[2], &q[0], &q[2], &q[3]};
-  const int w0 = winding(*v[0], *v[1], *v[2]), w1 = winding(*v[3], *v[4], *v[5]);
-  if (w0 != w1 || w0 == 0) return false;
-  if (w0 == 2) {
-    std::swap(v[1], v[2]);
-    std::swap(v[4], v[5]);
-  }
-  return rect_ccw(target, v, r);
+// lp_setup_vbuf's rect() for st_draw_quad's fan (lower left, lower right,
+// upper right, upper left in clip space). Its rectangle path
+// (lp_setup_rect.c) needs the linear rasterizer, which OSMesa's contexts
+// never get, not even a BGRA one without depth (measured): the quad is the
+// fan's two triangles, each with planes of its own. Returns the pieces made.
+int quad_pieces(const DrawTarget& target, const QuadVertex q[4], QuadPiece pieces[2]) {
+  int n = 0;
+  if (fan_triangle(target, q[0], q[1], q[2], pieces[n])) ++n;
+  if (fan_triangle(target, q[0], q[2], q[3], pieces[n])) ++n;
+  return n;
 }
 
 // draw_textured_quad: the quad from window (x, y) over width*zoom_x by
 // height*zoom_y pixels, in clip space for a viewport the size of the
 // framebuffer (y inverted), then mapped as the draw module maps vertices.
 // `invert` puts texture row 0 at the top (glCopyPixels' texture).
-bool quad_rect(const Context& ctx, const DrawTarget& target, int x, int y, int width,
-               int height, bool invert, PixelRect& r) {
+int quad(const Context& ctx, const DrawTarget& target, int x, int y, int width, int height,
+         bool invert, QuadPiece pieces[2]) {
   const Framebuffer& fb = *target.fb;
   const float fw = float(fb.width), fh = float(fb.height);
   const float gx[2] = {float(x), float(x) + float(width) * ctx.pixel_mode.zoom_x};
@@ -492,14 +443,14 @@ bool quad_rect(const Context& ctx, const DrawTarget& target, int x, int y, int w
     wx[i] = window(gx[i], fw, fw * 0.5f);
     wy[i] = window(gy[i], fh, fh * -0.5f);
     // The sub-pixel grid's range (NaN fails too); beyond it nothing is drawn.
-    if (!(std::fabs(wx[i]) < 4194304.0f && std::fabs(wy[i]) < 4194304.0f)) return false;
+    if (!(std::fabs(wx[i]) < 4194304.0f && std::fabs(wy[i]) < 4194304.0f)) return 0;
   }
   const float t_bottom = invert ? 0.0f : 1.0f, t_top = invert ? 1.0f : 0.0f;
   const QuadVertex q[4] = {{wx[0], wy[1], 0.0f, t_bottom},
                            {wx[1], wy[1], 1.0f, t_bottom},
                            {wx[1], wy[0], 1.0f, t_top},
                            {wx[0], wy[0], 0.0f, t_top}};
-  return setup_rect(target, q, r);
+  return quad_pieces(target, q, pieces);
 }
 
 // Nearest filtering with CLAMP_TO_EDGE: floor(coord * size), clamped.
@@ -553,37 +504,41 @@ std::array<float, 4> fragment_color(const FragmentSource& f, const Texel& t) {
   return c;
 }
 
-// Draws the rectangle: each pixel samples its texel at the texture
-// coordinate planes; runs of pixels sharing a texel go to the kernels as one
-// box of that colour, depth and stencil reference.
+// Draws the quad's pieces: each covered pixel samples its texel at the
+// piece's texture coordinate planes; runs of pixels sharing a texel go to
+// the kernels as one box of that colour, depth and stencil reference.
 template <class TexelAt>
-void draw_rect(const RasterKey& base, const DrawTarget& target, const PixelRect& r, int tex_w,
-               int tex_h, const FragmentSource& f, bool fused, TexelAt&& texel_at) {
+void draw_quad(const RasterKey& base, const DrawTarget& target, const QuadPiece* pieces, int count,
+               int tex_w, int tex_h, const FragmentSource& f, bool fused, TexelAt&& texel_at) {
   RasterKey key = base;
   const numerics::DenormalsAreZero daz;
-  for (int py = r.y0; py <= r.y1; ++py) {
-    int run_start = r.x0, run_i = -1, run_j = -1;
-    Texel texel;
-    auto flush = [&](int end) {
-      if (run_i < 0) return;
-      const float z = f.kind == PixelKind::kColor ? f.window_z : texel.depth;
-      if (f.kind == PixelKind::kStencil || f.kind == PixelKind::kDepthStencil)
-        for (auto& st : key.stencil) st.ref = texel.stencil;
-      fill_run(key, target, py, run_start, end, z, fragment_color(f, texel));
-    };
-    for (int px = r.x0; px <= r.x1; ++px) {
-      const float fx = float(px), fy = float(py);
-      const float s = fused ? eval<true>(r.s, fx, fy) : eval<false>(r.s, fx, fy);
-      const float t = fused ? eval<true>(r.t, fx, fy) : eval<false>(r.t, fx, fy);
-      const int i = nearest(s, tex_w), j = nearest(t, tex_h);
-      if (i == run_i && j == run_j) continue;
-      flush(px - 1);
-      run_start = px;
-      run_i = i;
-      run_j = j;
-      texel = texel_at(i, j);
+  for (const QuadPiece* p = pieces; p != pieces + count; ++p) {
+    for (int py = p->cover.y0; py <= p->cover.y1; ++py) {
+      int xl, xr;
+      if (!row_span(p->cover, py, xl, xr)) continue;
+      int run_start = xl, run_i = -1, run_j = -1;
+      Texel texel;
+      auto flush = [&](int end) {
+        if (run_i < 0) return;
+        const float z = f.kind == PixelKind::kColor ? f.window_z : texel.depth;
+        if (f.kind == PixelKind::kStencil || f.kind == PixelKind::kDepthStencil)
+          for (auto& st : key.stencil) st.ref = texel.stencil;
+        fill_run(key, target, py, run_start, end, z, fragment_color(f, texel));
+      };
+      for (int px = xl; px <= xr; ++px) {
+        const float fx = float(px), fy = float(py);
+        const float s = fused ? eval<true>(p->s, fx, fy) : eval<false>(p->s, fx, fy);
+        const float t = fused ? eval<true>(p->t, fx, fy) : eval<false>(p->t, fx, fy);
+        const int i = nearest(s, tex_w), j = nearest(t, tex_h);
+        if (i == run_i && j == run_j) continue;
+        flush(px - 1);
+        run_start = px;
+        run_i = i;
+        run_j = j;
+        texel = texel_at(i, j);
+      }
+      flush(xr);
     }
-    flush(r.x1);
   }
 }
 
@@ -819,10 +774,10 @@ GLenum draw_pixels(Context& ctx, const ClientImage& image) {
   im.height = std::min(im.height, kMaxTextureSize);
   if (!im.pixels) return GL_OUT_OF_MEMORY;  // make_texture finds no image
   const PixelKind kind = kind_of_format(im.format);
-  PixelRect r;
-  if (!quad_rect(ctx, target, x, y, im.width, im.height, false, r)) return GL_NO_ERROR;
+  QuadPiece pieces[2];
+  const int n = quad(ctx, target, x, y, im.width, im.height, false, pieces);
   const FragmentSource f = fragment_source(ctx, kind, ctx.current.raster_color);
-  draw_rect(pixel_key(ctx, kind), target, r, im.width, im.height, f, ctx.derived.fused_mul_add,
+  draw_quad(pixel_key(ctx, kind), target, pieces, n, im.width, im.height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return client_texel(ctx, im, i, j); });
   return GL_NO_ERROR;
 }
@@ -857,10 +812,10 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
   // The temporary texture cannot be that large: nothing is drawn.
   if (width > kMaxTextureSize || height > kMaxTextureSize) return GL_NO_ERROR;
   const DrawTarget target = draw_target(ctx);
-  PixelRect r;
-  if (!quad_rect(ctx, target, dx, dy, width, height, true, r)) return GL_NO_ERROR;
+  QuadPiece pieces[2];
+  const int n = quad(ctx, target, dx, dy, width, height, true, pieces);
   const FragmentSource f = fragment_source(ctx, kind, ctx.current.color);
-  draw_rect(pixel_key(ctx, kind), target, r, width, height, f, ctx.derived.fused_mul_add,
+  draw_quad(pixel_key(ctx, kind), target, pieces, n, width, height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return src.texel(*fb, kind, i, j); });
   return GL_NO_ERROR;
 }

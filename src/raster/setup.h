@@ -100,6 +100,18 @@ struct PlaneBasis {
 PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2);
 Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2);
 
+// The covered pixels [xl, xr] of row py of `s` (its box cut by its edges);
+// false when the row has none.
+bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr);
+
+// A triangle as lp_setup_tri.c sets it up: snapped edges, bounding box and
+// facing in `s`, culled by the key, and its vertices in the order its
+// attribute planes are made from (a clockwise triangle as v1, v0, v2; v2
+// stays provoking). False when it covers nothing or is culled.
+bool setup_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                    const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                    const RasterVertex* (&order)[3]);
+
 // One run of pixels [x0, x1] on framebuffer row `row` (cut to the target)
 // as a box primitive of one colour and depth: how glBitmap and glDrawPixels
 // hand their fragments to the kernels. Needs a key with `flat` set.

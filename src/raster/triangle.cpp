@@ -91,30 +91,38 @@ Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
   return p;
 }
 
-void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
-                   const RasterVertex& v1, const RasterVertex& v2) {
-  if (!representable(v0) || !representable(v1) || !representable(v2)) return;
+bool setup_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                    const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                    const RasterVertex* (&order)[3]) {
+  if (!representable(v0) || !representable(v1) || !representable(v2)) return false;
   FixedTriangle t = snap(v0, v1, v2);
   const int64_t area = t.area();
-  if (area == 0) return;
+  if (area == 0) return false;
   // llvmpipe's "ccw" is a positive fixed-point area in y-down space.
   const bool front = (area > 0) == key.ccw_is_front;
-  if (front ? !key.draw_front : !key.draw_back) return;
+  if (front ? !key.draw_front : !key.draw_back) return false;
 
   // Clockwise triangles are drawn as (v1, v0, v2): v2 stays provoking.
-  const RasterVertex* a = &v0;
-  const RasterVertex* b = &v1;
+  order[0] = &v0;
+  order[1] = &v1;
+  order[2] = &v2;
   if (area < 0) {
-    std::swap(a, b);
+    std::swap(order[0], order[1]);
     std::swap(t.x[0], t.x[1]);
     std::swap(t.y[0], t.y[1]);
   }
-
-  PrimitiveSetup s;
   s.face = front ? 0 : 1;
-  if (!bounding_box(t, target, s)) return;
+  if (!bounding_box(t, target, s)) return false;
   setup_edges(t.x, t.y, 3, s);
-  setup_planes(key, *a, *b, v2, s);
+  return true;
+}
+
+void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& v2) {
+  PrimitiveSetup s;
+  const RasterVertex* order[3];
+  if (!setup_triangle(key, target, v0, v1, v2, s, order)) return;
+  setup_planes(key, *order[0], *order[1], *order[2], s);
   fill_primitive(key, target, s);
 }
 
