@@ -366,5 +366,33 @@ TEST(FuzzFindingsVsMesa, ListsCompileBeginEndMisuseAsMesa) {
   });
 }
 
+// glDrawPixels at window positions near INT_MIN and INT_MAX, with and
+// without the skips: the clip to the window overflowed int (UBSan). The
+// image lands only where it is inside the window: a green one drawn at
+// (-2^31 + 2, y) is nothing, as on Mesa.
+TEST(FuzzFindingsVsMesa, DrawPixelsAtExtremeWindowPositions) {
+  run_table({{"glDrawPixels near the int limits", [](Trace& t) {
+                std::vector<uint32_t> green(8 * 8, 0xff00ff00u);
+                const GLint kMin = std::numeric_limits<GLint>::min();
+                const GLint kMax = std::numeric_limits<GLint>::max();
+                const GLint positions[][2] = {{kMin, 3}, {kMin + 2, 3}, {3, kMin}, {kMax - 2, 3},
+                                              {3, kMax - 1}, {kMax, kMax}, {-4, -5}};
+                for (const auto& p : positions) {
+                  const std::string at = std::to_string(p[0]) + "," + std::to_string(p[1]);
+                  t.gl.Clear(GL_COLOR_BUFFER_BIT);
+                  t.gl.WindowPos2i(p[0], p[1]);
+                  t.gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+                  t.gl.DrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, green.data());
+                  t.error("at " + at);
+                  t.note("pixels at " + at, probe_image(t));
+                  t.gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 8);
+                  t.gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, kMax - 4);
+                  t.gl.DrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+                  t.error("with a huge skip at " + at);
+                  t.gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+                }
+              }}});
+}
+
 }  // namespace
 }  // namespace fgltest

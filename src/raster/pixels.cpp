@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "numerics/numerics.h"
@@ -554,28 +555,35 @@ FragmentSource fragment_source(const Context& ctx, PixelKind kind, const Vec4& c
   return f;
 }
 
+// One axis of _mesa_clip_drawpixels: [pos, pos + size) cut to [lo, hi),
+// what is cut off the start added to `skip`. False when nothing is left.
+// In 64 bits: a raster position near INT_MIN or INT_MAX overflows Mesa's
+// int arithmetic, which wraps to the same answer (nothing left). A skip
+// past INT_MAX would need an image row of 2^31 pixels; it saturates.
+bool clip_axis(int lo, int hi, int& pos, int& size, int& skip) {
+  int64_t p = pos, n = size;
+  if (p < lo) {
+    const int64_t cut = lo - p;
+    n -= cut;
+    skip = int(std::min<int64_t>(int64_t(skip) + cut, INT32_MAX));
+    p = lo;
+  }
+  if (p + n > hi) n = hi - p;
+  if (n <= 0) return false;
+  pos = int(p);
+  size = int(n);
+  return true;
+}
+
 // _mesa_clip_drawpixels: with zoom 1 the image is cut to the target (the
 // framebuffer and scissor box, in GL's y-up window coordinates) first,
 // moving the skips. False when nothing is left.
 bool clip_to_target(const DrawTarget& t, int& x, int& y, int& width, int& height,
                     PixelStoreState& unpack) {
   const int height_fb = t.fb->height;
-  const int xmin = t.x0, xmax = t.x1, ymin = height_fb - t.y1, ymax = height_fb - t.y0;
   if (unpack.row_length == 0) unpack.row_length = width;
-  if (x < xmin) {
-    unpack.skip_pixels += xmin - x;
-    width -= xmin - x;
-    x = xmin;
-  }
-  if (x + width > xmax) width -= x + width - xmax;
-  if (width <= 0) return false;
-  if (y < ymin) {
-    unpack.skip_rows += ymin - y;
-    height -= ymin - y;
-    y = ymin;
-  }
-  if (y + height > ymax) height -= y + height - ymax;
-  return height > 0;
+  return clip_axis(t.x0, t.x1, x, width, unpack.skip_pixels) &&
+         clip_axis(height_fb - t.y1, height_fb - t.y0, y, height, unpack.skip_rows);
 }
 
 // The window position glDrawPixels and glCopyPixels draw at: the raster
