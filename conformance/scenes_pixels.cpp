@@ -217,6 +217,11 @@ void pixels_edges(const GLDispatch& gl, int w, int h) {
   reset_pixel_state(gl);
   clear_all(gl, 0.0f, 0.0f, 0.2f, 1.0f);
   const std::vector<GLubyte> img = gradient_rgba(12, 10);
+  // First, under everything else: an image zoomed over every edge.
+  gl.PixelZoom(7.5f, 6.25f);
+  gl.WindowPos2i(-3, -2);
+  gl.DrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.PixelZoom(1.0f, 1.0f);
   const float pos[][2] = {{-5.0f, -3.0f},     {float(w) - 7.0f, -4.0f}, {-6.0f, float(h) - 5.0f},
                           {float(w) - 4.0f, float(h) - 6.0f},           {20.5f, 20.5f},
                           {35.49f, 20.5001f}, {-0.5f, 30.0f},           {50.0f, -0.5f},
@@ -231,6 +236,13 @@ void pixels_edges(const GLDispatch& gl, int w, int h) {
   gl.PixelZoom(-1.5f, -2.0f);
   gl.WindowPos2i(5, 5);
   gl.DrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  // Zoomed copies (quads, not blits) across the right and top edges.
+  gl.PixelZoom(1.5f, 1.25f);
+  gl.WindowPos2i(w - 9, 20);
+  gl.CopyPixels(10, 10, 12, 10, GL_COLOR);
+  gl.PixelZoom(0.75f, 2.5f);
+  gl.WindowPos2i(30, h - 11);
+  gl.CopyPixels(0, 0, 16, 12, GL_COLOR);
   gl.PixelZoom(1.0f, 1.0f);
   gl.RasterPos3f(30.0f, 30.0f, 5.0f);  // outside the depth range: invalid
   gl.DrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
@@ -685,12 +697,9 @@ void add_pixel_scenes(std::vector<Scene>& scenes) {
   ties_linear.format = OSMESA_BGRA;
   ties_linear.depth_bits = ties_linear.stencil_bits = 0;
   scenes.push_back(ties_linear);
-  // Approximate: a quad the draw module clips (past the left edge) gets
-  // planes from the clipped triangles, which FixedGL does not reproduce
-  // (12 pixels).
-  Scene edges = make("pixels_edges", 80, 60, pixels_edges);
-  edges.exact = false;
-  scenes.push_back(edges);
+  // A quad past an edge is clipped by the draw module: its planes are the
+  // clipped triangles'.
+  scenes.push_back(make("pixels_edges", 80, 60, pixels_edges));
   scenes.push_back(make("pixels_depth_test", 100, 60, pixels_depth_test));
   scenes.push_back(make("pixels_fragment_ops", 96, 48, pixels_fragment_ops));
   scenes.push_back(make("pixels_depth_images", 80, 50, pixels_depth_images));

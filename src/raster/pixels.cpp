@@ -12,6 +12,7 @@
 #include "raster/draw_target.h"
 #include "raster/image_layout.h"
 #include "raster/setup.h"
+#include "tnl/clip.h"
 #include "tnl/pipeline.h"
 
 namespace fgl::raster {
@@ -378,80 +379,89 @@ Texel client_texel(const Context& ctx, const ClientImage& im, int i, int j) {
   return t;
 }
 
-// The quad of st_draw_quad: window position and texture coordinates of
-// each corner.
-struct QuadVertex {
-  float x, y, s, t;
-};
-
-// One of the quad's triangles as llvmpipe rasterizes it: its covered pixels
+// One of the triangles llvmpipe rasterizes for the quad: its covered pixels
 // and the texture coordinate planes they sample with.
 struct QuadPiece {
   PrimitiveSetup cover;
   Plane s, t;
 };
 
-// One fan triangle through the triangle setup (no culling for the quad),
-// its texture coordinate planes from its corners in the setup's order. (The
-// coordinates are perspective-corrected, but every corner has 1/w = 1: the
-// premultiply and the per-pixel divide change nothing.)
-bool fan_triangle(const DrawTarget& target, const QuadVertex& a, const QuadVertex& b,
-                  const QuadVertex& c, QuadPiece& piece) {
-  const QuadVertex* q[3] = {&a, &b, &c};
-  RasterVertex rv[3];
-  for (int i = 0; i < 3; ++i) rv[i] = {q[i]->x, q[i]->y, 0.0f, 1.0f, {}, {}, 0.0f};
-  const RasterVertex* order[3];
-  if (!setup_triangle(RasterKey{}, target, rv[0], rv[1], rv[2], piece.cover, order)) return false;
-  const QuadVertex& v0 = *q[order[0] - rv];
-  const QuadVertex& v1 = *q[order[1] - rv];
-  const QuadVertex& v2 = *q[order[2] - rv];
-  const PlaneBasis basis = plane_basis(*order[0], *order[1], *order[2]);
-  piece.s = make_plane(basis, v0.s, v1.s, v2.s);
-  piece.t = make_plane(basis, v0.t, v1.t, v2.t);
+// The texture coordinates ride in a corner's first two colour slots, which
+// the clipper interpolates as draw_pipe_clip's interp() does every attribute.
+constexpr size_t kS = 0, kT = 1;
+
+// A triangle through the triangle setup (no culling for the quad), its
+// texture coordinate planes from its corners in the setup's order. (They
+// are perspective-corrected, but every corner has 1/w = 1: the premultiply
+// and the per-pixel divide change nothing.)
+bool setup_piece(const DrawTarget& target, const RasterVertex& a, const RasterVertex& b,
+                 const RasterVertex& c, std::vector<QuadPiece>& pieces) {
+  QuadPiece piece;
+  const RasterVertex* o[3];
+  if (!setup_triangle(RasterKey{}, target, a, b, c, piece.cover, o)) return false;
+  const PlaneBasis basis = plane_basis(*o[0], *o[1], *o[2]);
+  piece.s = make_plane(basis, o[0]->color[kS], o[1]->color[kS], o[2]->color[kS]);
+  piece.t = make_plane(basis, o[0]->color[kT], o[1]->color[kT], o[2]->color[kT]);
+  pieces.push_back(piece);
   return true;
 }
 
-// lp_setup_vbuf's rect() for st_draw_quad's fan (lower left, lower right,
-// upper right, upper left in clip space). Its rectangle path
-// (lp_setup_rect.c) needs the linear rasterizer, which OSMesa's contexts
-// never get, not even a BGRA one without depth (measured): the quad is the
-// fan's two triangles, each with planes of its own. Returns the pieces made.
-int quad_pieces(const DrawTarget& target, const QuadVertex q[4], QuadPiece pieces[2]) {
-  int n = 0;
-  if (fan_triangle(target, q[0], q[1], q[2], pieces[n])) ++n;
-  if (fan_triangle(target, q[0], q[2], q[3], pieces[n])) ++n;
-  return n;
+// One triangle of the fan as the draw module hands it on: whole when it
+// is inside the view volume, else the fan (i-1, i, 0) of its clipped
+// polygon (draw_pipe_clip.c, no guard band for llvmpipe without its linear
+// rasterizer).
+void add_fan_triangle(const DrawTarget& target, const tnl::Viewport& vp, const tnl::ClipVertex& a,
+                      const tnl::ClipVertex& b, const tnl::ClipVertex& c,
+                      std::vector<QuadPiece>& pieces) {
+  const uint32_t mask = a.clipmask | b.clipmask | c.clipmask;
+  if (!mask) {
+    setup_piece(target, a.win, b.win, c.win, pieces);
+    return;
+  }
+  tnl::ClipVertex polygon[tnl::kMaxClippedVertices];
+  bool edges[tnl::kMaxClippedVertices];
+  const int n = tnl::clip_triangle(a, b, c, mask, vp, false, tnl::kAllEdges, polygon, edges);
+  for (int i = 2; i < n; ++i) setup_piece(target, polygon[i - 1].win, polygon[i].win, polygon[0].win, pieces);
 }
 
 // draw_textured_quad: the quad from window (x, y) over width*zoom_x by
 // height*zoom_y pixels, in clip space for a viewport the size of the
-// framebuffer (y inverted), then mapped as the draw module maps vertices.
-// `invert` puts texture row 0 at the top (glCopyPixels' texture).
-int quad(const Context& ctx, const DrawTarget& target, int x, int y, int width, int height,
-         bool invert, QuadPiece pieces[2]) {
+// framebuffer (y inverted), mapped as the draw module maps vertices.
+// st_draw_quad's fan (lower left, lower right, upper right, upper left in
+// clip space) reaches lp_setup_vbuf's rect(), whose rectangle path needs
+// the linear rasterizer: OSMesa's contexts never get it, not even a BGRA
+// one without depth (measured), so the quad is the fan's two triangles,
+// each with planes of its own. `invert` puts texture row 0 at the top
+// (glCopyPixels' texture).
+std::vector<QuadPiece> quad(const Context& ctx, const DrawTarget& target, int x, int y, int width,
+                            int height, bool invert) {
   const Framebuffer& fb = *target.fb;
   const float fw = float(fb.width), fh = float(fb.height);
   const float gx[2] = {float(x), float(x) + float(width) * ctx.pixel_mode.zoom_x};
   const float gy[2] = {float(y), float(y) + float(height) * ctx.pixel_mode.zoom_y};
+  const float cz = ctx.current.raster_pos[2] * 2.0f - 1.0f;
+  const tnl::Viewport vp{{fw * 0.5f, fh * -0.5f, 0.5f}, {0.5f * fw, 0.5f * fh, 0.5f}};
   const bool fused = ctx.derived.fused_mul_add;
-  auto window = [&](float v, float size, float scale) {
-    const float clip = v / size * 2.0f - 1.0f;
-    return fused ? numerics::mul_add<true>(clip, scale, 0.5f * size)
-                 : numerics::mul_add<false>(clip, scale, 0.5f * size);
+  auto window = [&](float clip, int axis) {
+    return fused ? numerics::mul_add<true>(clip, vp.scale[axis], vp.translate[axis])
+                 : numerics::mul_add<false>(clip, vp.scale[axis], vp.translate[axis]);
   };
-  float wx[2], wy[2];
-  for (int i = 0; i < 2; ++i) {
-    wx[i] = window(gx[i], fw, fw * 0.5f);
-    wy[i] = window(gy[i], fh, fh * -0.5f);
-    // The sub-pixel grid's range (NaN fails too); beyond it nothing is drawn.
-    if (!(std::fabs(wx[i]) < 4194304.0f && std::fabs(wy[i]) < 4194304.0f)) return 0;
-  }
+  auto corner = [&](int i, int j, float s, float t) {
+    tnl::ClipVertex v;
+    v.clip = {gx[i] / fw * 2.0f - 1.0f, gy[j] / fh * 2.0f - 1.0f, cz, 1.0f};
+    v.clipmask = tnl::compute_clipmask(v.clip);
+    v.win = {window(v.clip[0], 0), window(v.clip[1], 1), 0.0f, 1.0f, {}, {}, 0.0f};
+    v.win.color[kS] = s;
+    v.win.color[kT] = t;
+    return v;
+  };
   const float t_bottom = invert ? 0.0f : 1.0f, t_top = invert ? 1.0f : 0.0f;
-  const QuadVertex q[4] = {{wx[0], wy[1], 0.0f, t_bottom},
-                           {wx[1], wy[1], 1.0f, t_bottom},
-                           {wx[1], wy[0], 1.0f, t_top},
-                           {wx[0], wy[0], 0.0f, t_top}};
-  return quad_pieces(target, q, pieces);
+  const tnl::ClipVertex q[4] = {corner(0, 1, 0.0f, t_bottom), corner(1, 1, 1.0f, t_bottom),
+                                corner(1, 0, 1.0f, t_top), corner(0, 0, 0.0f, t_top)};
+  std::vector<QuadPiece> pieces;
+  add_fan_triangle(target, vp, q[0], q[1], q[2], pieces);
+  add_fan_triangle(target, vp, q[0], q[2], q[3], pieces);
+  return pieces;
 }
 
 // Nearest filtering with CLAMP_TO_EDGE: floor(coord * size), clamped.
@@ -509,14 +519,14 @@ std::array<float, 4> fragment_color(const FragmentSource& f, const Texel& t) {
 // piece's texture coordinate planes; runs of pixels sharing a texel go to
 // the kernels as one box of that colour, depth and stencil reference.
 template <class TexelAt>
-void draw_quad(const RasterKey& base, const DrawTarget& target, const QuadPiece* pieces, int count,
+void draw_quad(const RasterKey& base, const DrawTarget& target, const std::vector<QuadPiece>& pieces,
                int tex_w, int tex_h, const FragmentSource& f, bool fused, TexelAt&& texel_at) {
   RasterKey key = base;
   const numerics::DenormalsAreZero daz;
-  for (const QuadPiece* p = pieces; p != pieces + count; ++p) {
-    for (int py = p->cover.y0; py <= p->cover.y1; ++py) {
+  for (const QuadPiece& p : pieces) {
+    for (int py = p.cover.y0; py <= p.cover.y1; ++py) {
       int xl, xr;
-      if (!row_span(p->cover, py, xl, xr)) continue;
+      if (!row_span(p.cover, py, xl, xr)) continue;
       int run_start = xl, run_i = -1, run_j = -1;
       Texel texel;
       auto flush = [&](int end) {
@@ -528,8 +538,8 @@ void draw_quad(const RasterKey& base, const DrawTarget& target, const QuadPiece*
       };
       for (int px = xl; px <= xr; ++px) {
         const float fx = float(px), fy = float(py);
-        const float s = fused ? eval<true>(p->s, fx, fy) : eval<false>(p->s, fx, fy);
-        const float t = fused ? eval<true>(p->t, fx, fy) : eval<false>(p->t, fx, fy);
+        const float s = fused ? eval<true>(p.s, fx, fy) : eval<false>(p.s, fx, fy);
+        const float t = fused ? eval<true>(p.t, fx, fy) : eval<false>(p.t, fx, fy);
         const int i = nearest(s, tex_w), j = nearest(t, tex_h);
         if (i == run_i && j == run_j) continue;
         flush(px - 1);
@@ -782,10 +792,9 @@ GLenum draw_pixels(Context& ctx, const ClientImage& image) {
   im.height = std::min(im.height, kMaxTextureSize);
   if (!im.pixels) return GL_OUT_OF_MEMORY;  // make_texture finds no image
   const PixelKind kind = kind_of_format(im.format);
-  QuadPiece pieces[2];
-  const int n = quad(ctx, target, x, y, im.width, im.height, false, pieces);
+  const std::vector<QuadPiece> pieces = quad(ctx, target, x, y, im.width, im.height, false);
   const FragmentSource f = fragment_source(ctx, kind, ctx.current.raster_color);
-  draw_quad(pixel_key(ctx, kind), target, pieces, n, im.width, im.height, f, ctx.derived.fused_mul_add,
+  draw_quad(pixel_key(ctx, kind), target, pieces, im.width, im.height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return client_texel(ctx, im, i, j); });
   return GL_NO_ERROR;
 }
@@ -820,10 +829,9 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
   // The temporary texture cannot be that large: nothing is drawn.
   if (width > kMaxTextureSize || height > kMaxTextureSize) return GL_NO_ERROR;
   const DrawTarget target = draw_target(ctx);
-  QuadPiece pieces[2];
-  const int n = quad(ctx, target, dx, dy, width, height, true, pieces);
+  const std::vector<QuadPiece> pieces = quad(ctx, target, dx, dy, width, height, true);
   const FragmentSource f = fragment_source(ctx, kind, ctx.current.color);
-  draw_quad(pixel_key(ctx, kind), target, pieces, n, width, height, f, ctx.derived.fused_mul_add,
+  draw_quad(pixel_key(ctx, kind), target, pieces, width, height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return src.texel(*fb, kind, i, j); });
   return GL_NO_ERROR;
 }

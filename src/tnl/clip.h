@@ -24,6 +24,10 @@ constexpr uint32_t kEdge0 = 1, kEdge1 = 2, kEdge2 = 4, kAllEdges = 7;
 // the line stipple pattern starts over.
 constexpr uint32_t kResetStipple = 8;
 
+// The view volume's outcode bits of a clip-space position, with llvm's
+// unordered comparisons: a NaN coordinate is outside every plane.
+uint32_t compute_clipmask(const Vec4& c);
+
 // A triangle grows by at most one vertex per plane.
 constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;
 

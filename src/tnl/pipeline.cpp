@@ -19,18 +19,6 @@ namespace {
 
 using numerics::mul_add;
 
-// llvm's unordered comparisons: a NaN coordinate is outside every plane.
-uint32_t compute_clipmask(const Vec4& c) {
-  uint32_t mask = 0;
-  if (!(c[0] <= c[3])) mask |= kClipRight;
-  if (!(0.0f <= c[0] + c[3])) mask |= kClipLeft;
-  if (!(c[1] <= c[3])) mask |= kClipTop;
-  if (!(0.0f <= c[1] + c[3])) mask |= kClipBottom;
-  if (!(0.0f <= c[2] + c[3])) mask |= kClipNear;
-  if (!(c[2] <= c[3])) mask |= kClipFar;
-  return mask;
-}
-
 // generate_clipmask's user planes: a multiply, then fmuladd for y, z, w;
 // unordered, so a NaN distance clips.
 template <bool kFused>
