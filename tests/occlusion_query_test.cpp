@@ -166,6 +166,7 @@ TEST(QueriesVsMesa, SamplesPassedMatch) {
         gl.Disable(GL_SCISSOR_TEST);
         gl.PointSize(3.0f);
         gl.LineWidth(2.0f);
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // the bitmaps' rows are one byte
         count(t, id, "points, lines and a bitmap", [&] {
           gl.Begin(GL_POINTS);
           for (int i = 0; i < 7; ++i) gl.Vertex2f(-0.8f + 0.2f * float(i), 0.5f);
@@ -185,8 +186,9 @@ TEST(QueriesVsMesa, SamplesPassedMatch) {
         gl.RasterPos2f(-0.5f, -0.5f);
         gl.Bitmap(8, 8, 0, 0, 0, 0, block);
         count(t, id, "a bitmap cached before glBeginQuery", [&] { quad(gl, 0.8f, 0.8f, 0.9f, 0.9f, 0.0f); });
-        // Pixel rectangles: glDrawPixels' quad counts, and so does a
-        // glCopyPixels quad (zoomed); a copy that is a blit draws no quad.
+        // Pixel rectangles: glDrawPixels' quad counts, and so do a
+        // glCopyPixels quad and a copy Mesa blits (llvmpipe's blitter draws a
+        // quad too).
         static const GLubyte image[6 * 5 * 4] = {};
         static const GLfloat depths[6 * 5] = {};
         gl.WindowPos2i(3, 4);
