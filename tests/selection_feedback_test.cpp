@@ -160,7 +160,7 @@ TEST(SelectionVsMesa, ErrorsMatch) {
 
 // Shapes for feedback: smooth and flat coloured triangles, a lit quad, a
 // clipped triangle, line strips and loops, points, a polygon-mode outline,
-// a bitmap and pass-through tokens.
+// a bitmap, pixel rectangles and pass-through tokens.
 void feedback_scene(const GLDispatch& gl) {
   gl.Viewport(0, 0, 64, 48);
   gl.MatrixMode(GL_PROJECTION);
@@ -263,6 +263,11 @@ void feedback_scene(const GLDispatch& gl) {
   static const GLubyte bits[8] = {0xff, 0, 0xff, 0, 0xff, 0, 0xff, 0};
   gl.RasterPos3f(0.0f, 0.0f, -3.0f);
   gl.Bitmap(8, 8, 0.0f, 0.0f, 4.0f, 2.0f, bits);
+  static const GLubyte pixels[16] = {};
+  gl.DrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  gl.DrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);  // a token all the same
+  gl.CopyPixels(0, 0, 2, 2, GL_COLOR);
+  gl.CopyPixels(0, 0, 0, 2, GL_COLOR);  // no token
   gl.PassThrough(-1.5f);
 }
 

@@ -14,12 +14,6 @@ namespace {
 
 using numerics::mul_add;
 
-// Per-pixel evaluation, lp_bld_interp.c: a = fmuladd(dady, y, fmuladd(dadx, x, a0)).
-template <bool kFused>
-FGL_ALWAYS_INLINE float eval(const Plane& p, float px, float py) {
-  return mul_add<kFused>(p.dady, py, mul_add<kFused>(p.dadx, px, p.a0));
-}
-
 // The depth and alpha tests' comparison of a fragment value with the stored
 // or reference one.
 inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
@@ -35,33 +29,6 @@ inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
   }
 }
 
-// Exact horizontal extent of the covered pixels of row py: each edge is a
-// linear function of px, so its sign change is found by integer division.
-bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
-  int64_t lo = s.x0, hi = s.x1;  // inclusive
-  for (int i = 0; i < s.num_edges; ++i) {
-    const Edge& e = s.edge[i];
-    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
-    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
-    if (d == 0) {
-      if (r <= 0) return false;
-    } else if (d > 0) {
-      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
-      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
-      const int64_t last = (r % d == 0) ? q - 1 : q;
-      hi = std::min(hi, last);
-    } else {
-      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
-      const int64_t nd = -d, nr = -r;
-      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
-      lo = std::max(lo, q + 1);
-    }
-  }
-  if (lo > hi) return false;
-  xl = int(lo);
-  xr = int(hi);
-  return true;
-}
 
 template <int kDepthBits>
 inline uint32_t depth_value(float z) {
@@ -507,6 +474,54 @@ FillFn pick_fill(const RasterKey& key, int depth_bits) {
 }
 
 }  // namespace
+
+// Exact horizontal extent of the covered pixels of row py: each edge is a
+// linear function of px, so its sign change is found by integer division.
+bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
+  int64_t lo = s.x0, hi = s.x1;  // inclusive
+  for (int i = 0; i < s.num_edges; ++i) {
+    const Edge& e = s.edge[i];
+    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
+    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
+    if (d == 0) {
+      if (r <= 0) return false;
+    } else if (d > 0) {
+      // r - d*px > 0  <=>  px < r/d  <=>  px <= ceil(r/d) - 1
+      const int64_t q = r / d - ((r % d != 0 && r < 0) ? 1 : 0);  // floor(r/d)
+      const int64_t last = (r % d == 0) ? q - 1 : q;
+      hi = std::min(hi, last);
+    } else {
+      // r + |d|*px > 0  <=>  px > -r/|d|  <=>  px >= floor(-r/|d|) + 1
+      const int64_t nd = -d, nr = -r;
+      const int64_t q = nr / nd - ((nr % nd != 0 && nr < 0) ? 1 : 0);
+      lo = std::max(lo, q + 1);
+    }
+  }
+  if (lo > hi) return false;
+  xl = int(lo);
+  xr = int(hi);
+  return true;
+}
+
+void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, int x1,
+              float window_z, const std::array<float, 4>& rgba) {
+  PrimitiveSetup s;
+  s.num_edges = 0;
+  s.x0 = std::max(x0, target.x0);
+  s.x1 = std::min(x1, target.x1 - 1);
+  s.y0 = s.y1 = row;
+  if (s.x0 > s.x1 || row < target.y0 || row >= target.y1) return;
+  s.z = {window_z, 0.0f, 0.0f};
+  s.w = {1.0f, 0.0f, 0.0f};
+  for (size_t c = 0; c < 4; ++c) s.color[c] = {rgba[c], 0.0f, 0.0f};
+  // A box has no secondary colour of its own: with GL_COLOR_SUM unlit, the
+  // sum adds the key's constant (the current secondary colour); otherwise
+  // the quad's unwritten varying, zero.
+  for (size_t c = 0; c < 3; ++c)
+    s.spec[c] = {key.constant_spec ? key.constant_spec_rgb[c] : 0.0f, 0.0f, 0.0f};
+  s.spec_constant = true;
+  fill_primitive(key, target, s);
+}
 
 void fill_primitive(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
   const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;

@@ -20,18 +20,6 @@ namespace {
 
 using numerics::mul_add;
 
-// llvm's unordered comparisons: a NaN coordinate is outside every plane.
-uint32_t compute_clipmask(const Vec4& c) {
-  uint32_t mask = 0;
-  if (!(c[0] <= c[3])) mask |= kClipRight;
-  if (!(0.0f <= c[0] + c[3])) mask |= kClipLeft;
-  if (!(c[1] <= c[3])) mask |= kClipTop;
-  if (!(0.0f <= c[1] + c[3])) mask |= kClipBottom;
-  if (!(0.0f <= c[2] + c[3])) mask |= kClipNear;
-  if (!(c[2] <= c[3])) mask |= kClipFar;
-  return mask;
-}
-
 // generate_clipmask's user planes: a multiply, then fmuladd for y, z, w;
 // unordered, so a NaN distance clips.
 template <bool kFused>
@@ -239,10 +227,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   }
   // texenv_doing_secondary_color: the lit secondary colour, or GL_COLOR_SUM's.
   key.separate_specular = (lighting.enabled && lighting.separate_specular) || ctx.fog.color_sum;
-  if (ctx.fog.color_sum && !lighting.enabled && !ctx.batch.secondary_color_varying) {
-    key.constant_spec = true;  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED of COLOR1
-    clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
-  }
+  if (!lighting.enabled && !ctx.batch.secondary_color_varying) use_constant_secondary_color(ctx, key);
   const PolygonState& poly = ctx.polygon;
   key.polygon_offset = (poly.offset_fill || poly.offset_line || poly.offset_point) &&
                        (poly.offset_factor != 0.0f || poly.offset_units != 0.0f);
@@ -696,6 +681,12 @@ void draw_points(Context& ctx, const LightingSetup& lighting,
 }
 
 }  // namespace
+
+void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key) {
+  if (!ctx.fog.color_sum) return;
+  key.separate_specular = key.constant_spec = true;
+  clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
+}
 
 raster::RasterKey fragment_key(const Context& ctx) {
   raster::RasterKey key;

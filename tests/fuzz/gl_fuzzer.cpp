@@ -22,7 +22,8 @@ constexpr const char* kHandGenerated[] = {
     "IndexPointer", "SecondaryColorPointer", "FogCoordPointer", "ArrayElement", "DrawArrays", "DrawElements", "DrawRangeElements",
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
-    "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries", "SelectBuffer", "FeedbackBuffer",
+    "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries",
+    "SelectBuffer", "FeedbackBuffer", "DrawPixels",
     "VertexPointerEXT", "NormalPointerEXT", "ColorPointerEXT", "IndexPointerEXT",
     "TexCoordPointerEXT", "EdgeFlagPointerEXT",
 };
