@@ -500,5 +500,46 @@ TEST(StateVsMesa, PointParametersMatch) {
   });
 }
 
+// glReadPixels into GL 1.2's packed types: a smooth gradient (every 8-bit
+// value in some channel) read back as each type and format Mesa accepts,
+// byte for byte; the formats a packed type does not take are errors.
+TEST(StateVsMesa, ReadPixelsPackedTypesMatch) {
+  ContextSpec spec;
+  spec.width = 64;
+  spec.height = 8;
+  expect_same_as_mesa(
+      [](Trace& t) {
+        const GLDispatch& gl = t.gl;
+        gl.Begin(GL_QUADS);
+        gl.Color4f(0.0f, 1.0f, 0.3f, 0.0f);
+        gl.Vertex2f(-1.0f, -1.0f);
+        gl.Color4f(1.0f, 0.0f, 0.7f, 1.0f);
+        gl.Vertex2f(1.0f, -1.0f);
+        gl.Color4f(0.5f, 0.2f, 1.0f, 0.6f);
+        gl.Vertex2f(1.0f, 1.0f);
+        gl.Color4f(0.1f, 0.9f, 0.0f, 0.3f);
+        gl.Vertex2f(-1.0f, 1.0f);
+        gl.End();
+        gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+        const GLenum types[] = {GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
+                                GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+                                GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+                                GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
+                                GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV};
+        for (GLenum type : types)
+          for (GLenum format : {GL_RGB, GL_RGBA, GL_BGRA, GL_BGR, GL_DEPTH_COMPONENT}) {
+            std::vector<uint8_t> out(64 * 8 * 4 + 16, 0xa5);
+            gl.ReadPixels(0, 0, 64, 8, format, type, out.data());
+            const std::string label = error_name(type) + " " + error_name(format);
+            t.error(label);
+            std::string bytes;
+            for (uint8_t b : out) bytes += "0123456789abcdef"[b >> 4], bytes += "0123456789abcdef"[b & 15];
+            t.note(label, bytes);
+          }
+      },
+      spec);
+}
+
 }  // namespace
 }  // namespace fgltest

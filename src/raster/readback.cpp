@@ -102,6 +102,70 @@ void store_index(GLenum type, uint32_t value, uint8_t* dst) {
 
 uint8_t channel(uint32_t rgba, int ch) { return uint8_t(rgba >> (8 * ch)); }
 
+// GL 1.2's packed pixel types: the components, in format order, packed into
+// one value of `bytes` bytes with the first in the high bits, or in the low
+// bits for the _REV types.
+struct PackedType {
+  GLenum type;
+  int bytes;
+  int bits[4];  // per component, in format order
+  bool reversed;
+  int components() const { return bits[3] ? 4 : 3; }
+};
+constexpr PackedType kPackedTypes[] = {
+    {GL_UNSIGNED_BYTE_3_3_2, 1, {3, 3, 2, 0}, false},
+    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, {3, 3, 2, 0}, true},
+    {GL_UNSIGNED_SHORT_5_6_5, 2, {5, 6, 5, 0}, false},
+    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, {5, 6, 5, 0}, true},
+    {GL_UNSIGNED_SHORT_4_4_4_4, 2, {4, 4, 4, 4}, false},
+    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, {4, 4, 4, 4}, true},
+    {GL_UNSIGNED_SHORT_5_5_5_1, 2, {5, 5, 5, 1}, false},
+    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, {5, 5, 5, 1}, true},
+    {GL_UNSIGNED_INT_8_8_8_8, 4, {8, 8, 8, 8}, false},
+    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, {8, 8, 8, 8}, true},
+    {GL_UNSIGNED_INT_10_10_10_2, 4, {10, 10, 10, 2}, false},
+    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, {10, 10, 10, 2}, true},
+};
+
+const PackedType* find_packed(GLenum type) {
+  for (const PackedType& p : kPackedTypes)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
+// _mesa_error_check_format_and_type: three-component packed types take
+// GL_RGB only; the four-component ones GL_RGBA or GL_BGRA.
+bool packed_format_ok(const PackedType& p, GLenum format) {
+  return p.components() == 3 ? format == GL_RGB : format == GL_RGBA || format == GL_BGRA;
+}
+
+// An 8-bit channel at `bits` bits as _mesa_unorm_to_unorm rescales it:
+// narrower with rounding, wider by EXTEND_NORMALIZED_INT (multiply by
+// max / 255 in integers, then repeat the top bits).
+uint32_t rescale_unorm8(uint32_t x, int bits) {
+  const uint32_t max = (1u << bits) - 1;
+  if (bits < 8) return (x * max + 127) / 255;
+  if (bits == 8) return x;
+  return x * (max / 255) + (bits % 8 ? x >> (8 - bits % 8) : 0);
+}
+
+void store_packed(uint32_t rgba, const ColorLayout& layout, const PackedType& p, uint8_t* dst) {
+  uint32_t value = 0;
+  int shift = p.reversed ? 0 : 8 * p.bytes;
+  for (int c = 0; c < layout.count; ++c) {
+    const uint32_t v = rescale_unorm8(channel(rgba, layout.channel[c]), p.bits[c]);
+    if (!p.reversed) shift -= p.bits[c];
+    value |= v << shift;
+    if (p.reversed) shift += p.bits[c];
+  }
+  if (p.bytes == 1) *dst = uint8_t(value);
+  if (p.bytes == 2) {
+    const uint16_t v16 = uint16_t(value);
+    std::memcpy(dst, &v16, 2);
+  }
+  if (p.bytes == 4) std::memcpy(dst, &value, 4);
+}
+
 void store_color(uint32_t rgba, const ColorLayout& layout, GLenum type, uint8_t* dst) {
   const int size = type_size(type);
   for (int c = 0; c < layout.count; ++c) {
@@ -130,7 +194,9 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   const bool is_depth = format == GL_DEPTH_COMPONENT;
   const bool is_stencil = format == GL_STENCIL_INDEX;
   if (!layout && !is_depth && !is_stencil) return GL_INVALID_ENUM;
-  if (type_size(type) == 0) return GL_INVALID_ENUM;
+  const PackedType* packed = find_packed(type);
+  if (!packed && type_size(type) == 0) return GL_INVALID_ENUM;
+  if (packed && !packed_format_ok(*packed, format)) return GL_INVALID_OPERATION;
   const Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return GL_INVALID_OPERATION;
   if (layout && ctx.pixel_mode.read_buffer == GL_NONE) return GL_INVALID_OPERATION;  // no colour read buffer
@@ -139,8 +205,9 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   if (!pixels || width == 0 || height == 0) return GL_NO_ERROR;
 
   const int components = layout ? layout->count : 1;
-  const ImageLayout pl =
-      image_layout(ctx.pack, width, size_t(components) * size_t(type_size(type)));
+  const size_t pixel_bytes =
+      packed ? size_t(packed->bytes) : size_t(components) * size_t(type_size(type));
+  const ImageLayout pl = image_layout(ctx.pack, width, pixel_bytes);
   uint8_t* const origin = static_cast<uint8_t*>(pixels);
   // Pixels outside the framebuffer are left untouched.
   const int x0 = std::max(x, 0), x1 = std::min(x + width, fb->width);
@@ -151,7 +218,9 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
     for (int wx = x0; wx < x1; ++wx) {
       uint8_t* dst = row + size_t(wx - x) * pl.pixel_bytes;
       const size_t idx = fb_row + size_t(wx);
-      if (layout)
+      if (packed)
+        store_packed(fb->color[idx], *layout, *packed, dst);
+      else if (layout)
         store_color(fb->color[idx], *layout, type, dst);
       else if (is_depth)
         store_depth(*fb, idx, type, dst);
