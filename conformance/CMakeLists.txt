@@ -52,7 +52,8 @@ add_executable(fixedgl_conformance
   scenes_polygon_mode.cpp
   scenes_fog.cpp
   scenes_pixels.cpp
-  scenes_gl14.cpp)
+  scenes_gl14.cpp
+  scenes_eval.cpp)
 target_compile_options(fixedgl_conformance PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_conformance PRIVATE fixedgl_harness)
 

@@ -51,6 +51,8 @@ void add_list_scenes(std::vector<Scene>& scenes);
 void add_fog_scenes(std::vector<Scene>& scenes);
 // GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.
 void add_gl14_scenes(std::vector<Scene>& scenes);
+// Evaluators: curves, surfaces, automatic normals (scenes_eval.cpp).
+void add_eval_scenes(std::vector<Scene>& scenes);
 // glPolygonMode and edge flags (scenes_polygon_mode.cpp).
 void add_polygon_mode_scenes(std::vector<Scene>& scenes);
 // User clip planes (scenes_clip_planes.cpp).

@@ -20,6 +20,7 @@ std::vector<Scene> all_scenes() {
   add_polygon_mode_scenes(scenes);
   add_fog_scenes(scenes);
   add_gl14_scenes(scenes);
+  add_eval_scenes(scenes);
   add_random_scenes(scenes);
   // Names key the output files and --filter; a duplicate is a corpus bug.
   std::set<std::string> names;

@@ -6,6 +6,7 @@
 // and are not compared.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -539,6 +540,114 @@ TEST(StateVsMesa, ReadPixelsPackedTypesMatch) {
           }
       },
       spec);
+}
+
+// Evaluator state against Mesa: glMap1/glMap2 errors in Mesa's order (also
+// from a display list, which checks when it runs), glGetMap in every type
+// for the initial and the set maps, glMapGrid, the enables and GL_EVAL_BIT.
+TEST(StateVsMesa, EvaluatorStateMatches) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    auto map_values = [&](GLenum target, const std::string& label) {
+      for (GLenum query : {GL_COEFF, GL_ORDER, GL_DOMAIN}) {
+        GLfloat f[64];
+        GLdouble d[64];
+        GLint i[64];
+        std::fill(std::begin(f), std::end(f), -99.0f);
+        std::fill(std::begin(d), std::end(d), -99.0);
+        std::fill(std::begin(i), std::end(i), -99);
+        gl.GetMapfv(target, query, f);
+        gl.GetMapdv(target, query, d);
+        gl.GetMapiv(target, query, i);
+        std::string v;
+        for (int k = 0; k < 12; ++k)
+          v += float_bits(f[k]) + "/" + double_bits(d[k]) + "/" + std::to_string(i[k]) + " ";
+        t.note(label + " " + error_name(target) + " " + error_name(query), v);
+      }
+      t.error(label + " queries");
+    };
+    for (GLenum target = GL_MAP1_COLOR_4; target <= GL_MAP1_VERTEX_4; ++target) map_values(target, "initial");
+    for (GLenum target = GL_MAP2_COLOR_4; target <= GL_MAP2_VERTEX_4; ++target) map_values(target, "initial");
+    const GLfloat pts[24] = {0.5f, -1.25f, 2.5f, 3.75f, 1.5f, 0.49999997f, -2.5f, 7.0f,
+                             1.0f, 2.0f,  3.0f, 4.0f,  5.0f, 6.0f,        7.0f, 8.0f,
+                             9.0f, 10.f,  11.f, 12.f,  13.f, 14.f,        15.f, 16.f};
+    gl.Map1f(GL_MAP1_VERTEX_3, 0.25f, 2.5f, 4, 3, pts);  // stride 4 skips a value
+    map_values(GL_MAP1_VERTEX_3, "set");
+    const GLdouble dpts[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    gl.Map2d(GL_MAP2_TEXTURE_COORD_2, -1.0, 1.0, 6, 2, 0.5, 2.5, 2, 3, dpts);
+    map_values(GL_MAP2_TEXTURE_COORD_2, "set");
+    gl.Map1f(GL_MAP1_COLOR_4, 1.0f, 1.0f, 4, 2, pts);
+    t.error("glMap1 u1 == u2", GL_INVALID_VALUE);
+    gl.Map1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 4, 0, pts);
+    t.error("glMap1 order 0", GL_INVALID_VALUE);
+    gl.Map1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 4, 31, pts);
+    t.error("glMap1 order 31", GL_INVALID_VALUE);
+    gl.Map1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 4, 2, nullptr);
+    t.error("glMap1 without points", GL_INVALID_VALUE);
+    gl.Map1f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 4, 2, pts);
+    t.error("glMap1 with a 2D target", GL_INVALID_ENUM);
+    gl.Map1f(GL_MAP1_COLOR_4, 0.0f, 1.0f, 3, 2, pts);
+    t.error("glMap1 stride 3 for 4 components", GL_INVALID_VALUE);
+    gl.Map2f(GL_MAP2_NORMAL, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 2, 2, pts);
+    t.error("glMap2 vstride 2", GL_INVALID_VALUE);
+    gl.Map2f(GL_MAP2_NORMAL, 0.0f, 1.0f, 6, 2, 0.5f, 0.5f, 3, 2, pts);
+    t.error("glMap2 v1 == v2", GL_INVALID_VALUE);
+    map_values(GL_MAP1_COLOR_4, "after the errors");
+    gl.GetMapfv(GL_MAP1_COLOR_4, GL_DEPTH_TEST, nullptr);
+    t.error("glGetMapfv(bad query)", GL_INVALID_ENUM);
+    gl.GetMapfv(GL_DEPTH_TEST, GL_COEFF, nullptr);
+    t.error("glGetMapfv(bad target)", GL_INVALID_ENUM);
+    // Compiled: a target without components is replayed without points.
+    const GLuint list = gl.GenLists(1);
+    gl.NewList(list, GL_COMPILE);
+    gl.Map1f(GL_DEPTH_TEST, 0.0f, 1.0f, 4, 2, pts);
+    gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 2, 0.0f, 1.0f, 4, 2, pts);
+    gl.MapGrid2f(3, 0.0f, 2.0f, 5, -1.0f, 1.0f);
+    gl.EndList();
+    t.error("compiled", GL_NO_ERROR);
+    gl.CallList(list);
+    t.error("the list's glMap1(GL_DEPTH_TEST)", GL_INVALID_VALUE);
+    map_values(GL_MAP2_COLOR_4, "from the list");
+    t.floats(GL_MAP2_GRID_DOMAIN, 4, "GL_MAP2_GRID_DOMAIN from the list");
+    t.integers(GL_MAP2_GRID_SEGMENTS, 2, "GL_MAP2_GRID_SEGMENTS from the list");
+    gl.DeleteLists(list, 1);
+    gl.MapGrid1f(0, 0.0f, 1.0f);
+    t.error("glMapGrid1f(0)", GL_INVALID_VALUE);
+    gl.MapGrid2d(4, 0.0, 1.0, 0, 0.0, 1.0);
+    t.error("glMapGrid2d(vn 0)", GL_INVALID_VALUE);
+    gl.MapGrid1d(7, -3.0, 9.5);
+    t.floats(GL_MAP1_GRID_DOMAIN, 2, "GL_MAP1_GRID_DOMAIN");
+    t.integers(GL_MAP1_GRID_SEGMENTS, 1, "GL_MAP1_GRID_SEGMENTS");
+    t.integers(GL_MAX_EVAL_ORDER, 1, "GL_MAX_EVAL_ORDER");
+    gl.EvalMesh1(GL_FILL, 0, 3);
+    t.error("glEvalMesh1(GL_FILL)", GL_INVALID_ENUM);
+    gl.EvalMesh2(GL_LINE_STRIP, 0, 3, 0, 3);
+    t.error("glEvalMesh2(GL_LINE_STRIP)", GL_INVALID_ENUM);
+    gl.Begin(GL_POINTS);
+    gl.EvalMesh1(GL_POINT, 0, 3);
+    gl.End();
+    t.error("glEvalMesh1 inside glBegin/glEnd", GL_INVALID_OPERATION);
+    gl.Begin(GL_POINTS);
+    gl.EvalCoord1f(0.5f);
+    gl.EvalPoint2(1, 1);
+    gl.End();
+    t.error("glEvalCoord inside glBegin/glEnd", GL_NO_ERROR);
+    // Enables, GL_AUTO_NORMAL and GL_EVAL_BIT.
+    gl.Enable(GL_MAP1_VERTEX_4);
+    gl.Enable(GL_MAP2_TEXTURE_COORD_3);
+    gl.Enable(GL_AUTO_NORMAL);
+    gl.PushAttrib(GL_EVAL_BIT);
+    gl.Disable(GL_MAP1_VERTEX_4);
+    gl.Disable(GL_AUTO_NORMAL);
+    gl.Enable(GL_MAP2_INDEX);
+    gl.MapGrid1f(2, 5.0f, 6.0f);
+    gl.PopAttrib();
+    for (GLenum cap : {GL_MAP1_VERTEX_4, GL_MAP2_TEXTURE_COORD_3, GL_AUTO_NORMAL, GL_MAP2_INDEX})
+      t.is_enabled(cap, "after glPopAttrib " + error_name(cap));
+    t.floats(GL_MAP1_GRID_DOMAIN, 2, "GL_MAP1_GRID_DOMAIN after glPopAttrib");
+    t.booleans(GL_AUTO_NORMAL, 1, "glGet GL_AUTO_NORMAL");
+    t.error("evaluator state", GL_NO_ERROR);
+  });
 }
 
 }  // namespace

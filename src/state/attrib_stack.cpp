@@ -28,6 +28,7 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_FOG_BIT), &AttribSnapshot::fog, &Context::fog);
   f(GLbitfield(GL_POLYGON_STIPPLE_BIT), &AttribSnapshot::polygon_stipple,
     &Context::polygon_stipple);
+  f(GLbitfield(GL_EVAL_BIT), &AttribSnapshot::eval, &Context::eval);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ struct AttribSnapshot {
   PixelModeState pixel_mode;
   FogState fog;
   PolygonStippleState polygon_stipple;
+  EvalState eval;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

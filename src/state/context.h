@@ -309,6 +309,38 @@ struct PointState {
   }
 };
 
+// Evaluators (GL 1.x 5.1). The nine targets of each dimension, in enum
+// order from GL_MAP1_COLOR_4 (and GL_MAP2_COLOR_4), with their sizes.
+constexpr int kEvalTargets = 9;
+constexpr int kMaxEvalOrder = 30;  // MAX_EVAL_ORDER
+constexpr int kEvalComponents[kEvalTargets] = {4, 1, 3, 1, 2, 3, 4, 3, 4};
+enum EvalTarget {
+  kEvalColor4, kEvalIndex, kEvalNormal, kEvalTexture1, kEvalTexture2, kEvalTexture3,
+  kEvalTexture4, kEvalVertex3, kEvalVertex4
+};
+// A map's control points, packed (Mesa's _mesa_copy_map_points), and its
+// domain with the reciprocal extent the evaluation scales by.
+struct EvalMap {
+  int uorder = 1, vorder = 1;  // vorder is 1 for the curves
+  float u1 = 0.0f, u2 = 1.0f, du = 0.0f;
+  float v1 = 0.0f, v2 = 1.0f, dv = 0.0f;
+  std::vector<float> points;
+};
+struct EvalMaps {
+  std::array<EvalMap, kEvalTargets> map1, map2;
+  EvalMaps();  // the initial points of each target (_mesa_init_eval)
+};
+// GL_EVAL_BIT: the enables, GL_AUTO_NORMAL and the grids (not the maps).
+struct EvalState {
+  std::array<bool, kEvalTargets> map1{}, map2{};
+  bool auto_normal = false;
+  int grid1_un = 1;
+  float grid1_u1 = 0.0f, grid1_u2 = 1.0f, grid1_du = 1.0f;
+  int grid2_un = 1, grid2_vn = 1;
+  float grid2_u1 = 0.0f, grid2_u2 = 1.0f, grid2_du = 1.0f;
+  float grid2_v1 = 0.0f, grid2_v2 = 1.0f, grid2_dv = 1.0f;
+};
+
 // glRenderMode's selection and feedback (GL 1.x 5.2, 5.3; Mesa's
 // feedback.c). Neither is pushed by glPushAttrib.
 constexpr int kMaxNameStackDepth = 64;  // MAX_NAME_STACK_DEPTH
@@ -568,6 +600,8 @@ struct Context {
   FogState fog;
   PolygonStippleState polygon_stipple;
   QueryState queries;
+  EvalState eval;
+  EvalMaps eval_maps;
   GLenum render_mode = GL_RENDER;
   SelectionState selection;
   FeedbackState feedback;

@@ -54,7 +54,26 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.logic_op),
     FGL_PENDING_CAP(GL_TEXTURE_1D),
     FGL_PENDING_CAP(GL_TEXTURE_2D),
-    FGL_PENDING_CAP(GL_AUTO_NORMAL),
+    // The evaluator maps, in EvalTarget order.
+    FGL_CAP(GL_MAP1_COLOR_4 + 0, eval.map1[0]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 1, eval.map1[1]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 2, eval.map1[2]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 3, eval.map1[3]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 4, eval.map1[4]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 5, eval.map1[5]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 6, eval.map1[6]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 7, eval.map1[7]),
+    FGL_CAP(GL_MAP1_COLOR_4 + 8, eval.map1[8]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 0, eval.map2[0]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 1, eval.map2[1]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 2, eval.map2[2]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 3, eval.map2[3]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 4, eval.map2[4]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 5, eval.map2[5]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 6, eval.map2[6]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 7, eval.map2[7]),
+    FGL_CAP(GL_MAP2_COLOR_4 + 8, eval.map2[8]),
+    FGL_CAP(GL_AUTO_NORMAL, eval.auto_normal),
 };
 
 #undef FGL_CAP

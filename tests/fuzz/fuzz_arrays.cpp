@@ -502,6 +502,35 @@ void op_select_feedback_buffer(Harness& h) {
     glFeedbackBuffer(n, kTypes[in.below(6)], static_cast<GLfloat*>(p));
 }
 
+constexpr int kMaxEvalOrderForFuzz = 30;  // GL_MAX_EVAL_ORDER
+
+// glMap1/glMap2 with orders and strides that stay inside the control point
+// block (negative strides are refused before any read), and glGetMap with
+// room for the largest map.
+void op_map(Harness& h) {
+  Input& in = h.in;
+  static std::vector<GLfloat> block(kMaxEvalOrderForFuzz * kMaxEvalOrderForFuzz * 4 * 2, 0.5f);
+  static std::vector<GLfloat> out(kMaxEvalOrderForFuzz * kMaxEvalOrderForFuzz * 4 + 4);
+  const bool two_d = in.chance(2);
+  const GLenum target = in.chance(8) ? in.any_enum()
+                                     : GLenum((two_d ? GL_MAP2_COLOR_4 : GL_MAP1_COLOR_4) + in.below(9));
+  const GLint uorder = GLint(in.below(33)) - 1, vorder = GLint(in.below(33)) - 1;
+  const GLint vstride = GLint(in.below(10)) - 1, ustride = GLint(in.below(two_d ? 160 : 10)) - 1;
+  const int64_t last = int64_t(std::max(uorder - 1, 0)) * std::max(ustride, 0) +
+                       int64_t(std::max(vorder - 1, 0)) * std::max(vstride, 0) + 4;
+  h.expect(outside_only(h, kAnyError));
+  if (in.chance(4)) {
+    glGetMapfv(target, GLenum(GL_COEFF + in.below(4)), out.data());
+  } else if (last <= int64_t(block.size())) {
+    const float u1 = in.any_float(), u2 = in.any_float();
+    if (two_d)
+      glMap2f(target, u1, u2, ustride, uorder, in.any_float(), in.any_float(), vstride, vorder,
+              block.data());
+    else
+      glMap1f(target, u1, u2, ustride, uorder, block.data());
+  }
+}
+
 void op_buffer_data(Harness& h) {
   Input& in = h.in;
   static const GLenum kUsages[] = {GL_STATIC_DRAW, GL_DYNAMIC_DRAW, GL_STREAM_READ, 0x1234};
@@ -545,6 +574,7 @@ std::span<const Op> array_ops() {
       {"Bitmap", op_bitmap},                  {"PolygonStipple", op_polygon_stipple},
       {"GenDeleteNames", op_gen_delete_names},
       {"SelectFeedbackBuffer", op_select_feedback_buffer},
+      {"Map", op_map},
       {"GetPolygonStipple", op_get_polygon_stipple},
       {"DrawPixels", op_draw_pixels},
   };

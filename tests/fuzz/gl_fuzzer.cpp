@@ -23,7 +23,8 @@ constexpr const char* kHandGenerated[] = {
     "MultiDrawArrays", "MultiDrawElements", "InterleavedArrays", "ReadPixels",
     "BufferData", "BufferSubData", "GetBufferSubData", "Bitmap", "PolygonStipple",
     "GetPolygonStipple", "GenBuffers", "DeleteBuffers", "GenQueries", "DeleteQueries",
-    "SelectBuffer", "FeedbackBuffer", "DrawPixels",
+    "SelectBuffer", "FeedbackBuffer", "DrawPixels", "Map1f", "Map1d", "Map2f", "Map2d",
+    "GetMapfv", "GetMapdv", "GetMapiv",
     "VertexPointerEXT", "NormalPointerEXT", "ColorPointerEXT", "IndexPointerEXT",
     "TexCoordPointerEXT", "EdgeFlagPointerEXT",
 };
