@@ -27,6 +27,12 @@ target_compile_options(fixedgl_internal_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_internal_tests PRIVATE
   fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
 
+# A program drawing from an atexit handler, after thread_local storage is gone.
+add_executable(fixedgl_atexit_draw_test atexit_draw_test.cpp)
+target_compile_options(fixedgl_atexit_draw_test PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_atexit_draw_test PRIVATE fixedgl_core Threads::Threads m ${CMAKE_DL_LIBS})
+add_test(NAME unit.atexit_draw COMMAND fixedgl_atexit_draw_test)
+
 add_executable(fixedgl_thread_tests thread_test.cpp)
 target_compile_options(fixedgl_thread_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_thread_tests PRIVATE

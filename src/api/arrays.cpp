@@ -76,7 +76,7 @@ void fetch_indexed(Context& ctx, GLsizei count, const void* indices) {
     for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(ctx, uint32_t(idx[i]));
     return;
   }
-  thread_local std::vector<uint32_t> slot_of;  // batch slot + 1, 0 when not fetched yet
+  std::vector<uint32_t>& slot_of = ctx.scratch.element_slots;  // batch slot + 1, 0 when not fetched yet
   slot_of.assign(size_t(max_index) + 1, 0);
   std::vector<uint32_t>& elements = ctx.batch.elements;
   elements.resize(size_t(count));

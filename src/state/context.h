@@ -602,6 +602,15 @@ struct Context {
   QueryState queries;
   EvalState eval;
   EvalMaps eval_maps;
+  // Buffers the draw paths reuse from draw to draw. They belong to the
+  // context rather than to thread_local storage: programs draw from atexit
+  // handlers (piglit's teardown, GLUT demos), after the thread's
+  // thread_local objects have been destroyed.
+  struct DrawScratch {
+    std::shared_ptr<void> clip_vertices;  // std::vector<tnl::ClipVertex>, tnl/pipeline.cpp
+    std::vector<int> segment_indices;     // tnl/segments.h
+    std::vector<uint32_t> element_slots;  // api/arrays.cpp
+  } scratch;
   GLenum render_mode = GL_RENDER;
   SelectionState selection;
   FeedbackState feedback;

@@ -621,7 +621,7 @@ void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
   const bool constant_interp = key.flat && !key.constant_color;
   TriangleStages stages(ctx, key, out, two_side, constant_interp);
   const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
-  for_each_segment(mode, int(verts.size()), max_segment,
+  for_each_segment(mode, int(verts.size()), max_segment, ctx.scratch.segment_indices,
                    [&](const std::vector<int>& indices, bool split_before, bool split_after) {
                      draw_triangle_segment(mode, verts, indices, stages, vp, two_side,
                                            constant_interp, kind, split_before, split_after);
@@ -739,7 +739,8 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
     vp.scale[k] = d.scale[k];
     vp.translate[k] = d.translate[k];
   }
-  thread_local std::vector<ClipVertex> processed;
+  if (!ctx.scratch.clip_vertices) ctx.scratch.clip_vertices = std::make_shared<std::vector<ClipVertex>>();
+  std::vector<ClipVertex>& processed = *static_cast<std::vector<ClipVertex>*>(ctx.scratch.clip_vertices.get());
   const VertexBatch& batch = ctx.batch;
   const bool indexed = !batch.elements.empty();
   const size_t unique = indexed ? batch.size() : count;

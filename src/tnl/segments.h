@@ -41,15 +41,16 @@ inline int trim_count(int count, SplitRule r) {
 // Calls segment(indices, split_before, split_after) for each segment of a
 // `count`-vertex draw of `mode` (DRAW_SPLIT_BEFORE/AFTER: a segment follows
 // or precedes a cut); indices are into the draw's vertices. `max_override`
-// (when non-zero) is the segment limit of indexed draws.
+// (when non-zero) is the segment limit of indexed draws; `indices` is the
+// caller's scratch buffer for them.
 template <class Segment>
-void for_each_segment(GLenum mode, int count, int max_override, Segment&& segment) {
+void for_each_segment(GLenum mode, int count, int max_override, std::vector<int>& indices,
+                      Segment&& segment) {
   const SplitRule rule = split_rule(mode);
   count = trim_count(count, rule);
   if (count == 0) return;
   const bool fan = mode == GL_TRIANGLE_FAN || mode == GL_POLYGON;
   const int max = max_override ? max_override : fan ? kMaxFanSegmentVertices : kMaxSegmentVertices;
-  thread_local std::vector<int> indices;
   auto emit = [&](int start, int n) {
     indices.clear();
     // Fan segments after the first restart from the hub vertex.
