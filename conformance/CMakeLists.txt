@@ -44,6 +44,7 @@ add_executable(fixedgl_conformance
   scenes_arrays.cpp
   scenes_lighting.cpp
   scenes_stress.cpp
+  scenes_stress_suite.cpp
   scenes_lists.cpp
   scenes_fragment.cpp
   scenes_lines.cpp

@@ -45,6 +45,9 @@ void add_array_scenes(std::vector<Scene>& scenes);
 void add_lighting_scenes(std::vector<Scene>& scenes);
 // NaN, Inf, huge coordinates, singular matrices (scenes_stress.cpp).
 void add_stress_scenes(std::vector<Scene>& scenes);
+// The numerical stress suite: one hostile input per scene
+// (scenes_stress_suite.cpp).
+void add_stress_suite_scenes(std::vector<Scene>& scenes);
 // Display lists (scenes_lists.cpp).
 void add_list_scenes(std::vector<Scene>& scenes);
 // GL_FOG (scenes_fog.cpp).

@@ -11,6 +11,7 @@ std::vector<Scene> all_scenes() {
   add_array_scenes(scenes);
   add_lighting_scenes(scenes);
   add_stress_scenes(scenes);
+  add_stress_suite_scenes(scenes);
   add_list_scenes(scenes);
   add_fragment_scenes(scenes);
   add_line_scenes(scenes);

@@ -1619,6 +1619,7 @@ void get(GLenum pname, T* out) {
   };
   switch (pname) {
     case GL_MAX_LIGHTS: v[0] = kMaxLights; break;
+    case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = kMaxViewport; n = 2; break;
     case GL_LIGHT_MODEL_AMBIENT: copy(c.light_model_ambient, 4); color = true; break;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c.local_viewer; break;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c.two_side; break;

@@ -59,6 +59,15 @@ FGL_ALWAYS_INLINE void viewport_map(const Vec4& clip, const Viewport& vp, raster
   win.oow = oow;
 }
 
+// The draw module's clamp_vertex_color (draw_llvm.c do_clamp_vertex_color):
+// lp_build_clamp, min(x, 1) then max(x, 0) on SSE's minps/maxps, which
+// return their second operand for a NaN: a NaN output becomes 1.
+void clamp_vertex_color(const Vec4& in, std::array<float, 4>& out) {
+  for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01_nan_to_one(in[size_t(c)]);
+}
+
+// Mesa's CLAMP on the CPU (the constant colour of a draw without a colour
+// array): a NaN becomes 0.
 void clamp_color(const Vec4& in, std::array<float, 4>& out) {
   for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01(in[size_t(c)]);
 }
@@ -135,17 +144,17 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.win.fog = fog.distance == FogDistance::kNone ? 0.0f : fog_coordinate(fog, batch.position[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
-      clamp_color(batch.color[i], v.win.color);
+      clamp_vertex_color(batch.color[i], v.win.color);
       continue;
     }
     LitColors lit;
     lighting.light_vertex(lighting, batch.position[i], batch.normal[i],
                           batch.materials[batch.material_index[i]], batch.color[i], lit);
-    clamp_color(lit.front0, v.win.color);
-    clamp_color(lit.front1, v.win.spec);
+    clamp_vertex_color(lit.front0, v.win.color);
+    clamp_vertex_color(lit.front1, v.win.spec);
     if (!lighting.two_side) continue;  // back colours are read only then
-    clamp_color(lit.back0, v.back_color);
-    clamp_color(lit.back1, v.back_spec);
+    clamp_vertex_color(lit.back0, v.back_color);
+    clamp_vertex_color(lit.back1, v.back_spec);
   }
 }
 

@@ -1,0 +1,651 @@
+// The numerical stress suite (issue 7): many small named cases, one hostile
+// input each, so a failure names what broke. Every case is an ordinary exact
+// scene (FixedGL must match OSMesa bit for bit, colour and depth), and the
+// stress ctest (runner --stress) also measures both libraries against refgl,
+// the double-precision reference: FixedGL may never be farther from it than
+// OSMesa is.
+//
+// The cases: coordinates from 1e-30 to 1e30 and denormal; NaN and Inf in
+// vertices, colours, normals and matrices; w near 0 and negative; triangles
+// crossing the near plane at grazing angles; singular and near-singular
+// modelviews under lighting; zero and tiny normals with GL_NORMALIZE and
+// GL_RESCALE_NORMAL; shininess 0 and 128 with N.H near 0 and 1; spot cutoffs
+// 0, 90 and 180 with exponents 0 and 128; attenuation that overflows;
+// slivers, degenerate and sub-pixel triangles; 1x1 and the largest
+// framebuffers and viewports; strips and polygons of a million vertices;
+// a far/near ratio of 1e7.
+#include "scene.h"
+#include "scene_util.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace scene;
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr double kPi = 3.14159265358979323846;
+
+// Red, green and blue corners: interpolation errors show in every channel.
+const Color kCorner[3] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+
+// One smooth triangle, vertex i coloured kCorner[i]; w = 1 uses glVertex3f.
+void corner_triangle(const GLDispatch& gl, const float (&v)[3][4]) {
+  std::vector<Vertex> vs;
+  for (int i = 0; i < 3; ++i) vs.push_back(Vertex{v[i][0], v[i][1], v[i][2], v[i][3], kCorner[i]});
+  emit(gl, GL_TRIANGLES, vs);
+}
+
+// NDC setup, a dark clear and the depth test on (LESS).
+void ndc_frame(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  gl.DepthFunc(GL_LESS);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+}
+
+// --- Coordinate magnitudes ---------------------------------------------------
+
+// Three overlapping triangles (depth-tested) in units of `s`, seen through
+// glOrtho(-s, s, -s, s, -s, s): the image is the same for every s the
+// arithmetic survives.
+void scaled_coords(const GLDispatch& gl, int w, int h, double s) {
+  setup_ndc(gl, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.Ortho(-s, s, -s, s, -s, s);
+  gl.MatrixMode(GL_MODELVIEW);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  const float f = static_cast<float>(s);
+  const float tris[][3][4] = {
+      {{-0.9f * f, -0.8f * f, 0.5f * f, 1}, {0.7f * f, -0.6f * f, -0.5f * f, 1}, {-0.1f * f, 0.9f * f, 0, 1}},
+      {{-0.6f * f, 0.7f * f, -0.3f * f, 1}, {-0.3f * f, -0.9f * f, 0.2f * f, 1}, {0.9f * f, 0.2f * f, 0.1f * f, 1}},
+      {{0.1f * f, 0.1f * f, -0.9f * f, 1}, {0.3f * f, 0.15f * f, -0.9f * f, 1}, {0.2f * f, 0.4f * f, 0.9f * f, 1}},
+  };
+  for (const auto& t : tris) corner_triangle(gl, t);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Vertices far outside the view volume (identity projection): the clipper
+// cuts 1e10..1e30 down to the window.
+void huge_clipped(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  const float tris[][3][4] = {
+      {{-1e30f, -0.9f, 0, 1}, {1e30f, -0.8f, 0, 1}, {0, -0.2f, 0, 1}},
+      {{-0.9f, 1e20f, 0.2f, 1}, {-0.8f, -1e20f, 0.2f, 1}, {-0.2f, 0, 0.2f, 1}},
+      {{0.2f, 0.2f, 1e10f, 1}, {0.9f, 0.3f, -1e10f, 1}, {0.5f, 0.9f, 0, 1}},
+      {{-1e30f, 1e30f, 0, 1}, {1e30f, 1e30f, 0, 1}, {0, -1e30f, 0.5f, 1}},
+  };
+  for (const auto& t : tris) corner_triangle(gl, t);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// --- Non-finite inputs -------------------------------------------------------
+
+// A row of triangles, each with `bad` in component `slot` (0-3: x, y, z, w)
+// of one vertex, next to a finite triangle; then one with every vertex bad.
+void nonfinite_vertices(const GLDispatch& gl, int w, int h, float bad) {
+  ndc_frame(gl, w, h);
+  for (int slot = 0; slot < 4; ++slot) {
+    const float x = -0.95f + 0.48f * slot;
+    float t[3][4] = {{x, -0.9f, 0, 1}, {x + 0.4f, -0.9f, 0, 1}, {x + 0.2f, -0.1f, 0, 1}};
+    t[slot % 3][slot] = bad;
+    corner_triangle(gl, t);
+    const float ok[3][4] = {{x, 0.1f, 0, 1}, {x + 0.4f, 0.1f, 0, 1}, {x + 0.2f, 0.9f, 0, 1}};
+    corner_triangle(gl, ok);
+  }
+  const float all_bad[3][4] = {{bad, bad, bad, bad}, {bad, 0, 0, 1}, {0, bad, 0, 1}};
+  corner_triangle(gl, all_bad);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Triangles whose colours carry `bad` in one channel each (unlit: clamped
+// colours, GL leaves a NaN's value open).
+void nonfinite_colours(const GLDispatch& gl, int w, int h, float bad) {
+  ndc_frame(gl, w, h);
+  for (int channel = 0; channel < 4; ++channel) {
+    const float x = -0.95f + 0.48f * channel;
+    std::vector<Vertex> vs = {vtx(x, -0.9f, 0, kCorner[0]), vtx(x + 0.4f, -0.9f, 0, kCorner[1]),
+                              vtx(x + 0.2f, 0.9f, 0, kCorner[2])};
+    float* c = &vs[1].c.r;
+    c[channel] = bad;
+    vs[2].c.a = -bad;
+    emit(gl, GL_TRIANGLES, vs);
+  }
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// A matrix with `bad` at column-major index `at`, loaded into `mode`; a
+// triangle drawn through it, then one through the identity beside it.
+void nonfinite_matrix(const GLDispatch& gl, int w, int h, GLenum mode, float bad, int at) {
+  ndc_frame(gl, w, h);
+  GLfloat m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  m[at] = bad;
+  gl.MatrixMode(mode);
+  gl.LoadMatrixf(m);
+  const float t[3][4] = {{-0.9f, -0.9f, 0, 1}, {0.5f, -0.7f, 0, 1}, {-0.2f, 0.8f, 0, 1}};
+  corner_triangle(gl, t);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  const float u[3][4] = {{0.1f, -0.2f, 0.5f, 1}, {0.9f, -0.1f, 0.5f, 1}, {0.6f, 0.9f, 0.5f, 1}};
+  corner_triangle(gl, u);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// A modelview of 1e30 and a projection of 1e-30: the product is the
+// identity, the factors overflow and underflow a vertex of 1e9 on their own.
+void matrix_overflow(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.Scalef(1e-30f, 1e-30f, 1e-30f);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Scalef(1e30f, 1e30f, 1e30f);
+  const float t[3][4] = {{-0.9f, -0.9f, 0, 1}, {0.9f, -0.6f, 0.5f, 1}, {0, 0.9f, -0.5f, 1}};
+  corner_triangle(gl, t);
+  const float big[3][4] = {{-1e9f, -1e9f, 0, 1}, {1e9f, -1e9f, 0, 1}, {0, 1e9f, 0, 1}};
+  corner_triangle(gl, big);
+  gl.LoadIdentity();
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// --- Homogeneous w -------------------------------------------------------------
+
+// The same NDC triangle with all three w at `w`, for each w in the list,
+// side by side; x y z scaled by w so the divide recovers them.
+void small_w(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  const float ws[] = {1e-3f, 1e-7f, 1e-20f, 1e-38f, 1e-40f};
+  int i = 0;
+  for (float q : ws) {
+    const float x = -0.95f + 0.38f * i++;
+    const float t[3][4] = {{x * q, -0.9f * q, 0, q}, {(x + 0.35f) * q, -0.9f * q, 0.3f * q, q},
+                           {(x + 0.1f) * q, 0.9f * q, -0.3f * q, q}};
+    corner_triangle(gl, t);
+  }
+  // One vertex's w tends to 0 from above: the triangle reaches to infinity.
+  const float reach[3][4] = {{-0.5f, 0.2f, 0, 1}, {0.5f, 0.2f, 0, 1}, {0.0f, 0.5f, 0, 1e-6f}};
+  corner_triangle(gl, reach);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// w < 0: entirely negative (GL clips it all away: |x| <= w has no solution),
+// and triangles whose vertices straddle w = 0 (external triangles).
+void negative_w(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  const float tris[][3][4] = {
+      {{0.5f, 0.5f, 0, -1}, {-0.5f, 0.5f, 0, -1}, {0, -0.5f, 0, -1}},
+      {{-0.5f, -0.5f, 0, 1}, {0.5f, -0.5f, 0, 1}, {0, 0.5f, 0, -1}},
+      {{-0.3f, 0.2f, 0.1f, -0.5f}, {0.6f, 0.1f, 0.2f, 1}, {0.2f, 0.8f, -0.2f, 2}},
+      {{-0.9f, -0.9f, 0, 1}, {-0.2f, -0.9f, 0, -1e-7f}, {-0.9f, -0.2f, 0, 1}},
+  };
+  for (const auto& t : tris) corner_triangle(gl, t);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// glFrustum(near 1, far 100); triangles nearly parallel to the near plane
+// and crossing it (the cut line moves far for a small change of slope), and
+// triangles nearly edge-on to the eye that pierce it.
+void near_plane_grazing(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 1.0, 1.0, 1.0, 100.0);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  const float tris[][3][4] = {
+      {{-2, -2, -1.0001f, 1}, {2, -2, -0.9999f, 1}, {0, 2, -1.00001f, 1}},
+      {{-0.9f, 0.1f, -1.000001f, 1}, {0.9f, 0.3f, -0.999999f, 1}, {0, 0.9f, -1, 1}},
+      {{-0.5f, -0.5f, -0.5f, 1}, {0.5f, -0.5f, -0.5f, 1}, {0, -0.499f, -60, 1}},
+      {{-0.4f, 0.3f, -0.2f, 1}, {-0.39f, 0.3f, -80, 1}, {-0.4f, 0.31f, -80, 1}},
+  };
+  for (const auto& t : tris) corner_triangle(gl, t);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// --- Lighting ----------------------------------------------------------------
+
+using NormalFn = std::function<void(float x, float y, float n[3])>;
+
+// An n x n grid of triangles over [-0.9, 0.9]^2 at z = 0, each vertex with
+// the normal `normal` gives it.
+void lit_grid(const GLDispatch& gl, int n, const NormalFn& normal) {
+  gl.Begin(GL_TRIANGLES);
+  auto vertex = [&](int i, int j) {
+    const float x = -0.9f + 1.8f * i / n, y = -0.9f + 1.8f * j / n;
+    float nv[3];
+    normal(x, y, nv);
+    gl.Normal3f(nv[0], nv[1], nv[2]);
+    gl.Vertex3f(x, y, 0.0f);
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1);
+      vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1);
+    }
+  gl.End();
+}
+
+void light(const GLDispatch& gl, GLenum pname, float a, float b, float c, float d) {
+  const GLfloat v[4] = {a, b, c, d};
+  gl.Lightfv(GL_LIGHT0, pname, v);
+}
+
+void material(const GLDispatch& gl, GLenum pname, float a, float b, float c, float d) {
+  const GLfloat v[4] = {a, b, c, d};
+  gl.Materialfv(GL_FRONT_AND_BACK, pname, v);
+}
+
+// Every lighting state a lit case touches, set explicitly (a scene must be
+// repeatable in one context): light 0 a white directional light along +z
+// with a dim ambient, a plastic material, normalizing off.
+void lit_frame(const GLDispatch& gl, int w, int h, float shininess = 20.0f) {
+  ndc_frame(gl, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.Disable(GL_NORMALIZE);
+  gl.Disable(GL_RESCALE_NORMAL);
+  light(gl, GL_POSITION, 0, 0, 1, 0);
+  light(gl, GL_AMBIENT, 0.1f, 0.1f, 0.1f, 1);
+  light(gl, GL_DIFFUSE, 0.9f, 0.8f, 0.7f, 1);
+  light(gl, GL_SPECULAR, 1, 1, 1, 1);
+  light(gl, GL_SPOT_DIRECTION, 0, 0, -1, 0);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, 180.0f);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, 0.0f);
+  gl.Lightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 1.0f);
+  gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 0.0f);
+  gl.Lightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0f);
+  material(gl, GL_AMBIENT, 0.3f, 0.2f, 0.2f, 1);
+  material(gl, GL_DIFFUSE, 0.5f, 0.6f, 0.4f, 0.8f);
+  material(gl, GL_SPECULAR, 0.6f, 0.6f, 0.7f, 1);
+  material(gl, GL_EMISSION, 0, 0, 0, 1);
+  gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+void unlit(const GLDispatch& gl) {
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_LIGHT0);
+  gl.Disable(GL_NORMALIZE);
+  gl.Disable(GL_RESCALE_NORMAL);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+}
+
+// A normal tilted from +z by up to `spread` (radians) across the grid.
+NormalFn tilted(float spread, float length = 1.0f) {
+  return [spread, length](float x, float y, float n[3]) {
+    const double ax = spread * x / 0.9, ay = spread * y / 0.9;
+    n[0] = static_cast<float>(length * std::sin(ax) * std::cos(ay));
+    n[1] = static_cast<float>(length * std::sin(ay));
+    n[2] = static_cast<float>(length * std::cos(ax) * std::cos(ay));
+  };
+}
+
+// Non-finite normals: a NaN or Inf component in a band of the grid.
+void nonfinite_normals(const GLDispatch& gl, int w, int h, float bad, bool normalize) {
+  lit_frame(gl, w, h);
+  if (normalize) gl.Enable(GL_NORMALIZE);
+  lit_grid(gl, 6, [bad](float x, float y, float n[3]) {
+    tilted(0.8f)(x, y, n);
+    if (y > -0.4f && y < 0.4f) n[x < -0.3f ? 0 : x < 0.3f ? 1 : 2] = bad;
+  });
+  unlit(gl);
+}
+
+// The modelview scales z by `sz` (0: singular). The grid lies at z = 0, so
+// the image keeps its shape, but the normal matrix (the inverse transpose)
+// grows as 1/sz, and GL leaves it undefined when there is no inverse.
+void scaled_modelview(const GLDispatch& gl, int w, int h, float sz, bool normalize) {
+  lit_frame(gl, w, h);
+  if (normalize) gl.Enable(GL_NORMALIZE);
+  gl.Scalef(1.0f, 1.0f, sz);
+  lit_grid(gl, 6, tilted(0.9f));
+  unlit(gl);
+}
+
+// Normals of length `length` under GL_NORMALIZE (or GL_RESCALE_NORMAL with a
+// modelview scaled by `scale`, undone by the projection).
+void short_normals(const GLDispatch& gl, int w, int h, float length, GLenum fix, float scale) {
+  lit_frame(gl, w, h);
+  gl.Enable(fix);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.Scalef(1.0f / scale, 1.0f / scale, 1.0f / scale);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Scalef(scale, scale, scale);
+  lit_grid(gl, 6, tilted(0.9f, length));
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  unlit(gl);
+}
+
+// Specular highlights with the light and viewer along +z, so H = +z and
+// N.H = n_z: normals spread by up to `spread` from +z (N.H near 1), or lying
+// almost in the plane, n_z from -0.02 to 0.02 (N.H near 0; N.L = N.H too,
+// so the highlight switches off where N.L reaches 0).
+void shininess_case(const GLDispatch& gl, int w, int h, float shininess, bool near_one) {
+  lit_frame(gl, w, h, shininess);
+  material(gl, GL_DIFFUSE, 0.1f, 0.1f, 0.1f, 1);
+  if (near_one) {
+    lit_grid(gl, 8, tilted(0.15f));
+  } else {
+    lit_grid(gl, 8, [](float x, float y, float n[3]) {
+      const double nz = 0.02 * y / 0.9, a = 2.0 * x;
+      const double r = std::sqrt(1.0 - nz * nz);
+      n[0] = static_cast<float>(r * std::cos(a));
+      n[1] = static_cast<float>(r * std::sin(a));
+      n[2] = static_cast<float>(nz);
+    });
+  }
+  unlit(gl);
+}
+
+// A spot light above the grid at (0.1, 0.05, 1) aimed down -z.
+void spot_case(const GLDispatch& gl, int w, int h, float cutoff, float exponent) {
+  lit_frame(gl, w, h);
+  light(gl, GL_POSITION, 0.1f, 0.05f, 1.0f, 1.0f);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, exponent);
+  lit_grid(gl, 12, tilted(0.3f));
+  unlit(gl);
+}
+
+// A positional light at (0, 0, 2) with attenuation factors that overflow
+// single precision, or vanish: each quarter of the window one set.
+void attenuation_overflow(const GLDispatch& gl, int w, int h) {
+  lit_frame(gl, w, h);
+  const float factors[][3] = {{0, 0, 3e38f}, {0, 3e38f, 0}, {1e-30f, 0, 1e-30f}, {3e38f, 3e38f, 3e38f}};
+  for (int q = 0; q < 4; ++q) {
+    gl.Viewport((q % 2) * w / 2, (q / 2) * h / 2, w / 2, h / 2);
+    light(gl, GL_POSITION, 0, 0, 2, 1);
+    gl.Lightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, factors[q][0]);
+    gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, factors[q][1]);
+    gl.Lightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, factors[q][2]);
+    lit_grid(gl, 4, tilted(0.5f));
+  }
+  gl.Viewport(0, 0, w, h);
+  unlit(gl);
+}
+
+// A light at distance 0 from some vertices (constant attenuation 0: 1/0).
+void light_at_vertex(const GLDispatch& gl, int w, int h) {
+  lit_frame(gl, w, h);
+  light(gl, GL_POSITION, 0, 0, 0, 1);
+  gl.Lightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0f);
+  gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 1.0f);
+  lit_grid(gl, 4, tilted(0.5f));
+  unlit(gl);
+}
+
+// --- Rasterization -----------------------------------------------------------
+
+// Long thin triangles, from a thousandth to a millionth of a pixel wide, at
+// several angles, and a fan of slivers around a point (each pixel centre at
+// most once).
+void slivers(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  const float widths[] = {1e-1f, 1e-3f, 1e-6f};
+  int k = 0;
+  for (float t : widths)
+    for (int a = 0; a < 4; ++a, ++k) {
+      const double angle = 0.3 + 0.37 * a;
+      const float cx = 8.0f + 5.0f * k, cy = 32.0f;
+      const float dx = static_cast<float>(30 * std::cos(angle)), dy = static_cast<float>(30 * std::sin(angle));
+      std::vector<Vertex> vs = {vtx(cx - dx, cy - dy, 0, palette(k)), vtx(cx + dx, cy + dy, 0, kCorner[1]),
+                                vtx(cx + dx + t, cy + dy - t, 0, kCorner[2])};
+      emit(gl, GL_TRIANGLES, vs);
+    }
+  std::vector<Vertex> fan = {vtx(47.5f, 47.5f, 0, kCorner[0])};
+  for (int i = 0; i <= 400; ++i) {
+    const double a = 2 * kPi * i / 400;
+    fan.push_back(vtx(47.5f + static_cast<float>(15 * std::cos(a)), 47.5f + static_cast<float>(15 * std::sin(a)),
+                      0, palette(i)));
+  }
+  emit(gl, GL_TRIANGLE_FAN, fan);
+}
+
+// Zero-area primitives: collinear vertices, repeated vertices, a quad folded
+// onto a line, polygons of one and two vertices, degenerate triangles inside
+// a strip; then one ordinary triangle (the frame is not empty).
+void degenerate(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  emit(gl, GL_TRIANGLES, {vtx(2.5f, 2.5f, 0, kCorner[0]), vtx(30.5f, 30.5f, 0, kCorner[1]), vtx(60.5f, 60.5f, 0, kCorner[2]),
+                          vtx(10, 50, 0, kCorner[0]), vtx(10, 50, 0, kCorner[1]), vtx(10, 50, 0, kCorner[2]),
+                          vtx(5, 40, 0, kCorner[0]), vtx(25, 40, 0, kCorner[1]), vtx(5, 40, 0, kCorner[2])});
+  emit(gl, GL_QUADS, {vtx(40, 10, 0, kCorner[0]), vtx(50, 20, 0, kCorner[1]), vtx(60, 30, 0, kCorner[2]),
+                      vtx(50, 20, 0, kCorner[0])});
+  emit(gl, GL_POLYGON, {vtx(20, 20, 0, kCorner[0])});
+  emit(gl, GL_POLYGON, {vtx(20, 20, 0, kCorner[0]), vtx(40, 40, 0, kCorner[1])});
+  emit(gl, GL_TRIANGLE_STRIP, {vtx(34, 2, 0, kCorner[0]), vtx(34, 2, 0, kCorner[1]), vtx(44, 2, 0, kCorner[2]),
+                               vtx(44, 12, 0, kCorner[0]), vtx(44, 12, 0, kCorner[1]), vtx(54, 12, 0, kCorner[2]),
+                               vtx(54, 2, 0, kCorner[0])});
+  emit(gl, GL_TRIANGLES, {vtx(12, 12, 0, kCorner[0]), vtx(28, 14, 0, kCorner[1]), vtx(14, 30, 0, kCorner[2])});
+}
+
+// A grid of triangles smaller than a pixel at sub-pixel offsets that sweep
+// the pixel: some cover a centre, most cover none.
+void subpixel(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Begin(GL_TRIANGLES);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 16; ++i) {
+      const float x = 4.0f * i + i / 16.0f, y = 4.0f * j + j / 16.0f;
+      const float size = 0.2f + 0.05f * ((i + j) % 8);
+      const Color c = palette(16 * j + i);
+      gl.Color4f(c.r, c.g, c.b, c.a);
+      gl.Vertex2f(x, y);
+      gl.Vertex2f(x + size, y + 0.1f * size);
+      gl.Vertex2f(x + 0.3f * size, y + size);
+    }
+  gl.End();
+}
+
+// A 1x1 window: a triangle that covers the only centre, one that misses it,
+// and one with the centre on its edge.
+void one_pixel(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  emit(gl, GL_TRIANGLES, {vtx(0.6f, 0.6f, 0.5f, kCorner[0]), vtx(0.9f, 0.6f, 0.5f, kCorner[1]),
+                          vtx(0.6f, 0.9f, 0.5f, kCorner[2])});
+  emit(gl, GL_TRIANGLES, {vtx(-3, -3, 0.2f, kCorner[0]), vtx(4, -3, 0.6f, kCorner[1]), vtx(-3, 4, -0.6f, kCorner[2])});
+  emit(gl, GL_TRIANGLES, {vtx(0.5f, 0, 0, kCorner[2]), vtx(1, 1, 0, kCorner[0]), vtx(0.5f, 1, -0.9f, kCorner[1])});
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// A 1x1 viewport inside a larger window.
+void viewport_1x1(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  gl.Viewport(w / 2 - 1, h / 3, 1, 1);
+  const float t[3][4] = {{-1.5f, -1.5f, 0, 1}, {3, -1, 0.5f, 1}, {-1, 3, -0.5f, 1}};
+  corner_triangle(gl, t);
+  gl.Viewport(7, 9, 1, 1);
+  const float miss[3][4] = {{0.1f, 0.1f, 0, 1}, {0.9f, 0.1f, 0, 1}, {0.1f, 0.9f, 0, 1}};
+  corner_triangle(gl, miss);
+  gl.Viewport(0, 0, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// The largest viewport GL_MAX_VIEWPORT_DIMS allows (asked of each library),
+// placed so the window sees a part of it near the viewport's centre, and
+// then past it (glViewport clamps the size).
+void max_viewport(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  GLint dims[2] = {0, 0};
+  gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+  gl.Viewport(w / 2 - dims[0] / 2, h / 2 - dims[1] / 2, dims[0], dims[1]);
+  const float sx = 2.0f * w / dims[0], sy = 2.0f * h / dims[1];  // one window in NDC
+  const float t[3][4] = {{-0.45f * sx, -0.4f * sy, 0, 1}, {0.4f * sx, -0.3f * sy, 0.5f, 1},
+                         {0.1f * sx, 0.45f * sy, -0.5f, 1}};
+  corner_triangle(gl, t);
+  gl.Viewport(0, 0, 4 * dims[0], 4 * dims[1]);
+  const float corner[3][4] = {{-1, -1, 0.2f, 1}, {-1 + 1.5f * sx, -1, 0.2f, 1}, {-1, -1 + 1.5f * sy, 0.2f, 1}};
+  corner_triangle(gl, corner);
+  gl.Viewport(0, 0, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Window-wide triangles on a window of the largest width or height OSMesa
+// accepts (OSMESA_MAX_WIDTH/HEIGHT, 16384 on llvmpipe) but only a few pixels
+// in the other direction.
+void long_window(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  const float t[3][4] = {{-1, -1, 0, 1}, {1, -0.5f, 0.5f, 1}, {-0.3f, 1, -0.5f, 1}};
+  corner_triangle(gl, t);
+  const float u[3][4] = {{0.999f, -1, 0.9f, 1}, {1, 1, -0.9f, 1}, {-0.999f, 1, 0, 1}};
+  corner_triangle(gl, u);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// --- Huge primitives ---------------------------------------------------------
+
+constexpr int kMillion = 1000000;
+
+// A colour that varies smoothly across the window (the slivers of the
+// million-vertex primitives are far thinner than the sub-pixel grid, so a
+// colour changing from vertex to vertex would measure only the snapping).
+void smooth_colour(const GLDispatch& gl, float x, float y) {
+  gl.Color3f(0.5f + 0.45f * std::sin(0.11f * x), 0.5f + 0.45f * std::cos(0.07f * y),
+             0.5f + 0.45f * std::sin(0.05f * (x + y)));
+}
+
+// One GL_TRIANGLE_STRIP of a million vertices zig-zagging along a band about
+// two pixels high across the window: half a million slivers.
+void million_strip(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Begin(GL_TRIANGLE_STRIP);
+  for (int i = 0; i < kMillion; ++i) {
+    const float x = 2.0f + 60.0f * i / kMillion;
+    const float y = 30.7f + 2.6f * (i % 2) + 0.2f * std::sin(0.001f * i);
+    smooth_colour(gl, x, y);
+    gl.Vertex2f(x, y);
+  }
+  gl.End();
+}
+
+// One GL_POLYGON of a million vertices on a circle (a convex polygon GL
+// draws as a fan from its first vertex).
+void million_polygon(const GLDispatch& gl, int w, int h) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Begin(GL_POLYGON);
+  for (int i = 0; i < kMillion; ++i) {
+    const double a = 2 * kPi * i / kMillion;
+    const float x = static_cast<float>(0.5 * w + 10 * std::cos(a));
+    const float y = static_cast<float>(0.5 * h + 10 * std::sin(a));
+    smooth_colour(gl, x, y);
+    gl.Vertex2f(x, y);
+  }
+  gl.End();
+}
+
+// --- Depth precision -----------------------------------------------------------
+
+// glFrustum with far/near = 1e7 (near 0.01, far 1e5): pairs of crossing
+// planes at eye distances 1, 100 and 1e4, so the depth test must resolve
+// their intersection lines with what precision is left far away.
+void depth_ratio(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 0.01, 0.01, 0.01, 1e5);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  const float distances[] = {1.0f, 100.0f, 1e4f};
+  int k = 0;
+  for (float d : distances) {
+    const float y0 = (-0.9f + 0.6f * k++) * d, y1 = y0 + 0.55f * d;
+    const float tilt = 0.05f * d;
+    emit(gl, GL_QUADS, {vtx(-d, y0, -d - tilt, kCorner[0]), vtx(d, y0, -d + tilt, kCorner[0]),
+                        vtx(d, y1, -d + tilt, kCorner[1]), vtx(-d, y1, -d - tilt, kCorner[1])});
+    emit(gl, GL_QUADS, {vtx(-d, y0, -d + tilt, kCorner[2]), vtx(d, y0, -d - tilt, kCorner[2]),
+                        vtx(d, y1, -d - tilt, palette(k)), vtx(-d, y1, -d + tilt, palette(k))});
+  }
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// --- The table -----------------------------------------------------------------
+
+struct Case {
+  std::string name;
+  int width, height;
+  SizedDraw draw;
+  int depth_bits = 24;
+};
+
+std::vector<Case> stress_cases() {
+  std::vector<Case> cases = {
+      {"stress_coords_1e-30", 64, 64, [](auto& gl, int w, int h) { scaled_coords(gl, w, h, 1e-30); }},
+      {"stress_coords_1e30", 64, 64, [](auto& gl, int w, int h) { scaled_coords(gl, w, h, 1e30); }},
+      {"stress_coords_1e30_clipped", 64, 64, huge_clipped},
+      {"stress_denormal_vertices", 64, 64, [](auto& gl, int w, int h) { scaled_coords(gl, w, h, 4e-39); }},
+      {"stress_nan_vertices", 64, 64, [](auto& gl, int w, int h) { nonfinite_vertices(gl, w, h, kNaN); }},
+      {"stress_inf_vertices", 64, 64, [](auto& gl, int w, int h) { nonfinite_vertices(gl, w, h, kInf); }},
+      {"stress_nan_colours", 64, 64, [](auto& gl, int w, int h) { nonfinite_colours(gl, w, h, kNaN); }},
+      {"stress_inf_colours", 64, 64, [](auto& gl, int w, int h) { nonfinite_colours(gl, w, h, kInf); }},
+      {"stress_nan_normals", 64, 64, [](auto& gl, int w, int h) { nonfinite_normals(gl, w, h, kNaN, false); }},
+      {"stress_inf_normals_normalize", 64, 64, [](auto& gl, int w, int h) { nonfinite_normals(gl, w, h, kInf, true); }},
+      {"stress_nan_modelview", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_MODELVIEW, kNaN, 5); }},
+      {"stress_inf_modelview", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_MODELVIEW, kInf, 12); }},
+      {"stress_nan_projection", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_PROJECTION, kNaN, 15); }},
+      {"stress_inf_projection", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_PROJECTION, -kInf, 10); }},
+      {"stress_matrix_overflow", 64, 64, matrix_overflow},
+      {"stress_w_near_zero", 64, 64, small_w},
+      {"stress_negative_w", 64, 64, negative_w},
+      {"stress_near_plane_grazing", 64, 64, near_plane_grazing},
+      {"stress_singular_modelview_normals", 64, 64, [](auto& gl, int w, int h) { scaled_modelview(gl, w, h, 0.0f, false); }},
+      {"stress_singular_modelview_normalize", 64, 64, [](auto& gl, int w, int h) { scaled_modelview(gl, w, h, 0.0f, true); }},
+      {"stress_near_singular_modelview", 64, 64, [](auto& gl, int w, int h) { scaled_modelview(gl, w, h, 1e-7f, true); }},
+      {"stress_near_singular_modelview_1e-30", 64, 64, [](auto& gl, int w, int h) { scaled_modelview(gl, w, h, 1e-30f, true); }},
+      {"stress_zero_normal_normalize", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 0.0f, GL_NORMALIZE, 1.0f); }},
+      {"stress_tiny_normal_normalize", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 1e-20f, GL_NORMALIZE, 1.0f); }},
+      {"stress_denormal_normal_normalize", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 1e-39f, GL_NORMALIZE, 1.0f); }},
+      {"stress_tiny_normal_rescale", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 1e-20f, GL_RESCALE_NORMAL, 1.0f); }},
+      {"stress_rescale_scale_1e-20", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 1.0f, GL_RESCALE_NORMAL, 1e-20f); }},
+      {"stress_rescale_scale_1e20", 64, 64, [](auto& gl, int w, int h) { short_normals(gl, w, h, 1.0f, GL_RESCALE_NORMAL, 1e20f); }},
+      {"stress_attenuation_overflow", 64, 64, attenuation_overflow},
+      {"stress_light_at_vertex", 64, 64, light_at_vertex},
+      {"stress_slivers", 64, 64, slivers},
+      {"stress_degenerate", 64, 64, degenerate},
+      {"stress_subpixel", 64, 64, subpixel},
+      {"stress_framebuffer_1x1", 1, 1, one_pixel},
+      {"stress_viewport_1x1", 64, 64, viewport_1x1},
+      {"stress_max_viewport", 64, 64, max_viewport},
+      {"stress_framebuffer_max_width", 16384, 3, long_window},
+      {"stress_framebuffer_max_height", 3, 16384, long_window},
+      {"stress_million_vertex_strip", 64, 64, million_strip},
+      {"stress_million_vertex_polygon", 64, 64, million_polygon},
+      {"stress_depth_ratio_1e7", 64, 64, depth_ratio},
+      {"stress_depth_ratio_1e7_z16", 64, 64, depth_ratio, 16},
+  };
+  // Shininess 0 and 128 with N.H near 0 and near 1.
+  for (float shininess : {0.0f, 128.0f})
+    for (bool near_one : {false, true}) {
+      std::string name = std::string("stress_shininess_") + (shininess == 0 ? "0" : "128") +
+                         "_ndoth_near_" + (near_one ? "1" : "0");
+      cases.push_back({name, 64, 64, [=](auto& gl, int w, int h) {
+                         shininess_case(gl, w, h, shininess, near_one);
+                       }});
+    }
+  // Spot cutoffs 0, 90 and 180 (no spot) with exponents 0 and 128.
+  for (int cutoff : {0, 90, 180})
+    for (int exponent : {0, 128})
+      cases.push_back({"stress_spot_cutoff_" + std::to_string(cutoff) + "_exp_" +
+                           std::to_string(exponent),
+                       64, 64, [=](auto& gl, int w, int h) {
+                         spot_case(gl, w, h, float(cutoff), float(exponent));
+                       }});
+  return cases;
+}
+
+}  // namespace
+
+void add_stress_suite_scenes(std::vector<Scene>& scenes) {
+  for (Case& c : stress_cases()) {
+    Scene s = make(std::move(c.name), c.width, c.height, std::move(c.draw));
+    s.depth_bits = c.depth_bits;
+    scenes.push_back(std::move(s));
+  }
+}
