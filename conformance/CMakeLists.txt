@@ -65,3 +65,14 @@ endif()
 
 add_test(NAME conformance
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)
+
+# The numerical stress suite against refgl, the double-precision reference:
+# fails when FixedGL is farther from the exact image than OSMesa is (mean or
+# maximum error, coverage, or any pixel where OSMesa is sound: a NaN reaching
+# a pixel), besides the bit-exact comparison every scene gets. About 3 s in
+# a release build (the million-vertex strip and polygon dominate); the
+# timeout catches a hang.
+add_test(NAME stress
+         COMMAND fixedgl_conformance --stress --filter stress_
+                 --out ${CMAKE_BINARY_DIR}/stress-out)
+set_tests_properties(stress PROPERTIES TIMEOUT 300)

@@ -9,6 +9,7 @@
 #include "render.h"
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +35,7 @@ struct Options {
   bool html = false;
   bool list = false;
   bool exact_reference = false;
+  bool stress = false;  // the stress verdict (implies exact_reference)
   int time_frames = 0;  // 0: no timing
 };
 
@@ -52,6 +54,11 @@ void print_usage(const char* program) {
       "                    GL reference (conformance/reference), and report FixedGL's\n"
       "                    and OSMesa's errors against the exact image (informational:\n"
       "                    it does not change which scenes pass)\n"
+      "  --stress          the stress check (implies --exact-reference): also fail\n"
+      "                    when FixedGL is farther from refgl than OSMesa is, in mean\n"
+      "                    or maximum error, coverage, or at any pixel where OSMesa is\n"
+      "                    sound (a NaN reaching a pixel); prints the stress table\n"
+      "                    instead of the exact-reference one (use with --filter stress_)\n"
       "  --list            list the scenes and exit\n",
       program, *FIXEDGL_DEFAULT_LIBRARY ? FIXEDGL_DEFAULT_LIBRARY : "none, give --fixedgl",
       kDefaultReference);
@@ -91,6 +98,8 @@ bool parse_options(int argc, char** argv, Options& o) {
       o.list = true;
     } else if (arg == "--exact-reference") {
       o.exact_reference = true;
+    } else if (arg == "--stress") {
+      o.stress = o.exact_reference = true;
     } else if (arg == "--help" || arg == "-h") {
       print_usage(argv[0]);
       std::exit(0);
@@ -131,6 +140,7 @@ struct ExactRow {
   const Scene* scene;
   ExactError fixedgl, osmesa;
   bool identical;  // FixedGL's frame equals OSMesa's (colour and depth)
+  long fixedgl_worse;  // pixels where OSMesa is sound and FixedGL is not
 };
 
 struct Run {
@@ -210,7 +220,8 @@ bool run_scene(Run& run, const Scene& scene) {
     // Rendered after the comparison; refgl shares no state with either library.
     ExactErrors errors = measure_against_refgl(*run.exact, scene, mine, reference);
     ExactRow er{&scene, std::move(errors.fixedgl), std::move(errors.osmesa),
-                mine.color == reference.color && mine.depth == reference.depth};
+                mine.color == reference.color && mine.depth == reference.depth,
+                errors.fixedgl_worse};
     run.exact_rows.push_back(std::move(er));
   }
   return passed;
@@ -282,6 +293,66 @@ void print_exact_report(const Run& run) {
       total_o.background_max);
 }
 
+// Why FixedGL fails the stress check on one measured scene, or empty. Away
+// from the exact image's near ties (where either answer is right) FixedGL
+// must be sound wherever OSMesa is and disagree on coverage no more; over the
+// pixels no undefined input reached, no farther in mean error and within
+// OSMesa's maximum error (or one unit).
+std::string stress_failure(const ExactRow& r) {
+  const ExactError &f = r.fixedgl, &o = r.osmesa;
+  const long f_cover = f.cover_diff - f.cover_diff_ambiguous;
+  const long o_cover = o.cover_diff - o.cover_diff_ambiguous;
+  char text[160] = "";
+  if (r.fixedgl_worse > 0)
+    std::snprintf(text, sizeof text, "%ld pixels unsound where OSMesa is sound", r.fixedgl_worse);
+  else if (f.defined_mean() > o.defined_mean() + 1e-3)
+    std::snprintf(text, sizeof text, "mean error %.4f > OSMesa's %.4f", f.defined_mean(),
+                  o.defined_mean());
+  else if (f.defined_max > std::max(o.defined_max, 1.0))
+    std::snprintf(text, sizeof text, "max error %.2f > OSMesa's %.2f", f.defined_max,
+                  o.defined_max);
+  else if (f_cover > o_cover)
+    std::snprintf(text, sizeof text, "%ld coverage disagreements > OSMesa's %ld", f_cover, o_cover);
+  return text;
+}
+
+// The --stress table: per scene, FixedGL's and OSMesa's error against refgl
+// away from near ties, and the verdict. Returns the number of failures.
+int print_stress_report(const Run& run) {
+  std::printf(
+      "\nstress table: error against refgl (double precision) in 8-bit units per channel,\n"
+      "mean and max over the pixels both cover that no undefined input (NaN, Inf, a\n"
+      "singular normal matrix, a zero normal) reached; cover!=:\n"
+      "coverage disagreements away from near ties (in parentheses: at near ties);\n"
+      "unsound: pixels away from near ties off by more than one unit or covered the\n"
+      "other way; worse: pixels unsound in FixedGL where OSMesa is sound.\n\n");
+  std::printf("%-38s | %8s %7s %12s %7s | %8s %7s %12s %7s | %5s | %s\n", "case", "F mean", "F max",
+              "F cover!=", "F unsnd", "O mean", "O max", "O cover!=", "O unsnd", "worse", "verdict");
+  auto cols = [](const ExactError& e) {
+    char cover[32];
+    std::snprintf(cover, sizeof cover, "%ld (%ld)", e.cover_diff - e.cover_diff_ambiguous,
+                  e.cover_diff_ambiguous);
+    std::printf(" %8.4f %7.2f %12s %7ld |", e.defined_mean(), e.defined_max, cover, e.unsound);
+  };
+  int failures = 0, measured = 0;
+  for (const ExactRow& r : run.exact_rows) {
+    std::printf("%-38s |", r.scene->name.c_str());
+    if (!r.fixedgl.failure.empty() || !r.osmesa.failure.empty()) {
+      const std::string& why = r.fixedgl.failure.empty() ? r.osmesa.failure : r.fixedgl.failure;
+      std::printf(" not measured: %s\n", why.c_str());
+      continue;
+    }
+    ++measured;
+    cols(r.fixedgl);
+    cols(r.osmesa);
+    const std::string why = stress_failure(r);
+    if (!why.empty()) ++failures;
+    std::printf(" %5ld | %s%s\n", r.fixedgl_worse, why.empty() ? "ok" : "FAIL: ", why.c_str());
+  }
+  std::printf("\nstress check: %d scenes measured against refgl, %d failed\n", measured, failures);
+  return failures;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -332,7 +403,11 @@ int main(int argc, char** argv) {
       std::printf("\nreport: %s/index.html\n", options.out.c_str());
     }
   }
-  if (run.exact) print_exact_report(run);
+  int stress_failures = 0;
+  if (options.stress)
+    stress_failures = print_stress_report(run);
+  else if (run.exact)
+    print_exact_report(run);
   if (failed) {
     std::printf("\nfailed:");
     for (const ReportRow& row : run.rows)
@@ -341,5 +416,5 @@ int main(int argc, char** argv) {
   }
   std::printf("%d passed, %d failed\n", passed, failed);
   std::fflush(stdout);  // a sanitizer's leak check at exit does not flush stdio
-  return failed ? kExitFailed : 0;
+  return failed || stress_failures ? kExitFailed : 0;
 }

@@ -259,7 +259,7 @@ void lit_frame(const GLDispatch& gl, int w, int h, float shininess = 20.0f) {
   gl.Lightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.0f);
   material(gl, GL_AMBIENT, 0.3f, 0.2f, 0.2f, 1);
   material(gl, GL_DIFFUSE, 0.5f, 0.6f, 0.4f, 0.8f);
-  material(gl, GL_SPECULAR, 0.6f, 0.6f, 0.7f, 1);
+  material(gl, GL_SPECULAR, 0.3f, 0.3f, 0.35f, 1);
   material(gl, GL_EMISSION, 0, 0, 0, 1);
   gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
 }

@@ -29,6 +29,15 @@ struct ExactError {
   // not mark as near ties (edges within 1/128 px, close depth comparisons).
   long interior = 0;
   double interior_max = 0;
+  double interior_sum = 0;  // of every compared channel's error, over `interior`
+  // The pixels of `both` no undefined input reached (near ties included),
+  // the sum of every compared channel's error over them and the largest.
+  long defined = 0;
+  double defined_sum = 0, defined_max = 0;
+  // Pixels away from near ties where the library is not sound: it decides
+  // coverage the other way, or a channel is more than one unit off (a NaN or
+  // a collapse of precision reaching the pixel, not a rounding).
+  long unsound = 0;
   // The largest channel error over the pixels neither covers (the clear
   // colour's conversion).
   double background_max = 0;
@@ -39,6 +48,8 @@ struct ExactError {
 
   double mean(int c) const { return both ? sum[c] / both : 0.0; }
   double mean_all() const;  // over the compared channels
+  double interior_mean() const { return interior ? interior_sum / (interior * channels) : 0.0; }
+  double defined_mean() const { return defined ? defined_sum / (defined * channels) : 0.0; }
   double max_all() const;
   // Accumulates another scene into a total.
   void add(const ExactError& other);
@@ -56,6 +67,14 @@ ExactError measure_exact_error(const Scene& scene, const Frame& frame,
 // scene, both errors carry the reason as their failure.
 struct ExactErrors {
   ExactError fixedgl, osmesa;
+  // Pixels away from near ties where OSMesa is sound and FixedGL is not.
+  long fixedgl_worse = 0;
 };
+// Pixels away from the exact image's near ties where OSMesa's frame is sound
+// (the reference's coverage, every channel within one unit) and FixedGL's is
+// not: where OSMesa is defined, FixedGL must be too.
+long count_worse_pixels(const Scene& scene, const Frame& fixedgl, const Frame& osmesa,
+                        const refgl::ExactImage& exact);
+
 ExactErrors measure_against_refgl(const GLDispatch& refgl, const Scene& scene,
                                   const Frame& fixedgl, const Frame& osmesa);

@@ -409,8 +409,11 @@ bool vector_between(const Vec4& p1, const Vec4& p2, double out[3]) {
 }
 
 // The lighting equation of 2.14.1 for one face: `n` is the (already flipped
-// for the back face) eye-space normal, V the eye-space vertex.
-void light_face(const Context& c, const Material& m, const Vec4& V, const double n[3],
+// for the back face) eye-space normal, V the eye-space vertex. Returns false
+// when the equation has no value (a NaN sum: an infinite attenuation, 1/0 at
+// a light on the vertex, times a zero term); an infinite sum is a defined
+// colour, clamped to 1.
+bool light_face(const Context& c, const Material& m, const Vec4& V, const double n[3],
                 Vec4& primary, Vec4& secondary) {
   double pri[3], sec[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i)
@@ -458,12 +461,15 @@ void light_face(const Context& c, const Material& m, const Vec4& V, const double
   }
   // 2.14.6: clamped to [0, 1]; alpha is the diffuse material alpha, the
   // secondary alpha 0.
+  bool defined = true;
   for (int i = 0; i < 3; ++i) {
+    defined &= !std::isnan(pri[i]) && !std::isnan(sec[i]);
     primary[i] = clamp01(pri[i]);
     secondary[i] = clamp01(sec[i]);
   }
   primary[3] = clamp01(m.diffuse[3]);
   secondary[3] = 0.0;
+  return defined;
 }
 
 void emit_vertex(Context& c, double x, double y, double z, double w) {
@@ -472,15 +478,15 @@ void emit_vertex(Context& c, double x, double y, double z, double w) {
   Vec4 obj{x, y, z, w};
   Vec4 eye = transform(c.modelview.stack.back(), obj);
   v.clip = transform(c.projection.stack.back(), eye);
-  bool normal_defined = true;
+  bool lighting_defined = true;
   if (c.lighting) {
     apply_color_material(c);
     double n[3];
-    normal_defined = eye_normal(c, n);
-    light_face(c, c.material[0], eye, n, v.color[0][0], v.color[0][1]);
+    lighting_defined = eye_normal(c, n);
+    lighting_defined &= light_face(c, c.material[0], eye, n, v.color[0][0], v.color[0][1]);
     if (c.two_side) {
       double back[3] = {-n[0], -n[1], -n[2]};
-      light_face(c, c.material[1], eye, back, v.color[1][0], v.color[1][1]);
+      lighting_defined &= light_face(c, c.material[1], eye, back, v.color[1][0], v.color[1][1]);
     } else {
       v.color[1][0] = v.color[0][0];
       v.color[1][1] = v.color[0][1];
@@ -496,8 +502,15 @@ void emit_vertex(Context& c, double x, double y, double z, double w) {
   };
   const bool finite_normal = std::isfinite(c.normal[0]) && std::isfinite(c.normal[1]) &&
                              std::isfinite(c.normal[2]);
-  v.undefined = !finite4(c.color) || !finite4(eye) || !finite4(v.clip) ||
-                (c.lighting && (!finite_normal || !normal_defined));
+  // An infinite colour is defined when it is only clamped (2.14.6: +Inf is
+  // 1, -Inf is 0); in the lighting equation it may meet a zero.
+  auto defined_color = [&](const Vec4& a) {
+    for (double x : a)
+      if (std::isnan(x) || (std::isinf(x) && c.lighting)) return false;
+    return true;
+  };
+  v.undefined = !defined_color(c.color) || !finite4(eye) || !finite4(v.clip) ||
+                (c.lighting && (!finite_normal || !lighting_defined));
   c.vertices.push_back(v);
 }
 
@@ -682,6 +695,7 @@ void rasterize_triangle(Context& c, const Vertex& v0, const Vertex& v1, const Ve
       if (!inside) continue;
       if (mark_only || v0.undefined || v1.undefined || v2.undefined) {
         c.image.ambiguous[pixel] = 1;
+        if (!mark_only) c.image.undefined[pixel] = 1;
         if (mark_only) continue;
       }
       double b[3] = {u[0] / s, u[1] / s, u[2] / s};
@@ -1580,6 +1594,7 @@ void GLAPIENTRY Clear(GLbitfield mask) {
     if (c.depth_bits) im.clear_depth = im.depth;
     std::fill(im.written.begin(), im.written.end(), 0);
     std::fill(im.ambiguous.begin(), im.ambiguous.end(), 0);
+    std::fill(im.undefined.begin(), im.undefined.end(), 0);
   }
   store_all(c);
 }
@@ -1711,6 +1726,7 @@ GLboolean GLAPIENTRY MakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, G
     im.depth_alt = im.clear_depth = im.depth;
     im.written.assign(pixels, 0);
     im.ambiguous.assign(pixels, 0);
+    im.undefined.assign(pixels, 0);
   }
   c.buffer = buffer;
   if (!c.bound_once) {

@@ -71,6 +71,11 @@ struct ExactImage {
   // Implementations that snap vertices or store quantized depth may
   // legitimately decide those pixels the other way.
   std::vector<std::uint8_t> ambiguous;
+  // 1 where a triangle with a vertex of non-finite or otherwise undefined
+  // input (a singular normal matrix, a zero normal to normalize, a NaN in the
+  // lighting equation) reached the pixel: GL leaves its value open (such
+  // pixels are also marked ambiguous).
+  std::vector<std::uint8_t> undefined;
   // Non-empty when the frame used something refgl does not model (display
   // lists, points and lines, state such as blending): the image is then not
   // the exact one, and names the first such call.
