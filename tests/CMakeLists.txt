@@ -1,4 +1,4 @@
-# Unit tests (GoogleTest), two executables:
+# Unit tests (GoogleTest), in these executables:
 #
 #  fixedgl_internal_tests  the rasterizer and the clipper through their C++
 #                          API, linked with the library's objects; expectations
@@ -7,6 +7,8 @@
 #                          create/draw/destroy cycles, through the public API
 #                          of the library's objects (no Mesa in the process);
 #                          scripts/test also runs it under ThreadSanitizer.
+#  fixedgl_oom_tests       GL_OUT_OF_MEMORY instead of a crash, in a child
+#                          process with a limited address space.
 #  fixedgl_vs_mesa_tests   GL calls on FixedGL and on Mesa's OSMesa side by side
 #                          (dlopen()ed through conformance/gl_dispatch.cpp);
 #                          Mesa's answer in the same run is the expectation.
@@ -48,7 +50,14 @@ target_compile_definitions(fixedgl_vs_mesa_tests PRIVATE
 target_link_libraries(fixedgl_vs_mesa_tests PRIVATE GTest::gtest_main ${CMAKE_DL_LIBS})
 add_dependencies(fixedgl_vs_mesa_tests fixedgl)
 
+# GL_OUT_OF_MEMORY under an address-space limit (in a forked child).
+add_executable(fixedgl_oom_tests oom_test.cpp)
+target_compile_options(fixedgl_oom_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
+target_link_libraries(fixedgl_oom_tests PRIVATE
+  fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
+
 gtest_discover_tests(fixedgl_internal_tests TEST_PREFIX "unit.")
+gtest_discover_tests(fixedgl_oom_tests TEST_PREFIX "unit.")
 gtest_discover_tests(fixedgl_thread_tests TEST_PREFIX "unit.")
 # Mesa's llvmpipe keeps LLVM allocations for the life of the process; under
 # LeakSanitizer those are suppressed by library name (FixedGL's are not).

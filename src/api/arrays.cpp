@@ -1,5 +1,6 @@
 // Vertex arrays: pointers, client state and the array draws (GL 1.1 2.8).
 #include <algorithm>
+#include <new>
 #include <vector>
 
 #include "api/api.h"
@@ -47,6 +48,20 @@ void draw_fetched(Context& ctx, GLenum mode, tnl::DrawKind kind) {
   tnl::draw_batch(ctx, mode, count, kind, ctx.arrays.color.enabled);
   tnl::flush_draw_module(ctx);
   ctx.batch.clear();
+}
+
+// Fetches the arrays into the batch with `fetch` and draws it. A draw whose
+// batch does not fit in memory is dropped with GL_OUT_OF_MEMORY (as Mesa's
+// failed vbo and draw allocations report), the batch left empty.
+template <class Fetch>
+void fetch_and_draw(Context& ctx, GLenum mode, tnl::DrawKind kind, Fetch&& fetch) {
+  try {
+    fetch();
+    draw_fetched(ctx, mode, kind);
+  } catch (const std::bad_alloc&) {
+    ctx.batch.clear();
+    ctx.record_error(GL_OUT_OF_MEMORY);
+  }
 }
 
 // The checks common to the array draws; true when there is something to draw.
@@ -127,13 +142,14 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indice
     return;
   }
   if (!begin_array_draw(*ctx, mode, count) || !indices) return;
-  if (type == GL_UNSIGNED_BYTE)
-    fetch_indexed<GLubyte>(*ctx, count, indices);
-  else if (type == GL_UNSIGNED_SHORT)
-    fetch_indexed<GLushort>(*ctx, count, indices);
-  else
-    fetch_indexed<GLuint>(*ctx, count, indices);
-  draw_fetched(*ctx, mode, tnl::DrawKind::kIndexed);
+  fetch_and_draw(*ctx, mode, tnl::DrawKind::kIndexed, [&] {
+    if (type == GL_UNSIGNED_BYTE)
+      fetch_indexed<GLubyte>(*ctx, count, indices);
+    else if (type == GL_UNSIGNED_SHORT)
+      fetch_indexed<GLushort>(*ctx, count, indices);
+    else
+      fetch_indexed<GLuint>(*ctx, count, indices);
+  });
 }
 
 // The glInterleavedArrays formats (GL 1.1 spec table 2.5): which arrays each
@@ -249,8 +265,9 @@ FGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
   if (count > 0 && first >= 0 && compile_elements(*ctx, mode, count, nullptr, first)) return;
   if (first < 0) return ctx->record_error(GL_INVALID_VALUE);
   if (!begin_array_draw(*ctx, mode, count)) return;
-  for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(*ctx, uint32_t(first + i));
-  draw_fetched(*ctx, mode, tnl::DrawKind::kLinear);
+  fetch_and_draw(*ctx, mode, tnl::DrawKind::kLinear, [&] {
+    for (GLsizei i = 0; i < count; ++i) tnl::fetch_array_vertex(*ctx, uint32_t(first + i));
+  });
 }
 
 FGL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type,

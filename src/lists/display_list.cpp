@@ -4,6 +4,8 @@
 #include "tnl/lighting.h"
 #include "tnl/pipeline.h"
 
+#include <new>
+
 namespace fgl::lists {
 
 namespace {
@@ -54,6 +56,30 @@ VertexNode& open_node(Compiler& c) {
 }
 
 bool skip_execution(const Compiler& c) { return c.mode == GL_COMPILE; }
+
+// Appends a vertex to the open node; if memory runs out part-way, the
+// node's arrays are cut back to equal lengths before the exception leaves.
+void append_vertex(Compiler& c, const Vec4& position) {
+  VertexNode& n = open_node(c);
+  if (n.prims.empty()) n.prims.push_back({c.begin_mode, 0, 0});  // the rest of a split one
+  const size_t before = n.position.size();
+  try {
+    n.position.push_back(position);
+    n.color.push_back(c.color);
+    n.color_set.push_back(c.color_set);
+    n.normal.push_back(c.normal);
+    n.normal_set.push_back(c.normal_set);
+  } catch (const std::bad_alloc&) {
+    n.position.resize(before);
+    n.color.resize(before);
+    n.color_set.resize(before);
+    n.normal.resize(before);
+    n.normal_set.resize(before);
+    throw;
+  }
+  // A colour the list gave is part of the node's vertex format.
+  if (c.color_set) n.color_varying = true;
+}
 
 // compile_vertex_list's merging: a primitive joins the previous one of the
 // same mode, except the modes that cannot be concatenated; triangle strips
@@ -120,12 +146,19 @@ void play_node(Context& ctx, const VertexNode& node) {
 
 bool compiling(const Context& ctx) { return active_compiler(ctx) != nullptr; }
 
+// A list that outgrows memory loses the command being compiled and records
+// GL_OUT_OF_MEMORY, as Mesa's dlist and vbo_save allocations do; what the
+// list holds stays valid (emplace_back's strong guarantee).
 bool record(Context& ctx, Closure closure) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  close_node(*c);
-  apply_pending_attribs(*c);
-  c->list->commands.emplace_back(std::move(closure));
+  try {
+    close_node(*c);
+    apply_pending_attribs(*c);
+    c->list->commands.emplace_back(std::move(closure));
+  } catch (const std::bad_alloc&) {
+    ctx.record_error(GL_OUT_OF_MEMORY);
+  }
   return skip_execution(*c);
 }
 
@@ -139,8 +172,12 @@ bool record_attribute(Context& ctx, Closure closure) {
 bool record_begin(Context& ctx, GLenum mode) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  VertexNode& n = open_node(*c);
-  n.prims.push_back({mode, n.position.size(), 0});
+  try {
+    VertexNode& n = open_node(*c);
+    n.prims.push_back({mode, n.position.size(), 0});
+  } catch (const std::bad_alloc&) {
+    ctx.record_error(GL_OUT_OF_MEMORY);  // record_vertex starts the primitive
+  }
   c->inside_begin_end = true;
   c->begin_mode = mode;
   return skip_execution(*c);
@@ -159,15 +196,11 @@ bool record_vertex(Context& ctx, const Vec4& position) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
   if (c->inside_begin_end) {
-    VertexNode& n = open_node(*c);
-    if (n.prims.empty()) n.prims.push_back({c->begin_mode, 0, 0});  // the rest of a split one
-    n.position.push_back(position);
-    n.color.push_back(c->color);
-    n.color_set.push_back(c->color_set);
-    n.normal.push_back(c->normal);
-    n.normal_set.push_back(c->normal_set);
-    // A colour the list gave is part of the node's vertex format.
-    if (c->color_set) n.color_varying = true;
+    try {
+      append_vertex(*c, position);
+    } catch (const std::bad_alloc&) {
+      ctx.record_error(GL_OUT_OF_MEMORY);  // the vertex is dropped
+    }
   }
   return skip_execution(*c);
 }
@@ -206,10 +239,18 @@ void execute(Context& ctx, GLuint name) {
   const std::shared_ptr<const DisplayList> list = it->second;  // survives glDeleteLists inside
   ++ls.call_depth;
   for (const Command& cmd : list->commands) {
-    if (const Closure* f = std::get_if<Closure>(&cmd))
+    if (const Closure* f = std::get_if<Closure>(&cmd)) {
       (*f)();
-    else
+      continue;
+    }
+    try {
       play_node(ctx, std::get<VertexNode>(cmd));
+    } catch (const std::bad_alloc&) {
+      // The node's copy into the vertex batch (or its draw) did not fit:
+      // the node is not drawn, the next command runs.
+      ctx.batch.clear();
+      ctx.record_error(GL_OUT_OF_MEMORY);
+    }
   }
   --ls.call_depth;
 }
