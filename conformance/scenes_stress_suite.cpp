@@ -21,6 +21,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -34,11 +35,50 @@ constexpr double kPi = 3.14159265358979323846;
 // Red, green and blue corners: interpolation errors show in every channel.
 const Color kCorner[3] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
 
+// The three vertices of a smooth triangle, vertex i coloured kCorner[i].
+void append_corner_triangle(std::vector<Vertex>& vs, const float (&v)[3][4]) {
+  for (int i = 0; i < 3; ++i) vs.push_back(Vertex{v[i][0], v[i][1], v[i][2], v[i][3], kCorner[i]});
+}
+
 // One smooth triangle, vertex i coloured kCorner[i]; w = 1 uses glVertex3f.
 void corner_triangle(const GLDispatch& gl, const float (&v)[3][4]) {
   std::vector<Vertex> vs;
-  for (int i = 0; i < 3; ++i) vs.push_back(Vertex{v[i][0], v[i][1], v[i][2], v[i][3], kCorner[i]});
+  append_corner_triangle(vs, v);
   emit(gl, GL_TRIANGLES, vs);
+}
+
+// How a case hands its vertices to GL: each path has its own code in
+// FixedGL (immediate mode, the array fetch, the display-list compiler).
+enum class Path { kImmediate, kArrays, kList };
+
+void submit(const GLDispatch& gl, Path path, GLenum mode, const std::vector<Vertex>& vs) {
+  switch (path) {
+    case Path::kImmediate: emit(gl, mode, vs); return;
+    case Path::kList: {
+      const GLuint list = gl.GenLists(1);
+      gl.NewList(list, GL_COMPILE);
+      emit(gl, mode, vs);
+      gl.EndList();
+      gl.CallList(list);
+      gl.DeleteLists(list, 1);
+      return;
+    }
+    case Path::kArrays: {
+      std::vector<GLfloat> position, colour;
+      for (const Vertex& v : vs) {
+        position.insert(position.end(), {v.x, v.y, v.z, v.w});
+        colour.insert(colour.end(), {v.c.r, v.c.g, v.c.b, v.c.a});
+      }
+      gl.EnableClientState(GL_VERTEX_ARRAY);
+      gl.EnableClientState(GL_COLOR_ARRAY);
+      gl.VertexPointer(4, GL_FLOAT, 0, position.data());
+      gl.ColorPointer(4, GL_FLOAT, 0, colour.data());
+      gl.DrawArrays(mode, 0, static_cast<GLsizei>(vs.size()));
+      gl.DisableClientState(GL_VERTEX_ARRAY);
+      gl.DisableClientState(GL_COLOR_ARRAY);
+      return;
+    }
+  }
 }
 
 // NDC setup, a dark clear and the depth test on (LESS).
@@ -89,34 +129,38 @@ void huge_clipped(const GLDispatch& gl, int w, int h) {
 
 // A row of triangles, each with `bad` in component `slot` (0-3: x, y, z, w)
 // of one vertex, next to a finite triangle; then one with every vertex bad.
-void nonfinite_vertices(const GLDispatch& gl, int w, int h, float bad) {
+void nonfinite_vertices(const GLDispatch& gl, int w, int h, float bad, Path path) {
   ndc_frame(gl, w, h);
+  std::vector<Vertex> vs;
   for (int slot = 0; slot < 4; ++slot) {
     const float x = -0.95f + 0.48f * slot;
     float t[3][4] = {{x, -0.9f, 0, 1}, {x + 0.4f, -0.9f, 0, 1}, {x + 0.2f, -0.1f, 0, 1}};
     t[slot % 3][slot] = bad;
-    corner_triangle(gl, t);
+    append_corner_triangle(vs, t);
     const float ok[3][4] = {{x, 0.1f, 0, 1}, {x + 0.4f, 0.1f, 0, 1}, {x + 0.2f, 0.9f, 0, 1}};
-    corner_triangle(gl, ok);
+    append_corner_triangle(vs, ok);
   }
   const float all_bad[3][4] = {{bad, bad, bad, bad}, {bad, 0, 0, 1}, {0, bad, 0, 1}};
-  corner_triangle(gl, all_bad);
+  append_corner_triangle(vs, all_bad);
+  submit(gl, path, GL_TRIANGLES, vs);
   gl.Disable(GL_DEPTH_TEST);
 }
 
 // Triangles whose colours carry `bad` in one channel each (unlit: clamped
 // colours, GL leaves a NaN's value open).
-void nonfinite_colours(const GLDispatch& gl, int w, int h, float bad) {
+void nonfinite_colours(const GLDispatch& gl, int w, int h, float bad, Path path) {
   ndc_frame(gl, w, h);
+  std::vector<Vertex> vs;
   for (int channel = 0; channel < 4; ++channel) {
     const float x = -0.95f + 0.48f * channel;
-    std::vector<Vertex> vs = {vtx(x, -0.9f, 0, kCorner[0]), vtx(x + 0.4f, -0.9f, 0, kCorner[1]),
-                              vtx(x + 0.2f, 0.9f, 0, kCorner[2])};
-    float* c = &vs[1].c.r;
+    const size_t first = vs.size();
+    vs.insert(vs.end(), {vtx(x, -0.9f, 0, kCorner[0]), vtx(x + 0.4f, -0.9f, 0, kCorner[1]),
+                         vtx(x + 0.2f, 0.9f, 0, kCorner[2])});
+    float* c = &vs[first + 1].c.r;
     c[channel] = bad;
-    vs[2].c.a = -bad;
-    emit(gl, GL_TRIANGLES, vs);
+    vs[first + 2].c.a = -bad;
   }
+  submit(gl, path, GL_TRIANGLES, vs);
   gl.Disable(GL_DEPTH_TEST);
 }
 
@@ -150,6 +194,40 @@ void matrix_overflow(const GLDispatch& gl, int w, int h) {
   const float big[3][4] = {{-1e9f, -1e9f, 0, 1}, {1e9f, -1e9f, 0, 1}, {0, 1e9f, 0, 1}};
   corner_triangle(gl, big);
   gl.LoadIdentity();
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Non-finite clear values and depth range (clamped to [0, 1] by GL), then
+// depth-tested triangles over the cleared buffers.
+void nonfinite_clear_and_range(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  gl.DepthFunc(GL_LESS);
+  gl.ClearColor(kNaN, kInf, -kInf, 0.5f);
+  gl.ClearDepth(kNaN);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+  gl.DepthRange(kNaN, 1.0);
+  const float t[3][4] = {{-0.9f, -0.9f, 0.5f, 1}, {0.5f, -0.7f, -0.5f, 1}, {-0.2f, 0.8f, 0, 1}};
+  corner_triangle(gl, t);
+  gl.DepthRange(0.0, kInf);
+  const float u[3][4] = {{0.1f, -0.2f, 0.5f, 1}, {0.9f, -0.1f, -0.5f, 1}, {0.6f, 0.9f, 0, 1}};
+  corner_triangle(gl, u);
+  gl.DepthRange(0.0, 1.0);
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Flat shading with a NaN in the provoking (last) vertex's colour, and in a
+// non-provoking one (which flat shading ignores).
+void flat_nan_colour(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  gl.ShadeModel(GL_FLAT);
+  emit(gl, GL_TRIANGLES, {vtx(-0.9f, -0.9f, 0, kCorner[0]), vtx(-0.1f, -0.9f, 0, kCorner[1]),
+                          vtx(-0.5f, 0.9f, 0, Color{kNaN, 0.5f, 0.25f, 1})});
+  emit(gl, GL_TRIANGLES, {vtx(0.1f, -0.9f, 0, Color{kNaN, kNaN, 0, 1}), vtx(0.9f, -0.9f, 0, kCorner[1]),
+                          vtx(0.5f, 0.9f, 0, Color{0.25f, 0.5f, 0.75f, 1})});
+  gl.ShadeModel(GL_SMOOTH);
   gl.Disable(GL_DEPTH_TEST);
 }
 
@@ -348,6 +426,36 @@ void spot_case(const GLDispatch& gl, int w, int h, float cutoff, float exponent)
   gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
   gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, exponent);
   lit_grid(gl, 12, tilted(0.3f));
+  unlit(gl);
+}
+
+// Light and material state GL accepts although it is NaN (Mesa's range
+// checks are ordered comparisons, which a NaN passes): `which` picks the
+// parameter (0 spot cutoff, 1 spot exponent, 2 shininess, 3 spot
+// direction), the rest ordinary, on a spot light.
+void nan_light_state(const GLDispatch& gl, int w, int h, int which) {
+  lit_frame(gl, w, h);
+  light(gl, GL_POSITION, 0.2f, 0.1f, 1.5f, 1.0f);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, which == 0 ? kNaN : 60.0f);
+  gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, which == 1 ? kNaN : 4.0f);
+  gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, which == 2 ? kNaN : 20.0f);
+  light(gl, GL_SPOT_DIRECTION, 0, which == 3 ? kNaN : 0.0f, -1, 0);
+  lit_grid(gl, 6, tilted(0.5f));
+  unlit(gl);
+}
+
+// Two-sided lighting with NaN normals in part of the grid, seen from the
+// back (the grid is wound clockwise by a mirrored modelview).
+void two_side_nan_normals(const GLDispatch& gl, int w, int h) {
+  lit_frame(gl, w, h);
+  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+  gl.Scalef(-1.0f, 1.0f, 1.0f);
+  lit_grid(gl, 6, [](float x, float y, float n[3]) {
+    tilted(0.8f)(x, y, n);
+    n[2] = -n[2];
+    if (x > 0.2f && y > 0.2f) n[1] = kNaN;
+  });
+  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
   unlit(gl);
 }
 
@@ -581,12 +689,15 @@ std::vector<Case> stress_cases() {
       {"stress_coords_1e30", 64, 64, [](auto& gl, int w, int h) { scaled_coords(gl, w, h, 1e30); }},
       {"stress_coords_1e30_clipped", 64, 64, huge_clipped},
       {"stress_denormal_vertices", 64, 64, [](auto& gl, int w, int h) { scaled_coords(gl, w, h, 4e-39); }},
-      {"stress_nan_vertices", 64, 64, [](auto& gl, int w, int h) { nonfinite_vertices(gl, w, h, kNaN); }},
-      {"stress_inf_vertices", 64, 64, [](auto& gl, int w, int h) { nonfinite_vertices(gl, w, h, kInf); }},
-      {"stress_nan_colours", 64, 64, [](auto& gl, int w, int h) { nonfinite_colours(gl, w, h, kNaN); }},
-      {"stress_inf_colours", 64, 64, [](auto& gl, int w, int h) { nonfinite_colours(gl, w, h, kInf); }},
       {"stress_nan_normals", 64, 64, [](auto& gl, int w, int h) { nonfinite_normals(gl, w, h, kNaN, false); }},
       {"stress_inf_normals_normalize", 64, 64, [](auto& gl, int w, int h) { nonfinite_normals(gl, w, h, kInf, true); }},
+      {"stress_nan_clear_and_depth_range", 64, 64, nonfinite_clear_and_range},
+      {"stress_flat_nan_colour", 64, 64, flat_nan_colour},
+      {"stress_nan_spot_cutoff", 64, 64, [](auto& gl, int w, int h) { nan_light_state(gl, w, h, 0); }},
+      {"stress_nan_spot_exponent", 64, 64, [](auto& gl, int w, int h) { nan_light_state(gl, w, h, 1); }},
+      {"stress_nan_shininess", 64, 64, [](auto& gl, int w, int h) { nan_light_state(gl, w, h, 2); }},
+      {"stress_nan_spot_direction", 64, 64, [](auto& gl, int w, int h) { nan_light_state(gl, w, h, 3); }},
+      {"stress_two_side_nan_normals", 64, 64, two_side_nan_normals},
       {"stress_nan_modelview", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_MODELVIEW, kNaN, 5); }},
       {"stress_inf_modelview", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_MODELVIEW, kInf, 12); }},
       {"stress_nan_projection", 64, 64, [](auto& gl, int w, int h) { nonfinite_matrix(gl, w, h, GL_PROJECTION, kNaN, 15); }},
@@ -620,6 +731,21 @@ std::vector<Case> stress_cases() {
       {"stress_depth_ratio_1e7", 64, 64, depth_ratio},
       {"stress_depth_ratio_1e7_z16", 64, 64, depth_ratio, 16},
   };
+  // NaN and Inf vertices and colours through each submission path.
+  const std::pair<const char*, Path> paths[] = {
+      {"", Path::kImmediate}, {"_arrays", Path::kArrays}, {"_list", Path::kList}};
+  for (const auto& [suffix, path] : paths)
+    for (const auto& [word, bad] : {std::pair{"nan", kNaN}, std::pair{"inf", kInf}}) {
+      const std::string tail = std::string(suffix);
+      cases.push_back({std::string("stress_") + word + "_vertices" + tail, 64, 64,
+                       [bad = bad, path = path](auto& gl, int w, int h) {
+                         nonfinite_vertices(gl, w, h, bad, path);
+                       }});
+      cases.push_back({std::string("stress_") + word + "_colours" + tail, 64, 64,
+                       [bad = bad, path = path](auto& gl, int w, int h) {
+                         nonfinite_colours(gl, w, h, bad, path);
+                       }});
+    }
   // Shininess 0 and 128 with N.H near 0 and near 1.
   for (float shininess : {0.0f, 128.0f})
     for (bool near_one : {false, true}) {

@@ -218,4 +218,67 @@ TEST(Refgl, NearPlaneClipsInHomogeneousSpace) {
   EXPECT_NEAR(im.depth[9 * kSize + 8], 0.5 * (-3 + 3.5 * (9.5 / 16) + 1), 1e-12);
 }
 
+// A triangle over the whole window from window (-4, -4), (40, -4), (-4, 40).
+void window_triangle(const GLDispatch& gl) {
+  gl.Begin(GL_TRIANGLES);
+  gl.Vertex2f(-4, -4);
+  gl.Vertex2f(40, -4);
+  gl.Vertex2f(-4, 40);
+  gl.End();
+}
+
+TEST(Refgl, InfiniteUnlitColourClampsAndIsDefined) {
+  // 2.14.6 clamps colours to [0, 1]: +Inf is 1, -Inf is 0, a defined value.
+  const float inf = INFINITY;
+  const auto& im = render([inf](const GLDispatch& gl) {
+    window_ortho(gl);
+    gl.Color4f(inf, -inf, 0.5f, inf);
+    window_triangle(gl);
+  });
+  const double* c = pixel(im, 8, 8);
+  EXPECT_EQ(c[0], 1.0);
+  EXPECT_EQ(c[1], 0.0);
+  EXPECT_EQ(c[2], 0.5);
+  EXPECT_EQ(c[3], 1.0);
+  EXPECT_FALSE(im.undefined[8 * kSize + 8]);
+}
+
+TEST(Refgl, NaNColourIsUndefined) {
+  const float nan = NAN;
+  const auto& im = render([nan](const GLDispatch& gl) {
+    window_ortho(gl);
+    gl.Color4f(nan, 0, 0, 1);
+    window_triangle(gl);
+  });
+  EXPECT_TRUE(im.written[8 * kSize + 8]);
+  EXPECT_TRUE(im.undefined[8 * kSize + 8]);
+  EXPECT_TRUE(im.ambiguous[8 * kSize + 8]);
+}
+
+TEST(Refgl, LightOnTheVertexWithoutConstantAttenuationIsUndefined) {
+  // Attenuation 1 / (0 + 1 * 0) is infinite at distance 0, and the
+  // ambient term's infinity meets the zero of n.VP (VP has no direction):
+  // the equation has no value at that vertex.
+  const auto& im = render([](const GLDispatch& gl) {
+    window_ortho(gl);
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_LIGHT0);
+    const GLfloat at[4] = {-4, -4, 0, 1}, ambient[4] = {0, 0, 0, 1};
+    gl.Lightfv(GL_LIGHT0, GL_POSITION, at);
+    gl.Lightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+    gl.Lightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, 0.0f);
+    gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 1.0f);
+    window_triangle(gl);
+  });
+  EXPECT_TRUE(im.undefined[8 * kSize + 8]);
+}
+
+TEST(Refgl, MaxViewportDims) {
+  GLint dims[2] = {0, 0};
+  render([&dims](const GLDispatch& gl) { gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, dims); });
+  EXPECT_EQ(dims[0], 16384);
+  EXPECT_EQ(dims[1], 16384);
+  EXPECT_TRUE(refgl::last_image().unsupported.empty());
+}
+
 }  // namespace

@@ -192,7 +192,9 @@ FGL_ALWAYS_INLINE float polynomial(float x, const float (&c)[N]) {
   return have_odd ? mul_add<kFused>(odd, x, even) : even;
 }
 
-// lp_build_log2_approx with edge cases (lp_build_log2_safe).
+// lp_build_log2_approx with edge cases (lp_build_log2_safe). Its edge masks
+// are lp_build_cmp's unordered comparisons, selected inf, then -inf, then
+// NaN: a NaN x matches all three and stays NaN.
 template <bool kFused>
 FGL_ALWAYS_INLINE float log2_llvmpipe(float x) {
   static constexpr float kLog2Poly[] = {
@@ -209,7 +211,7 @@ FGL_ALWAYS_INLINE float log2_llvmpipe(float x) {
   float res = mul_add<kFused>(y, polynomial<kFused>(z, kLog2Poly), logexp);
   if (x >= INFINITY) res = INFINITY;
   if (x == 0.0f) res = -INFINITY;
-  if (x < 0.0f) res = NAN;
+  if (x < 0.0f || x != x) res = NAN;
   return res;
 }
 
@@ -233,9 +235,11 @@ FGL_ALWAYS_INLINE float exp2_llvmpipe(float x) {
 }
 
 // lp_build_pow: x == 0 ? 0 : exp2(log2(x) * y). Verified (mesa-reference.md).
+// The x == 0 test is lp_build_cmp's unordered one: a NaN x gives 0 too (a
+// NaN spot direction makes the spot factor 0, not NaN).
 template <bool kFused>
 FGL_ALWAYS_INLINE float pow_llvmpipe(float x, float y) {
-  if (x == 0.0f) return 0.0f;
+  if (x == 0.0f || x != x) return 0.0f;
   return exp2_llvmpipe<kFused>(log2_llvmpipe<kFused>(x) * y);
 }
 
