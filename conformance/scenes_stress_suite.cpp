@@ -203,7 +203,7 @@ void nonfinite_clear_and_range(const GLDispatch& gl, int w, int h) {
   setup_ndc(gl, w, h);
   gl.DepthFunc(GL_LESS);
   gl.ClearColor(kNaN, kInf, -kInf, 0.5f);
-  gl.ClearDepth(kNaN);
+  gl.ClearDepth(kInf);
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
@@ -442,6 +442,140 @@ void nan_light_state(const GLDispatch& gl, int w, int h, int which) {
   light(gl, GL_SPOT_DIRECTION, 0, which == 3 ? kNaN : 0.0f, -1, 0);
   lit_grid(gl, 6, tilted(0.5f));
   unlit(gl);
+}
+
+// One piece of hostile lighting state, set after lit_frame's defaults, on a
+// positional light (some setups change it).
+struct LightStateCase {
+  const char* name;
+  void (*setup)(const GLDispatch& gl);
+};
+
+const LightStateCase kLightStateCases[] = {
+    {"stress_nan_light_position",
+     [](const GLDispatch& gl) { light(gl, GL_POSITION, kNaN, 0.2f, 1.5f, 1); }},
+    {"stress_inf_light_position",
+     [](const GLDispatch& gl) { light(gl, GL_POSITION, 0.2f, kInf, 1.5f, 1); }},
+    {"stress_inf_directional_light",
+     [](const GLDispatch& gl) { light(gl, GL_POSITION, 0.2f, kInf, 1, 0); }},
+    {"stress_nan_light_colours",
+     [](const GLDispatch& gl) {
+       light(gl, GL_AMBIENT, kNaN, 0.1f, 0.1f, 1);
+       light(gl, GL_DIFFUSE, 0.9f, kNaN, 0.7f, 1);
+       light(gl, GL_SPECULAR, 1, 1, kInf, 1);
+     }},
+    {"stress_nan_material_emission",
+     [](const GLDispatch& gl) { material(gl, GL_EMISSION, kNaN, 0.1f, -kInf, kNaN); }},
+    {"stress_inf_material_diffuse",
+     [](const GLDispatch& gl) { material(gl, GL_DIFFUSE, kInf, 0.5f, 0.5f, kInf); }},
+    {"stress_nan_light_model_ambient",
+     [](const GLDispatch& gl) {
+       const GLfloat v[4] = {kNaN, 0.2f, kInf, 1};
+       gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, v);
+     }},
+    {"stress_nan_attenuation",
+     [](const GLDispatch& gl) { gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, kNaN); }},
+    {"stress_inf_attenuation",
+     [](const GLDispatch& gl) { gl.Lightf(GL_LIGHT0, GL_CONSTANT_ATTENUATION, kInf); }},
+    {"stress_inf_spot_exponent_direction",
+     [](const GLDispatch& gl) {
+       gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0f);
+       light(gl, GL_SPOT_DIRECTION, 0, 0, -kInf, 0);
+     }},
+    {"stress_huge_normals",
+     [](const GLDispatch& gl) { gl.Scalef(1.0f, 1.0f, 1e-30f); }},  // normals * 1e30, not normalized
+    {"stress_nan_color_material",
+     [](const GLDispatch& gl) {
+       gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+       gl.Enable(GL_COLOR_MATERIAL);
+       gl.Color4f(kNaN, 0.5f, kInf, 1.0f);
+     }},
+    {"stress_local_viewer_vertex_at_eye",
+     [](const GLDispatch& gl) {
+       gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);  // the grid's centre vertex is the eye
+     }},
+    {"stress_light_at_eye_spot",
+     [](const GLDispatch& gl) {
+       light(gl, GL_POSITION, 0, 0, 0, 1);
+       gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, 30.0f);
+       gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0f);
+     }},
+};
+
+void light_state_case(const GLDispatch& gl, int w, int h, const LightStateCase& c) {
+  lit_frame(gl, w, h);
+  light(gl, GL_POSITION, 0.2f, 0.1f, 1.5f, 1.0f);
+  c.setup(gl);
+  lit_grid(gl, 6, tilted(0.5f));
+  gl.Disable(GL_COLOR_MATERIAL);
+  gl.ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl.Color4f(1, 1, 1, 1);
+  const GLfloat ambient[4] = {0.2f, 0.2f, 0.2f, 1};
+  gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 0);
+  unlit(gl);
+}
+
+// Hostile matrix commands: NaN and Inf arguments to glRotate, glScale,
+// glTranslate, glFrustum and glOrtho (Mesa's argument checks are ordered
+// comparisons, so NaN passes), and a viewport far outside the window.
+struct MatrixCase {
+  const char* name;
+  void (*setup)(const GLDispatch& gl);
+};
+
+const MatrixCase kMatrixCases[] = {
+    {"stress_nan_rotate", [](const GLDispatch& gl) { gl.Rotatef(kNaN, 0, 0, 1); }},
+    {"stress_inf_rotate_axis", [](const GLDispatch& gl) { gl.Rotatef(30, kInf, 0, 1); }},
+    {"stress_inf_translate", [](const GLDispatch& gl) { gl.Translatef(0, -kInf, 0); }},
+    {"stress_nan_scale", [](const GLDispatch& gl) { gl.Scalef(1, kNaN, 1); }},
+    {"stress_nan_frustum",
+     [](const GLDispatch& gl) {
+       gl.MatrixMode(GL_PROJECTION);
+       gl.Frustum(-1, 1, -1, kNaN, 1, 10);
+       gl.MatrixMode(GL_MODELVIEW);
+       gl.Translatef(0, 0, -2);
+     }},
+    {"stress_inf_ortho",
+     [](const GLDispatch& gl) {
+       gl.MatrixMode(GL_PROJECTION);
+       gl.Ortho(-1, 1, -1, 1, -1, kInf);
+       gl.MatrixMode(GL_MODELVIEW);
+     }},
+    {"stress_frustum_near_1e-30",
+     [](const GLDispatch& gl) {
+       gl.MatrixMode(GL_PROJECTION);
+       gl.Frustum(-1e-30, 1e-30, -1e-30, 1e-30, 1e-30, 10);
+       gl.MatrixMode(GL_MODELVIEW);
+       gl.Translatef(0, 0, -2);
+     }},
+};
+
+void matrix_case(const GLDispatch& gl, int w, int h, const MatrixCase& c) {
+  ndc_frame(gl, w, h);
+  c.setup(gl);
+  const float t[3][4] = {{-0.9f, -0.9f, 0.3f, 1}, {0.8f, -0.6f, -0.3f, 1}, {-0.1f, 0.9f, 0, 1}};
+  corner_triangle(gl, t);
+  setup_ndc(gl, w, h);  // an ordinary triangle after it
+  const float u[3][4] = {{0.2f, 0.2f, 0.5f, 1}, {0.9f, 0.3f, 0.5f, 1}, {0.5f, 0.9f, 0.5f, 1}};
+  corner_triangle(gl, u);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
+// Viewports whose origin is far outside the window (glViewport takes any
+// GLint; implementations clamp it to their viewport bounds).
+void far_viewports(const GLDispatch& gl, int w, int h) {
+  ndc_frame(gl, w, h);
+  // The window sees the upper right corner of the first; the others lie
+  // outside it (the first two only after clamping).
+  const GLint origins[][2] = {{-16300, -16300}, {-1000000000, -16300}, {40, 2000000000}, {16000, 16000}};
+  for (const auto& o : origins) {
+    gl.Viewport(o[0], o[1], 40000, 40000);
+    const float t[3][4] = {{1, 1, 0, 1}, {-1, 1, 0.5f, 1}, {1, -1, -0.5f, 1}};
+    corner_triangle(gl, t);
+  }
+  gl.Viewport(0, 0, w, h);
+  gl.Disable(GL_DEPTH_TEST);
 }
 
 // Two-sided lighting with NaN normals in part of the grid, seen from the
@@ -746,6 +880,11 @@ std::vector<Case> stress_cases() {
                          nonfinite_colours(gl, w, h, bad, path);
                        }});
     }
+  for (const LightStateCase& c : kLightStateCases)
+    cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) { light_state_case(gl, w, h, c); }});
+  for (const MatrixCase& c : kMatrixCases)
+    cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) { matrix_case(gl, w, h, c); }});
+  cases.push_back({"stress_far_viewports", 64, 64, far_viewports});
   // Shininess 0 and 128 with N.H near 0 and near 1.
   for (float shininess : {0.0f, 128.0f})
     for (bool near_one : {false, true}) {

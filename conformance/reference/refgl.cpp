@@ -133,7 +133,9 @@ struct Material {
 struct Vertex {
   Vec4 clip;
   Vec4 color[2][2];  // [front/back][primary/secondary]
-  bool undefined = false;  // a non-finite colour or normal went in: GL leaves the result open
+  // Non-finite input went in: GL leaves the result open. Its position (the
+  // triangle's coverage and depth), or only its colours.
+  bool undefined_position = false, undefined_color = false;
 };
 
 struct MatrixStack {
@@ -509,8 +511,9 @@ void emit_vertex(Context& c, double x, double y, double z, double w) {
       if (std::isnan(x) || (std::isinf(x) && c.lighting)) return false;
     return true;
   };
-  v.undefined = !defined_color(c.color) || !finite4(eye) || !finite4(v.clip) ||
-                (c.lighting && (!finite_normal || !lighting_defined));
+  v.undefined_position = !finite4(eye) || !finite4(v.clip);
+  v.undefined_color = c.lighting ? !defined_color(c.color) || !finite_normal || !lighting_defined
+                                 : !defined_color(c.color);
   c.vertices.push_back(v);
 }
 
@@ -663,6 +666,11 @@ void rasterize_triangle(Context& c, const Vertex& v0, const Vertex& v1, const Ve
   double clip_scale = 0;
   for (int i = 0; i < 3; ++i)
     clip_scale = std::max(clip_scale, std::fabs(v[i]->clip[2]) + std::fabs(v[i]->clip[3]));
+  // Flat shading reads only the provoking vertex's colours.
+  const bool undefined =
+      v0.undefined_position || v1.undefined_position || v2.undefined_position ||
+      (c.shade_model == GL_FLAT ? flat.undefined_color
+                                : v0.undefined_color || v1.undefined_color || v2.undefined_color);
   const bool has_depth = c.depth_bits > 0;
   const double depth_quantum = has_depth ? 4.0 / (std::ldexp(1.0, c.depth_bits) - 1.0) : 0.0;
 
@@ -693,7 +701,7 @@ void rasterize_triangle(Context& c, const Vertex& v0, const Vertex& v1, const Ve
                      inside ? "covered" : "not covered", d[0], d[1], d[2],
                      front ? "front" : "back", mark_only ? " (marking only)" : "");
       if (!inside) continue;
-      if (mark_only || v0.undefined || v1.undefined || v2.undefined) {
+      if (mark_only || undefined) {
         c.image.ambiguous[pixel] = 1;
         if (!mark_only) c.image.undefined[pixel] = 1;
         if (mark_only) continue;

@@ -251,8 +251,11 @@ FGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {
   Context* ctx = api::context_outside_begin_end();
   if (!ctx) return;
   FGL_COMPILE(ctx, glDepthRange(n, f));
-  const float near_val = float(std::clamp(n, 0.0, 1.0));
-  const float far_val = float(std::clamp(f, 0.0, 1.0));
+  // Mesa's SATURATE, x > 0 ? (x > 1 ? 1 : x) : 0, so a NaN becomes 0
+  // (std::clamp would keep it).
+  auto saturate = [](double x) { return x > 0.0 ? (x > 1.0 ? 1.0 : x) : 0.0; };
+  const float near_val = float(saturate(n));
+  const float far_val = float(saturate(f));
   if (ctx->viewport.near_val == near_val && ctx->viewport.far_val == far_val) return;
   api::flush_vertices(*ctx);
   ctx->viewport.near_val = near_val;
