@@ -578,6 +578,139 @@ void far_viewports(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Hostile input to the stages refgl does not model (lines, points, fog,
+// clip planes, the raster position, polygon mode, scissor): the stress
+// table lists them as not measured, and they are held to the bit-exact
+// comparison with OSMesa like every scene.
+struct UnmodelledCase {
+  const char* name;
+  void (*draw)(const GLDispatch& gl);
+};
+
+// Line strip, loop and points through vertices with NaN, Inf and 1e30.
+void hostile_lines_and_points(const GLDispatch& gl, GLenum mode) {
+  emit(gl, mode, {vtx(-0.9f, -0.9f, 0, kCorner[0]), vtx(kNaN, 0.2f, 0, kCorner[1]), vtx(0.5f, -0.5f, 0, kCorner[2]),
+                  vtx(0.9f, kInf, 0, kCorner[0]), vtx(-0.5f, 0.8f, 1e30f, kCorner[1]), vtx(-1e30f, 0.1f, 0, kCorner[2]),
+                  vtx(0.3f, 0.6f, 0, Color{kNaN, 0.5f, 0.5f, 1}), vtx(0.8f, 0.7f, 0, kCorner[0])});
+}
+
+const UnmodelledCase kUnmodelledCases[] = {
+    {"stress_nan_line_strip", [](const GLDispatch& gl) { hostile_lines_and_points(gl, GL_LINE_STRIP); }},
+    {"stress_nan_line_loop_wide",
+     [](const GLDispatch& gl) {
+       gl.LineWidth(7.5f);
+       hostile_lines_and_points(gl, GL_LINE_LOOP);
+       gl.LineWidth(1.0f);
+     }},
+    {"stress_nan_points_large",
+     [](const GLDispatch& gl) {
+       gl.PointSize(9.0f);
+       hostile_lines_and_points(gl, GL_POINTS);
+       gl.PointSize(1.0f);
+     }},
+    {"stress_huge_line_width_point_size",
+     [](const GLDispatch& gl) {
+       gl.LineWidth(1e30f);
+       emit(gl, GL_LINES, {vtx(-0.5f, -0.5f, 0, kCorner[0]), vtx(0.5f, 0.2f, 0, kCorner[1])});
+       gl.LineWidth(kNaN);
+       emit(gl, GL_LINES, {vtx(-0.9f, 0.5f, 0, kCorner[2]), vtx(0.9f, 0.6f, 0, kCorner[1])});
+       gl.PointSize(kInf);
+       emit(gl, GL_POINTS, {vtx(0.6f, -0.6f, 0, kCorner[2])});
+       gl.LineWidth(1.0f);
+       gl.PointSize(1.0f);
+     }},
+    {"stress_nan_quads_polygon",
+     [](const GLDispatch& gl) {
+       emit(gl, GL_QUADS, {vtx(-0.9f, -0.9f, 0, kCorner[0]), vtx(-0.1f, -0.9f, 0, kCorner[1]),
+                           vtx(-0.1f, kNaN, 0, kCorner[2]), vtx(-0.9f, -0.1f, 0, kCorner[0])});
+       emit(gl, GL_POLYGON, {vtx(0.1f, 0.1f, 0, kCorner[0]), vtx(0.9f, 0.1f, 0, kCorner[1]), vtx(0.9f, 0.9f, kInf, kCorner[2]),
+                             vtx(0.5f, 0.95f, 0, kCorner[1]), vtx(0.1f, 0.9f, 0, kCorner[0])});
+       emit(gl, GL_QUAD_STRIP, {vtx(0.1f, -0.9f, 0, kCorner[0]), vtx(0.1f, -0.1f, 0, kCorner[1]), vtx(0.5f, -0.9f, 0, kCorner[2]),
+                                vtx(0.5f, -0.1f, 0, Color{kNaN, 0, 0, 1}), vtx(0.9f, -0.9f, 0, kCorner[1]),
+                                vtx(0.9f, -0.1f, 0, kCorner[0])});
+     }},
+    {"stress_nan_polygon_mode_line",
+     [](const GLDispatch& gl) {
+       gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+       const float t[3][4] = {{-0.9f, -0.9f, 0, 1}, {0.9f, kNaN, 0, 1}, {0, 0.9f, 0, 1}};
+       corner_triangle(gl, t);
+       const float u[3][4] = {{-0.8f, -0.8f, 0, 1}, {0.8f, -0.7f, 0, 1}, {0, 0.8f, 1e30f, 1}};
+       corner_triangle(gl, u);
+       gl.PolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+       const float v[3][4] = {{-0.5f, 0.1f, 0, 1}, {0.5f, 0.1f, 0, 1e-30f}, {0, 0.6f, 0, -1}};
+       corner_triangle(gl, v);
+       gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+     }},
+    {"stress_fog_start_equals_end",
+     [](const GLDispatch& gl) {
+       gl.Enable(GL_FOG);
+       gl.Fogi(GL_FOG_MODE, GL_LINEAR);
+       gl.Fogf(GL_FOG_START, 0.5f);
+       gl.Fogf(GL_FOG_END, 0.5f);  // 1 / (end - start) is infinite
+       const float t[3][4] = {{-0.9f, -0.9f, -0.9f, 1}, {0.9f, -0.7f, 0.9f, 1}, {0, 0.9f, 0, 1}};
+       corner_triangle(gl, t);
+       gl.Fogf(GL_FOG_START, 0.0f);
+       gl.Fogf(GL_FOG_END, 1.0f);
+       gl.Disable(GL_FOG);
+     }},
+    {"stress_nan_fog",
+     [](const GLDispatch& gl) {
+       gl.Enable(GL_FOG);
+       gl.Fogi(GL_FOG_MODE, GL_EXP2);
+       gl.Fogf(GL_FOG_DENSITY, kInf);
+       const GLfloat colour[4] = {kNaN, 0.5f, kInf, 1};
+       gl.Fogfv(GL_FOG_COLOR, colour);
+       const float t[3][4] = {{-0.9f, -0.9f, -0.5f, 1}, {0.0f, -0.7f, 0.5f, 1}, {-0.5f, 0.9f, 0, 1}};
+       corner_triangle(gl, t);
+       gl.Fogi(GL_FOG_MODE, GL_EXP);
+       gl.Fogf(GL_FOG_DENSITY, kNaN);
+       const float u[3][4] = {{0.1f, -0.9f, -0.5f, 1}, {0.9f, -0.7f, 0.5f, 1}, {0.5f, 0.9f, 0, 1}};
+       corner_triangle(gl, u);
+       gl.Fogf(GL_FOG_DENSITY, 1.0f);
+       const GLfloat black[4] = {0, 0, 0, 0};
+       gl.Fogfv(GL_FOG_COLOR, black);
+       gl.Disable(GL_FOG);
+     }},
+    {"stress_nan_clip_plane",
+     [](const GLDispatch& gl) {
+       const GLdouble nan_plane[4] = {1, kNaN, 0, 0}, huge_plane[4] = {1e300, 1e300, 0, 1e290};
+       gl.ClipPlane(GL_CLIP_PLANE0, nan_plane);
+       gl.ClipPlane(GL_CLIP_PLANE1, huge_plane);
+       gl.Enable(GL_CLIP_PLANE0);
+       const float t[3][4] = {{-0.9f, -0.9f, 0, 1}, {0.9f, -0.7f, 0, 1}, {0, 0.9f, 0, 1}};
+       corner_triangle(gl, t);
+       gl.Disable(GL_CLIP_PLANE0);
+       gl.Enable(GL_CLIP_PLANE1);
+       const float u[3][4] = {{-0.8f, 0.1f, 0.2f, 1}, {0.8f, 0.2f, 0.2f, 1}, {0.1f, -0.8f, 0.2f, 1}};
+       corner_triangle(gl, u);
+       gl.Disable(GL_CLIP_PLANE1);
+     }},
+    {"stress_nan_raster_pos_bitmap",
+     [](const GLDispatch& gl) {
+       static const GLubyte pattern[32] = {0xff, 0x81, 0xbd, 0xa5, 0xa5, 0xbd, 0x81, 0xff,
+                                           0xff, 0x81, 0xbd, 0xa5, 0xa5, 0xbd, 0x81, 0xff};
+       gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+       const float positions[][4] = {{kNaN, 0, 0, 1}, {0.1f, 0.1f, 0, kInf}, {-0.5f, -0.5f, 1e30f, 1},
+                                     {0.2f, -0.4f, 0, 1e-30f}, {-0.6f, 0.5f, 0, 1}};
+       for (const auto& p : positions) {
+         gl.Color4f(p[0], 0.8f, 0.3f, 1);
+         gl.RasterPos4f(p[0], p[1], p[2], p[3]);
+         gl.Bitmap(8, 16, 0, 0, kNaN, kInf, pattern);
+         gl.Bitmap(8, 16, 4, 4, 12, 0, pattern);
+       }
+       gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+     }},
+    {"stress_huge_scissor",
+     [](const GLDispatch& gl) {
+       gl.Enable(GL_SCISSOR_TEST);
+       gl.Scissor(-2000000000, -5, 2000000030, 2000000000);
+       const float t[3][4] = {{-0.9f, -0.9f, 0, 1}, {0.9f, -0.7f, 0, 1}, {0, 0.9f, 0, 1}};
+       corner_triangle(gl, t);
+       gl.Scissor(0, 0, 64, 64);
+       gl.Disable(GL_SCISSOR_TEST);
+     }},
+};
+
 // Two-sided lighting with NaN normals in part of the grid, seen from the
 // back (the grid is wound clockwise by a mirrored modelview).
 void two_side_nan_normals(const GLDispatch& gl, int w, int h) {
@@ -885,6 +1018,12 @@ std::vector<Case> stress_cases() {
   for (const MatrixCase& c : kMatrixCases)
     cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) { matrix_case(gl, w, h, c); }});
   cases.push_back({"stress_far_viewports", 64, 64, far_viewports});
+  for (const UnmodelledCase& c : kUnmodelledCases)
+    cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) {
+                       ndc_frame(gl, w, h);
+                       gl.Disable(GL_DEPTH_TEST);
+                       c.draw(gl);
+                     }});
   // Shininess 0 and 128 with N.H near 0 and near 1.
   for (float shininess : {0.0f, 128.0f})
     for (bool near_one : {false, true}) {
