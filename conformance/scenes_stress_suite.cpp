@@ -883,24 +883,29 @@ constexpr int kMillion = 1000000;
 // A colour that varies smoothly across the window (the slivers of the
 // million-vertex primitives are far thinner than the sub-pixel grid, so a
 // colour changing from vertex to vertex would measure only the snapping).
+Color smooth_colour(float x, float y) {
+  return Color{0.5f + 0.45f * std::sin(0.11f * x), 0.5f + 0.45f * std::cos(0.07f * y),
+               0.5f + 0.45f * std::sin(0.05f * (x + y)), 1.0f};
+}
+
 void smooth_colour(const GLDispatch& gl, float x, float y) {
-  gl.Color3f(0.5f + 0.45f * std::sin(0.11f * x), 0.5f + 0.45f * std::cos(0.07f * y),
-             0.5f + 0.45f * std::sin(0.05f * (x + y)));
+  const Color c = smooth_colour(x, y);
+  gl.Color3f(c.r, c.g, c.b);
 }
 
 // One GL_TRIANGLE_STRIP of a million vertices zig-zagging along a band about
 // two pixels high across the window: half a million slivers.
-void million_strip(const GLDispatch& gl, int w, int h) {
+void million_strip(const GLDispatch& gl, int w, int h, Path path) {
   setup_window_ortho(gl, w, h);
   clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
-  gl.Begin(GL_TRIANGLE_STRIP);
+  std::vector<Vertex> vs;
+  vs.reserve(kMillion);
   for (int i = 0; i < kMillion; ++i) {
     const float x = 2.0f + 60.0f * i / kMillion;
     const float y = 30.7f + 2.6f * (i % 2) + 0.2f * std::sin(0.001f * i);
-    smooth_colour(gl, x, y);
-    gl.Vertex2f(x, y);
+    vs.push_back(vtx(x, y, 0, smooth_colour(x, y)));
   }
-  gl.End();
+  submit(gl, path, GL_TRIANGLE_STRIP, vs);
 }
 
 // One GL_POLYGON of a million vertices on a circle (a convex polygon GL
@@ -993,7 +998,9 @@ std::vector<Case> stress_cases() {
       {"stress_max_viewport", 64, 64, max_viewport},
       {"stress_framebuffer_max_width", 16384, 3, long_window},
       {"stress_framebuffer_max_height", 3, 16384, long_window},
-      {"stress_million_vertex_strip", 64, 64, million_strip},
+      {"stress_million_vertex_strip", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kImmediate); }},
+      {"stress_million_vertex_strip_arrays", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kArrays); }},
+      {"stress_million_vertex_strip_list", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kList); }},
       {"stress_million_vertex_polygon", 64, 64, million_polygon},
       {"stress_depth_ratio_1e7", 64, 64, depth_ratio},
       {"stress_depth_ratio_1e7_z16", 64, 64, depth_ratio, 16},
