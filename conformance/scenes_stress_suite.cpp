@@ -908,20 +908,41 @@ void million_strip(const GLDispatch& gl, int w, int h, Path path) {
   submit(gl, path, GL_TRIANGLE_STRIP, vs);
 }
 
-// One GL_POLYGON of a million vertices on a circle (a convex polygon GL
-// draws as a fan from its first vertex).
-void million_polygon(const GLDispatch& gl, int w, int h) {
+// One GL_POLYGON of a million vertices on a circle of radius 10 around
+// (cx, cy) (a convex polygon GL draws as a fan from its first vertex); near
+// a corner of the window the clipper cuts it.
+void million_polygon(const GLDispatch& gl, int w, int h, float cx, float cy) {
   setup_window_ortho(gl, w, h);
   clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
   gl.Begin(GL_POLYGON);
   for (int i = 0; i < kMillion; ++i) {
     const double a = 2 * kPi * i / kMillion;
-    const float x = static_cast<float>(0.5 * w + 10 * std::cos(a));
-    const float y = static_cast<float>(0.5 * h + 10 * std::sin(a));
+    const float x = static_cast<float>(cx + 10 * std::cos(a));
+    const float y = static_cast<float>(cy + 10 * std::sin(a));
     smooth_colour(gl, x, y);
     gl.Vertex2f(x, y);
   }
   gl.End();
+}
+
+// A million-vertex GL_TRIANGLE_STRIP in perspective (glFrustum near 1),
+// a band receding from z = -0.5 to z = -4: the first eighth of its
+// triangles lies in front of the near plane, and those crossing it are cut.
+void million_strip_near_plane(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 1.0, 1.0, 1.0, 10.0);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Begin(GL_TRIANGLE_STRIP);
+  for (int i = 0; i < kMillion; ++i) {
+    const float t = float(i) / kMillion;
+    const float z = -0.5f - 3.5f * t;
+    const float x = (i % 2 ? 0.3f : -0.3f) * -z;
+    const float y = (-0.6f + 1.2f * t) * -z;
+    smooth_colour(gl, 64 * t, 32 + x);
+    gl.Vertex3f(x, y, z);
+  }
+  gl.End();
+  gl.Disable(GL_DEPTH_TEST);
 }
 
 // --- Depth precision -----------------------------------------------------------
@@ -1001,7 +1022,9 @@ std::vector<Case> stress_cases() {
       {"stress_million_vertex_strip", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kImmediate); }},
       {"stress_million_vertex_strip_arrays", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kArrays); }},
       {"stress_million_vertex_strip_list", 64, 64, [](auto& gl, int w, int h) { million_strip(gl, w, h, Path::kList); }},
-      {"stress_million_vertex_polygon", 64, 64, million_polygon},
+      {"stress_million_vertex_polygon", 64, 64, [](auto& gl, int w, int h) { million_polygon(gl, w, h, 32, 32); }},
+      {"stress_million_vertex_polygon_clipped", 64, 64, [](auto& gl, int w, int h) { million_polygon(gl, w, h, 3, 58.5f); }},
+      {"stress_million_vertex_strip_near_plane", 64, 64, million_strip_near_plane},
       {"stress_depth_ratio_1e7", 64, 64, depth_ratio},
       {"stress_depth_ratio_1e7_z16", 64, 64, depth_ratio, 16},
   };
