@@ -69,9 +69,9 @@ add_test(NAME conformance
 # The numerical stress suite against refgl, the double-precision reference:
 # fails when FixedGL is farther from the exact image than OSMesa is (mean or
 # maximum error, coverage, or any pixel where OSMesa is sound: a NaN reaching
-# a pixel), besides the bit-exact comparison every scene gets. About 3 s in
-# a release build (the million-vertex strip and polygon dominate); the
-# timeout catches a hang.
+# a pixel), besides the bit-exact comparison every scene gets. About 8 s in
+# a release build and 25 s under ASan/UBSan (the million-vertex strips and
+# polygons dominate); the timeout catches a hang.
 add_test(NAME stress
          COMMAND fixedgl_conformance --stress --filter stress_
                  --out ${CMAKE_BINARY_DIR}/stress-out)
