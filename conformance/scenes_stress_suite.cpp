@@ -876,6 +876,25 @@ void long_window(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Triangles reaching `extent` pixels past the window on every side (the
+// rasterizer's fixed-point range and the clipper's guard band), crossing
+// each other over the window, depth-tested, plus one whose edge passes
+// exactly through pixel centres from far away.
+void far_reaching(const GLDispatch& gl, int w, int h, float extent) {
+  setup_window_ortho(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  const float e = extent, cx = 0.5f * w, cy = 0.5f * h;
+  emit(gl, GL_TRIANGLES, {vtx(cx - e, cy - 0.7f * e, 0.9f, kCorner[0]), vtx(cx + e, cy - 0.2f * e, -0.9f, kCorner[1]),
+                          vtx(cx + 0.1f * e, cy + e, 0, kCorner[2])});
+  emit(gl, GL_TRIANGLES, {vtx(cx + 0.3f * e, cy - e, -0.5f, palette(1)), vtx(cx + 0.2f, cy + 0.5f * e, 0.5f, palette(2)),
+                          vtx(cx - e, cy + 0.1f * e, 0.4f, palette(3))});
+  // Slope 1/2 through (0.5, 10.5): centres (2k + 0.5, 10.5 + k) lie on it.
+  emit(gl, GL_TRIANGLES, {vtx(0.5f - 2 * e, 10.5f - e, -0.95f, palette(4)), vtx(0.5f + 2 * e, 10.5f + e, -0.95f, palette(5)),
+                          vtx(0.5f + 2 * e, 10.5f - e, -0.95f, palette(6))});
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 // --- Huge primitives ---------------------------------------------------------
 
 constexpr int kMillion = 1000000;
@@ -967,6 +986,29 @@ void depth_ratio(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// Degenerate depth ranges: reversed (1, 0) with GL_GREATER, collapsed
+// (0.5, 0.5) with GL_EQUAL against a 0.5 clear, and triangles lying exactly
+// on the near and far planes (z = -w and z = w) with GL_LEQUAL.
+void depth_range_edges(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 0.5);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthRange(1.0, 0.0);
+  gl.DepthFunc(GL_GREATER);
+  corner_triangle(gl, {{-0.95f, -0.95f, -0.9f, 1}, {-0.05f, -0.95f, 0.9f, 1}, {-0.5f, -0.05f, 0.0f, 1}});
+  gl.DepthRange(0.5, 0.5);
+  gl.DepthFunc(GL_EQUAL);
+  corner_triangle(gl, {{0.05f, -0.95f, -0.7f, 1}, {0.95f, -0.95f, 0.7f, 1}, {0.5f, -0.05f, 0.3f, 1}});
+  gl.DepthRange(0.0, 1.0);
+  gl.DepthFunc(GL_ALWAYS);
+  corner_triangle(gl, {{-0.95f, 0.05f, -1, 1}, {-0.05f, 0.05f, -1, 1}, {-0.5f, 0.95f, -1, 1}});
+  corner_triangle(gl, {{0.05f, 0.05f, 2, 2}, {0.95f, 0.05f, 1, 1}, {0.5f, 0.95f, 0.5f, 0.5f}});
+  gl.DepthFunc(GL_LEQUAL);
+  corner_triangle(gl, {{-0.7f, 0.3f, 1, 1}, {0.7f, 0.3f, 1, 1}, {0.0f, 0.7f, 1, 1}});
+  gl.DepthFunc(GL_LESS);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 // --- The table -----------------------------------------------------------------
 
 struct Case {
@@ -1027,6 +1069,8 @@ std::vector<Case> stress_cases() {
       {"stress_million_vertex_strip_near_plane", 64, 64, million_strip_near_plane},
       {"stress_depth_ratio_1e7", 64, 64, depth_ratio},
       {"stress_depth_ratio_1e7_z16", 64, 64, depth_ratio, 16},
+      {"stress_depth_range_edges", 64, 64, depth_range_edges},
+      {"stress_depth_range_edges_z16", 64, 64, depth_range_edges, 16},
   };
   // NaN and Inf vertices and colours through each submission path.
   const std::pair<const char*, Path> paths[] = {
@@ -1048,6 +1092,11 @@ std::vector<Case> stress_cases() {
   for (const MatrixCase& c : kMatrixCases)
     cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) { matrix_case(gl, w, h, c); }});
   cases.push_back({"stress_far_viewports", 64, 64, far_viewports});
+  // Guard band and fixed-point range: triangles reaching 1e3 to 1e7 pixels.
+  for (const auto& [name, extent] : {std::pair{"1e3", 1e3f}, std::pair{"1e4", 1e4f}, std::pair{"3e4", 3e4f},
+                                     std::pair{"1e5", 1e5f}, std::pair{"1e6", 1e6f}, std::pair{"1e7", 1e7f}})
+    cases.push_back({std::string("stress_far_reaching_") + name, 64, 64,
+                     [extent = extent](auto& gl, int w, int h) { far_reaching(gl, w, h, extent); }});
   for (const UnmodelledCase& c : kUnmodelledCases)
     cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) {
                        ndc_frame(gl, w, h);
