@@ -494,6 +494,31 @@ const LightStateCase kLightStateCases[] = {
      [](const GLDispatch& gl) {
        gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);  // the grid's centre vertex is the eye
      }},
+    {"stress_singular_modelview_rescale",
+     [](const GLDispatch& gl) {
+       gl.Enable(GL_RESCALE_NORMAL);  // the rescale factor divides by a zero row
+       gl.Scalef(1.0f, 1.0f, 0.0f);
+     }},
+    {"stress_normalize_and_rescale_tiny",
+     [](const GLDispatch& gl) {
+       gl.Enable(GL_RESCALE_NORMAL);
+       gl.Enable(GL_NORMALIZE);
+       gl.Scalef(1e-20f, 1e-20f, 1e-20f);
+       gl.MatrixMode(GL_PROJECTION);
+       gl.Scalef(1e20f, 1e20f, 1e20f);
+       gl.MatrixMode(GL_MODELVIEW);
+     }},
+    {"stress_separate_specular_nan",
+     [](const GLDispatch& gl) {
+       gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+       light(gl, GL_SPECULAR, kNaN, 1, kInf, 1);
+     }},
+    {"stress_separate_specular_shininess_0",
+     [](const GLDispatch& gl) {
+       gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+       gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, 0.0f);
+       material(gl, GL_SPECULAR, 0.9f, 0.8f, 0.7f, 1);
+     }},
     {"stress_light_at_eye_spot",
      [](const GLDispatch& gl) {
        light(gl, GL_POSITION, 0, 0, 0, 1);
@@ -513,6 +538,9 @@ void light_state_case(const GLDispatch& gl, int w, int h, const LightStateCase& 
   const GLfloat ambient[4] = {0.2f, 0.2f, 0.2f, 1};
   gl.LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
   gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 0);
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
   unlit(gl);
 }
 
