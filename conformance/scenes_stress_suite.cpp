@@ -5,15 +5,14 @@
 // the double-precision reference: FixedGL may never be farther from it than
 // OSMesa is.
 //
-// The cases: coordinates from 1e-30 to 1e30 and denormal; NaN and Inf in
-// vertices, colours, normals and matrices; w near 0 and negative; triangles
-// crossing the near plane at grazing angles; singular and near-singular
-// modelviews under lighting; zero and tiny normals with GL_NORMALIZE and
-// GL_RESCALE_NORMAL; shininess 0 and 128 with N.H near 0 and 1; spot cutoffs
-// 0, 90 and 180 with exponents 0 and 128; attenuation that overflows;
-// slivers, degenerate and sub-pixel triangles; 1x1 and the largest
-// framebuffers and viewports; strips and polygons of a million vertices;
-// a far/near ratio of 1e7.
+// The cases (README, "The stress suite", lists them all): coordinate
+// magnitudes, non-finite input (vertices, colours, normals, matrices, light
+// and material state, clear values, depth range) through each submission
+// path, homogeneous w, the near plane, the normal matrix, normalizing,
+// specular and spot exponents, attenuation, slivers and degenerate
+// triangles, tiny and huge framebuffers and viewports, far-reaching and
+// million-vertex primitives, depth precision, and hostile input to the
+// stages refgl does not model (those only against OSMesa).
 #include "scene.h"
 #include "scene_util.h"
 
