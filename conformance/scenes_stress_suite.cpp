@@ -1036,6 +1036,122 @@ void depth_range_edges(const GLDispatch& gl, int w, int h) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// --- GL 1.4 attributes ---------------------------------------------------------
+// Hostile point parameters. refgl models no points: these cases are held to
+// the bit-exact comparison with OSMesa (the stress table lists them as not
+// measured).
+
+// Resets the point state hostile_* cases change.
+void default_points(const GLDispatch& gl) {
+  const GLfloat none[3] = {1.0f, 0.0f, 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, none);
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 0.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 255.0f);
+  gl.PointSize(1.0f);
+}
+
+// A row of points at eye distances from 0 to 9e29 (an orthographic
+// projection 1e30 deep): d * d overflows from about 1.8e19 on.
+void points_at_distances(const GLDispatch& gl, float y, int colour) {
+  const float eye_z[] = {0.0f, -1e-20f, -0.5f, -2.0f, -1e10f, -1e19f, -1e20f, -9e29f};
+  gl.Begin(GL_POINTS);
+  for (int i = 0; i < 8; ++i) {
+    const Color c = palette(colour + i);
+    gl.Color3f(c.r, c.g, c.b);
+    gl.Normal3f(0.0f, 0.6f, 0.8f);
+    gl.Vertex3f(-0.875f + 0.25f * float(i), y, eye_z[i]);
+  }
+  gl.End();
+}
+
+// GL_POINT_DISTANCE_ATTENUATION factors with NaN, Inf, overflowing and
+// vanishing terms, a row each: size / sqrt(a + b d + c d^2) clamped to
+// [1, 12]. With `lit`, the distance comes from the eye position lighting
+// computes rather than its own dot product.
+void hostile_attenuation(const GLDispatch& gl, int w, int h, bool lit) {
+  setup_ndc(gl, w, h);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.Ortho(-1, 1, -1, 1, -1e30, 1e30);
+  gl.MatrixMode(GL_MODELVIEW);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f);
+  if (lit) {
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_LIGHT0);
+    gl.Enable(GL_COLOR_MATERIAL);
+  }
+  const GLfloat factors[][3] = {{kNaN, 0, 0}, {0, kNaN, 0}, {0, kInf, 0}, {0, 0, kInf},
+                                {0, 0, 1},    {-kInf, 0, 0}, {1e-30f, 0, 0}, {0, 0, 0}};
+  gl.PointSize(6.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MIN, 1.0f);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 12.0f);
+  for (int row = 0; row < 8; ++row) {
+    gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, factors[row]);
+    points_at_distances(gl, -0.875f + 0.25f * float(row), 8 * row);
+  }
+  default_points(gl);
+  gl.Disable(GL_COLOR_MATERIAL);
+  unlit(gl);
+}
+
+// Hostile point sizes (columns) under hostile GL_POINT_SIZE_MIN/MAX pairs
+// (rows, min above max among them), with or without attenuation (then
+// the limits apply to the size itself).
+void hostile_point_limits(const GLDispatch& gl, int w, int h, bool attenuated) {
+  ndc_frame(gl, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+  const float sizes[] = {kNaN, kInf, 1e30f, 1e-30f, 4.0f};
+  const float limits[][2] = {{kNaN, 255}, {0, kNaN}, {kNaN, kNaN}, {0, kInf},
+                             {1e30f, 255}, {5, 2},   {0, 0},       {1e-30f, 1e-30f}};
+  const GLfloat factors[3] = {0.5f, 0.5f, 0.0f};
+  if (attenuated) gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, factors);
+  for (int row = 0; row < 8; ++row) {
+    gl.PointParameterf(GL_POINT_SIZE_MIN, limits[row][0]);
+    gl.PointParameterf(GL_POINT_SIZE_MAX, limits[row][1]);
+    for (int col = 0; col < 5; ++col) {
+      gl.PointSize(sizes[col]);
+      const Color c = palette(5 * row + col);
+      gl.Color3f(c.r, c.g, c.b);
+      gl.Begin(GL_POINTS);
+      gl.Vertex3f(-0.8f + 0.4f * float(col), -0.875f + 0.25f * float(row), 0.3f);
+      gl.End();
+    }
+  }
+  default_points(gl);
+}
+
+// Points above llvmpipe's wide point threshold (10000 pixels), drawn as
+// two triangles whose edges (biased by 1/8 pixel) cross the window: each
+// centre is in a viewport far wider than the window, half the point's size
+// from an edge. With attenuation the glPointSize is above the threshold and
+// the vertices' sizes (clamped to 255) below it: still two triangles.
+void wide_point_edges(const GLDispatch& gl, int w, int h, bool attenuated) {
+  ndc_frame(gl, w, h);
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 1e5f);
+  const float sizes[] = {10000.5f, 12000.3f, 20001.0f, 16383.75f};
+  const float edges[][2] = {{20.3f, 30.6f}, {40.1f, 12.5f}, {52.0f, 50.0f}, {30.7f, 44.2f}};
+  constexpr int kViewport = 16000;  // within GL_MAX_VIEWPORT_DIMS
+  for (int i = 0; i < 4; ++i) {
+    const float size = attenuated ? 100.5f + 10.3f * float(i) : sizes[i];
+    const GLfloat factors[3] = {(sizes[i] / size) * (sizes[i] / size), 0.0f, 0.0f};
+    if (attenuated) gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, factors);
+    const float side = i % 2 ? -0.5f : 0.5f;  // the right or the left edge, the top or the bottom
+    gl.Viewport(int(edges[i][0] - side * size) - kViewport / 2,
+                int(edges[i][1] - side * size) - kViewport / 2, kViewport, kViewport);
+    gl.PointSize(sizes[i]);
+    const Color c = palette(3 * i + 1);
+    gl.Color3f(c.r, c.g, c.b);
+    // A fraction of a pixel off the viewport's centre.
+    const float x = (0.37f + 0.11f * float(i)) / (kViewport / 2);
+    const float y = (0.61f - 0.13f * float(i)) / (kViewport / 2);
+    gl.Begin(GL_POINTS);
+    gl.Vertex3f(x, y, 0.2f * float(i) - 0.3f);
+    gl.End();
+  }
+  gl.Viewport(0, 0, w, h);
+  default_points(gl);
+  gl.Disable(GL_DEPTH_TEST);
+}
+
 // --- The table -----------------------------------------------------------------
 
 struct Case {
@@ -1124,6 +1240,17 @@ std::vector<Case> stress_cases() {
                                      std::pair{"1e5", 1e5f}, std::pair{"1e6", 1e6f}, std::pair{"1e7", 1e7f}})
     cases.push_back({std::string("stress_far_reaching_") + name, 64, 64,
                      [extent = extent](auto& gl, int w, int h) { far_reaching(gl, w, h, extent); }});
+  // GL 1.4's point parameters.
+  for (bool lit : {false, true})
+    cases.push_back({std::string("stress_hostile_point_attenuation") + (lit ? "_lit" : ""), 64, 64,
+                     [lit](auto& gl, int w, int h) { hostile_attenuation(gl, w, h, lit); }});
+  for (bool attenuated : {false, true})
+    cases.push_back({std::string("stress_hostile_point_limits") + (attenuated ? "_attenuated" : ""),
+                     64, 64,
+                     [attenuated](auto& gl, int w, int h) { hostile_point_limits(gl, w, h, attenuated); }});
+  for (bool attenuated : {false, true})
+    cases.push_back({std::string("stress_wide_point_edges") + (attenuated ? "_attenuated" : ""), 64, 64,
+                     [attenuated](auto& gl, int w, int h) { wide_point_edges(gl, w, h, attenuated); }});
   for (const UnmodelledCase& c : kUnmodelledCases)
     cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) {
                        ndc_frame(gl, w, h);

@@ -301,6 +301,59 @@ float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi
 // The size of points without attenuation (the rasterizer state's).
 float point_size(const PointState& p) { return clamp_size(p.size, p.min_size, p.max_size); }
 
+// llvmpipe's draw_wide_point_threshold (lp_context.c): points whose
+// rasterizer size is above it take the draw module's wide point stage.
+constexpr float kWidePointThreshold = 10000.0f;
+
+// widepoint_point: the point as the quad v0 v2 v3, v0 v3 v1 of its size
+// round the centre, biased for half-pixel centres (x + 1/8, y - 1/8), with
+// draw_get_rasterizer_no_cull's state: no face culled, CCW front, no offset.
+// llvmpipe's LP_MAX_POINT_WIDTH does not apply to these triangles.
+void draw_wide_point(raster::RasterKey key, const raster::DrawTarget& target,
+                     const raster::RasterVertex& v, float size) {
+  key.draw_front = key.draw_back = true;
+  key.ccw_is_front = true;
+  key.polygon_offset = false;
+  const float half = size * 0.5f;
+  const float left = -half + 0.125f, right = half + 0.125f;
+  const float top = -half + -0.125f, bottom = half + -0.125f;
+  auto corner = [&v](float dx, float dy) {
+    raster::RasterVertex c = v;
+    c.x += dx;
+    c.y += dy;
+    return c;
+  };
+  const raster::RasterVertex v0 = corner(left, top), v1 = corner(left, bottom);
+  const raster::RasterVertex v2 = corner(right, top), v3 = corner(right, bottom);
+  raster::draw_triangle(key, target, v0, v2, v3);
+  raster::draw_triangle(key, target, v0, v3, v1);
+}
+
+// The points of a draw, each of the rasterizer's size or its own
+// (GL_POINT_DISTANCE_ATTENUATION), through llvmpipe's point setup or, above
+// the threshold, as two triangles. The threshold is tested on the
+// rasterizer's size, which st_atom_rasterizer.c clamps to [min, max] only
+// when the vertex program writes no size: with attenuation it is the plain
+// glPointSize, however small the vertices' own sizes are.
+class PointRasterizer {
+ public:
+  explicit PointRasterizer(const PointState& p)
+      : per_vertex_(p.attenuated()), size_(point_size(p)),
+        wide_((per_vertex_ ? p.size : size_) > kWidePointThreshold) {}
+
+  void operator()(const raster::RasterKey& key, const raster::DrawTarget& target,
+                  const raster::RasterVertex& v) const {
+    const float size = per_vertex_ ? v.point_size : size_;
+    if (wide_) return draw_wide_point(key, target, v, size);
+    raster::draw_point(key, target, v, size);
+  }
+
+ private:
+  bool per_vertex_;
+  float size_;
+  bool wide_;
+};
+
 // draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
 // per run of set pattern bits along the major axis, the ends interpolated
 // in window space. The pattern position carries over from line to line
@@ -382,8 +435,7 @@ class TriangleStages {
         two_side_(two_side), constant_interp_(constant_interp),
         cull_(ctx.polygon.cull),
         line_width_(clamp_size(ctx.line.width, kMinLineWidth, kMaxLineWidth)),
-        point_size_(point_size(ctx.point)), per_vertex_size_(ctx.point.attenuated()),
-        stipple_(ctx.line) {
+        points_(ctx.point), stipple_(ctx.line) {
     const PolygonState& poly = ctx.polygon;
     stippling_ = poly.stipple;
     if (stippling_) {
@@ -495,9 +547,7 @@ class TriangleStages {
       if ((edges & kEdge1) && src[1]->edge) stipple_(v[1], v[2], line);
     } else {
       for (int i = 0; i < 3; ++i)
-        if ((edges & (1u << i)) && src[i]->edge)
-          raster::draw_point(outline_key, target_, v[i],
-                             per_vertex_size_ ? v[i].point_size : point_size_);
+        if ((edges & (1u << i)) && src[i]->edge) points_(outline_key, target_, v[i]);
     }
   }
 
@@ -506,8 +556,8 @@ class TriangleStages {
   int& offset_decision_;  // -1: not decided yet this draw
   bool& stipple_bound_;   // a stippled filled triangle was drawn this draw
   bool two_side_, constant_interp_, cull_, unfilled_ = false, stippling_ = false;
-  float line_width_, point_size_;
-  bool per_vertex_size_;  // GL_POINT_DISTANCE_ATTENUATION: each vertex's own
+  float line_width_;
+  PointRasterizer points_;
   LineStipple stipple_;
   bool offset_stage_ = false;
   bool offset_enable_[3] = {false, false, false};
@@ -611,11 +661,9 @@ void draw_points(const Context& ctx, const LightingSetup& lighting,
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   const raster::DrawTarget target = raster::draw_target(ctx);
   if (target.x0 >= target.x1 || target.y0 >= target.y1) return;
-  const float size = point_size(ctx.point);
-  const bool per_vertex = ctx.point.attenuated();
+  const PointRasterizer points(ctx.point);
   for (size_t i = 0; i < verts.size(); ++i)
-    if (verts[i].clipmask == 0)
-      raster::draw_point(key, target, verts[i].win, per_vertex ? verts[i].win.point_size : size);
+    if (verts[i].clipmask == 0) points(key, target, verts[i].win);
 }
 
 }  // namespace
