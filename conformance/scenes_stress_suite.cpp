@@ -50,18 +50,20 @@ void corner_triangle(const GLDispatch& gl, const float (&v)[3][4]) {
 // FixedGL (immediate mode, the array fetch, the display-list compiler).
 enum class Path { kImmediate, kArrays, kList };
 
+// Compiles `draw` into a display list (GL_COMPILE), calls it and deletes it.
+void call_compiled(const GLDispatch& gl, const std::function<void()>& draw) {
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  draw();
+  gl.EndList();
+  gl.CallList(list);
+  gl.DeleteLists(list, 1);
+}
+
 void submit(const GLDispatch& gl, Path path, GLenum mode, const std::vector<Vertex>& vs) {
   switch (path) {
     case Path::kImmediate: emit(gl, mode, vs); return;
-    case Path::kList: {
-      const GLuint list = gl.GenLists(1);
-      gl.NewList(list, GL_COMPILE);
-      emit(gl, mode, vs);
-      gl.EndList();
-      gl.CallList(list);
-      gl.DeleteLists(list, 1);
-      return;
-    }
+    case Path::kList: return call_compiled(gl, [&] { emit(gl, mode, vs); });
     case Path::kArrays: {
       std::vector<GLfloat> position, colour;
       for (const Vertex& v : vs) {
@@ -1037,9 +1039,162 @@ void depth_range_edges(const GLDispatch& gl, int w, int h) {
 }
 
 // --- GL 1.4 attributes ---------------------------------------------------------
-// Hostile point parameters. refgl models no points: these cases are held to
-// the bit-exact comparison with OSMesa (the stress table lists them as not
-// measured).
+// Hostile secondary colours (GL_COLOR_SUM), fog coordinates
+// (GL_FOG_COORD_SRC = GL_FOG_COORD) and point parameters. refgl models none
+// of them: these cases are held to the bit-exact comparison with OSMesa
+// (the stress table lists them as not measured).
+
+// The extreme values a row of triangles (or a column of points) gets, one each.
+constexpr float kHostile[] = {kNaN, kInf, -kInf, 1e30f, -1e30f, 1e-39f};
+constexpr int kHostileCount = int(sizeof kHostile / sizeof kHostile[0]);
+
+// A vertex with GL 1.4's attributes besides the primary colour.
+struct Gl14Vertex {
+  float x, y;
+  Color colour;
+  float secondary[3];
+  float fog;
+};
+
+// Two rows of triangles: in the lower one, vertex 1 of triangle k carries
+// kHostile[k] in secondary channel k % 3 and as its fog coordinate; in the
+// upper one every vertex of triangle k does.
+std::vector<Gl14Vertex> hostile_gl14_rows() {
+  std::vector<Gl14Vertex> vs;
+  const float width = 1.9f / kHostileCount;
+  for (int row = 0; row < 2; ++row)
+    for (int k = 0; k < kHostileCount; ++k) {
+      const float x = -0.95f + width * float(k), y = row ? 0.1f : -0.9f;
+      const float xs[3] = {x, x + 0.9f * width, x + 0.45f * width};
+      const float ys[3] = {y, y, y + 0.8f};
+      for (int i = 0; i < 3; ++i) {
+        Gl14Vertex v{xs[i], ys[i], kCorner[i], {0.3f, 0.6f, 0.2f}, 0.5f};
+        if (row == 1 || i == 1) {
+          v.secondary[k % 3] = kHostile[k];
+          v.fog = kHostile[k];
+        }
+        vs.push_back(v);
+      }
+    }
+  return vs;
+}
+
+// Every attribute given before its vertex (immediate mode, or compiled).
+void emit_gl14(const GLDispatch& gl, GLenum mode, const std::vector<Gl14Vertex>& vs) {
+  gl.Begin(mode);
+  for (const Gl14Vertex& v : vs) {
+    gl.Color4f(v.colour.r, v.colour.g, v.colour.b, v.colour.a);
+    gl.SecondaryColor3fv(v.secondary);
+    gl.FogCoordf(v.fog);
+    gl.Vertex2f(v.x, v.y);
+  }
+  gl.End();
+}
+
+// Every attribute from one interleaved client array (glDrawArrays).
+void draw_gl14_arrays(const GLDispatch& gl, GLenum mode, const std::vector<Gl14Vertex>& vs) {
+  const GLsizei stride = sizeof(Gl14Vertex);
+  gl.VertexPointer(2, GL_FLOAT, stride, &vs[0].x);
+  gl.ColorPointer(4, GL_FLOAT, stride, &vs[0].colour.r);
+  gl.SecondaryColorPointer(3, GL_FLOAT, stride, vs[0].secondary);
+  gl.FogCoordPointer(GL_FLOAT, stride, &vs[0].fog);
+  const GLenum arrays[] = {GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_SECONDARY_COLOR_ARRAY,
+                           GL_FOG_COORD_ARRAY};
+  for (GLenum a : arrays) gl.EnableClientState(a);
+  gl.DrawArrays(mode, 0, GLsizei(vs.size()));
+  for (GLenum a : arrays) gl.DisableClientState(a);
+}
+
+// Separate triangles, each with vertex 1's secondary colour and fog
+// coordinate as current values set before its glBegin.
+void emit_gl14_current_per_triangle(const GLDispatch& gl, const std::vector<Gl14Vertex>& vs) {
+  for (size_t t = 0; t + 2 < vs.size(); t += 3) {
+    gl.SecondaryColor3fv(vs[t + 1].secondary);
+    gl.FogCoordf(vs[t + 1].fog);
+    gl.Begin(GL_TRIANGLES);
+    for (size_t i = t; i < t + 3; ++i) {
+      gl.Color4f(vs[i].colour.r, vs[i].colour.g, vs[i].colour.b, vs[i].colour.a);
+      gl.Vertex2f(vs[i].x, vs[i].y);
+    }
+    gl.End();
+  }
+}
+
+// GL_TRIANGLES through `path`. A display list keeps secondary colours and
+// fog coordinates only outside glBegin/glEnd (README: Mesa keeps them per
+// vertex too), so the list path compiles them as current values between
+// the triangles.
+void submit_gl14(const GLDispatch& gl, Path path, const std::vector<Gl14Vertex>& vs) {
+  switch (path) {
+    case Path::kImmediate: return emit_gl14(gl, GL_TRIANGLES, vs);
+    case Path::kArrays: return draw_gl14_arrays(gl, GL_TRIANGLES, vs);
+    case Path::kList: return call_compiled(gl, [&] { emit_gl14_current_per_triangle(gl, vs); });
+  }
+}
+
+// A small triangle at the top right with no per-vertex secondary colour or
+// fog coordinate: the current values (a constant in llvmpipe's shaders).
+void current_value_triangle(const GLDispatch& gl) {
+  const float t[3][4] = {{0.55f, 0.92f, 0, 1}, {0.95f, 0.92f, 0, 1}, {0.75f, 0.99f, 0, 1}};
+  corner_triangle(gl, t);
+}
+
+// GL_COLOR_SUM with the hostile rows, smooth, then flat (the provoking
+// vertex's secondary colour) over them, then a non-finite current value.
+void hostile_secondary_colours(const GLDispatch& gl, int w, int h, Path path) {
+  ndc_frame(gl, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Enable(GL_COLOR_SUM);
+  const std::vector<Gl14Vertex> rows = hostile_gl14_rows();
+  submit_gl14(gl, path, rows);
+  gl.ShadeModel(GL_FLAT);
+  gl.Scalef(1.0f, 0.5f, 1.0f);  // the same rows at half height, flat
+  submit_gl14(gl, path, rows);
+  gl.LoadIdentity();
+  gl.ShadeModel(GL_SMOOTH);
+  gl.SecondaryColor3f(kNaN, kInf, -kInf);
+  current_value_triangle(gl);
+  gl.SecondaryColor3f(0, 0, 0);
+  gl.Disable(GL_COLOR_SUM);
+}
+
+// The fog equations of the four quarters of the window: GL_LINEAR over
+// [0, 1] and over an empty range (an infinite scale), GL_EXP and GL_EXP2.
+struct FogQuarter {
+  GLenum mode;
+  float start, end;
+};
+constexpr FogQuarter kFogQuarters[] = {
+    {GL_LINEAR, 0.0f, 1.0f}, {GL_EXP, 0.0f, 1.0f}, {GL_EXP2, 0.0f, 1.0f}, {GL_LINEAR, 0.5f, 0.5f}};
+
+// The hostile rows fogged by their fog coordinates, once per quarter,
+// each with a non-finite current fog coordinate for a last triangle.
+void hostile_fog_coords(const GLDispatch& gl, int w, int h, Path path) {
+  ndc_frame(gl, w, h);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Enable(GL_FOG);
+  gl.Fogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+  gl.Fogf(GL_FOG_DENSITY, 2.0f);
+  const GLfloat colour[4] = {0.9f, 0.8f, 0.7f, 1.0f};
+  gl.Fogfv(GL_FOG_COLOR, colour);
+  const std::vector<Gl14Vertex> rows = hostile_gl14_rows();
+  for (int q = 0; q < 4; ++q) {
+    gl.Viewport((q % 2) * w / 2, (q / 2) * h / 2, w / 2, h / 2);
+    gl.Fogi(GL_FOG_MODE, GLint(kFogQuarters[q].mode));
+    gl.Fogf(GL_FOG_START, kFogQuarters[q].start);
+    gl.Fogf(GL_FOG_END, kFogQuarters[q].end);
+    submit_gl14(gl, path, rows);
+    gl.FogCoordf(kHostile[q]);
+    current_value_triangle(gl);
+  }
+  gl.Viewport(0, 0, w, h);
+  gl.FogCoordf(0);
+  gl.Fogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+  gl.Fogf(GL_FOG_START, 0.0f);
+  gl.Fogf(GL_FOG_END, 1.0f);
+  gl.Fogf(GL_FOG_DENSITY, 1.0f);
+  gl.Disable(GL_FOG);
+}
 
 // Resets the point state hostile_* cases change.
 void default_points(const GLDispatch& gl) {
@@ -1240,7 +1395,13 @@ std::vector<Case> stress_cases() {
                                      std::pair{"1e5", 1e5f}, std::pair{"1e6", 1e6f}, std::pair{"1e7", 1e7f}})
     cases.push_back({std::string("stress_far_reaching_") + name, 64, 64,
                      [extent = extent](auto& gl, int w, int h) { far_reaching(gl, w, h, extent); }});
-  // GL 1.4's point parameters.
+  // GL 1.4's attributes, the vertex ones through each submission path.
+  for (const auto& [suffix, path] : paths) {
+    cases.push_back({std::string("stress_hostile_secondary_colours") + suffix, 64, 64,
+                     [path = path](auto& gl, int w, int h) { hostile_secondary_colours(gl, w, h, path); }});
+    cases.push_back({std::string("stress_hostile_fog_coords") + suffix, 64, 64,
+                     [path = path](auto& gl, int w, int h) { hostile_fog_coords(gl, w, h, path); }});
+  }
   for (bool lit : {false, true})
     cases.push_back({std::string("stress_hostile_point_attenuation") + (lit ? "_lit" : ""), 64, 64,
                      [lit](auto& gl, int w, int h) { hostile_attenuation(gl, w, h, lit); }});
