@@ -71,9 +71,9 @@ set_tests_properties(conformance PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZE
 # The numerical stress suite against refgl, the double-precision reference:
 # fails when FixedGL is farther from the exact image than OSMesa is (mean or
 # maximum error, coverage, or any pixel where OSMesa is sound: a NaN reaching
-# a pixel), besides the bit-exact comparison every scene gets. About 8 s in
-# a release build and 25 s under ASan/UBSan (the million-vertex strips and
-# polygons dominate); the timeout catches a hang. Mesa runs in the same
+# a pixel), besides the bit-exact comparison every scene gets. About 9 s of
+# CPU in a release build and 27 s under ASan/UBSan (the million-vertex strips
+# and polygons dominate); the timeout catches a hang. Mesa runs in the same
 # process, hence the sanitizer environment.
 add_test(NAME stress
          COMMAND fixedgl_conformance --stress --filter stress_

@@ -1307,6 +1307,68 @@ void wide_point_edges(const GLDispatch& gl, int w, int h, bool attenuated) {
   gl.Disable(GL_DEPTH_TEST);
 }
 
+// --- GL 1.5 occlusion queries ----------------------------------------------------
+
+// The GL_SAMPLES_PASSED count of `draw`.
+GLuint samples_passed(const GLDispatch& gl, const std::function<void()>& draw) {
+  GLuint query = 0;
+  gl.GenQueries(1, &query);
+  gl.BeginQuery(GL_SAMPLES_PASSED, query);
+  draw();
+  gl.EndQuery(GL_SAMPLES_PASSED);
+  GLuint count = 0;
+  gl.GetQueryObjectuiv(query, GL_QUERY_RESULT, &count);
+  gl.DeleteQueries(1, &query);
+  return count;
+}
+
+// Writes counts into the image, one a row from the top: bit k of a count
+// is pixel k of its row, white or black, by a scissored clear.
+void write_counts(const GLDispatch& gl, int h, const std::vector<GLuint>& counts) {
+  gl.Enable(GL_SCISSOR_TEST);
+  for (size_t row = 0; row < counts.size(); ++row)
+    for (int k = 0; k < 32; ++k) {
+      gl.Scissor(k, h - 1 - int(row), 1, 1);
+      const float bit = (counts[row] >> k) & 1u ? 1.0f : 0.0f;
+      gl.ClearColor(bit, bit, bit, 1.0f);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+    }
+  gl.Disable(GL_SCISSOR_TEST);
+}
+
+// Samples counted over hostile draws (each clears the frame first), the
+// counts written over the last one's image: NaN and Inf vertices
+// (immediate, array, list), NaN colours under the alpha test, points
+// under NaN attenuation, a point above the wide point threshold, and
+// triangles 1e7 pixels across.
+void occlusion_of_hostile_draws(const GLDispatch& gl, int w, int h) {
+  const Path paths[] = {Path::kImmediate, Path::kArrays, Path::kList};
+  std::vector<GLuint> counts;
+  for (int p = 0; p < 3; ++p)
+    counts.push_back(samples_passed(gl, [&] { nonfinite_vertices(gl, w, h, p == 1 ? kInf : kNaN, paths[p]); }));
+  counts.push_back(samples_passed(gl, [&] {
+    gl.Enable(GL_ALPHA_TEST);
+    gl.AlphaFunc(GL_GREATER, 0.5f);
+    nonfinite_colours(gl, w, h, kNaN, Path::kImmediate);
+    gl.Disable(GL_ALPHA_TEST);
+  }));
+  counts.push_back(samples_passed(gl, [&] {
+    const GLfloat factors[3] = {0, kNaN, 0};
+    gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, factors);
+    gl.PointParameterf(GL_POINT_SIZE_MIN, 3.0f);
+    hostile_lines_and_points(gl, GL_POINTS);
+    default_points(gl);
+  }));
+  counts.push_back(samples_passed(gl, [&] {
+    gl.PointParameterf(GL_POINT_SIZE_MAX, 1e5f);
+    gl.PointSize(10001.0f);
+    emit(gl, GL_POINTS, {vtx(0.2f, 0.1f, 0.3f, kCorner[1])});
+    default_points(gl);
+  }));
+  counts.push_back(samples_passed(gl, [&] { far_reaching(gl, w, h, 1e7f); }));
+  write_counts(gl, h, counts);
+}
+
 // --- The table -----------------------------------------------------------------
 
 struct Case {
@@ -1412,6 +1474,7 @@ std::vector<Case> stress_cases() {
   for (bool attenuated : {false, true})
     cases.push_back({std::string("stress_wide_point_edges") + (attenuated ? "_attenuated" : ""), 64, 64,
                      [attenuated](auto& gl, int w, int h) { wide_point_edges(gl, w, h, attenuated); }});
+  cases.push_back({"stress_occlusion_of_hostile_draws", 64, 64, occlusion_of_hostile_draws});
   for (const UnmodelledCase& c : kUnmodelledCases)
     cases.push_back({c.name, 64, 64, [&c](auto& gl, int w, int h) {
                        ndc_frame(gl, w, h);
