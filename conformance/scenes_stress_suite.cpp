@@ -11,8 +11,10 @@
 // path, homogeneous w, the near plane, the normal matrix, normalizing,
 // specular and spot exponents, attenuation, slivers and degenerate
 // triangles, tiny and huge framebuffers and viewports, far-reaching and
-// million-vertex primitives, depth precision, and hostile input to the
-// stages refgl does not model (those only against OSMesa).
+// million-vertex primitives, depth precision, and hostile input to what
+// refgl does not model (those only against OSMesa): lines, points, fog,
+// GL 1.4's secondary colour, fog coordinate and point parameters, and
+// occlusion query counts.
 #include "scene.h"
 #include "scene_util.h"
 
