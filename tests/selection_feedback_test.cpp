@@ -288,6 +288,46 @@ TEST(FeedbackVsMesa, BuffersMatchForEveryType) {
   }
 }
 
+// Points around the selection and feedback draw context's wide point
+// threshold (1000, st_get_draw_context): above it the draw module's wide
+// point stage sends two triangles (polygon tokens) instead of the point.
+void wide_points_scene(const GLDispatch& gl) {
+  gl.PointParameterf(GL_POINT_SIZE_MAX, 1e30f);
+  for (float size : {999.0f, 1000.5f, 4096.25f, 1e30f}) {
+    gl.PointSize(size);
+    gl.Begin(GL_POINTS);
+    gl.Color3f(0.5f, 0.25f, 1.0f);
+    gl.Vertex3f(0.1f, -0.2f, 0.3f);
+    gl.End();
+  }
+  // With attenuation the threshold is on glPointSize, the sizes are the
+  // vertices' own (clamped to 255).
+  const GLfloat factors[3] = {4.0f, 0.0f, 0.0f};
+  gl.PointParameterfv(GL_POINT_DISTANCE_ATTENUATION, factors);
+  gl.PointSize(2000.0f);
+  gl.Begin(GL_POINTS);
+  gl.Vertex3f(-0.3f, 0.4f, -0.5f);
+  gl.End();
+}
+
+TEST(FeedbackVsMesa, WidePointsMatch) {
+  ContextSpec spec;
+  spec.width = 64;
+  spec.height = 48;
+  expect_same_as_mesa(
+      [](Trace& t) {
+        std::vector<GLfloat> buffer(1024, -777.0f);
+        t.gl.FeedbackBuffer(GLsizei(buffer.size()), GL_3D_COLOR, buffer.data());
+        t.gl.RenderMode(GL_FEEDBACK);
+        wide_points_scene(t.gl);
+        const GLint n = t.gl.RenderMode(GL_RENDER);
+        t.note("values", std::to_string(n));
+        t.note("buffer", values(buffer, size_t(std::max(n, 0))));
+        t.error("feedback", GL_NO_ERROR);
+      },
+      spec);
+}
+
 TEST(FeedbackVsMesa, ErrorsAndOverflowMatch) {
   expect_same_as_mesa([](Trace& t) {
     GLfloat buffer[16];
