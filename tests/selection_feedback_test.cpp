@@ -260,7 +260,8 @@ void feedback_scene(const GLDispatch& gl) {
   gl.Vertex3f(0.0f, 0.3f, -6.5f);
   gl.End();
   gl.Disable(GL_POLYGON_OFFSET_FILL);
-  static const GLubyte bits[8] = {0xff, 0, 0xff, 0, 0xff, 0, 0xff, 0};
+  // 8 rows of one byte, each padded to GL_UNPACK_ALIGNMENT's 4 bytes.
+  static const GLubyte bits[32] = {0xff, 0, 0xff, 0, 0xff, 0, 0xff, 0};
   gl.RasterPos3f(0.0f, 0.0f, -3.0f);
   gl.Bitmap(8, 8, 0.0f, 0.0f, 4.0f, 2.0f, bits);
   gl.PassThrough(-1.5f);
