@@ -6,6 +6,7 @@
 // and are not compared.
 #include <gtest/gtest.h>
 
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -254,6 +255,60 @@ TEST(StateVsMesa, PixelStoreValuesMatch) {
   });
 }
 
+// glPixelZoom and glPixelTransfer: defaults, values after the calls through
+// every glGet, and GL_PIXEL_MODE_BIT saving and restoring them (also from
+// a display list).
+TEST(StateVsMesa, PixelZoomAndTransferMatch) {
+  const GLenum kFloats[] = {GL_ZOOM_X,     GL_ZOOM_Y,      GL_RED_SCALE,   GL_GREEN_SCALE,
+                            GL_BLUE_SCALE, GL_ALPHA_SCALE, GL_RED_BIAS,    GL_GREEN_BIAS,
+                            GL_BLUE_BIAS,  GL_ALPHA_BIAS,  GL_DEPTH_SCALE, GL_DEPTH_BIAS};
+  const GLenum kOthers[] = {GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET};
+  auto all = [&](Trace& t, const std::string& label) {
+    for (GLenum p : kFloats) all_types(t, p, 1, label + " " + error_name(p));
+    for (GLenum p : kOthers) all_types(t, p, 1, label + " " + error_name(p));
+  };
+  auto set_all = [&](const GLDispatch& gl) {
+    gl.PixelZoom(-2.5f, 0.3f);
+    float v = 0.25f;
+    for (size_t i = 2; i < std::size(kFloats); ++i, v += 0.5f) gl.PixelTransferf(kFloats[i], v);
+    gl.PixelTransferi(GL_MAP_COLOR, 1);
+    gl.PixelTransferf(GL_MAP_STENCIL, 0.5f);
+    gl.PixelTransferi(GL_INDEX_SHIFT, -3);
+    gl.PixelTransferf(GL_INDEX_OFFSET, 1e10f);
+  };
+  run_table({
+      {"defaults", [&](Trace& t) { all(t, "default"); }},
+      {"after the calls",
+       [&](Trace& t) {
+         set_all(t.gl);
+         t.error("the calls", GL_NO_ERROR);
+         all(t, "set");
+       }},
+      {"GL_PIXEL_MODE_BIT",
+       [&](Trace& t) {
+         t.gl.PushAttrib(GL_PIXEL_MODE_BIT);
+         set_all(t.gl);
+         t.gl.PopAttrib();
+         all(t, "restored");
+         t.gl.PushAttrib(GL_CURRENT_BIT);
+         set_all(t.gl);
+         t.gl.PopAttrib();
+         all(t, "kept by another bit");
+       }},
+      {"in a display list",
+       [&](Trace& t) {
+         const GLuint list = t.gl.GenLists(1);
+         t.gl.NewList(list, GL_COMPILE);
+         set_all(t.gl);
+         t.gl.EndList();
+         all(t, "compiled only");
+         t.gl.CallList(list);
+         all(t, "executed");
+         t.gl.DeleteLists(list, 1);
+       }},
+  });
+}
+
 // A matrix through glGetFloatv/glGetDoublev keeps its bits; through
 // glGetBooleanv anything but +-0 is GL_TRUE (NaN and denormals included).
 // (glGetIntegerv is not compared: Mesa converts matrix elements like
@@ -443,6 +498,47 @@ TEST(StateVsMesa, PointParametersMatch) {
          t.error("lists and groups", GL_NO_ERROR);
        }},
   });
+}
+
+// glReadPixels into GL 1.2's packed types: a smooth gradient (every 8-bit
+// value in some channel) read back as each type and format Mesa accepts,
+// byte for byte; the formats a packed type does not take are errors.
+TEST(StateVsMesa, ReadPixelsPackedTypesMatch) {
+  ContextSpec spec;
+  spec.width = 64;
+  spec.height = 8;
+  expect_same_as_mesa(
+      [](Trace& t) {
+        const GLDispatch& gl = t.gl;
+        gl.Begin(GL_QUADS);
+        gl.Color4f(0.0f, 1.0f, 0.3f, 0.0f);
+        gl.Vertex2f(-1.0f, -1.0f);
+        gl.Color4f(1.0f, 0.0f, 0.7f, 1.0f);
+        gl.Vertex2f(1.0f, -1.0f);
+        gl.Color4f(0.5f, 0.2f, 1.0f, 0.6f);
+        gl.Vertex2f(1.0f, 1.0f);
+        gl.Color4f(0.1f, 0.9f, 0.0f, 0.3f);
+        gl.Vertex2f(-1.0f, 1.0f);
+        gl.End();
+        gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+        const GLenum types[] = {GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
+                                GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
+                                GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV,
+                                GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
+                                GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV};
+        for (GLenum type : types)
+          for (GLenum format : {GL_RGB, GL_RGBA, GL_BGRA, GL_BGR, GL_DEPTH_COMPONENT}) {
+            std::vector<uint8_t> out(64 * 8 * 4 + 16, 0xa5);
+            gl.ReadPixels(0, 0, 64, 8, format, type, out.data());
+            const std::string label = error_name(type) + " " + error_name(format);
+            t.error(label);
+            std::string bytes;
+            for (uint8_t b : out) bytes += "0123456789abcdef"[b >> 4], bytes += "0123456789abcdef"[b & 15];
+            t.note(label, bytes);
+          }
+      },
+      spec);
 }
 
 }  // namespace

@@ -39,9 +39,7 @@ void bitmap_at_raster_pos(Context& ctx, int width, int height, float xorig, floa
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   if (!ctx.current.raster_pos_valid) return;
   if (ctx.render_mode == GL_FEEDBACK) {
-    tnl::feedback_token(ctx, float(GL_BITMAP_TOKEN));
-    tnl::feedback_vertex(ctx, ctx.current.raster_pos, ctx.current.raster_color,
-                         ctx.current.raster_texcoord);
+    tnl::feedback_raster_position(ctx, GL_BITMAP_TOKEN);
   } else if (ctx.render_mode == GL_SELECT) {
     // Nothing: GL 1.x appendix B, corollary 6.
   } else if (width > 0 && height > 0) {

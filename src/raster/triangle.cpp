@@ -43,31 +43,6 @@ bool bounding_box(const FixedTriangle& t, const DrawTarget& target, PrimitiveSet
   return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// Attribute planes from the unsnapped positions of v0 (lp_state_setup.c
-// init_args and calc_coef4), all float, nothing fused.
-struct PlaneBasis {
-  float dx01, dy01, dx20, dy20, ooa;  // edge vectors and 1 / (twice the area)
-  float dx01_ooa, dy01_ooa, dx20_ooa, dy20_ooa, x0_center, y0_center;
-};
-
-PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
-  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
-  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
-  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
-  return {dx01,        dy01,        dx20,        dy20,        ooa,        dx01 * ooa,
-          dy01 * ooa,  dx20 * ooa,  dy20 * ooa,  v0.x - 0.5f, v0.y - 0.5f};
-}
-
-Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
-  const float da01 = a0 - a1;
-  const float da20 = a2 - a0;
-  Plane p;
-  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
-  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
-  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
-  return p;
-}
-
 // lp_do_offset_tri: the depth slopes from the cross product of the edge
 // vectors, max(|dz/dx|, |dz/dy|) * factor + units, all float, unfused; an
 // unordered compare picks dz/dx when either slope is NaN.
@@ -98,30 +73,56 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
 
 }  // namespace
 
-void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
-                   const RasterVertex& v1, const RasterVertex& v2) {
-  if (!representable(v0) || !representable(v1) || !representable(v2)) return;
+PlaneBasis plane_basis(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+  const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
+  const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  return {dx01,        dy01,        dx20,        dy20,        ooa,        dx01 * ooa,
+          dy01 * ooa,  dx20 * ooa,  dy20 * ooa,  v0.x - 0.5f, v0.y - 0.5f};
+}
+
+Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2) {
+  const float da01 = a0 - a1;
+  const float da20 = a2 - a0;
+  Plane p;
+  p.dadx = da01 * b.dy20_ooa - da20 * b.dy01_ooa;
+  p.dady = da20 * b.dx01_ooa - da01 * b.dx20_ooa;
+  p.a0 = a0 - (p.dadx * b.x0_center + p.dady * b.y0_center);
+  return p;
+}
+
+bool setup_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                    const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                    const RasterVertex* (&order)[3]) {
+  if (!representable(v0) || !representable(v1) || !representable(v2)) return false;
   FixedTriangle t = snap(v0, v1, v2);
   const int64_t area = t.area();
-  if (area == 0) return;
+  if (area == 0) return false;
   // llvmpipe's "ccw" is a positive fixed-point area in y-down space.
   const bool front = (area > 0) == key.ccw_is_front;
-  if (front ? !key.draw_front : !key.draw_back) return;
+  if (front ? !key.draw_front : !key.draw_back) return false;
 
   // Clockwise triangles are drawn as (v1, v0, v2): v2 stays provoking.
-  const RasterVertex* a = &v0;
-  const RasterVertex* b = &v1;
+  order[0] = &v0;
+  order[1] = &v1;
+  order[2] = &v2;
   if (area < 0) {
-    std::swap(a, b);
+    std::swap(order[0], order[1]);
     std::swap(t.x[0], t.x[1]);
     std::swap(t.y[0], t.y[1]);
   }
-
-  PrimitiveSetup s;
   s.face = front ? 0 : 1;
-  if (!bounding_box(t, target, s)) return;
+  if (!bounding_box(t, target, s)) return false;
   setup_edges(t.x, t.y, 3, s);
-  setup_planes(key, *a, *b, v2, s);
+  return true;
+}
+
+void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                   const RasterVertex& v1, const RasterVertex& v2) {
+  PrimitiveSetup s;
+  const RasterVertex* order[3];
+  if (!setup_triangle(key, target, v0, v1, v2, s, order)) return;
+  setup_planes(key, *order[0], *order[1], *order[2], s);
   fill_primitive(key, target, s);
 }
 

@@ -21,4 +21,8 @@ void feedback_token(Context& ctx, float value);
 // buffer type asks), then the colour and the texture coordinate.
 void feedback_vertex(Context& ctx, const Vec4& window, const Vec4& color, const Vec4& texcoord);
 
+// glBitmap, glDrawPixels and glCopyPixels under GL_FEEDBACK: their token,
+// then the raster position as a vertex.
+void feedback_raster_position(Context& ctx, GLenum token);
+
 }  // namespace fgl::tnl
