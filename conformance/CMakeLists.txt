@@ -44,6 +44,7 @@ add_executable(fixedgl_conformance
   scenes_arrays.cpp
   scenes_lighting.cpp
   scenes_stress.cpp
+  scenes_stress_suite.cpp
   scenes_lists.cpp
   scenes_fragment.cpp
   scenes_lines.cpp
@@ -68,3 +69,15 @@ endif()
 add_test(NAME conformance
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)
 set_tests_properties(conformance PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")
+
+# The numerical stress suite against refgl, the double-precision reference:
+# fails when FixedGL is farther from the exact image than OSMesa is (mean or
+# maximum error, coverage, or any pixel where OSMesa is sound: a NaN reaching
+# a pixel), besides the bit-exact comparison every scene gets. About 9 s of
+# CPU in a release build and 27 s under ASan/UBSan (the million-vertex strips
+# and polygons dominate); the timeout catches a hang. Mesa runs in the same
+# process, hence the sanitizer environment.
+add_test(NAME stress
+         COMMAND fixedgl_conformance --stress --filter stress_
+                 --out ${CMAKE_BINARY_DIR}/stress-out)
+set_tests_properties(stress PROPERTIES TIMEOUT 300 ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")

@@ -133,7 +133,9 @@ struct Material {
 struct Vertex {
   Vec4 clip;
   Vec4 color[2][2];  // [front/back][primary/secondary]
-  bool undefined = false;  // a non-finite colour or normal went in: GL leaves the result open
+  // Non-finite input went in: GL leaves the result open. Its position (the
+  // triangle's coverage and depth), or only its colours.
+  bool undefined_position = false, undefined_color = false;
 };
 
 struct MatrixStack {
@@ -409,8 +411,11 @@ bool vector_between(const Vec4& p1, const Vec4& p2, double out[3]) {
 }
 
 // The lighting equation of 2.14.1 for one face: `n` is the (already flipped
-// for the back face) eye-space normal, V the eye-space vertex.
-void light_face(const Context& c, const Material& m, const Vec4& V, const double n[3],
+// for the back face) eye-space normal, V the eye-space vertex. Returns false
+// when the equation has no value (a NaN sum: an infinite attenuation, 1/0 at
+// a light on the vertex, times a zero term); an infinite sum is a defined
+// colour, clamped to 1.
+bool light_face(const Context& c, const Material& m, const Vec4& V, const double n[3],
                 Vec4& primary, Vec4& secondary) {
   double pri[3], sec[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i)
@@ -458,12 +463,15 @@ void light_face(const Context& c, const Material& m, const Vec4& V, const double
   }
   // 2.14.6: clamped to [0, 1]; alpha is the diffuse material alpha, the
   // secondary alpha 0.
+  bool defined = true;
   for (int i = 0; i < 3; ++i) {
+    defined &= !std::isnan(pri[i]) && !std::isnan(sec[i]);
     primary[i] = clamp01(pri[i]);
     secondary[i] = clamp01(sec[i]);
   }
   primary[3] = clamp01(m.diffuse[3]);
   secondary[3] = 0.0;
+  return defined;
 }
 
 void emit_vertex(Context& c, double x, double y, double z, double w) {
@@ -472,15 +480,15 @@ void emit_vertex(Context& c, double x, double y, double z, double w) {
   Vec4 obj{x, y, z, w};
   Vec4 eye = transform(c.modelview.stack.back(), obj);
   v.clip = transform(c.projection.stack.back(), eye);
-  bool normal_defined = true;
+  bool lighting_defined = true;
   if (c.lighting) {
     apply_color_material(c);
     double n[3];
-    normal_defined = eye_normal(c, n);
-    light_face(c, c.material[0], eye, n, v.color[0][0], v.color[0][1]);
+    lighting_defined = eye_normal(c, n);
+    lighting_defined &= light_face(c, c.material[0], eye, n, v.color[0][0], v.color[0][1]);
     if (c.two_side) {
       double back[3] = {-n[0], -n[1], -n[2]};
-      light_face(c, c.material[1], eye, back, v.color[1][0], v.color[1][1]);
+      lighting_defined &= light_face(c, c.material[1], eye, back, v.color[1][0], v.color[1][1]);
     } else {
       v.color[1][0] = v.color[0][0];
       v.color[1][1] = v.color[0][1];
@@ -496,8 +504,16 @@ void emit_vertex(Context& c, double x, double y, double z, double w) {
   };
   const bool finite_normal = std::isfinite(c.normal[0]) && std::isfinite(c.normal[1]) &&
                              std::isfinite(c.normal[2]);
-  v.undefined = !finite4(c.color) || !finite4(eye) || !finite4(v.clip) ||
-                (c.lighting && (!finite_normal || !normal_defined));
+  // An infinite colour is defined when it is only clamped (2.14.6: +Inf is
+  // 1, -Inf is 0); in the lighting equation it may meet a zero.
+  auto defined_color = [&](const Vec4& a) {
+    for (double x : a)
+      if (std::isnan(x) || (std::isinf(x) && c.lighting)) return false;
+    return true;
+  };
+  v.undefined_position = !finite4(eye) || !finite4(v.clip);
+  v.undefined_color = c.lighting ? !defined_color(c.color) || !finite_normal || !lighting_defined
+                                 : !defined_color(c.color);
   c.vertices.push_back(v);
 }
 
@@ -650,6 +666,11 @@ void rasterize_triangle(Context& c, const Vertex& v0, const Vertex& v1, const Ve
   double clip_scale = 0;
   for (int i = 0; i < 3; ++i)
     clip_scale = std::max(clip_scale, std::fabs(v[i]->clip[2]) + std::fabs(v[i]->clip[3]));
+  // Flat shading reads only the provoking vertex's colours.
+  const bool undefined =
+      v0.undefined_position || v1.undefined_position || v2.undefined_position ||
+      (c.shade_model == GL_FLAT ? flat.undefined_color
+                                : v0.undefined_color || v1.undefined_color || v2.undefined_color);
   const bool has_depth = c.depth_bits > 0;
   const double depth_quantum = has_depth ? 4.0 / (std::ldexp(1.0, c.depth_bits) - 1.0) : 0.0;
 
@@ -680,8 +701,9 @@ void rasterize_triangle(Context& c, const Vertex& v0, const Vertex& v1, const Ve
                      inside ? "covered" : "not covered", d[0], d[1], d[2],
                      front ? "front" : "back", mark_only ? " (marking only)" : "");
       if (!inside) continue;
-      if (mark_only || v0.undefined || v1.undefined || v2.undefined) {
+      if (mark_only || undefined) {
         c.image.ambiguous[pixel] = 1;
+        if (!mark_only) c.image.undefined[pixel] = 1;
         if (mark_only) continue;
       }
       double b[3] = {u[0] / s, u[1] / s, u[2] / s};
@@ -1580,6 +1602,7 @@ void GLAPIENTRY Clear(GLbitfield mask) {
     if (c.depth_bits) im.clear_depth = im.depth;
     std::fill(im.written.begin(), im.written.end(), 0);
     std::fill(im.ambiguous.begin(), im.ambiguous.end(), 0);
+    std::fill(im.undefined.begin(), im.undefined.end(), 0);
   }
   store_all(c);
 }
@@ -1619,6 +1642,7 @@ void get(GLenum pname, T* out) {
   };
   switch (pname) {
     case GL_MAX_LIGHTS: v[0] = kMaxLights; break;
+    case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = kMaxViewport; n = 2; break;
     case GL_LIGHT_MODEL_AMBIENT: copy(c.light_model_ambient, 4); color = true; break;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c.local_viewer; break;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c.two_side; break;
@@ -1710,6 +1734,7 @@ GLboolean GLAPIENTRY MakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, G
     im.depth_alt = im.clear_depth = im.depth;
     im.written.assign(pixels, 0);
     im.ambiguous.assign(pixels, 0);
+    im.undefined.assign(pixels, 0);
   }
   c.buffer = buffer;
   if (!c.bound_once) {

@@ -4,6 +4,8 @@
 #include "tnl/lighting.h"
 #include "tnl/pipeline.h"
 
+#include <new>
+
 namespace fgl::lists {
 
 namespace {
@@ -61,6 +63,42 @@ VertexNode& open_node(Compiler& c) {
 }
 
 bool skip_execution(const Compiler& c) { return c.mode == GL_COMPILE; }
+
+// A list that outgrows memory loses the command being compiled and records
+// GL_OUT_OF_MEMORY, as Mesa's dlist and vbo_save allocations do; what the
+// list holds stays valid (emplace_back's strong guarantee).
+template <class Compile>
+void compile_or_out_of_memory(Context& ctx, Compile&& compile) {
+  try {
+    compile();
+  } catch (const std::bad_alloc&) {
+    ctx.record_error(GL_OUT_OF_MEMORY);
+  }
+}
+
+// Appends a vertex to the open node; if memory runs out part-way, the
+// node's arrays are cut back to equal lengths before the exception leaves.
+void append_vertex(Compiler& c, const Vec4& position) {
+  VertexNode& n = open_node(c);
+  if (n.prims.empty()) n.prims.push_back({c.begin_mode, 0, 0});  // the rest of a split one
+  const size_t before = n.position.size();
+  try {
+    n.position.push_back(position);
+    n.color.push_back(c.color);
+    n.color_set.push_back(c.color_set);
+    n.normal.push_back(c.normal);
+    n.normal_set.push_back(c.normal_set);
+  } catch (const std::bad_alloc&) {
+    n.position.resize(before);
+    n.color.resize(before);
+    n.color_set.resize(before);
+    n.normal.resize(before);
+    n.normal_set.resize(before);
+    throw;
+  }
+  // A colour the list gave is part of the node's vertex format.
+  if (c.color_set) n.color_varying = true;
+}
 
 // compile_vertex_list's merging: a primitive joins the previous one of the
 // same mode, except the modes that cannot be concatenated; triangle strips
@@ -190,9 +228,11 @@ void compile_error(Context& ctx, GLenum error) {
   Compiler& c = *active_compiler(ctx);
   // Not a split of the open vertex node: Mesa's error opcode goes into the
   // list ahead of the node, which is emitted when it is closed.
-  c.list->commands.emplace_back(Closure([error] {
-    if (Context* x = current_context()) x->record_error(error);
-  }));
+  compile_or_out_of_memory(ctx, [&] {
+    c.list->commands.emplace_back(Closure([error] {
+      if (Context* x = current_context()) x->record_error(error);
+    }));
+  });
   if (c.mode == GL_COMPILE_AND_EXECUTE) ctx.record_error(error);
 }
 
@@ -210,9 +250,11 @@ bool record(Context& ctx, Closure closure) {
 bool record_anywhere(Context& ctx, Closure closure) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  close_node(*c);
-  apply_pending_attribs(*c);
-  c->list->commands.emplace_back(std::move(closure));
+  compile_or_out_of_memory(ctx, [&] {
+    close_node(*c);
+    apply_pending_attribs(*c);
+    c->list->commands.emplace_back(std::move(closure));
+  });
   return skip_execution(*c);
 }
 
@@ -221,7 +263,7 @@ bool record_call(Context& ctx, Closure closure) {
   if (!c) return false;
   if (c->inside_begin_end) {
     if (c->node && !c->node->prims.empty()) c->node->loopback = true;
-    close_node(*c);
+    compile_or_out_of_memory(ctx, [&] { close_node(*c); });
     c->inside_begin_end = false;
   }
   return record_anywhere(ctx, std::move(closure));
@@ -242,8 +284,10 @@ bool record_begin(Context& ctx, GLenum mode) {
     compile_error(ctx, mode > GL_POLYGON ? GL_INVALID_ENUM : GL_INVALID_OPERATION);
     return true;
   }
-  VertexNode& n = open_node(*c);
-  n.prims.push_back({mode, n.position.size(), 0});
+  compile_or_out_of_memory(ctx, [&] {  // if it fails, record_vertex starts the primitive
+    VertexNode& n = open_node(*c);
+    n.prims.push_back({mode, n.position.size(), 0});
+  });
   c->inside_begin_end = true;
   c->begin_mode = mode;
   return skip_execution(*c);
@@ -268,17 +312,7 @@ bool record_vertex(Context& ctx, const Vec4& position) {
   // so a list of them called between glBegin and glEnd adds to that primitive.
   if (!c->inside_begin_end)
     return record_anywhere(ctx, [position] { glVertex4fv(position.data()); });
-  {
-    VertexNode& n = open_node(*c);
-    if (n.prims.empty()) n.prims.push_back({c->begin_mode, 0, 0});  // the rest of a split one
-    n.position.push_back(position);
-    n.color.push_back(c->color);
-    n.color_set.push_back(c->color_set);
-    n.normal.push_back(c->normal);
-    n.normal_set.push_back(c->normal_set);
-    // A colour the list gave is part of the node's vertex format.
-    if (c->color_set) n.color_varying = true;
-  }
+  compile_or_out_of_memory(ctx, [&] { append_vertex(*c, position); });  // or it is dropped
   return skip_execution(*c);
 }
 
@@ -305,15 +339,19 @@ bool record_material(Context& ctx, GLenum face, GLenum pname, const std::array<G
   if (!c) return false;
   if (!c->inside_begin_end)
     return record_anywhere(ctx, [=] { glMaterialfv(face, pname, params.data()); });
-  VertexNode& n = open_node(*c);
-  n.materials.push_back({n.position.size(), face, pname, params});
+  compile_or_out_of_memory(ctx, [&] {
+    VertexNode& n = open_node(*c);
+    n.materials.push_back({n.position.size(), face, pname, params});
+  });
   return skip_execution(*c);
 }
 
 void finish_compile(Context& ctx) {
   Compiler& c = *ctx.lists->compiler;
-  close_node(c);
-  apply_pending_attribs(c);  // a list that ends on glColor still sets it
+  compile_or_out_of_memory(ctx, [&] {
+    close_node(c);
+    apply_pending_attribs(c);  // a list that ends on glColor still sets it
+  });
   ctx.lists->lists[c.name] = std::shared_ptr<const DisplayList>(std::move(c.list));
   ctx.lists->compiler.reset();
 }
@@ -326,10 +364,18 @@ void execute(Context& ctx, GLuint name) {
   const std::shared_ptr<const DisplayList> list = it->second;  // survives glDeleteLists inside
   ++ls.call_depth;
   for (const Command& cmd : list->commands) {
-    if (const Closure* f = std::get_if<Closure>(&cmd))
+    if (const Closure* f = std::get_if<Closure>(&cmd)) {
       (*f)();
-    else
+      continue;
+    }
+    try {
       play_node(ctx, std::get<VertexNode>(cmd));
+    } catch (const std::bad_alloc&) {
+      // The node's copy into the vertex batch (or its draw) did not fit:
+      // the node is not drawn, the next command runs.
+      ctx.batch.clear();
+      ctx.record_error(GL_OUT_OF_MEMORY);
+    }
   }
   --ls.call_depth;
 }

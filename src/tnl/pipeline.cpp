@@ -48,6 +48,15 @@ FGL_ALWAYS_INLINE void viewport_map(const Vec4& clip, const Viewport& vp, raster
   win.oow = oow;
 }
 
+// The draw module's clamp_vertex_color (draw_llvm.c do_clamp_vertex_color):
+// lp_build_clamp, min(x, 1) then max(x, 0) on SSE's minps/maxps, which
+// return their second operand for a NaN: a NaN output becomes 1.
+void clamp_vertex_color(const Vec4& in, std::array<float, 4>& out) {
+  for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01_nan_to_one(in[size_t(c)]);
+}
+
+// Mesa's CLAMP on the CPU (the constant colour of a draw without a colour
+// array): a NaN becomes 0.
 void clamp_color(const Vec4& in, std::array<float, 4>& out) {
   for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01(in[size_t(c)]);
 }
@@ -177,20 +186,20 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     }
     viewport_map<kFused>(v.clip, vp, v.win);
     if (!lighting.enabled) {
-      clamp_color(batch.color[i], v.win.color);
+      clamp_vertex_color(batch.color[i], v.win.color);
       // GL_COLOR_SUM's secondary colour, passed through when it is an
       // attribute of the draw (otherwise the key holds it as a constant).
-      if (batch.secondary_color_varying) clamp_color(batch.secondary_color[i], v.win.spec);
+      if (batch.secondary_color_varying) clamp_vertex_color(batch.secondary_color[i], v.win.spec);
       continue;
     }
     LitColors lit;
     lighting.light_vertex(lighting, batch.position[i], batch.normal[i],
                           batch.materials[batch.material_index[i]], batch.color[i], lit);
-    clamp_color(lit.front0, v.win.color);
-    clamp_color(lit.front1, v.win.spec);
+    clamp_vertex_color(lit.front0, v.win.color);
+    clamp_vertex_color(lit.front1, v.win.spec);
     if (!lighting.two_side) continue;  // back colours are read only then
-    clamp_color(lit.back0, v.back_color);
-    clamp_color(lit.back1, v.back_spec);
+    clamp_vertex_color(lit.back0, v.back_color);
+    clamp_vertex_color(lit.back1, v.back_spec);
   }
 }
 
@@ -284,6 +293,22 @@ float clamp_size(float size, float lo, float hi) { return size > lo ? (size > hi
 // The size of points without attenuation (the rasterizer state's).
 float point_size(const PointState& p) { return clamp_size(p.size, p.min_size, p.max_size); }
 
+// The draw module's wide point threshold: points whose rasterizer size is
+// above it take its wide point stage. llvmpipe sets 10000 (lp_context.c);
+// st_get_draw_context sets 1000 for selection and feedback.
+constexpr float kWidePointThreshold = 10000.0f;
+constexpr float kFeedbackWidePointThreshold = 1000.0f;
+
+// Whether the points of a draw are wide. The threshold is tested on the
+// rasterizer's size, which st_atom_rasterizer.c clamps to [min, max] only
+// when the vertex program writes no size: with attenuation it is the plain
+// glPointSize, however small the vertices' own sizes are.
+bool wide_points(const PointState& p, GLenum render_mode) {
+  const float rasterizer_size = p.attenuated() ? p.size : point_size(p);
+  return rasterizer_size >
+         (render_mode == GL_RENDER ? kWidePointThreshold : kFeedbackWidePointThreshold);
+}
+
 // Where the primitives at the end of the pipeline go: the rasterizer, or,
 // under glRenderMode(GL_SELECT) and GL_FEEDBACK, Mesa's selection and
 // feedback stages (st_cb_feedback.c), which replace the rasterize stage of
@@ -291,7 +316,8 @@ float point_size(const PointState& p) { return clamp_size(p.size, p.min_size, p.
 class PrimitiveOutput {
  public:
   PrimitiveOutput(Context& ctx, const raster::DrawTarget& target)
-      : ctx_(ctx), target_(target), mode_(ctx.render_mode) {}
+      : ctx_(ctx), target_(target), mode_(ctx.render_mode),
+        wide_points_(wide_points(ctx.point, ctx.render_mode)) {}
 
   bool rendering() const { return mode_ == GL_RENDER; }
 
@@ -314,7 +340,9 @@ class PrimitiveOutput {
     feedback(p), feedback(q);
   }
 
+  // A point of the rasterizer's size or its own (attenuation).
   void point(const raster::RasterKey& key, const raster::RasterVertex& v, float size) {
+    if (wide_points_) return wide_point(key, v, size);
     if (rendering()) return raster::draw_point(key, target_, v, size);
     if (mode_ == GL_SELECT) return select(v);
     feedback_token(ctx_, float(GL_POINT_TOKEN));
@@ -330,6 +358,29 @@ class PrimitiveOutput {
  private:
   void select(const raster::RasterVertex& v) { select_hit(ctx_, v.z); }
 
+  // widepoint_point: the point as the quad v0 v2 v3, v0 v3 v1 of its size
+  // round the centre, biased for half-pixel centres (x + 1/8, y - 1/8), with
+  // draw_get_rasterizer_no_cull's state: no face culled, CCW front, no
+  // offset. llvmpipe's LP_MAX_POINT_WIDTH does not apply to these triangles.
+  void wide_point(raster::RasterKey key, const raster::RasterVertex& v, float size) {
+    key.draw_front = key.draw_back = true;
+    key.ccw_is_front = true;
+    key.polygon_offset = false;
+    const float half = size * 0.5f;
+    const float left = -half + 0.125f, right = half + 0.125f;
+    const float top = -half + -0.125f, bottom = half + -0.125f;
+    auto corner = [&v](float dx, float dy) {
+      raster::RasterVertex c = v;
+      c.x += dx;
+      c.y += dy;
+      return c;
+    };
+    const raster::RasterVertex v0 = corner(left, top), v1 = corner(left, bottom);
+    const raster::RasterVertex v2 = corner(right, top), v3 = corner(right, bottom);
+    triangle(key, v0, v2, v3);
+    triangle(key, v0, v3, v1);
+  }
+
   // feedback_vertex: y back to GL's bottom-up window rows, w from 1/w.
   void feedback(const raster::RasterVertex& v) {
     const float height = float(ctx_.draw_buffer->height);
@@ -341,6 +392,7 @@ class PrimitiveOutput {
   Context& ctx_;
   const raster::DrawTarget& target_;
   const GLenum mode_;
+  const bool wide_points_;
 };
 
 // draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
