@@ -33,6 +33,41 @@ inline const ColorLayout* find_layout(GLenum format) {
   return nullptr;
 }
 
+// GL 1.2's packed pixel types, for packing (glReadPixels) and unpacking
+// (glDrawPixels): the size and the bits of each component in the format's
+// order, the first in the high bits unless `reversed`. Unpacking, llvmpipe
+// widens the 5-6-5 and 5-5-5-1 textures to bytes by bit replication before
+// the float conversion (measured: 5-bit 3 samples as 24/255, 24 as 198/255);
+// the others convert from their own width.
+struct PackedType {
+  GLenum type;
+  int bytes;
+  int count;
+  int bits[4];
+  bool reversed;
+  bool replicate = false;
+};
+inline constexpr PackedType kPackedTypes[] = {
+    {GL_UNSIGNED_BYTE_3_3_2, 1, 3, {3, 3, 2}, false},
+    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, 3, {3, 3, 2}, true},
+    {GL_UNSIGNED_SHORT_5_6_5, 2, 3, {5, 6, 5}, false, true},
+    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, 3, {5, 6, 5}, true, true},
+    {GL_UNSIGNED_SHORT_4_4_4_4, 2, 4, {4, 4, 4, 4}, false},
+    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, 4, {4, 4, 4, 4}, true},
+    {GL_UNSIGNED_SHORT_5_5_5_1, 2, 4, {5, 5, 5, 1}, false, true},
+    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, 4, {5, 5, 5, 1}, true, true},
+    {GL_UNSIGNED_INT_8_8_8_8, 4, 4, {8, 8, 8, 8}, false},
+    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, 4, {8, 8, 8, 8}, true},
+    {GL_UNSIGNED_INT_10_10_10_2, 4, 4, {10, 10, 10, 2}, false},
+    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, 4, {10, 10, 10, 2}, true},
+};
+
+inline const PackedType* find_packed(GLenum type) {
+  for (const PackedType& p : kPackedTypes)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
 struct ImageLayout {
   size_t pixel_bytes = 0, row_stride = 0;
   size_t first = 0;  // byte offset of pixel (0, 0) after the skips

@@ -102,41 +102,10 @@ void store_index(GLenum type, uint32_t value, uint8_t* dst) {
 
 uint8_t channel(uint32_t rgba, int ch) { return uint8_t(rgba >> (8 * ch)); }
 
-// GL 1.2's packed pixel types: the components, in format order, packed into
-// one value of `bytes` bytes with the first in the high bits, or in the low
-// bits for the _REV types.
-struct PackedType {
-  GLenum type;
-  int bytes;
-  int bits[4];  // per component, in format order
-  bool reversed;
-  int components() const { return bits[3] ? 4 : 3; }
-};
-constexpr PackedType kPackedTypes[] = {
-    {GL_UNSIGNED_BYTE_3_3_2, 1, {3, 3, 2, 0}, false},
-    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, {3, 3, 2, 0}, true},
-    {GL_UNSIGNED_SHORT_5_6_5, 2, {5, 6, 5, 0}, false},
-    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, {5, 6, 5, 0}, true},
-    {GL_UNSIGNED_SHORT_4_4_4_4, 2, {4, 4, 4, 4}, false},
-    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, {4, 4, 4, 4}, true},
-    {GL_UNSIGNED_SHORT_5_5_5_1, 2, {5, 5, 5, 1}, false},
-    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, {5, 5, 5, 1}, true},
-    {GL_UNSIGNED_INT_8_8_8_8, 4, {8, 8, 8, 8}, false},
-    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, {8, 8, 8, 8}, true},
-    {GL_UNSIGNED_INT_10_10_10_2, 4, {10, 10, 10, 2}, false},
-    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, {10, 10, 10, 2}, true},
-};
-
-const PackedType* find_packed(GLenum type) {
-  for (const PackedType& p : kPackedTypes)
-    if (p.type == type) return &p;
-  return nullptr;
-}
-
 // _mesa_error_check_format_and_type: three-component packed types take
 // GL_RGB only; the four-component ones GL_RGBA or GL_BGRA.
 bool packed_format_ok(const PackedType& p, GLenum format) {
-  return p.components() == 3 ? format == GL_RGB : format == GL_RGBA || format == GL_BGRA;
+  return p.count == 3 ? format == GL_RGB : format == GL_RGBA || format == GL_BGRA;
 }
 
 // An 8-bit channel at `bits` bits as _mesa_unorm_to_unorm rescales it:
