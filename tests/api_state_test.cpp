@@ -522,15 +522,16 @@ TEST(StateVsMesa, ReadPixelsPackedTypesMatch) {
         gl.Vertex2f(-1.0f, 1.0f);
         gl.End();
         gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-        const GLenum types[] = {GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
+        const GLenum types[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
                                 GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,
                                 GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
                                 GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV,
                                 GL_UNSIGNED_INT_8_8_8_8, GL_UNSIGNED_INT_8_8_8_8_REV,
                                 GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV};
         for (GLenum type : types)
-          for (GLenum format : {GL_RGB, GL_RGBA, GL_BGRA, GL_BGR, GL_DEPTH_COMPONENT}) {
-            std::vector<uint8_t> out(64 * 8 * 4 + 16, 0xa5);
+          for (GLenum format : std::initializer_list<GLenum>{GL_RGB, GL_RGBA, GL_BGRA, GL_BGR,
+                                                             GL_ABGR_EXT, GL_DEPTH_COMPONENT}) {
+            std::vector<uint8_t> out(64 * 8 * 4 * sizeof(GLfloat) + 16, 0xa5);  // the largest: RGBA floats
             gl.ReadPixels(0, 0, 64, 8, format, type, out.data());
             const std::string label = error_name(type) + " " + error_name(format);
             t.error(label);

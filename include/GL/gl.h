@@ -590,6 +590,7 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_MAX_ELEMENTS_INDICES                  0x80E9
 #define GL_BGR                                   0x80E0
 #define GL_BGRA                                  0x80E1
+#define GL_ABGR_EXT                              0x8000
 #define GL_UNSIGNED_BYTE_3_3_2                   0x8032
 #define GL_UNSIGNED_BYTE_2_3_3_REV               0x8362
 #define GL_UNSIGNED_SHORT_5_6_5                  0x8363

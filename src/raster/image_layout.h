@@ -24,7 +24,7 @@ inline constexpr ColorLayout kColorLayouts[] = {
     {GL_RGBA, 4, {0, 1, 2, 3}}, {GL_BGRA, 4, {2, 1, 0, 3}}, {GL_RGB, 3, {0, 1, 2}},
     {GL_BGR, 3, {2, 1, 0}},     {GL_RED, 1, {0}},           {GL_GREEN, 1, {1}},
     {GL_BLUE, 1, {2}},          {GL_ALPHA, 1, {3}},         {GL_LUMINANCE, 1, {-1}},
-    {GL_LUMINANCE_ALPHA, 2, {-1, 3}},
+    {GL_LUMINANCE_ALPHA, 2, {-1, 3}}, {GL_ABGR_EXT, 4, {3, 2, 1, 0}},
 };
 
 inline const ColorLayout* find_layout(GLenum format) {

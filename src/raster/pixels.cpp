@@ -23,7 +23,7 @@ namespace {
 // GL 3.0 and extension names FixedGL's gl.h does not carry.
 constexpr GLenum kDepthStencil = 0x84F9, kUnsignedInt24_8 = 0x84FA;
 constexpr GLenum kFloat32UnsignedInt24_8Rev = 0x8DAD, kHalfFloat = 0x140B;
-constexpr GLenum kRG = 0x8227, kAbgrExt = 0x8000;
+constexpr GLenum kRG = 0x8227, kAbgrExt = GL_ABGR_EXT;
 constexpr GLenum kUnsignedInt10f11f11fRev = 0x8C3B, kUnsignedInt5999Rev = 0x8C3E;
 
 // llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, to which st_DrawPixels clamps.
@@ -41,47 +41,6 @@ bool is_base_type(GLenum type) {
     case GL_BYTE: case GL_UNSIGNED_BYTE: case GL_SHORT: case GL_UNSIGNED_SHORT:
     case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case kHalfFloat: return true;
     default: return false;
-  }
-}
-
-// _mesa_error_check_format_and_type, desktop GL with llvmpipe's extensions:
-// first the packed types' formats, then each format's types.
-GLenum check_format_and_type(GLenum format, GLenum type) {
-  if (format == kDepthStencil && type != kUnsignedInt24_8 && type != kFloat32UnsignedInt24_8Rev)
-    return GL_INVALID_ENUM;
-  switch (type) {
-    case GL_BITMAP:
-      if (format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return GL_INVALID_ENUM;
-      break;
-    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV:
-    case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV:
-      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
-    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV:
-    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
-      return format == GL_RGBA || format == GL_BGRA || format == kAbgrExt ? GL_NO_ERROR
-                                                                          : GL_INVALID_OPERATION;
-    case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_1_5_5_5_REV:
-    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV:
-      return format == GL_RGBA || format == GL_BGRA ? GL_NO_ERROR : GL_INVALID_OPERATION;
-    case kUnsignedInt24_8:
-    case kFloat32UnsignedInt24_8Rev:
-      return format == kDepthStencil ? GL_NO_ERROR : GL_INVALID_OPERATION;
-    case kUnsignedInt10f11f11fRev:
-      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
-    default: break;
-  }
-  switch (format) {
-    case GL_COLOR_INDEX:
-    case GL_STENCIL_INDEX:
-      return is_base_type(type) || type == GL_BITMAP ? GL_NO_ERROR : GL_INVALID_ENUM;
-    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE:
-    case GL_LUMINANCE_ALPHA: case GL_DEPTH_COMPONENT: case kRG: case GL_BGR:
-      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
-    case GL_RGB:
-      return is_base_type(type) || type == kUnsignedInt5999Rev ? GL_NO_ERROR : GL_INVALID_ENUM;
-    case GL_RGBA: case GL_BGRA: case kAbgrExt:
-      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
-    default: return GL_INVALID_ENUM;
   }
 }
 
@@ -116,7 +75,6 @@ int base_type_bytes(GLenum type) {
 
 int components_of(GLenum format) {
   if (format == kRG || format == GL_LUMINANCE_ALPHA) return 2;
-  if (format == kAbgrExt) return 4;
   if (const ColorLayout* l = find_layout(format)) return l->count;
   return 1;  // colour index, depth, stencil
 }
@@ -208,10 +166,6 @@ void place_components(GLenum format, const float* v, Texel& t) {
   if (format == kRG) {
     t.rgba[0] = v[0];
     t.rgba[1] = v[1];
-    return;
-  }
-  if (format == kAbgrExt) {
-    for (int c = 0; c < 4; ++c) t.rgba[size_t(3 - c)] = v[c];
     return;
   }
   const ColorLayout* l = find_layout(format);
@@ -695,6 +649,47 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
 }
 
 }  // namespace
+
+// _mesa_error_check_format_and_type, desktop GL with llvmpipe's extensions:
+// first the packed types' formats, then each format's types.
+GLenum check_format_and_type(GLenum format, GLenum type) {
+  if (format == kDepthStencil && type != kUnsignedInt24_8 && type != kFloat32UnsignedInt24_8Rev)
+    return GL_INVALID_ENUM;
+  switch (type) {
+    case GL_BITMAP:
+      if (format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) return GL_INVALID_ENUM;
+      break;
+    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV:
+    case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_5_6_5_REV:
+      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_4_4_4_4_REV:
+    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
+      return format == GL_RGBA || format == GL_BGRA || format == kAbgrExt ? GL_NO_ERROR
+                                                                          : GL_INVALID_OPERATION;
+    case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_1_5_5_5_REV:
+    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV:
+      return format == GL_RGBA || format == GL_BGRA ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case kUnsignedInt24_8:
+    case kFloat32UnsignedInt24_8Rev:
+      return format == kDepthStencil ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    case kUnsignedInt10f11f11fRev:
+      return format == GL_RGB ? GL_NO_ERROR : GL_INVALID_OPERATION;
+    default: break;
+  }
+  switch (format) {
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+      return is_base_type(type) || type == GL_BITMAP ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA: case GL_DEPTH_COMPONENT: case kRG: case GL_BGR:
+      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RGB:
+      return is_base_type(type) || type == kUnsignedInt5999Rev ? GL_NO_ERROR : GL_INVALID_ENUM;
+    case GL_RGBA: case GL_BGRA: case kAbgrExt:
+      return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
+    default: return GL_INVALID_ENUM;
+  }
+}
 
 GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type) {
   if (is_integer_format(format)) return GL_INVALID_OPERATION;

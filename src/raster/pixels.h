@@ -30,6 +30,9 @@ struct ClientImage {
 
 // glDrawPixels' checks that need no drawing (drawpix.c): the GL error for
 // this format and type with the current buffers, or GL_NO_ERROR.
+// _mesa_error_check_format_and_type: the error of a format/type pair for
+// pixel rectangles (glDrawPixels, glReadPixels), or GL_NO_ERROR.
+GLenum check_format_and_type(GLenum format, GLenum type);
 GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type);
 
 // A copy of what a glDrawPixels of this image would read, packed, for a

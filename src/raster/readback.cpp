@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "raster/image_layout.h"
+#include "raster/pixels.h"
 
 namespace fgl::raster {
 
@@ -102,12 +103,6 @@ void store_index(GLenum type, uint32_t value, uint8_t* dst) {
 
 uint8_t channel(uint32_t rgba, int ch) { return uint8_t(rgba >> (8 * ch)); }
 
-// _mesa_error_check_format_and_type: three-component packed types take
-// GL_RGB only; the four-component ones GL_RGBA or GL_BGRA.
-bool packed_format_ok(const PackedType& p, GLenum format) {
-  return p.count == 3 ? format == GL_RGB : format == GL_RGBA || format == GL_BGRA;
-}
-
 // An 8-bit channel at `bits` bits as _mesa_unorm_to_unorm rescales it:
 // narrower with rounding, wider by EXTEND_NORMALIZED_INT (multiply by
 // max / 255 in integers, then repeat the top bits).
@@ -146,7 +141,8 @@ void store_color(uint32_t rgba, const ColorLayout& layout, GLenum type, uint8_t*
     } else if (type == GL_UNSIGNED_BYTE) {
       *out = channel(rgba, ch);
     } else if (type == GL_FLOAT) {
-      const float v = float(channel(rgba, ch)) / 255.0f;  // Mesa's ubyte_to_float table
+      // _mesa_unorm_to_float: times the float reciprocal (not a division).
+      const float v = float(channel(rgba, ch)) * (1.0f / 255.0f);
       std::memcpy(out, &v, 4);
     } else {
       store(type, channel(rgba, ch) / 255.0, out);
@@ -165,7 +161,10 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   if (!layout && !is_depth && !is_stencil) return GL_INVALID_ENUM;
   const PackedType* packed = find_packed(type);
   if (!packed && type_size(type) == 0) return GL_INVALID_ENUM;
-  if (packed && !packed_format_ok(*packed, format)) return GL_INVALID_OPERATION;
+  if (packed) {
+    const GLenum err = check_format_and_type(format, type);  // the packed types' formats
+    if (err != GL_NO_ERROR) return err;
+  }
   const Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return GL_INVALID_OPERATION;
   if (layout && ctx.pixel_mode.read_buffer == GL_NONE) return GL_INVALID_OPERATION;  // no colour read buffer
