@@ -17,11 +17,16 @@ bool is_feedback_type(GLenum type) {
   }
 }
 
-void reset_name_stack(SelectionState& s) {
-  s.depth = 0;
+// No hit since the last record, the depth range empty.
+void reset_hit(SelectionState& s) {
   s.hit = false;
   s.min_z = 1.0f;
   s.max_z = 0.0f;
+}
+
+void reset_name_stack(SelectionState& s) {
+  s.depth = 0;
+  reset_hit(s);
 }
 
 // The name-stack commands do nothing outside GL_SELECT; a change to the
@@ -129,9 +134,7 @@ FGL_EXPORT void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint* buffer) {
   s.buffer = buffer;  // a null one is never written (Mesa would write through it)
   s.size = size;
   s.count = 0;
-  s.hit = false;
-  s.min_z = 1.0f;
-  s.max_z = 0.0f;
+  reset_hit(s);
 }
 
 FGL_EXPORT void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat* buffer) {

@@ -374,12 +374,17 @@ void point_parameter(GLenum pname, const GLfloat* params) {
   api::set_state(*ctx, *field, params[0]);
 }
 
-// A list keeps as many values as the name takes (save_PointParameterfv).
-void compiled_point_parameter(GLenum pname, const GLfloat* params) {
+// The caller's values as floats: three for the attenuation, one otherwise
+// (a list keeps as many as the name takes, save_PointParameterfv).
+template <class T>
+std::array<GLfloat, 3> point_parameter_values(GLenum pname, const T* params) {
+  const bool three = pname == GL_POINT_DISTANCE_ATTENUATION;
+  return {GLfloat(params[0]), three ? GLfloat(params[1]) : 0.0f, three ? GLfloat(params[2]) : 0.0f};
+}
+
+void compiled_point_parameter(GLenum pname, const std::array<GLfloat, 3>& v) {
   Context* ctx = api::context();
-  if (!ctx || !params) return;
-  const std::array<GLfloat, 3> v{params[0], pname == GL_POINT_DISTANCE_ATTENUATION ? params[1] : 0.0f,
-                                 pname == GL_POINT_DISTANCE_ATTENUATION ? params[2] : 0.0f};
+  if (!ctx) return;
   if (lists::record(*ctx, [=] { point_parameter(pname, v.data()); })) return;
   point_parameter(pname, v.data());
 }
@@ -387,22 +392,16 @@ void compiled_point_parameter(GLenum pname, const GLfloat* params) {
 }  // namespace
 
 FGL_EXPORT void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat* params) {
-  compiled_point_parameter(pname, params);
+  if (params) compiled_point_parameter(pname, point_parameter_values(pname, params));
 }
 FGL_EXPORT void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param) {
-  const GLfloat v[3] = {param, 0.0f, 0.0f};
-  compiled_point_parameter(pname, v);
+  compiled_point_parameter(pname, {param, 0.0f, 0.0f});
 }
 FGL_EXPORT void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint* params) {
-  if (!params) return;
-  const bool three = pname == GL_POINT_DISTANCE_ATTENUATION;
-  const GLfloat v[3] = {GLfloat(params[0]), three ? GLfloat(params[1]) : 0.0f,
-                        three ? GLfloat(params[2]) : 0.0f};
-  compiled_point_parameter(pname, v);
+  if (params) compiled_point_parameter(pname, point_parameter_values(pname, params));
 }
 FGL_EXPORT void GLAPIENTRY glPointParameteri(GLenum pname, GLint param) {
-  const GLfloat v[3] = {GLfloat(param), 0.0f, 0.0f};
-  compiled_point_parameter(pname, v);
+  compiled_point_parameter(pname, {GLfloat(param), 0.0f, 0.0f});
 }
 
 FGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {

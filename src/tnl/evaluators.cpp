@@ -197,32 +197,30 @@ void evaluate_vertex(Context& ctx, const ActiveMaps& maps, bool auto_normal, Eva
   if (maps.texcoord >= 0)
     fix_up_attribute(ctx, VboAttrib::kTexCoord, kEvalComponents[maps.texcoord]);
   if (auto_normal && maps.normal < 0) fix_up_attribute(ctx, VboAttrib::kNormal, 3);
-  const CurrentState saved = ctx.current;
-  float value[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-  auto set = [&](int target, Vec4& into) {
+  const Vec4 saved_color = ctx.current.color, saved_texcoord = ctx.current.texcoord;
+  const Vec3 saved_normal = ctx.current.normal;
+  // Each map's value starts from (0, 0, 0, 1), as the missing components read.
+  auto evaluated = [&](int target, Vec3* normal) {
     float v[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    evaluate(target, v, nullptr);
-    into = {v[0], v[1], v[2], v[3]};
+    evaluate(target, v, normal);
+    return Vec4{v[0], v[1], v[2], v[3]};
   };
-  if (maps.color >= 0) set(maps.color, ctx.current.color);
-  if (maps.texcoord >= 0) set(maps.texcoord, ctx.current.texcoord);
+  if (maps.color >= 0) ctx.current.color = evaluated(maps.color, nullptr);
+  if (maps.texcoord >= 0) ctx.current.texcoord = evaluated(maps.texcoord, nullptr);
   if (maps.normal >= 0) {
-    float n[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    evaluate(maps.normal, n, nullptr);
+    const Vec4 n = evaluated(maps.normal, nullptr);
     ctx.current.normal = {n[0], n[1], n[2]};
   }
   if (maps.vertex >= 0) {
-    Vec3 normal = ctx.current.normal;
-    evaluate(maps.vertex, value, auto_normal ? &normal : nullptr);
-    if (auto_normal) ctx.current.normal = normal;
+    const Vec4 position = evaluated(maps.vertex, auto_normal ? &ctx.current.normal : nullptr);
     if (maps.vertex == kEvalVertex4)
-      glVertex4fv(value);
+      glVertex4fv(position.data());
     else
-      glVertex3fv(value);
+      glVertex3fv(position.data());
   }
-  ctx.current.color = saved.color;
-  ctx.current.texcoord = saved.texcoord;
-  ctx.current.normal = saved.normal;
+  ctx.current.color = saved_color;
+  ctx.current.texcoord = saved_texcoord;
+  ctx.current.normal = saved_normal;
 }
 
 // NORMALIZE_3FV: v * (1/sqrt(len²)) when the length is not 0.
@@ -267,12 +265,12 @@ void eval_coord1(Context& ctx, float u) {
 void eval_coord2(Context& ctx, float u, float v) {
   const ActiveMaps maps = active_maps(ctx.eval.map2);
   if (maps.vertex >= 0) fix_up_attribute(ctx, VboAttrib::kPosition, kEvalComponents[maps.vertex]);
-  const bool auto_normal = ctx.eval.auto_normal && maps.vertex >= 0;
+  // `normal` is given for the vertex map under GL_AUTO_NORMAL only.
   evaluate_vertex(ctx, maps, ctx.eval.auto_normal, [&](int target, float* out, Vec3* normal) {
     const EvalMap& m = ctx.eval_maps.map2[size_t(target)];
     const int dim = kEvalComponents[target];
     const float uu = (u - m.u1) * m.du, vv = (v - m.v1) * m.dv;
-    if (!normal || !auto_normal)
+    if (!normal)
       return horner_surface(m.points.data(), out, uu, vv, dim, m.uorder, m.vorder);
     // GL_AUTO_NORMAL: the normal is the normalized cross product of the
     // partial derivatives (of x/w for a four-component map).

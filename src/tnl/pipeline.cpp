@@ -166,8 +166,10 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
-  // Feedback's texture coordinate: each vertex's, else the current one.
+  // Feedback's texture coordinate: each vertex's when the batch kept them,
+  // else the current one (decided once, not per vertex).
   const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
+  const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -181,7 +183,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     if (feedback_texcoords) {
-      const Vec4& t = batch.texcoord.size() == batch.size() ? batch.texcoord[i] : ctx.current.texcoord;
+      const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
       v.win.texcoord = {t[0], t[1], t[2], t[3]};
     }
     viewport_map<kFused>(v.clip, vp, v.win);
