@@ -264,8 +264,9 @@ inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
 // (vfmadd for fmuladd, vdivps for 1/w, vcvtps2dq for the round-to-even
 // conversions, max-then-min and min-then-max for the two clamps), so the
 // results are bit-identical. It covers the common case: no stencil,
-// blending, logic op or alpha test, depth off or 24-bit. Returns the first
-// pixel it left to the scalar loop.
+// blending, logic op, fog, stipple or alpha test, depth off or 24-bit.
+// Buffers are touched only through masked loads and stores, so a chunk may
+// hang over the primitive's box and the framebuffer's edge.
 namespace simd {
 
 FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 eval8(const Plane& p, __m256 fx, __m256 fy) {
@@ -295,56 +296,164 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag,
   }
 }
 
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lane_index() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+
+// Lanes whose pixel px + lane lies in [lo, hi].
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lanes_within(int px, int lo, int hi) {
+  const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(px), lane_index());
+  return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(lo), x),
+                             _mm256_cmpgt_epi32(_mm256_set1_epi32(hi + 1), x));
+}
+
+// The colour of eight fragments: the flat one, or the planes interpolated
+// and divided by the interpolated 1/w.
+template <bool kFlat, bool kSpec>
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 fx, __m256 fy,
+                                                uint32_t flat_rgba) {
+  if constexpr (kFlat) {
+    return _mm256_set1_epi32(int(flat_rgba));
+  } else {
+    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
+    __m256i rgba = _mm256_setzero_si256();
+    for (int c = 0; c < 4; ++c) {
+      __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
+      if constexpr (kSpec) {
+        if (c < 3)
+          v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
+                                               : _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
+      }
+      rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
+    }
+    return rgba;
+  }
+}
+
+// The per-draw constants of the eight-wide kernel and its one step: the
+// depth test, the colour and the write of the covered lanes of the eight
+// pixels from framebuffer index idx (pixel px of row fy).
 template <bool kFlat, bool kSpec, int kDepthBits>
-FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
-                           size_t row, int xl, int xr, float y, uint32_t flat_rgba,
-                           uint64_t& passed) {
-  const __m256 fy = _mm256_set1_ps(y);
-  const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
-  const __m256i write = _mm256_set1_epi32(int(key.color_write_mask));
-  int px = xl;
-  for (; px + 7 <= xr; px += 8) {
-    const __m256 fx = _mm256_add_ps(_mm256_set1_ps(float(px)), lanes);
-    __m256i pass = _mm256_set1_epi32(-1);
+struct WideSpan {
+  const RasterKey& key;
+  const PrimitiveSetup& s;
+  Framebuffer& fb;
+  uint32_t flat_rgba;
+  uint64_t passed = 0;
+
+  FGL_FMA_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, int px, __m256 fy, __m256i cover) {
+    const __m256 fx =
+        _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(px), lane_index()));
+    __m256i pass = cover;
     if constexpr (kDepthBits == 24) {
       __m256 z = _mm256_add_ps(eval8(s.z, fx, fy), _mm256_set1_ps(s.z_offset));
-      z = _mm256_max_ps(_mm256_min_ps(z, one), zero);  // clamp01_nan_to_one
+      z = _mm256_max_ps(_mm256_min_ps(z, _mm256_set1_ps(1.0f)), _mm256_setzero_ps());  // clamp01_nan_to_one
       const __m256i frag = _mm256_cvtps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(16777215.0f)));
-      __m256i* depth = reinterpret_cast<__m256i*>(&fb.depth32[row + size_t(px)]);
-      const __m256i stored = _mm256_loadu_si256(depth);
-      pass = depth_passes(key.depth_func, frag,
-                          _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff)));
-      if (_mm256_testz_si256(pass, pass)) continue;
+      int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
+      const __m256i stored = _mm256_maskload_epi32(depth, cover);
+      pass = _mm256_and_si256(
+          cover, depth_passes(key.depth_func, frag, _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff))));
+      if (_mm256_testz_si256(pass, pass)) return;
       if (key.depth_write) {
         const __m256i updated =
             _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(int(0xff000000u))), frag);
-        _mm256_storeu_si256(depth, _mm256_blendv_epi8(stored, updated, pass));
-      }
-    }
-    __m256i rgba;
-    if constexpr (kFlat) {
-      rgba = _mm256_set1_epi32(int(flat_rgba));
-    } else {
-      const __m256 w = _mm256_div_ps(one, eval8(s.w, fx, fy));
-      rgba = _mm256_setzero_si256();
-      for (int c = 0; c < 4; ++c) {
-        __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
-        if constexpr (kSpec) {
-          if (c < 3)
-            v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
-                                                 : _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
-        }
-        rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
+        _mm256_maskstore_epi32(depth, pass, updated);
       }
     }
     passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
-    __m256i* color = reinterpret_cast<__m256i*>(&fb.color[row + size_t(px)]);
-    const __m256i dst = _mm256_loadu_si256(color);
-    const __m256i out = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
-    _mm256_storeu_si256(color, _mm256_blendv_epi8(dst, out, pass));
+    __m256i rgba = shade8<kFlat, kSpec>(s, fx, fy, flat_rgba);
+    int* color = reinterpret_cast<int*>(&fb.color[idx]);
+    if (key.color_write_mask != 0xffffffffu) {
+      const __m256i write = _mm256_set1_epi32(int(key.color_write_mask));
+      const __m256i dst = _mm256_maskload_epi32(color, pass);
+      rgba = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
+    }
+    _mm256_maskstore_epi32(color, pass, rgba);
   }
-  return px;
+};
+
+// The edge functions of a small primitive in 32 bits, relative to its box,
+// where llvmpipe's per-pixel test c - dcdx*256*px + dcdy*256*py > 0 can be
+// evaluated lane by lane instead of solving each row for its span.
+template <int kEdges>
+struct SmallEdges {
+  int32_t at_origin[kEdges];  // the value at (x0, y0)
+  int32_t step_x[kEdges];     // change per pixel to the right
+  int32_t step_y[kEdges];     // change per row down
+
+  // False when some value over the box, widened to whole chunks, needs more
+  // than 32 bits: a linear function is extreme at the corners.
+  bool init(const PrimitiveSetup& s, int chunk_columns) {
+    constexpr int64_t kMax = INT32_MAX, kMin = INT32_MIN;
+    const int64_t w = int64_t(chunk_columns) * 8 - 1, h = s.y1 - s.y0;
+    for (int i = 0; i < kEdges; ++i) {
+      const Edge& e = s.edge[i];
+      const int64_t dx = -e.dcdx * numerics::kSubpixelOne, dy = e.dcdy * numerics::kSubpixelOne;
+      const int64_t v = e.c + dx * s.x0 + dy * s.y0;
+      const int64_t corners[4] = {v, v + dx * w, v + dy * h, v + dx * w + dy * h};
+      for (int64_t c : corners)
+        if (c > kMax || c < kMin) return false;
+      if (dx * 8 > kMax || dx * 8 < kMin) return false;
+      at_origin[i] = int32_t(v);
+      step_x[i] = int32_t(dx);
+      step_y[i] = int32_t(dy);
+    }
+    return true;
+  }
+};
+
+// Boxes up to this many pixels wide are scanned chunk by chunk with their
+// edge functions; wider ones solve each row for its span (row_span), so a
+// long thin primitive does not test the empty part of its box.
+constexpr int kSmallWidth = 64;
+
+template <int kEdges, class Span>
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width, Span& span) {
+  const int chunks = (s.x1 - s.x0) / 8 + 1;
+  SmallEdges<kEdges> edges;
+  if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks)) return false;
+  __m256i row_value[kEdges], chunk_step[kEdges];
+  for (int i = 0; i < kEdges; ++i) {
+    row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]),
+                                    _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index()));
+    chunk_step[i] = _mm256_set1_epi32(edges.step_x[i] * 8);
+  }
+  const __m256i zero = _mm256_setzero_si256();
+  for (int py = s.y0; py <= s.y1; ++py) {
+    const __m256 fy = _mm256_set1_ps(float(py));
+    const size_t row = size_t(py) * width;
+    __m256i value[kEdges];
+    for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
+    for (int k = 0, px = s.x0; k < chunks; ++k, px += 8) {
+      __m256i cover = lanes_within(px, s.x0, s.x1);
+      for (int i = 0; i < kEdges; ++i) {
+        cover = _mm256_and_si256(cover, _mm256_cmpgt_epi32(value[i], zero));
+        value[i] = _mm256_add_epi32(value[i], chunk_step[i]);
+      }
+      if (!_mm256_testz_si256(cover, cover)) span.chunk(row + size_t(px), px, fy, cover);
+    }
+    for (int i = 0; i < kEdges; ++i)
+      row_value[i] = _mm256_add_epi32(row_value[i], _mm256_set1_epi32(edges.step_y[i]));
+  }
+  return true;
+}
+
+template <bool kFlat, bool kSpec, int kDepthBits>
+FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s,
+                                               Framebuffer& fb, uint32_t flat_rgba) {
+  WideSpan<kFlat, kSpec, kDepthBits> span{key, s, fb, flat_rgba};
+  const size_t width = size_t(fb.width);
+  const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
+                     : s.num_edges == 4 ? fill_small<4>(s, width, span)
+                     : s.num_edges == 0 ? fill_small<0>(s, width, span)
+                                        : false;
+  if (small) return span.passed;
+  for (int py = s.y0; py <= s.y1; ++py) {
+    int xl, xr;
+    if (!row_span(s, py, xl, xr)) continue;
+    const __m256 fy = _mm256_set1_ps(float(py));
+    const size_t row = size_t(py) * width;
+    for (int px = xl; px <= xr; px += 8) span.chunk(row + size_t(px), px, fy, lanes_within(px, xl, xr));
+  }
+  return span.passed;
 }
 
 }  // namespace simd
@@ -367,8 +476,13 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   // stages, and no fog.
   const bool fogged = key.fog_mode != kFogNone;
   const bool stippled = key.polygon_stipple;
-  [[maybe_unused]] const bool wide =
-      !key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled;
+  if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
+    if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled) {
+      const uint64_t passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, flat_rgba);
+      if (target.samples_passed) *target.samples_passed += passed;
+      return;
+    }
+  }
   uint64_t passed = 0;  // fragments written, for an occlusion query
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
@@ -376,9 +490,6 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
     const float fy = float(py);
     const size_t row = size_t(py) * size_t(fb.width);
     int px = xl;
-    if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
-      if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba, passed);
-    }
     // The stipple row of this framebuffer row, in GL's y-up order.
     const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
     for (; px <= xr; ++px) {
