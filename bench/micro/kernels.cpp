@@ -97,8 +97,9 @@ void BM_LightVertex(benchmark::State& state) {
   fgl::Context& ctx = context.internal();
   ctx.validate();
   const fgl::tnl::LightingSetup setup = fgl::tnl::setup_lighting(ctx);
-  const fgl::Material& material = ctx.lighting.material;
-  const fgl::Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
+  fgl::tnl::MaterialCache cache;
+  const fgl::tnl::MaterialProducts& material =
+      cache.get(setup, ctx.lighting.material, fgl::Vec4{1.0f, 1.0f, 1.0f, 1.0f});
   // Distinct normals, so no result is reused.
   std::vector<fgl::Vec3> normals(1024);
   for (size_t i = 0; i < normals.size(); ++i) {
@@ -110,7 +111,7 @@ void BM_LightVertex(benchmark::State& state) {
   for (auto _ : state) {
     for (const fgl::Vec3& n : normals) {
       const fgl::Vec4 position{n[0], n[1], -n[2], 1.0f};
-      setup.light_vertex(setup, position, n, material, color, out);
+      setup.light_vertex(setup, position, n, material, out);
       benchmark::DoNotOptimize(out);
     }
   }

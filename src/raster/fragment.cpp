@@ -315,6 +315,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 
   } else {
     const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
     __m256i rgba = _mm256_setzero_si256();
+#pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
       if constexpr (kSpec) {
@@ -532,8 +533,6 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   if (target.samples_passed) *target.samples_passed += passed;
 }
 
-using FillFn = void (*)(const RasterKey&, const DrawTarget&, const PrimitiveSetup&);
-
 // The kernel for a key: one instantiation per combination of the bits that
 // change the per-pixel work, chosen once per triangle batch.
 // The kernel entry points: fill inlined into an FMA-compiled wrapper for
@@ -634,9 +633,12 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
   fill_primitive(key, target, s);
 }
 
+FillFn fill_kernel(const RasterKey& key, const DrawTarget& target) {
+  return pick_fill(key, key.depth_test ? target.fb->depth_bits() : 0);
+}
+
 void fill_primitive(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
-  const int depth_bits = key.depth_test ? target.fb->depth_bits() : 0;
-  pick_fill(key, depth_bits)(key, target, s);
+  fill_kernel(key, target)(key, target, s);
 }
 
 }  // namespace fgl::raster

@@ -112,6 +112,10 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
                     const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
                     const RasterVertex* (&order)[3]);
 
+// setup_triangle and the attribute planes: everything fill_primitive needs.
+bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s);
+
 // One run of pixels [x0, x1] on framebuffer row `row` (cut to the target)
 // as a box primitive of one colour and depth: how glBitmap and glDrawPixels
 // hand their fragments to the kernels. Needs a key with `flat` set.
@@ -121,5 +125,10 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
 // Shades the covered pixels of `s` with the kernel the key selects and runs
 // the per-fragment operations on them.
 void fill_primitive(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s);
+
+// The kernel fill_primitive uses for a key and target, for callers that
+// fill many primitives of one key.
+using FillFn = void (*)(const RasterKey&, const DrawTarget&, const PrimitiveSetup&);
+FillFn fill_kernel(const RasterKey& key, const DrawTarget& target);
 
 }  // namespace fgl::raster

@@ -117,13 +117,18 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
   return true;
 }
 
+bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s) {
+  const RasterVertex* order[3];
+  if (!setup_triangle(key, target, v0, v1, v2, s, order)) return false;
+  setup_planes(key, *order[0], *order[1], *order[2], s);
+  return true;
+}
+
 void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                    const RasterVertex& v1, const RasterVertex& v2) {
   PrimitiveSetup s;
-  const RasterVertex* order[3];
-  if (!setup_triangle(key, target, v0, v1, v2, s, order)) return;
-  setup_planes(key, *order[0], *order[1], *order[2], s);
-  fill_primitive(key, target, s);
+  if (prepare_triangle(key, target, v0, v1, v2, s)) fill_primitive(key, target, s);
 }
 
 }  // namespace fgl::raster

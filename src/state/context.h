@@ -608,6 +608,7 @@ struct Context {
   // thread_local objects have been destroyed.
   struct DrawScratch {
     std::shared_ptr<void> clip_vertices;  // std::vector<tnl::ClipVertex>, tnl/pipeline.cpp
+    std::shared_ptr<void> triangle_bin;   // raster::BinStorage, tnl/pipeline.cpp
     std::vector<int> segment_indices;     // tnl/segments.h
     std::vector<uint32_t> element_slots;  // api/arrays.cpp
   } scratch;

@@ -207,6 +207,20 @@ Vec4 scene_color(const Vec4& ambient, const Material& m, int face) {
   return c;
 }
 
+void compute_products(const LightingSetup& s, const Material& m, MaterialProducts& out) {
+  for (int face = 0; face < (s.two_side ? 2 : 1); ++face) {
+    MaterialProducts::Face& f = out.face[face];
+    f.scene = scene_color(s.model_ambient, m, face);
+    f.shininess = m[size_t(kMatFrontShininess + face)][0];
+    for (int li = 0; li < s.num_lights; ++li) {
+      const LightUnit& u = s.lights[li];
+      f.ambient[li] = light_product(u.ambient, m[size_t(kMatFrontAmbient + face)]);
+      f.diffuse[li] = light_product(u.diffuse, m[size_t(kMatFrontDiffuse + face)]);
+      f.specular[li] = light_product(u.specular, m[size_t(kMatFrontSpecular + face)]);
+    }
+  }
+}
+
 // prog_to_nir's LIT: (1, max(x,0), x <= 0 ? 0 : pow(max(y,0), clamp(w)), 1).
 template <bool kFused>
 FGL_ALWAYS_INLINE Vec4 lit(float x, float y, float w) {
@@ -270,21 +284,22 @@ FGL_ALWAYS_INLINE void accumulate(bool has_att, float att, float dx, float dy, f
 // scene does not use is compiled out, not tested per vertex.
 template <bool kFused, unsigned kFlags>
 FGL_ALWAYS_INLINE void light_vertex_body(const LightingSetup& s, const Vec4& position,
-                                         const Vec3& normal, const Material& base,
-                                         const Vec4& color, LitColors& out) {
+                                         const Vec3& normal, const MaterialProducts& m,
+                                         LitColors& out) {
   constexpr bool two_side = kFlags & kTwoSide;
   constexpr bool shininess_zero = kFlags & kShininessZero;
-  const Material m = effective_material(s, base, color);
+  const MaterialProducts::Face& front = m.face[0];
+  const MaterialProducts::Face& back = m.face[1];
   const Vec4 n = transformed_normal(s, normal);
   Vec4 eye{}, eye_hat{};
   if constexpr (kFlags & kEyePosition) {
     eye = transform_point(s.modelview, position.data());
     if (s.local_viewer) eye_hat = normalize_vec3(eye);
   }
-  const float front_shin = m[kMatFrontShininess][0];
-  const float back_shin = m[kMatBackShininess][0];
-  Vec4 col0 = scene_color(s.model_ambient, m, 0), col1{0.0f, 0.0f, 0.0f, 1.0f};
-  Vec4 bcol0 = two_side ? scene_color(s.model_ambient, m, 1) : Vec4{}, bcol1{0.0f, 0.0f, 0.0f, 1.0f};
+  const float front_shin = front.shininess;
+  const float back_shin = two_side ? back.shininess : 0.0f;
+  Vec4 col0 = front.scene, col1{0.0f, 0.0f, 0.0f, 1.0f};
+  Vec4 bcol0 = two_side ? back.scene : Vec4{}, bcol1{0.0f, 0.0f, 0.0f, 1.0f};
   const float front_alpha = col0[3], back_alpha = bcol0[3];
 
   for (int li = 0; li < s.num_lights; ++li) {
@@ -331,14 +346,12 @@ FGL_ALWAYS_INLINE void light_vertex_body(const LightingSetup& s, const Vec4& pos
     const float dx = dot3_reversed(n.data(), vp.data());
     const float dy = shininess_zero ? dx : dot3_reversed(n.data(), half.data());
     accumulate<kFused, kFlags>(has_att, att, dx, dy, shininess_zero ? dx : front_shin,
-                       light_product(u.ambient, m[kMatFrontAmbient]),
-                       light_product(u.diffuse, m[kMatFrontDiffuse]),
-                       light_product(u.specular, m[kMatFrontSpecular]), col0, col1);
+                               front.ambient[li], front.diffuse[li], front.specular[li], col0,
+                               col1);
     if constexpr (two_side)
       accumulate<kFused, kFlags>(has_att, att, -dx, -dy, shininess_zero ? -dx : back_shin,
-                         light_product(u.ambient, m[kMatBackAmbient]),
-                         light_product(u.diffuse, m[kMatBackDiffuse]),
-                         light_product(u.specular, m[kMatBackSpecular]), bcol0, bcol1);
+                                 back.ambient[li], back.diffuse[li], back.specular[li], bcol0,
+                                 bcol1);
   }
   out.front0 = {col0[0], col0[1], col0[2], front_alpha};
   out.front1 = col1;
@@ -349,15 +362,15 @@ FGL_ALWAYS_INLINE void light_vertex_body(const LightingSetup& s, const Vec4& pos
 // The kernel entry points, the fused ones compiled for FMA (FGL_FMA_KERNEL).
 template <unsigned kFlags>
 FGL_FMA_KERNEL void light_vertex_fused(const LightingSetup& s, const Vec4& position,
-                                       const Vec3& normal, const Material& base,
-                                       const Vec4& color, LitColors& out) {
-  light_vertex_body<true, kFlags>(s, position, normal, base, color, out);
+                                       const Vec3& normal, const MaterialProducts& m,
+                                       LitColors& out) {
+  light_vertex_body<true, kFlags>(s, position, normal, m, out);
 }
 
 template <unsigned kFlags>
 void light_vertex_unfused(const LightingSetup& s, const Vec4& position, const Vec3& normal,
-                          const Material& base, const Vec4& color, LitColors& out) {
-  light_vertex_body<false, kFlags>(s, position, normal, base, color, out);
+                          const MaterialProducts& m, LitColors& out) {
+  light_vertex_body<false, kFlags>(s, position, normal, m, out);
 }
 
 template <bool kFused, unsigned kFlags>
@@ -388,5 +401,14 @@ LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {
 }
 
 }  // namespace
+
+const MaterialProducts& MaterialCache::get(const LightingSetup& s, const Material& material,
+                                           const Vec4& color) {
+  if (&material == material_ && (!s.color_material_bits || color == color_)) return products_;
+  compute_products(s, effective_material(s, material, color), products_);
+  material_ = &material;
+  color_ = color;
+  return products_;
+}
 
 }  // namespace fgl::tnl

@@ -33,10 +33,37 @@ struct LightUnit {
   Vec4 ambient, diffuse, specular;
 };
 
+// The constants build_lighting reads per material: for each face the scene
+// colour (STATE_LIGHTMODEL_SCENECOLOR), the shininess and, for each enabled
+// light, STATE_LIGHTPROD of its ambient, diffuse and specular colour. They
+// change only with the material, or per vertex with GL_COLOR_MATERIAL.
+struct MaterialProducts {
+  struct Face {
+    Vec4 scene;
+    float shininess;
+    Vec4 ambient[kMaxLights], diffuse[kMaxLights], specular[kMaxLights];
+  };
+  Face face[2];  // front, back (two-sided lighting only)
+};
+
 struct LightingSetup;
-// Lights one vertex: object position, raw normal, its material and colour.
+
+// The products of the material a vertex is lit with (its colour replacing
+// the tracked attributes), recomputed only when the material or, while
+// tracking, the colour differs from the last vertex's.
+class MaterialCache {
+ public:
+  const MaterialProducts& get(const LightingSetup& s, const Material& material, const Vec4& color);
+
+ private:
+  MaterialProducts products_;
+  const Material* material_ = nullptr;
+  Vec4 color_{};
+};
+
+// Lights one vertex: object position, raw normal, its material's products.
 using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const Vec3& normal,
-                               const Material& material, const Vec4& color, LitColors& out);
+                               const MaterialProducts& material, LitColors& out);
 
 // Everything per draw: the program key, its constants, and the per-vertex
 // kernel specialised on the key (two-sided, separate specular, shininess 0,

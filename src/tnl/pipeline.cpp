@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "numerics/numerics.h"
+#include "raster/bin.h"
 #include "raster/bitmap.h"
 #include "raster/draw_target.h"
 #include "raster/rasterizer.h"
@@ -170,6 +171,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   // else the current one (decided once, not per vertex).
   const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
   const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
+  MaterialCache material;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -196,7 +198,9 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     }
     LitColors lit;
     lighting.light_vertex(lighting, batch.position[i], batch.normal[i],
-                          batch.materials[batch.material_index[i]], batch.color[i], lit);
+                          material.get(lighting, batch.materials[batch.material_index[i]],
+                                       batch.color[i]),
+                          lit);
     clamp_vertex_color(lit.front0, v.win.color);
     clamp_vertex_color(lit.front1, v.win.spec);
     if (!lighting.two_side) continue;  // back colours are read only then
@@ -319,12 +323,24 @@ class PrimitiveOutput {
  public:
   PrimitiveOutput(Context& ctx, const raster::DrawTarget& target)
       : ctx_(ctx), target_(target), mode_(ctx.render_mode),
-        wide_points_(wide_points(ctx.point, ctx.render_mode)) {}
+        wide_points_(wide_points(ctx.point, ctx.render_mode)), bin_(bin_storage(ctx), target) {}
 
   bool rendering() const { return mode_ == GL_RENDER; }
 
+  // A filled triangle of a key that lives until flush(): binned for the
+  // tile-by-tile fill when large (raster/bin.h).
+  void binned_triangle(const raster::RasterKey& key, const raster::RasterVertex& a,
+                       const raster::RasterVertex& b, const raster::RasterVertex& c) {
+    if (rendering()) return bin_.triangle(key, a, b, c);
+    triangle(key, a, b, c);
+  }
+
+  // Draws the binned triangles; every other primitive does it first.
+  void flush() { bin_.flush(); }
+
   void triangle(const raster::RasterKey& key, const raster::RasterVertex& a,
                 const raster::RasterVertex& b, const raster::RasterVertex& c) {
+    flush();
     if (rendering()) return raster::draw_triangle(key, target_, a, b, c);
     if (mode_ == GL_SELECT) return select(a), select(b), select(c);
     feedback_token(ctx_, float(GL_POLYGON_TOKEN));
@@ -334,6 +350,7 @@ class PrimitiveOutput {
 
   void line(const raster::RasterKey& key, const raster::RasterVertex& p,
             const raster::RasterVertex& q, float width) {
+    flush();
     if (rendering()) return raster::draw_line(key, target_, p, q, width);
     if (mode_ == GL_SELECT) return select(p), select(q);
     FeedbackState& f = ctx_.feedback;
@@ -344,6 +361,7 @@ class PrimitiveOutput {
 
   // A point of the rasterizer's size or its own (attenuation).
   void point(const raster::RasterKey& key, const raster::RasterVertex& v, float size) {
+    flush();
     if (wide_points_) return wide_point(key, v, size);
     if (rendering()) return raster::draw_point(key, target_, v, size);
     if (mode_ == GL_SELECT) return select(v);
@@ -391,10 +409,17 @@ class PrimitiveOutput {
                     {v.texcoord[0], v.texcoord[1], v.texcoord[2], v.texcoord[3]});
   }
 
+  static raster::BinStorage& bin_storage(Context& ctx) {
+    std::shared_ptr<void>& storage = ctx.scratch.triangle_bin;
+    if (!storage) storage = std::make_shared<raster::BinStorage>();
+    return *static_cast<raster::BinStorage*>(storage.get());
+  }
+
   Context& ctx_;
   const raster::DrawTarget& target_;
   const GLenum mode_;
   const bool wide_points_;
+  raster::TriangleBin bin_;
 };
 
 // draw_pipe_stipple.c: a stippled line becomes its "on" runs, one segment
@@ -520,6 +545,11 @@ class TriangleStages {
     mode_[1] = key.ccw_is_front ? back : front;
   }
 
+  // The binned triangles refer to key_.
+  ~TriangleStages() { out_.flush(); }
+  TriangleStages(const TriangleStages&) = delete;
+  TriangleStages& operator=(const TriangleStages&) = delete;
+
   // Polygon modes and polygon stipple take the draw pipeline (llvmpipe's
   // need_pipeline).
   bool needs_pipeline() const { return unfilled_ || stippling_; }
@@ -530,7 +560,7 @@ class TriangleStages {
                   bool pipeline) {
     if (!pipeline || (!cull_ && !two_side_ && !unfilled_ && !offset_stage_)) {
       stipple_bound_ = stipple_bound_ || stippling_;
-      out_.triangle(key_, a.win, b.win, c.win);
+      out_.binned_triangle(key_, a.win, b.win, c.win);
       return;
     }
     const float det = draw_determinant(a.win, b.win, c.win);
@@ -546,7 +576,7 @@ class TriangleStages {
     }
     if (!unfilled_) {
       if (offset_stage_) apply_offset(v, det, GL_FILL);
-      out_.triangle(key_, v[0], v[1], v[2]);
+      out_.binned_triangle(key_, v[0], v[1], v[2]);
       return;
     }
     const GLenum mode = mode_[det >= 0.0f ? 1 : 0];
@@ -586,7 +616,7 @@ class TriangleStages {
   void unfilled(const raster::RasterVertex (&v)[3], const ClipVertex* const (&src)[3],
                 uint32_t edges, GLenum mode) {
     if (mode == GL_FILL) {
-      out_.triangle(key_, v[0], v[1], v[2]);
+      out_.binned_triangle(key_, v[0], v[1], v[2]);
       stipple_bound_ = stipple_bound_ || stippling_;
       return;
     }

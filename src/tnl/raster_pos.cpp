@@ -37,8 +37,9 @@ float clamp01(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
 void light_raster_color(Context& ctx, const Vec4& object) {
   const LightingSetup lighting = setup_lighting(ctx);
   LitColors lit;
-  lighting.light_vertex(lighting, object, ctx.current.normal, ctx.lighting.material,
-                        vertex_color(ctx), lit);
+  MaterialCache material;
+  lighting.light_vertex(lighting, object, ctx.current.normal,
+                        material.get(lighting, ctx.lighting.material, vertex_color(ctx)), lit);
   for (size_t c = 0; c < 4; ++c) {
     ctx.current.raster_color[c] = clamp01(lit.front0[c]);
     ctx.current.raster_secondary_color[c] = clamp01(lit.front1[c]);
