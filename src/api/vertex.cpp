@@ -12,9 +12,13 @@ namespace {
 
 bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS = 0 .. GL_POLYGON = 9
 
+// Whether a list is open for recording: tested inline, since nearly every
+// vertex command comes with none.
+bool list_open(const Context& ctx) { return ctx.lists->compiler != nullptr; }
+
 void emit_vertex(int components, float x, float y, float z, float w) {
   Context* ctx = context();
-  if (!ctx || lists::record_vertex(*ctx, {x, y, z, w})) return;
+  if (!ctx || (list_open(*ctx) && lists::record_vertex(*ctx, {x, y, z, w}))) return;
   // Outside glBegin/glEnd a vertex has no effect (the spec leaves it undefined).
   if (!ctx->inside_begin_end) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kPosition, components);
@@ -37,7 +41,8 @@ void emit_vertex(int components, float x, float y, float z, float w) {
 // glColor with n components; see tnl::fix_up_attribute for why n matters.
 void set_color(int n, float r, float g, float b, float a) {
   Context* ctx = context();
-  if (!ctx || lists::record_color(*ctx, {r, g, b, n == 4 ? a : 1.0f})) return;
+  if (!ctx || (list_open(*ctx) && lists::record_color(*ctx, {r, g, b, n == 4 ? a : 1.0f})))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kColor, n);
   Vec4& c = ctx->current.color;
   c[0] = r;
@@ -49,7 +54,7 @@ void set_color(int n, float r, float g, float b, float a) {
 
 void set_normal(float x, float y, float z) {
   Context* ctx = context();
-  if (!ctx || lists::record_normal(*ctx, {x, y, z})) return;
+  if (!ctx || (list_open(*ctx) && lists::record_normal(*ctx, {x, y, z}))) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kNormal, 3);
   ctx->current.normal = {x, y, z};
 }

@@ -5,14 +5,11 @@
 
 namespace fgl {
 
-namespace {
-thread_local Context* t_current = nullptr;
-}
+__thread Context* t_current_context __attribute__((tls_model("initial-exec"))) = nullptr;
 
 const uint8_t kZeroElement[64] = {};
 
-Context* current_context() { return t_current; }
-void set_current_context(Context* ctx) { t_current = ctx; }
+void set_current_context(Context* ctx) { t_current_context = ctx; }
 
 Material default_material() {
   Material m;

@@ -651,7 +651,10 @@ struct Context {
 };
 
 // The calling thread's current context (GLX and OSMesa: current per thread).
-Context* current_context();
+// Every GL call reads it, so it is initial-exec TLS (one fs-relative load,
+// no __tls_get_addr), as Mesa's libGL does for its dispatch pointer.
+extern __thread Context* t_current_context __attribute__((tls_model("initial-exec")));
+inline Context* current_context() { return t_current_context; }
 void set_current_context(Context* ctx);
 
 }  // namespace fgl

@@ -96,6 +96,8 @@ WrapCut wrap_cut(GLenum mode, size_t count) {
   }
 }
 
+}  // namespace
+
 // vbo_exec_wrap_buffers: draws everything stored, including the primitive in
 // progress cut at its current length, and restarts that primitive from the
 // vertices it still needs.
@@ -132,17 +134,7 @@ void wrap_buffers(Context& ctx) {
   vbo.vert_count = ctx.batch.size();
 }
 
-int& format_size(VboState& vbo, VboAttrib a) {
-  switch (a) {
-    case VboAttrib::kPosition: return vbo.position_size;
-    case VboAttrib::kColor: return vbo.color_size;
-    case VboAttrib::kTexCoord: return vbo.texcoord_size;
-    case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
-    case VboAttrib::kSecondaryColor: return vbo.secondary_color_size;
-    case VboAttrib::kFogCoord: return vbo.fog_coord_size;
-    default: return vbo.normal_size;
-  }
-}
+namespace {
 
 // vbo_exec_copy_to_current + vbo_reset_all_attr.
 void reset_format(Context& ctx) {
@@ -152,8 +144,10 @@ void reset_format(Context& ctx) {
   vbo.texcoord_size = vbo.edge_flag_size = vbo.secondary_color_size = vbo.fog_coord_size = 0;
 }
 
+}  // namespace
+
 // vbo_exec_wrap_upgrade_vertex: the format grows, which flushes first.
-void upgrade(Context& ctx, VboAttrib attrib, int components) {
+void upgrade_attribute(Context& ctx, VboAttrib attrib, int components) {
   VboState& vbo = ctx.vbo;
   const size_t last_count = vbo.vert_count;
   const int old_size = format_size(vbo, attrib);
@@ -171,21 +165,6 @@ void upgrade(Context& ctx, VboAttrib attrib, int components) {
       for (int k = components; k < 4; ++k) t[size_t(k)] = k == 3 ? 1.0f : 0.0f;
 }
 
-}  // namespace
-
-void fix_up_attribute(Context& ctx, VboAttrib attrib, int components) {
-  VboState& vbo = ctx.vbo;
-  if (components > format_size(vbo, attrib)) {
-    upgrade(ctx, attrib, components);
-    return;
-  }
-  // Only colours vary in size below the format size (glColor3f vs glColor4f).
-  if (attrib == VboAttrib::kColor && components < vbo.color_active_size) {
-    ctx.current.color[3] = 1.0f;  // the dropped component takes its default
-    vbo.color_active_size = components;
-  }
-}
-
 void begin_primitive(Context& ctx, GLenum mode) {
   VboState& vbo = ctx.vbo;
   if (vbo.vertex_size() != 0 && vbo.position_size == 0) {
@@ -197,11 +176,6 @@ void begin_primitive(Context& ctx, GLenum mode) {
   ++vbo.prim_count;
   ctx.inside_begin_end = true;
   ctx.begin_mode = mode;
-}
-
-void vertex_stored(Context& ctx) {
-  VboState& vbo = ctx.vbo;
-  if (++vbo.vert_count >= vbo.max_vert) wrap_buffers(ctx);
 }
 
 void end_primitive(Context& ctx) {
@@ -231,12 +205,6 @@ void flush_vertices(Context& ctx) {
   account_flush(ctx);
   reset_format(ctx);
   ctx.vbo.stored = false;
-}
-
-Vec4 vertex_color(const Context& ctx) {
-  Vec4 c = ctx.current.color;
-  if (ctx.vbo.color_size == 3) c[3] = 1.0f;
-  return c;
 }
 
 }  // namespace fgl::tnl

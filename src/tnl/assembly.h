@@ -16,17 +16,46 @@ namespace fgl::tnl {
 // The vertex attributes whose size is part of the vertex format.
 enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag, kSecondaryColor, kFogCoord };
 
-// Called by glVertex/glColor/glNormal/glTexCoord/glEdgeFlag with the number of components they
-// send, before the value is stored (vbo_exec_fixup_vertex and
-// vbo_exec_wrap_upgrade_vertex). Returns the components that keep their old
-// value: for colours, when the attribute's active size lags behind.
-void fix_up_attribute(Context& ctx, VboAttrib attrib, int components);
+// The attribute's size in the vertex format (0: absent).
+inline int& format_size(VboState& vbo, VboAttrib a) {
+  switch (a) {
+    case VboAttrib::kPosition: return vbo.position_size;
+    case VboAttrib::kColor: return vbo.color_size;
+    case VboAttrib::kTexCoord: return vbo.texcoord_size;
+    case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
+    case VboAttrib::kSecondaryColor: return vbo.secondary_color_size;
+    case VboAttrib::kFogCoord: return vbo.fog_coord_size;
+    default: return vbo.normal_size;
+  }
+}
+
+// fix_up_attribute's rare case: the format grows to `components`.
+void upgrade_attribute(Context& ctx, VboAttrib attrib, int components);
+
+// Called by glVertex/glColor/glNormal/glTexCoord/glEdgeFlag with the number
+// of components they send, before the value is stored
+// (vbo_exec_fixup_vertex and vbo_exec_wrap_upgrade_vertex). Inline: every
+// attribute command of every vertex comes through here.
+inline void fix_up_attribute(Context& ctx, VboAttrib attrib, int components) {
+  VboState& vbo = ctx.vbo;
+  if (components > format_size(vbo, attrib)) return upgrade_attribute(ctx, attrib, components);
+  // Only colours vary in size below the format size (glColor3f vs glColor4f).
+  if (attrib == VboAttrib::kColor && components < vbo.color_active_size) {
+    ctx.current.color[3] = 1.0f;  // the dropped component takes its default
+    vbo.color_active_size = components;
+  }
+}
 
 // glBegin: Mesa first flushes attributes stored without a position.
 void begin_primitive(Context& ctx, GLenum mode);
 
+void wrap_buffers(Context& ctx);
+
 // A vertex has been appended to ctx.batch: wraps the buffer when full.
-void vertex_stored(Context& ctx);
+inline void vertex_stored(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  if (++vbo.vert_count >= vbo.max_vert) wrap_buffers(ctx);
+}
 
 // glEnd: closes the primitive in progress, merging it into the pending one
 // when Mesa would (vbo_exec.c vbo_try_prim_conversion, vbo_merge_draws).
@@ -38,6 +67,10 @@ void flush_vertices(Context& ctx);
 
 // The colour a stored vertex carries: a 3-component colour attribute is
 // fetched with alpha 1.
-Vec4 vertex_color(const Context& ctx);
+inline Vec4 vertex_color(const Context& ctx) {
+  Vec4 c = ctx.current.color;
+  if (ctx.vbo.color_size == 3) c[3] = 1.0f;
+  return c;
+}
 
 }  // namespace fgl::tnl
