@@ -32,6 +32,10 @@ struct BenchResult {
   double speedup() const {
     return timing.fixedgl_ms > 0 ? timing.osmesa_ms / timing.fixedgl_ms : 0.0;
   }
+  // The same from CPU time (Timing::fixedgl_cpu_ms).
+  double cpu_speedup() const {
+    return timing.fixedgl_cpu_ms > 0 ? timing.osmesa_cpu_ms / timing.fixedgl_cpu_ms : 0.0;
+  }
 };
 
 BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int frames);

@@ -62,8 +62,8 @@ void print_run_header(const RunInfo& run, const std::string& fixedgl, const std:
 }
 
 void print_table_header() {
-  std::printf("%-26s %10s %10s %8s %9s %9s %9s %9s\n", "scene", "FixedGL ms", "OSMesa ms",
-              "speed-up", "colour!=", "depth!=", "err FGL", "err OSM");
+  std::printf("%-26s %10s %10s %8s %8s %9s %9s %9s %9s\n", "scene", "FixedGL ms", "OSMesa ms",
+              "speed-up", "cpu s-up", "colour!=", "depth!=", "err FGL", "err OSM");
 }
 
 void print_row(const BenchResult& r) {
@@ -71,8 +71,9 @@ void print_row(const BenchResult& r) {
   if (r.failed()) {
     std::printf(" FAILED\n");
   } else {
-    std::printf(" %10.3f %10.3f %7.2fx %9ld %9ld %9s %9s\n", r.timing.fixedgl_ms,
-                r.timing.osmesa_ms, r.speedup(), r.diff.color_mismatches, r.diff.depth_mismatches,
+    std::printf(" %10.3f %10.3f %7.2fx %7.2fx %9ld %9ld %9s %9s\n", r.timing.fixedgl_ms,
+                r.timing.osmesa_ms, r.speedup(), r.cpu_speedup(), r.diff.color_mismatches,
+                r.diff.depth_mismatches,
                 error_text(r.fixedgl_error, r.fixedgl_error.mean_all()).c_str(),
                 error_text(r.osmesa_error, r.osmesa_error.mean_all()).c_str());
   }
@@ -114,7 +115,8 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
   if (fresh)
     out << "scene,mode,run,osmesa_driver,osmesa_threads,fixedgl_threads,frames,fixedgl_ms,"
            "osmesa_ms,speedup,mismatching_color_pixels,mismatching_depth_pixels,"
-           "fixedgl_error_mean,fixedgl_error_max,osmesa_error_mean,baseline\n";
+           "fixedgl_error_mean,fixedgl_error_max,osmesa_error_mean,baseline,fixedgl_cpu_ms,"
+           "osmesa_cpu_ms,cpu_speedup\n";
   for (const BenchResult& r : results) {
     if (r.failed()) continue;
     // Empty error cells: refgl did not measure the scene.
@@ -127,7 +129,9 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
         << r.diff.color_mismatches << ',' << r.diff.depth_mismatches << ','
         << cell(r.fixedgl_error, r.fixedgl_error.mean_all()) << ','
         << cell(r.fixedgl_error, r.fixedgl_error.max_all()) << ','
-        << cell(r.osmesa_error, r.osmesa_error.mean_all()) << ',' << r.bench->baseline << '\n';
+        << cell(r.osmesa_error, r.osmesa_error.mean_all()) << ',' << r.bench->baseline << ','
+        << r.timing.fixedgl_cpu_ms << ',' << r.timing.osmesa_cpu_ms << ',' << r.cpu_speedup()
+        << '\n';
   }
   if (!out) *err = "error writing " + path;
   return bool(out);

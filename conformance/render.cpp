@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <utility>
 
 namespace {
 
@@ -164,11 +166,21 @@ double median(std::vector<double> values) {
   return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
 
-double timed_frame(Surface& surface) {
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+// One frame's wall time and the CPU time of every thread of the process
+// (both libraries' workers included) in ms.
+std::pair<double, double> timed_frame(Surface& surface) {
+  const double cpu_start = process_cpu_ms();
   auto start = std::chrono::steady_clock::now();
   surface.draw_frame();
   auto end = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::milli>(end - start).count();
+  return {std::chrono::duration<double, std::milli>(end - start).count(),
+          process_cpu_ms() - cpu_start};
 }
 
 // A frame rendered in a long-lived context should equal the fresh-context one.
@@ -198,15 +210,21 @@ Timing time_scene(const GLDispatch& fixedgl, const GLDispatch& osmesa, const Sce
     b.bind();
     b.draw_frame();
   }
-  std::vector<double> ta, tb;
+  std::vector<double> ta, tb, cpu_a, cpu_b;
   for (int i = 0; i < frames; ++i) {
     a.bind();
-    ta.push_back(timed_frame(a));
+    const auto [wall_a, used_a] = timed_frame(a);
     b.bind();
-    tb.push_back(timed_frame(b));
+    const auto [wall_b, used_b] = timed_frame(b);
+    ta.push_back(wall_a);
+    tb.push_back(wall_b);
+    cpu_a.push_back(used_a);
+    cpu_b.push_back(used_b);
   }
   timing.fixedgl_ms = median(ta);
   timing.osmesa_ms = median(tb);
+  timing.fixedgl_cpu_ms = median(cpu_a);
+  timing.osmesa_cpu_ms = median(cpu_b);
   a.bind();
   check_repeatable("FixedGL", a.capture(), fixedgl_fresh, timing.notes);
   b.bind();

@@ -59,6 +59,9 @@ Frame render_frame(const GLDispatch& gl, const Scene& scene);
 
 struct Timing {
   double fixedgl_ms = 0, osmesa_ms = 0;  // median per frame (draw + glFinish)
+  // Median process CPU time per frame, all threads: on a busy machine it
+  // counts the work done rather than the time waited for a core.
+  double fixedgl_cpu_ms = 0, osmesa_cpu_ms = 0;
   std::string failure;
   std::vector<std::string> notes;
 };

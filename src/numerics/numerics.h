@@ -87,20 +87,28 @@ inline int32_t snap_to_fixed(float window_coord) {
 // Lines' and points' subpixel_snap: no centre offset, ties away from zero.
 inline int32_t subpixel_snap(float a) { return round_half_away_to_int(float(kSubpixelOne) * a); }
 
+// The clamps are written with maxss/minss, whose result is the second
+// operand when the first is NaN (or both are zeros): x > 0 ? x : 0 and
+// x < 1 ? x : 1 exactly, without the branches a compiler may emit for them.
 inline float clamp01(float x) {
-  // max then min, in this order, so NaN becomes 0 (maxss returns its second
-  // operand when the first is NaN): the colour outputs' clamp
+  // max then min, in this order, so NaN becomes 0: the colour outputs' clamp
   // (lp_build_clamp_zero_one_nanzero).
-  float lo = x > 0.0f ? x : 0.0f;
-  return lo < 1.0f ? lo : 1.0f;
+  const __m128 lo = _mm_max_ss(_mm_set_ss(x), _mm_setzero_ps());
+  return _mm_cvtss_f32(_mm_min_ss(lo, _mm_set_ss(1.0f)));
 }
 
-// lp_build_clamp(x, 0, 1) itself: min first, then max, so NaN becomes 1
-// (minss returns its second operand, 1). llvmpipe clamps fragment depth
-// (restrict_depth_values) and the alpha test's operands this way.
+// lp_build_clamp(x, 0, 1) itself: min first, then max, so NaN becomes 1.
+// llvmpipe clamps fragment depth (restrict_depth_values), the alpha test's
+// operands and the vertex colours this way.
 inline float clamp01_nan_to_one(float x) {
-  const float hi = x < 1.0f ? x : 1.0f;
-  return hi > 0.0f ? hi : 0.0f;
+  const __m128 hi = _mm_min_ss(_mm_set_ss(x), _mm_set_ss(1.0f));
+  return _mm_cvtss_f32(_mm_max_ss(hi, _mm_setzero_ps()));
+}
+
+// clamp01_nan_to_one of four floats.
+inline void clamp01_nan_to_one4(const float* in, float* out) {
+  const __m128 hi = _mm_min_ps(_mm_loadu_ps(in), _mm_set1_ps(1.0f));
+  _mm_storeu_ps(out, _mm_max_ps(hi, _mm_setzero_ps()));
 }
 
 // Fragment colour to UNORM8: round_even(clamp(c) * 255) (lp_bld_conv.c,

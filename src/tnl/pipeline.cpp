@@ -53,7 +53,7 @@ FGL_ALWAYS_INLINE void viewport_map(const Vec4& clip, const Viewport& vp, raster
 // lp_build_clamp, min(x, 1) then max(x, 0) on SSE's minps/maxps, which
 // return their second operand for a NaN: a NaN output becomes 1.
 void clamp_vertex_color(const Vec4& in, std::array<float, 4>& out) {
-  for (int c = 0; c < 4; ++c) out[size_t(c)] = numerics::clamp01_nan_to_one(in[size_t(c)]);
+  numerics::clamp01_nan_to_one4(in.data(), out.data());
 }
 
 // Mesa's CLAMP on the CPU (the constant colour of a draw without a colour
