@@ -32,6 +32,10 @@ const BenchResult* find_result(const std::vector<BenchResult>& results, const st
 RunInfo describe_run(const std::string& run_label) {
   RunInfo run;
   const std::string driver = env("GALLIUM_DRIVER"), threads = env("LP_NUM_THREADS");
+  // FixedGL's rule (raster/workers.cpp): FIXEDGL_THREADS, else the CPU count.
+  const int fixedgl_threads = std::atoi(env("FIXEDGL_THREADS").c_str());
+  run.fixedgl_threads =
+      fixedgl_threads >= 1 ? fixedgl_threads : int(std::thread::hardware_concurrency());
   if (driver == "softpipe") {
     run.driver = "softpipe";
     run.osmesa_threads = 1;  // softpipe rasterizes in the calling thread
@@ -51,9 +55,9 @@ RunInfo describe_run(const std::string& run_label) {
 
 void print_run_header(const RunInfo& run, const std::string& fixedgl, const std::string& osmesa,
                       int frames) {
-  std::printf("FixedGL: %s\n  mode %s, %d thread (FIXEDGL_THREADS is not implemented yet)%s\n",
-              fixedgl.c_str(), run.mode.c_str(), run.fixedgl_threads,
-              env("FIXEDGL_THREADS").empty() ? "" : "; FIXEDGL_THREADS is ignored");
+  std::printf("FixedGL: %s\n  mode %s, %d thread%s%s\n", fixedgl.c_str(), run.mode.c_str(),
+              run.fixedgl_threads, run.fixedgl_threads == 1 ? "" : "s",
+              env("FIXEDGL_THREADS").empty() ? " (default: FIXEDGL_THREADS unset)" : "");
   std::printf("OSMesa:  %s\n  %s, %d thread%s%s\n", osmesa.c_str(), run.driver.c_str(),
               run.osmesa_threads, run.osmesa_threads == 1 ? "" : "s",
               run.run == "default" ? " (default: LP_NUM_THREADS unset)" : "");

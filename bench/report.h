@@ -16,7 +16,7 @@ struct RunInfo {
   std::string run;     // equal (same thread count), default, softpipe, or as given
   std::string driver;  // llvmpipe or softpipe
   int osmesa_threads = 1;
-  int fixedgl_threads = 1;  // FIXEDGL_THREADS is not implemented: always one
+  int fixedgl_threads = 1;  // FIXEDGL_THREADS, or the CPU count
 };
 
 // From GALLIUM_DRIVER and LP_NUM_THREADS; `run_label` overrides the label.

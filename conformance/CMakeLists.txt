@@ -66,9 +66,16 @@ if(TARGET fixedgl)
     FIXEDGL_DEFAULT_LIBRARY="$<TARGET_FILE:fixedgl>")
 endif()
 
+# Twice: with three worker threads (more than CI's cores, so tiles change
+# hands) and with one, so every thread count is held to Mesa's images.
 add_test(NAME conformance
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)
-set_tests_properties(conformance PROPERTIES ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV}")
+set_tests_properties(conformance PROPERTIES
+                     ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV};FIXEDGL_THREADS=3")
+add_test(NAME conformance_one_thread
+         COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-one-thread-out)
+set_tests_properties(conformance_one_thread PROPERTIES
+                     ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV};FIXEDGL_THREADS=1")
 
 # The numerical stress suite against refgl, the double-precision reference:
 # fails when FixedGL is farther from the exact image than OSMesa is (mean or

@@ -223,5 +223,36 @@ TEST(QueriesVsMesa, SamplesPassedMatch) {
       spec);
 }
 
+// Large triangles are binned and shaded tile by tile, on the worker threads
+// (raster/bin.h, FIXEDGL_THREADS): the tiles' counts must add up to Mesa's.
+TEST(QueriesVsMesa, SamplesPassedMatchForBinnedTriangles) {
+  ContextSpec spec;
+  spec.width = 320;
+  spec.height = 240;
+  expect_same_as_mesa(
+      [](Trace& t) {
+        const GLDispatch& gl = t.gl;
+        GLuint id = 0;
+        gl.GenQueries(1, &id);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        gl.Enable(GL_DEPTH_TEST);
+        count(t, id, "overlapping quads at three depths", [&] {
+          quad(gl, -0.9f, -0.9f, 0.6f, 0.7f, 0.5f);
+          quad(gl, -0.4f, -0.8f, 0.95f, 0.9f, -0.5f);
+          quad(gl, -0.95f, -0.95f, 0.95f, 0.95f, 0.2f);
+        });
+        gl.Disable(GL_DEPTH_TEST);
+        gl.Enable(GL_STENCIL_TEST);
+        gl.StencilFunc(GL_ALWAYS, 1, 0xff);
+        gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+        quad(gl, -0.6f, -0.5f, 0.4f, 0.7f, 0.0f);
+        gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
+        count(t, id, "stencil: outside the marked box", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f); });
+        gl.DeleteQueries(1, &id);
+        t.error("counts", GL_NO_ERROR);
+      },
+      spec);
+}
+
 }  // namespace
 }  // namespace fgltest

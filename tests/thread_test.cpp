@@ -99,7 +99,9 @@ void stencilled_arrays() {
 
 const Scene kScenes[kThreads] = {lit_sphere_of_triangles, blended_quads, display_list_grid,
                                  stencilled_arrays};
-constexpr int kSize = 48;
+// Large enough that the full-screen triangles are binned and shaded by
+// the worker threads (raster/bin.h), which TSan then watches too.
+constexpr int kSize = 160;
 
 // A context of its own, current on the calling thread while it lives.
 class Offscreen {

@@ -1,6 +1,9 @@
 #include "raster/bin.h"
 
 #include <algorithm>
+#include <atomic>
+
+#include "raster/workers.h"
 
 namespace fgl::raster {
 
@@ -8,12 +11,14 @@ namespace {
 
 // llvmpipe's tile size: 64x64 RGBA8 and 32-bit depth are 32 KB.
 constexpr int kTileSize = 64;
-// Triangles with a smaller box are drawn at once while the bin is empty:
-// small ones gain nothing from it, and most draws of small triangles never
-// start binning.
+// Triangles with a smaller box are drawn at once while the bin is empty,
+// on the calling thread: small ones gain nothing from the cache, and most
+// draws of small triangles never start binning. (Binning them all for the
+// worker threads measured no faster here: their setups cost what the
+// parallel fill saved.)
 constexpr int64_t kBinnedMinArea = 2 * kTileSize * kTileSize;
-// Triangles kept before the bin draws them (about 250 KB of setups).
-constexpr size_t kBinCapacity = 1024;
+// Triangles kept before the bin draws them (about 1 MB of setups).
+constexpr size_t kBinCapacity = 4096;
 
 }  // namespace
 
@@ -46,21 +51,30 @@ void TriangleBin::add(const PrimitiveSetup& s) {
 void TriangleBin::flush() {
   if (!key_) return;
   const FillFn fill = fill_kernel(*key_, target_);
-  for (int ty = 0; ty < tiles_y_; ++ty) {
-    for (int tx = 0; tx < tiles_x_; ++tx) {
-      std::vector<uint32_t>& list = storage_.tiles[size_t(ty) * size_t(tiles_x_) + size_t(tx)];
-      const int x0 = tx * kTileSize, y0 = ty * kTileSize;
-      for (uint32_t i : list) {
-        BinStorage::Binned& b = storage_.triangles[i];
-        b.setup.x0 = std::max(b.x0, x0);
-        b.setup.x1 = std::min(b.x1, x0 + kTileSize - 1);
-        b.setup.y0 = std::max(b.y0, y0);
-        b.setup.y1 = std::min(b.y1, y0 + kTileSize - 1);
-        fill(*key_, target_, b.setup);
-      }
-      list.clear();
+  std::atomic<uint64_t> samples_passed{0};
+  // One job per tile: its own copy of each setup (cut to the tile) and its
+  // own occlusion count, so tiles share nothing but the bin they read.
+  auto shade_tile = [&](int t) {
+    std::vector<uint32_t>& list = storage_.tiles[size_t(t)];
+    if (list.empty()) return;
+    uint64_t passed = 0;
+    DrawTarget target = target_;
+    if (target.samples_passed) target.samples_passed = &passed;
+    const int x0 = (t % tiles_x_) * kTileSize, y0 = (t / tiles_x_) * kTileSize;
+    for (uint32_t i : list) {
+      const BinStorage::Binned& b = storage_.triangles[i];
+      PrimitiveSetup s = b.setup;
+      s.x0 = std::max(b.x0, x0);
+      s.x1 = std::min(b.x1, x0 + kTileSize - 1);
+      s.y0 = std::max(b.y0, y0);
+      s.y1 = std::min(b.y1, y0 + kTileSize - 1);
+      fill(*key_, target, s);
     }
-  }
+    list.clear();
+    if (passed) samples_passed.fetch_add(passed, std::memory_order_relaxed);
+  };
+  run_parallel(tiles_x_ * tiles_y_, shade_tile);
+  if (target_.samples_passed) *target_.samples_passed += samples_passed.load();
   storage_.triangles.clear();
   key_ = nullptr;
 }

@@ -18,7 +18,7 @@ namespace fgl::raster {
 struct BinStorage {
   struct Binned {
     PrimitiveSetup setup;
-    int x0, y0, x1, y1;  // the triangle's own box (setup's is cut per tile)
+    int x0, y0, x1, y1;  // the triangle's box (each tile's copy of setup is cut)
   };
   std::vector<Binned> triangles;
   std::vector<std::vector<uint32_t>> tiles;  // per tile, indices into triangles
