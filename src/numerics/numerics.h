@@ -181,75 +181,43 @@ inline float dot3_reversed(const float* a, const float* b) {
 // RSQ: frsq(|x|), lowered by lp_build_rsqrt to 1/sqrt(x) (two roundings).
 inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
 
-// lp_build_polynomial: even and odd coefficients by Horner steps in x^2,
-// then mad(odd, x, even); every mad is llvm.fmuladd.
-template <bool kFused, size_t N>
-FGL_ALWAYS_INLINE float polynomial(float x, const float (&c)[N]) {
-  const float x2 = x * x;
-  float even = 0.0f, odd = 0.0f;
-  bool have_even = false, have_odd = false;
-  for (size_t i = N; i-- > 0;) {
-    if (i % 2 == 0) {
-      even = have_even ? mul_add<kFused>(x2, even, c[i]) : c[i];
-      have_even = true;
-    } else {
-      odd = have_odd ? mul_add<kFused>(x2, odd, c[i]) : c[i];
-      have_odd = true;
-    }
-  }
-  return have_odd ? mul_add<kFused>(odd, x, even) : even;
-}
+// The scalar lane helpers lane_math.inc calls (numerics/lanes.h has the
+// eight-lane ones).
+inline float select(bool m, float a, float b) { return m ? a : b; }
+inline float lane_sqrt(float x) { return std::sqrt(x); }
+inline float lane_abs(float x) { return std::fabs(x); }
+inline float lane_floor(float x) { return std::floor(x); }
 
-// lp_build_log2_approx with edge cases (lp_build_log2_safe). Its edge masks
-// are lp_build_cmp's unordered comparisons, selected inf, then -inf, then
-// NaN: a NaN x matches all three and stays NaN.
-template <bool kFused>
-FGL_ALWAYS_INLINE float log2_llvmpipe(float x) {
-  static constexpr float kLog2Poly[] = {
-      2.88539009343309178325f, 0.961791550404184197881f, 0.577440339438736392009f,
-      0.403343858251329912514f, 0.406718052498846252698f};
+// The exponent field of x minus the bias, as a float (lp_build_extract_exponent).
+inline float exponent_field(float x) {
   uint32_t bits;
   std::memcpy(&bits, &x, 4);
-  const float logexp = float(int32_t((bits & 0x7f800000u) >> 23) - 127);
-  const uint32_t mant_bits = (bits & 0x007fffffu) | 0x3f800000u;
-  float mant;
-  std::memcpy(&mant, &mant_bits, 4);
-  const float y = (mant - 1.0f) / (mant + 1.0f);
-  const float z = y * y;
-  float res = mul_add<kFused>(y, polynomial<kFused>(z, kLog2Poly), logexp);
-  if (x >= INFINITY) res = INFINITY;
-  if (x == 0.0f) res = -INFINITY;
-  if (x < 0.0f || x != x) res = NAN;
-  return res;
+  return float(int32_t((bits & 0x7f800000u) >> 23) - 127);
 }
 
-// lp_build_exp2: clamp, split at floor, 2^i from the exponent bits times a
-// polynomial in the fraction.
-template <bool kFused>
-FGL_ALWAYS_INLINE float exp2_llvmpipe(float x) {
-  static constexpr float kExp2Poly[] = {
-      1.000000000000000000000f, 0.693153073200168932794f,  0.240153617044375388211f,
-      0.0558263180532956664775f, 0.00898934009049466391101f, 0.00187757667519147912699f};
-  if (x != x) return x;  // NaN stays NaN
-  x = x < 128.0f ? x : 128.0f;
-  x = x > -126.99999f ? x : -126.99999f;
-  const float ipart = std::floor(x);
-  const float fpart = x - ipart;
-  const int32_t i = int32_t(ipart);
-  const uint32_t exp_bits = uint32_t(i + 127) << 23;
-  float expipart;
-  std::memcpy(&expipart, &exp_bits, 4);
-  return expipart * polynomial<kFused>(fpart, kExp2Poly);
+// x's mantissa with the exponent of 1: a value in [1, 2) (lp_build_extract_mantissa).
+inline float mantissa_1_2(float x) {
+  uint32_t bits;
+  std::memcpy(&bits, &x, 4);
+  bits = (bits & 0x007fffffu) | 0x3f800000u;
+  float m;
+  std::memcpy(&m, &bits, 4);
+  return m;
 }
 
-// lp_build_pow: x == 0 ? 0 : exp2(log2(x) * y). Verified (mesa-reference.md).
-// The x == 0 test is lp_build_cmp's unordered one: a NaN x gives 0 too (a
-// NaN spot direction makes the spot factor 0, not NaN).
-template <bool kFused>
-FGL_ALWAYS_INLINE float pow_llvmpipe(float x, float y) {
-  if (x == 0.0f || x != x) return 0.0f;
-  return exp2_llvmpipe<kFused>(log2_llvmpipe<kFused>(x) * y);
+// 2^i for an integral i in [-127, 128], built from the exponent bits.
+inline float pow2_of_int(float i) {
+  const uint32_t bits = uint32_t(int32_t(i) + 127) << 23;
+  float p;
+  std::memcpy(&p, &bits, 4);
+  return p;
 }
+
+// polynomial, log2_llvmpipe, exp2_llvmpipe and pow_llvmpipe for float.
+using Lane = float;
+#define FGL_LANE_ATTR
+#include "numerics/lane_math.inc"
+#undef FGL_LANE_ATTR
 
 }  // namespace fgl::numerics
 

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <utility>
 
+#include "numerics/lanes.h"
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
 
 namespace fgl::tnl {
 
-using numerics::dot3_reversed;
-using numerics::rsq;
 
 Vec4 transform_point(const Mat4& m, const float* p) {
   const float* M = m.m.data();
@@ -127,7 +126,9 @@ LightUnit make_unit(const LightSource& l, const LightingSetup& s, const Vec3& ey
 }  // namespace
 
 namespace {
-LightVertexFn pick_kernel(bool fused, const LightingSetup& s);  // below, with the kernels
+// Below, with the kernels.
+LightVertexFn pick_kernel(bool fused, const LightingSetup& s);
+LightVerticesFn pick_eight_lane_kernel(bool fused, const LightingSetup& s);
 }  // namespace
 
 LightingSetup setup_lighting(Context& ctx) {
@@ -166,21 +167,11 @@ LightingSetup setup_lighting(Context& ctx) {
   }
   if (s.local_viewer) s.needs_eye_position = true;
   s.light_vertex = pick_kernel(ctx.derived.fused_mul_add, s);
+  s.light_vertices = pick_eight_lane_kernel(ctx.derived.fused_mul_add, s);
   return s;
 }
 
 namespace {
-
-Vec4 scale4(const Vec4& v, float s) { return {v[0] * s, v[1] * s, v[2] * s, v[3] * s}; }
-
-// emit_normalize_vec3: DP3, RSQ, MUL (all four components).
-Vec4 normalize_vec3(const Vec4& v) { return scale4(v, rsq(dot3_reversed(v.data(), v.data()))); }
-
-// a * b + c per component, unfused (MAD is split).
-Vec4 mad(float a, const Vec4& b, const Vec4& c) {
-  return {a * b[0] + c[0], a * b[1] + c[1], a * b[2] + c[2], a * b[3] + c[3]};
-}
-Vec4 add(const Vec4& a, const Vec4& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]}; }
 
 // The material of one vertex: tracked attributes follow its colour.
 Material effective_material(const LightingSetup& s, const Material& m, const Vec4& color) {
@@ -221,34 +212,6 @@ void compute_products(const LightingSetup& s, const Material& m, MaterialProduct
   }
 }
 
-// prog_to_nir's LIT: (1, max(x,0), x <= 0 ? 0 : pow(max(y,0), clamp(w)), 1).
-template <bool kFused>
-FGL_ALWAYS_INLINE Vec4 lit(float x, float y, float w) {
-  const float ly = x > 0.0f ? x : 0.0f;
-  const float wc = std::fmax(std::fmin(w, 128.0f), -128.0f);
-  const float lz = (0.0f >= x) ? 0.0f : numerics::pow_llvmpipe<kFused>(y > 0.0f ? y : 0.0f, wc);
-  return {1.0f, ly, lz, 1.0f};
-}
-
-// emit_degenerate_lit: shininess 0 makes the specular factor a step.
-Vec4 degenerate_lit(float d) {
-  const float m = d > 0.0f ? d : 0.0f;
-  return {m, m, (0.0f < d) ? 1.0f : 0.0f, d > 1.0f ? d : 1.0f};
-}
-
-// get_transformed_normal.
-Vec4 transformed_normal(const LightingSetup& s, const Vec3& n) {
-  if (!s.eye_space && !s.normalize && s.rescale) return {n[0], n[1], n[2], 0.0f};
-  Vec4 t{n[0], n[1], n[2], 0.0f};
-  if (s.eye_space) {
-    const float* inv = s.modelview_inverse.m.data();  // STATE_MODELVIEW_MATRIX_INVTRANS rows
-    for (int r = 0; r < 3; ++r) t[size_t(r)] = dot3_reversed(n.data(), inv + 4 * r);
-  }
-  if (s.normalize) return normalize_vec3(t);
-  if (s.eye_space == s.rescale) return scale4(t, s.normal_scale);
-  return t;
-}
-
 // The bits of the lighting key the per-vertex kernels are specialised on.
 enum KernelFlag : unsigned {
   kTwoSide = 1u << 0,
@@ -258,119 +221,71 @@ enum KernelFlag : unsigned {
   kKernelFlagCount = 1u << 4,
 };
 
-// One face's contribution of one light (the MAD chain of build_lighting).
-template <bool kFused, unsigned kFlags>
-FGL_ALWAYS_INLINE void accumulate(bool has_att, float att, float dx, float dy, float shin, const Vec4& ambient,
-                const Vec4& diffuse, const Vec4& specular, Vec4& col0, Vec4& col1) {
-  Vec4 l;
-  if (has_att) {
-    l = scale4(lit<kFused>(dx, dy, shin), att);
-    col0 = mad(l[0], ambient, col0);
-  } else {
-    if constexpr (kFlags & kShininessZero)
-      l = degenerate_lit(dx);
-    else
-      l = lit<kFused>(dx, dy, shin);
-    col0 = add(ambient, col0);
-  }
-  col0 = mad(l[1], diffuse, col0);
-  if constexpr (kFlags & kSeparateSpecular)
-    col1 = mad(l[2], specular, col1);
-  else
-    col0 = mad(l[2], specular, col0);  // _col1 is _col0
-}
+// The lighting program over one vertex (float) and over eight (F8).
+namespace one_lane {
+using namespace numerics;
+using Lane = float;
+#define FGL_LANE_ATTR
+#include "tnl/light_kernel.inc"
+#undef FGL_LANE_ATTR
+}  // namespace one_lane
 
-// The per-vertex kernel for one combination of the key's bits: what the
-// scene does not use is compiled out, not tested per vertex.
-template <bool kFused, unsigned kFlags>
-FGL_ALWAYS_INLINE void light_vertex_body(const LightingSetup& s, const Vec4& position,
-                                         const Vec3& normal, const MaterialProducts& m,
-                                         LitColors& out) {
-  constexpr bool two_side = kFlags & kTwoSide;
-  constexpr bool shininess_zero = kFlags & kShininessZero;
-  const MaterialProducts::Face& front = m.face[0];
-  const MaterialProducts::Face& back = m.face[1];
-  const Vec4 n = transformed_normal(s, normal);
-  Vec4 eye{}, eye_hat{};
-  if constexpr (kFlags & kEyePosition) {
-    eye = transform_point(s.modelview, position.data());
-    if (s.local_viewer) eye_hat = normalize_vec3(eye);
-  }
-  const float front_shin = front.shininess;
-  const float back_shin = two_side ? back.shininess : 0.0f;
-  Vec4 col0 = front.scene, col1{0.0f, 0.0f, 0.0f, 1.0f};
-  Vec4 bcol0 = two_side ? back.scene : Vec4{}, bcol1{0.0f, 0.0f, 0.0f, 1.0f};
-  const float front_alpha = col0[3], back_alpha = bcol0[3];
-
-  for (int li = 0; li < s.num_lights; ++li) {
-    const LightUnit& u = s.lights[li];
-    Vec4 vp = u.position;
-    float r = 0.0f, d2 = 0.0f;
-    if (!u.directional) {
-      for (int k = 0; k < 4; ++k) vp[size_t(k)] = u.position[size_t(k)] - eye[size_t(k)];
-      d2 = dot3_reversed(vp.data(), vp.data());
-      r = rsq(d2);
-      vp = scale4(vp, r);
-    }
-    // calculate_light_attenuation
-    bool has_att = false;
-    float att = 0.0f;
-    if (u.spot) {
-      const Vec4 neg{-vp[0], -vp[1], -vp[2], -vp[3]};
-      float spot = dot3_reversed(neg.data(), u.spot_dir.data());
-      const float slt = u.spot_dir[3] < spot ? 1.0f : 0.0f;
-      spot = numerics::pow_llvmpipe<kFused>(std::fabs(spot), u.attenuation[3]);
-      att = slt * spot;
-      has_att = true;
-    }
-    if (u.attenuated && !u.directional) {
-      // RCP of the RSQ result: nir_opt_algebraic folds frcp(frsq(x)) into
-      // fsqrt(x), so the distance is one correctly rounded square root.
-      const float dy = std::sqrt(std::fabs(d2)), dx = r * dy, dz = dy * dy;
-      const Vec4 dist{dx, dy, dz, r};
-      const float d = dot3_reversed(u.attenuation.data(), dist.data());
-      att = u.spot ? (1.0f / d) * att : 1.0f / d;
-      has_att = true;
-    }
-    Vec4 half{};
-    if constexpr (!shininess_zero) {
-      if (s.local_viewer) {
-        for (int k = 0; k < 4; ++k) half[size_t(k)] = vp[size_t(k)] - eye_hat[size_t(k)];
-        half = normalize_vec3(half);
-      } else if (u.directional) {
-        half = u.half_vector;
-      } else {
-        half = normalize_vec3(add(vp, Vec4{0.0f, 0.0f, 1.0f, 0.0f}));
-      }
-    }
-    const float dx = dot3_reversed(n.data(), vp.data());
-    const float dy = shininess_zero ? dx : dot3_reversed(n.data(), half.data());
-    accumulate<kFused, kFlags>(has_att, att, dx, dy, shininess_zero ? dx : front_shin,
-                               front.ambient[li], front.diffuse[li], front.specular[li], col0,
-                               col1);
-    if constexpr (two_side)
-      accumulate<kFused, kFlags>(has_att, att, -dx, -dy, shininess_zero ? -dx : back_shin,
-                                 back.ambient[li], back.diffuse[li], back.specular[li], bcol0,
-                                 bcol1);
-  }
-  out.front0 = {col0[0], col0[1], col0[2], front_alpha};
-  out.front1 = col1;
-  out.back0 = {bcol0[0], bcol0[1], bcol0[2], back_alpha};
-  out.back1 = bcol1;
-}
+namespace eight_lanes {
+using namespace numerics;
+using Lane = F8;
+#define FGL_LANE_ATTR FGL_FMA_KERNEL
+#include "numerics/lane_math.inc"
+#include "tnl/light_kernel.inc"
+#undef FGL_LANE_ATTR
+}  // namespace eight_lanes
 
 // The kernel entry points, the fused ones compiled for FMA (FGL_FMA_KERNEL).
 template <unsigned kFlags>
 FGL_FMA_KERNEL void light_vertex_fused(const LightingSetup& s, const Vec4& position,
                                        const Vec3& normal, const MaterialProducts& m,
                                        LitColors& out) {
-  light_vertex_body<true, kFlags>(s, position, normal, m, out);
+  one_lane::light_lanes<true, kFlags>(s, position, normal, m, out.front0, out.front1, out.back0,
+                                      out.back1);
 }
 
 template <unsigned kFlags>
 void light_vertex_unfused(const LightingSetup& s, const Vec4& position, const Vec3& normal,
                           const MaterialProducts& m, LitColors& out) {
-  light_vertex_body<false, kFlags>(s, position, normal, m, out);
+  one_lane::light_lanes<false, kFlags>(s, position, normal, m, out.front0, out.front1, out.back0,
+                                       out.back1);
+}
+
+// Lane j of the eight: component k of item j.
+template <size_t N>
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE numerics::F8 gather(const std::array<float, N>* items, size_t k) {
+  return numerics::F8(_mm256_setr_ps(items[0][k], items[1][k], items[2][k], items[3][k],
+                                     items[4][k], items[5][k], items[6][k], items[7][k]));
+}
+
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE void scatter(const eight_lanes::V4& v, LitColors* out,
+                                              Vec4 LitColors::*member) {
+  alignas(32) float lanes[4][8];
+  for (size_t k = 0; k < 4; ++k) _mm256_store_ps(lanes[k], v[k].v);
+  for (size_t j = 0; j < 8; ++j)
+    out[j].*member = {lanes[0][j], lanes[1][j], lanes[2][j], lanes[3][j]};
+}
+
+template <unsigned kFlags>
+FGL_FMA_KERNEL void light_vertices_fused(const LightingSetup& s, const Vec4* positions,
+                                         const Vec3* normals, const MaterialProducts& m,
+                                         LitColors* out) {
+  eight_lanes::V4 p;
+  eight_lanes::V3 n;
+  for (size_t k = 0; k < 4; ++k) p[k] = gather(positions, k);
+  for (size_t k = 0; k < 3; ++k) n[k] = gather(normals, k);
+  eight_lanes::V4 front0, front1, back0, back1;
+  eight_lanes::light_lanes<true, kFlags>(s, p, n, m, front0, front1, back0, back1);
+  scatter(front0, out, &LitColors::front0);
+  scatter(front1, out, &LitColors::front1);
+  if constexpr ((kFlags & kTwoSide) != 0) {
+    scatter(back0, out, &LitColors::back0);
+    scatter(back1, out, &LitColors::back1);
+  }
 }
 
 template <bool kFused, unsigned kFlags>
@@ -387,17 +302,34 @@ constexpr std::array<LightVertexFn, sizeof...(kFlags)> kernel_table(
   return {light_vertex_kernel<kFused, kFlags>()...};
 }
 
-LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {
-  static constexpr auto fused_table =
-      kernel_table<true>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
-  static constexpr auto plain_table =
-      kernel_table<false>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+template <unsigned... kFlags>
+constexpr std::array<LightVerticesFn, sizeof...(kFlags)> eight_lane_table(
+    std::integer_sequence<unsigned, kFlags...>) {
+  return {&light_vertices_fused<kFlags>...};
+}
+
+unsigned kernel_flags(const LightingSetup& s) {
   unsigned flags = 0;
   if (s.two_side) flags |= kTwoSide;
   if (s.separate_specular) flags |= kSeparateSpecular;
   if (s.shininess_is_zero) flags |= kShininessZero;
   if (s.needs_eye_position) flags |= kEyePosition;
-  return (fused ? fused_table : plain_table)[flags];
+  return flags;
+}
+
+LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {
+  static constexpr auto fused_table =
+      kernel_table<true>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  static constexpr auto plain_table =
+      kernel_table<false>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  return (fused ? fused_table : plain_table)[kernel_flags(s)];
+}
+
+// Eight lanes need AVX2 and FMA, which the fused path implies.
+LightVerticesFn pick_eight_lane_kernel(bool fused, const LightingSetup& s) {
+  static constexpr auto table =
+      eight_lane_table(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  return fused ? table[kernel_flags(s)] : nullptr;
 }
 
 }  // namespace

@@ -64,6 +64,10 @@ class MaterialCache {
 // Lights one vertex: object position, raw normal, its material's products.
 using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const Vec3& normal,
                                const MaterialProducts& material, LitColors& out);
+// Lights eight vertices of one material at once, with the same results.
+using LightVerticesFn = void (*)(const LightingSetup&, const Vec4* positions,
+                                 const Vec3* normals, const MaterialProducts& material,
+                                 LitColors* out);
 
 // Everything per draw: the program key, its constants, and the per-vertex
 // kernel specialised on the key (two-sided, separate specular, shininess 0,
@@ -82,6 +86,7 @@ struct LightingSetup {
   int num_lights = 0;
   LightUnit lights[kMaxLights];
   LightVertexFn light_vertex = nullptr;
+  LightVerticesFn light_vertices = nullptr;  // nullptr without AVX2 and FMA
 };
 
 LightingSetup setup_lighting(Context& ctx);

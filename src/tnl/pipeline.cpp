@@ -1,5 +1,6 @@
 #include "tnl/pipeline.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "numerics/numerics.h"
@@ -157,6 +158,45 @@ float attenuated_point_size(const PointAttenuation& a, const Vec4& position) {
   return min_nan_other(max_nan_other(size, a.min_size), a.max_size);
 }
 
+// The lit colours of a vertex, clamped into its window vertex.
+void store_lit(const LightingSetup& lighting, const LitColors& lit, ClipVertex& v) {
+  clamp_vertex_color(lit.front0, v.win.color);
+  clamp_vertex_color(lit.front1, v.win.spec);
+  if (!lighting.two_side) return;  // back colours are read only then
+  clamp_vertex_color(lit.back0, v.back_color);
+  clamp_vertex_color(lit.back1, v.back_spec);
+}
+
+// Lights the batch's first `count` vertices: eight at a time where eight
+// consecutive ones share a material that their colour does not change
+// (GL_COLOR_MATERIAL), one at a time otherwise. The results are the same.
+void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t count,
+                 std::vector<ClipVertex>& out) {
+  MaterialCache material;
+  auto products = [&](size_t i) -> const MaterialProducts& {
+    return material.get(lighting, batch.materials[batch.material_index[i]], batch.color[i]);
+  };
+  auto light_one = [&](size_t i) {
+    LitColors lit;
+    lighting.light_vertex(lighting, batch.position[i], batch.normal[i], products(i), lit);
+    store_lit(lighting, lit, out[i]);
+  };
+  size_t i = 0;
+  if (lighting.light_vertices && !lighting.color_material_bits) {
+    for (; i + 8 <= count; i += 8) {
+      const uint32_t* index = &batch.material_index[i];
+      if (!std::all_of(index + 1, index + 8, [&](uint32_t m) { return m == index[0]; })) {
+        for (size_t j = i; j < i + 8; ++j) light_one(j);
+        continue;
+      }
+      LitColors lit[8];
+      lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i], products(i), lit);
+      for (size_t j = 0; j < 8; ++j) store_lit(lighting, lit[j], out[i + j]);
+    }
+  }
+  for (; i < count; ++i) light_one(i);
+}
+
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
@@ -171,7 +211,6 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   // else the current one (decided once, not per vertex).
   const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
   const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
-  MaterialCache material;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -189,24 +228,13 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
       v.win.texcoord = {t[0], t[1], t[2], t[3]};
     }
     viewport_map<kFused>(v.clip, vp, v.win);
-    if (!lighting.enabled) {
-      clamp_vertex_color(batch.color[i], v.win.color);
-      // GL_COLOR_SUM's secondary colour, passed through when it is an
-      // attribute of the draw (otherwise the key holds it as a constant).
-      if (batch.secondary_color_varying) clamp_vertex_color(batch.secondary_color[i], v.win.spec);
-      continue;
-    }
-    LitColors lit;
-    lighting.light_vertex(lighting, batch.position[i], batch.normal[i],
-                          material.get(lighting, batch.materials[batch.material_index[i]],
-                                       batch.color[i]),
-                          lit);
-    clamp_vertex_color(lit.front0, v.win.color);
-    clamp_vertex_color(lit.front1, v.win.spec);
-    if (!lighting.two_side) continue;  // back colours are read only then
-    clamp_vertex_color(lit.back0, v.back_color);
-    clamp_vertex_color(lit.back1, v.back_spec);
+    if (lighting.enabled) continue;  // light_batch, below
+    clamp_vertex_color(batch.color[i], v.win.color);
+    // GL_COLOR_SUM's secondary colour, passed through when it is an
+    // attribute of the draw (otherwise the key holds it as a constant).
+    if (batch.secondary_color_varying) clamp_vertex_color(batch.secondary_color[i], v.win.spec);
   }
+  if (lighting.enabled) light_batch(lighting, batch, count, out);
 }
 
 // The vertex stage's entry points (FGL_FMA_KERNEL: the fused one is compiled
