@@ -18,6 +18,10 @@ target_compile_definitions(fixedgl_bench PRIVATE
 add_test(NAME bench.smoke
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench>
           -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
+# The fast precision mode: runs, is labelled, and stays near refgl.
+add_test(NAME bench.smoke_fast
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench> -DMODE=fast
+          -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke_fast.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
 
 # fixedgl_kernels: Google Benchmark microbenchmarks of the hot kernels, linked
 # with the library's objects like fixedgl_internal_tests (so internal

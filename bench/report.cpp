@@ -31,6 +31,7 @@ const BenchResult* find_result(const std::vector<BenchResult>& results, const st
 
 RunInfo describe_run(const std::string& run_label) {
   RunInfo run;
+  run.mode = env("FIXEDGL_PRECISION") == "fast" ? "fast" : "exact";  // numerics::precision()
   const std::string driver = env("GALLIUM_DRIVER"), threads = env("LP_NUM_THREADS");
   // FixedGL's rule (raster/workers.cpp): FIXEDGL_THREADS, else the CPU count.
   const int fixedgl_threads = std::atoi(env("FIXEDGL_THREADS").c_str());

@@ -10,8 +10,8 @@
 // because llvmpipe reads LP_NUM_THREADS (and Mesa GALLIUM_DRIVER) once, when
 // its screen is created.
 struct RunInfo {
-  // FixedGL's precision mode. Only `exact` exists; the plot and the CSV are
-  // keyed on it so that faster modes add points rather than code.
+  // FixedGL's precision mode (FIXEDGL_PRECISION): exact or fast. The plot
+  // and the CSV are keyed on it, one point per scene and mode.
   std::string mode = "exact";
   std::string run;     // equal (same thread count), default, softpipe, or as given
   std::string driver;  // llvmpipe or softpipe

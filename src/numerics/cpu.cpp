@@ -39,4 +39,12 @@ bool cpu_has_fma() {
   return fma;
 }
 
+Precision precision() {
+  static const Precision mode = [] {
+    const char* name = std::getenv("FIXEDGL_PRECISION");
+    return name && std::strcmp(name, "fast") == 0 ? Precision::kFast : Precision::kExact;
+  }();
+  return mode;
+}
+
 }  // namespace fgl::numerics

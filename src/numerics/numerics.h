@@ -15,6 +15,13 @@ namespace fgl::numerics {
 // (u_cpu_detect.c: has_fma needs AVX too). Decided once per process.
 bool cpu_has_fma();
 
+// FIXEDGL_PRECISION, read once per process: `exact` (the default) is
+// llvmpipe's arithmetic to the bit; `fast` interpolates colours and fog
+// across triangles without perspective correction, which saves the
+// per-pixel division by the interpolated 1/w (bench/ measures its error).
+enum class Precision { kExact, kFast };
+Precision precision();
+
 // The fused kernels are compiled for FMA (and the AVX it comes with) so that
 // mul_add<true> is one vfmadd instead of a call into libm's fmaf; they run
 // only when cpu_has_fma(). The kernel bodies are FGL_ALWAYS_INLINE templates

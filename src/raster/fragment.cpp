@@ -84,7 +84,7 @@ FGL_ALWAYS_INLINE float secondary_at(const PrimitiveSetup& s, int c, float fx, f
 template <bool kFused, bool kFlat, bool kSpec>
 FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSetup& s, float fx, float fy,
                       float& alpha) {
-  const float w = 1.0f / eval<kFused>(s.w, fx, fy);
+  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
   for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
   if constexpr (kSpec) {
@@ -313,7 +313,8 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 
   if constexpr (kFlat) {
     return _mm256_set1_epi32(int(flat_rgba));
   } else {
-    const __m256 w = _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
+    const __m256 w = s.affine ? _mm256_set1_ps(1.0f)
+                              : _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
     __m256i rgba = _mm256_setzero_si256();
 #pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
@@ -503,7 +504,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
         if constexpr (kFlat) {
           return flat_rgba;
         } else {
-          const float w = 1.0f / eval<kFused>(s.w, fx, fy);
+          const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
           float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
           for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
           if constexpr (kSpec) {

@@ -30,6 +30,8 @@ struct RasterVertex {
 // state and ignore facing, culling and polygon offset.
 struct RasterKey {
   bool fused_mul_add = false;  // the CPU's llvm.fmuladd semantics
+  // FIXEDGL_PRECISION=fast: triangles interpolate colours and fog affinely.
+  bool affine = false;
   bool flat = false;           // GL_FLAT: the provoking vertex's colour
   // The fragment colour is a constant (unlit, colour not a vertex attribute:
   // the fixed-function fragment program reads the current colour uniform,

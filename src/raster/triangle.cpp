@@ -62,12 +62,15 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   s.z = make_plane(b, v0.z, v1.z, v2.z);
   if (key.polygon_offset) s.z_offset = polygon_offset(key, b, v0, v1, v2);
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
-  if (key.fog_mode != kFogNone)
-    s.fog = make_plane(b, v0.fog * v0.oow, v1.fog * v1.oow, v2.fog * v2.oow);
-  // Perspective correction: premultiply by 1/w (apply_perspective_corr).
+  // Perspective correction: premultiply by 1/w (apply_perspective_corr);
+  // the fast mode's affine planes take the values as they are.
+  s.affine = key.affine;
+  const float w0 = key.affine ? 1.0f : v0.oow, w1 = key.affine ? 1.0f : v1.oow,
+              w2 = key.affine ? 1.0f : v2.oow;
+  if (key.fog_mode != kFogNone) s.fog = make_plane(b, v0.fog * w0, v1.fog * w1, v2.fog * w2);
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
-    return make_plane(b, (v0.*attr)[size_t(c)] * v0.oow, (v1.*attr)[size_t(c)] * v1.oow,
-                      (v2.*attr)[size_t(c)] * v2.oow);
+    return make_plane(b, (v0.*attr)[size_t(c)] * w0, (v1.*attr)[size_t(c)] * w1,
+                      (v2.*attr)[size_t(c)] * w2);
   });
 }
 

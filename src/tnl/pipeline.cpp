@@ -262,6 +262,7 @@ float offset_units_in_depth(const Context& ctx, float units) {
 raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& lighting,
                                   bool color_varying) {
   raster::RasterKey key = fragment_key(ctx);
+  key.affine = numerics::precision() == numerics::Precision::kFast;
   key.flat = ctx.lighting.shade_model == GL_FLAT;
   if (!lighting.enabled && !color_varying) {
     key.constant_color = true;
