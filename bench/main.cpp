@@ -36,7 +36,7 @@ void print_usage(const char* program) {
   std::printf(
       "usage: %s [options]\n"
       "  --frames N        timed frames per library and scene (default 10)\n"
-      "  --filter TEXT     only scenes whose name contains TEXT\n"
+      "  --filter TEXT     only scenes whose name contains TEXT (=NAME: just that one)\n"
       "  --csv PATH        append one row per scene to PATH (header when new)\n"
       "  --images DIR      write each scene's FixedGL and OSMesa frames (and diffs) as PNG\n"
       "  --exact-reference also measure both libraries' error against refgl, the\n"
@@ -85,8 +85,10 @@ bool parse_options(int argc, char** argv, Options& o) {
 
 std::vector<BenchScene> select_scenes(const std::string& filter) {
   std::vector<BenchScene> selected;
+  const bool exact = !filter.empty() && filter[0] == '=';
   for (BenchScene& s : bench_scenes())
-    if (s.scene.name.find(filter) != std::string::npos) selected.push_back(std::move(s));
+    if (exact ? s.scene.name == filter.substr(1) : s.scene.name.find(filter) != std::string::npos)
+      selected.push_back(std::move(s));
   return selected;
 }
 

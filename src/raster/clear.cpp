@@ -84,6 +84,10 @@ void clear_depth_stencil(Context& ctx, Framebuffer& fb, const DrawTarget& t, boo
     value |= (uint32_t(ctx.stencil.clear) & stencil_mask) << shift;
   }
   if (keep == 0xffffffffu) return;
+  if (keep == 0 && !scissored) {
+    std::fill(fb.depth32.begin(), fb.depth32.end(), value);
+    return;
+  }
   for_each_pixel(fb, t, [&](size_t i) { fb.depth32[i] = (fb.depth32[i] & keep) | value; });
 }
 

@@ -88,7 +88,10 @@ void copy_color_to_user(osmesa_context& c) {
     const int dst_row = c.y_up ? c.fb.height - 1 - row : row;
     uint8_t* dst = base + size_t(dst_row) * stride;
     const uint32_t* src = &c.fb.color[size_t(row) * size_t(c.fb.width)];
-    for (int x = 0; x < copy_pixels; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
+    if (c.format == OSMESA_RGBA)  // the framebuffer's own layout
+      std::memcpy(dst, src, size_t(copy_pixels) * 4);
+    else
+      for (int x = 0; x < copy_pixels; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
   }
 }
 
@@ -110,13 +113,9 @@ void copy_depth(osmesa_context& c) {
   c.depth_copy.resize(w * h * size_t(bytes));
   for (size_t row = 0; row < h; ++row) {
     uint8_t* dst = &c.depth_copy[(h - 1 - row) * w * size_t(bytes)];
-    for (size_t x = 0; x < w; ++x) {
-      const size_t idx = row * w + x;
-      if (bytes == 2)
-        std::memcpy(dst + 2 * x, &c.fb.depth16[idx], 2);
-      else
-        std::memcpy(dst + 4 * x, &c.fb.depth32[idx], 4);
-    }
+    const void* src = bytes == 2 ? static_cast<const void*>(&c.fb.depth16[row * w])
+                                 : static_cast<const void*>(&c.fb.depth32[row * w]);
+    std::memcpy(dst, src, w * size_t(bytes));
   }
 }
 
