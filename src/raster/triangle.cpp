@@ -120,10 +120,28 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
   return true;
 }
 
+// Whether a triangle whose box has at most four pixels covers any of their
+// centres (the edge test of row_span, pixel by pixel). Tiny triangles often
+// cover none; testing first spares them the attribute planes and the fill.
+bool tiny_box_covers_nothing(const PrimitiveSetup& s) {
+  if (int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1) > 4) return false;
+  for (int py = s.y0; py <= s.y1; ++py)
+    for (int px = s.x0; px <= s.x1; ++px) {
+      bool inside = true;
+      for (int i = 0; i < s.num_edges && inside; ++i) {
+        const Edge& e = s.edge[i];
+        inside = e.c - e.dcdx * numerics::kSubpixelOne * px + e.dcdy * numerics::kSubpixelOne * py > 0;
+      }
+      if (inside) return false;
+    }
+  return true;
+}
+
 bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                       const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s) {
   const RasterVertex* order[3];
   if (!setup_triangle(key, target, v0, v1, v2, s, order)) return false;
+  if (tiny_box_covers_nothing(s)) return false;
   setup_planes(key, *order[0], *order[1], *order[2], s);
   return true;
 }
