@@ -111,6 +111,31 @@ void count(Trace& t, GLuint id, const std::string& label, const std::function<vo
   query_result(t, id, label);
 }
 
+// Counts of the depth and stencil tests: overlapping quads, a draw that
+// writes nothing, and a stencil-masked full-screen quad.
+void depth_and_stencil_counts(Trace& t, GLuint id) {
+  const GLDispatch& gl = t.gl;
+  gl.Enable(GL_DEPTH_TEST);
+  count(t, id, "depth: a quad in front, one behind", [&] {
+    quad(gl, -0.9f, -0.9f, 0.1f, 0.3f, 0.5f);
+    quad(gl, -0.3f, -0.2f, 0.9f, 0.9f, -0.5f);
+    quad(gl, -0.95f, -0.95f, 0.95f, 0.95f, 0.2f);
+  });
+  gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl.DepthMask(GL_FALSE);
+  count(t, id, "nothing written still counts", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, -0.9f); });
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.StencilFunc(GL_ALWAYS, 1, 0xff);
+  gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  quad(gl, -0.5f, -0.5f, 0.5f, 0.5f, 0.0f);
+  gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
+  count(t, id, "stencil: outside the marked square", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f); });
+  gl.Disable(GL_STENCIL_TEST);
+}
+
 TEST(QueriesVsMesa, SamplesPassedMatch) {
   ContextSpec spec;
   spec.width = 64;
@@ -123,25 +148,7 @@ TEST(QueriesVsMesa, SamplesPassedMatch) {
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         count(t, id, "a quad, no tests", [&] { quad(gl, -0.7f, -0.6f, 0.5f, 0.8f, 0.0f); });
         count(t, id, "a clear counts nothing", [&] { gl.Clear(GL_COLOR_BUFFER_BIT); });
-        gl.Enable(GL_DEPTH_TEST);
-        count(t, id, "depth: a quad in front, one behind", [&] {
-          quad(gl, -0.9f, -0.9f, 0.1f, 0.3f, 0.5f);
-          quad(gl, -0.3f, -0.2f, 0.9f, 0.9f, -0.5f);
-          quad(gl, -0.95f, -0.95f, 0.95f, 0.95f, 0.2f);
-        });
-        gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        gl.DepthMask(GL_FALSE);
-        count(t, id, "nothing written still counts", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, -0.9f); });
-        gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        gl.DepthMask(GL_TRUE);
-        gl.Disable(GL_DEPTH_TEST);
-        gl.Enable(GL_STENCIL_TEST);
-        gl.StencilFunc(GL_ALWAYS, 1, 0xff);
-        gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-        quad(gl, -0.5f, -0.5f, 0.5f, 0.5f, 0.0f);
-        gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
-        count(t, id, "stencil: outside the marked square", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f); });
-        gl.Disable(GL_STENCIL_TEST);
+        depth_and_stencil_counts(t, id);
         gl.Enable(GL_ALPHA_TEST);
         gl.AlphaFunc(GL_GREATER, 0.5f);
         count(t, id, "alpha test on a gradient", [&] {
@@ -231,24 +238,11 @@ TEST(QueriesVsMesa, SamplesPassedMatchForBinnedTriangles) {
   spec.height = 240;
   expect_same_as_mesa(
       [](Trace& t) {
-        const GLDispatch& gl = t.gl;
         GLuint id = 0;
-        gl.GenQueries(1, &id);
-        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        gl.Enable(GL_DEPTH_TEST);
-        count(t, id, "overlapping quads at three depths", [&] {
-          quad(gl, -0.9f, -0.9f, 0.6f, 0.7f, 0.5f);
-          quad(gl, -0.4f, -0.8f, 0.95f, 0.9f, -0.5f);
-          quad(gl, -0.95f, -0.95f, 0.95f, 0.95f, 0.2f);
-        });
-        gl.Disable(GL_DEPTH_TEST);
-        gl.Enable(GL_STENCIL_TEST);
-        gl.StencilFunc(GL_ALWAYS, 1, 0xff);
-        gl.StencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-        quad(gl, -0.6f, -0.5f, 0.4f, 0.7f, 0.0f);
-        gl.StencilFunc(GL_NOTEQUAL, 1, 0xff);
-        count(t, id, "stencil: outside the marked box", [&] { quad(gl, -1.0f, -1.0f, 1.0f, 1.0f, 0.0f); });
-        gl.DeleteQueries(1, &id);
+        t.gl.GenQueries(1, &id);
+        t.gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        depth_and_stencil_counts(t, id);
+        t.gl.DeleteQueries(1, &id);
         t.error("counts", GL_NO_ERROR);
       },
       spec);
