@@ -54,17 +54,6 @@ bool is_inf_or_nan(float x) { return !std::isfinite(x); }
 
 }  // namespace
 
-uint32_t compute_clipmask(const Vec4& c) {
-  uint32_t mask = 0;
-  if (!(c[0] <= c[3])) mask |= kClipRight;
-  if (!(0.0f <= c[0] + c[3])) mask |= kClipLeft;
-  if (!(c[1] <= c[3])) mask |= kClipTop;
-  if (!(0.0f <= c[1] + c[3])) mask |= kClipBottom;
-  if (!(0.0f <= c[2] + c[3])) mask |= kClipNear;
-  if (!(c[2] <= c[3])) mask |= kClipFar;
-  return mask;
-}
-
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& vp, bool flat, uint32_t edge_flags,
                   ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices]) {

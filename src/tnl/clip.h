@@ -26,7 +26,16 @@ constexpr uint32_t kResetStipple = 8;
 
 // The view volume's outcode bits of a clip-space position, with llvm's
 // unordered comparisons: a NaN coordinate is outside every plane.
-uint32_t compute_clipmask(const Vec4& c);
+inline uint32_t compute_clipmask(const Vec4& c) {
+  uint32_t mask = 0;
+  if (!(c[0] <= c[3])) mask |= kClipRight;
+  if (!(0.0f <= c[0] + c[3])) mask |= kClipLeft;
+  if (!(c[1] <= c[3])) mask |= kClipTop;
+  if (!(0.0f <= c[1] + c[3])) mask |= kClipBottom;
+  if (!(0.0f <= c[2] + c[3])) mask |= kClipNear;
+  if (!(c[2] <= c[3])) mask |= kClipFar;
+  return mask;
+}
 
 // A triangle grows by at most one vertex per plane.
 constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;

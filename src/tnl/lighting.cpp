@@ -10,15 +10,6 @@
 
 namespace fgl::tnl {
 
-
-Vec4 transform_point(const Mat4& m, const float* p) {
-  const float* M = m.m.data();
-  return {M[0] * p[0] + M[4] * p[1] + M[8] * p[2] + M[12] * p[3],
-          M[1] * p[0] + M[5] * p[1] + M[9] * p[2] + M[13] * p[3],
-          M[2] * p[0] + M[6] * p[1] + M[10] * p[2] + M[14] * p[3],
-          M[3] * p[0] + M[7] * p[1] + M[11] * p[2] + M[15] * p[3]};
-}
-
 Vec3 transform_direction(const Mat4& m, const float* d) {
   const float* M = m.m.data();
   return {d[0] * M[0] + d[1] * M[4] + d[2] * M[8], d[0] * M[1] + d[1] * M[5] + d[2] * M[9],

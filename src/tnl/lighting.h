@@ -10,7 +10,14 @@
 namespace fgl::tnl {
 
 // TRANSFORM_POINT and TRANSFORM_DIRECTION (m_matrix.h), for glLight.
-Vec4 transform_point(const Mat4& m, const float* p);
+// Inline: the vertex stage transforms every vertex with it.
+inline Vec4 transform_point(const Mat4& m, const float* p) {
+  const float* M = m.m.data();
+  return {M[0] * p[0] + M[4] * p[1] + M[8] * p[2] + M[12] * p[3],
+          M[1] * p[0] + M[5] * p[1] + M[9] * p[2] + M[13] * p[3],
+          M[2] * p[0] + M[6] * p[1] + M[10] * p[2] + M[14] * p[3],
+          M[3] * p[0] + M[7] * p[1] + M[11] * p[2] + M[15] * p[3]};
+}
 Vec3 transform_direction(const Mat4& m, const float* d);
 
 // glMaterial: stores the attributes named by `bits` (MAT_ATTRIB bits).
