@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include <immintrin.h>
+
 namespace fgl::raster {
 
 namespace {
@@ -41,6 +43,7 @@ class WorkerPool {
       std::lock_guard<std::mutex> lock(mutex_);
       job_ = &job;
       count_ = count;
+      csr_ = _mm_getcsr();
       next_.store(0);
       busy_ = 0;
       ++generation_;
@@ -66,9 +69,15 @@ class WorkerPool {
       seen = generation_;
       const std::function<void(int)>* job = job_;
       const int count = count_;
+      const unsigned csr = csr_;
       ++busy_;
       lock.unlock();
+      // The caller's floating-point mode (the draw's denormals-are-zero),
+      // so a tile's arithmetic does not depend on the thread it runs on.
+      const unsigned saved = _mm_getcsr();
+      _mm_setcsr(csr);
       take_jobs(*job, count);
+      _mm_setcsr(saved);
       lock.lock();
       if (--busy_ == 0) done_.notify_one();
     }
@@ -80,6 +89,7 @@ class WorkerPool {
   const std::function<void(int)>* job_ = nullptr;
   int count_ = 0;
   int busy_ = 0;  // helpers inside the current batch
+  unsigned csr_ = 0;  // the caller's MXCSR
   uint64_t generation_ = 0;
   std::atomic<int> next_{0};
 };
