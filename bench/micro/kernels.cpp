@@ -9,6 +9,7 @@
 //                        Mesa-style batching alone, without the vertex stage.
 //   BM_LightVertex       LightingSetup::light_vertex, one vertex per item.
 //   BM_TriangleSetup     raster::draw_triangle on ~1 px triangles: setup cost.
+//   BM_SmallTriangleFill raster::draw_triangle on ~18-pixel triangles.
 //   BM_SpanFill          raster::draw_triangle on two triangles covering a
 //                        256x256 target: per-pixel cost, items are pixels.
 //
@@ -169,6 +170,32 @@ void BM_TriangleSetup(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kTriangles);
 }
 BENCHMARK(BM_TriangleSetup);
+
+// Small smooth triangles with the depth test, legs of 6 pixels (about 18
+// pixels each, boxes of 6x6): the eight-wide edge-function path of the
+// fragment kernels; items are triangles.
+void BM_SmallTriangleFill(benchmark::State& state) {
+  Target t;
+  const fgl::raster::RasterKey key = smooth_depth_key();
+  constexpr int kTriangles = 1024;
+  std::vector<fgl::raster::RasterVertex> v;
+  for (int i = 0; i < kTriangles; ++i) {
+    const float x = float(i % 32) * 8.0f + 0.3f, y = float(i / 32) * 8.0f + 0.2f;
+    const float z = 1.0f - float(i) / float(kTriangles);
+    v.push_back(raster_vertex(x, y, z, 0.2f));
+    v.push_back(raster_vertex(x + 6.0f, y, z, 0.5f));
+    v.push_back(raster_vertex(x, y + 6.0f, z, 0.8f));
+  }
+  for (auto _ : state) {
+    state.PauseTiming();
+    t.clear_depth();
+    state.ResumeTiming();
+    for (size_t i = 0; i < v.size(); i += 3)
+      fgl::raster::draw_triangle(key, t.target, v[i], v[i + 1], v[i + 2]);
+  }
+  state.SetItemsProcessed(state.iterations() * kTriangles);
+}
+BENCHMARK(BM_SmallTriangleFill);
 
 // Two triangles covering the whole target: range 0 flat without depth, 1
 // smooth with the depth test, 2 smooth without it (1 - 2 is the depth test's

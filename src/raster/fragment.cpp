@@ -315,7 +315,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 
   } else {
     const __m256 w = s.affine ? _mm256_set1_ps(1.0f)
                               : _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
-    __m256i rgba = _mm256_setzero_si256();
+    __m256i channel[4];
 #pragma GCC unroll 4
     for (int c = 0; c < 4; ++c) {
       __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
@@ -324,9 +324,12 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 
           v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
                                                : _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
       }
-      rgba = _mm256_or_si256(rgba, _mm256_slli_epi32(unorm8(v), 8 * c));
+      channel[c] = unorm8(v);
     }
-    return rgba;
+    // Combined as a tree, not a chain: the four conversions finish together.
+    return _mm256_or_si256(
+        _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8)),
+        _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24)));
   }
 }
 
@@ -384,16 +387,14 @@ struct SmallEdges {
   // False when some value over the box, widened to whole chunks, needs more
   // than 32 bits: a linear function is extreme at the corners.
   bool init(const PrimitiveSetup& s, int chunk_columns) {
-    constexpr int64_t kMax = INT32_MAX, kMin = INT32_MIN;
     const int64_t w = int64_t(chunk_columns) * 8 - 1, h = s.y1 - s.y0;
     for (int i = 0; i < kEdges; ++i) {
       const Edge& e = s.edge[i];
       const int64_t dx = -e.dcdx * numerics::kSubpixelOne, dy = e.dcdy * numerics::kSubpixelOne;
       const int64_t v = e.c + dx * s.x0 + dy * s.y0;
-      const int64_t corners[4] = {v, v + dx * w, v + dy * h, v + dx * w + dy * h};
-      for (int64_t c : corners)
-        if (c > kMax || c < kMin) return false;
-      if (dx * 8 > kMax || dx * 8 < kMin) return false;
+      // A bound on |value| over the box (and on a chunk's step), one test.
+      const int64_t adx = dx < 0 ? -dx : dx, ady = dy < 0 ? -dy : dy;
+      if ((v < 0 ? -v : v) + adx * (w > 8 ? w : 8) + ady * h > INT32_MAX) return false;
       at_origin[i] = int32_t(v);
       step_x[i] = int32_t(dx);
       step_y[i] = int32_t(dy);
