@@ -136,6 +136,19 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
               $<TARGET_FILE:glut_shapes> $<TARGET_FILE:ppm_diff>)
     set_tests_properties(glx.freeglut_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
     add_dependencies(glut_shapes fixedgl glx_over_mesa_osmesa)
+
+    # A GLX program of our own, linked as any would be, compared with Mesa
+    # case by case: front and back buffers, shared lists, glXUseXFont.
+    add_executable(glx_compare glx/glx_compare.c)
+    target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11)
+    add_dependencies(glx_compare fixedgl glx_over_mesa_osmesa)
+    foreach(glx_case buffers)
+      add_test(NAME glx.${glx_case}_vs_mesa
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
+                ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_glx.sh $<TARGET_FILE_DIR:fixedgl>
+                $<TARGET_FILE:glx_compare> $<TARGET_FILE:ppm_diff> ${glx_case})
+      set_tests_properties(glx.${glx_case}_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
+    endforeach()
   endif()
 
   find_program(GLXGEARS glxgears)

@@ -59,54 +59,6 @@ void pixel_store(GLenum pname, GLint value) {
   ctx->record_error(GL_INVALID_ENUM);
 }
 
-// The colour buffers of a window-system framebuffer as Mesa's buffers.c
-// names them: bits front-left 1, front-right 2, back-left 4, back-right 8;
-// kAbsent for names that are valid but never exist here (aux buffers, FBO
-// attachments), which fail with GL_INVALID_OPERATION, not GL_INVALID_ENUM.
-constexpr uint8_t kFrontLeft = 1, kFrontRight = 2, kBackLeft = 4, kBackRight = 8, kAbsent = 16;
-
-struct ColorBufferName {
-  GLenum name;
-  uint8_t draw;  // the buffers glDrawBuffer writes (draw_buffer_enum_to_bitmask)
-  uint8_t read;  // the one glReadBuffer reads (read_buffer_enum_to_index)
-};
-
-constexpr ColorBufferName kColorBufferNames[] = {
-    {GL_FRONT, kFrontLeft | kFrontRight, kFrontLeft},
-    {GL_BACK, kBackLeft | kBackRight, kBackLeft},
-    {GL_RIGHT, kFrontRight | kBackRight, kFrontRight},
-    {GL_FRONT_RIGHT, kFrontRight, kFrontRight},
-    {GL_BACK_RIGHT, kBackRight, kBackRight},
-    {GL_BACK_LEFT, kBackLeft, kBackLeft},
-    {GL_FRONT_AND_BACK, kFrontLeft | kBackLeft | kFrontRight | kBackRight, kFrontLeft},
-    {GL_LEFT, kFrontLeft | kBackLeft, kFrontLeft},
-    {GL_FRONT_LEFT, kFrontLeft, kFrontLeft},
-    {GL_AUX0, kAbsent, kAbsent}, {GL_AUX1, kAbsent, kAbsent},
-    {GL_AUX2, kAbsent, kAbsent}, {GL_AUX3, kAbsent, kAbsent},
-};
-
-constexpr GLenum kColorAttachment0 = 0x8CE0, kColorAttachment31 = 0x8CFF;
-
-// _mesa_back_to_front_if_single_buffered: without a back buffer the names
-// of back buffers select the front ones.
-GLenum back_to_front(const Framebuffer& fb, GLenum name) {
-  if (fb.double_buffered) return name;
-  switch (name) {
-    case GL_BACK: return GL_FRONT;
-    case GL_BACK_RIGHT: return GL_FRONT_RIGHT;
-    case GL_BACK_LEFT: return GL_FRONT_LEFT;
-    default: return name;
-  }
-}
-
-// The buffers `name` selects, 0 for an unknown name (GL_INVALID_ENUM).
-uint8_t buffer_bits(const Framebuffer& fb, GLenum name, bool read) {
-  name = back_to_front(fb, name);
-  for (const ColorBufferName& n : kColorBufferNames)
-    if (n.name == name) return read ? n.read : n.draw;
-  return name >= kColorAttachment0 && name <= kColorAttachment31 ? kAbsent : 0;
-}
-
 // glDrawBuffer and glReadBuffer: GL_NONE always; otherwise the name must be
 // known and select a buffer the drawable has (front left, plus back left
 // when double-buffered; no stereo, no aux).
@@ -115,10 +67,9 @@ void select_color_buffer(Context* ctx, GLenum name, bool read) {
   api::flush_vertices(*ctx);
   if (name != GL_NONE && ctx->draw_buffer) {
     const Framebuffer& fb = *ctx->draw_buffer;
-    const uint8_t bits = buffer_bits(fb, name, read);
+    const uint8_t bits = color_buffer_bits(fb, name, read);
     if (bits == 0) return ctx->record_error(GL_INVALID_ENUM);
-    const uint8_t present = kFrontLeft | (fb.double_buffered ? kBackLeft : 0);
-    if (!(bits & present)) return ctx->record_error(GL_INVALID_OPERATION);
+    if (!(bits & fb.existing_buffers())) return ctx->record_error(GL_INVALID_OPERATION);
   }
   (read ? ctx->pixel_mode.read_buffer : ctx->color_buffer.draw_buffer) = name;
 }

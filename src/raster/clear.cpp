@@ -38,11 +38,14 @@ void clear_color(Context& ctx, Framebuffer& fb, const DrawTarget& t, bool scisso
   if (mask == 0) return;
   const uint32_t value =
       pack_clear_color(ctx.color_buffer.clear, scissored || mask != 0xffffffffu);
-  if (mask == 0xffffffffu && !scissored) {
-    std::fill(fb.color.begin(), fb.color.end(), value);
-    return;
+  const DrawColors colors = draw_colors(t);
+  for (uint32_t* color : {colors.first, colors.second}) {
+    if (!color) continue;
+    if (mask == 0xffffffffu && !scissored)
+      std::fill(color, color + fb.color.size(), value);
+    else
+      for_each_pixel(fb, t, [&](size_t i) { color[i] = (color[i] & ~mask) | (value & mask); });
   }
-  for_each_pixel(fb, t, [&](size_t i) { fb.color[i] = (fb.color[i] & ~mask) | (value & mask); });
 }
 
 // The clear quad's depth (clear_with_quad): z_ndc = clear*2-1 in float,

@@ -10,9 +10,32 @@
 
 namespace fgl::raster {
 
+// The buffers glDrawBuffer selects; GL_NONE keeps the front, which the
+// colour write mask then leaves untouched (ColorBufferState::color_write_bits).
+inline uint8_t draw_buffers(const Context& ctx) {
+  const Framebuffer& fb = *ctx.draw_buffer;
+  const GLenum name = ctx.color_buffer.draw_buffer;
+  const uint8_t bits = name == GL_NONE ? 0 : color_buffer_bits(fb, name, false);
+  const uint8_t existing = bits & fb.existing_buffers();
+  return existing ? existing : uint8_t(kFrontLeftBuffer);
+}
+
+// The buffer glReadBuffer selects (GL_NONE was refused by the caller).
+inline uint8_t read_buffer(const Context& ctx) {
+  const uint8_t bit = color_buffer_bits(*ctx.draw_buffer, ctx.pixel_mode.read_buffer, true);
+  return bit == kBackLeftBuffer && ctx.draw_buffer->double_buffered ? kBackLeftBuffer
+                                                                    : kFrontLeftBuffer;
+}
+
+// Also notes a draw into a double-buffered framebuffer's front buffer, which
+// glFlush then shows.
 inline DrawTarget draw_target(const Context& ctx) {
   Framebuffer* fb = ctx.draw_buffer;
-  DrawTarget t{fb, 0, 0, fb->width, fb->height, ctx.queries.samples_passed_counter()};
+  DrawTarget t{fb, 0, 0, fb->width, fb->height, ctx.queries.samples_passed_counter(),
+               draw_buffers(ctx)};
+  if (fb->double_buffered && ctx.color_buffer.draw_buffer != GL_NONE &&
+      (t.color_buffers & kFrontLeftBuffer))
+    fb->front_drawn = true;
   if (!ctx.scissor.test) return t;
   const ScissorState& s = ctx.scissor;
   t.x0 = std::clamp(s.x, 0, fb->width);

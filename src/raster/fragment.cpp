@@ -297,8 +297,8 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag,
 
 template <bool kFlat, bool kSpec, int kDepthBits>
 FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
-                           size_t row, int xl, int xr, float y, uint32_t flat_rgba,
-                           uint64_t& passed) {
+                           uint32_t* colors, size_t row, int xl, int xr, float y,
+                           uint32_t flat_rgba, uint64_t& passed) {
   const __m256 fy = _mm256_set1_ps(y);
   const __m256 lanes = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
   const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
@@ -339,7 +339,7 @@ FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuff
       }
     }
     passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
-    __m256i* color = reinterpret_cast<__m256i*>(&fb.color[row + size_t(px)]);
+    __m256i* color = reinterpret_cast<__m256i*>(&colors[row + size_t(px)]);
     const __m256i dst = _mm256_loadu_si256(color);
     const __m256i out = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
     _mm256_storeu_si256(color, _mm256_blendv_epi8(dst, out, pass));
@@ -349,10 +349,22 @@ FGL_FMA_KERNEL int span(const RasterKey& key, const PrimitiveSetup& s, Framebuff
 
 }  // namespace simd
 
+// The colour stage for one buffer: logic op or blend against what that
+// buffer holds, then the write mask.
+FGL_ALWAYS_INLINE void write_color(const RasterKey& key, uint32_t keep, uint32_t rgba,
+                                   uint32_t& dst) {
+  if (key.logic_op)
+    rgba = logic_op(key.logic_op_mode, rgba, dst);
+  else if (key.blend)
+    rgba = blend(rgba, dst, key);
+  dst = (dst & keep) | (rgba & key.color_write_mask);
+}
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
                             const PrimitiveSetup& s) {
   Framebuffer& fb = *target.fb;
+  const DrawColors colors = draw_colors(target);
   const uint32_t keep = ~key.color_write_mask;
   uint32_t flat_rgba = 0;
   if constexpr (kFlat) {
@@ -367,8 +379,8 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   // stages, and no fog.
   const bool fogged = key.fog_mode != kFogNone;
   const bool stippled = key.polygon_stipple;
-  [[maybe_unused]] const bool wide =
-      !key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled;
+  [[maybe_unused]] const bool wide = !key.stencil_test && !key.blend && !key.logic_op &&
+                                     !fogged && !stippled && !colors.second;
   uint64_t passed = 0;  // fragments written, for an occlusion query
   for (int py = s.y0; py <= s.y1; ++py) {
     int xl, xr;
@@ -377,7 +389,9 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
     const size_t row = size_t(py) * size_t(fb.width);
     int px = xl;
     if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
-      if (wide) px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, row, xl, xr, fy, flat_rgba, passed);
+      if (wide)
+        px = simd::span<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, row, xl, xr, fy,
+                                                  flat_rgba, passed);
     }
     // The stipple row of this framebuffer row, in GL's y-up order.
     const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
@@ -411,11 +425,8 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
       ++passed;
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
-      if (key.logic_op)
-        rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
-      else if (key.blend)
-        rgba = blend(rgba, fb.color[idx], key);
-      fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
+      write_color(key, keep, rgba, colors.first[idx]);
+      if (colors.second) write_color(key, keep, rgba, colors.second[idx]);
     }
   }
   if (target.samples_passed) *target.samples_passed += passed;

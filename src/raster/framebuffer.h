@@ -3,6 +3,8 @@
 // osmesa_read_buffer), so window y maps to rows exactly as in the reference.
 #pragma once
 
+#include <GL/gl.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -12,15 +14,36 @@ namespace fgl {
 // OSMesaCreateContextAttribs): Z24_S8 keeps stencil in the top byte.
 enum class DepthFormat { kNone, kZ16, kZ24X8, kZ24S8, kS8 };
 
+// The colour buffers of a window-system framebuffer as Mesa's buffers.c
+// names them: front-left, front-right, back-left, back-right; kAbsentBuffer
+// for names that are valid but never exist here (aux buffers, FBO
+// attachments). Only the left buffers ever exist (no stereo visuals).
+enum ColorBufferBits : uint8_t {
+  kFrontLeftBuffer = 1,
+  kFrontRightBuffer = 2,
+  kBackLeftBuffer = 4,
+  kBackRightBuffer = 8,
+  kAbsentBuffer = 16,
+};
+
 struct Framebuffer {
   int width = 0;
   int height = 0;
-  // RGBA8, byte order R, G, B, A in memory.
+  // RGBA8, byte order R, G, B, A in memory. The back buffer of a
+  // double-buffered (GLX) framebuffer, else the one front buffer (OSMesa's
+  // buffers and single-buffered visuals).
   std::vector<uint32_t> color;
+  // The front buffer beside `color` when double-buffered. Like Mesa's xlib
+  // driver (xm_st.c xmesa_st_framebuffer_validate) it is made at first use,
+  // as a copy of the back buffer; until then it is empty.
+  std::vector<uint32_t> front;
   DepthFormat depth_format = DepthFormat::kNone;
   // A back buffer exists beside the front one (GLX double-buffered
   // visuals); OSMesa's buffers are single.
   bool double_buffered = false;
+  // The separate front buffer was drawn to since the window system last
+  // showed it (Mesa's st_renderbuffer::defined, st_manager_flush_frontbuffer).
+  bool front_drawn = false;
   std::vector<uint16_t> depth16;  // kZ16
   std::vector<uint32_t> depth32;  // kZ24X8 / kZ24S8 (depth in the low 24 bits) / kS8
 
@@ -36,6 +59,25 @@ struct Framebuffer {
   int stencil_bits() const { return has_stencil() ? 8 : 0; }
   // Where the stencil byte sits in a depth32 word: Z24S8's top byte, S8's low.
   int stencil_shift() const { return depth_format == DepthFormat::kZ24S8 ? 24 : 0; }
+
+  // The buffers that exist: front left, and back left when double-buffered.
+  uint8_t existing_buffers() const {
+    return kFrontLeftBuffer | (double_buffered ? kBackLeftBuffer : 0);
+  }
+  // The pixels of one existing buffer (kFrontLeftBuffer or kBackLeftBuffer),
+  // making the separate front buffer if this is its first use.
+  uint32_t* pixels(uint8_t buffer);
+  // glXSwapBuffers: the front buffer takes the back's image. As Mesa's
+  // xlib driver (xmesa_swap_st_framebuffer) the two are exchanged when the
+  // front has been made, so the back then holds the old front (GLX leaves
+  // it undefined); otherwise the back keeps its image.
+  void swap_buffers();
 };
+
+// The buffers a glDrawBuffer (read = false) or glReadBuffer (read = true)
+// name selects in `fb` (Mesa's draw_buffer_enum_to_bitmask and
+// read_buffer_enum_to_index, after _mesa_back_to_front_if_single_buffered):
+// 0 for a name that is no colour buffer name (GL_INVALID_ENUM).
+uint8_t color_buffer_bits(const Framebuffer& fb, GLenum name, bool read);
 
 }  // namespace fgl

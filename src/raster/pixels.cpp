@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -567,7 +568,8 @@ struct SourceCopy {
   }
 };
 
-SourceCopy read_source(const Framebuffer& fb, int x, int y, int width, int height) {
+SourceCopy read_source(const Framebuffer& fb, const uint32_t* color, int x, int y, int width,
+                       int height) {
   SourceCopy s;
   s.x = x;
   s.y = y;
@@ -581,7 +583,7 @@ SourceCopy read_source(const Framebuffer& fb, int x, int y, int width, int heigh
     const size_t row = size_t(fb.height - 1 - wy) * size_t(fb.width);
     for (int wx = s.rx0; wx < s.rx1; ++wx) {
       const size_t idx = row + size_t(wx);
-      s.color.push_back(fb.color[idx]);
+      s.color.push_back(color[idx]);
       if (fb.depth_format == DepthFormat::kZ16)
         s.depth.push_back(fb.depth16[idx]);
       else if (fb.depth_format != DepthFormat::kNone)
@@ -608,7 +610,11 @@ bool copy_is_blit(const Context& ctx, PixelKind kind, int sx, int sy, int dx, in
       (!cb.logic_op || cb.logic_op_mode == GL_COPY) &&
       (!ctx.depth.test || (ctx.depth.func == GL_ALWAYS && !ctx.depth.write_mask)) &&
       !ctx.fog.enabled && (!ctx.stencil.test || stencil_keeps) && cb.draw_buffer != GL_NONE;
-  if (kind != PixelKind::kColor || !zoom_is_one(ctx) || !no_ops) return false;
+  // One colour buffer drawn (_NumColorDrawBuffers == 1: not GL_FRONT_AND_BACK).
+  const uint8_t drawn = draw_buffers(ctx);
+  if (kind != PixelKind::kColor || !zoom_is_one(ctx) || !no_ops || !std::has_single_bit(drawn))
+    return false;
+  if (drawn != read_buffer(ctx)) return true;  // another buffer: no overlap possible
   // _mesa_regions_overlap on the clipped regions: touching is no overlap.
   const bool overlap = int64_t(sx) < int64_t(dx) + w && int64_t(dx) < int64_t(sx) + w &&
                        int64_t(sy) < int64_t(dy) + h && int64_t(dy) < int64_t(sy) + h;
@@ -623,6 +629,7 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
   Framebuffer& fb = *ctx.draw_buffer;
   const DrawTarget t = draw_target(ctx);
   const bool z16 = fb.depth_format == DepthFormat::kZ16;
+  const DrawColors colors = draw_colors(t);
   uint32_t keep = 0;  // the depth word bits the blit leaves
   if (kind == PixelKind::kDepth) keep = fb.has_stencil() ? 0xffu << fb.stencil_shift() : 0;
   if (kind == PixelKind::kStencil) keep = ~(0xffu << fb.stencil_shift());
@@ -637,8 +644,10 @@ void blit(Context& ctx, PixelKind kind, const SourceCopy& src, int dx, int dy) {
       const size_t k = size_t(wy - src.ry0) * size_t(src.rx1 - src.rx0) + size_t(wx - src.rx0);
       const size_t idx = size_t(row) * size_t(fb.width) + size_t(tx);
       ++written;
-      if (kind == PixelKind::kColor)
-        fb.color[idx] = src.color[k];
+      if (kind == PixelKind::kColor) {
+        colors.first[idx] = src.color[k];
+        if (colors.second) colors.second[idx] = src.color[k];
+      }
       else if (z16)
         fb.depth16[idx] = uint16_t(src.depth[k]);
       else
@@ -776,7 +785,7 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
     case kDepthStencil: kind = PixelKind::kDepthStencil; break;
     default: return GL_INVALID_ENUM;
   }
-  const Framebuffer* fb = ctx.draw_buffer;
+  Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return GL_INVALID_OPERATION;
   if (kind == PixelKind::kColor ? ctx.pixel_mode.read_buffer == GL_NONE
                                 : !buffers_exist(fb, kind))
@@ -790,7 +799,7 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
   ctx.validate();
   int dx, dy;
   raster_window_pos(ctx, dx, dy);
-  const SourceCopy src = read_source(*fb, x, y, width, height);
+  const SourceCopy src = read_source(*fb, fb->pixels(read_buffer(ctx)), x, y, width, height);
   if (src.rx0 >= src.rx1 || src.ry0 >= src.ry1) return GL_NO_ERROR;  // all outside
   if (kind != PixelKind::kDepthStencil &&
       copy_is_blit(ctx, kind, src.rx0, src.ry0, dx + (src.rx0 - x), dy + (src.ry0 - y),

@@ -101,7 +101,25 @@ struct DrawTarget {
   // The active GL_SAMPLES_PASSED query's count, or nullptr: each fragment
   // that survives every test up to the colour write adds one.
   uint64_t* samples_passed = nullptr;
+  // The colour buffers written (ColorBufferBits, existing ones only):
+  // glDrawBuffer(GL_FRONT_AND_BACK) writes two, as llvmpipe blends and
+  // masks each of its colour buffers on its own.
+  uint8_t color_buffers = kFrontLeftBuffer;
 };
+
+// The pixels of the colour buffers a draw writes: one, or with
+// GL_FRONT_AND_BACK the back and then the front.
+struct DrawColors {
+  uint32_t* first;
+  uint32_t* second;
+};
+
+inline DrawColors draw_colors(const DrawTarget& target) {
+  Framebuffer& fb = *target.fb;
+  if (target.color_buffers == (kFrontLeftBuffer | kBackLeftBuffer))
+    return {fb.pixels(kBackLeftBuffer), fb.pixels(kFrontLeftBuffer)};
+  return {fb.pixels(target.color_buffers), nullptr};
+}
 
 // Rasterizes one triangle; v2 is the provoking vertex (GL's last-vertex
 // convention), whose colour flat shading uses.

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "raster/image_layout.h"
+#include "raster/draw_target.h"
 #include "raster/pixels.h"
 
 namespace fgl::raster {
@@ -165,7 +166,7 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
     const GLenum err = check_format_and_type(format, type);  // the packed types' formats
     if (err != GL_NO_ERROR) return err;
   }
-  const Framebuffer* fb = ctx.draw_buffer;
+  Framebuffer* fb = ctx.draw_buffer;
   if (!fb) return GL_INVALID_OPERATION;
   if (layout && ctx.pixel_mode.read_buffer == GL_NONE) return GL_INVALID_OPERATION;  // no colour read buffer
   if ((is_depth && !fb->has_depth()) || (is_stencil && !fb->has_stencil()))
@@ -178,6 +179,7 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
   const ImageLayout pl = image_layout(ctx.pack, width, pixel_bytes);
   uint8_t* const origin = static_cast<uint8_t*>(pixels);
   // Pixels outside the framebuffer are left untouched.
+  const uint32_t* const color = layout ? fb->pixels(read_buffer(ctx)) : nullptr;
   const int x0 = std::max(x, 0), x1 = std::min(x + width, fb->width);
   const int y0 = std::max(y, 0), y1 = std::min(y + height, fb->height);
   for (int wy = y0; wy < y1; ++wy) {
@@ -187,9 +189,9 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
       uint8_t* dst = row + size_t(wx - x) * pl.pixel_bytes;
       const size_t idx = fb_row + size_t(wx);
       if (packed)
-        store_packed(fb->color[idx], *layout, *packed, dst);
+        store_packed(color[idx], *layout, *packed, dst);
       else if (layout)
-        store_color(fb->color[idx], *layout, type, dst);
+        store_color(color[idx], *layout, type, dst);
       else if (is_depth)
         store_depth(*fb, idx, type, dst);
       else

@@ -7,12 +7,17 @@ namespace fgl::glx::backend {
 void observe(OSMesaContext c, bool double_buffered) {
   winsys::OSMesaHooks hooks;
   hooks.double_buffered = double_buffered;
-  hooks.after_present = &after_flush;
+  hooks.after_present = double_buffered ? &front_buffer_flushed : &after_flush;
   hooks.viewport_changed = &glx::viewport_changed;
   winsys::set_osmesa_hooks(c, hooks);
 }
 
 void finish() { glFinish(); }
+
+void swap_buffers() {
+  glFinish();
+  winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
+}
 
 __GLXextFuncPtr override_proc(const char*) { return nullptr; }
 

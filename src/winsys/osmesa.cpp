@@ -75,8 +75,9 @@ void write_pixel(GLenum format, uint32_t rgba, uint8_t* dst) {
   }
 }
 
-// osmesa_read_buffer: the whole image, flipped when y is up.
-void copy_color_to_user(osmesa_context& c) {
+// osmesa_read_buffer: the whole image of one colour buffer, flipped when y
+// is up.
+void copy_color_to_user(osmesa_context& c, const uint32_t* color) {
   const int bpp = bytes_per_pixel(c.format, c.type);
   // A row length shorter than the image would make the last row run past a
   // buffer sized for it; FixedGL then writes only row-length pixels a row.
@@ -87,7 +88,7 @@ void copy_color_to_user(osmesa_context& c) {
   for (int row = 0; row < c.fb.height; ++row) {
     const int dst_row = c.y_up ? c.fb.height - 1 - row : row;
     uint8_t* dst = base + size_t(dst_row) * stride;
-    const uint32_t* src = &c.fb.color[size_t(row) * size_t(c.fb.width)];
+    const uint32_t* src = color + size_t(row) * size_t(c.fb.width);
     for (int x = 0; x < copy_pixels; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
   }
 }
@@ -120,10 +121,17 @@ void copy_depth(osmesa_context& c) {
   }
 }
 
+// glFlush/glFinish. A double-buffered (GLX) framebuffer's front buffer is
+// the window's: it is shown only when drawn to since it was last shown
+// (st_manager_flush_frontbuffer); its back buffer waits for the swap.
 void present(fgl::Context& gl) {
   auto& c = *static_cast<osmesa_context*>(gl.winsys);
   if (!c.buffer) return;
-  copy_color_to_user(c);
+  if (c.fb.double_buffered) {
+    if (!c.fb.front_drawn) return;
+    c.fb.front_drawn = false;
+  }
+  copy_color_to_user(c, c.fb.pixels(fgl::kFrontLeftBuffer));
   if (!c.depth_copy.empty()) copy_depth(c);
   if (c.hooks.after_present) c.hooks.after_present();
 }
@@ -155,6 +163,12 @@ void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
   const GLenum initial = hooks.double_buffered ? GL_BACK : GL_FRONT;
   c->gl.color_buffer.draw_buffer = initial;
   c->gl.pixel_mode.read_buffer = initial;
+}
+
+void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
+  if (!c || !c->buffer || !c->fb.double_buffered) return;
+  copy_color_to_user(*c, c->fb.color.data());
+  c->fb.swap_buffers();
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,

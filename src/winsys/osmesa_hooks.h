@@ -14,12 +14,18 @@ struct OSMesaHooks {
   void (*viewport_changed)() = nullptr;
   // A GLX double-buffered drawable: GL_BACK exists and is the initial draw
   // and read buffer (GLX 1.4 section 3.3.7), where an OSMesa buffer has only
-  // GL_FRONT. The pixels still live in one buffer, shown at glXSwapBuffers.
+  // GL_FRONT. The OSMesa buffer then receives the front buffer at
+  // glFlush/glFinish when it was drawn (after_present follows), and the back
+  // buffer at swap_osmesa_buffers.
   bool double_buffered = false;
 };
 
 // Set before the context is first made current.
-
 void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
+
+// glXSwapBuffers for a double-buffered context, after its glFinish: the back
+// buffer lands in the OSMesa buffer and becomes the front (Framebuffer::
+// swap_buffers says what the back holds then).
+void swap_osmesa_buffers(OSMesaContext c);
 
 }  // namespace fgl::winsys

@@ -18,18 +18,26 @@ namespace fgl::glx {
 // Called by the backend after the current context's glFlush/glFinish has put
 // the image into its OSMesa buffer: single-buffered windows show it then.
 void after_flush();
+// Called by the backend (FixedGL's) when glFlush/glFinish has put the front
+// buffer of a double-buffered drawable, drawn since last shown, into the
+// OSMesa buffer: the window shows it.
+void front_buffer_flushed();
 // Called by the backend when glViewport is called: the drawable's size is
 // re-read, as Mesa's xlib driver does.
 void viewport_changed();
 
 namespace backend {
 
-// Makes `c`'s glFlush/glFinish and glViewport reach the two functions above,
-// and gives it a back buffer where the config has one (FixedGL; Mesa's OSMesa
-// contexts stay front-only, which changes queries, not pixels).
+// Makes `c`'s glFlush/glFinish and glViewport reach the functions above,
+// and gives it a back buffer beside the front where the config has one
+// (FixedGL; Mesa's OSMesa contexts have one buffer, so behind the reference
+// shim GL_FRONT and GL_BACK are the same pixels).
 void observe(OSMesaContext c, bool double_buffered);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
+// glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
+// buffer and becomes the front.
+void swap_buffers();
 // The backend's function for a GL name where it differs from what
 // OSMesaGetProcAddress returns (the shim's wrappers), else nullptr.
 __GLXextFuncPtr override_proc(const char* name);

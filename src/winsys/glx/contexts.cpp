@@ -142,6 +142,10 @@ void after_flush() {
   present(ctx);  // single-buffered: the front buffer is the window
 }
 
+void front_buffer_flushed() {
+  if (GLXContext ctx = t_current) present(ctx);
+}
+
 void viewport_changed() {
   if (GLXContext ctx = t_current) follow_drawable_size(ctx);
 }
@@ -190,7 +194,7 @@ FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   // Only this thread's context has a buffer for the drawable to show.
   if (!ctx || ctx->dpy != dpy || !ctx->draw || ctx->draw->id != drawable) return;
   if (!ctx->config->double_buffer) return;  // no back buffer: no effect
-  backend::finish();
+  backend::swap_buffers();
   present(ctx);
   follow_drawable_size(ctx);
 }

@@ -58,6 +58,10 @@ void observe(OSMesaContext, bool) {}  // the wrappers above see every context
 
 void finish() { mesa_finish()(); }
 
+// Mesa's OSMesa context has one colour buffer: the finished image is the one
+// to show.
+void swap_buffers() { mesa_finish()(); }
+
 __GLXextFuncPtr override_proc(const char* name) {
   if (std::strcmp(name, "glFlush") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFlush);
   if (std::strcmp(name, "glFinish") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFinish);

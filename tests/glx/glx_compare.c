@@ -1,0 +1,364 @@
+/* A GLX program run on FixedGL and on Mesa's OSMesa behind FixedGL's GLX
+ * layer (build/mesa-glx), whose readbacks are compared pixel by pixel
+ * (compare_glx.sh). Each case writes its glReadPixels images as
+ * OUT/frame_NNNNN.ppm, in order.
+ *
+ *   glx_compare CASE OUT [--reference]
+ *     buffers       front and back buffers of a double-buffered window:
+ *                   drawing to GL_BACK, GL_FRONT and GL_FRONT_AND_BACK,
+ *                   reading either, glXSwapBuffers. Mesa behind the GLX
+ *                   layer has one colour buffer, so --reference draws the
+ *                   same scenes into a single-buffered window in an order
+ *                   that gives each readback the same drawing.
+ *     shared-lists  display lists and a buffer object made in one context,
+ *                   used from contexts sharing with it (glXCreateContext,
+ *                   glXCreateNewContext).
+ *     xfont         text drawn with glXUseXFont's bitmap display lists.
+ */
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/glx.h>
+#include <X11/Xlib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { kWidth = 96, kHeight = 80 };
+
+static Display *dpy;
+static const char *out_dir;
+static int next_image = 0;
+
+static void fail(const char *what) {
+  fprintf(stderr, "glx_compare: %s\n", what);
+  exit(1);
+}
+
+/* The read buffer's pixels, bottom row last as a PPM wants. */
+static void save_readback(GLenum buffer) {
+  static unsigned char rgb[kWidth * kHeight * 3];
+  char path[512];
+  glReadBuffer(buffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, kWidth, kHeight, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+  snprintf(path, sizeof path, "%s/frame_%05d.ppm", out_dir, next_image++);
+  FILE *f = fopen(path, "wb");
+  if (!f) fail("cannot write the output");
+  fprintf(f, "P6\n%d %d\n255\n", kWidth, kHeight);
+  for (int y = kHeight - 1; y >= 0; --y) fwrite(rgb + y * kWidth * 3, 1, kWidth * 3, f);
+  fclose(f);
+  if (glGetError() != GL_NO_ERROR) fail("GL error at a readback");
+}
+
+static GLXFBConfig pick_config(int double_buffer) {
+  const int attribs[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
+                         GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8,
+                         GLX_DEPTH_SIZE, 24, GLX_DOUBLEBUFFER, double_buffer, None};
+  int n = 0;
+  GLXFBConfig *configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n);
+  if (!configs || n == 0) fail("no FBConfig");
+  GLXFBConfig c = configs[0];
+  XFree(configs);
+  return c;
+}
+
+static Window make_window(GLXFBConfig config) {
+  XVisualInfo *vis = glXGetVisualFromFBConfig(dpy, config);
+  if (!vis) fail("no visual");
+  XSetWindowAttributes swa;
+  swa.colormap = XCreateColormap(dpy, RootWindow(dpy, vis->screen), vis->visual, AllocNone);
+  swa.border_pixel = 0;
+  Window win = XCreateWindow(dpy, RootWindow(dpy, vis->screen), 0, 0, kWidth, kHeight, 0,
+                             vis->depth, InputOutput, vis->visual,
+                             CWColormap | CWBorderPixel, &swa);
+  XMapWindow(dpy, win);
+  XSync(dpy, False);
+  XFree(vis);
+  return win;
+}
+
+/* Which GL is in use, for the script to check (once, at the first bind). */
+static void announce(void) {
+  static int done = 0;
+  if (!done) fprintf(stderr, "GL_VENDOR %s\n", (const char *)glGetString(GL_VENDOR));
+  done = 1;
+}
+
+static void projection(void) {
+  announce();
+  glViewport(0, 0, kWidth, kHeight);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
+/* --- buffers --- */
+
+static void scene_a(void) { /* a clear and a smooth triangle */
+  glClearColor(0.2f, 0.0f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 0.0f, 0.0f); glVertex2f(-0.9f, -0.8f);
+  glColor3f(0.0f, 1.0f, 0.0f); glVertex2f(0.7f, -0.6f);
+  glColor3f(0.0f, 0.0f, 1.0f); glVertex2f(-0.2f, 0.9f);
+  glEnd();
+}
+
+static void blended(void (*draw)(void)) {
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  draw();
+  glDisable(GL_BLEND);
+}
+
+static void quad_b(void) {
+  glBegin(GL_QUADS);
+  glColor4f(0.9f, 0.9f, 0.2f, 0.5f); glVertex2f(-0.5f, -0.3f);
+  glColor4f(0.2f, 0.9f, 0.9f, 0.7f); glVertex2f(0.8f, -0.3f);
+  glColor4f(0.9f, 0.2f, 0.9f, 0.3f); glVertex2f(0.8f, 0.5f);
+  glColor4f(0.9f, 0.9f, 0.9f, 0.6f); glVertex2f(-0.5f, 0.5f);
+  glEnd();
+}
+static void scene_b(void) { blended(quad_b); } /* drawn over what is there */
+
+static void scene_c(void) { /* another clear and a fan */
+  glClearColor(0.0f, 0.1f, 0.3f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_TRIANGLE_FAN);
+  glColor3f(1.0f, 1.0f, 1.0f); glVertex2f(0.1f, 0.0f);
+  for (int i = 0; i <= 6; ++i) {
+    glColor3f(0.15f * (float)i, 0.5f, 1.0f - 0.15f * (float)i);
+    glVertex2f(0.1f + 0.8f * (float)(i % 2 ? 1 : -1) * 0.7f, -0.9f + 0.3f * (float)i);
+  }
+  glEnd();
+}
+
+static void triangle_d(void) {
+  glBegin(GL_TRIANGLES);
+  glColor4f(0.1f, 1.0f, 0.3f, 0.4f); glVertex2f(-1.0f, 0.9f);
+  glColor4f(1.0f, 0.5f, 0.0f, 0.8f); glVertex2f(0.9f, 0.8f);
+  glColor4f(0.3f, 0.3f, 1.0f, 0.6f); glVertex2f(0.0f, -1.0f);
+  glEnd();
+}
+static void scene_d(void) { blended(triangle_d); } /* blends with each buffer's own pixels */
+
+/* A partial colour mask: the clear goes through Mesa's clear quad. */
+static void scene_e(void) {
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+  glClearColor(0.6f, 0.6f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+/* The double-buffered sequence; each readback named by what it holds. */
+static void buffers_double(Window win) {
+  glDrawBuffer(GL_BACK);
+  scene_a();
+  glXSwapBuffers(dpy, win);
+  save_readback(GL_FRONT); /* A: the swap made the back the front */
+  glDrawBuffer(GL_FRONT);
+  scene_b();
+  glFlush();
+  save_readback(GL_FRONT); /* A+B */
+  glDrawBuffer(GL_BACK);
+  scene_c();
+  save_readback(GL_BACK);  /* C */
+  save_readback(GL_FRONT); /* A+B: drawing to the back left it alone */
+  glDrawBuffer(GL_FRONT_AND_BACK);
+  scene_d();
+  scene_e();
+  save_readback(GL_BACK);  /* C+D+E */
+  save_readback(GL_FRONT); /* A+B+D+E */
+  glDrawBuffer(GL_BACK);
+  glReadBuffer(GL_FRONT);  /* a copy from the front into the back */
+  glRasterPos2f(-1.0f, -1.0f);
+  glCopyPixels(kWidth / 4, kHeight / 4, kWidth / 2, kHeight / 2, GL_COLOR);
+  save_readback(GL_BACK);  /* C+D+E, front's middle copied to the corner */
+  glXSwapBuffers(dpy, win);
+  save_readback(GL_FRONT); /* the same, now the front */
+}
+
+/* The same drawings on a single colour buffer, redrawn where the double-
+ * buffered sequence reads a buffer the other one overwrote. */
+static void buffers_reference(void) {
+  scene_a();
+  save_readback(GL_FRONT);
+  scene_b();
+  save_readback(GL_FRONT);
+  scene_c();
+  save_readback(GL_FRONT);
+  scene_a(); scene_b();
+  save_readback(GL_FRONT);
+  scene_c(); scene_d(); scene_e();
+  save_readback(GL_FRONT);
+  scene_a(); scene_b(); scene_d(); scene_e();
+  save_readback(GL_FRONT);
+  static unsigned char middle[kWidth / 2 * kHeight / 2 * 4];
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glReadPixels(kWidth / 4, kHeight / 4, kWidth / 2, kHeight / 2, GL_RGBA, GL_UNSIGNED_BYTE,
+               middle);
+  scene_c(); scene_d(); scene_e();
+  glRasterPos2f(-1.0f, -1.0f);
+  glDrawPixels(kWidth / 2, kHeight / 2, GL_RGBA, GL_UNSIGNED_BYTE, middle);
+  save_readback(GL_FRONT);
+  save_readback(GL_FRONT);
+}
+
+static void run_buffers(int reference) {
+  GLXFBConfig config = pick_config(reference ? False : True);
+  Window win = make_window(config);
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  if (!ctx || !glXMakeContextCurrent(dpy, win, win, ctx)) fail("no context");
+  projection();
+  if (reference)
+    buffers_reference();
+  else
+    buffers_double(win);
+  glXMakeContextCurrent(dpy, None, None, NULL);
+  glXDestroyContext(dpy, ctx);
+}
+
+/* --- shared-lists --- */
+
+static const GLfloat kStrip[] = {-0.8f, -0.8f, -0.8f, 0.8f, 0.8f, -0.6f, 0.6f, 0.9f};
+
+static GLuint compile_lists(GLuint *buffer) {
+  GLuint base = glGenLists(2);
+  glNewList(base, GL_COMPILE);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 0.5f, 0.0f); glVertex2f(-0.9f, -0.9f);
+  glColor3f(0.0f, 0.5f, 1.0f); glVertex2f(0.9f, -0.7f);
+  glColor3f(0.5f, 1.0f, 0.5f); glVertex2f(0.1f, 0.9f);
+  glEnd();
+  glEndList();
+  glNewList(base + 1, GL_COMPILE); /* state and a call of the first list */
+  glShadeModel(GL_FLAT);
+  glCallList(base);
+  glShadeModel(GL_SMOOTH);
+  glEndList();
+  glGenBuffers(1, buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, *buffer);
+  glBufferData(GL_ARRAY_BUFFER, sizeof kStrip, kStrip, GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  return base;
+}
+
+/* The shared objects drawn from the current context. */
+static void draw_shared(GLuint base, GLuint buffer) {
+  projection();
+  glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCallList(base);
+  save_readback(GL_FRONT);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCallList(base + 1);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glVertexPointer(2, GL_FLOAT, 0, NULL);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glColor4f(0.3f, 0.3f, 0.9f, 1.0f);
+  glDrawArrays(GL_LINE_STRIP, 0, 4);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  save_readback(GL_FRONT);
+  if (!glIsList(base) || !glIsBuffer(buffer)) fail("a shared object is missing");
+}
+
+static void run_shared_lists(void) {
+  GLXFBConfig config = pick_config(False);
+  Window win = make_window(config);
+  XVisualInfo *vis = glXGetVisualFromFBConfig(dpy, config);
+  GLXContext first = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  if (!first || !glXMakeContextCurrent(dpy, win, win, first)) fail("no context");
+  GLuint buffer = 0;
+  const GLuint base = compile_lists(&buffer);
+  GLXContext second = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, first, True);
+  GLXContext third = glXCreateContext(dpy, vis, second, True); /* shares transitively */
+  GLXContext alone = glXCreateContext(dpy, vis, NULL, True);
+  if (!second || !third || !alone) fail("no sharing context");
+  if (!glXMakeCurrent(dpy, win, second)) fail("cannot bind the second context");
+  draw_shared(base, buffer);
+  if (!glXMakeCurrent(dpy, win, third)) fail("cannot bind the third context");
+  draw_shared(base, buffer);
+  /* A list deleted in one context is gone from the others. */
+  glDeleteLists(base + 1, 1);
+  glXMakeCurrent(dpy, win, first);
+  if (glIsList(base + 1) || !glIsList(base)) fail("glDeleteLists did not reach the group");
+  glXMakeCurrent(dpy, win, alone);
+  if (glIsList(base)) fail("a context outside the group sees the list");
+  glXMakeCurrent(dpy, None, NULL);
+  /* The group outlives the context that made it. */
+  glXDestroyContext(dpy, first);
+  glXMakeCurrent(dpy, win, third);
+  projection();
+  glClear(GL_COLOR_BUFFER_BIT);
+  glCallList(base);
+  save_readback(GL_FRONT);
+  glXMakeCurrent(dpy, None, NULL);
+  glXDestroyContext(dpy, second);
+  glXDestroyContext(dpy, third);
+  glXDestroyContext(dpy, alone);
+  XFree(vis);
+}
+
+/* --- xfont --- */
+
+static void run_xfont(void) {
+  GLXFBConfig config = pick_config(False);
+  Window win = make_window(config);
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  if (!ctx || !glXMakeContextCurrent(dpy, win, win, ctx)) fail("no context");
+  XFontStruct *font = XLoadQueryFont(dpy, "fixed");
+  if (!font) fail("no font 'fixed'");
+  const GLuint base = glGenLists(128);
+  glXUseXFont(font->fid, 32, 96, base + 32);
+  if (glGetError() != GL_NO_ERROR) fail("glXUseXFont raised a GL error");
+  projection();
+  glClearColor(0.0f, 0.0f, 0.2f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glListBase(base);
+  static const char *lines[] = {"FixedGL", "glXUseXFont", "{|}~ !@#$%^&*()", "0123456789"};
+  for (int i = 0; i < 4; ++i) {
+    glColor3f(1.0f, 1.0f - 0.2f * (float)i, 0.3f * (float)i);
+    glWindowPos2i(2 - i, kHeight - 14 - 18 * i); /* the first starts left of the window */
+    glCallLists((GLsizei)strlen(lines[i]), GL_UNSIGNED_BYTE, lines[i]);
+  }
+  save_readback(GL_FRONT);
+  /* A second font at an odd first glyph, drawn through the raster position
+   * the first lists advanced. */
+  XFontStruct *big = XLoadQueryFont(dpy, "-*-*-*-*-*-*-20-*-*-*-*-*-iso8859-1");
+  if (big) {
+    const GLuint big_base = glGenLists(256);
+    glXUseXFont(big->fid, 65, 26, big_base + 65);
+    glListBase(big_base);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glWindowPos2i(1, 30);
+    glCallLists(7, GL_UNSIGNED_BYTE, "XYZABCW");
+    XFreeFont(dpy, big);
+  }
+  save_readback(GL_FRONT);
+  XFreeFont(dpy, font);
+  glXMakeContextCurrent(dpy, None, None, NULL);
+  glXDestroyContext(dpy, ctx);
+}
+
+int main(int argc, char **argv) {
+  if (argc < 3) fail("usage: glx_compare CASE OUT [--reference]");
+  out_dir = argv[2];
+  const int reference = argc > 3 && strcmp(argv[3], "--reference") == 0;
+  dpy = XOpenDisplay(NULL);
+  if (!dpy) fail("no display");
+  if (strcmp(argv[1], "buffers") == 0)
+    run_buffers(reference);
+  else if (strcmp(argv[1], "shared-lists") == 0)
+    run_shared_lists();
+  else if (strcmp(argv[1], "xfont") == 0)
+    run_xfont();
+  else
+    fail("unknown case");
+  XCloseDisplay(dpy);
+  return 0;
+}
