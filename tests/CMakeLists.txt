@@ -47,6 +47,7 @@ add_executable(fixedgl_vs_mesa_tests
   fuzz_findings_test.cpp
   occlusion_query_test.cpp
   selection_feedback_test.cpp
+  share_group_test.cpp
   support/dual_gl.cpp
   ${PROJECT_SOURCE_DIR}/conformance/gl_dispatch.cpp)
 target_include_directories(fixedgl_vs_mesa_tests PRIVATE
@@ -142,7 +143,7 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
     add_executable(glx_compare glx/glx_compare.c)
     target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11)
     add_dependencies(glx_compare fixedgl glx_over_mesa_osmesa)
-    foreach(glx_case buffers)
+    foreach(glx_case buffers shared-lists)
       add_test(NAME glx.${glx_case}_vs_mesa
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
                 ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_glx.sh $<TARGET_FILE_DIR:fixedgl>

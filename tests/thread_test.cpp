@@ -201,6 +201,97 @@ TEST(Threads, ErrorsAndStateArePerContext) {
   EXPECT_EQ(failures.load(), 0);
 }
 
+// A share group used from several threads at once: each thread's context
+// shares the lists and buffer objects of one made first. One thread keeps
+// recompiling a list between two versions and making and deleting names
+// while the others play the lists: every image is one of the versions, and
+// the stable list always draws the same.
+void stable_list_body() {
+  glColor4f(0.2f, 0.8f, 0.4f, 1.0f);
+  glRectf(-0.8f, -0.8f, 0.3f, 0.5f);
+}
+void version_body(int version) {
+  glColor4f(version ? 1.0f : 0.0f, 0.3f, version ? 0.0f : 1.0f, 1.0f);
+  glBegin(GL_TRIANGLES);
+  glVertex2f(-0.9f, 0.9f);
+  glVertex2f(0.9f, 0.9f);
+  glVertex2f(0.0f, version ? -0.9f : -0.2f);
+  glEnd();
+}
+
+class SharingOffscreen {
+ public:
+  explicit SharingOffscreen(OSMesaContext share)
+      : ctx_(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, share)), pixels_(kSize * kSize) {
+    ok_ = ctx_ && OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, kSize, kSize);
+  }
+  ~SharingOffscreen() {
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(ctx_);
+  }
+  SharingOffscreen(const SharingOffscreen&) = delete;
+  SharingOffscreen& operator=(const SharingOffscreen&) = delete;
+  bool ok() const { return ok_; }
+  OSMesaContext context() const { return ctx_; }
+  std::vector<uint32_t> call(GLuint list) {
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(list);
+    glFinish();
+    return pixels_;
+  }
+
+ private:
+  OSMesaContext ctx_;
+  std::vector<uint32_t> pixels_;
+  bool ok_ = false;
+};
+
+void compile(GLuint list, void (*body)()) {
+  glNewList(list, GL_COMPILE);
+  body();
+  glEndList();
+}
+
+TEST(Threads, SharedListsAcrossThreads) {
+  SharingOffscreen owner(nullptr);
+  ASSERT_TRUE(owner.ok());
+  const GLuint stable = glGenLists(2), changing = stable + 1;
+  compile(stable, stable_list_body);
+  compile(changing, [] { version_body(0); });
+  const std::vector<uint32_t> stable_image = owner.call(stable);
+  const std::vector<uint32_t> version_image[2] = {owner.call(changing),
+                                                  (compile(changing, [] { version_body(1); }),
+                                                   owner.call(changing))};
+  ASSERT_NE(version_image[0], version_image[1]);
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+
+  constexpr int kRounds = 150;
+  std::atomic<int> failures{0};
+  std::barrier start(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      SharingOffscreen c(owner.context());
+      if (!c.ok()) return void(++failures);
+      start.arrive_and_wait();
+      for (int round = 0; round < kRounds; ++round) {
+        if (t == 0) {
+          compile(changing, round % 2 ? [] { version_body(1); } : [] { version_body(0); });
+          const GLuint scratch = glGenLists(3);
+          compile(scratch + 1, stable_list_body);
+          glDeleteLists(scratch, 3);
+          continue;
+        }
+        if (c.call(stable) != stable_image) ++failures;
+        const std::vector<uint32_t> image = c.call(changing);
+        if (image != version_image[0] && image != version_image[1]) ++failures;
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(failures.load(), 0);
+}
+
 // Contexts created, drawn with and destroyed in a loop, some left in the
 // middle of things (a list being compiled, attributes pushed, a primitive
 // open): under LeakSanitizer (the ASan build) nothing may remain.

@@ -5,6 +5,7 @@
 
 #include "api/api.h"
 #include "state/enables.h"
+#include "state/shared.h"
 #include "tnl/arrays.h"
 #include "tnl/pipeline.h"
 
@@ -28,7 +29,7 @@ void set_pointer(Context& ctx, ClientArray& array, GLint size, GLenum type, GLsi
   array.stride = stride;
   array.pointer = pointer;
   array.buffer_name = ctx.arrays.array_buffer;
-  array.buffer = array.buffer_name ? ctx.buffers[array.buffer_name] : nullptr;
+  array.buffer = array.buffer_name ? ctx.shared->buffer(array.buffer_name) : nullptr;
 }
 
 void set_client_state(GLenum cap, bool enabled) {
@@ -123,7 +124,7 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indice
   // With GL_ELEMENT_ARRAY_BUFFER bound, `indices` is an offset into it; a
   // range past its end draws nothing.
   if (ctx->arrays.element_array_buffer) {
-    const std::shared_ptr<BufferObject>& b = ctx->buffers[ctx->arrays.element_array_buffer];
+    const std::shared_ptr<BufferObject> b = ctx->shared->buffer(ctx->arrays.element_array_buffer);
     const size_t size = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
     const size_t offset = reinterpret_cast<uintptr_t>(indices);
     if (!b || count < 0 || offset > b->data.size() ||

@@ -1,11 +1,12 @@
 // Buffer objects (GL 1.5 2.9) for vertex arrays and element indices, with
-// Mesa's errors (main/bufferobj.c). They are shared by nothing but the
-// context, and never compiled into display lists (GL 1.5 5.4).
+// Mesa's errors (main/bufferobj.c). They belong to the context's share group
+// (state/shared.h), and are never compiled into display lists (GL 1.5 5.4).
 #include <algorithm>
 #include <cstring>
 #include <new>
 
 #include "api/api.h"
+#include "state/shared.h"
 
 using namespace fgl;
 
@@ -30,7 +31,7 @@ GLuint* binding(Context& ctx, GLenum target) {
 }
 
 // The buffer bound to `target`, recording Mesa's error when there is none.
-BufferObject* bound_buffer(Context& ctx, GLenum target) {
+std::shared_ptr<BufferObject> bound_buffer(Context& ctx, GLenum target) {
   GLuint* b = binding(ctx, target);
   if (!b) {
     ctx.record_error(GL_INVALID_ENUM);
@@ -40,7 +41,11 @@ BufferObject* bound_buffer(Context& ctx, GLenum target) {
     ctx.record_error(GL_INVALID_OPERATION);
     return nullptr;
   }
-  return ctx.buffers[*b].get();
+  // A name another context of the share group deleted is unbound here too
+  // (FixedGL's bindings are names; GL would keep the object bound).
+  std::shared_ptr<BufferObject> object = ctx.shared->buffer(*b);
+  if (!object) ctx.record_error(GL_INVALID_OPERATION);
+  return object;
 }
 
 // offset and size within the store, both non-negative (GL_INVALID_VALUE).
@@ -59,11 +64,7 @@ FGL_EXPORT void GLAPIENTRY glGenBuffers(GLsizei n, GLuint* buffers) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (n < 0) return ctx->record_error(GL_INVALID_VALUE);
-  for (GLsizei i = 0; i < n; ++i) {
-    while (ctx->buffers.contains(ctx->next_buffer_name)) ++ctx->next_buffer_name;
-    buffers[i] = ctx->next_buffer_name;
-    ctx->buffers[ctx->next_buffer_name++] = nullptr;  // reserved, created at first bind
-  }
+  ctx->shared->gen_buffers(n, buffers);
 }
 
 FGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
@@ -73,7 +74,7 @@ FGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
   api::flush_vertices(*ctx);
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint name = buffers[i];
-    if (name == 0 || !ctx->buffers.erase(name)) continue;
+    if (name == 0 || !ctx->shared->delete_buffer(name)) continue;
     // Bindings to it revert to 0; arrays keep the store they point into.
     for (GLuint* b : {&ctx->arrays.array_buffer, &ctx->arrays.element_array_buffer})
       if (*b == name) *b = 0;
@@ -83,8 +84,7 @@ FGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
 FGL_EXPORT GLboolean GLAPIENTRY glIsBuffer(GLuint buffer) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
-  const auto it = ctx->buffers.find(buffer);
-  return it != ctx->buffers.end() && it->second ? GL_TRUE : GL_FALSE;
+  return ctx->shared->is_buffer(buffer) ? GL_TRUE : GL_FALSE;
 }
 
 FGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
@@ -92,10 +92,7 @@ FGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
   if (!ctx) return;
   GLuint* b = binding(*ctx, target);
   if (!b) return ctx->record_error(GL_INVALID_ENUM);
-  if (buffer != 0) {
-    std::shared_ptr<BufferObject>& object = ctx->buffers[buffer];
-    if (!object) object = std::make_shared<BufferObject>();
-  }
+  if (buffer != 0) ctx->shared->bind_buffer(buffer);
   *b = buffer;
 }
 
@@ -106,7 +103,7 @@ FGL_EXPORT void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const vo
   if (!binding(*ctx, target)) return ctx->record_error(GL_INVALID_ENUM);
   if (size < 0) return ctx->record_error(GL_INVALID_VALUE);
   if (!is_usage(usage)) return ctx->record_error(GL_INVALID_ENUM);
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b) return;
   api::flush_vertices(*ctx);
   try {
@@ -124,7 +121,7 @@ FGL_EXPORT void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsiz
                                            const void* data) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b || !in_range(*ctx, *b, offset, size)) return;
   if (b->mapped) return ctx->record_error(GL_INVALID_OPERATION);
   api::flush_vertices(*ctx);
@@ -135,7 +132,7 @@ FGL_EXPORT void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GL
                                               void* data) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b || !in_range(*ctx, *b, offset, size)) return;
   if (b->mapped) return ctx->record_error(GL_INVALID_OPERATION);
   if (data && size) std::memcpy(data, b->data.data() + offset, size_t(size));
@@ -152,7 +149,7 @@ FGL_EXPORT void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
     ctx->record_error(GL_INVALID_ENUM);
     return nullptr;
   }
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b) return nullptr;
   if (b->mapped) {
     ctx->record_error(GL_INVALID_OPERATION);
@@ -166,7 +163,7 @@ FGL_EXPORT void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
 FGL_EXPORT GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b) return GL_FALSE;
   if (!b->mapped) {
     ctx->record_error(GL_INVALID_OPERATION);
@@ -179,7 +176,7 @@ FGL_EXPORT GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
 FGL_EXPORT void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b) return;
   switch (pname) {
     case GL_BUFFER_SIZE: *params = GLint(std::min<size_t>(b->data.size(), 0x7fffffff)); break;
@@ -194,7 +191,7 @@ FGL_EXPORT void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (pname != GL_BUFFER_MAP_POINTER) return ctx->record_error(GL_INVALID_ENUM);
-  BufferObject* b = bound_buffer(*ctx, target);
+  const std::shared_ptr<BufferObject> b = bound_buffer(*ctx, target);
   if (!b) return;
   *params = b->mapped ? b->data.data() : nullptr;
 }

@@ -1,6 +1,7 @@
 // Display-list commands (GL 1.x spec 5.4): names, compilation, execution.
 #include "api/api.h"
 #include "numerics/numerics.h"
+#include "state/shared.h"
 
 using namespace fgl;
 
@@ -12,31 +13,20 @@ FGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range) {
     return 0;
   }
   if (range == 0) return 0;
-  // The first run of `range` unused names (names are never 0).
-  auto& lists = ctx->lists->lists;
-  GLuint first = 1;
-  for (auto it = lists.lower_bound(first); it != lists.end(); ++it) {
-    if (it->first >= first + GLuint(range)) break;
-    first = it->first + 1;
-  }
-  for (GLuint i = 0; i < GLuint(range); ++i)
-    lists[first + i] = std::make_shared<const lists::DisplayList>();
-  return first;
+  return ctx->shared->gen_lists(range);
 }
 
 FGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (range < 0) return ctx->record_error(GL_INVALID_VALUE);
-  auto& lists = ctx->lists->lists;
-  for (auto it = lists.lower_bound(list); it != lists.end() && it->first - list < GLuint(range);)
-    it = lists.erase(it);
+  ctx->shared->delete_lists(list, range);
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return GL_FALSE;
-  return ctx->lists->lists.count(list) ? GL_TRUE : GL_FALSE;
+  return ctx->shared->is_list(list) ? GL_TRUE : GL_FALSE;
 }
 
 FGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode) {

@@ -1,5 +1,6 @@
 #include "lists/display_list.h"
 
+#include "state/shared.h"
 #include "tnl/assembly.h"
 #include "tnl/lighting.h"
 #include "tnl/pipeline.h"
@@ -352,16 +353,17 @@ void finish_compile(Context& ctx) {
     close_node(c);
     apply_pending_attribs(c);  // a list that ends on glColor still sets it
   });
-  ctx.lists->lists[c.name] = std::shared_ptr<const DisplayList>(std::move(c.list));
+  ctx.shared->store_list(c.name, std::shared_ptr<const DisplayList>(std::move(c.list)));
   ctx.lists->compiler.reset();
 }
 
 void execute(Context& ctx, GLuint name) {
   ListState& ls = *ctx.lists;
   if (ls.call_depth >= kMaxListNesting) return;
-  auto it = ls.lists.find(name);
-  if (it == ls.lists.end()) return;
-  const std::shared_ptr<const DisplayList> list = it->second;  // survives glDeleteLists inside
+  // Held while it runs: it survives glDeleteLists, inside it or in another
+  // context of the share group.
+  const std::shared_ptr<const DisplayList> list = ctx.shared->list(name);
+  if (!list) return;
   ++ls.call_depth;
   for (const Command& cmd : list->commands) {
     if (const Closure* f = std::get_if<Closure>(&cmd)) {

@@ -74,8 +74,9 @@ struct Compiler {
   bool attribs_pending = false;
 };
 
+// The context's own list state; the lists themselves belong to its share
+// group (Context::shared).
 struct ListState {
-  std::map<GLuint, std::shared_ptr<const DisplayList>> lists;
   std::unique_ptr<Compiler> compiler;
   GLuint base = 0;
   int call_depth = 0;  // nesting of glCallList while executing

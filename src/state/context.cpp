@@ -2,6 +2,7 @@
 
 #include "lists/display_list.h"
 #include "numerics/numerics.h"
+#include "state/shared.h"
 
 namespace fgl {
 
@@ -33,7 +34,8 @@ LightingState::LightingState() {
   lights[0].specular = {1.0f, 1.0f, 1.0f, 1.0f};
 }
 
-Context::Context() : lists(std::make_unique<lists::ListState>()) {
+Context::Context()
+    : lists(std::make_unique<lists::ListState>()), shared(std::make_shared<SharedState>()) {
   derived.fused_mul_add = numerics::cpu_has_fma();
 }
 

@@ -21,6 +21,7 @@ namespace fgl {
 namespace lists {
 struct ListState;
 }
+class SharedState;
 
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
@@ -557,8 +558,11 @@ struct Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  // Display lists (lists/display_list.h).
+  // Display lists being compiled and called (lists/display_list.h).
   std::unique_ptr<lists::ListState> lists;
+  // The display lists and buffer objects of the context's share group
+  // (state/shared.h): its own unless made sharing another's.
+  std::shared_ptr<SharedState> shared;
   // glPushAttrib / glPushClientAttrib (state/attrib_stack.h).
   std::vector<std::shared_ptr<const struct AttribSnapshot>> attrib_stack;
   std::vector<std::shared_ptr<const struct ClientAttribSnapshot>> client_attrib_stack;
@@ -614,10 +618,6 @@ struct Context {
   GLenum render_mode = GL_RENDER;
   SelectionState selection;
   FeedbackState feedback;
-  // Buffer objects by name (glGenBuffers reserves names with null objects
-  // until they are first bound).
-  std::map<GLuint, std::shared_ptr<BufferObject>> buffers;
-  GLuint next_buffer_name = 1;
   BitmapCache bitmap_cache;
   // What the draw module's stages keep between the primitives of one of
   // Mesa's draws, until llvmpipe's draw_flush at its end: the offset stage's

@@ -172,7 +172,7 @@ void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
-                                                               OSMesaContext /*sharelist*/) {
+                                                               OSMesaContext sharelist) {
   GLenum format = GL_RGBA;
   int depth_bits = 0, stencil_bits = 0;
   for (int i = 0; attribs && attribs[i]; i += 2) {
@@ -215,6 +215,9 @@ FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attrib
   c->depth_format = choose_depth_format(depth_bits, stencil_bits);
   c->gl.present = &present;
   c->gl.winsys = c;
+  // Display lists and buffer objects are the share group's (Mesa's
+  // st_api create_context with its shared context).
+  if (sharelist) c->gl.shared = sharelist->gl.shared;
   return c;
 }
 
