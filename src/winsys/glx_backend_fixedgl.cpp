@@ -1,5 +1,6 @@
 // The GLX layer's backend in libfixedgl.so: FixedGL's own OSMesa.
 #include "winsys/glx/backend.h"
+#include "state/context.h"
 #include "winsys/osmesa_hooks.h"
 
 namespace fgl::glx::backend {
@@ -17,6 +18,10 @@ void finish() { glFinish(); }
 void swap_buffers() {
   glFinish();
   winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
+}
+
+void record_gl_error(GLenum error) {
+  if (fgl::Context* ctx = fgl::current_context()) ctx->record_error(error);
 }
 
 __GLXextFuncPtr override_proc(const char*) { return nullptr; }

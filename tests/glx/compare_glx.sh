@@ -2,7 +2,8 @@
 # glx_compare's cases on FixedGL and on Mesa's OSMesa behind the same GLX
 # layer (build/mesa-glx): the readbacks of each case must be equal pixel for
 # pixel. The buffers case runs double-buffered on FixedGL against its
-# single-buffered --reference on Mesa (Mesa's OSMesa has one colour buffer).
+# single-buffered --reference on Mesa (Mesa's OSMesa has one colour buffer);
+# xfont's --reference lets Mesa 22.3.6 fail to compile empty bitmaps.
 set -euo pipefail
 build_dir=$1 program=$2 ppm_diff=$3 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -25,4 +26,5 @@ compare() {  # compare CASE [MESA-ARGS...]
   "$ppm_diff" --expect-equal --label "$case" "$work/$case.fixedgl" "$work/$case.mesa"
 }
 
-compare "${4:-buffers}" $( [ "${4:-buffers}" = buffers ] && echo --reference )
+# Every case but shared-lists needs the reference's allowances.
+compare "${4:-buffers}" $( [ "${4:-buffers}" != shared-lists ] && echo --reference )

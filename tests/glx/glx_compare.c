@@ -13,7 +13,9 @@
  *     shared-lists  display lists and a buffer object made in one context,
  *                   used from contexts sharing with it (glXCreateContext,
  *                   glXCreateNewContext).
- *     xfont         text drawn with glXUseXFont's bitmap display lists.
+ *     xfont         text drawn with glXUseXFont's bitmap display lists;
+ *                   --reference tolerates Mesa 22.3.6's GL_OUT_OF_MEMORY
+ *                   for the empty bitmaps of inkless glyphs.
  */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -306,7 +308,43 @@ static void run_shared_lists(void) {
 
 /* --- xfont --- */
 
-static void run_xfont(void) {
+/* Text covers some pixels but not most: the lists were made and drew. */
+static void check_text_drawn(void) {
+  static unsigned char rgb[kWidth * kHeight * 3];
+  glReadPixels(0, 0, kWidth, kHeight, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+  int lit = 0;
+  for (int i = 0; i < kWidth * kHeight; ++i) lit += rgb[3 * i] > 128;
+  if (lit < 100 || lit > kWidth * kHeight / 2) fail("the text did not draw");
+}
+
+/* A font id that is no font: GL_INVALID_VALUE (Mesa), and no list is made. */
+static void check_bad_font(void) {
+  const GLuint list = glGenLists(1);
+  glXUseXFont((Font)0x7fffffe, 65, 1, (int)list);
+  if (glGetError() != GL_INVALID_VALUE) fail("a bad font gave no GL_INVALID_VALUE");
+  glXMakeContextCurrent(dpy, None, None, NULL);
+  glXUseXFont((Font)0x7fffffe, 65, 1, (int)list);  /* no context: nothing happens */
+}
+
+/* The raster position's x after `text`, drawn from x = 10. */
+static float advance_of(const char *text) {
+  GLfloat pos[4];
+  glWindowPos2i(10, 10);
+  glCallLists((GLsizei)strlen(text), GL_UNSIGNED_BYTE, text);
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  return pos[0];
+}
+
+/* Each glyph moves the raster position by its width, the inkless space
+ * too (not checked on Mesa, see run_xfont). */
+static void check_advances(const XFontStruct *font) {
+  const XCharStruct *space =
+      font->per_char ? &font->per_char[' ' - font->min_char_or_byte2] : &font->min_bounds;
+  if (advance_of("A A") - advance_of("AA") != (float)space->width)
+    fail("the space glyph's list does not advance by its width");
+}
+
+static void run_xfont(int reference) {
   GLXFBConfig config = pick_config(False);
   Window win = make_window(config);
   GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
@@ -315,18 +353,26 @@ static void run_xfont(void) {
   if (!font) fail("no font 'fixed'");
   const GLuint base = glGenLists(128);
   glXUseXFont(font->fid, 32, 96, base + 32);
-  if (glGetError() != GL_NO_ERROR) fail("glXUseXFont raised a GL error");
+  /* Mesa 22.3.6 cannot compile the empty glBitmap of a glyph without ink
+   * (space, and glyphs the font lacks): GL_OUT_OF_MEMORY, and the list
+   * does not advance. FixedGL keeps the advance, as the GLX spec says. */
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR && !(reference && error == GL_OUT_OF_MEMORY))
+    fail("glXUseXFont raised a GL error");
   projection();
   glClearColor(0.0f, 0.0f, 0.2f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   glListBase(base);
-  static const char *lines[] = {"FixedGL", "glXUseXFont", "{|}~ !@#$%^&*()", "0123456789"};
+  /* No spaces: Mesa's lists of inkless glyphs do not advance. */
+  static const char *lines[] = {"FixedGL", "glXUseXFont", "{|}~!@#$%^&*()", "0123456789"};
   for (int i = 0; i < 4; ++i) {
     glColor3f(1.0f, 1.0f - 0.2f * (float)i, 0.3f * (float)i);
     glWindowPos2i(2 - i, kHeight - 14 - 18 * i); /* the first starts left of the window */
     glCallLists((GLsizei)strlen(lines[i]), GL_UNSIGNED_BYTE, lines[i]);
   }
+  check_text_drawn();
   save_readback(GL_FRONT);
+  if (!reference) check_advances(font);
   /* A second font at an odd first glyph, drawn through the raster position
    * the first lists advanced. */
   XFontStruct *big = XLoadQueryFont(dpy, "-*-*-*-*-*-*-20-*-*-*-*-*-iso8859-1");
@@ -341,7 +387,7 @@ static void run_xfont(void) {
   }
   save_readback(GL_FRONT);
   XFreeFont(dpy, font);
-  glXMakeContextCurrent(dpy, None, None, NULL);
+  check_bad_font();
   glXDestroyContext(dpy, ctx);
 }
 
@@ -356,7 +402,7 @@ int main(int argc, char **argv) {
   else if (strcmp(argv[1], "shared-lists") == 0)
     run_shared_lists();
   else if (strcmp(argv[1], "xfont") == 0)
-    run_xfont();
+    run_xfont(reference);
   else
     fail("unknown case");
   XCloseDisplay(dpy);

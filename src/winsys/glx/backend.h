@@ -38,6 +38,9 @@ void finish();
 // glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
 // buffer and becomes the front.
 void swap_buffers();
+// Records a GL error in the current context, as a GLX function that fails
+// on the GL side does (glXUseXFont's bad font: GL_INVALID_VALUE).
+void record_gl_error(GLenum error);
 // The backend's function for a GL name where it differs from what
 // OSMesaGetProcAddress returns (the shim's wrappers), else nullptr.
 __GLXextFuncPtr override_proc(const char* name);

@@ -176,8 +176,3 @@ FGL_GLX_EXPORT __GLXextFuncPtr glXGetProcAddress(const GLubyte* proc_name) {
 FGL_GLX_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte* proc_name) {
   return find_proc(reinterpret_cast<const char*>(proc_name));
 }
-
-FGL_GLX_EXPORT void glXUseXFont(Font /*font*/, int /*first*/, int /*count*/, int /*list*/) {
-  // Would need the font's glyphs as glBitmap lists; programs link, draw no text.
-  debug_note("glXUseXFont is a stub: no display lists are made");
-}

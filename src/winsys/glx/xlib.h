@@ -31,7 +31,14 @@ namespace fgl::glx {
   FGL_XLIB(XImage*, XCreateImage,                                                           \
            (Display*, Visual*, unsigned, int, int, char*, unsigned, unsigned, int, int))    \
   FGL_XLIB(int, XPutImage,                                                                  \
-           (Display*, Drawable, GC, XImage*, int, int, int, int, unsigned, unsigned))
+           (Display*, Drawable, GC, XImage*, int, int, int, int, unsigned, unsigned))       \
+  FGL_XLIB(XImage*, XGetImage,                                                              \
+           (Display*, Drawable, int, int, unsigned, unsigned, unsigned long, int))          \
+  FGL_XLIB(XFontStruct*, XQueryFont, (Display*, XID))                                       \
+  FGL_XLIB(int, XFreeFontInfo, (char**, XFontStruct*, int))                                 \
+  FGL_XLIB(int, XSetForeground, (Display*, GC, unsigned long))                              \
+  FGL_XLIB(int, XFillRectangle, (Display*, Drawable, GC, int, int, unsigned, unsigned))     \
+  FGL_XLIB(int, XDrawString16, (Display*, Drawable, GC, int, int, const XChar2b*, int))
 
 // The MIT-SHM functions of libXext.
 #define FGL_XEXT_FUNCTIONS(FGL_XLIB)                                                        \

@@ -62,6 +62,13 @@ void finish() { mesa_finish()(); }
 // to show.
 void swap_buffers() { mesa_finish()(); }
 
+// Mesa's context is not reachable from here; a call Mesa answers with the
+// error does the same: glNewList's list 0 is GL_INVALID_VALUE before any
+// other check. GL_OUT_OF_MEMORY has no such call and is dropped.
+void record_gl_error(GLenum error) {
+  if (error == GL_INVALID_VALUE) glNewList(0, GL_COMPILE);
+}
+
 __GLXextFuncPtr override_proc(const char* name) {
   if (std::strcmp(name, "glFlush") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFlush);
   if (std::strcmp(name, "glFinish") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFinish);
