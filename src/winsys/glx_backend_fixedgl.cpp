@@ -20,6 +20,11 @@ void swap_buffers() {
   winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
 }
 
+bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {
+  winsys::copy_osmesa_context(src, dst, mask);
+  return true;
+}
+
 void record_gl_error(GLenum error) {
   if (fgl::Context* ctx = fgl::current_context()) ctx->record_error(error);
 }

@@ -10,6 +10,7 @@
 
 #include "api/api.h"
 #include "api/procs.h"
+#include "state/attrib_stack.h"
 #include "state/context.h"
 #include "winsys/osmesa_hooks.h"
 #include "tnl/assembly.h"
@@ -163,6 +164,13 @@ void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
   const GLenum initial = hooks.double_buffered ? GL_BACK : GL_FRONT;
   c->gl.color_buffer.draw_buffer = initial;
   c->gl.pixel_mode.read_buffer = initial;
+}
+
+void fgl::winsys::copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {
+  // Attributes given since the last draw are still in the vertex store.
+  if (fgl::current_context() == &src->gl && !src->gl.inside_begin_end)
+    fgl::tnl::flush_vertices(src->gl);
+  fgl::restore_attribs(dst->gl, fgl::save_attribs(src->gl, GLbitfield(mask)));
 }
 
 void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {

@@ -23,6 +23,10 @@ struct OSMesaHooks {
 // Set before the context is first made current.
 void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
 
+// glXCopyContext: glPushAttrib's groups of `mask` copied from src to dst,
+// as a push on src and a pop on dst would (Mesa's _mesa_copy_context).
+void copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsigned long mask);
+
 // glXSwapBuffers for a double-buffered context, after its glFinish: the back
 // buffer lands in the OSMesa buffer and becomes the front (Framebuffer::
 // swap_buffers says what the back holds then).

@@ -2,8 +2,9 @@
  * Xvfb. Checks visuals, FBConfigs and their attributes, binding, drawing and
  * presentation (read back from the window with XGetImage), the framebuffer
  * following a resized window, single-buffered windows, pixmaps, pbuffers,
- * glXGetProcAddress against dlsym, and X errors (no display, a window
- * destroyed under a current context) that must not crash. */
+ * glXGetProcAddress against dlsym, glXCopyContext, and X errors (no
+ * display, a window destroyed under a current context) that must not
+ * crash. */
 #define _GNU_SOURCE
 #include <GL/glx.h>
 #include <dlfcn.h>
@@ -387,6 +388,65 @@ static void check_destroyed_window(Window win, GLXContext ctx) {
 
 /* glXGetProcAddress gives the exported function itself for every gl* and
  * glX* name read from stdin (nm -D of the library): no display needed. */
+/* The last X error the handler saw. */
+static XErrorEvent last_error;
+static int error_count = 0;
+static int record_error(Display *d, XErrorEvent *e) {
+  (void)d;
+  last_error = *e;
+  ++error_count;
+  return 0;
+}
+
+static int expect_x_error(int code, int glx_major) {
+  const int ok = error_count == 1 && last_error.error_code == code &&
+                 last_error.request_code == glx_major && last_error.minor_code == 10;
+  error_count = 0;
+  return ok;
+}
+
+/* glXCopyContext: the groups of the mask reach the destination, nothing
+ * else does; errors are X errors to the program's handler (GLXBadContext
+ * from the GLX error base, BadAccess for a current destination). */
+static void check_copy_context(Window win, GLXFBConfig config) {
+  GLXContext src = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  GLXContext dst = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  GLXContext all = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  int glx_major = 0, first_event = 0, first_error = 0;
+  GLfloat color[4], width = 0.0f, clear[4];
+  GLint shade = 0;
+  CHECK(XQueryExtension(dpy, "GLX", &glx_major, &first_event, &first_error));
+  CHECK(src && dst && all && glXMakeCurrent(dpy, win, src));
+  glColor4f(0.25f, 0.5f, 0.75f, 1.0f);  /* still in the vertex store: the copy flushes it */
+  glLineWidth(3.0f);
+  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  glEnable(GL_LIGHTING);
+  glShadeModel(GL_FLAT);
+  glXCopyContext(dpy, src, dst, GL_CURRENT_BIT | GL_LINE_BIT);
+  glXCopyContext(dpy, src, all, GL_ALL_ATTRIB_BITS);
+  CHECK(error_count == 0);
+  CHECK(glXMakeCurrent(dpy, win, dst));
+  glGetFloatv(GL_CURRENT_COLOR, color);
+  glGetFloatv(GL_LINE_WIDTH, &width);
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+  glGetIntegerv(GL_SHADE_MODEL, &shade);
+  CHECK(color[0] == 0.25f && color[1] == 0.5f && color[2] == 0.75f && width == 3.0f);
+  CHECK(clear[0] == 0.0f && !glIsEnabled(GL_LIGHTING) && shade == GL_SMOOTH);
+  glXCopyContext(dpy, src, dst, GL_LINE_BIT);  /* dst is current: BadAccess */
+  CHECK(expect_x_error(BadAccess, glx_major));
+  glXCopyContext(dpy, src, (GLXContext)&last_error, GL_LINE_BIT);  /* not a context */
+  CHECK(expect_x_error(first_error + 0 /* GLXBadContext */, glx_major));
+  CHECK(glXMakeCurrent(dpy, win, all));
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+  glGetIntegerv(GL_SHADE_MODEL, &shade);
+  CHECK(clear[2] == 0.3f && glIsEnabled(GL_LIGHTING) && shade == GL_FLAT);
+  CHECK(glGetError() == GL_NO_ERROR);
+  glXMakeCurrent(dpy, None, NULL);
+  glXDestroyContext(dpy, src);
+  glXDestroyContext(dpy, dst);
+  glXDestroyContext(dpy, all);
+}
+
 static int check_every_export(void) {
   char name[256];
   int checked = 0;
@@ -433,6 +493,11 @@ int main(int argc, char **argv) {
     check_double_buffered(win, ctx, w, h);
     check_resize(win, w, h);
     check_threads(win, ctx, c);
+    {
+      XErrorHandler previous = XSetErrorHandler(record_error);
+      check_copy_context(win, c);
+      XSetErrorHandler(previous);
+    }
     check_destroyed_window(win, ctx);
   }
   check_single_buffered();

@@ -38,6 +38,11 @@ void finish();
 // glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
 // buffer and becomes the front.
 void swap_buffers();
+// glXCopyContext's copy: the attribute groups of `mask` (glPushAttrib's
+// bits) from src to dst, neither current elsewhere, src's pending vertices
+// flushed first when current. False where the backend cannot (Mesa's OSMesa
+// exposes no such copy).
+bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask);
 // Records a GL error in the current context, as a GLX function that fails
 // on the GL side does (glXUseXFont's bad font: GL_INVALID_VALUE).
 void record_gl_error(GLenum error);

@@ -120,6 +120,26 @@ bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext c
   return true;
 }
 
+// An X error to report, when `failed` (GLXBadContext's code is 0).
+struct CopyError {
+  bool failed = false;
+  int code = Success;
+  bool glx_error = false;
+};
+
+// glXCopyContext's checks (GLX 1.4 section 3.3.7) and the copy: contexts
+// that are not ones are GLXBadContext, contexts of different displays or
+// screens BadMatch, a destination current to any thread BadAccess.
+CopyError copy_context(GLXContext src, GLXContext dst, unsigned long mask) {
+  std::lock_guard lock(registry_mutex());
+  if (!is_context(src) || !is_context(dst)) return {true, kGlxBadContext, true};
+  if (src->dpy != dst->dpy || src->screen != dst->screen) return {true, BadMatch, false};
+  if (dst->bound) return {true, BadAccess, false};
+  if (!backend::copy_context(src->osmesa, dst->osmesa, mask))
+    debug_note("glXCopyContext: the backend cannot copy contexts");
+  return {};
+}
+
 }  // namespace
 
 std::recursive_mutex& registry_mutex() {
@@ -223,8 +243,12 @@ FGL_GLX_EXPORT int glXQueryContext(Display* /*dpy*/, GLXContext ctx, int attribu
   }
 }
 
-FGL_GLX_EXPORT void glXCopyContext(Display*, GLXContext, GLXContext, unsigned long) {
-  debug_note("glXCopyContext is not implemented");
+FGL_GLX_EXPORT void glXCopyContext(Display* dpy, GLXContext src, GLXContext dst,
+                                   unsigned long mask) {
+  const Xlib* x = x_for(dpy);
+  if (!x) return;
+  if (const CopyError e = copy_context(src, dst, mask); e.failed)
+    send_x_error(*x, dpy, e.code, e.glx_error, None, kGlxCopyContextRequest);
 }
 
 FGL_GLX_EXPORT void glXWaitGL(void) {

@@ -65,6 +65,29 @@ ErrorTrap::~ErrorTrap() {
   g_trap_mutex.unlock();
 }
 
+void send_x_error(const Xlib& x, Display* dpy, int code, bool glx_error, XID resource,
+                  int minor_opcode) {
+  int major = 0, first_event = 0, first_error = 0;
+  x.XQueryExtension(dpy, "GLX", &major, &first_event, &first_error);
+  XErrorEvent event{};
+  event.type = 0;  // X_Error
+  event.display = dpy;
+  event.resourceid = resource;
+  event.serial = x.XNextRequest(dpy) - 1;
+  event.error_code = static_cast<unsigned char>(glx_error ? first_error + code : code);
+  event.request_code = static_cast<unsigned char>(major);
+  event.minor_code = static_cast<unsigned char>(minor_opcode);
+  XErrorHandler handler;
+  {
+    // Xlib only hands out the handler by replacing it; no trap may be
+    // installing its own meanwhile.
+    std::lock_guard lock(g_trap_mutex);
+    handler = x.XSetErrorHandler(nullptr);
+    x.XSetErrorHandler(handler);
+  }
+  if (handler) handler(dpy, &event);
+}
+
 bool ErrorTrap::failed() {
   x_.XSync(dpy_, False);
   return g_error_count.load() != errors_before_;

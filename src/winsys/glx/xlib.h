@@ -12,6 +12,7 @@ namespace fgl::glx {
 // FGL_XLIB(return type, name, parameters): the libX11 functions used.
 #define FGL_XLIB_FUNCTIONS(FGL_XLIB)                                                        \
   FGL_XLIB(int, XSync, (Display*, Bool))                                                    \
+  FGL_XLIB(unsigned long, XNextRequest, (Display*))                                         \
   FGL_XLIB(int, XFlush, (Display*))                                                         \
   FGL_XLIB(int, XFree, (void*))                                                             \
   FGL_XLIB(int, XDefaultScreen, (Display*))                                                 \
@@ -82,5 +83,18 @@ class ErrorTrap {
   XErrorHandler previous_;
   int errors_before_;
 };
+
+// GLX's error numbers (glxproto.h) and the minor opcodes of the requests
+// whose errors FixedGL reports as X errors.
+constexpr int kGlxBadContext = 0;
+constexpr int kGlxCopyContextRequest = 10;  // X_GLXCopyContext
+
+// How GLX reports the error of a call that returns nothing: an X error
+// event given to the program's error handler as if the server had sent it
+// (Mesa's __glXSendError). A GLX error's code counts from the server's GLX
+// error base; every error carries GLX's major opcode and `minor_opcode`.
+// With Xlib's default handler the program exits, as under Mesa.
+void send_x_error(const Xlib& x, Display* dpy, int code, bool glx_error, XID resource,
+                  int minor_opcode);
 
 }  // namespace fgl::glx

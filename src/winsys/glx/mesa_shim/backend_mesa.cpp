@@ -62,6 +62,10 @@ void finish() { mesa_finish()(); }
 // to show.
 void swap_buffers() { mesa_finish()(); }
 
+// Mesa's OSMesa has no context copy (and Mesa's own GLX leaves
+// glXCopyContext undone for direct contexts).
+bool copy_context(OSMesaContext, OSMesaContext, unsigned long) { return false; }
+
 // Mesa's context is not reachable from here; a call Mesa answers with the
 // error does the same: glNewList's list 0 is GL_INVALID_VALUE before any
 // other check. GL_OUT_OF_MEMORY has no such call and is dropped.
