@@ -10,14 +10,16 @@
 
 namespace fgl::raster {
 
-// The buffers glDrawBuffer selects; GL_NONE keeps the front, which the
-// colour write mask then leaves untouched (ColorBufferState::color_write_bits).
+// The buffers glDrawBuffer selects. GL_NONE keeps the back (or only)
+// buffer, which the colour write mask then leaves untouched
+// (ColorBufferState::color_write_bits), and so makes no front buffer.
 inline uint8_t draw_buffers(const Context& ctx) {
   const Framebuffer& fb = *ctx.draw_buffer;
   const GLenum name = ctx.color_buffer.draw_buffer;
   const uint8_t bits = name == GL_NONE ? 0 : color_buffer_bits(fb, name, false);
   const uint8_t existing = bits & fb.existing_buffers();
-  return existing ? existing : uint8_t(kFrontLeftBuffer);
+  if (existing) return existing;
+  return fb.double_buffered ? kBackLeftBuffer : kFrontLeftBuffer;
 }
 
 // The buffer glReadBuffer selects (GL_NONE was refused by the caller).

@@ -568,6 +568,7 @@ struct SourceCopy {
   }
 };
 
+// `color`: the read buffer's pixels, nullptr for a depth or stencil copy.
 SourceCopy read_source(const Framebuffer& fb, const uint32_t* color, int x, int y, int width,
                        int height) {
   SourceCopy s;
@@ -583,7 +584,7 @@ SourceCopy read_source(const Framebuffer& fb, const uint32_t* color, int x, int 
     const size_t row = size_t(fb.height - 1 - wy) * size_t(fb.width);
     for (int wx = s.rx0; wx < s.rx1; ++wx) {
       const size_t idx = row + size_t(wx);
-      s.color.push_back(color[idx]);
+      if (color) s.color.push_back(color[idx]);
       if (fb.depth_format == DepthFormat::kZ16)
         s.depth.push_back(fb.depth16[idx]);
       else if (fb.depth_format != DepthFormat::kNone)
@@ -799,7 +800,8 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
   ctx.validate();
   int dx, dy;
   raster_window_pos(ctx, dx, dy);
-  const SourceCopy src = read_source(*fb, fb->pixels(read_buffer(ctx)), x, y, width, height);
+  const uint32_t* color = kind == PixelKind::kColor ? fb->pixels(read_buffer(ctx)) : nullptr;
+  const SourceCopy src = read_source(*fb, color, x, y, width, height);
   if (src.rx0 >= src.rx1 || src.ry0 >= src.ry1) return GL_NO_ERROR;  // all outside
   if (kind != PixelKind::kDepthStencil &&
       copy_is_blit(ctx, kind, src.rx0, src.ry0, dx + (src.rx0 - x), dy + (src.ry0 - y),
