@@ -12,6 +12,7 @@ void Framebuffer::resize(int w, int h, DepthFormat format) {
   const size_t n = size_t(w) * size_t(h);
   color.assign(n, 0);
   front.clear();
+  front_in_use = false;
   front_drawn = false;
   depth16.clear();
   depth32.clear();
@@ -32,12 +33,16 @@ int Framebuffer::depth_bits() const {
 
 uint32_t* Framebuffer::pixels(uint8_t buffer) {
   if (!double_buffered || buffer != kFrontLeftBuffer) return color.data();
-  if (front.size() != color.size()) front = color;
+  if (front.size() != color.size()) front = color;  // no swap yet: as Mesa
+  front_in_use = true;
   return front.data();
 }
 
 void Framebuffer::swap_buffers() {
-  if (front.size() == color.size()) std::swap(front, color);
+  if (front_in_use)
+    std::swap(front, color);
+  else
+    front = color;
 }
 
 namespace {

@@ -33,10 +33,13 @@ struct Framebuffer {
   // double-buffered (GLX) framebuffer, else the one front buffer (OSMesa's
   // buffers and single-buffered visuals).
   std::vector<uint32_t> color;
-  // The front buffer beside `color` when double-buffered. Like Mesa's xlib
-  // driver (xm_st.c xmesa_st_framebuffer_validate) it is made at first use,
-  // as a copy of the back buffer; until then it is empty.
+  // The front buffer beside `color` when double-buffered: the image the
+  // last glXSwapBuffers showed, or what was drawn into it since. Like Mesa's
+  // xlib driver (xm_st.c xmesa_st_framebuffer_validate) it is in use only
+  // from the first draw or read of the front on, until then a copy of the
+  // back made at each swap (at the first use, if no swap came before).
   std::vector<uint32_t> front;
+  bool front_in_use = false;
   DepthFormat depth_format = DepthFormat::kNone;
   // A back buffer exists beside the front one (GLX double-buffered
   // visuals); OSMesa's buffers are single.
@@ -68,9 +71,11 @@ struct Framebuffer {
   // making the separate front buffer if this is its first use.
   uint32_t* pixels(uint8_t buffer);
   // glXSwapBuffers: the front buffer takes the back's image. As Mesa's
-  // xlib driver (xmesa_swap_st_framebuffer) the two are exchanged when the
-  // front has been made, so the back then holds the old front (GLX leaves
-  // it undefined); otherwise the back keeps its image.
+  // xlib driver (xmesa_swap_st_framebuffer) the two are exchanged once the
+  // front is in use, so the back then holds the old front (GLX leaves it
+  // undefined); before that the back keeps its image and the front is a
+  // copy of it. (Mesa has no front at all then, and makes it from the back
+  // when first used, which can give a front read newer back drawing.)
   void swap_buffers();
 };
 
