@@ -13,6 +13,14 @@ void observe(OSMesaContext c, bool double_buffered) {
   winsys::set_osmesa_hooks(c, hooks);
 }
 
+std::shared_ptr<void> drawable_buffers() { return std::make_shared<Framebuffer>(); }
+
+bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
+                  int height) {
+  return winsys::make_osmesa_current(c, std::static_pointer_cast<Framebuffer>(buffers), image,
+                                     width, height);
+}
+
 void finish() { glFinish(); }
 
 void swap_buffers() {

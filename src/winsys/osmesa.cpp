@@ -19,9 +19,16 @@ struct osmesa_context {
   fgl::Context gl;
   GLenum format = OSMESA_RGBA;
   fgl::DepthFormat depth_format = fgl::DepthFormat::kNone;
-  fgl::Framebuffer fb;
-  // The bound user buffer.
+  // The framebuffer drawn into: the context's own, or a window system's
+  // (a GLX drawable's, shared by the contexts bound to it) from the next
+  // OSMesaMakeCurrent on (attach_osmesa_framebuffer).
+  fgl::Framebuffer own_fb;
+  std::shared_ptr<fgl::Framebuffer> attached_fb, next_fb;
+  fgl::Framebuffer* fb = &own_fb;
+  // The bound user buffer, and the size it was bound with: another context
+  // may resize an attached framebuffer under it.
   void* buffer = nullptr;
+  int buffer_width = 0, buffer_height = 0;
   GLenum type = 0;
   int row_length = 0;  // OSMESA_ROW_LENGTH, 0 = the width
   bool y_up = true;    // OSMESA_Y_UP
@@ -82,14 +89,14 @@ void copy_color_to_user(osmesa_context& c, const uint32_t* color) {
   const int bpp = bytes_per_pixel(c.format, c.type);
   // A row length shorter than the image would make the last row run past a
   // buffer sized for it; FixedGL then writes only row-length pixels a row.
-  const int row_pixels = c.row_length > 0 ? c.row_length : c.fb.width;
-  const int copy_pixels = std::min(row_pixels, c.fb.width);
+  const int row_pixels = c.row_length > 0 ? c.row_length : c.fb->width;
+  const int copy_pixels = std::min(row_pixels, c.fb->width);
   const size_t stride = size_t(bpp) * size_t(row_pixels);
   auto* base = static_cast<uint8_t*>(c.buffer);
-  for (int row = 0; row < c.fb.height; ++row) {
-    const int dst_row = c.y_up ? c.fb.height - 1 - row : row;
+  for (int row = 0; row < c.fb->height; ++row) {
+    const int dst_row = c.y_up ? c.fb->height - 1 - row : row;
     uint8_t* dst = base + size_t(dst_row) * stride;
-    const uint32_t* src = color + size_t(row) * size_t(c.fb.width);
+    const uint32_t* src = color + size_t(row) * size_t(c.fb->width);
     for (int x = 0; x < copy_pixels; ++x) write_pixel(c.format, src[x], dst + size_t(x) * bpp);
   }
 }
@@ -107,17 +114,17 @@ int depth_bytes(DepthFormat f) {
 
 // The depth/stencil copy is always flipped to y-up, whatever OSMESA_Y_UP says.
 void copy_depth(osmesa_context& c) {
-  const int bytes = depth_bytes(c.fb.depth_format);
-  const size_t w = size_t(c.fb.width), h = size_t(c.fb.height);
+  const int bytes = depth_bytes(c.fb->depth_format);
+  const size_t w = size_t(c.fb->width), h = size_t(c.fb->height);
   c.depth_copy.resize(w * h * size_t(bytes));
   for (size_t row = 0; row < h; ++row) {
     uint8_t* dst = &c.depth_copy[(h - 1 - row) * w * size_t(bytes)];
     for (size_t x = 0; x < w; ++x) {
       const size_t idx = row * w + x;
       if (bytes == 2)
-        std::memcpy(dst + 2 * x, &c.fb.depth16[idx], 2);
+        std::memcpy(dst + 2 * x, &c.fb->depth16[idx], 2);
       else
-        std::memcpy(dst + 4 * x, &c.fb.depth32[idx], 4);
+        std::memcpy(dst + 4 * x, &c.fb->depth32[idx], 4);
     }
   }
 }
@@ -125,14 +132,20 @@ void copy_depth(osmesa_context& c) {
 // glFlush/glFinish. A double-buffered (GLX) framebuffer's front buffer is
 // the window's: it is shown only when drawn to since it was last shown
 // (st_manager_flush_frontbuffer); its back buffer waits for the swap.
+// False when another context sharing the framebuffer resized it since `c`
+// bound its buffer: nothing is copied into the buffer, which is too small.
+bool buffer_fits(const osmesa_context& c) {
+  return c.buffer && c.fb->width == c.buffer_width && c.fb->height == c.buffer_height;
+}
+
 void present(fgl::Context& gl) {
   auto& c = *static_cast<osmesa_context*>(gl.winsys);
-  if (!c.buffer) return;
-  if (c.fb.double_buffered) {
-    if (!c.fb.front_drawn) return;
-    c.fb.front_drawn = false;
+  if (!buffer_fits(c)) return;
+  if (c.fb->double_buffered) {
+    if (!c.fb->front_drawn) return;
+    c.fb->front_drawn = false;
   }
-  copy_color_to_user(c, c.fb.pixels(fgl::kFrontLeftBuffer));
+  copy_color_to_user(c, c.fb->pixels(fgl::kFrontLeftBuffer));
   if (!c.depth_copy.empty()) copy_depth(c);
   if (c.hooks.after_present) c.hooks.after_present();
 }
@@ -160,7 +173,6 @@ bool valid_format(GLenum format) {
 void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
   c->hooks = hooks;
   c->gl.viewport_changed = hooks.viewport_changed ? &viewport_changed : nullptr;
-  c->fb.double_buffered = hooks.double_buffered;
   const GLenum initial = hooks.double_buffered ? GL_BACK : GL_FRONT;
   c->gl.color_buffer.draw_buffer = initial;
   c->gl.pixel_mode.read_buffer = initial;
@@ -174,9 +186,9 @@ void fgl::winsys::copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsi
 }
 
 void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
-  if (!c || !c->buffer || !c->fb.double_buffered) return;
-  copy_color_to_user(*c, c->fb.color.data());
-  c->fb.swap_buffers();
+  if (!c || !buffer_fits(*c) || !c->fb->double_buffered) return;
+  copy_color_to_user(*c, c->fb->color.data());
+  c->fb->swap_buffers();
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
@@ -248,8 +260,26 @@ FGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
   delete c;
 }
 
-FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,
-                                                  GLsizei width, GLsizei height) {
+namespace {
+
+// The framebuffer `c` draws into from now on: `attached` when given (and
+// then resized only when its size or depth format changes, as other
+// contexts share it), else the context's own (remade on a new type too, as
+// Mesa's OSMesa finds another buffer for another format).
+void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attached, GLenum type,
+                      int width, int height) {
+  fgl::Framebuffer* fb = attached ? attached.get() : &c.own_fb;
+  const bool remade = fb->width != width || fb->height != height ||
+                      fb->depth_format != c.depth_format || (!attached && c.type != type);
+  if (remade) fb->resize(width, height, c.depth_format);
+  if (remade || fb != c.fb || c.type != type) c.depth_copy.clear();
+  fb->double_buffered = c.hooks.double_buffered;
+  c.attached_fb = std::move(attached);
+  c.fb = fb;
+}
+
+GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attached, void* buffer,
+                       GLenum type, GLsizei width, GLsizei height) {
   // Leaving a context flushes its buffered vertices (_mesa_make_current).
   if (fgl::Context* old = fgl::current_context(); old && !old->inside_begin_end)
     fgl::tnl::flush_vertices(*old);
@@ -263,13 +293,12 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer,
     std::fprintf(stderr, "OSMesaMakeCurrent(unsupported format/type)\n");
     return GL_FALSE;
   }
-  if (c->fb.width != width || c->fb.height != height || c->type != type) {
-    c->fb.resize(width, height, c->depth_format);
-    c->depth_copy.clear();
-  }
+  bind_framebuffer(*c, std::move(attached), type, width, height);
   c->buffer = buffer;
+  c->buffer_width = width;
+  c->buffer_height = height;
   c->type = type;
-  c->gl.draw_buffer = &c->fb;
+  c->gl.draw_buffer = c->fb;
   c->gl.dirty = true;
   if (!c->gl.viewport.initialized) {
     c->gl.viewport.width = width;
@@ -280,6 +309,18 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer,
   }
   fgl::set_current_context(&c->gl);
   return GL_TRUE;
+}
+
+}  // namespace
+
+GLboolean fgl::winsys::make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb,
+                                           void* buffer, GLsizei width, GLsizei height) {
+  return make_current(c, std::move(fb), buffer, GL_UNSIGNED_BYTE, width, height);
+}
+
+FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,
+                                                  GLsizei width, GLsizei height) {
+  return make_current(c, nullptr, buffer, type, width, height);
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) {
@@ -303,8 +344,8 @@ FGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
   osmesa_context* c = OSMesaGetCurrentContext();
   if (!value) return;
   switch (pname) {
-    case OSMESA_WIDTH: *value = c && c->buffer ? c->fb.width : 0; return;
-    case OSMESA_HEIGHT: *value = c && c->buffer ? c->fb.height : 0; return;
+    case OSMESA_WIDTH: *value = c && c->buffer ? c->fb->width : 0; return;
+    case OSMESA_HEIGHT: *value = c && c->buffer ? c->fb->height : 0; return;
     case OSMESA_FORMAT: *value = c ? GLint(c->format) : 0; return;
     case OSMESA_TYPE: *value = c ? GLint(c->type) : 0; return;
     case OSMESA_ROW_LENGTH: *value = c ? c->row_length : 0; return;
@@ -319,14 +360,14 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* wid
                                                      GLint* height, GLint* bytes_per_value,
                                                      void** buffer) {
   if (!c || !width || !height || !bytes_per_value || !buffer) return GL_FALSE;
-  const int bytes = depth_bytes(c->fb.depth_format);
+  const int bytes = depth_bytes(c->fb->depth_format);
   if (!c->buffer || bytes == 0) {
     *width = *height = *bytes_per_value = 0;
     *buffer = nullptr;
     return GL_FALSE;
   }
-  *width = c->fb.width;
-  *height = c->fb.height;
+  *width = c->fb->width;
+  *height = c->fb->height;
   *bytes_per_value = bytes;
   if (c->depth_copy.empty()) copy_depth(*c);
   *buffer = c->depth_copy.data();
@@ -342,8 +383,8 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* wid
     *buffer = nullptr;
     return GL_FALSE;
   }
-  *width = c->fb.width;
-  *height = c->fb.height;
+  *width = c->fb->width;
+  *height = c->fb->height;
   *format = GLint(c->format);
   *buffer = c->buffer;
   return GL_TRUE;

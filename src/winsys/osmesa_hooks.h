@@ -5,6 +5,10 @@
 
 #include <GL/osmesa.h>
 
+#include <memory>
+
+#include "raster/framebuffer.h"
+
 namespace fgl::winsys {
 
 struct OSMesaHooks {
@@ -12,7 +16,7 @@ struct OSMesaHooks {
   void (*after_present)() = nullptr;
   // When glViewport is called, before it takes effect.
   void (*viewport_changed)() = nullptr;
-  // A GLX double-buffered drawable: GL_BACK exists and is the initial draw
+  // A GLX double-buffered config: GL_BACK exists and is the initial draw
   // and read buffer (GLX 1.4 section 3.3.7), where an OSMesa buffer has only
   // GL_FRONT. The OSMesa buffer then receives the front buffer at
   // glFlush/glFinish when it was drawn (after_present follows), and the back
@@ -22,6 +26,12 @@ struct OSMesaHooks {
 
 // Set before the context is first made current.
 void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
+
+// OSMesaMakeCurrent into a framebuffer the window system owns (a GLX
+// drawable's colour, depth and stencil buffers, which every context bound
+// to the drawable draws into), with `buffer` receiving its image as RGBA8.
+GLboolean make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb, void* buffer,
+                              GLsizei width, GLsizei height);
 
 // glXCopyContext: glPushAttrib's groups of `mask` copied from src to dst,
 // as a push on src and a pop on dst would (Mesa's _mesa_copy_context).

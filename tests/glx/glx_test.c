@@ -252,6 +252,44 @@ static void check_double_buffered(Window win, GLXContext ctx, int w, int h) {
   CHECK(glGetError() == GL_NO_ERROR);
 }
 
+/* The red channel GL reads at (x, y) from `buffer`. */
+static int red_at(GLenum buffer, int x, int y) {
+  GLubyte px[4] = {0};
+  glReadBuffer(buffer);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  return px[0];
+}
+
+/* The colour and depth buffers are the drawable's: two contexts bound to
+ * one window draw into the same pixels, and one context bound to two
+ * windows keeps each window's pixels, front and back. The front holds what
+ * the swap showed. */
+static void check_drawable_buffers(Window win, GLXContext ctx, GLXFBConfig config,
+                                   XVisualInfo *vis, int w, int h) {
+  Window other = make_window(vis, w, h);
+  GLXContext a = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  GLXContext b = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  CHECK(a && b && glXMakeCurrent(dpy, win, a));
+  clear_to(1.0f, 0.0f, 0.0f);
+  glXSwapBuffers(dpy, win);
+  /* A front never used: the back keeps its image across the swap, as under
+   * Mesa's xlib driver (programs that draw incrementally rely on it). */
+  CHECK(red_at(GL_BACK, 1, 1) == 255);
+  clear_to(0.5f, 0.0f, 0.0f); /* win: front red, back half red */
+  CHECK(glXMakeCurrent(dpy, win, b));
+  CHECK(red_at(GL_BACK, 1, 1) == 128 && red_at(GL_FRONT, 1, 1) == 255);
+  CHECK(glXMakeCurrent(dpy, other, b));
+  clear_to(0.25f, 1.0f, 0.0f);
+  CHECK(red_at(GL_BACK, 1, 1) == 64);
+  CHECK(glXMakeCurrent(dpy, win, b));
+  CHECK(red_at(GL_BACK, 1, 1) == 128 && red_at(GL_FRONT, 1, 1) == 255);
+  CHECK(glXMakeCurrent(dpy, win, ctx)); /* as the checks after this one expect */
+  glXDestroyContext(dpy, a);
+  glXDestroyContext(dpy, b);
+  XDestroyWindow(dpy, other);
+  CHECK(glGetError() == GL_NO_ERROR);
+}
+
 /* The framebuffer follows the window: at glViewport, and at a swap. */
 static void check_resize(Window win, int w, int h) {
   const int w2 = w + 60, h2 = h + 40, w3 = w + 10, h3 = h + 90;
@@ -492,6 +530,7 @@ int main(int argc, char **argv) {
     win = make_window(vis, w, h);
     check_double_buffered(win, ctx, w, h);
     check_resize(win, w, h);
+    check_drawable_buffers(win, ctx, c, vis, w, h);
     check_threads(win, ctx, c);
     {
       XErrorHandler previous = XSetErrorHandler(record_error);

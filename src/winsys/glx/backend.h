@@ -13,6 +13,8 @@
 #include <GL/glx.h>
 #include <GL/osmesa.h>
 
+#include <memory>
+
 namespace fgl::glx {
 
 // Called by the backend after the current context's glFlush/glFinish has put
@@ -33,6 +35,15 @@ namespace backend {
 // (FixedGL; Mesa's OSMesa contexts have one buffer, so behind the reference
 // shim GL_FRONT and GL_BACK are the same pixels).
 void observe(OSMesaContext c, bool double_buffered);
+// A drawable's colour, depth and stencil buffers, for every context bound to
+// it (FixedGL's); nullptr where each context keeps its own (Mesa's OSMesa:
+// behind the reference shim two contexts never draw into one window's
+// pixels).
+std::shared_ptr<void> drawable_buffers();
+// OSMesaMakeCurrent into `buffers` (from drawable_buffers), with `image`
+// (RGBA8, width x height) receiving what glFlush/glFinish and swaps show.
+bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
+                  int height);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
 // glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa

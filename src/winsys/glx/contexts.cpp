@@ -45,24 +45,22 @@ void destroy_now(GLXContext ctx) {
   delete ctx;
 }
 
-// Points OSMesa at a buffer of the drawable's current size. OSMesa keeps
-// the context's state (and its viewport) across buffers, as a resized X
-// window keeps them under Mesa's xlib driver.
+// Points OSMesa at the drawable's buffers and an image of its current size.
+// OSMesa keeps the context's state (and its viewport) across buffers, as a
+// resized X window keeps them under Mesa's xlib driver.
 bool bind_buffer(GLXContext ctx) {
-  const GlxDrawable& d = *ctx->draw;
+  std::lock_guard lock(registry_mutex());  // the drawable's image and buffers
+  GlxDrawable& d = *ctx->draw;
   if (d.width < 1 || d.height < 1) return false;
-  const bool resized = d.width != ctx->width || d.height != ctx->height || ctx->buffer.empty();
-  // A new buffer is bound before the old one is freed: OSMesa may still
-  // flush into the buffer it has while switching.
-  std::vector<uint8_t> fresh(resized ? size_t(d.width) * size_t(d.height) * 4 : 0);
-  uint8_t* pixels = resized ? fresh.data() : ctx->buffer.data();
-  if (!OSMesaMakeCurrent(ctx->osmesa, pixels, GL_UNSIGNED_BYTE, d.width, d.height)) return false;
+  if (!d.image || d.image->width != d.width || d.image->height != d.height)
+    d.image = std::make_shared<Image>(d.width, d.height);
+  if (!d.buffers) d.buffers = backend::drawable_buffers();
+  // The old image is let go only once OSMesa has the new one: it may
+  // still flush into the one it has while switching.
+  if (!backend::make_current(ctx->osmesa, d.buffers, d.image->pixels.data(), d.width, d.height))
+    return false;
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
-  if (resized) {
-    ctx->buffer.swap(fresh);
-    ctx->width = d.width;
-    ctx->height = d.height;
-  }
+  ctx->image = d.image;
   return true;
 }
 
@@ -70,8 +68,11 @@ bool bind_buffer(GLXContext ctx) {
 // glViewport and at swaps: xmesa_check_and_update_buffer_size).
 void follow_drawable_size(GLXContext ctx) {
   const Xlib* x = x_for(ctx->dpy);
+  std::lock_guard lock(registry_mutex());  // the drawable may be bound elsewhere too
   if (!x || !ctx->draw || !refresh_size(*x, *ctx->draw)) return;
-  if (ctx->draw->width != ctx->width || ctx->draw->height != ctx->height) bind_buffer(ctx);
+  if (!ctx->image || ctx->draw->width != ctx->image->width ||
+      ctx->draw->height != ctx->image->height)
+    bind_buffer(ctx);
 }
 
 // Drops the thread's binding; a context whose destruction was asked for

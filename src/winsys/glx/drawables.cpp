@@ -110,13 +110,14 @@ bool refresh_size(const Xlib& x, GlxDrawable& d) {
 void present(GLXContext ctx) {
   GlxDrawable* d = ctx->draw.get();
   const Xlib* x = x_for(ctx->dpy);
-  if (!d || !x || ctx->buffer.empty()) return;
-  capture_frame(ctx->buffer.data(), ctx->width, ctx->height);
+  const Image* image = ctx->image.get();
+  if (!d || !x || !image) return;
+  capture_frame(image->pixels.data(), image->width, image->height);
   if (d->kind == DrawableKind::kPbuffer || d->gone) return;
   if (!d->presenter)
     d->presenter = std::make_unique<Presenter>(*x, d->dpy, d->id,
                                                presentation_visual(*x, *d, ctx->screen), d->depth);
-  if (!d->presenter->put(ctx->buffer.data(), ctx->width, ctx->height)) {
+  if (!d->presenter->put(image->pixels.data(), image->width, image->height)) {
     d->gone = true;  // GLXBadDrawable: drawing goes on into the buffer
     debug_note("the drawable is gone; frames are no longer shown");
   }

@@ -20,6 +20,14 @@ namespace fgl::glx {
 
 enum class DrawableKind { kWindow, kPixmap, kPbuffer };
 
+// A drawable's image as shown: RGBA8, row 0 on top (OSMESA_Y_UP off), the
+// buffer OSMesaMakeCurrent is given.
+struct Image {
+  Image(int w, int h) : pixels(size_t(w) * size_t(h) * 4), width(w), height(h) {}
+  std::vector<uint8_t> pixels;
+  int width, height;
+};
+
 // A GLX drawable: an X window or pixmap the program made, or a pbuffer,
 // backed by an X pixmap of our own so that it has a unique XID.
 struct GlxDrawable {
@@ -32,22 +40,27 @@ struct GlxDrawable {
   bool gone = false;   // X said the drawable no longer exists
   unsigned long event_mask = 0;  // glXSelectEvent's, kept to be returned
   std::unique_ptr<Presenter> presenter;  // made at the first presentation
+  // The image the contexts bound to the drawable flush into. A new size
+  // makes a new one; a context still bound to the old one flushes there
+  // until it follows the size.
+  std::shared_ptr<Image> image;
+  // The backend's colour, depth and stencil buffers of the drawable, which
+  // every context bound to it draws into (backend::drawable_buffers).
+  std::shared_ptr<void> buffers;
 };
 
 using DrawablePtr = std::shared_ptr<GlxDrawable>;
 
 }  // namespace fgl::glx
 
-// A GLX context: an OSMesa context of the backend and the colour buffer it
-// renders into, RGBA8 with row 0 on top (OSMESA_Y_UP off), sized from the
-// drawable it is bound to.
+// A GLX context: an OSMesa context of the backend, bound to a drawable's
+// buffers and image.
 struct __GLXcontextRec {
   Display* dpy = nullptr;
   int screen = 0;
   const fgl::glx::Config* config = nullptr;
   OSMesaContext osmesa = nullptr;
-  std::vector<uint8_t> buffer;
-  int width = 0, height = 0;  // the buffer's size, given to OSMesaMakeCurrent
+  std::shared_ptr<fgl::glx::Image> image;  // the one given to OSMesaMakeCurrent
   // Held while bound, so a drawable destroyed meanwhile lives until unbound.
   fgl::glx::DrawablePtr draw, read;
   bool bound = false;              // current to some thread

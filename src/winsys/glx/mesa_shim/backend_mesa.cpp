@@ -56,6 +56,13 @@ namespace fgl::glx::backend {
 
 void observe(OSMesaContext, bool) {}  // the wrappers above see every context
 
+std::shared_ptr<void> drawable_buffers() { return nullptr; }
+
+bool make_current(OSMesaContext c, const std::shared_ptr<void>&, void* image, int width,
+                  int height) {
+  return OSMesaMakeCurrent(c, image, GL_UNSIGNED_BYTE, width, height);
+}
+
 void finish() { mesa_finish()(); }
 
 // Mesa's OSMesa context has one colour buffer: the finished image is the one
