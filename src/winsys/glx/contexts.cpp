@@ -212,7 +212,8 @@ FGL_GLX_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDra
 
 FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   GLXContext ctx = t_current;
-  // Only this thread's context has a buffer for the drawable to show.
+  // The swap goes through the calling thread's context; a drawable current
+  // to no context of this thread is left as it is (GLX would swap it).
   if (!ctx || ctx->dpy != dpy || !ctx->draw || ctx->draw->id != drawable) return;
   if (!ctx->config->double_buffer) return;  // no back buffer: no effect
   backend::swap_buffers();
