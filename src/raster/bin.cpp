@@ -51,6 +51,7 @@ void TriangleBin::add(const PrimitiveSetup& s) {
 void TriangleBin::flush() {
   if (!key_) return;
   const FillFn fill = fill_kernel(*key_, target_);
+  draw_colors(target_);  // makes a separate front buffer now, not in a tile job
   std::atomic<uint64_t> samples_passed{0};
   // One job per tile: its own copy of each setup (cut to the tile) and its
   // own occlusion count, so tiles share nothing but the bin they read.

@@ -341,6 +341,7 @@ struct WideSpan {
   const RasterKey& key;
   const PrimitiveSetup& s;
   Framebuffer& fb;
+  uint32_t* colors;  // the one colour buffer written
   uint32_t flat_rgba;
   uint64_t passed = 0;
 
@@ -365,7 +366,7 @@ struct WideSpan {
     }
     passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
     __m256i rgba = shade8<kFlat, kSpec>(s, fx, fy, flat_rgba);
-    int* color = reinterpret_cast<int*>(&fb.color[idx]);
+    int* color = reinterpret_cast<int*>(&colors[idx]);
     if (key.color_write_mask != 0xffffffffu) {
       const __m256i write = _mm256_set1_epi32(int(key.color_write_mask));
       const __m256i dst = _mm256_maskload_epi32(color, pass);
@@ -440,9 +441,9 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
 }
 
 template <bool kFlat, bool kSpec, int kDepthBits>
-FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s,
-                                               Framebuffer& fb, uint32_t flat_rgba) {
-  WideSpan<kFlat, kSpec, kDepthBits> span{key, s, fb, flat_rgba};
+FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
+                             uint32_t* colors, uint32_t flat_rgba) {
+  WideSpan<kFlat, kSpec, kDepthBits> span{key, s, fb, colors, flat_rgba};
   const size_t width = size_t(fb.width);
   const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
                      : s.num_edges == 4 ? fill_small<4>(s, width, span)
@@ -461,10 +462,22 @@ FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s,
 
 }  // namespace simd
 
+// The colour stage for one buffer: logic op or blend against what that
+// buffer holds, then the write mask.
+FGL_ALWAYS_INLINE void write_color(const RasterKey& key, uint32_t keep, uint32_t rgba,
+                                   uint32_t& dst) {
+  if (key.logic_op)
+    rgba = logic_op(key.logic_op_mode, rgba, dst);
+  else if (key.blend)
+    rgba = blend(rgba, dst, key);
+  dst = (dst & keep) | (rgba & key.color_write_mask);
+}
+
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
 FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
                             const PrimitiveSetup& s) {
   Framebuffer& fb = *target.fb;
+  const DrawColors colors = draw_colors(target);
   const uint32_t keep = ~key.color_write_mask;
   uint32_t flat_rgba = 0;
   if constexpr (kFlat) {
@@ -479,9 +492,12 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   // stages, and no fog.
   const bool fogged = key.fog_mode != kFogNone;
   const bool stippled = key.polygon_stipple;
+  // One colour buffer only: GL_FRONT_AND_BACK takes the scalar loop.
   if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
-    if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled) {
-      const uint64_t passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, flat_rgba);
+    if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled &&
+        !colors.second) {
+      const uint64_t passed =
+          simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba);
       if (target.samples_passed) *target.samples_passed += passed;
       return;
     }
@@ -525,11 +541,8 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
       ++passed;
       if constexpr (!kAlphaTest || kFlat) rgba = shade();
-      if (key.logic_op)
-        rgba = logic_op(key.logic_op_mode, rgba, fb.color[idx]);
-      else if (key.blend)
-        rgba = blend(rgba, fb.color[idx], key);
-      fb.color[idx] = (fb.color[idx] & keep) | (rgba & key.color_write_mask);
+      write_color(key, keep, rgba, colors.first[idx]);
+      if (colors.second) write_color(key, keep, rgba, colors.second[idx]);
     }
   }
   if (target.samples_passed) *target.samples_passed += passed;

@@ -1,5 +1,6 @@
 // The GLX layer's backend in libfixedgl.so: FixedGL's own OSMesa.
 #include "winsys/glx/backend.h"
+#include "state/context.h"
 #include "winsys/osmesa_hooks.h"
 
 namespace fgl::glx::backend {
@@ -7,12 +8,34 @@ namespace fgl::glx::backend {
 void observe(OSMesaContext c, bool double_buffered) {
   winsys::OSMesaHooks hooks;
   hooks.double_buffered = double_buffered;
-  hooks.after_present = &after_flush;
+  hooks.after_present = double_buffered ? &front_buffer_flushed : &after_flush;
   hooks.viewport_changed = &glx::viewport_changed;
   winsys::set_osmesa_hooks(c, hooks);
 }
 
+std::shared_ptr<void> drawable_buffers() { return std::make_shared<Framebuffer>(); }
+
+bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
+                  int height) {
+  return winsys::make_osmesa_current(c, std::static_pointer_cast<Framebuffer>(buffers), image,
+                                     width, height);
+}
+
 void finish() { glFinish(); }
+
+void swap_buffers() {
+  glFinish();
+  winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
+}
+
+bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {
+  winsys::copy_osmesa_context(src, dst, mask);
+  return true;
+}
+
+void record_gl_error(GLenum error) {
+  if (fgl::Context* ctx = fgl::current_context()) ctx->record_error(error);
+}
 
 __GLXextFuncPtr override_proc(const char*) { return nullptr; }
 

@@ -13,23 +13,50 @@
 #include <GL/glx.h>
 #include <GL/osmesa.h>
 
+#include <memory>
+
 namespace fgl::glx {
 
 // Called by the backend after the current context's glFlush/glFinish has put
 // the image into its OSMesa buffer: single-buffered windows show it then.
 void after_flush();
+// Called by the backend (FixedGL's) when glFlush/glFinish has put the front
+// buffer of a double-buffered drawable, drawn since last shown, into the
+// OSMesa buffer: the window shows it.
+void front_buffer_flushed();
 // Called by the backend when glViewport is called: the drawable's size is
 // re-read, as Mesa's xlib driver does.
 void viewport_changed();
 
 namespace backend {
 
-// Makes `c`'s glFlush/glFinish and glViewport reach the two functions above,
-// and gives it a back buffer where the config has one (FixedGL; Mesa's OSMesa
-// contexts stay front-only, which changes queries, not pixels).
+// Makes `c`'s glFlush/glFinish and glViewport reach the functions above,
+// and gives it a back buffer beside the front where the config has one
+// (FixedGL; Mesa's OSMesa contexts have one buffer, so behind the reference
+// shim GL_FRONT and GL_BACK are the same pixels).
 void observe(OSMesaContext c, bool double_buffered);
+// A drawable's colour, depth and stencil buffers, for every context bound to
+// it (FixedGL's); nullptr where each context keeps its own (Mesa's OSMesa:
+// behind the reference shim two contexts never draw into one window's
+// pixels).
+std::shared_ptr<void> drawable_buffers();
+// OSMesaMakeCurrent into `buffers` (from drawable_buffers), with `image`
+// (RGBA8, width x height) receiving what glFlush/glFinish and swaps show.
+bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
+                  int height);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
+// glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
+// buffer and becomes the front.
+void swap_buffers();
+// glXCopyContext's copy: the attribute groups of `mask` (glPushAttrib's
+// bits) from src to dst, neither current elsewhere, src's pending vertices
+// flushed first when current. False where the backend cannot (Mesa's OSMesa
+// exposes no such copy).
+bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask);
+// Records a GL error in the current context, as a GLX function that fails
+// on the GL side does (glXUseXFont's bad font: GL_INVALID_VALUE).
+void record_gl_error(GLenum error);
 // The backend's function for a GL name where it differs from what
 // OSMesaGetProcAddress returns (the shim's wrappers), else nullptr.
 __GLXextFuncPtr override_proc(const char* name);

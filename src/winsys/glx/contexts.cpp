@@ -45,24 +45,22 @@ void destroy_now(GLXContext ctx) {
   delete ctx;
 }
 
-// Points OSMesa at a buffer of the drawable's current size. OSMesa keeps
-// the context's state (and its viewport) across buffers, as a resized X
-// window keeps them under Mesa's xlib driver.
+// Points OSMesa at the drawable's buffers and an image of its current size.
+// OSMesa keeps the context's state (and its viewport) across buffers, as a
+// resized X window keeps them under Mesa's xlib driver.
 bool bind_buffer(GLXContext ctx) {
-  const GlxDrawable& d = *ctx->draw;
+  std::lock_guard lock(registry_mutex());  // the drawable's image and buffers
+  GlxDrawable& d = *ctx->draw;
   if (d.width < 1 || d.height < 1) return false;
-  const bool resized = d.width != ctx->width || d.height != ctx->height || ctx->buffer.empty();
-  // A new buffer is bound before the old one is freed: OSMesa may still
-  // flush into the buffer it has while switching.
-  std::vector<uint8_t> fresh(resized ? size_t(d.width) * size_t(d.height) * 4 : 0);
-  uint8_t* pixels = resized ? fresh.data() : ctx->buffer.data();
-  if (!OSMesaMakeCurrent(ctx->osmesa, pixels, GL_UNSIGNED_BYTE, d.width, d.height)) return false;
+  if (!d.image || d.image->width != d.width || d.image->height != d.height)
+    d.image = std::make_shared<Image>(d.width, d.height);
+  if (!d.buffers) d.buffers = backend::drawable_buffers();
+  // The old image is let go only once OSMesa has the new one: it may
+  // still flush into the one it has while switching.
+  if (!backend::make_current(ctx->osmesa, d.buffers, d.image->pixels.data(), d.width, d.height))
+    return false;
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
-  if (resized) {
-    ctx->buffer.swap(fresh);
-    ctx->width = d.width;
-    ctx->height = d.height;
-  }
+  ctx->image = d.image;
   return true;
 }
 
@@ -70,8 +68,11 @@ bool bind_buffer(GLXContext ctx) {
 // glViewport and at swaps: xmesa_check_and_update_buffer_size).
 void follow_drawable_size(GLXContext ctx) {
   const Xlib* x = x_for(ctx->dpy);
+  std::lock_guard lock(registry_mutex());  // the drawable may be bound elsewhere too
   if (!x || !ctx->draw || !refresh_size(*x, *ctx->draw)) return;
-  if (ctx->draw->width != ctx->width || ctx->draw->height != ctx->height) bind_buffer(ctx);
+  if (!ctx->image || ctx->draw->width != ctx->image->width ||
+      ctx->draw->height != ctx->image->height)
+    bind_buffer(ctx);
 }
 
 // Drops the thread's binding; a context whose destruction was asked for
@@ -120,6 +121,26 @@ bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext c
   return true;
 }
 
+// An X error to report, when `failed` (GLXBadContext's code is 0).
+struct CopyError {
+  bool failed = false;
+  int code = Success;
+  bool glx_error = false;
+};
+
+// glXCopyContext's checks (GLX 1.4 section 3.3.7) and the copy: contexts
+// that are not ones are GLXBadContext, contexts of different displays or
+// screens BadMatch, a destination current to any thread BadAccess.
+CopyError copy_context(GLXContext src, GLXContext dst, unsigned long mask) {
+  std::lock_guard lock(registry_mutex());
+  if (!is_context(src) || !is_context(dst)) return {true, kGlxBadContext, true};
+  if (src->dpy != dst->dpy || src->screen != dst->screen) return {true, BadMatch, false};
+  if (dst->bound) return {true, BadAccess, false};
+  if (!backend::copy_context(src->osmesa, dst->osmesa, mask))
+    debug_note("glXCopyContext: the backend cannot copy contexts");
+  return {};
+}
+
 }  // namespace
 
 std::recursive_mutex& registry_mutex() {
@@ -140,6 +161,10 @@ void after_flush() {
   GLXContext ctx = t_current;
   if (!ctx || ctx->config->double_buffer) return;
   present(ctx);  // single-buffered: the front buffer is the window
+}
+
+void front_buffer_flushed() {
+  if (GLXContext ctx = t_current) present(ctx);
 }
 
 void viewport_changed() {
@@ -187,10 +212,11 @@ FGL_GLX_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDra
 
 FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   GLXContext ctx = t_current;
-  // Only this thread's context has a buffer for the drawable to show.
+  // The swap goes through the calling thread's context; a drawable current
+  // to no context of this thread is left as it is (GLX would swap it).
   if (!ctx || ctx->dpy != dpy || !ctx->draw || ctx->draw->id != drawable) return;
   if (!ctx->config->double_buffer) return;  // no back buffer: no effect
-  backend::finish();
+  backend::swap_buffers();
   present(ctx);
   follow_drawable_size(ctx);
 }
@@ -219,8 +245,12 @@ FGL_GLX_EXPORT int glXQueryContext(Display* /*dpy*/, GLXContext ctx, int attribu
   }
 }
 
-FGL_GLX_EXPORT void glXCopyContext(Display*, GLXContext, GLXContext, unsigned long) {
-  debug_note("glXCopyContext is not implemented");
+FGL_GLX_EXPORT void glXCopyContext(Display* dpy, GLXContext src, GLXContext dst,
+                                   unsigned long mask) {
+  const Xlib* x = x_for(dpy);
+  if (!x) return;
+  if (const CopyError e = copy_context(src, dst, mask); e.failed)
+    send_x_error(*x, dpy, e.code, e.glx_error, None, kGlxCopyContextRequest);
 }
 
 FGL_GLX_EXPORT void glXWaitGL(void) {

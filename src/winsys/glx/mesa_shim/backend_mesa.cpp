@@ -56,7 +56,29 @@ namespace fgl::glx::backend {
 
 void observe(OSMesaContext, bool) {}  // the wrappers above see every context
 
+std::shared_ptr<void> drawable_buffers() { return nullptr; }
+
+bool make_current(OSMesaContext c, const std::shared_ptr<void>&, void* image, int width,
+                  int height) {
+  return OSMesaMakeCurrent(c, image, GL_UNSIGNED_BYTE, width, height);
+}
+
 void finish() { mesa_finish()(); }
+
+// Mesa's OSMesa context has one colour buffer: the finished image is the one
+// to show.
+void swap_buffers() { mesa_finish()(); }
+
+// Mesa's OSMesa has no context copy (and Mesa's own GLX leaves
+// glXCopyContext undone for direct contexts).
+bool copy_context(OSMesaContext, OSMesaContext, unsigned long) { return false; }
+
+// Mesa's context is not reachable from here; a call Mesa answers with the
+// error does the same: glNewList's list 0 is GL_INVALID_VALUE before any
+// other check. GL_OUT_OF_MEMORY has no such call and is dropped.
+void record_gl_error(GLenum error) {
+  if (error == GL_INVALID_VALUE) glNewList(0, GL_COMPILE);
+}
 
 __GLXextFuncPtr override_proc(const char* name) {
   if (std::strcmp(name, "glFlush") == 0) return reinterpret_cast<__GLXextFuncPtr>(&glFlush);
