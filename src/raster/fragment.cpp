@@ -298,6 +298,11 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag,
 
 FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lane_index() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
 
+// px + lane as floats.
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 pixel_x(int px) {
+  return _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(px), lane_index()));
+}
+
 // Lanes whose pixel px + lane lies in [lo, hi].
 FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lanes_within(int px, int lo, int hi) {
   const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(px), lane_index());
@@ -338,16 +343,26 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 
 // pixels from framebuffer index idx (pixel px of row fy).
 template <bool kFlat, bool kSpec, int kDepthBits>
 struct WideSpan {
-  const RasterKey& key;
   const PrimitiveSetup& s;
   Framebuffer& fb;
   uint32_t* colors;  // the one colour buffer written
   uint32_t flat_rgba;
+  // The key's per-fragment state, copied so that the compiler need not
+  // reload it after every store into the buffers.
+  GLenum depth_func;
+  bool depth_write;
+  uint32_t color_write_mask;
+  bool counting;  // an occlusion query is active
   uint64_t passed = 0;
 
-  FGL_FMA_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, int px, __m256 fy, __m256i cover) {
-    const __m256 fx =
-        _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(px), lane_index()));
+  WideSpan(const RasterKey& key, const PrimitiveSetup& setup, Framebuffer& framebuffer,
+           uint32_t* color_buffer, uint32_t flat, bool count)
+      : s(setup), fb(framebuffer), colors(color_buffer), flat_rgba(flat),
+        depth_func(key.depth_func), depth_write(key.depth_write),
+        color_write_mask(key.color_write_mask), counting(count) {}
+
+  // fx: the eight pixels' x as floats (px + lane).
+  FGL_FMA_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, __m256 fx, __m256 fy, __m256i cover) {
     __m256i pass = cover;
     if constexpr (kDepthBits == 24) {
       __m256 z = _mm256_add_ps(eval8(s.z, fx, fy), _mm256_set1_ps(s.z_offset));
@@ -356,19 +371,20 @@ struct WideSpan {
       int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
       const __m256i stored = _mm256_maskload_epi32(depth, cover);
       pass = _mm256_and_si256(
-          cover, depth_passes(key.depth_func, frag, _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff))));
+          cover, depth_passes(depth_func, frag, _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff))));
       if (_mm256_testz_si256(pass, pass)) return;
-      if (key.depth_write) {
+      if (depth_write) {
         const __m256i updated =
             _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(int(0xff000000u))), frag);
         _mm256_maskstore_epi32(depth, pass, updated);
       }
     }
-    passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
+    if (counting)
+      passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
     __m256i rgba = shade8<kFlat, kSpec>(s, fx, fy, flat_rgba);
     int* color = reinterpret_cast<int*>(&colors[idx]);
-    if (key.color_write_mask != 0xffffffffu) {
-      const __m256i write = _mm256_set1_epi32(int(key.color_write_mask));
+    if (color_write_mask != 0xffffffffu) {
+      const __m256i write = _mm256_set1_epi32(int(color_write_mask));
       const __m256i dst = _mm256_maskload_epi32(color, pass);
       rgba = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
     }
@@ -420,19 +436,23 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
                                     _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index()));
     chunk_step[i] = _mm256_set1_epi32(edges.step_x[i] * 8);
   }
-  const __m256i zero = _mm256_setzero_si256();
+  const __m256i zero = _mm256_setzero_si256(), all = _mm256_set1_epi32(-1);
+  const __m256 first_fx = pixel_x(s.x0);
   for (int py = s.y0; py <= s.y1; ++py) {
     const __m256 fy = _mm256_set1_ps(float(py));
     const size_t row = size_t(py) * width;
     __m256i value[kEdges];
     for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
+    __m256 fx = first_fx;
     for (int k = 0, px = s.x0; k < chunks; ++k, px += 8) {
-      __m256i cover = lanes_within(px, s.x0, s.x1);
+      // Only the last chunk of a row can reach past the box.
+      __m256i cover = k + 1 < chunks ? all : lanes_within(px, s.x0, s.x1);
       for (int i = 0; i < kEdges; ++i) {
         cover = _mm256_and_si256(cover, _mm256_cmpgt_epi32(value[i], zero));
         value[i] = _mm256_add_epi32(value[i], chunk_step[i]);
       }
-      if (!_mm256_testz_si256(cover, cover)) span.chunk(row + size_t(px), px, fy, cover);
+      if (!_mm256_testz_si256(cover, cover)) span.chunk(row + size_t(px), fx, fy, cover);
+      fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));  // exact: pixel x stays below 2^24
     }
     for (int i = 0; i < kEdges; ++i)
       row_value[i] = _mm256_add_epi32(row_value[i], _mm256_set1_epi32(edges.step_y[i]));
@@ -442,8 +462,8 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
 
 template <bool kFlat, bool kSpec, int kDepthBits>
 FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
-                             uint32_t* colors, uint32_t flat_rgba) {
-  WideSpan<kFlat, kSpec, kDepthBits> span{key, s, fb, colors, flat_rgba};
+                             uint32_t* colors, uint32_t flat_rgba, bool counting) {
+  WideSpan<kFlat, kSpec, kDepthBits> span(key, s, fb, colors, flat_rgba, counting);
   const size_t width = size_t(fb.width);
   const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
                      : s.num_edges == 4 ? fill_small<4>(s, width, span)
@@ -455,7 +475,13 @@ FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s, Fram
     if (!row_span(s, py, xl, xr)) continue;
     const __m256 fy = _mm256_set1_ps(float(py));
     const size_t row = size_t(py) * width;
-    for (int px = xl; px <= xr; px += 8) span.chunk(row + size_t(px), px, fy, lanes_within(px, xl, xr));
+    __m256 fx = pixel_x(xl);
+    int px = xl;
+    for (; px + 7 <= xr; px += 8) {
+      span.chunk(row + size_t(px), fx, fy, _mm256_set1_epi32(-1));
+      fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
+    }
+    if (px <= xr) span.chunk(row + size_t(px), fx, fy, lanes_within(px, xl, xr));
   }
   return span.passed;
 }
@@ -496,8 +522,8 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
     if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled &&
         !colors.second) {
-      const uint64_t passed =
-          simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba);
+      const uint64_t passed = simd::fill<kFlat, kSpec, kDepthBits>(
+          key, s, fb, colors.first, flat_rgba, target.samples_passed != nullptr);
       if (target.samples_passed) *target.samples_passed += passed;
       return;
     }
