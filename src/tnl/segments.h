@@ -52,9 +52,9 @@ void for_each_segment(GLenum mode, int count, int max_override, std::vector<int>
   const bool fan = mode == GL_TRIANGLE_FAN || mode == GL_POLYGON;
   const int max = max_override ? max_override : fan ? kMaxFanSegmentVertices : kMaxSegmentVertices;
   auto emit = [&](int start, int n) {
-    indices.clear();
-    // Fan segments after the first restart from the hub vertex.
-    for (int i = 0; i < n; ++i) indices.push_back(fan && start > 0 && i == 0 ? 0 : start + i);
+    indices.resize(size_t(n));
+    for (int i = 0; i < n; ++i) indices[size_t(i)] = start + i;
+    if (fan && start > 0) indices[0] = 0;  // fan segments after the first restart from the hub
     segment(indices, start > 0, start + n < count);
   };
   if (count <= max) {
