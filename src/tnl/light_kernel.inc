@@ -7,6 +7,7 @@
 
 using V4 = std::array<Lane, 4>;
 using V3 = std::array<Lane, 3>;
+using Products = ProductsT<Lane>;
 
 FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 splat(const Vec4& v) {
   return {Lane(v[0]), Lane(v[1]), Lane(v[2]), Lane(v[3])};
@@ -44,6 +45,52 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 transform(const Mat4& m, const V4& p) {
                    Lane(M[12 + k]) * p[3];
   return r;
 }
+
+// ---- The material constants (prog_statevars.c), per lane ----------------
+
+// A material attribute as the vertex is lit with it: its colour when
+// GL_COLOR_MATERIAL tracks the attribute.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 material_attribute(const LightingSetup& s, const Material& m,
+                                                      const V4& color, int attribute) {
+  return (s.color_material_bits & (1u << attribute)) ? color : splat(m[size_t(attribute)]);
+}
+
+// STATE_LIGHTPROD: light colour * material, alpha from the material.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 light_product(const Vec4& light, const V4& material) {
+  return {Lane(light[0]) * material[0], Lane(light[1]) * material[1],
+          Lane(light[2]) * material[2], material[3]};
+}
+
+// STATE_LIGHTMODEL_SCENECOLOR: ambient * material ambient + emission,
+// alpha from the diffuse material.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 scene_color(const Vec4& ambient, const V4& material_ambient,
+                                               const V4& emission, const V4& diffuse) {
+  V4 c;
+  for (size_t i = 0; i < 3; ++i) c[i] = Lane(ambient[i]) * material_ambient[i] + emission[i];
+  c[3] = diffuse[3];
+  return c;
+}
+
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void compute_products(const LightingSetup& s, const Material& m,
+                                                      const V4& color, Products& out) {
+  for (int face = 0; face < (s.two_side ? 2 : 1); ++face) {
+    typename Products::Face& f = out.face[face];
+    const V4 ambient = material_attribute(s, m, color, kMatFrontAmbient + face);
+    const V4 diffuse = material_attribute(s, m, color, kMatFrontDiffuse + face);
+    const V4 specular = material_attribute(s, m, color, kMatFrontSpecular + face);
+    f.scene = scene_color(s.model_ambient, ambient,
+                          material_attribute(s, m, color, kMatFrontEmission + face), diffuse);
+    f.shininess = m[size_t(kMatFrontShininess + face)][0];
+    for (int li = 0; li < s.num_lights; ++li) {
+      const LightUnit& u = s.lights[li];
+      f.ambient[li] = light_product(u.ambient, ambient);
+      f.diffuse[li] = light_product(u.diffuse, diffuse);
+      f.specular[li] = light_product(u.specular, specular);
+    }
+  }
+}
+
+// ---- The lighting program -------------------------------------------------
 
 // prog_to_nir's LIT: (1, max(x,0), x <= 0 ? 0 : pow(max(y,0), clamp(w)), 1),
 // the clamp of w as fmin then fmax (a NaN w becomes 128).
@@ -83,36 +130,36 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 transformed_normal(const LightingSetup& s, co
 // One face's contribution of one light (the MAD chain of build_lighting).
 template <bool kFused, unsigned kFlags>
 FGL_LANE_ATTR FGL_ALWAYS_INLINE void accumulate(bool has_att, Lane att, Lane dx, Lane dy, Lane shin,
-                                                const Vec4& ambient, const Vec4& diffuse,
-                                                const Vec4& specular, V4& col0, V4& col1) {
+                                                const V4& ambient, const V4& diffuse,
+                                                const V4& specular, V4& col0, V4& col1) {
   V4 l;
   if (has_att) {
     l = scale4(lit<kFused>(dx, dy, shin), att);
-    col0 = mad(l[0], splat(ambient), col0);
+    col0 = mad(l[0], ambient, col0);
   } else {
     if constexpr (kFlags & kShininessZero)
       l = degenerate_lit(dx);
     else
       l = lit<kFused>(dx, dy, shin);
-    col0 = add(splat(ambient), col0);
+    col0 = add(ambient, col0);
   }
-  col0 = mad(l[1], splat(diffuse), col0);
+  col0 = mad(l[1], diffuse, col0);
   if constexpr (kFlags & kSeparateSpecular)
-    col1 = mad(l[2], splat(specular), col1);
+    col1 = mad(l[2], specular, col1);
   else
-    col0 = mad(l[2], splat(specular), col0);  // _col1 is _col0
+    col0 = mad(l[2], specular, col0);  // _col1 is _col0
 }
 
 // The lit colours of one vertex (or eight): what the scene does not use is
 // compiled out through kFlags, not tested per vertex.
 template <bool kFused, unsigned kFlags>
 FGL_LANE_ATTR FGL_ALWAYS_INLINE void light_lanes(const LightingSetup& s, const V4& position,
-                                                 const V3& normal, const MaterialProducts& m,
+                                                 const V3& normal, const Products& m,
                                                  V4& front0, V4& front1, V4& back0, V4& back1) {
   constexpr bool two_side = kFlags & kTwoSide;
   constexpr bool shininess_zero = kFlags & kShininessZero;
-  const MaterialProducts::Face& front = m.face[0];
-  const MaterialProducts::Face& back = m.face[1];
+  const typename Products::Face& front = m.face[0];
+  const typename Products::Face& back = m.face[1];
   const V4 n = transformed_normal(s, normal);
   V4 eye{}, eye_hat{};
   if constexpr (kFlags & kEyePosition) {
@@ -120,9 +167,9 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE void light_lanes(const LightingSetup& s, const V
     if (s.local_viewer) eye_hat = normalize_vec3(eye);
   }
   const Lane front_shin = front.shininess;
-  const Lane back_shin = two_side ? back.shininess : 0.0f;
-  V4 col0 = splat(front.scene), col1 = splat({0.0f, 0.0f, 0.0f, 1.0f});
-  V4 bcol0 = two_side ? splat(back.scene) : V4{}, bcol1 = col1;
+  const Lane back_shin = two_side ? back.shininess : Lane(0.0f);
+  V4 col0 = front.scene, col1 = splat({0.0f, 0.0f, 0.0f, 1.0f});
+  V4 bcol0 = two_side ? back.scene : V4{}, bcol1 = col1;
   const Lane front_alpha = col0[3], back_alpha = bcol0[3];
 
   for (int li = 0; li < s.num_lights; ++li) {

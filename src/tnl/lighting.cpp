@@ -164,45 +164,6 @@ LightingSetup setup_lighting(Context& ctx) {
 
 namespace {
 
-// The material of one vertex: tracked attributes follow its colour.
-Material effective_material(const LightingSetup& s, const Material& m, const Vec4& color) {
-  Material r = m;
-  if (s.color_material_bits)
-    for (int a = 0; a < kNumMaterialAttribs; ++a)
-      if (s.color_material_bits & (1u << a)) r[size_t(a)] = color;
-  return r;
-}
-
-// STATE_LIGHTPROD: light colour * material, alpha from the material.
-Vec4 light_product(const Vec4& light, const Vec4& material) {
-  return {light[0] * material[0], light[1] * material[1], light[2] * material[2], material[3]};
-}
-
-// STATE_LIGHTMODEL_SCENECOLOR: ambient * material ambient + emission,
-// alpha from the diffuse material.
-Vec4 scene_color(const Vec4& ambient, const Material& m, int face) {
-  Vec4 c;
-  for (int i = 0; i < 3; ++i)
-    c[size_t(i)] = ambient[size_t(i)] * m[size_t(kMatFrontAmbient + face)][size_t(i)] +
-                   m[size_t(kMatFrontEmission + face)][size_t(i)];
-  c[3] = m[size_t(kMatFrontDiffuse + face)][3];
-  return c;
-}
-
-void compute_products(const LightingSetup& s, const Material& m, MaterialProducts& out) {
-  for (int face = 0; face < (s.two_side ? 2 : 1); ++face) {
-    MaterialProducts::Face& f = out.face[face];
-    f.scene = scene_color(s.model_ambient, m, face);
-    f.shininess = m[size_t(kMatFrontShininess + face)][0];
-    for (int li = 0; li < s.num_lights; ++li) {
-      const LightUnit& u = s.lights[li];
-      f.ambient[li] = light_product(u.ambient, m[size_t(kMatFrontAmbient + face)]);
-      f.diffuse[li] = light_product(u.diffuse, m[size_t(kMatFrontDiffuse + face)]);
-      f.specular[li] = light_product(u.specular, m[size_t(kMatFrontSpecular + face)]);
-    }
-  }
-}
-
 // The bits of the lighting key the per-vertex kernels are specialised on.
 enum KernelFlag : unsigned {
   kTwoSide = 1u << 0,
@@ -261,14 +222,42 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE void scatter(const eight_lanes::V4& v, LitColor
     out[j].*member = {lanes[0][j], lanes[1][j], lanes[2][j], lanes[3][j]};
 }
 
+// The products of eight vertices: the uniform ones in every lane, or those
+// of the material with each vertex's colour.
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE void lane_products(const LightingSetup& s,
+                                                    const MaterialProducts* uniform,
+                                                    const Material& material, const Vec4* colors,
+                                                    eight_lanes::Products& out) {
+  if (!uniform) {
+    eight_lanes::V4 color;
+    for (size_t k = 0; k < 4; ++k) color[k] = gather(colors, k);
+    eight_lanes::compute_products(s, material, color, out);
+    return;
+  }
+  for (int face = 0; face < (s.two_side ? 2 : 1); ++face) {
+    const MaterialProducts::Face& f = uniform->face[face];
+    eight_lanes::Products::Face& l = out.face[face];
+    l.scene = eight_lanes::splat(f.scene);
+    l.shininess = f.shininess;
+    for (int li = 0; li < s.num_lights; ++li) {
+      l.ambient[li] = eight_lanes::splat(f.ambient[li]);
+      l.diffuse[li] = eight_lanes::splat(f.diffuse[li]);
+      l.specular[li] = eight_lanes::splat(f.specular[li]);
+    }
+  }
+}
+
 template <unsigned kFlags>
 FGL_FMA_KERNEL void light_vertices_fused(const LightingSetup& s, const Vec4* positions,
-                                         const Vec3* normals, const MaterialProducts& m,
+                                         const Vec3* normals, const MaterialProducts* uniform,
+                                         const Material& material, const Vec4* colors,
                                          LitColors* out) {
   eight_lanes::V4 p;
   eight_lanes::V3 n;
   for (size_t k = 0; k < 4; ++k) p[k] = gather(positions, k);
   for (size_t k = 0; k < 3; ++k) n[k] = gather(normals, k);
+  eight_lanes::Products m;
+  lane_products(s, uniform, material, colors, m);
   eight_lanes::V4 front0, front1, back0, back1;
   eight_lanes::light_lanes<true, kFlags>(s, p, n, m, front0, front1, back0, back1);
   scatter(front0, out, &LitColors::front0);
@@ -328,7 +317,7 @@ LightVerticesFn pick_eight_lane_kernel(bool fused, const LightingSetup& s) {
 const MaterialProducts& MaterialCache::get(const LightingSetup& s, const Material& material,
                                            const Vec4& color) {
   if (&material == material_ && (!s.color_material_bits || color == color_)) return products_;
-  compute_products(s, effective_material(s, material, color), products_);
+  one_lane::compute_products(s, material, color, products_);
   material_ = &material;
   color_ = color;
   return products_;

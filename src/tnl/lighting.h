@@ -44,14 +44,19 @@ struct LightUnit {
 // colour (STATE_LIGHTMODEL_SCENECOLOR), the shininess and, for each enabled
 // light, STATE_LIGHTPROD of its ambient, diffuse and specular colour. They
 // change only with the material, or per vertex with GL_COLOR_MATERIAL.
-struct MaterialProducts {
+// Over a lane type (tnl/light_kernel.inc): float here, eight lanes when
+// the colours of eight vertices make them differ.
+template <class Lane>
+struct ProductsT {
+  using V4 = std::array<Lane, 4>;
   struct Face {
-    Vec4 scene;
-    float shininess;
-    Vec4 ambient[kMaxLights], diffuse[kMaxLights], specular[kMaxLights];
+    V4 scene;
+    Lane shininess;
+    V4 ambient[kMaxLights], diffuse[kMaxLights], specular[kMaxLights];
   };
   Face face[2];  // front, back (two-sided lighting only)
 };
+using MaterialProducts = ProductsT<float>;
 
 struct LightingSetup;
 
@@ -71,10 +76,12 @@ class MaterialCache {
 // Lights one vertex: object position, raw normal, its material's products.
 using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const Vec3& normal,
                                const MaterialProducts& material, LitColors& out);
-// Lights eight vertices of one material at once, with the same results.
+// Lights eight vertices of one material at once, with the same results:
+// with the products `uniform` to all eight, or (nullptr) those of `material`
+// with each vertex's colour in `colors` (GL_COLOR_MATERIAL).
 using LightVerticesFn = void (*)(const LightingSetup&, const Vec4* positions,
-                                 const Vec3* normals, const MaterialProducts& material,
-                                 LitColors* out);
+                                 const Vec3* normals, const MaterialProducts* uniform,
+                                 const Material& material, const Vec4* colors, LitColors* out);
 
 // Everything per draw: the program key, its constants, and the per-vertex
 // kernel specialised on the key (two-sided, separate specular, shininess 0,

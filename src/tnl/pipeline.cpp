@@ -168,8 +168,8 @@ void store_lit(const LightingSetup& lighting, const LitColors& lit, ClipVertex& 
 }
 
 // Lights the batch's first `count` vertices: eight at a time where eight
-// consecutive ones share a material that their colour does not change
-// (GL_COLOR_MATERIAL), one at a time otherwise. The results are the same.
+// consecutive ones share a material (their colours may differ under
+// GL_COLOR_MATERIAL), one at a time otherwise. The results are the same.
 void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t count,
                  std::vector<ClipVertex>& out) {
   MaterialCache material;
@@ -182,7 +182,8 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
     store_lit(lighting, lit, out[i]);
   };
   size_t i = 0;
-  if (lighting.light_vertices && !lighting.color_material_bits) {
+  if (lighting.light_vertices) {
+    const bool tracking = lighting.color_material_bits != 0;
     for (; i + 8 <= count; i += 8) {
       const uint32_t* index = &batch.material_index[i];
       if (!std::all_of(index + 1, index + 8, [&](uint32_t m) { return m == index[0]; })) {
@@ -190,7 +191,9 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
         continue;
       }
       LitColors lit[8];
-      lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i], products(i), lit);
+      lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i],
+                              tracking ? nullptr : &products(i), batch.materials[index[0]],
+                              &batch.color[i], lit);
       for (size_t j = 0; j < 8; ++j) store_lit(lighting, lit[j], out[i + j]);
     }
   }
