@@ -70,9 +70,10 @@ target_include_directories(fixedgl
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Only the GL/OSMesa API is exported (GLAPI marks it, the version script
 # enforces it); -Bsymbolic keeps our own calls inside the library even when
-# another libGL is loaded beside us.
+# another libGL is loaded beside us. -z nodelete: dlclose() never unmaps the
+# library, whose worker threads (FIXEDGL_THREADS) sleep inside its code.
 set_target_properties(fixedgl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
-target_link_options(fixedgl PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined
+target_link_options(fixedgl PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined -Wl,-z,nodelete
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
 set_property(TARGET fixedgl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/fixedgl.map)
 target_link_libraries(fixedgl PRIVATE m ${CMAKE_DL_LIBS} pthread)
