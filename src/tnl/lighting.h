@@ -5,18 +5,25 @@
 // lighting exactly where Mesa chooses it (_NeedEyeCoords).
 #pragma once
 
+#include <immintrin.h>
+
 #include "state/context.h"
 
 namespace fgl::tnl {
 
 // TRANSFORM_POINT and TRANSFORM_DIRECTION (m_matrix.h), for glLight.
-// Inline: the vertex stage transforms every vertex with it.
+// Inline: the vertex stage transforms every vertex with it. Each component
+// is ((M0*x + M4*y) + M8*z) + M12*w, unfused; SSE computes the four
+// components side by side in exactly that order.
 inline Vec4 transform_point(const Mat4& m, const float* p) {
   const float* M = m.m.data();
-  return {M[0] * p[0] + M[4] * p[1] + M[8] * p[2] + M[12] * p[3],
-          M[1] * p[0] + M[5] * p[1] + M[9] * p[2] + M[13] * p[3],
-          M[2] * p[0] + M[6] * p[1] + M[10] * p[2] + M[14] * p[3],
-          M[3] * p[0] + M[7] * p[1] + M[11] * p[2] + M[15] * p[3]};
+  __m128 r = _mm_mul_ps(_mm_loadu_ps(M), _mm_set1_ps(p[0]));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_loadu_ps(M + 4), _mm_set1_ps(p[1])));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_loadu_ps(M + 8), _mm_set1_ps(p[2])));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_loadu_ps(M + 12), _mm_set1_ps(p[3])));
+  Vec4 out;
+  _mm_storeu_ps(out.data(), r);
+  return out;
 }
 Vec3 transform_direction(const Mat4& m, const float* d);
 
