@@ -5,10 +5,29 @@
 
 #include <GL/gl.h>
 
+#include <cstddef>
 #include <cstdint>
+#include <new>
 #include <vector>
 
 namespace fgl {
+
+// Buffers start on a cache line (malloc's large blocks are 16 bytes past
+// one): a 64-pixel tile row is then whole cache lines, so tiles shaded on
+// different threads share none, and eight-pixel chunks split fewer lines.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}  // NOLINT: rebinding
+  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, size_t) { ::operator delete(p, kAlignment); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+};
+template <class T>
+using PixelVector = std::vector<T, CacheLineAllocator<T>>;
 
 // The depth/stencil formats OSMesa chooses (osmesa.c
 // OSMesaCreateContextAttribs): Z24_S8 keeps stencil in the top byte.
@@ -32,13 +51,13 @@ struct Framebuffer {
   // RGBA8, byte order R, G, B, A in memory. The back buffer of a
   // double-buffered (GLX) framebuffer, else the one front buffer (OSMesa's
   // buffers and single-buffered visuals).
-  std::vector<uint32_t> color;
+  PixelVector<uint32_t> color;
   // The front buffer beside `color` when double-buffered: the image the
   // last glXSwapBuffers showed, or what was drawn into it since. Like Mesa's
   // xlib driver (xm_st.c xmesa_st_framebuffer_validate) it is in use only
   // from the first draw or read of the front on, until then a copy of the
   // back made at each swap (at the first use, if no swap came before).
-  std::vector<uint32_t> front;
+  PixelVector<uint32_t> front;
   bool front_in_use = false;
   DepthFormat depth_format = DepthFormat::kNone;
   // A back buffer exists beside the front one (GLX double-buffered
@@ -47,8 +66,8 @@ struct Framebuffer {
   // The separate front buffer was drawn to since the window system last
   // showed it (Mesa's st_renderbuffer::defined, st_manager_flush_frontbuffer).
   bool front_drawn = false;
-  std::vector<uint16_t> depth16;  // kZ16
-  std::vector<uint32_t> depth32;  // kZ24X8 / kZ24S8 (depth in the low 24 bits) / kS8
+  PixelVector<uint16_t> depth16;  // kZ16
+  PixelVector<uint32_t> depth32;  // kZ24X8 / kZ24S8 (depth in the low 24 bits) / kS8
 
   void resize(int w, int h, DepthFormat format);
   bool has_depth() const {
