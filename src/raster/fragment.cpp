@@ -3,6 +3,7 @@
 // stencil and depth (lp_bld_depth.c), blending or logic op
 // (lp_bld_blend_aos.c), the colour write mask.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "numerics/numerics.h"
@@ -395,11 +396,13 @@ struct WideSpan {
 // The edge functions of a small primitive in 32 bits, relative to its box,
 // where llvmpipe's per-pixel test c - dcdx*256*px + dcdy*256*py > 0 can be
 // evaluated lane by lane instead of solving each row for its span.
+// std::array, not C arrays: a box (a point) has no edges, and a C array
+// may not have zero length.
 template <int kEdges>
 struct SmallEdges {
-  int32_t at_origin[kEdges];  // the value at (x0, y0)
-  int32_t step_x[kEdges];     // change per pixel to the right
-  int32_t step_y[kEdges];     // change per row down
+  std::array<int32_t, kEdges> at_origin;  // the value at (x0, y0)
+  std::array<int32_t, kEdges> step_x;     // change per pixel to the right
+  std::array<int32_t, kEdges> step_y;     // change per row down
 
   // False when some value over the box, widened to whole chunks, needs more
   // than 32 bits: a linear function is extreme at the corners.
@@ -430,7 +433,8 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
   const int chunks = (s.x1 - s.x0) / 8 + 1;
   SmallEdges<kEdges> edges;
   if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks)) return false;
-  __m256i row_value[kEdges], chunk_step[kEdges];
+  constexpr int kSlots = kEdges > 0 ? kEdges : 1;  // no zero-length arrays
+  __m256i row_value[kSlots], chunk_step[kSlots];
   for (int i = 0; i < kEdges; ++i) {
     row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]),
                                     _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index()));
@@ -441,7 +445,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
   for (int py = s.y0; py <= s.y1; ++py) {
     const __m256 fy = _mm256_set1_ps(float(py));
     const size_t row = size_t(py) * width;
-    __m256i value[kEdges];
+    __m256i value[kSlots];
     for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
     __m256 fx = first_fx;
     for (int k = 0, px = s.x0; k < chunks; ++k, px += 8) {
