@@ -38,6 +38,7 @@ add_executable(fixedgl_conformance
   runner.cpp
   scenes.cpp
   scenes_raster.cpp
+  scenes_accum.cpp
   scenes_transform.cpp
   scenes_random.cpp
   scenes_batching.cpp

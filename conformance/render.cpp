@@ -46,8 +46,8 @@ Surface::Surface(const GLDispatch& gl, const Scene& scene) : gl_(gl), scene_(sce
   color_bytes_ = static_cast<std::size_t>(scene.width) * scene.height * bpp;
   buffer_.assign(color_bytes_, kFill);
   buffer_.resize(color_bytes_ + kGuardBytes, kGuard);
-  context_ = gl.OSMesaCreateContextExt(scene.format, scene.depth_bits, scene.stencil_bits, 0,
-                                       nullptr);
+  context_ = gl.OSMesaCreateContextExt(scene.format, scene.depth_bits, scene.stencil_bits,
+                                       scene.accum_bits, nullptr);
   if (!context_) failure_ = "OSMesaCreateContextExt failed";
 }
 

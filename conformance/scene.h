@@ -13,6 +13,9 @@ struct Scene {
   std::string name;  // unique; also used for file names, so [a-z0-9_] only
   int width = 64, height = 64;
   int depth_bits = 24, stencil_bits = 8;
+  // OSMesaCreateContextExt's accumBits: above 0, the context has an
+  // accumulation buffer (16 bits a channel in Mesa, whatever the number).
+  int accum_bits = 0;
   GLenum format = OSMESA_RGBA;
   // Issues every GL call of the frame, including glViewport, the matrices and
   // glClear; the runner calls glFinish afterwards. It must be repeatable: a
@@ -68,3 +71,5 @@ void add_pixel_scenes(std::vector<Scene>& scenes);
 void add_line_scenes(std::vector<Scene>& scenes);
 // Per-fragment operations: scissor (scenes_fragment.cpp).
 void add_fragment_scenes(std::vector<Scene>& scenes);
+// glAccum and the accumulation buffer (scenes_accum.cpp).
+void add_accum_scenes(std::vector<Scene>& scenes);

@@ -14,6 +14,7 @@ std::vector<Scene> all_scenes() {
   add_stress_suite_scenes(scenes);
   add_list_scenes(scenes);
   add_fragment_scenes(scenes);
+  add_accum_scenes(scenes);
   add_line_scenes(scenes);
   add_bitmap_scenes(scenes);
   add_pixel_scenes(scenes);

@@ -41,6 +41,7 @@ target_link_libraries(fixedgl_thread_tests PRIVATE
   fixedgl_core GTest::gtest_main Threads::Threads m ${CMAKE_DL_LIBS})
 
 add_executable(fixedgl_vs_mesa_tests
+  accum_test.cpp
   matrix_test.cpp
   api_errors_test.cpp
   api_state_test.cpp

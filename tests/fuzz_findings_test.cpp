@@ -262,7 +262,7 @@ TEST(FuzzFindingsVsMesa, ListsCompileBeginEndMisuseAsMesa) {
            t.gl.LineWidth(5.0f);
            t.gl.Clear(GL_COLOR_BUFFER_BIT);
            t.gl.Rectf(0.0f, 0.0f, 1.0f, 1.0f);
-           t.gl.ClearAccum(0.0f, 0.0f, 0.0f, 0.0f);  // not implemented, its error is
+           t.gl.ClearAccum(0.0f, 0.0f, 0.0f, 0.0f);
            t.gl.End();
            t.gl.EndList();
            t.error("compile " + error_name(mode));

@@ -1,6 +1,7 @@
 // Whole-framebuffer commands: clears, pixel store, readback, flush.
 #include "api/api.h"
 #include "numerics/numerics.h"
+#include "raster/accum.h"
 #include "raster/bitmap.h"
 #include "raster/clear.h"
 #include "raster/readback.h"
@@ -37,6 +38,29 @@ FGL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth) {
 FGL_EXPORT void GLAPIENTRY glClearStencil(GLint s) {
   if (Context* ctx = api::context()) FGL_COMPILE(ctx, glClearStencil(s));
   if (Context* ctx = api::context_outside_begin_end()) ctx->stencil.clear = s;
+}
+
+// Stored clamped to [-1, 1] with Mesa's CLAMP, so NaN becomes -1 (accum.c).
+FGL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glClearAccum(r, g, b, a));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const auto clamp = [](float x) { return x > -1.0f ? (x > 1.0f ? 1.0f : x) : -1.0f; };
+  ctx->accum.clear = {clamp(r), clamp(g), clamp(b), clamp(a)};
+}
+
+// _mesa_Accum: the stored vertices are drawn before anything is checked;
+// then the op, then the buffer. Selection and feedback accumulate nothing.
+FGL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  FGL_COMPILE(ctx, glAccum(op, value));
+  api::flush_vertices(*ctx);
+  if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD)
+    return ctx->record_error(GL_INVALID_ENUM);
+  if (!ctx->draw_buffer || !ctx->draw_buffer->has_accum())
+    return ctx->record_error(GL_INVALID_OPERATION);
+  if (ctx->render_mode == GL_RENDER) raster::accumulate(*ctx, op, value);
 }
 
 namespace {

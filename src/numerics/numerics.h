@@ -156,6 +156,28 @@ inline float int_to_float(int32_t i) {
   return float(double(2.0f * float(i) + 1.0f) * (1.0f / 4294967294.0));
 }
 
+// A colour buffer's byte as Mesa's format unpacking reads it
+// (_mesa_unorm_to_float): times the float reciprocal, not a division.
+inline float unorm8_to_float(uint8_t u) { return float(u) * (1.0f / 255.0f); }
+
+// ---- The accumulation buffer (main/accum.c on a GL_RGBA16_SNORM buffer
+// the CPU reads and writes).
+
+// accum.c's (GLshort) casts of floats, as x86-64 compiles them: the
+// truncating 32-bit conversion (INT32_MIN for NaN and values beyond 2^31),
+// then the low 16 bits, so out-of-range values wrap instead of saturating.
+inline int16_t truncate_to_short(float x) { return int16_t(uint16_t(truncate_to_int(x))); }
+
+// The sums accum.c stores into GLshort (acc += incr): int arithmetic, the
+// low 16 bits kept.
+inline int16_t wrap_to_short(int32_t x) { return int16_t(uint16_t(uint32_t(x))); }
+
+// FLOAT_TO_SHORT (macros.h), which packs glClearAccum's value (already
+// clamped to [-1, 1]): ((int)(65535 * x) - 1) / 2, C's division truncating.
+inline int16_t clear_accum_to_short(float x) {
+  return int16_t((truncate_to_int(65535.0f * x) - 1) / 2);
+}
+
 }  // namespace fgl::numerics
 
 namespace fgl::numerics {

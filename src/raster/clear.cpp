@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "numerics/numerics.h"
+#include "raster/accum.h"
 #include "raster/bitmap.h"
 #include "raster/draw_target.h"
 
@@ -22,13 +23,6 @@ uint32_t pack_clear_color(const Vec4& c, bool through_quad) {
     rgba |= uint32_t(v) << (8 * i);
   }
   return rgba;
-}
-
-// Applies f(index) to every pixel of the target rectangle.
-template <class F>
-void for_each_pixel(const Framebuffer& fb, const DrawTarget& t, F&& f) {
-  for (int y = t.y0; y < t.y1; ++y)
-    for (int x = t.x0; x < t.x1; ++x) f(size_t(y) * size_t(fb.width) + size_t(x));
 }
 
 // A scissor box that leaves part of the buffer out, or a partial colour
@@ -105,6 +99,7 @@ void clear(Context& ctx, GLbitfield mask) {
   const bool depth = (mask & GL_DEPTH_BUFFER_BIT) && ctx.depth.write_mask;
   const bool stencil = mask & GL_STENCIL_BUFFER_BIT;
   if (depth || stencil) clear_depth_stencil(ctx, *fb, t, scissored, depth, stencil);
+  if (mask & GL_ACCUM_BUFFER_BIT) clear_accum(ctx);  // last, as in st_Clear
 }
 
 }  // namespace fgl::raster

@@ -29,4 +29,12 @@ inline bool scissor_cuts(const Context& ctx) {
   return s.test && (s.x > 0 || s.y > 0 || s.x + s.width < fb->width || s.y + s.height < fb->height);
 }
 
+// Applies f(index) to every pixel of the target rectangle (an index into
+// the framebuffer's colour and depth arrays).
+template <class F>
+void for_each_pixel(const Framebuffer& fb, const DrawTarget& t, F&& f) {
+  for (int y = t.y0; y < t.y1; ++y)
+    for (int x = t.x0; x < t.x1; ++x) f(size_t(y) * size_t(fb.width) + size_t(x));
+}
+
 }  // namespace fgl::raster

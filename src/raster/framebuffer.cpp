@@ -4,7 +4,7 @@
 
 namespace fgl {
 
-void Framebuffer::resize(int w, int h, DepthFormat format) {
+void Framebuffer::resize(int w, int h, DepthFormat format, bool with_accum) {
   width = w;
   height = h;
   depth_format = format;
@@ -12,6 +12,7 @@ void Framebuffer::resize(int w, int h, DepthFormat format) {
   color.assign(n, 0);
   depth16.clear();
   depth32.clear();
+  accum.assign(with_accum ? 4 * n : 0, 0);
   if (format == DepthFormat::kZ16)
     depth16.assign(n, 0);
   else if (format != DepthFormat::kNone)

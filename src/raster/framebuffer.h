@@ -23,8 +23,17 @@ struct Framebuffer {
   bool double_buffered = false;
   std::vector<uint16_t> depth16;  // kZ16
   std::vector<uint32_t> depth32;  // kZ24X8 / kZ24S8 (depth in the low 24 bits) / kS8
+  // The accumulation buffer, R, G, B, A per pixel in the rows of `color`:
+  // OSMesa's GL_RGBA16_SNORM renderbuffer, which main/accum.c reads and
+  // writes on the CPU. Empty when the context was made without one.
+  std::vector<int16_t> accum;
+  static constexpr int kAccumBits = 16;
 
-  void resize(int w, int h, DepthFormat format);
+  // Mesa allocates the accumulation buffer with malloc (renderbuffer.c),
+  // so its contents before the first clear are undefined; FixedGL's start
+  // as zeros.
+  void resize(int w, int h, DepthFormat format, bool with_accum = false);
+  bool has_accum() const { return !accum.empty(); }
   bool has_depth() const {
     return depth_format == DepthFormat::kZ16 || depth_format == DepthFormat::kZ24X8 ||
            depth_format == DepthFormat::kZ24S8;

@@ -18,6 +18,7 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_DEPTH_BUFFER_BIT), &AttribSnapshot::depth, &Context::depth);
   f(GLbitfield(GL_COLOR_BUFFER_BIT), &AttribSnapshot::color_buffer, &Context::color_buffer);
   f(GLbitfield(GL_STENCIL_BUFFER_BIT), &AttribSnapshot::stencil, &Context::stencil);
+  f(GLbitfield(GL_ACCUM_BUFFER_BIT), &AttribSnapshot::accum, &Context::accum);
   f(GLbitfield(GL_SCISSOR_BIT), &AttribSnapshot::scissor, &Context::scissor);
   f(GLbitfield(GL_POLYGON_BIT), &AttribSnapshot::polygon, &Context::polygon);
   f(GLbitfield(GL_LIGHTING_BIT), &AttribSnapshot::lighting, &Context::lighting);

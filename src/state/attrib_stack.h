@@ -22,6 +22,7 @@ struct AttribSnapshot {
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;
+  AccumState accum;
   ScissorState scissor;
   PolygonState polygon;
   LightingState lighting;

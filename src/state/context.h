@@ -165,6 +165,12 @@ struct ColorBufferState {
   }
 };
 
+// GL_ACCUM_BUFFER_BIT: glClearAccum's value, clamped to [-1, 1] as Mesa
+// stores it (accum.c).
+struct AccumState {
+  Vec4 clear{0.0f, 0.0f, 0.0f, 0.0f};
+};
+
 // GL_POLYGON_STIPPLE_BIT: row i is window row y with y % 32 == i, bit 31
 // the pixel with x % 32 == 0 (Mesa's PolygonStipple); all set at first.
 struct PolygonStippleState {
@@ -588,6 +594,7 @@ struct Context {
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;
+  AccumState accum;
   ScissorState scissor;
   PolygonState polygon;
   LightingState lighting;

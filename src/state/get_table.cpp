@@ -22,6 +22,7 @@ void push_vec4(const Vec4& v, GetValues& out) {
 
 const Framebuffer* fb(const Context& c) { return c.draw_buffer; }
 int color_bits(const Context& c) { return fb(c) ? 8 : 0; }
+int accum_bits(const Context& c) { return fb(c) && fb(c)->has_accum() ? Framebuffer::kAccumBits : 0; }
 
 // _mesa_get_stencil_ref: the reference clamped to the draw buffer's range.
 GLint stencil_ref(const Context& c, int face) {
@@ -151,6 +152,11 @@ const GetParam kGetParams[] = {
     FGL_GET(GL_ALPHA_BITS, kInteger, out.push(color_bits(c))),
     FGL_GET(GL_DEPTH_BITS, kInteger, out.push(fb(c) ? fb(c)->depth_bits() : 0)),
     FGL_GET(GL_STENCIL_BITS, kInteger, out.push(fb(c) ? fb(c)->stencil_bits() : 0)),
+    FGL_GET(GL_ACCUM_RED_BITS, kInteger, out.push(accum_bits(c))),
+    FGL_GET(GL_ACCUM_GREEN_BITS, kInteger, out.push(accum_bits(c))),
+    FGL_GET(GL_ACCUM_BLUE_BITS, kInteger, out.push(accum_bits(c))),
+    FGL_GET(GL_ACCUM_ALPHA_BITS, kInteger, out.push(accum_bits(c))),
+    FGL_GET(GL_ACCUM_CLEAR_VALUE, kNormalized, push_vec4(c.accum.clear, out)),
     FGL_GET(GL_RGBA_MODE, kBoolean, out.push(1)),
     FGL_GET(GL_INDEX_MODE, kBoolean, out.push(0)),
     FGL_GET(GL_DOUBLEBUFFER, kBoolean, out.push(c.draw_buffer && c.draw_buffer->double_buffered)),

@@ -18,6 +18,9 @@ struct osmesa_context {
   fgl::Context gl;
   GLenum format = OSMESA_RGBA;
   fgl::DepthFormat depth_format = fgl::DepthFormat::kNone;
+  // OSMESA_ACCUM_BITS > 0 gives an accumulation buffer, always 16 bits a
+  // channel (osmesa.c: PIPE_FORMAT_R16G16B16A16_SNORM).
+  bool accum = false;
   fgl::Framebuffer fb;
   // The bound user buffer.
   void* buffer = nullptr;
@@ -160,7 +163,7 @@ void fgl::winsys::set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks) {
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
                                                                OSMesaContext /*sharelist*/) {
   GLenum format = GL_RGBA;
-  int depth_bits = 0, stencil_bits = 0;
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
   for (int i = 0; attribs && attribs[i]; i += 2) {
     const int value = attribs[i + 1];
     switch (attribs[i]) {
@@ -178,6 +181,7 @@ FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attrib
         break;
       case OSMESA_ACCUM_BITS:
         if (value < 0) return nullptr;
+        accum_bits = value;
         break;
       case OSMESA_PROFILE:
         if (value != OSMESA_CORE_PROFILE && value != OSMESA_COMPAT_PROFILE) return nullptr;
@@ -199,6 +203,7 @@ FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attrib
   if (!c) return nullptr;
   c->format = format;
   c->depth_format = choose_depth_format(depth_bits, stencil_bits);
+  c->accum = accum_bits > 0;
   c->gl.present = &present;
   c->gl.winsys = c;
   return c;
@@ -239,7 +244,7 @@ FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer,
     return GL_FALSE;
   }
   if (c->fb.width != width || c->fb.height != height || c->type != type) {
-    c->fb.resize(width, height, c->depth_format);
+    c->fb.resize(width, height, c->depth_format, c->accum);
     c->depth_copy.clear();
   }
   c->buffer = buffer;

@@ -186,7 +186,7 @@ void Contexts::create(Input& in) {
   static const int kDepthBits[] = {0, 16, 24, 32, 8, -1};
   static const int kStencilBits[] = {0, 8, 8, 0, 16, -1};
   const int depth = kDepthBits[in.below(6)], stencil = kStencilBits[in.below(6)];
-  const int accum = in.chance(8) ? -1 : 0;
+  const int accum = in.chance(8) ? -1 : (in.chance(2) ? 16 : 0);
   OSMesaContext ctx = OSMesaCreateContextExt(format, depth, stencil, accum, nullptr);
   // osmesa.c: an unknown format or a negative size is refused.
   const bool valid = format != 0x1234 && depth >= 0 && stencil >= 0 && accum >= 0;

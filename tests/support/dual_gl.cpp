@@ -40,7 +40,8 @@ bool both_loaded() {
 
 OffscreenContext::OffscreenContext(const GLDispatch& gl_in, const ContextSpec& spec)
     : gl(gl_in), buffer_(size_t(spec.width) * size_t(spec.height), 0u) {
-  ctx_ = gl.OSMesaCreateContextExt(OSMESA_RGBA, spec.depth_bits, spec.stencil_bits, 0, nullptr);
+  ctx_ = gl.OSMesaCreateContextExt(OSMESA_RGBA, spec.depth_bits, spec.stencil_bits,
+                                   spec.accum_bits, nullptr);
   ok_ = ctx_ && gl.OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, spec.width,
                                      spec.height);
   if (!ok_) ADD_FAILURE() << gl.path << ": cannot create and bind an OSMesa context";

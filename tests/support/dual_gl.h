@@ -34,6 +34,7 @@ bool both_loaded();
 struct ContextSpec {
   int depth_bits = 24;
   int stencil_bits = 8;
+  int accum_bits = 0;  // above 0: with an accumulation buffer
   int width = 16;
   int height = 16;
 };
