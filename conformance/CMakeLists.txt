@@ -39,6 +39,7 @@ add_executable(fixedgl_conformance
   scenes.cpp
   scenes_raster.cpp
   scenes_accum.cpp
+  scenes_list_attribs.cpp
   scenes_transform.cpp
   scenes_random.cpp
   scenes_batching.cpp

@@ -53,6 +53,9 @@ void add_stress_scenes(std::vector<Scene>& scenes);
 void add_stress_suite_scenes(std::vector<Scene>& scenes);
 // Display lists (scenes_lists.cpp).
 void add_list_scenes(std::vector<Scene>& scenes);
+// Secondary colours, fog coordinates and edge flags per vertex in display
+// lists (scenes_list_attribs.cpp).
+void add_list_attrib_scenes(std::vector<Scene>& scenes);
 // GL_FOG (scenes_fog.cpp).
 void add_fog_scenes(std::vector<Scene>& scenes);
 // GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.

@@ -13,6 +13,7 @@ std::vector<Scene> all_scenes() {
   add_stress_scenes(scenes);
   add_stress_suite_scenes(scenes);
   add_list_scenes(scenes);
+  add_list_attrib_scenes(scenes);
   add_fragment_scenes(scenes);
   add_accum_scenes(scenes);
   add_line_scenes(scenes);

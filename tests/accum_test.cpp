@@ -4,7 +4,6 @@
 // step. The images glAccum makes are the conformance scenes' (accum_*).
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -51,20 +50,6 @@ void accum_bits(Trace& t) {
     t.booleans(pname, 1, "GL_ACCUM_*_BITS");
   }
   t.error("after the queries", GL_NO_ERROR);
-}
-
-// The colour buffer as glReadPixels returns it, for cases that look at
-// what glAccum did.
-void pixels(Trace& t, const std::string& label) {
-  std::vector<uint8_t> rgba(16 * 16 * 4);
-  t.gl.ReadPixels(0, 0, 16, 16, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  std::string hex;
-  for (uint8_t b : rgba) {
-    char text[4];
-    std::snprintf(text, sizeof text, "%02x", b);
-    hex += text;
-  }
-  t.note(label, hex);
 }
 
 // A smooth triangle over most of the window.
@@ -270,9 +255,9 @@ TEST(AccumVsMesa, NonFiniteValuesAreNoErrorAndGiveMesasImage) {
                          t.gl.Accum(op, value);
                          t.error("glAccum", GL_NO_ERROR);
                          t.gl.Accum(GL_RETURN, 1.0f);
-                         pixels(t, "returned");
+                         t.pixels("returned", 16, 16);
                          t.gl.Accum(GL_RETURN, -64.0f);
-                         pixels(t, "returned negated and scaled up");
+                         t.pixels("returned negated and scaled up", 16, 16);
                        },
                        with_accum()});
     }
@@ -298,9 +283,9 @@ TEST(AccumVsMesa, SelectionAndFeedbackModesDoNothing) {
                 t.gl.Accum(GL_RETURN, 0.5f);
                 t.gl.RenderMode(GL_RENDER);
                 t.error("after both modes", GL_NO_ERROR);
-                pixels(t, "colour buffer untouched");
+                t.pixels("colour buffer untouched", 16, 16);
                 t.gl.Accum(GL_RETURN, 1.0f);
-                pixels(t, "accumulation buffer untouched");
+                t.pixels("accumulation buffer untouched", 16, 16);
               },
               with_accum()}});
 }

@@ -40,6 +40,7 @@ FGL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list) {
 }
 
 FGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode) {
+  if (Context* ctx = api::context()) tnl::flush_current(*ctx);  // before any check, as Mesa
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (list == 0) return ctx->record_error(GL_INVALID_VALUE);
@@ -60,10 +61,21 @@ FGL_EXPORT void GLAPIENTRY glEndList(void) {
   lists::finish_compile(*ctx);
 }
 
+namespace {
+
+// _mesa_CallList(s) starts with FLUSH_CURRENT; a list calling a list does
+// not (execute_list runs it directly).
+void flush_current_for_call(Context& ctx) {
+  if (ctx.lists->call_depth == 0) tnl::flush_current(ctx);
+}
+
+}  // namespace
+
 FGL_EXPORT void GLAPIENTRY glCallList(GLuint list) {
   Context* ctx = api::context();
   if (!ctx) return;
   FGL_COMPILE_CALL(ctx, glCallList(list));
+  flush_current_for_call(*ctx);
   lists::execute(*ctx, list);
 }
 
@@ -101,6 +113,7 @@ FGL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lis
     if (!lists || !list_name(type, lists, i, names[size_t(i)])) return ctx->record_error(GL_INVALID_ENUM);
   // Compiled as the names themselves; the base applies when the list runs.
   FGL_COMPILE_CALL(ctx, glCallLists(GLsizei(names.size()), GL_UNSIGNED_INT, names.data()));
+  flush_current_for_call(*ctx);
   for (GLuint name : names) lists::execute(*ctx, ctx->lists->base + name);
 }
 

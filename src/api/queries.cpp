@@ -36,6 +36,7 @@ template <class Store>
 void get(GLenum pname, Store&& store) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
+  if (reads_current_attrib(pname)) tnl::flush_current(*ctx);
   GetKind kind;
   GetValues values;
   if (!get_state(*ctx, pname, kind, values)) {

@@ -31,13 +31,16 @@ void emit_vertex(int components, float x, float y, float z, float w) {
     b.material_serial = ctx->lighting.material_serial;
   }
   b.material_index.push_back(uint32_t(b.materials.size() - 1));
+  if (ctx->vbo.stale) tnl::apply_stale_template(*ctx);  // after a display list only
   tnl::vertex_stored(*ctx);
 }
 
 // glColor with n components; see tnl::fix_up_attribute for why n matters.
 void set_color(int n, float r, float g, float b, float a) {
   Context* ctx = context();
-  if (!ctx || lists::record_color(*ctx, {r, g, b, n == 4 ? a : 1.0f})) return;
+  if (!ctx || lists::record_vertex_attrib(*ctx, lists::kListColor, {r, g, b, n == 4 ? a : 1.0f}, n,
+                                          nullptr))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kColor, n);
   Vec4& c = ctx->current.color;
   c[0] = r;
@@ -49,39 +52,46 @@ void set_color(int n, float r, float g, float b, float a) {
 
 void set_normal(float x, float y, float z) {
   Context* ctx = context();
-  if (!ctx || lists::record_normal(*ctx, {x, y, z})) return;
+  if (!ctx || lists::record_vertex_attrib(*ctx, lists::kListNormal, {x, y, z, 0.0f}, 3, nullptr))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kNormal, 3);
   ctx->current.normal = {x, y, z};
 }
 
 // glTexCoord with n components (vbo_attrib_tmp.h sends exactly n, so the
 // vertex format grows with n); the others take their defaults (0, 0, 1).
-// Texture coordinates and edge flags inside a list being compiled are not
-// kept per vertex yet (nothing reads them), so there they are only recorded
-// outside glBegin/glEnd.
+// In a list being compiled, texture coordinates, secondary colours, fog
+// coordinates and edge flags are kept per vertex between glBegin and glEnd
+// and recorded as commands outside (lists::kListAttribs).
 void set_texcoord(int n, float s, float t, float r, float q) {
   Context* ctx = context();
   if (!ctx) return;
-  if (lists::record_attribute(*ctx, [=] { set_texcoord(n, s, t, r, q); })) return;
+  const Vec4 texcoord{s, n > 1 ? t : 0.0f, n > 2 ? r : 0.0f, n > 3 ? q : 1.0f};
+  if (lists::record_vertex_attrib(*ctx, lists::kListTexCoord, texcoord, n,
+                                  [=] { set_texcoord(n, s, t, r, q); }))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kTexCoord, n);
-  ctx->current.texcoord = {s, n > 1 ? t : 0.0f, n > 2 ? r : 0.0f, n > 3 ? q : 1.0f};
+  ctx->current.texcoord = texcoord;
 }
 
-// glSecondaryColor3* (GL 1.4): always three components (ATTR3F); like
-// texture coordinates, kept per vertex in lists only outside glBegin/glEnd.
+// glSecondaryColor3* (GL 1.4): always three components (ATTR3F).
 void set_secondary_color(float r, float g, float b) {
   Context* ctx = context();
   if (!ctx) return;
-  if (lists::record_attribute(*ctx, [=] { set_secondary_color(r, g, b); })) return;
+  if (lists::record_vertex_attrib(*ctx, lists::kListSecondaryColor, {r, g, b, 1.0f}, 3,
+                                  [=] { set_secondary_color(r, g, b); }))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kSecondaryColor, 3);
   ctx->current.secondary_color = {r, g, b, 1.0f};
 }
 
-// glFogCoord* (GL 1.4), the same way.
+// glFogCoord* (GL 1.4).
 void set_fog_coord(float f) {
   Context* ctx = context();
   if (!ctx) return;
-  if (lists::record_attribute(*ctx, [=] { set_fog_coord(f); })) return;
+  if (lists::record_vertex_attrib(*ctx, lists::kListFogCoord, {f, 0.0f, 0.0f, 1.0f}, 1,
+                                  [=] { set_fog_coord(f); }))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kFogCoord, 1);
   ctx->current.fog_coord = f;
 }
@@ -89,7 +99,9 @@ void set_fog_coord(float f) {
 void set_edge_flag(GLboolean flag) {
   Context* ctx = context();
   if (!ctx) return;
-  if (lists::record_attribute(*ctx, [=] { set_edge_flag(flag); })) return;
+  if (lists::record_vertex_attrib(*ctx, lists::kListEdgeFlag, {float(flag), 0.0f, 0.0f, 1.0f}, 1,
+                                  [=] { set_edge_flag(flag); }))
+    return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kEdgeFlag, 1);
   ctx->current.edge_flag = float(flag);
 }

@@ -4,6 +4,7 @@
 #include "tnl/lighting.h"
 #include "tnl/pipeline.h"
 
+#include <algorithm>
 #include <new>
 
 namespace fgl::lists {
@@ -14,22 +15,75 @@ Compiler* active_compiler(const Context& ctx) {
   return ctx.lists->call_depth == 0 ? ctx.lists->compiler.get() : nullptr;
 }
 
+// How each per-vertex attribute is compiled, replayed and made current:
+// the one table behind recording, playback and loopback.
+struct ListAttribInfo {
+  // glColor and glNormal are kept as the list's value wherever they are
+  // given, for the list's vertices from there to its end (FixedGL's model
+  // of Mesa's ATTR opcodes and copies to current, exact on the list
+  // scenes). The others follow vbo_save's vertex format: per vertex only
+  // when given between glBegin and glEnd, until the vertex node ends
+  // (compile_vertex_list resets the format); outside they are commands.
+  bool whole_list;
+  tnl::VboAttrib vbo_attrib;  // its place in the immediate-mode vertex format
+  // The immediate-mode command with `size` components (loopback, and the
+  // attributes of loose vertices replayed inside glBegin/glEnd).
+  void (*replay)(const Vec4& v, int size);
+};
+
+void replay_texcoord(const Vec4& v, int size) {
+  switch (size) {
+    case 1: glTexCoord1fv(v.data()); break;
+    case 2: glTexCoord2fv(v.data()); break;
+    case 3: glTexCoord3fv(v.data()); break;
+    default: glTexCoord4fv(v.data()); break;
+  }
+}
+
+const ListAttribInfo kListAttribs[kListAttribCount] = {
+    {true, tnl::VboAttrib::kNormal, [](const Vec4& v, int) { glNormal3fv(v.data()); }},
+    {true, tnl::VboAttrib::kColor, [](const Vec4& v, int) { glColor4fv(v.data()); }},
+    {false, tnl::VboAttrib::kSecondaryColor, [](const Vec4& v, int) { glSecondaryColor3fv(v.data()); }},
+    {false, tnl::VboAttrib::kFogCoord, [](const Vec4& v, int) { glFogCoordf(v[0]); }},
+    {false, tnl::VboAttrib::kTexCoord, replay_texcoord},
+    // Kept as the float Mesa keeps (glEdgeFlag(7) stores 7.0, see CurrentState).
+    {false, tnl::VboAttrib::kEdgeFlag, [](const Vec4& v, int) { glEdgeFlag(GLboolean(v[0])); }},
+};
+
+constexpr uint32_t bit(int attrib) { return 1u << attrib; }
+
+uint32_t whole_list_attribs() {
+  uint32_t mask = 0;
+  for (int a = 0; a < kListAttribCount; ++a)
+    if (kListAttribs[a].whole_list) mask |= bit(a);
+  return mask;
+}
+
+// Calls f(attribute index) for each attribute in `mask`, in table order.
+template <class F>
+void for_each_attrib(uint32_t mask, F&& f) {
+  for (int a = 0; a < kListAttribCount; ++a)
+    if (mask & bit(a)) f(a);
+}
+
 // Closes the open vertex node: later commands come after its drawing.
 void close_node(Compiler& c) {
-  if (!c.node) return;
-  // A command between a compiled glBegin and glEnd splits the primitive:
-  // this node ends the part before it, record_vertex starts the rest.
-  if (c.inside_begin_end && !c.node->prims.empty())
-    c.node->prims.back().count = c.node->position.size() - c.node->prims.back().start;
-  if (!c.node->prims.empty()) {
-    c.node->final_color_set = c.color_set;
-    c.node->final_color = c.color;
-    c.node->final_normal_set = c.normal_set;
-    c.node->final_normal = c.normal;
-    c.list->commands.emplace_back(std::move(*c.node));
-    c.attribs_pending = false;
+  if (c.node) {
+    // A command between a compiled glBegin and glEnd splits the primitive:
+    // this node ends the part before it, record_vertex starts the rest.
+    if (c.inside_begin_end && !c.node->prims.empty())
+      c.node->prims.back().count = c.node->position.size() - c.node->prims.back().start;
+    if (!c.node->prims.empty()) {
+      c.node->final_set = c.attrib_set;
+      c.node->final_value = c.attrib;
+      c.list->commands.emplace_back(std::move(*c.node));
+      c.attribs_pending = false;
+    }
+    c.node.reset();
   }
-  c.node.reset();
+  // The node's vertex format ends with it.
+  for_each_attrib(c.attrib_set & ~whole_list_attribs(), [&](int a) { c.attrib_size[size_t(a)] = 0; });
+  c.attrib_set &= whole_list_attribs();
 }
 
 // Makes the attributes the list has given current before the next command.
@@ -38,22 +92,18 @@ void close_node(Compiler& c) {
 void apply_pending_attribs(Compiler& c) {
   if (!c.attribs_pending) return;
   c.attribs_pending = false;
-  const bool color_set = c.color_set, normal_set = c.normal_set;
-  const Vec4 color = c.color;
-  const Vec3 normal = c.normal;
+  const uint32_t set = c.attrib_set & whole_list_attribs();
+  const std::array<Vec4, kListAttribCount> value = c.attrib;
+  const std::array<int, kListAttribCount> size = c.attrib_size;
   c.list->commands.emplace_back(Closure([=] {
     Context* ctx = current_context();
     if (!ctx) return;
-    if (ctx->inside_begin_end) {
-      if (color_set) glColor4fv(color.data());
-      if (normal_set) glNormal3fv(normal.data());
-      return;
-    }
-    if (color_set) {
-      ctx->current.color = color;
-      if (ctx->lighting.color_material) tnl::track_color_material(*ctx);
-    }
-    if (normal_set) ctx->current.normal = normal;
+    for_each_attrib(set, [&](int a) {
+      if (ctx->inside_begin_end)
+        kListAttribs[a].replay(value[size_t(a)], size[size_t(a)]);
+      else
+        tnl::set_current_attrib(*ctx, kListAttribs[a].vbo_attrib, value[size_t(a)]);
+    });
   }));
 }
 
@@ -76,28 +126,43 @@ void compile_or_out_of_memory(Context& ctx, Compile&& compile) {
   }
 }
 
+// Adds vertex `i`'s value of one attribute to its column: the list's value
+// when it has given one, else "unset" (once the column exists; before the
+// first value it stays empty).
+void append_attrib(VertexNode::Attrib& col, size_t i, bool set, const Vec4& value, int size) {
+  if (!set && col.value.empty()) return;
+  if (col.value.empty()) {  // earlier vertices of the node take the current value
+    col.value.resize(i);
+    col.set.resize(i, 0);
+  }
+  col.value.push_back(set ? value : Vec4{});
+  col.set.push_back(set);
+  if (set && size > col.size) col.size = size;
+}
+
 // Appends a vertex to the open node; if memory runs out part-way, the
-// node's arrays are cut back to equal lengths before the exception leaves.
+// node's arrays are cut back to what they were before the exception leaves.
 void append_vertex(Compiler& c, const Vec4& position) {
   VertexNode& n = open_node(c);
   if (n.prims.empty()) n.prims.push_back({c.begin_mode, 0, 0});  // the rest of a split one
   const size_t before = n.position.size();
+  std::array<bool, kListAttribCount> had_column;
+  for (int a = 0; a < kListAttribCount; ++a) had_column[size_t(a)] = n.varying(ListAttrib(a));
   try {
     n.position.push_back(position);
-    n.color.push_back(c.color);
-    n.color_set.push_back(c.color_set);
-    n.normal.push_back(c.normal);
-    n.normal_set.push_back(c.normal_set);
+    for (int a = 0; a < kListAttribCount; ++a)
+      append_attrib(n.attribs[size_t(a)], before, c.attrib_set & bit(a), c.attrib[size_t(a)],
+                    c.attrib_size[size_t(a)]);
   } catch (const std::bad_alloc&) {
     n.position.resize(before);
-    n.color.resize(before);
-    n.color_set.resize(before);
-    n.normal.resize(before);
-    n.normal_set.resize(before);
+    for (int a = 0; a < kListAttribCount; ++a) {
+      VertexNode::Attrib& col = n.attribs[size_t(a)];
+      const size_t keep = had_column[size_t(a)] ? before : 0;
+      col.value.resize(std::min(col.value.size(), keep));
+      col.set.resize(std::min(col.set.size(), keep));
+    }
     throw;
   }
-  // A colour the list gave is part of the node's vertex format.
-  if (c.color_set) n.color_varying = true;
 }
 
 // compile_vertex_list's merging: a primitive joins the previous one of the
@@ -142,8 +207,10 @@ void loop_back_node(const VertexNode& node) {
     for (size_t i = prim.start; i < prim.start + prim.count; ++i) {
       for (const VertexNode::MaterialChange& m : node.materials)
         if (m.vertex == i) glMaterialfv(m.face, m.pname, m.params.data());
-      if (node.color_set[i]) glColor4fv(node.color[i].data());
-      if (node.normal_set[i]) glNormal3fv(node.normal[i].data());
+      for (int a = 0; a < kListAttribCount; ++a) {
+        const VertexNode::Attrib& col = node.attribs[size_t(a)];
+        if (col.set_at(i)) kListAttribs[a].replay(col.value[i], col.size);
+      }
       glVertex4fv(node.position[i].data());
     }
     if (p + 1 < node.prims.size()) glEnd();
@@ -179,40 +246,57 @@ bool varies_shininess(const VertexNode& node) {
   return false;
 }
 
+// The batch of one merged primitive of a node: each vertex's attributes
+// from the node where it gave them, else the current ones.
+void fill_batch(Context& ctx, const VertexNode& node, const MergedPrim& m,
+                const std::vector<Material>& materials,
+                const std::vector<uint32_t>& material_index) {
+  const Vec4 current_color = tnl::vertex_color(ctx);
+  const CurrentState& cur = ctx.current;
+  const auto& at = node.attribs;
+  const VertexNode::Attrib &color = at[kListColor], &normal = at[kListNormal],
+                           &secondary = at[kListSecondaryColor], &fog = at[kListFogCoord],
+                           &texcoord = at[kListTexCoord], &edge = at[kListEdgeFlag];
+  const bool feedback = ctx.render_mode == GL_FEEDBACK;  // the only reader of texcoords
+  VertexBatch& b = ctx.batch;
+  b.clear();
+  b.materials = materials;
+  b.varying_shininess = materials.size() > 1 && varies_shininess(node);
+  b.edge_varying = node.varying(kListEdgeFlag);
+  b.secondary_color_varying = node.varying(kListSecondaryColor);
+  for (uint32_t i : m.indices) {
+    b.position.push_back(node.position[i]);
+    b.color.push_back(color.set_at(i) ? color.value[i] : current_color);
+    const Vec4& n = normal.set_at(i) ? normal.value[i] : Vec4{};
+    b.normal.push_back(normal.set_at(i) ? Vec3{n[0], n[1], n[2]} : cur.normal);
+    b.secondary_color.push_back(secondary.set_at(i) ? secondary.value[i] : cur.secondary_color);
+    b.fog_coord.push_back(fog.set_at(i) ? fog.value[i][0] : cur.fog_coord);
+    if (feedback) b.texcoord.push_back(texcoord.set_at(i) ? texcoord.value[i] : cur.texcoord);
+    b.edge.push_back((edge.set_at(i) ? edge.value[i][0] : cur.edge_flag) == 1.0f);
+    b.material_index.push_back(material_index[i]);
+  }
+}
+
 // vbo_save_playback_vertex_list: the node's primitives as indexed draws,
 // unset attributes from the current state, then the node's final
 // attributes become current.
 void play_node(Context& ctx, const VertexNode& node) {
   // A node starts with its glBegin, which cannot nest (Mesa's draw_begins).
   if (ctx.inside_begin_end) return ctx.record_error(GL_INVALID_OPERATION);
+  tnl::flush_for_draw(ctx);
   if (node.loopback) return loop_back_node(node);
-  tnl::flush_vertices(ctx);
-  const Vec4 current_color = tnl::vertex_color(ctx);
   const std::vector<Material> materials = vertex_materials(ctx, node);
   const std::vector<uint32_t> material_index = material_of_vertex(node);
   for (const MergedPrim& m : merge_prims(node)) {
-    VertexBatch& b = ctx.batch;
-    b.clear();
-    b.materials = materials;
-    b.varying_shininess = materials.size() > 1 && varies_shininess(node);
-    for (uint32_t i : m.indices) {
-      b.position.push_back(node.position[i]);
-      b.color.push_back(node.color_set[i] ? node.color[i] : current_color);
-      b.normal.push_back(node.normal_set[i] ? node.normal[i] : ctx.current.normal);
-      b.secondary_color.push_back(ctx.current.secondary_color);
-      b.fog_coord.push_back(ctx.current.fog_coord);
-      b.edge.push_back(ctx.current.edge_flag == 1.0f);
-      b.material_index.push_back(material_index[i]);
-    }
-    tnl::draw_batch(ctx, m.mode, b.size(), tnl::DrawKind::kIndexed, node.color_varying);
-    b.clear();
+    fill_batch(ctx, node, m, materials, material_index);
+    tnl::draw_batch(ctx, m.mode, ctx.batch.size(), tnl::DrawKind::kIndexed,
+                    node.varying(kListColor));
+    ctx.batch.clear();
   }
   tnl::flush_draw_module(ctx);  // the node was one draw
-  if (node.final_color_set) {
-    ctx.current.color = node.final_color;
-    if (ctx.lighting.color_material) tnl::track_color_material(ctx);
-  }
-  if (node.final_normal_set) ctx.current.normal = node.final_normal;
+  for_each_attrib(node.final_set, [&](int a) {
+    tnl::copy_list_value_to_current(ctx, kListAttribs[a].vbo_attrib, node.final_value[size_t(a)]);
+  });
 }
 
 }  // namespace
@@ -316,21 +400,17 @@ bool record_vertex(Context& ctx, const Vec4& position) {
   return skip_execution(*c);
 }
 
-bool record_color(Context& ctx, const Vec4& color) {
+bool record_vertex_attrib(Context& ctx, ListAttrib attrib, const Vec4& value, int size,
+                          Closure outside) {
   Compiler* c = active_compiler(ctx);
   if (!c) return false;
-  c->color = color;
-  c->color_set = true;
-  c->attribs_pending = true;
-  return skip_execution(*c);
-}
-
-bool record_normal(Context& ctx, const Vec3& normal) {
-  Compiler* c = active_compiler(ctx);
-  if (!c) return false;
-  c->normal = normal;
-  c->normal_set = true;
-  c->attribs_pending = true;
+  const ListAttribInfo& info = kListAttribs[attrib];
+  if (!info.whole_list && !c->inside_begin_end) return record_anywhere(ctx, std::move(outside));
+  c->attrib[size_t(attrib)] = value;
+  c->attrib_set |= bit(attrib);
+  // The format's size only grows while the node lasts (vbo_save's fixup_vertex).
+  c->attrib_size[size_t(attrib)] = std::max(c->attrib_size[size_t(attrib)], size);
+  if (info.whole_list) c->attribs_pending = true;
   return skip_execution(*c);
 }
 

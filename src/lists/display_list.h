@@ -18,6 +18,13 @@
 
 namespace fgl::lists {
 
+// The attributes a compiled glBegin/glEnd keeps per vertex, in the order
+// Mesa's loopback replays them (vbo_save_loopback.c: VERT_ATTRIB order).
+// Each is kept as four floats; the table in display_list.cpp says how it is
+// given, replayed and made current.
+enum ListAttrib { kListNormal, kListColor, kListSecondaryColor, kListFogCoord, kListTexCoord,
+                  kListEdgeFlag, kListAttribCount };
+
 // glBegin/glEnd vertices compiled into a list. Attributes the list did not
 // set before a vertex are taken from the current state when the list runs.
 struct VertexNode {
@@ -25,9 +32,16 @@ struct VertexNode {
     GLenum mode;
     size_t start, count;
   };
-  std::vector<Vec4> position, color;
-  std::vector<Vec3> normal;
-  std::vector<uint8_t> color_set, normal_set;  // per vertex: set in the list?
+  // One attribute over the node's vertices: its value at each and whether
+  // the list gave it there. Empty while no vertex of the node has it.
+  struct Attrib {
+    std::vector<Vec4> value;
+    std::vector<uint8_t> set;
+    int size = 0;  // the most components it was given with (the format's size)
+    bool set_at(size_t i) const { return i < set.size() && set[i]; }
+  };
+  std::vector<Vec4> position;
+  std::array<Attrib, kListAttribCount> attribs;
   std::vector<Prim> prims;
   // glMaterial between glBegin and glEnd: per-vertex material, as Mesa's
   // vbo_save keeps it (a vertex attribute, not a command splitting the
@@ -38,16 +52,18 @@ struct VertexNode {
     std::array<GLfloat, 4> params;
   };
   std::vector<MaterialChange> materials;
-  bool color_varying = false;  // some vertex takes its colour from the list
   // The node's last primitive is left open: a glCallList came between its
   // glBegin and glEnd. Replayed as Mesa's loopback does, through glBegin
   // and the vertex commands, so the called list's vertices and a later
   // glEnd continue it.
   bool loopback = false;
-  // The attribute values at the node's end, which become current after it.
-  bool final_color_set = false, final_normal_set = false;
-  Vec4 final_color{};
-  Vec3 final_normal{};
+  // The attribute values at the node's end, which become current after it
+  // (bit i of final_set for ListAttrib i).
+  uint32_t final_set = 0;
+  std::array<Vec4, kListAttribCount> final_value{};
+  // Some vertex takes the attribute from the list: it is part of the
+  // node's vertex format, so per vertex in its draws.
+  bool varying(ListAttrib a) const { return !attribs[size_t(a)].value.empty(); }
 };
 
 using Closure = std::function<void()>;
@@ -65,9 +81,11 @@ struct Compiler {
   std::unique_ptr<VertexNode> node;  // the open vertex node, if any
   bool inside_begin_end = false;
   GLenum begin_mode = 0;  // of the compiled glBegin in progress
-  bool color_set = false, normal_set = false;
-  Vec4 color{};
-  Vec3 normal{};
+  // The attribute values the list has given (ListAttrib order; bit i of
+  // attrib_set for attribute i) and their sizes.
+  uint32_t attrib_set = 0;
+  std::array<Vec4, kListAttribCount> attrib{};
+  std::array<int, kListAttribCount> attrib_size{};
   // A colour or normal was given since the list last made its attributes
   // current (at a vertex node's end): a state command recorded now must see
   // them current, as Mesa's ATTR opcodes are.
@@ -104,19 +122,24 @@ bool record_call(Context& ctx, Closure closure);
 // under GL_COMPILE_AND_EXECUTE.
 void compile_error(Context& ctx, GLenum error);
 
-// An attribute command FixedGL does not keep per vertex in lists yet
-// (glTexCoord, glEdgeFlag): recorded as a closure outside glBegin/glEnd,
-// dropped inside, where a closure would split the vertex node. Returns true
-// when execution is to be skipped.
+// An attribute command FixedGL does not keep in lists (glIndex): recorded
+// as a closure outside glBegin/glEnd, dropped inside, where a closure would
+// split the vertex node. Returns true when execution is to be skipped.
 bool record_attribute(Context& ctx, Closure closure);
+
+// A vertex attribute command while compiling (glColor, glNormal,
+// glSecondaryColor, glFogCoord, glTexCoord, glEdgeFlag) with its value as
+// four floats and the components it was given with; `outside` re-issues it
+// where the attribute is recorded as a command (see kListAttribs). Returns
+// true when execution is to be skipped (GL_COMPILE).
+bool record_vertex_attrib(Context& ctx, ListAttrib attrib, const Vec4& value, int size,
+                          Closure outside);
 
 // Vertex commands while compiling; each returns true when execution is to
 // be skipped (GL_COMPILE).
 bool record_begin(Context& ctx, GLenum mode);
 bool record_end(Context& ctx);
 bool record_vertex(Context& ctx, const Vec4& position);
-bool record_color(Context& ctx, const Vec4& color);
-bool record_normal(Context& ctx, const Vec3& normal);
 bool record_material(Context& ctx, GLenum face, GLenum pname, const std::array<GLfloat, 4>& params);
 
 void execute(Context& ctx, GLuint name);

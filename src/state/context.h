@@ -86,6 +86,17 @@ struct VboState {
   size_t max_vert = 0;     // the vertex that makes the buffer wrap
   int prim_count = 0;      // primitives stored since the last flush (max 64)
   bool stored = false;     // NeedFlush & FLUSH_STORED_VERTICES
+  // NeedFlush & FLUSH_UPDATE_CURRENT: an attribute was given since the last
+  // flush. Mesa flushing only that (FLUSH_CURRENT) keeps the vertex format
+  // and leaves NeedFlush = ~FLUSH_UPDATE_CURRENT, so `stored` is set then.
+  bool update_current = false;
+  // Mesa's vertex template, where it differs from the current value: a
+  // display list's copy to current writes the current value of an attribute
+  // the immediate-mode format holds but leaves the template, which later
+  // vertices take and the next vbo_exec_copy_to_current makes current
+  // again. Bit i of `stale` for tnl::VboAttrib i.
+  uint32_t stale = 0;
+  std::array<Vec4, 7> template_value{};
 };
 
 // Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).

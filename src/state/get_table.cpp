@@ -249,6 +249,19 @@ const GetParam kGetParams[] = {
 
 }  // namespace
 
+bool reads_current_attrib(GLenum pname) {
+  switch (pname) {
+    case GL_CURRENT_COLOR:
+    case GL_CURRENT_NORMAL:
+    case GL_CURRENT_TEXTURE_COORDS:
+    case GL_CURRENT_INDEX:
+    case GL_EDGE_FLAG:
+    case GL_CURRENT_SECONDARY_COLOR:
+    case GL_CURRENT_FOG_COORD: return true;
+    default: return false;
+  }
+}
+
 bool get_state(Context& ctx, GLenum pname, GetKind& kind, GetValues& out) {
   out.count = 0;
   for (const GetParam& p : kGetParams) {

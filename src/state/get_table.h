@@ -31,4 +31,8 @@ struct GetParam {
 // included), filling `out`. Returns false for unknown names.
 bool get_state(Context& ctx, GLenum pname, GetKind& kind, GetValues& out);
 
+// The current vertex attributes, which Mesa's glGet reads after
+// FLUSH_CURRENT (get_hash_params.py: extra_flush_current).
+bool reads_current_attrib(GLenum pname);
+
 }  // namespace fgl

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "tnl/lighting.h"
 #include "tnl/pipeline.h"
 
 namespace fgl::tnl {
@@ -132,21 +133,35 @@ void wrap_buffers(Context& ctx) {
   vbo.vert_count = ctx.batch.size();
 }
 
-int& format_size(VboState& vbo, VboAttrib a) {
+// The VboState field holding an attribute's size in the vertex format.
+int VboState::*format_field(VboAttrib a) {
   switch (a) {
-    case VboAttrib::kPosition: return vbo.position_size;
-    case VboAttrib::kColor: return vbo.color_size;
-    case VboAttrib::kTexCoord: return vbo.texcoord_size;
-    case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
-    case VboAttrib::kSecondaryColor: return vbo.secondary_color_size;
-    case VboAttrib::kFogCoord: return vbo.fog_coord_size;
-    default: return vbo.normal_size;
+    case VboAttrib::kPosition: return &VboState::position_size;
+    case VboAttrib::kColor: return &VboState::color_size;
+    case VboAttrib::kTexCoord: return &VboState::texcoord_size;
+    case VboAttrib::kEdgeFlag: return &VboState::edge_flag_size;
+    case VboAttrib::kSecondaryColor: return &VboState::secondary_color_size;
+    case VboAttrib::kFogCoord: return &VboState::fog_coord_size;
+    default: return &VboState::normal_size;
+  }
+}
+
+constexpr uint32_t bit(VboAttrib a) { return 1u << int(a); }
+
+// vbo_exec_copy_to_current for the values only the template holds.
+void copy_template_to_current(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  for (int a = 0; vbo.stale != 0; ++a) {
+    if (!(vbo.stale & bit(VboAttrib(a)))) continue;
+    vbo.stale &= ~bit(VboAttrib(a));
+    set_current_attrib(ctx, VboAttrib(a), vbo.template_value[size_t(a)]);
   }
 }
 
 // vbo_exec_copy_to_current + vbo_reset_all_attr.
 void reset_format(Context& ctx) {
   VboState& vbo = ctx.vbo;
+  copy_template_to_current(ctx);
   if (vbo.color_size == 3) ctx.current.color[3] = 1.0f;
   vbo.position_size = vbo.color_size = vbo.color_active_size = vbo.normal_size = 0;
   vbo.texcoord_size = vbo.edge_flag_size = vbo.secondary_color_size = vbo.fog_coord_size = 0;
@@ -156,12 +171,13 @@ void reset_format(Context& ctx) {
 void upgrade(Context& ctx, VboAttrib attrib, int components) {
   VboState& vbo = ctx.vbo;
   const size_t last_count = vbo.vert_count;
-  const int old_size = format_size(vbo, attrib);
+  const int old_size = vbo.*format_field(attrib);
   wrap_buffers(ctx);
+  copy_template_to_current(ctx);
   // Attributes given outside glBegin/glEnd are isolated from big batches.
   if (!ctx.inside_begin_end && old_size == 0 && last_count > 8 && vbo.vertex_size() != 0)
     reset_format(ctx);
-  format_size(vbo, attrib) = components;
+  vbo.*format_field(attrib) = components;
   if (attrib == VboAttrib::kColor) vbo.color_active_size = components;
   vbo.max_vert = compute_max_vert(vbo);
   // vbo_exec_wrap_upgrade_vertex fills a new attribute of the vertices it
@@ -175,7 +191,9 @@ void upgrade(Context& ctx, VboAttrib attrib, int components) {
 
 void fix_up_attribute(Context& ctx, VboAttrib attrib, int components) {
   VboState& vbo = ctx.vbo;
-  if (components > format_size(vbo, attrib)) {
+  if (attrib != VboAttrib::kPosition) vbo.update_current = true;  // not for glVertex
+  vbo.stale &= ~bit(attrib);  // the command writes the template, then the current value
+  if (components > vbo.*format_field(attrib)) {
     upgrade(ctx, attrib, components);
     return;
   }
@@ -228,9 +246,82 @@ void flush_vertices(Context& ctx) {
   if (!ctx.vbo.stored) return;
   draw_pending(ctx);
   ctx.batch.clear();
-  account_flush(ctx);
+  // vbo_exec_vtx_flush runs only with vertices (a flush marked stored by
+  // FLUSH_CURRENT draws nothing).
+  if (ctx.vbo.vert_count) account_flush(ctx);
   reset_format(ctx);
-  ctx.vbo.stored = false;
+  ctx.vbo.stored = ctx.vbo.update_current = false;
+}
+
+void flush_current(Context& ctx) {
+  VboState& vbo = ctx.vbo;
+  // vbo_exec_FlushVertices does nothing between glBegin and glEnd.
+  if (!vbo.update_current || ctx.inside_begin_end) return;
+  vbo.update_current = false;
+  vbo.stored = true;
+  copy_template_to_current(ctx);
+}
+
+void flush_for_draw(Context& ctx) {
+  if (ctx.vbo.stored)
+    flush_vertices(ctx);
+  else
+    flush_current(ctx);
+}
+
+Vec4 current_attrib(const Context& ctx, VboAttrib attrib) {
+  const CurrentState& c = ctx.current;
+  switch (attrib) {
+    case VboAttrib::kColor: return c.color;
+    case VboAttrib::kNormal: return {c.normal[0], c.normal[1], c.normal[2], 1.0f};
+    case VboAttrib::kTexCoord: return c.texcoord;
+    case VboAttrib::kEdgeFlag: return {c.edge_flag, 0.0f, 0.0f, 1.0f};
+    case VboAttrib::kSecondaryColor: return c.secondary_color;
+    case VboAttrib::kFogCoord: return {c.fog_coord, 0.0f, 0.0f, 1.0f};
+    default: return {};
+  }
+}
+
+void set_current_attrib(Context& ctx, VboAttrib attrib, const Vec4& v) {
+  CurrentState& c = ctx.current;
+  switch (attrib) {
+    case VboAttrib::kColor:
+      c.color = v;
+      if (ctx.lighting.color_material) track_color_material(ctx);
+      break;
+    case VboAttrib::kNormal: c.normal = {v[0], v[1], v[2]}; break;
+    case VboAttrib::kTexCoord: c.texcoord = v; break;
+    case VboAttrib::kEdgeFlag: c.edge_flag = v[0]; break;
+    case VboAttrib::kSecondaryColor: c.secondary_color = {v[0], v[1], v[2], 1.0f}; break;
+    case VboAttrib::kFogCoord: c.fog_coord = v[0]; break;
+    default: break;
+  }
+}
+
+void copy_list_value_to_current(Context& ctx, VboAttrib attrib, const Vec4& value) {
+  VboState& vbo = ctx.vbo;
+  if (vbo.*format_field(attrib) != 0 && !(vbo.stale & bit(attrib))) {
+    vbo.template_value[size_t(attrib)] = current_attrib(ctx, attrib);
+    vbo.stale |= bit(attrib);
+  }
+  set_current_attrib(ctx, attrib, value);
+}
+
+void apply_stale_template(Context& ctx) {
+  const VboState& vbo = ctx.vbo;
+  VertexBatch& b = ctx.batch;
+  const auto stale = [&](VboAttrib a) -> const Vec4* {
+    return vbo.stale & bit(a) ? &vbo.template_value[size_t(a)] : nullptr;
+  };
+  if (const Vec4* v = stale(VboAttrib::kColor)) {
+    b.color.back() = *v;
+    if (vbo.color_size == 3) b.color.back()[3] = 1.0f;
+  }
+  if (const Vec4* v = stale(VboAttrib::kNormal)) b.normal.back() = {(*v)[0], (*v)[1], (*v)[2]};
+  if (const Vec4* v = stale(VboAttrib::kSecondaryColor)) b.secondary_color.back() = *v;
+  if (const Vec4* v = stale(VboAttrib::kFogCoord)) b.fog_coord.back() = (*v)[0];
+  if (const Vec4* v = stale(VboAttrib::kEdgeFlag)) b.edge.back() = (*v)[0] == 1.0f;
+  if (const Vec4* v = stale(VboAttrib::kTexCoord); v && !b.texcoord.empty()) b.texcoord.back() = *v;
 }
 
 Vec4 vertex_color(const Context& ctx) {

@@ -36,6 +36,30 @@ void end_primitive(Context& ctx);
 // draws them and resets the vertex format (vbo_exec_FlushVertices).
 void flush_vertices(Context& ctx);
 
+// FLUSH_CURRENT (glNewList, glCallList): after an attribute command, Mesa
+// copies its vertex template to the current values but keeps the vertex
+// format, and marks stored vertices as if there were some, so the next
+// FLUSH_VERTICES resets the format even when none were stored.
+void flush_current(Context& ctx);
+
+// FLUSH_FOR_DRAW before a display list's vertices are drawn: all of
+// FLUSH_VERTICES when vertices are marked stored, else FLUSH_CURRENT.
+void flush_for_draw(Context& ctx);
+
+// An attribute's current value as four floats, and setting it (with
+// GL_COLOR_MATERIAL's tracking for the colour).
+Vec4 current_attrib(const Context& ctx, VboAttrib attrib);
+void set_current_attrib(Context& ctx, VboAttrib attrib, const Vec4& value);
+
+// playback_copy_to_current: a display list's last value of an attribute
+// becomes current; while the immediate-mode format holds the attribute,
+// Mesa's vertex template keeps the value it had (VboState::stale).
+void copy_list_value_to_current(Context& ctx, VboAttrib attrib, const Vec4& value);
+
+// The vertex just appended to ctx.batch takes the template's values where
+// they differ from the current ones (only while VboState::stale is set).
+void apply_stale_template(Context& ctx);
+
 // The colour a stored vertex carries: a 3-component colour attribute is
 // fetched with alpha 1.
 Vec4 vertex_color(const Context& ctx);

@@ -154,6 +154,18 @@ void Trace::note(const std::string& label, const std::string& value) {
   lines.push_back({label, value});
 }
 
+void Trace::pixels(const std::string& label, int w, int h) {
+  std::vector<uint8_t> rgba(size_t(w) * size_t(h) * 4);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  std::string hex;
+  for (uint8_t b : rgba) {
+    char text[4];
+    std::snprintf(text, sizeof text, "%02x", b);
+    hex += text;
+  }
+  lines.push_back({label + ": glReadPixels", hex});
+}
+
 void expect_same_as_mesa(const Script& script, const ContextSpec& spec) {
   if (!both_loaded()) return;
   const Implementations& impl = implementations();

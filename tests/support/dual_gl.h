@@ -77,6 +77,8 @@ class Trace {
   void booleans(GLenum pname, int count, const std::string& label);
   void is_enabled(GLenum cap, const std::string& label);
   void note(const std::string& label, const std::string& value);
+  // glReadPixels of the window's bottom-left w x h RGBA bytes, in hex.
+  void pixels(const std::string& label, int w, int h);
 
   struct Line {
     std::string label, value;
