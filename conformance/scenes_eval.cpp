@@ -140,6 +140,92 @@ void colour_surface(const GLDispatch& gl, int w, int h, bool in_list) {
   gl.Disable(GL_MAP2_COLOR_4);
 }
 
+// An evaluated colour under GL_COLOR_MATERIAL: a lit surface whose
+// colour map drives the tracked material of each vertex (the vertex
+// program's colour input), then a plain strip lit with the material state
+// the evaluated vertices left, which Mesa never changes (vbo_exec restores
+// its vertex template after each one), and the same once more from a list.
+// `stale`: Mesa artefacts FixedGL does not model (measured, not exact):
+// after glMaterial outside glBegin/glEnd the evaluated colours reach the
+// tracked material state; with a glColor3f before and a normal first
+// inside glBegin, the colour enters Mesa's vertex format at the
+// evaluation, in a template slot it never initialises, and what the
+// template restore leaves there (old template memory) becomes current.
+struct ColorMaterialCase {
+  const char* name;
+  GLenum mode;
+  bool in_list, triangle, stale;
+};
+
+void colour_material_surface(const GLDispatch& gl, int w, int h, const ColorMaterialCase& c) {
+  const bool in_list = c.in_list, stale = c.stale;
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  const GLfloat light[4] = {0.3f, 0.5f, 1.0f, 0.0f};
+  gl.Lightfv(GL_LIGHT0, GL_POSITION, light);
+  const GLfloat white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  gl.Lightfv(GL_LIGHT0, GL_SPECULAR, white);
+  // glMaterial outside glBegin/glEnd puts material attributes in Mesa's
+  // immediate vertex format; evaluated vertices then leave their colour in
+  // the tracked material state.
+  if (stale) gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, 12.0f);
+  gl.ColorMaterial(GL_FRONT_AND_BACK, c.mode);
+  gl.Enable(GL_COLOR_MATERIAL);
+  if (stale)
+    gl.Color3f(0.2f, 0.3f, 0.4f);
+  else
+    gl.Color4f(0.2f, 0.3f, 0.4f, 0.8f);
+  const GLfloat patch[2][2][3] = {{{-0.9f, -0.9f, 0}, {-0.9f, 0.5f, 0.3f}}, {{0.5f, -0.9f, -0.3f}, {0.6f, 0.6f, 0}}};
+  const GLfloat colors[3][2][4] = {{{1, 0, 0, 1}, {0, 1, 0, 0.5f}},
+                                   {{0, 0, 1, 1}, {1, 1, 0, 1}},
+                                   {{0, 1, 1, 0}, {1, 0, 1, 1}}};
+  const GLuint list = in_list ? gl.GenLists(1) : 0;
+  if (in_list) gl.NewList(list, GL_COMPILE);
+  gl.Map2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &patch[0][0][0]);
+  gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 3, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
+  gl.Enable(GL_MAP2_VERTEX_3);
+  gl.Enable(GL_MAP2_COLOR_4);
+  gl.Enable(GL_AUTO_NORMAL);
+  gl.MapGrid2f(7, 0.0f, 1.0f, 5, 0.0f, 1.0f);
+  gl.EvalMesh2(GL_FILL, 0, 7, 0, 5);
+  // glEvalCoord and glEvalPoint among plain vertices. Inside a list (Mesa
+  // falls back to replaying that glBegin/glEnd through its loopback) the
+  // evaluated colours reach the current colour there: not modelled yet.
+  if (c.triangle) {
+    gl.Begin(GL_TRIANGLES);
+    if (stale) gl.Normal3f(0.0f, 0.0f, 1.0f);
+    gl.EvalCoord2f(0.1f, 0.9f);
+    // Not evaluated: the colour from before. Its normal is given, as the
+    // automatic normal entered Mesa's format in a slot never initialised.
+    if (!stale) gl.Normal3f(0.3f, 0.2f, 1.0f);
+    gl.Vertex2f(0.9f, 0.95f);
+    gl.EvalPoint2(3, 4);
+    gl.End();
+  }
+  gl.Disable(GL_AUTO_NORMAL);
+  gl.Disable(GL_MAP2_VERTEX_3);
+  gl.Disable(GL_MAP2_COLOR_4);
+  gl.Begin(GL_TRIANGLE_STRIP);
+  gl.Normal3f(0.0f, 0.0f, 1.0f);
+  gl.Vertex2f(0.65f, -0.9f);
+  gl.Vertex2f(0.65f, 0.3f);
+  gl.Vertex2f(0.95f, -0.9f);
+  gl.Vertex2f(0.95f, 0.3f);
+  gl.End();
+  if (in_list) {
+    gl.EndList();
+    gl.CallList(list);
+    gl.Translatef(0.05f, 0.05f, 0.0f);
+    gl.CallList(list);
+    gl.DeleteLists(list, 1);
+  }
+  gl.Disable(GL_COLOR_MATERIAL);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_LIGHT0);
+}
+
 }  // namespace
 
 void add_eval_scenes(std::vector<Scene>& scenes) {
@@ -159,6 +245,22 @@ void add_eval_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(make(c.name, 96, 96, [c](const GLDispatch& gl, int w, int h) {
       surface(gl, w, h, c);
     }));
+  static const ColorMaterialCase kColorMaterial[] = {
+      {"eval_colour_material_ambient_diffuse", GL_AMBIENT_AND_DIFFUSE, false, true, false},
+      {"eval_colour_material_diffuse", GL_DIFFUSE, false, true, false},
+      {"eval_colour_material_specular", GL_SPECULAR, false, true, false},
+      {"eval_colour_material_emission", GL_EMISSION, false, true, false},
+      {"eval_colour_material_list", GL_AMBIENT_AND_DIFFUSE, true, false, false},
+      {"eval_colour_material_list_eval_coord", GL_AMBIENT_AND_DIFFUSE, true, true, false},
+      {"eval_colour_material_stale_template", GL_AMBIENT_AND_DIFFUSE, false, true, true},
+  };
+  for (const ColorMaterialCase& c : kColorMaterial) {
+    Scene scene = make(c.name, 96, 96, [c](const GLDispatch& gl, int w, int h) {
+      colour_material_surface(gl, w, h, c);
+    });
+    scene.exact = !c.stale && !(c.in_list && c.triangle);  // the measured gaps
+    scenes.push_back(std::move(scene));
+  }
   for (bool in_list : {false, true})
     scenes.push_back(make(in_list ? "eval_colour_surface_list" : "eval_colour_surface", 96, 96,
                           [in_list](const GLDispatch& gl, int w, int h) {
