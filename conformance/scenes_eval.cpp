@@ -107,6 +107,21 @@ void surface(const GLDispatch& gl, int w, int h, const SurfaceCase& c) {
   gl.Disable(target);
 }
 
+// Runs `body` directly, or compiles it into a list called twice, the second
+// time moved by (shift, shift).
+template <class Body>
+void direct_or_listed(const GLDispatch& gl, bool in_list, float shift, Body&& body) {
+  if (!in_list) return body();
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  body();
+  gl.EndList();
+  gl.CallList(list);
+  gl.Translatef(shift, shift, 0.0f);
+  gl.CallList(list);
+  gl.DeleteLists(list, 1);
+}
+
 // glEvalMesh2 and glEvalCoord2 with the evaluated colour map over a mesh,
 // drawn twice: immediately, or compiled into a list and called.
 void colour_surface(const GLDispatch& gl, int w, int h, bool in_list) {
@@ -116,26 +131,19 @@ void colour_surface(const GLDispatch& gl, int w, int h, bool in_list) {
   const GLfloat colors[3][2][4] = {{{1, 0, 0, 1}, {0, 1, 0, 1}},
                                    {{0, 0, 1, 1}, {1, 1, 0, 1}},
                                    {{0, 1, 1, 1}, {1, 0, 1, 1}}};
-  const GLuint list = in_list ? gl.GenLists(1) : 0;
-  if (in_list) gl.NewList(list, GL_COMPILE);
-  gl.Map2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &patch[0][0][0]);
-  gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 3, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
-  gl.Enable(GL_MAP2_VERTEX_3);
-  gl.Enable(GL_MAP2_COLOR_4);
-  gl.MapGrid2f(7, 0.0f, 1.0f, 5, 0.0f, 1.0f);
-  gl.EvalMesh2(GL_FILL, 0, 7, 0, 5);
-  gl.Begin(GL_TRIANGLES);
-  gl.EvalCoord2f(0.1f, 0.9f);
-  gl.EvalCoord2f(0.9f, 0.95f);
-  gl.EvalPoint2(3, 4);
-  gl.End();
-  if (in_list) {
-    gl.EndList();
-    gl.CallList(list);
-    gl.Translatef(0.6f, 0.6f, 0.0f);
-    gl.CallList(list);
-    gl.DeleteLists(list, 1);
-  }
+  direct_or_listed(gl, in_list, 0.6f, [&] {
+    gl.Map2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &patch[0][0][0]);
+    gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 3, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
+    gl.Enable(GL_MAP2_VERTEX_3);
+    gl.Enable(GL_MAP2_COLOR_4);
+    gl.MapGrid2f(7, 0.0f, 1.0f, 5, 0.0f, 1.0f);
+    gl.EvalMesh2(GL_FILL, 0, 7, 0, 5);
+    gl.Begin(GL_TRIANGLES);
+    gl.EvalCoord2f(0.1f, 0.9f);
+    gl.EvalCoord2f(0.9f, 0.95f);
+    gl.EvalPoint2(3, 4);
+    gl.End();
+  });
   gl.Disable(GL_MAP2_VERTEX_3);
   gl.Disable(GL_MAP2_COLOR_4);
 }
@@ -158,7 +166,7 @@ struct ColorMaterialCase {
 };
 
 void colour_material_surface(const GLDispatch& gl, int w, int h, const ColorMaterialCase& c) {
-  const bool in_list = c.in_list, stale = c.stale;
+  const bool stale = c.stale;
   setup_ndc(gl, w, h);
   clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
   gl.Enable(GL_LIGHTING);
@@ -181,46 +189,39 @@ void colour_material_surface(const GLDispatch& gl, int w, int h, const ColorMate
   const GLfloat colors[3][2][4] = {{{1, 0, 0, 1}, {0, 1, 0, 0.5f}},
                                    {{0, 0, 1, 1}, {1, 1, 0, 1}},
                                    {{0, 1, 1, 0}, {1, 0, 1, 1}}};
-  const GLuint list = in_list ? gl.GenLists(1) : 0;
-  if (in_list) gl.NewList(list, GL_COMPILE);
-  gl.Map2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &patch[0][0][0]);
-  gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 3, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
-  gl.Enable(GL_MAP2_VERTEX_3);
-  gl.Enable(GL_MAP2_COLOR_4);
-  gl.Enable(GL_AUTO_NORMAL);
-  gl.MapGrid2f(7, 0.0f, 1.0f, 5, 0.0f, 1.0f);
-  gl.EvalMesh2(GL_FILL, 0, 7, 0, 5);
-  // glEvalCoord and glEvalPoint among plain vertices. Inside a list (Mesa
-  // falls back to replaying that glBegin/glEnd through its loopback) the
-  // evaluated colours reach the current colour there: not modelled yet.
-  if (c.triangle) {
-    gl.Begin(GL_TRIANGLES);
-    if (stale) gl.Normal3f(0.0f, 0.0f, 1.0f);
-    gl.EvalCoord2f(0.1f, 0.9f);
-    // Not evaluated: the colour from before. Its normal is given, as the
-    // automatic normal entered Mesa's format in a slot never initialised.
-    if (!stale) gl.Normal3f(0.3f, 0.2f, 1.0f);
-    gl.Vertex2f(0.9f, 0.95f);
-    gl.EvalPoint2(3, 4);
+  direct_or_listed(gl, c.in_list, 0.05f, [&] {
+    gl.Map2f(GL_MAP2_VERTEX_3, 0.0f, 1.0f, 6, 2, 0.0f, 1.0f, 3, 2, &patch[0][0][0]);
+    gl.Map2f(GL_MAP2_COLOR_4, 0.0f, 1.0f, 8, 3, 0.0f, 1.0f, 4, 2, &colors[0][0][0]);
+    gl.Enable(GL_MAP2_VERTEX_3);
+    gl.Enable(GL_MAP2_COLOR_4);
+    gl.Enable(GL_AUTO_NORMAL);
+    gl.MapGrid2f(7, 0.0f, 1.0f, 5, 0.0f, 1.0f);
+    gl.EvalMesh2(GL_FILL, 0, 7, 0, 5);
+    // glEvalCoord and glEvalPoint among plain vertices. Inside a list (Mesa
+    // falls back to replaying that glBegin/glEnd through its loopback) the
+    // evaluated colours reach the current colour there: not modelled yet.
+    if (c.triangle) {
+      gl.Begin(GL_TRIANGLES);
+      if (stale) gl.Normal3f(0.0f, 0.0f, 1.0f);
+      gl.EvalCoord2f(0.1f, 0.9f);
+      // Not evaluated: the colour from before. Its normal is given, as the
+      // automatic normal entered Mesa's format in a slot never initialised.
+      if (!stale) gl.Normal3f(0.3f, 0.2f, 1.0f);
+      gl.Vertex2f(0.9f, 0.95f);
+      gl.EvalPoint2(3, 4);
+      gl.End();
+    }
+    gl.Disable(GL_AUTO_NORMAL);
+    gl.Disable(GL_MAP2_VERTEX_3);
+    gl.Disable(GL_MAP2_COLOR_4);
+    gl.Begin(GL_TRIANGLE_STRIP);
+    gl.Normal3f(0.0f, 0.0f, 1.0f);
+    gl.Vertex2f(0.65f, -0.9f);
+    gl.Vertex2f(0.65f, 0.3f);
+    gl.Vertex2f(0.95f, -0.9f);
+    gl.Vertex2f(0.95f, 0.3f);
     gl.End();
-  }
-  gl.Disable(GL_AUTO_NORMAL);
-  gl.Disable(GL_MAP2_VERTEX_3);
-  gl.Disable(GL_MAP2_COLOR_4);
-  gl.Begin(GL_TRIANGLE_STRIP);
-  gl.Normal3f(0.0f, 0.0f, 1.0f);
-  gl.Vertex2f(0.65f, -0.9f);
-  gl.Vertex2f(0.65f, 0.3f);
-  gl.Vertex2f(0.95f, -0.9f);
-  gl.Vertex2f(0.95f, 0.3f);
-  gl.End();
-  if (in_list) {
-    gl.EndList();
-    gl.CallList(list);
-    gl.Translatef(0.05f, 0.05f, 0.0f);
-    gl.CallList(list);
-    gl.DeleteLists(list, 1);
-  }
+  });
   gl.Disable(GL_COLOR_MATERIAL);
   gl.Disable(GL_LIGHTING);
   gl.Disable(GL_LIGHT0);
