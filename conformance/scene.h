@@ -13,6 +13,9 @@ struct Scene {
   std::string name;  // unique; also used for file names, so [a-z0-9_] only
   int width = 64, height = 64;
   int depth_bits = 24, stencil_bits = 8;
+  // OSMesaCreateContextExt's accumBits: above 0, the context has an
+  // accumulation buffer (16 bits a channel in Mesa, whatever the number).
+  int accum_bits = 0;
   GLenum format = OSMESA_RGBA;
   // Issues every GL call of the frame, including glViewport, the matrices and
   // glClear; the runner calls glFinish afterwards. It must be repeatable: a
@@ -50,6 +53,9 @@ void add_stress_scenes(std::vector<Scene>& scenes);
 void add_stress_suite_scenes(std::vector<Scene>& scenes);
 // Display lists (scenes_lists.cpp).
 void add_list_scenes(std::vector<Scene>& scenes);
+// Secondary colours, fog coordinates and edge flags per vertex in display
+// lists (scenes_list_attribs.cpp).
+void add_list_attrib_scenes(std::vector<Scene>& scenes);
 // GL_FOG (scenes_fog.cpp).
 void add_fog_scenes(std::vector<Scene>& scenes);
 // GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.
@@ -68,3 +74,5 @@ void add_pixel_scenes(std::vector<Scene>& scenes);
 void add_line_scenes(std::vector<Scene>& scenes);
 // Per-fragment operations: scissor (scenes_fragment.cpp).
 void add_fragment_scenes(std::vector<Scene>& scenes);
+// glAccum and the accumulation buffer (scenes_accum.cpp).
+void add_accum_scenes(std::vector<Scene>& scenes);

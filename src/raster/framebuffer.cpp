@@ -5,7 +5,7 @@
 
 namespace fgl {
 
-void Framebuffer::resize(int w, int h, DepthFormat format) {
+void Framebuffer::resize(int w, int h, DepthFormat format, bool with_accum) {
   width = w;
   height = h;
   depth_format = format;
@@ -16,6 +16,7 @@ void Framebuffer::resize(int w, int h, DepthFormat format) {
   front_drawn = false;
   depth16.clear();
   depth32.clear();
+  accum.assign(with_accum ? 4 * n : 0, 0);
   if (format == DepthFormat::kZ16)
     depth16.assign(n, 0);
   else if (format != DepthFormat::kNone)

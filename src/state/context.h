@@ -87,6 +87,17 @@ struct VboState {
   size_t max_vert = 0;     // the vertex that makes the buffer wrap
   int prim_count = 0;      // primitives stored since the last flush (max 64)
   bool stored = false;     // NeedFlush & FLUSH_STORED_VERTICES
+  // NeedFlush & FLUSH_UPDATE_CURRENT: an attribute was given since the last
+  // flush. Mesa flushing only that (FLUSH_CURRENT) keeps the vertex format
+  // and leaves NeedFlush = ~FLUSH_UPDATE_CURRENT, so `stored` is set then.
+  bool update_current = false;
+  // Mesa's vertex template, where it differs from the current value: a
+  // display list's copy to current writes the current value of an attribute
+  // the immediate-mode format holds but leaves the template, which later
+  // vertices take and the next vbo_exec_copy_to_current makes current
+  // again. Bit i of `stale` for tnl::VboAttrib i.
+  uint32_t stale = 0;
+  std::array<Vec4, 7> template_value{};
 };
 
 // Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).
@@ -164,6 +175,12 @@ struct ColorBufferState {
       if (write_mask[size_t(c)]) bits |= 0xffu << (8 * c);
     return draw_buffer == GL_NONE ? 0u : bits;
   }
+};
+
+// GL_ACCUM_BUFFER_BIT: glClearAccum's value, clamped to [-1, 1] as Mesa
+// stores it (accum.c).
+struct AccumState {
+  Vec4 clear{0.0f, 0.0f, 0.0f, 0.0f};
 };
 
 // GL_POLYGON_STIPPLE_BIT: row i is window row y with y % 32 == i, bit 31
@@ -592,6 +609,7 @@ struct Context {
   DepthState depth;
   ColorBufferState color_buffer;
   StencilState stencil;
+  AccumState accum;
   ScissorState scissor;
   PolygonState polygon;
   LightingState lighting;

@@ -19,6 +19,9 @@ struct osmesa_context {
   fgl::Context gl;
   GLenum format = OSMESA_RGBA;
   fgl::DepthFormat depth_format = fgl::DepthFormat::kNone;
+  // OSMESA_ACCUM_BITS > 0 gives an accumulation buffer, always 16 bits a
+  // channel (osmesa.c: PIPE_FORMAT_R16G16B16A16_SNORM).
+  bool accum = false;
   // The framebuffer drawn into: the context's own, or a window system's
   // (a GLX drawable's, shared by the contexts bound to it) from the next
   // OSMesaMakeCurrent on (attach_osmesa_framebuffer).
@@ -193,7 +196,7 @@ void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
                                                                OSMesaContext sharelist) {
   GLenum format = GL_RGBA;
-  int depth_bits = 0, stencil_bits = 0;
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
   for (int i = 0; attribs && attribs[i]; i += 2) {
     const int value = attribs[i + 1];
     switch (attribs[i]) {
@@ -211,6 +214,7 @@ FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attrib
         break;
       case OSMESA_ACCUM_BITS:
         if (value < 0) return nullptr;
+        accum_bits = value;
         break;
       case OSMESA_PROFILE:
         if (value != OSMESA_CORE_PROFILE && value != OSMESA_COMPAT_PROFILE) return nullptr;
@@ -232,6 +236,7 @@ FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attrib
   if (!c) return nullptr;
   c->format = format;
   c->depth_format = choose_depth_format(depth_bits, stencil_bits);
+  c->accum = accum_bits > 0;
   c->gl.present = &present;
   c->gl.winsys = c;
   // Display lists and buffer objects are the share group's (Mesa's
@@ -269,8 +274,9 @@ void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attac
                       int width, int height) {
   fgl::Framebuffer* fb = attached ? attached.get() : &c.own_fb;
   const bool remade = fb->width != width || fb->height != height ||
-                      fb->depth_format != c.depth_format || (!attached && c.type != type);
-  if (remade) fb->resize(width, height, c.depth_format);
+                      fb->depth_format != c.depth_format || fb->has_accum() != c.accum ||
+                      (!attached && c.type != type);
+  if (remade) fb->resize(width, height, c.depth_format, c.accum);
   if (remade || fb != c.fb || c.type != type) c.depth_copy.clear();
   fb->double_buffered = c.hooks.double_buffered;
   c.attached_fb = std::move(attached);

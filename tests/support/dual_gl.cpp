@@ -40,7 +40,8 @@ bool both_loaded() {
 
 OffscreenContext::OffscreenContext(const GLDispatch& gl_in, const ContextSpec& spec)
     : gl(gl_in), buffer_(size_t(spec.width) * size_t(spec.height), 0u) {
-  ctx_ = gl.OSMesaCreateContextExt(OSMESA_RGBA, spec.depth_bits, spec.stencil_bits, 0, nullptr);
+  ctx_ = gl.OSMesaCreateContextExt(OSMESA_RGBA, spec.depth_bits, spec.stencil_bits,
+                                   spec.accum_bits, nullptr);
   ok_ = ctx_ && gl.OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, spec.width,
                                      spec.height);
   if (!ok_) ADD_FAILURE() << gl.path << ": cannot create and bind an OSMesa context";
@@ -151,6 +152,18 @@ void Trace::is_enabled(GLenum cap, const std::string& label) {
 
 void Trace::note(const std::string& label, const std::string& value) {
   lines.push_back({label, value});
+}
+
+void Trace::pixels(const std::string& label, int w, int h) {
+  std::vector<uint8_t> rgba(size_t(w) * size_t(h) * 4);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  std::string hex;
+  for (uint8_t b : rgba) {
+    char text[4];
+    std::snprintf(text, sizeof text, "%02x", b);
+    hex += text;
+  }
+  lines.push_back({label + ": glReadPixels", hex});
 }
 
 void expect_same_as_mesa(const Script& script, const ContextSpec& spec) {

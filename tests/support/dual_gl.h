@@ -34,6 +34,7 @@ bool both_loaded();
 struct ContextSpec {
   int depth_bits = 24;
   int stencil_bits = 8;
+  int accum_bits = 0;  // above 0: with an accumulation buffer
   int width = 16;
   int height = 16;
 };
@@ -76,6 +77,8 @@ class Trace {
   void booleans(GLenum pname, int count, const std::string& label);
   void is_enabled(GLenum cap, const std::string& label);
   void note(const std::string& label, const std::string& value);
+  // glReadPixels of the window's bottom-left w x h RGBA bytes, in hex.
+  void pixels(const std::string& label, int w, int h);
 
   struct Line {
     std::string label, value;
