@@ -146,19 +146,20 @@ struct Target {
   void clear_depth() { std::fill(fb.depth32.begin(), fb.depth32.end(), 0xffffffu); }
 };
 
-void BM_TriangleSetup(benchmark::State& state) {
+// Draws `count` right triangles with legs of `leg` pixels, on a grid of
+// `columns` cells `cell` pixels apart at sub-pixel offsets, each a little
+// nearer than the last so the depth test keeps passing within a pass;
+// items are triangles.
+void draw_triangle_grid(benchmark::State& state, int count, int columns, float cell, float leg) {
   Target t;
   const fgl::raster::RasterKey key = smooth_depth_key();
-  // A grid of 1-pixel right triangles at sub-pixel offsets, each a little
-  // nearer than the last so the depth test keeps passing within a pass.
-  constexpr int kTriangles = 4096;
   std::vector<fgl::raster::RasterVertex> v;
-  for (int i = 0; i < kTriangles; ++i) {
-    const float x = float(i % 64) * 4.0f + 0.3f, y = float(i / 64) * 4.0f + 0.2f;
-    const float z = 1.0f - float(i) / float(kTriangles);
+  for (int i = 0; i < count; ++i) {
+    const float x = float(i % columns) * cell + 0.3f, y = float(i / columns) * cell + 0.2f;
+    const float z = 1.0f - float(i) / float(count);
     v.push_back(raster_vertex(x, y, z, 0.2f));
-    v.push_back(raster_vertex(x + 1.4f, y, z, 0.5f));
-    v.push_back(raster_vertex(x, y + 1.4f, z, 0.8f));
+    v.push_back(raster_vertex(x + leg, y, z, 0.5f));
+    v.push_back(raster_vertex(x, y + leg, z, 0.8f));
   }
   for (auto _ : state) {
     state.PauseTiming();
@@ -167,34 +168,16 @@ void BM_TriangleSetup(benchmark::State& state) {
     for (size_t i = 0; i < v.size(); i += 3)
       fgl::raster::draw_triangle(key, t.target, v[i], v[i + 1], v[i + 2]);
   }
-  state.SetItemsProcessed(state.iterations() * kTriangles);
+  state.SetItemsProcessed(state.iterations() * count);
 }
+
+// ~1-pixel triangles: the setup cost.
+void BM_TriangleSetup(benchmark::State& state) { draw_triangle_grid(state, 4096, 64, 4.0f, 1.4f); }
 BENCHMARK(BM_TriangleSetup);
 
-// Small smooth triangles with the depth test, legs of 6 pixels (about 18
-// pixels each, boxes of 6x6): the eight-wide edge-function path of the
-// fragment kernels; items are triangles.
-void BM_SmallTriangleFill(benchmark::State& state) {
-  Target t;
-  const fgl::raster::RasterKey key = smooth_depth_key();
-  constexpr int kTriangles = 1024;
-  std::vector<fgl::raster::RasterVertex> v;
-  for (int i = 0; i < kTriangles; ++i) {
-    const float x = float(i % 32) * 8.0f + 0.3f, y = float(i / 32) * 8.0f + 0.2f;
-    const float z = 1.0f - float(i) / float(kTriangles);
-    v.push_back(raster_vertex(x, y, z, 0.2f));
-    v.push_back(raster_vertex(x + 6.0f, y, z, 0.5f));
-    v.push_back(raster_vertex(x, y + 6.0f, z, 0.8f));
-  }
-  for (auto _ : state) {
-    state.PauseTiming();
-    t.clear_depth();
-    state.ResumeTiming();
-    for (size_t i = 0; i < v.size(); i += 3)
-      fgl::raster::draw_triangle(key, t.target, v[i], v[i + 1], v[i + 2]);
-  }
-  state.SetItemsProcessed(state.iterations() * kTriangles);
-}
+// Legs of 6 pixels (about 18 pixels, boxes of 6x6): the eight-wide
+// edge-function path of the fragment kernels.
+void BM_SmallTriangleFill(benchmark::State& state) { draw_triangle_grid(state, 1024, 32, 8.0f, 6.0f); }
 BENCHMARK(BM_SmallTriangleFill);
 
 // Two triangles covering the whole target: range 0 flat without depth, 1
