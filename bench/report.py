@@ -35,9 +35,13 @@ def runs_in(rows):
 
 
 def run_title(run, rows):
-    threads = next(r["osmesa_threads"] for r in rows if r["run"] == run)
+    row = next(r for r in rows if r["run"] == run)
     base = RUN_TITLES.get(run, run)
-    return base if run in ("equal", "softpipe") else f"{base} ({threads})"
+    if run == "equal":
+        return base
+    if run == "softpipe":
+        return f"{base} (FixedGL {row['fixedgl_threads']})"
+    return f"{base} ({row['osmesa_threads']}, FixedGL {row['fixedgl_threads']})"
 
 
 def cell(row):
@@ -57,9 +61,10 @@ def print_table(rows):
     runs = runs_in(rows)
     by_key = {(r["scene"], r["mode"], r["run"]): r for r in rows}
     keys = list(OrderedDict(((r["scene"], r["mode"]), None) for r in rows))
-    print("FixedGL ms / OSMesa ms (speed-up = OSMesa time / FixedGL time); FixedGL runs one "
-          "thread. Pixels differing from llvmpipe: colour/depth. Error: mean |byte - 255*exact| "
-          "against refgl, FixedGL / llvmpipe.\n")
+    print("FixedGL ms / OSMesa ms (speed-up = OSMesa time / FixedGL time); the equal run gives "
+          "each one thread, the others their default counts (in the column titles). Pixels "
+          "differing from llvmpipe: colour/depth. Error: mean |byte - 255*exact| against refgl, "
+          "FixedGL / llvmpipe.\n")
     head = ["scene", "mode"] + [run_title(run, rows) for run in runs]
     head += ["px != llvmpipe", "error vs exact"]
     print("| " + " | ".join(head) + " |")
