@@ -15,7 +15,8 @@ import sys
 
 # (stage, regular expressions searched in function names), checked in order.
 STAGES = [
-    ("submit", ["::api::", "::lists::", "^gl[A-Z]", "fetch_array", "element", "tnl::fix_up", "tnl::vertex_stored",
+    ("submit", ["::api::", "::lists::", "^gl[A-Z]", "fetch_array", "element",
+                "tnl::fix_up", "tnl::vertex_stored",
                 "tnl::begin_primitive", "tnl::end_primitive", "current_context"]),
     ("lighting", ["light_", "MaterialCache", "normalize", "transformed_normal",
                   "setup_lighting"]),

@@ -7,11 +7,12 @@
 // Comparisons give a mask M (bool, or M8) with C's NaN rules: <, >, <=, >=,
 // == are false for NaN and != is true. select(m, a, b) is m ? a : b.
 //
-// The float helpers are in numerics.h. Kernels over F are written in .inc files included once per lane type with
-// FGL_LANE_ATTR set to the target attribute their operations need (nothing
-// for float, FGL_FMA_KERNEL for F8), the way Highway compiles one source per
-// target: GCC will not inline AVX2 operations into a function without the
-// attribute, and the float instantiations must run on any x86-64.
+// The float helpers are in numerics.h. Kernels over F are written in .inc
+// files included once per lane type with FGL_LANE_ATTR set to the target
+// attribute their operations need (nothing for float, FGL_FMA_KERNEL for
+// F8), the way Highway compiles one source per target: GCC will not inline
+// AVX2 operations into a function without the attribute, and the float
+// instantiations must run on any x86-64.
 #pragma once
 
 #include <cmath>

@@ -367,12 +367,13 @@ struct WideSpan {
     __m256i pass = cover;
     if constexpr (kDepthBits == 24) {
       __m256 z = _mm256_add_ps(eval8(s.z, fx, fy), _mm256_set1_ps(s.z_offset));
-      z = _mm256_max_ps(_mm256_min_ps(z, _mm256_set1_ps(1.0f)), _mm256_setzero_ps());  // clamp01_nan_to_one
+      // clamp01_nan_to_one
+      z = _mm256_max_ps(_mm256_min_ps(z, _mm256_set1_ps(1.0f)), _mm256_setzero_ps());
       const __m256i frag = _mm256_cvtps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(16777215.0f)));
       int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
       const __m256i stored = _mm256_maskload_epi32(depth, cover);
-      pass = _mm256_and_si256(
-          cover, depth_passes(depth_func, frag, _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff))));
+      const __m256i stored_z = _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff));
+      pass = _mm256_and_si256(cover, depth_passes(depth_func, frag, stored_z));
       if (_mm256_testz_si256(pass, pass)) return;
       if (depth_write) {
         const __m256i updated =
@@ -381,7 +382,8 @@ struct WideSpan {
       }
     }
     if (counting)
-      passed += uint64_t(__builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
+      passed += uint64_t(
+          __builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
     __m256i rgba = shade8<kFlat, kSpec>(s, fx, fy, flat_rgba);
     int* color = reinterpret_cast<int*>(&colors[idx]);
     if (color_write_mask != 0xffffffffu) {
@@ -429,15 +431,16 @@ struct SmallEdges {
 constexpr int kSmallWidth = 64;
 
 template <int kEdges, class Span>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width, Span& span) {
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width,
+                                                 Span& span) {
   const int chunks = (s.x1 - s.x0) / 8 + 1;
   SmallEdges<kEdges> edges;
   if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks)) return false;
   constexpr int kSlots = kEdges > 0 ? kEdges : 1;  // no zero-length arrays
   __m256i row_value[kSlots], chunk_step[kSlots];
   for (int i = 0; i < kEdges; ++i) {
-    row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]),
-                                    _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index()));
+    const __m256i across = _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index());
+    row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]), across);
     chunk_step[i] = _mm256_set1_epi32(edges.step_x[i] * 8);
   }
   const __m256i zero = _mm256_setzero_si256(), all = _mm256_set1_epi32(-1);

@@ -23,10 +23,14 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane dot3(const V4& a, const V4& b) {
 }
 
 // RSQ: 1/sqrt(|x|), two roundings (numerics::rsq).
-FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane rsq_lanes(Lane x) { return Lane(1.0f) / lane_sqrt(lane_abs(x)); }
+FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane rsq_lanes(Lane x) {
+  return Lane(1.0f) / lane_sqrt(lane_abs(x));
+}
 
 // emit_normalize_vec3: DP3, RSQ, MUL (all four components).
-FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 normalize_vec3(const V4& v) { return scale4(v, rsq_lanes(dot3(v, v))); }
+FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 normalize_vec3(const V4& v) {
+  return scale4(v, rsq_lanes(dot3(v, v)));
+}
 
 // a * b + c per component, unfused (MAD is split).
 FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 mad(Lane a, const V4& b, const V4& c) {
