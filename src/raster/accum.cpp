@@ -11,13 +11,13 @@ namespace {
 
 constexpr float kAccumOne = 32767.0f;  // the SNORM16 value standing for 1.0
 
-// Applies f(accumulator channels, colour pixel) to every pixel glAccum
+// Applies f(accumulator channels, pixel index) to every pixel glAccum
 // reaches: the framebuffer cut by the scissor box (_Xmin.._Ymax), which is
 // also what glClear's accumulation part reaches.
 template <class F>
 void for_each_accum_pixel(Context& ctx, F&& f) {
   Framebuffer& fb = *ctx.draw_buffer;
-  for_each_pixel(fb, draw_target(ctx), [&](size_t i) { f(&fb.accum[4 * i], fb.color[i]); });
+  for_each_pixel(fb, draw_target(ctx), [&](size_t i) { f(&fb.accum[4 * i], i); });
 }
 
 uint8_t channel_byte(uint32_t rgba, int c) { return uint8_t(rgba >> (8 * c)); }
@@ -26,25 +26,27 @@ uint8_t channel_byte(uint32_t rgba, int c) { return uint8_t(rgba >> (8 * c)); }
 // channel, GL_MULT scales each channel and truncates the product.
 void add(Context& ctx, float value) {
   const int16_t incr = numerics::truncate_to_short(value * kAccumOne);
-  for_each_accum_pixel(ctx, [&](int16_t* acc, uint32_t) {
+  for_each_accum_pixel(ctx, [&](int16_t* acc, size_t) {
     for (int c = 0; c < 4; ++c) acc[c] = numerics::wrap_to_short(acc[c] + incr);
   });
 }
 
 void mult(Context& ctx, float value) {
-  for_each_accum_pixel(ctx, [&](int16_t* acc, uint32_t) {
+  for_each_accum_pixel(ctx, [&](int16_t* acc, size_t) {
     for (int c = 0; c < 4; ++c) acc[c] = numerics::truncate_to_short(float(acc[c]) * value);
   });
 }
 
 // accum_or_load: the colour read back as Mesa unpacks it, times
 // value * 32767 in float, truncated; GL_ACCUM adds that to the buffer
-// (wrapping in 16 bits), GL_LOAD replaces it. Without a read buffer
-// (glReadBuffer(GL_NONE)) nothing happens.
+// (wrapping in 16 bits), GL_LOAD replaces it. The colour comes from the
+// read buffer; without one (glReadBuffer(GL_NONE)) nothing happens.
 void accum_or_load(Context& ctx, float value, bool load) {
   if (ctx.pixel_mode.read_buffer == GL_NONE) return;
   const float scale = value * kAccumOne;
-  for_each_accum_pixel(ctx, [&](int16_t* acc, uint32_t rgba) {
+  const uint32_t* colors = ctx.draw_buffer->pixels(read_buffer(ctx));
+  for_each_accum_pixel(ctx, [&](int16_t* acc, size_t i) {
+    const uint32_t rgba = colors[i];
     for (int c = 0; c < 4; ++c) {
       const int16_t term =
           numerics::truncate_to_short(numerics::unorm8_to_float(channel_byte(rgba, c)) * scale);
@@ -56,16 +58,19 @@ void accum_or_load(Context& ctx, float value, bool load) {
 // accum_return: each channel times value / 32767 (a true division),
 // packed as _mesa_float_to_unorm packs (which rounds like the fragment
 // path's conversion, NaN to 0); channels the colour mask protects keep
-// the buffer's byte. glDrawBuffer(GL_NONE) leaves no buffer to write.
+// the buffer's byte. Each draw buffer is written (accum_return's loop over
+// _ColorDrawBuffers); glDrawBuffer(GL_NONE) leaves none to write.
 void accum_return(Context& ctx, float value) {
   const uint32_t write = ctx.color_buffer.color_write_bits();
   if (write == 0) return;
   const float scale = value / kAccumOne;
-  for_each_accum_pixel(ctx, [&](int16_t* acc, uint32_t& rgba) {
+  const DrawColors colors = draw_colors(draw_target(ctx));
+  for_each_accum_pixel(ctx, [&](int16_t* acc, size_t i) {
     uint32_t packed = 0;
     for (int c = 0; c < 4; ++c)
       packed |= uint32_t(numerics::float_to_unorm8(float(acc[c]) * scale)) << (8 * c);
-    rgba = (rgba & ~write) | (packed & write);
+    for (uint32_t* buffer : {colors.first, colors.second})
+      if (buffer) buffer[i] = (buffer[i] & ~write) | (packed & write);
   });
 }
 
@@ -76,7 +81,7 @@ void clear_accum(Context& ctx) {
   std::array<int16_t, 4> value;
   for (int c = 0; c < 4; ++c)
     value[size_t(c)] = numerics::clear_accum_to_short(ctx.accum.clear[size_t(c)]);
-  for_each_accum_pixel(ctx, [&](int16_t* acc, uint32_t) {
+  for_each_accum_pixel(ctx, [&](int16_t* acc, size_t) {
     for (int c = 0; c < 4; ++c) acc[c] = value[size_t(c)];
   });
 }

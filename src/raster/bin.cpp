@@ -29,7 +29,7 @@ void TriangleBin::triangle(const RasterKey& key, const RasterVertex& v0, const R
   if (!prepare_triangle(key, target_, v0, v1, v2, s)) return;
   if (!key_) {
     const int64_t area = int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1);
-    if (area < kBinnedMinArea) return fill_primitive(key, target_, s);
+    if (area < kBinnedMinArea) return kernel(key)(key, target_, s);
     key_ = &key;
     tiles_x_ = (target_.fb->width + kTileSize - 1) / kTileSize;
     tiles_y_ = (target_.fb->height + kTileSize - 1) / kTileSize;
@@ -48,9 +48,17 @@ void TriangleBin::add(const PrimitiveSetup& s) {
       storage_.tiles[size_t(ty) * size_t(tiles_x_) + size_t(tx)].push_back(index);
 }
 
+FillFn TriangleBin::kernel(const RasterKey& key) {
+  if (&key != kernel_key_) {
+    kernel_ = fill_kernel(key, target_);
+    kernel_key_ = &key;
+  }
+  return kernel_;
+}
+
 void TriangleBin::flush() {
   if (!key_) return;
-  const FillFn fill = fill_kernel(*key_, target_);
+  const FillFn fill = kernel(*key_);
   draw_colors(target_);  // makes a separate front buffer now, not in a tile job
   std::atomic<uint64_t> samples_passed{0};
   // One job per tile: its own copy of each setup (cut to the tile) and its

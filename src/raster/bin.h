@@ -42,10 +42,14 @@ class TriangleBin {
 
  private:
   void add(const PrimitiveSetup& s);
+  // The fill kernel of `key`, picked once for each key the bin sees.
+  FillFn kernel(const RasterKey& key);
 
   BinStorage& storage_;
   const DrawTarget& target_;
   const RasterKey* key_ = nullptr;  // the binned triangles' key, nullptr when empty
+  const RasterKey* kernel_key_ = nullptr;
+  FillFn kernel_ = nullptr;  // kernel_key_'s
   int tiles_x_ = 0, tiles_y_ = 0;
 };
 

@@ -413,7 +413,7 @@ struct SmallEdges {
     for (int i = 0; i < kEdges; ++i) {
       const Edge& e = s.edge[i];
       const int64_t dx = -e.dcdx * numerics::kSubpixelOne, dy = e.dcdy * numerics::kSubpixelOne;
-      const int64_t v = e.c + dx * s.x0 + dy * s.y0;
+      const int64_t v = e.at(s.x0, s.y0);
       // A bound on |value| over the box (and on a chunk's step), one test.
       const int64_t adx = dx < 0 ? -dx : dx, ady = dy < 0 ? -dy : dy;
       if ((v < 0 ? -v : v) + adx * (w > 8 ? w : 8) + ady * h > INT32_MAX) return false;
@@ -639,8 +639,8 @@ bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
   int64_t lo = s.x0, hi = s.x1;  // inclusive
   for (int i = 0; i < s.num_edges; ++i) {
     const Edge& e = s.edge[i];
-    const int64_t r = e.c + e.dcdy * numerics::kSubpixelOne * py;  // value at px = 0
-    const int64_t d = e.dcdx * numerics::kSubpixelOne;             // decrease per pixel
+    const int64_t r = e.at(0, py);
+    const int64_t d = e.dcdx * numerics::kSubpixelOne;  // decrease per pixel
     if (d == 0) {
       if (r <= 0) return false;
     } else if (d > 0) {

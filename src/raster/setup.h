@@ -19,6 +19,11 @@ namespace fgl::raster {
 // bottom_edge_rule; mesa-reference.md "Edge test", verified).
 struct Edge {
   int64_t c, dcdx, dcdy;
+  // That function at pixel (px, py): row_span solves it per row, the
+  // eight-wide kernels step it lane by lane from one value.
+  int64_t at(int64_t px, int64_t py) const {
+    return c - dcdx * numerics::kSubpixelOne * px + dcdy * numerics::kSubpixelOne * py;
+  }
 };
 
 // a(px, py) = a0 + dadx*px + dady*py, evaluated per pixel.

@@ -128,10 +128,7 @@ bool tiny_box_covers_nothing(const PrimitiveSetup& s) {
   for (int py = s.y0; py <= s.y1; ++py)
     for (int px = s.x0; px <= s.x1; ++px) {
       bool inside = true;
-      for (int i = 0; i < s.num_edges && inside; ++i) {
-        const Edge& e = s.edge[i];
-        inside = e.c - e.dcdx * numerics::kSubpixelOne * px + e.dcdy * numerics::kSubpixelOne * py > 0;
-      }
+      for (int i = 0; i < s.num_edges && inside; ++i) inside = s.edge[i].at(px, py) > 0;
       if (inside) return false;
     }
   return true;
