@@ -137,14 +137,12 @@ void wrap_buffers(Context& ctx) {
 
 namespace {
 
-constexpr uint32_t bit(VboAttrib a) { return 1u << int(a); }
-
 // vbo_exec_copy_to_current for the values only the template holds.
 void copy_template_to_current(Context& ctx) {
   VboState& vbo = ctx.vbo;
   for (int a = 0; vbo.stale != 0; ++a) {
-    if (!(vbo.stale & bit(VboAttrib(a)))) continue;
-    vbo.stale &= ~bit(VboAttrib(a));
+    if (!(vbo.stale & attrib_bit(VboAttrib(a)))) continue;
+    vbo.stale &= ~attrib_bit(VboAttrib(a));
     set_current_attrib(ctx, VboAttrib(a), vbo.template_value[size_t(a)]);
   }
 }
@@ -271,9 +269,9 @@ void set_current_attrib(Context& ctx, VboAttrib attrib, const Vec4& v) {
 
 void copy_list_value_to_current(Context& ctx, VboAttrib attrib, const Vec4& value) {
   VboState& vbo = ctx.vbo;
-  if (format_size(vbo, attrib) != 0 && !(vbo.stale & bit(attrib))) {
+  if (format_size(vbo, attrib) != 0 && !(vbo.stale & attrib_bit(attrib))) {
     vbo.template_value[size_t(attrib)] = current_attrib(ctx, attrib);
-    vbo.stale |= bit(attrib);
+    vbo.stale |= attrib_bit(attrib);
   }
   set_current_attrib(ctx, attrib, value);
 }
@@ -282,7 +280,7 @@ void apply_stale_template(Context& ctx) {
   const VboState& vbo = ctx.vbo;
   VertexBatch& b = ctx.batch;
   const auto stale = [&](VboAttrib a) -> const Vec4* {
-    return vbo.stale & bit(a) ? &vbo.template_value[size_t(a)] : nullptr;
+    return vbo.stale & attrib_bit(a) ? &vbo.template_value[size_t(a)] : nullptr;
   };
   if (const Vec4* v = stale(VboAttrib::kColor)) {
     b.color.back() = *v;

@@ -16,6 +16,9 @@ namespace fgl::tnl {
 // The vertex attributes whose size is part of the vertex format.
 enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag, kSecondaryColor, kFogCoord };
 
+// The attribute's bit in VboState's masks (stale).
+constexpr uint32_t attrib_bit(VboAttrib a) { return 1u << int(a); }
+
 // The attribute's size in the vertex format (0: absent).
 inline int& format_size(VboState& vbo, VboAttrib a) {
   switch (a) {
@@ -39,7 +42,7 @@ void upgrade_attribute(Context& ctx, VboAttrib attrib, int components);
 inline void fix_up_attribute(Context& ctx, VboAttrib attrib, int components) {
   VboState& vbo = ctx.vbo;
   if (attrib != VboAttrib::kPosition) vbo.update_current = true;  // not for glVertex
-  vbo.stale &= ~(1u << int(attrib));  // the command writes the template, then the current value
+  vbo.stale &= ~attrib_bit(attrib);  // the command writes the template, then the current value
   if (components > format_size(vbo, attrib)) return upgrade_attribute(ctx, attrib, components);
   // Only colours vary in size below the format size (glColor3f vs glColor4f).
   if (attrib == VboAttrib::kColor && components < vbo.color_active_size) {
