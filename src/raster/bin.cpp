@@ -42,7 +42,7 @@ void TriangleBin::triangle(const RasterKey& key, const RasterVertex& v0, const R
 
 void TriangleBin::add(const PrimitiveSetup& s) {
   const auto index = uint32_t(storage_.triangles.size());
-  storage_.triangles.push_back({s, s.x0, s.y0, s.x1, s.y1});
+  storage_.triangles.push_back(s);
   for (int ty = s.y0 / kTileSize; ty <= s.y1 / kTileSize; ++ty)
     for (int tx = s.x0 / kTileSize; tx <= s.x1 / kTileSize; ++tx)
       storage_.tiles[size_t(ty) * size_t(tiles_x_) + size_t(tx)].push_back(index);
@@ -71,13 +71,8 @@ void TriangleBin::flush() {
     if (target.samples_passed) target.samples_passed = &passed;
     const int x0 = (t % tiles_x_) * kTileSize, y0 = (t / tiles_x_) * kTileSize;
     for (uint32_t i : list) {
-      const BinStorage::Binned& b = storage_.triangles[i];
-      PrimitiveSetup s = b.setup;
-      s.x0 = std::max(b.x0, x0);
-      s.x1 = std::min(b.x1, x0 + kTileSize - 1);
-      s.y0 = std::max(b.y0, y0);
-      s.y1 = std::min(b.y1, y0 + kTileSize - 1);
-      fill(*key_, target, s);
+      PrimitiveSetup s = storage_.triangles[i];
+      if (cut_to_box(s, x0, y0, x0 + kTileSize - 1, y0 + kTileSize - 1)) fill(*key_, target, s);
     }
     list.clear();
     if (passed) samples_passed.fetch_add(passed, std::memory_order_relaxed);

@@ -16,11 +16,7 @@ namespace fgl::raster {
 
 // The bin's buffers, kept by the context from draw to draw.
 struct BinStorage {
-  struct Binned {
-    PrimitiveSetup setup;
-    int x0, y0, x1, y1;  // the triangle's box (each tile's copy of setup is cut)
-  };
-  std::vector<Binned> triangles;
+  std::vector<PrimitiveSetup> triangles;  // each tile draws its own cut copy
   std::vector<std::vector<uint32_t>> tiles;  // per tile, indices into triangles
 };
 

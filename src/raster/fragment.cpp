@@ -311,32 +311,47 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lanes_within(int px, int lo, int hi) {
                              _mm256_cmpgt_epi32(_mm256_set1_epi32(hi + 1), x));
 }
 
-// The colour of eight fragments: the flat one, or the planes interpolated
-// and divided by the interpolated 1/w.
+// One attribute at eight fragments from its plane, times w unless affine.
+template <bool kAffine>
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 perspective8(const Plane& p, __m256 fx, __m256 fy, __m256 w) {
+  if constexpr (kAffine)
+    return eval8(p, fx, fy);
+  else
+    return _mm256_mul_ps(eval8(p, fx, fy), w);
+}
+
+// The interpolated colour of eight fragments: the planes, divided by the
+// interpolated 1/w unless they are affine (then that 1/w is 1 or ignored).
+template <bool kSpec, bool kAffine>
+FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i interpolate8(const PrimitiveSetup& s, __m256 fx,
+                                                      __m256 fy) {
+  __m256 w = _mm256_set1_ps(1.0f);
+  if constexpr (!kAffine) w = _mm256_div_ps(w, eval8(s.w, fx, fy));
+  __m256i channel[4];
+#pragma GCC unroll 4
+  for (int c = 0; c < 4; ++c) {
+    __m256 v = perspective8<kAffine>(s.color[c], fx, fy, w);
+    if constexpr (kSpec) {
+      if (c < 3)
+        v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
+                                             : perspective8<kAffine>(s.spec[c], fx, fy, w));
+    }
+    channel[c] = unorm8(v);
+  }
+  // Combined as a tree, not a chain: the four conversions finish together.
+  return _mm256_or_si256(
+      _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8)),
+      _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24)));
+}
+
+// The colour of eight fragments: the flat one, or the interpolated one.
 template <bool kFlat, bool kSpec>
 FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 fx, __m256 fy,
                                                 uint32_t flat_rgba) {
-  if constexpr (kFlat) {
+  if constexpr (kFlat)
     return _mm256_set1_epi32(int(flat_rgba));
-  } else {
-    const __m256 w = s.affine ? _mm256_set1_ps(1.0f)
-                              : _mm256_div_ps(_mm256_set1_ps(1.0f), eval8(s.w, fx, fy));
-    __m256i channel[4];
-#pragma GCC unroll 4
-    for (int c = 0; c < 4; ++c) {
-      __m256 v = _mm256_mul_ps(eval8(s.color[c], fx, fy), w);
-      if constexpr (kSpec) {
-        if (c < 3)
-          v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
-                                               : _mm256_mul_ps(eval8(s.spec[c], fx, fy), w));
-      }
-      channel[c] = unorm8(v);
-    }
-    // Combined as a tree, not a chain: the four conversions finish together.
-    return _mm256_or_si256(
-        _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8)),
-        _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24)));
-  }
+  else
+    return s.affine ? interpolate8<kSpec, true>(s, fx, fy) : interpolate8<kSpec, false>(s, fx, fy);
 }
 
 // The per-draw constants of the eight-wide kernel and its one step: the
@@ -658,6 +673,24 @@ bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
   if (lo > hi) return false;
   xl = int(lo);
   xr = int(hi);
+  return true;
+}
+
+bool cut_to_box(PrimitiveSetup& s, int x0, int y0, int x1, int y1) {
+  s.x0 = std::max(s.x0, x0);
+  s.x1 = std::min(s.x1, x1);
+  s.y0 = std::max(s.y0, y0);
+  s.y1 = std::min(s.y1, y1);
+  int kept = 0;
+  for (int i = 0; i < s.num_edges; ++i) {
+    const Edge& e = s.edge[i];
+    // The value falls with px when dcdx > 0 and rises with py when dcdy > 0.
+    const int64_t lowest = e.at(e.dcdx > 0 ? s.x1 : s.x0, e.dcdy > 0 ? s.y0 : s.y1);
+    const int64_t highest = e.at(e.dcdx > 0 ? s.x0 : s.x1, e.dcdy > 0 ? s.y1 : s.y0);
+    if (highest <= 0) return false;
+    if (lowest <= 0) s.edge[kept++] = e;
+  }
+  s.num_edges = kept;
   return true;
 }
 

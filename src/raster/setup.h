@@ -110,6 +110,14 @@ Plane make_plane(const PlaneBasis& b, float a0, float a1, float a2);
 // false when the row has none.
 bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr);
 
+// Cuts the box of `s` to [x0, x1] x [y0, y1] (which must overlap it) and
+// drops the edges that every pixel centre of the new box is inside, as
+// llvmpipe's binner drops the edges that trivially accept a tile: a tile
+// inside a large triangle is then filled as a plain box. A linear function
+// is extreme at the corners, so the box's two extreme corners decide. False
+// when some edge excludes the whole box.
+bool cut_to_box(PrimitiveSetup& s, int x0, int y0, int x1, int y1);
+
 // A triangle as lp_setup_tri.c sets it up: snapped edges, bounding box and
 // facing in `s`, culled by the key, and its vertices in the order its
 // attribute planes are made from (a clockwise triangle as v1, v0, v2; v2

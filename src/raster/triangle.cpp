@@ -63,8 +63,11 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   if (key.polygon_offset) s.z_offset = polygon_offset(key, b, v0, v1, v2);
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
   // Perspective correction: premultiply by 1/w (apply_perspective_corr);
-  // the fast mode's affine planes take the values as they are.
-  s.affine = key.affine;
+  // the fast mode's affine planes take the values as they are. Where every
+  // vertex has 1/w = 1 (no projection, or glOrtho) the 1/w plane is exactly
+  // 1 at every pixel and the premultiplied planes are the values, so the
+  // exact kernels may skip the division too: the same bits.
+  s.affine = key.affine || (s.w.dadx == 0.0f && s.w.dady == 0.0f && s.w.a0 == 1.0f);
   const float w0 = key.affine ? 1.0f : v0.oow, w1 = key.affine ? 1.0f : v1.oow,
               w2 = key.affine ? 1.0f : v2.oow;
   if (key.fog_mode != kFogNone) s.fog = make_plane(b, v0.fog * w0, v1.fog * w1, v2.fog * w2);
