@@ -425,6 +425,7 @@ struct SmallEdges {
   // than 32 bits: a linear function is extreme at the corners.
   bool init(const PrimitiveSetup& s, int chunk_columns) {
     const int64_t w = int64_t(chunk_columns) * 8 - 1, h = s.y1 - s.y0;
+#pragma GCC unroll 4
     for (int i = 0; i < kEdges; ++i) {
       const Edge& e = s.edge[i];
       const int64_t dx = -e.dcdx * numerics::kSubpixelOne, dy = e.dcdy * numerics::kSubpixelOne;
@@ -453,6 +454,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
   if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks)) return false;
   constexpr int kSlots = kEdges > 0 ? kEdges : 1;  // no zero-length arrays
   __m256i row_value[kSlots], chunk_step[kSlots];
+#pragma GCC unroll 4
   for (int i = 0; i < kEdges; ++i) {
     const __m256i across = _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index());
     row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]), across);
@@ -464,11 +466,13 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
     const __m256 fy = _mm256_set1_ps(float(py));
     const size_t row = size_t(py) * width;
     __m256i value[kSlots];
+#pragma GCC unroll 4
     for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
     __m256 fx = first_fx;
     for (int k = 0, px = s.x0; k < chunks; ++k, px += 8) {
       // Only the last chunk of a row can reach past the box.
       __m256i cover = k + 1 < chunks ? all : lanes_within(px, s.x0, s.x1);
+#pragma GCC unroll 4
       for (int i = 0; i < kEdges; ++i) {
         cover = _mm256_and_si256(cover, _mm256_cmpgt_epi32(value[i], zero));
         value[i] = _mm256_add_epi32(value[i], chunk_step[i]);
@@ -476,6 +480,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
       if (!_mm256_testz_si256(cover, cover)) span.chunk(row + size_t(px), fx, fy, cover);
       fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));  // exact: pixel x stays below 2^24
     }
+#pragma GCC unroll 4
     for (int i = 0; i < kEdges; ++i)
       row_value[i] = _mm256_add_epi32(row_value[i], _mm256_set1_epi32(edges.step_y[i]));
   }
@@ -536,61 +541,71 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       if (!test_passes(key.alpha_func, alpha_test_byte(color[3], flat_rgba), key.alpha_ref)) return;
     }
   }
-  // The eight-wide path needs none of the per-pixel read-modify-write
-  // stages, and no fog.
+  uint64_t passed = 0;  // fragments written, for an occlusion query
   const bool fogged = key.fog_mode != kFogNone;
   const bool stippled = key.polygon_stipple;
-  // One colour buffer only: GL_FRONT_AND_BACK takes the scalar loop.
-  if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
-    if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled &&
-        !colors.second) {
-      const uint64_t passed = simd::fill<kFlat, kSpec, kDepthBits>(
-          key, s, fb, colors.first, flat_rgba, target.samples_passed != nullptr);
-      if (target.samples_passed) *target.samples_passed += passed;
-      return;
+  // The eight-wide kernel needs none of the per-pixel read-modify-write
+  // stages, and no fog. It writes one colour buffer only: GL_FRONT_AND_BACK
+  // takes the scalar loop.
+  constexpr bool kWideKernel = kFused && !kAlphaTest && kDepthBits != 16;
+  const bool wide = kWideKernel && !key.stencil_test && !key.blend && !key.logic_op && !fogged &&
+                    !stippled && !colors.second;
+  // One fragment at pixel (px, py): the stipple, alpha, stencil and depth
+  // tests, then the colour stage of each draw buffer.
+  auto fragment = [&](int px, int py) __attribute__((always_inline)) {
+    if (stippled) {
+      // The stipple row of this framebuffer row, in GL's y-up order.
+      const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
+      if (!((stipple_row >> (31 - (px & 31))) & 1u)) return;
     }
-  }
-  uint64_t passed = 0;  // fragments written, for an occlusion query
-  for (int py = s.y0; py <= s.y1; ++py) {
-    int xl, xr;
-    if (!row_span(s, py, xl, xr)) continue;
-    const float fy = float(py);
-    const size_t row = size_t(py) * size_t(fb.width);
-    int px = xl;
-    // The stipple row of this framebuffer row, in GL's y-up order.
-    const uint32_t stipple_row = key.stipple_rows[size_t(fb.height - 1 - py) & 31u];
-    for (; px <= xr; ++px) {
-      if (stippled && !((stipple_row >> (31 - (px & 31))) & 1u)) continue;
-      const float fx = float(px);
-      const size_t idx = row + size_t(px);
-      float alpha = 0.0f;  // the unclamped fragment alpha
-      auto shade = [&]() -> uint32_t {
-        if (fogged) return shade_fogged<kFused, kFlat, kSpec>(key, s, fx, fy, alpha);
-        if constexpr (kFlat) {
-          return flat_rgba;
-        } else {
-          const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
-          float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
-          for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
-          if constexpr (kSpec) {
-            for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, false>(s, c, fx, fy, w);
-          }
-          alpha = color[3];
-          return pack_fragment<kSpec>(color, spec);
+    const float fx = float(px), fy = float(py);
+    const size_t idx = size_t(py) * size_t(fb.width) + size_t(px);
+    float alpha = 0.0f;  // the unclamped fragment alpha
+    auto shade = [&]() -> uint32_t {
+      if (fogged) return shade_fogged<kFused, kFlat, kSpec>(key, s, fx, fy, alpha);
+      if constexpr (kFlat) {
+        return flat_rgba;
+      } else {
+        const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
+        float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+        for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
+        if constexpr (kSpec) {
+          for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, false>(s, c, fx, fy, w);
         }
-      };
-      // Without the alpha test the colour is only computed for pixels that
-      // pass the depth test (llvmpipe's early depth test).
-      uint32_t rgba = 0;
-      if constexpr (kAlphaTest && !kFlat) {
-        rgba = shade();
-        if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
+        alpha = color[3];
+        return pack_fragment<kSpec>(color, spec);
       }
-      if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
-      ++passed;
-      if constexpr (!kAlphaTest || kFlat) rgba = shade();
-      write_color(key, keep, rgba, colors.first[idx]);
-      if (colors.second) write_color(key, keep, rgba, colors.second[idx]);
+    };
+    // Without the alpha test the colour is only computed for pixels that
+    // pass the depth test (llvmpipe's early depth test).
+    uint32_t rgba = 0;
+    if constexpr (kAlphaTest && !kFlat) {
+      rgba = shade();
+      if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) return;
+    }
+    if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) return;
+    ++passed;
+    if constexpr (!kAlphaTest || kFlat) rgba = shade();
+    write_color(key, keep, rgba, colors.first[idx]);
+    if (colors.second) write_color(key, keep, rgba, colors.second[idx]);
+  };
+  if (s.tiny_cover) {
+    // A tiny triangle: its few covered pixels one by one, without the
+    // eight-wide kernel's set-up (the same arithmetic per pixel).
+    const int box_width = s.x1 - s.x0 + 1;
+    for (uint32_t cover = s.tiny_cover; cover; cover &= cover - 1) {
+      const int i = __builtin_ctz(cover);
+      fragment(s.x0 + i % box_width, s.y0 + i / box_width);
+    }
+  } else if (wide) {
+    if constexpr (kWideKernel)
+      passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba,
+                                                    target.samples_passed != nullptr);
+  } else {
+    for (int py = s.y0; py <= s.y1; ++py) {
+      int xl, xr;
+      if (!row_span(s, py, xl, xr)) continue;
+      for (int px = xl; px <= xr; ++px) fragment(px, py);
     }
   }
   if (target.samples_passed) *target.samples_passed += passed;
@@ -677,6 +692,7 @@ bool row_span(const PrimitiveSetup& s, int py, int& xl, int& xr) {
 }
 
 bool cut_to_box(PrimitiveSetup& s, int x0, int y0, int x1, int y1) {
+  s.tiny_cover = 0;  // its bits name pixels of the old box
   s.x0 = std::max(s.x0, x0);
   s.x1 = std::min(s.x1, x1);
   s.y0 = std::max(s.y0, y0);

@@ -123,25 +123,30 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
   return true;
 }
 
-// Whether a triangle whose box has at most four pixels covers any of their
-// centres (the edge test of row_span, pixel by pixel). Tiny triangles often
-// cover none; testing first spares them the attribute planes and the fill.
-bool tiny_box_covers_nothing(const PrimitiveSetup& s) {
-  if (int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1) > 4) return false;
+// The covered pixel centres of a box of at most kTinyBoxPixels pixels, bit
+// i for the i-th pixel of the box in row order (the edge test of row_span,
+// pixel by pixel). Tiny triangles often cover none; testing first spares
+// them the attribute planes, and the kernels shade the ones covered without
+// scanning the box.
+uint32_t tiny_box_coverage(const PrimitiveSetup& s) {
+  uint32_t mask = 0, bit = 1;
   for (int py = s.y0; py <= s.y1; ++py)
-    for (int px = s.x0; px <= s.x1; ++px) {
+    for (int px = s.x0; px <= s.x1; ++px, bit <<= 1) {
       bool inside = true;
       for (int i = 0; i < s.num_edges && inside; ++i) inside = s.edge[i].at(px, py) > 0;
-      if (inside) return false;
+      if (inside) mask |= bit;
     }
-  return true;
+  return mask;
 }
 
 bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
                       const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s) {
   const RasterVertex* order[3];
   if (!setup_triangle(key, target, v0, v1, v2, s, order)) return false;
-  if (tiny_box_covers_nothing(s)) return false;
+  if (int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1) <= kTinyBoxPixels) {
+    s.tiny_cover = tiny_box_coverage(s);
+    if (s.tiny_cover == 0) return false;
+  }
   setup_planes(key, *order[0], *order[1], *order[2], s);
   return true;
 }
