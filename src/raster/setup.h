@@ -49,7 +49,7 @@ struct PrimitiveSetup {
   uint32_t tiny_cover = 0;
 };
 
-constexpr int kTinyBoxPixels = 4;
+constexpr int kTinyBoxPixels = 9;
 
 // The edges of the convex polygon (x[i], y[i]) in 8-bit fixed point, in
 // llvmpipe's winding, with its fill convention: left edges, and bottom edges

@@ -129,13 +129,23 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
 // them the attribute planes, and the kernels shade the ones covered without
 // scanning the box.
 uint32_t tiny_box_coverage(const PrimitiveSetup& s) {
+  // Each edge's value stepped from the box's corner: exact, in 64 bits.
+  int64_t row_value[3], step_x[3], step_y[3];
+  for (int i = 0; i < 3; ++i) {
+    const Edge& e = s.edge[i];
+    row_value[i] = e.at(s.x0, s.y0);
+    step_x[i] = -e.dcdx * numerics::kSubpixelOne;
+    step_y[i] = e.dcdy * numerics::kSubpixelOne;
+  }
   uint32_t mask = 0, bit = 1;
-  for (int py = s.y0; py <= s.y1; ++py)
+  for (int py = s.y0; py <= s.y1; ++py) {
+    int64_t value[3] = {row_value[0], row_value[1], row_value[2]};
     for (int px = s.x0; px <= s.x1; ++px, bit <<= 1) {
-      bool inside = true;
-      for (int i = 0; i < s.num_edges && inside; ++i) inside = s.edge[i].at(px, py) > 0;
-      if (inside) mask |= bit;
+      if (value[0] > 0 && value[1] > 0 && value[2] > 0) mask |= bit;
+      for (int i = 0; i < 3; ++i) value[i] += step_x[i];
     }
+    for (int i = 0; i < 3; ++i) row_value[i] += step_y[i];
+  }
   return mask;
 }
 
