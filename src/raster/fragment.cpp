@@ -592,10 +592,9 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   if (s.tiny_cover) {
     // A tiny triangle: its few covered pixels one by one, without the
     // eight-wide kernel's set-up (the same arithmetic per pixel).
-    const int box_width = s.x1 - s.x0 + 1;
     for (uint32_t cover = s.tiny_cover; cover; cover &= cover - 1) {
       const int i = __builtin_ctz(cover);
-      fragment(s.x0 + i % box_width, s.y0 + i / box_width);
+      fragment(s.x0 + i % kTinyBoxSide, s.y0 + i / kTinyBoxSide);
     }
   } else if (wide) {
     if constexpr (kWideKernel)

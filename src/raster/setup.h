@@ -43,13 +43,13 @@ struct PrimitiveSetup {
   Plane fog{0.0f, 0.0f, 0.0f};  // fog coordinate * (1/w)
   bool affine = false;  // the colour and fog planes hold the values, not value * (1/w)
   int face = 0;        // 0 front, 1 back: which stencil state applies
-  // A triangle whose box has at most kTinyBoxPixels pixels: bit i set when
-  // the i-th pixel of the box (in row order) is covered. 0: not computed,
-  // the kernels scan the box with the edges.
+  // A triangle whose box is at most kTinyBoxSide pixels each way: bit
+  // dy * kTinyBoxSide + dx set when pixel (x0 + dx, y0 + dy) is covered.
+  // 0: not computed, the kernels scan the box with the edges.
   uint32_t tiny_cover = 0;
 };
 
-constexpr int kTinyBoxPixels = 9;
+constexpr int kTinyBoxSide = 4;
 
 // The edges of the convex polygon (x[i], y[i]) in 8-bit fixed point, in
 // llvmpipe's winding, with its fill convention: left edges, and bottom edges

@@ -1,6 +1,9 @@
 // Triangle setup (lp_setup_tri.c, lp_state_setup.c).
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+
+#include <emmintrin.h>
 
 #include "numerics/numerics.h"
 #include "raster/setup.h"
@@ -123,28 +126,40 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
   return true;
 }
 
-// The covered pixel centres of a box of at most kTinyBoxPixels pixels, bit
-// i for the i-th pixel of the box in row order (the edge test of row_span,
-// pixel by pixel). Tiny triangles often cover none; testing first spares
-// them the attribute planes, and the kernels shade the ones covered without
-// scanning the box.
+// The covered pixel centres of a tiny box (see PrimitiveSetup::tiny_cover),
+// by the edge test of row_span, four pixels of a row at a time: each edge's
+// value at the box's first pixel stepped across and down, in 32 bits when
+// no value in the box needs more (always, for triangles this small), else
+// pixel by pixel in 64.
 uint32_t tiny_box_coverage(const PrimitiveSetup& s) {
-  // Each edge's value stepped from the box's corner: exact, in 64 bits.
-  int64_t row_value[3], step_x[3], step_y[3];
+  const int64_t w = s.x1 - s.x0, h = s.y1 - s.y0;  // the last pixel's offsets
+  __m128i row[3], down[3];
   for (int i = 0; i < 3; ++i) {
     const Edge& e = s.edge[i];
-    row_value[i] = e.at(s.x0, s.y0);
-    step_x[i] = -e.dcdx * numerics::kSubpixelOne;
-    step_y[i] = e.dcdy * numerics::kSubpixelOne;
-  }
-  uint32_t mask = 0, bit = 1;
-  for (int py = s.y0; py <= s.y1; ++py) {
-    int64_t value[3] = {row_value[0], row_value[1], row_value[2]};
-    for (int px = s.x0; px <= s.x1; ++px, bit <<= 1) {
-      if (value[0] > 0 && value[1] > 0 && value[2] > 0) mask |= bit;
-      for (int i = 0; i < 3; ++i) value[i] += step_x[i];
+    const int64_t v = e.at(s.x0, s.y0);
+    const int64_t dx = -e.dcdx * numerics::kSubpixelOne, dy = e.dcdy * numerics::kSubpixelOne;
+    if (std::abs(v) + std::abs(dx) * 3 + std::abs(dy) * h > INT32_MAX) {
+      uint32_t mask = 0;
+      for (int py = 0; py <= h; ++py)
+        for (int px = 0; px <= w; ++px) {
+          bool inside = true;
+          for (int j = 0; j < 3 && inside; ++j) inside = s.edge[j].at(s.x0 + px, s.y0 + py) > 0;
+          if (inside) mask |= 1u << (py * kTinyBoxSide + px);
+        }
+      return mask;
     }
-    for (int i = 0; i < 3; ++i) row_value[i] += step_y[i];
+    row[i] = _mm_setr_epi32(int32_t(v), int32_t(v + dx), int32_t(v + 2 * dx), int32_t(v + 3 * dx));
+    down[i] = _mm_set1_epi32(int32_t(dy));
+  }
+  const int columns = (1 << (w + 1)) - 1;  // the box's lanes of a row
+  const __m128i zero = _mm_setzero_si128();
+  uint32_t mask = 0;
+  for (int py = 0; py <= h; ++py) {
+    const __m128i inside = _mm_and_si128(
+        _mm_and_si128(_mm_cmpgt_epi32(row[0], zero), _mm_cmpgt_epi32(row[1], zero)),
+        _mm_cmpgt_epi32(row[2], zero));
+    mask |= uint32_t(_mm_movemask_ps(_mm_castsi128_ps(inside)) & columns) << (py * kTinyBoxSide);
+    for (int i = 0; i < 3; ++i) row[i] = _mm_add_epi32(row[i], down[i]);
   }
   return mask;
 }
@@ -153,7 +168,7 @@ bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const Rast
                       const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s) {
   const RasterVertex* order[3];
   if (!setup_triangle(key, target, v0, v1, v2, s, order)) return false;
-  if (int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1) <= kTinyBoxPixels) {
+  if (s.x1 - s.x0 < kTinyBoxSide && s.y1 - s.y0 < kTinyBoxSide) {
     s.tiny_cover = tiny_box_coverage(s);
     if (s.tiny_cover == 0) return false;
   }
