@@ -201,7 +201,7 @@ void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVerte
                                                     : y_major_quad(&v1, &v2, dx, dy, half_width);
   PrimitiveSetup s;
   if (!line_bounds(q, target, s)) return;
-  setup_edges(q.x, q.y, 4, s);
+  setup_edges<4>(q.x, q.y, s);
 
   // linear_coef / perspective_coef: from the segment's own first vertex,
   // whichever end the quad was drawn from.

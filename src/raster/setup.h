@@ -54,10 +54,11 @@ constexpr int kTinyBoxSide = 4;
 // The edges of the convex polygon (x[i], y[i]) in 8-bit fixed point, in
 // llvmpipe's winding, with its fill convention: left edges, and bottom edges
 // in GL's y-up sense, own the pixel centres they pass through.
-inline void setup_edges(const int32_t* x, const int32_t* y, int n, PrimitiveSetup& s) {
-  s.num_edges = n;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
+template <int kVertices>
+FGL_ALWAYS_INLINE void setup_edges(const int32_t* x, const int32_t* y, PrimitiveSetup& s) {
+  s.num_edges = kVertices;
+  for (int i = 0; i < kVertices; ++i) {
+    const int j = i + 1 < kVertices ? i + 1 : 0;
     Edge& e = s.edge[i];
     e.dcdx = int64_t(y[i]) - y[j];
     e.dcdy = int64_t(x[i]) - x[j];

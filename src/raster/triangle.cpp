@@ -122,7 +122,7 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
   }
   s.face = front ? 0 : 1;
   if (!bounding_box(t, target, s)) return false;
-  setup_edges(t.x, t.y, 3, s);
+  setup_edges<3>(t.x, t.y, s);
   return true;
 }
 
