@@ -42,6 +42,7 @@ target_link_libraries(fixedgl_thread_tests PRIVATE
 
 add_executable(fixedgl_vs_mesa_tests
   accum_test.cpp
+  pixel_map_test.cpp
   list_attribs_test.cpp
   matrix_test.cpp
   api_errors_test.cpp

@@ -51,6 +51,12 @@ inline int32_t round_even_to_int(float x) { return _mm_cvtss_si32(_mm_set_ss(x))
 // undefined. Mesa's (GLint) casts of floats compile to this.
 inline int32_t truncate_to_int(float x) { return _mm_cvtt_ss2si(_mm_set_ss(x)); }
 
+// C's (unsigned) cast of a float or double as x86-64 compiles it: the
+// 64-bit truncating conversion (INT64_MIN for NaN and out of range), then
+// the low 32 bits, so -3.0f gives 0xfffffffd (Mesa's (GLuint) casts).
+inline uint32_t truncate_to_uint(float x) { return uint32_t(uint64_t(_mm_cvttss_si64(_mm_set_ss(x)))); }
+inline uint32_t truncate_to_uint(double x) { return uint32_t(uint64_t(_mm_cvttsd_si64(_mm_set_sd(x)))); }
+
 // util_iround as Mesa builds it on x86-64: +-0.5 added in float, then the
 // truncating conversion. Line and point setup round with it
 // (lp_setup_line.c, lp_setup_point.c).

@@ -179,15 +179,23 @@ void place_components(GLenum format, const float* v, Texel& t) {
   }
 }
 
+// A colour index as the texture holds it (texstore.c: the index through
+// the I_TO_R, I_TO_G, I_TO_B and I_TO_A maps, _mesa_map_ci_to_rgba, then
+// CLAMPED_FLOAT_TO_UBYTE into the RGBA8 texture). st_DrawPixels clears the
+// transfer state for the upload, so GL_INDEX_SHIFT, GL_INDEX_OFFSET and
+// GL_MAP_COLOR do not apply.
+std::array<float, 4> index_color(const PixelMaps& maps, uint32_t index) {
+  std::array<float, 4> rgba;
+  for (int c = 0; c < 4; ++c) {
+    const float v = maps.lookup(GLenum(GL_PIXEL_MAP_I_TO_R + c), index);
+    rgba[size_t(c)] = unorm_to_float(numerics::clear_float_to_ubyte(v), 8);
+  }
+  return rgba;
+}
+
 void decode_color(const ClientImage& im, const uint8_t* p, Texel& t) {
   float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   const bool swap = im.unpack.swap_bytes;
-  if (im.format == GL_COLOR_INDEX) {
-    // Every index maps through the one-entry I_TO_RGBA maps, all zero
-    // (glPixelMap is not kept yet, so they stay as initialised).
-    t.rgba = {0.0f, 0.0f, 0.0f, 0.0f};
-    return;
-  }
   if (const PackedType* pk = find_packed(im.type)) {
     const uint32_t word = read_unsigned(p, pk->bytes, swap);
     int shift = pk->reversed ? 0 : pk->bytes * 8;
@@ -250,13 +258,21 @@ float sampled_depth(const PixelModeState& pm, const DepthElement& e) {
 
 // A stencil index as the texture holds it: make_texture stores it with
 // _ImageTransferState cleared, so GL_INDEX_SHIFT and GL_INDEX_OFFSET do not
-// apply (measured); GL_MAP_STENCIL still maps it through the one-entry
-// S_TO_S map (zero). The 8-bit buffer keeps the low byte.
-uint32_t stencil_index(const PixelModeState& pm, uint32_t index) {
-  return pm.map_stencil ? 0u : index & 0xffu;
+// apply (measured). GL_MAP_STENCIL is no part of that state, so
+// _mesa_unpack_stencil_span still maps through S_TO_S, but only where the
+// upload converts: GL_UNSIGNED_BYTE stencil and the packed depth-stencil
+// types are copied into their textures as they are (_mesa_texstore_can_use_
+// memcpy), unmapped (measured). The 8-bit buffer keeps the low byte.
+uint32_t stencil_index(const Context& ctx, GLenum type, uint32_t index) {
+  const bool copied = type == GL_UNSIGNED_BYTE || type == kUnsignedInt24_8 ||
+                      type == kFloat32UnsignedInt24_8Rev;
+  if (ctx.pixel_mode.map_stencil && !copied)
+    index = numerics::truncate_to_uint(ctx.pixel_maps.lookup(GL_PIXEL_MAP_S_TO_S, index));
+  return index & 0xffu;
 }
 
-uint32_t stencil_element(GLenum type, const uint8_t* p, bool swap) {
+// A colour or stencil index element as extract_uint_indexes reads it.
+uint32_t index_element(GLenum type, const uint8_t* p, bool swap) {
   const uint32_t u = read_unsigned(p, base_type_bytes(type), swap);
   switch (type) {
     case GL_BYTE: return uint32_t(int32_t(int8_t(u)));
@@ -277,26 +293,30 @@ Texel client_texel(const Context& ctx, const ClientImage& im, int i, int j) {
   const PixelKind kind = kind_of_format(im.format);
   if (im.type == GL_BITMAP) {
     const bool bit = bitmap_bit(im.unpack, im.width, im.pixels, i, j);
-    t.stencil = stencil_index(pm, bit);
-    if (kind == PixelKind::kColor) t.rgba = {0.0f, 0.0f, 0.0f, 0.0f};
+    if (kind == PixelKind::kColor)
+      t.rgba = index_color(ctx.pixel_maps, bit);
+    else
+      t.stencil = stencil_index(ctx, im.type, bit);
     return t;
   }
   const ImageLayout l = image_layout(im.unpack, im.width, pixel_bytes(im.format, im.type));
   const uint8_t* p = im.pixels + l.offset(i, j);
   const bool swap = im.unpack.swap_bytes;
-  if (kind == PixelKind::kColor) {
+  if (im.format == GL_COLOR_INDEX) {
+    t.rgba = index_color(ctx.pixel_maps, index_element(im.type, p, swap));
+  } else if (kind == PixelKind::kColor) {
     decode_color(im, p, t);
   } else if (kind == PixelKind::kDepth) {
     t.depth = sampled_depth(pm, depth_element(im.type, p, swap));
   } else if (kind == PixelKind::kStencil) {
-    t.stencil = stencil_index(pm, stencil_element(im.type, p, swap));
+    t.stencil = stencil_index(ctx, im.type, index_element(im.type, p, swap));
   } else if (im.type == kUnsignedInt24_8) {  // Z24S8: depth in the high bits
     const uint32_t w = read_unsigned(p, 4, swap);
     t.depth = unorm_to_float(w >> 8, 24);
-    t.stencil = stencil_index(pm, w & 0xffu);
+    t.stencil = stencil_index(ctx, im.type, w & 0xffu);
   } else {  // Z32F_S8X24: a float, then the stencil word
     t.depth = color_element(GL_FLOAT, p, swap);
-    t.stencil = stencil_index(pm, read_unsigned(p + 4, 4, swap) & 0xffu);
+    t.stencil = stencil_index(ctx, im.type, read_unsigned(p + 4, 4, swap) & 0xffu);
   }
   return t;
 }

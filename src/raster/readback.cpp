@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "numerics/numerics.h"
 #include "raster/image_layout.h"
 #include "raster/draw_target.h"
 #include "raster/pixels.h"
@@ -81,6 +82,23 @@ void store_depth(const Framebuffer& fb, size_t idx, GLenum type, uint8_t* dst) {
 
 uint8_t stencil_value(const Framebuffer& fb, size_t idx) {
   return uint8_t(fb.depth32[idx] >> fb.stencil_shift());
+}
+
+// _mesa_pack_stencil_span's transfer (_mesa_apply_stencil_transfer_ops):
+// index shift and offset in the byte it reads (so they wrap, and the shift
+// count is taken mod 32 as x86 shifts an int), then GL_MAP_STENCIL's S_TO_S
+// table, its float entry cast to the byte.
+uint8_t transferred_stencil(const Context& ctx, uint8_t s) {
+  const PixelModeState& pm = ctx.pixel_mode;
+  if (pm.index_shift > 0)
+    s = uint8_t((uint32_t(s) << (pm.index_shift & 31)) + uint32_t(pm.index_offset));
+  else if (pm.index_shift < 0)
+    s = uint8_t((uint32_t(s) >> (-pm.index_shift & 31)) + uint32_t(pm.index_offset));
+  else
+    s = uint8_t(s + pm.index_offset);
+  if (pm.map_stencil)
+    s = uint8_t(numerics::truncate_to_int(ctx.pixel_maps.lookup(GL_PIXEL_MAP_S_TO_S, s)));
+  return s;
 }
 
 // Stencil indices are integers, stored as values rather than normalized.
@@ -195,7 +213,7 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
       else if (is_depth)
         store_depth(*fb, idx, type, dst);
       else
-        store_index(type, stencil_value(*fb, idx), dst);
+        store_index(type, transferred_stencil(ctx, stencil_value(*fb, idx)) & (type == GL_BYTE ? 0x7fu : 0xffu), dst);
     }
   }
   return GL_NO_ERROR;

@@ -205,7 +205,7 @@ struct FogState {
 };
 
 // GL_PIXEL_MODE_BIT: the read buffer, glPixelZoom and glPixelTransfer
-// (Mesa's gl_pixel_attrib, minus the pixel maps, which are not kept yet).
+// (Mesa's gl_pixel_attrib; the pixel maps are PixelMaps, in no group).
 struct PixelModeState {
   GLenum read_buffer = GL_FRONT;
   float zoom_x = 1.0f, zoom_y = 1.0f;
@@ -219,6 +219,34 @@ struct PixelModeState {
   bool scale_bias() const {
     return scale != std::array<float, 4>{1.0f, 1.0f, 1.0f, 1.0f} ||
            bias != std::array<float, 4>{0.0f, 0.0f, 0.0f, 0.0f};
+  }
+};
+
+// glPixelMap's ten tables (Mesa's gl_pixelmaps), indexed by map name minus
+// GL_PIXEL_MAP_I_TO_I. Each starts as one entry of 0. No attribute group
+// holds them: glPushAttrib leaves them alone.
+constexpr int kMaxPixelMapTable = 256;  // MAX_PIXEL_MAP_TABLE
+constexpr int kPixelMaps = 10;          // GL_PIXEL_MAP_I_TO_I .. GL_PIXEL_MAP_A_TO_A
+struct PixelMap {
+  int size = 1;
+  // S_TO_S entries are rounded (roundf), I_TO_I ones kept as given, the
+  // colour ones clamped to [0, 1] (store_pixelmap).
+  std::array<float, kMaxPixelMapTable> values{};
+};
+struct PixelMaps {
+  std::array<PixelMap, kPixelMaps> map;
+  // The table of a map name, nullptr for a name that is none.
+  const PixelMap* find(GLenum name) const {
+    const unsigned i = name - GL_PIXEL_MAP_I_TO_I;
+    return i < unsigned(kPixelMaps) ? &map[i] : nullptr;
+  }
+  PixelMap* find(GLenum name) {
+    return const_cast<PixelMap*>(static_cast<const PixelMaps*>(this)->find(name));
+  }
+  // Entry `index` of a power-of-two table, wrapping as Mesa's lookups mask it.
+  float lookup(GLenum name, uint32_t index) const {
+    const PixelMap& m = *find(name);
+    return m.values[index & uint32_t(m.size - 1)];
   }
 };
 
@@ -619,6 +647,7 @@ struct Context {
   PixelStoreState pack;
   PixelStoreState unpack;
   PixelModeState pixel_mode;
+  PixelMaps pixel_maps;
   FogState fog;
   PolygonStippleState polygon_stipple;
   QueryState queries;

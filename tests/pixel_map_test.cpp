@@ -1,0 +1,296 @@
+// glPixelMap and glGetPixelMap against Mesa: what each entry point stores
+// and answers, its errors, display lists and the attribute stack, and where
+// the maps act: colour-index and stencil glDrawPixels, stencil glReadPixels
+// with the index shift, offset and GL_MAP_STENCIL.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+constexpr GLenum kDepthStencil = 0x84F9;     // GL_DEPTH_STENCIL
+constexpr GLenum kUnsignedInt24_8 = 0x84FA;  // GL_UNSIGNED_INT_24_8
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+constexpr GLenum kMaps[] = {
+    GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S, GL_PIXEL_MAP_I_TO_R, GL_PIXEL_MAP_I_TO_G,
+    GL_PIXEL_MAP_I_TO_B, GL_PIXEL_MAP_I_TO_A, GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_G_TO_G,
+    GL_PIXEL_MAP_B_TO_B, GL_PIXEL_MAP_A_TO_A};
+constexpr GLenum kSizes[] = {
+    GL_PIXEL_MAP_I_TO_I_SIZE, GL_PIXEL_MAP_S_TO_S_SIZE, GL_PIXEL_MAP_I_TO_R_SIZE,
+    GL_PIXEL_MAP_I_TO_G_SIZE, GL_PIXEL_MAP_I_TO_B_SIZE, GL_PIXEL_MAP_I_TO_A_SIZE,
+    GL_PIXEL_MAP_R_TO_R_SIZE, GL_PIXEL_MAP_G_TO_G_SIZE, GL_PIXEL_MAP_B_TO_B_SIZE,
+    GL_PIXEL_MAP_A_TO_A_SIZE};
+
+template <class T>
+std::string hex_values(const std::vector<T>& v) {
+  std::string s;
+  char buf[24];
+  for (T x : v) {
+    std::snprintf(buf, sizeof buf, "%llx ", static_cast<unsigned long long>(x));
+    s += buf;
+  }
+  return s;
+}
+
+// Every map's size and entries, read back through all three entry points.
+void all_maps(Trace& t, const std::string& label) {
+  const GLDispatch& gl = t.gl;
+  for (size_t m = 0; m < std::size(kMaps); ++m) {
+    const std::string name = label + " map " + std::to_string(m);
+    t.integers(kSizes[m], 1, name + " size");
+    GLint size = 0;
+    gl.GetIntegerv(kSizes[m], &size);
+    if (size < 1 || size > 256) continue;
+    std::vector<GLfloat> f(size_t(size) + 1, -7.0f);
+    std::vector<GLuint> u(size_t(size) + 1, 0xdeadbeef);
+    std::vector<GLushort> us(size_t(size) + 1, 0xbeef);
+    gl.GetPixelMapfv(kMaps[m], f.data());
+    gl.GetPixelMapuiv(kMaps[m], u.data());
+    gl.GetPixelMapusv(kMaps[m], us.data());
+    std::vector<uint32_t> fbits;
+    for (float x : f) fbits.push_back(std::bit_cast<uint32_t>(x));
+    t.note(name + " fv", hex_values(fbits));
+    t.note(name + " uiv", hex_values(u));
+    t.note(name + " usv", hex_values(us));
+  }
+  t.integers(GL_MAX_PIXEL_MAP_TABLE, 1, label + " GL_MAX_PIXEL_MAP_TABLE");
+  t.error(label);
+}
+
+// Values of every kind: inside [0, 1], beyond it, negative, fractions that
+// round either way, NaN and infinities.
+std::vector<GLfloat> float_values(int n) {
+  const float pool[] = {0.25f, 1.5f, -0.5f, 0.5f, 2.5f, 3.5f, -2.5f, 1e10f, kNaN, kInf, -kInf,
+                        0.999f, 7.0f, 0.1f, 255.6f, -1e10f};
+  std::vector<GLfloat> v;
+  for (int i = 0; i < n; ++i) v.push_back(pool[size_t(i) % std::size(pool)] + float(i / 16));
+  return v;
+}
+
+TEST(PixelMap, StoredAndQueriedAsMesaDoes) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    all_maps(t, "defaults");
+    const std::vector<GLfloat> f = float_values(16);
+    for (GLenum map : kMaps) gl.PixelMapfv(map, 16, f.data());
+    all_maps(t, "fv");
+    std::vector<GLuint> u;
+    for (int i = 0; i < 8; ++i) u.push_back(GLuint(i) * 0x23456789u);
+    for (GLenum map : kMaps) gl.PixelMapuiv(map, 8, u.data());
+    all_maps(t, "uiv");
+    std::vector<GLushort> us;
+    for (int i = 0; i < 4; ++i) us.push_back(GLushort(i * 21845 + 3));
+    for (GLenum map : kMaps) gl.PixelMapusv(map, 4, us.data());
+    all_maps(t, "usv");
+    const std::vector<GLfloat> full = float_values(256);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 256, full.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_R_TO_R, 255, full.data());  // colour maps need no power of two
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_I, 3, full.data());   // nor, in Mesa, I_TO_I
+    all_maps(t, "full tables");
+  });
+}
+
+TEST(PixelMap, Errors) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    const std::vector<GLfloat> f = float_values(300);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 0, f.data());
+    t.error("size 0", GL_INVALID_VALUE);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, -4, f.data());
+    t.error("size -4", GL_INVALID_VALUE);
+    gl.PixelMapfv(GL_PIXEL_MAP_A_TO_A, 257, f.data());
+    t.error("size 257", GL_INVALID_VALUE);
+    gl.PixelMapfv(GL_PIXEL_MAP_S_TO_S, 6, f.data());
+    t.error("S_TO_S size 6", GL_INVALID_VALUE);
+    const GLuint u[3] = {1, 2, 3};
+    gl.PixelMapuiv(GL_PIXEL_MAP_I_TO_A, 3, u);
+    t.error("I_TO_A size 3", GL_INVALID_VALUE);
+    gl.PixelMapfv(0x1234, 4, f.data());
+    t.error("bad map", GL_INVALID_ENUM);
+    gl.PixelMapfv(0x1234, 0, f.data());
+    t.error("bad map and size: the size first", GL_INVALID_VALUE);
+    GLfloat out[4];
+    gl.GetPixelMapfv(GL_PIXEL_MAP_I_TO_I_SIZE, out);
+    t.error("query of a size name", GL_INVALID_ENUM);
+    gl.Begin(GL_POINTS);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, f.data());
+    gl.End();
+    t.error("inside glBegin/glEnd", GL_INVALID_OPERATION);
+    all_maps(t, "after the errors");
+  });
+}
+
+TEST(PixelMap, ListsAndTheAttributeStack) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    const std::vector<GLfloat> f = float_values(8);
+    const GLushort us[2] = {65535, 1000};
+    gl.NewList(1, GL_COMPILE);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 8, f.data());
+    gl.PixelMapusv(GL_PIXEL_MAP_G_TO_G, 2, us);
+    gl.PixelMapfv(GL_PIXEL_MAP_S_TO_S, 5, f.data());  // the error comes when it runs
+    gl.EndList();
+    all_maps(t, "compiled");
+    gl.CallList(1);
+    t.error("the list's bad size", GL_INVALID_VALUE);
+    all_maps(t, "called");
+    gl.PushAttrib(GL_ALL_ATTRIB_BITS);
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 2, f.data() + 3);
+    gl.PopAttrib();
+    all_maps(t, "no attribute group holds the maps");
+  });
+}
+
+// Mesa's st_DrawPixels caches the texture it made from an image and reuses
+// it for the same pointer and bytes (search_drawpixels_cache), even after
+// the pixel maps changed, which FixedGL does not copy (it applies the maps
+// at each draw, as the spec says): every draw here gets a fresh copy.
+template <class T, size_t N>
+const void* fresh_copy(const T (&image)[N]) {
+  static std::vector<std::vector<T>> copies;  // alive for the process: no address reused
+  copies.emplace_back(image, image + N);
+  return copies.back().data();
+}
+
+// A 4x4 image of colour indices 0..15 drawn at (1, 1), in several types.
+// `map_color` is on during the draw only: glReadPixels would apply it too.
+void index_images(Trace& t, bool map_color = false) {
+  const GLDispatch& gl = t.gl;
+  gl.ClearColor(0.2f, 0.2f, 0.2f, 1.0f);
+  const GLubyte ub[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 255};
+  const GLshort s[16] = {-1, 1, 2, 300, 4, -5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  const GLfloat fl[16] = {0.0f, 1.9f, 2.5f, 3.0f, -1.0f, 5.0f, 6.0f, 7.0f,
+                          8.0f, 9.0f, 1e9f, kNaN, 12.0f, 13.0f, 14.0f, 15.0f};
+  // Eight bits a row: Mesa unpacks a colour-index image as one long row
+  // (_mesa_unpack_color_index_to_rgba_float extracts width * height
+  // indices from the first row's address), which differs from the spec's
+  // padded rows whenever a row does not end on the unpack alignment; this
+  // image's rows do.
+  const GLubyte bits[4] = {0xa0, 0x5f, 0xf0, 0x3c};
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  struct Image {
+    GLenum type;
+    const void* data;
+    const char* name;
+  } images[] = {{GL_UNSIGNED_BYTE, fresh_copy(ub), "ubyte"},
+                {GL_SHORT, fresh_copy(s), "short"},
+                {GL_FLOAT, fresh_copy(fl), "float"},
+                {GL_BITMAP, fresh_copy(bits), "bitmap"}};
+  for (const Image& im : images) {
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.WindowPos2i(1, 1);
+    gl.PixelTransferi(GL_MAP_COLOR, map_color);
+    gl.DrawPixels(im.type == GL_BITMAP ? 8 : 4, 4, GL_COLOR_INDEX, im.type, im.data);
+    gl.PixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    t.pixels(std::string("colour index ") + im.name, 10, 6);
+  }
+}
+
+TEST(PixelMap, ColourIndexImages) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    index_images(t);  // the default one-entry maps: every index is black
+    std::vector<GLfloat> r, g, b, a;
+    for (int i = 0; i < 16; ++i) {
+      r.push_back(float(i) / 15.0f);
+      g.push_back(1.0f - float(i) / 20.0f);
+      b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
+      a.push_back(0.5f + float(i) / 64.0f);
+    }
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());  // indices wrap at 8
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+    index_images(t);
+    // Index shift and offset and GL_MAP_COLOR: st_DrawPixels uploads without them.
+    gl.PixelTransferi(GL_INDEX_SHIFT, 1);
+    gl.PixelTransferi(GL_INDEX_OFFSET, 3);
+    index_images(t, true);
+    t.error("after the images");
+  });
+}
+
+// The stencil buffer's bottom-left 4x4 values read as `type`, in hex.
+void read_stencil(Trace& t, GLenum type, const std::string& label) {
+  std::vector<uint8_t> bytes(16 * 4, 0xcd);
+  t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  t.gl.ReadPixels(0, 0, 4, 4, GL_STENCIL_INDEX, type, bytes.data());
+  t.note(label, hex_values(bytes));
+}
+
+// A 4x4 stencil image of 0, 17, .., 255 at the origin, in `type`, with or
+// without GL_MAP_STENCIL (on for the draw only: glReadPixels applies it too).
+void draw_stencil(const GLDispatch& gl, GLenum type, bool map) {
+  GLubyte ub[16];
+  GLushort us[16];
+  GLfloat fl[16];
+  GLuint ds[16];  // GL_UNSIGNED_INT_24_8: depth above, stencil in the low byte
+  for (int i = 0; i < 16; ++i) {
+    ub[i] = GLubyte(i * 17);
+    us[i] = GLushort(i * 17);
+    fl[i] = float(i * 17);
+    ds[i] = (GLuint(i) * 0x111111u << 8) | GLuint(i * 17);
+  }
+  const bool depth_stencil = type == kUnsignedInt24_8;
+  const void* pixels = type == GL_UNSIGNED_BYTE    ? fresh_copy(ub)
+                       : type == GL_UNSIGNED_SHORT ? fresh_copy(us)
+                       : type == GL_FLOAT          ? fresh_copy(fl)
+                                                   : fresh_copy(ds);
+  gl.Clear(GL_STENCIL_BUFFER_BIT);
+  gl.WindowPos2i(0, 0);
+  gl.PixelTransferi(GL_MAP_STENCIL, map);
+  gl.DrawPixels(4, 4, depth_stencil ? kDepthStencil : GL_STENCIL_INDEX, type, pixels);
+  gl.PixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+}
+
+TEST(PixelMap, StencilImagesAndReadback) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    std::vector<GLfloat> s_to_s;
+    for (int i = 0; i < 16; ++i) s_to_s.push_back(float(250 - 13 * i) + 0.4f);
+    s_to_s[3] = -3.0f;
+    s_to_s[5] = 1e10f;
+    gl.PixelMapfv(GL_PIXEL_MAP_S_TO_S, 16, s_to_s.data());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // GL_BITMAP stencil images are left out: Mesa prints "Unsupported
+    // format/type" for every pixel of them.
+    for (GLenum type : {GLenum(GL_UNSIGNED_BYTE), GLenum(GL_UNSIGNED_SHORT), GLenum(GL_FLOAT),
+                        kUnsignedInt24_8}) {
+      for (bool map : {false, true}) {
+        draw_stencil(gl, type, map);
+        read_stencil(t, GL_UNSIGNED_BYTE,
+                     "drawn as " + std::to_string(type) + (map ? " through S_TO_S" : ""));
+      }
+    }
+    // The read side: shift, offset and GL_MAP_STENCIL, in a few types.
+    draw_stencil(gl, GL_UNSIGNED_BYTE, false);
+    read_stencil(t, GL_BYTE, "read as bytes");
+    gl.PixelTransferi(GL_INDEX_SHIFT, 2);
+    gl.PixelTransferi(GL_INDEX_OFFSET, 7);
+    read_stencil(t, GL_UNSIGNED_BYTE, "read shifted 2, offset 7");
+    gl.PixelTransferi(GL_INDEX_SHIFT, -3);
+    read_stencil(t, GL_UNSIGNED_SHORT, "read shifted -3, offset 7");
+    gl.PixelTransferi(GL_INDEX_SHIFT, 40);
+    read_stencil(t, GL_UNSIGNED_BYTE, "read shifted 40, offset 7");
+    gl.PixelTransferi(GL_INDEX_SHIFT, 0);
+    gl.PixelTransferi(GL_INDEX_OFFSET, -300);
+    read_stencil(t, GL_INT, "read offset -300");
+    gl.PixelTransferi(GL_INDEX_OFFSET, 0);
+    gl.PixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    read_stencil(t, GL_FLOAT, "read through S_TO_S");
+    gl.PixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    t.error("after the stencil images");
+  });
+}
+
+}  // namespace
+}  // namespace fgltest
