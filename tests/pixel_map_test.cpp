@@ -219,6 +219,57 @@ TEST(PixelMap, ColourIndexImages) {
   });
 }
 
+// GL_MAP_COLOR on RGBA glDrawPixels and glCopyPixels, alone and after the
+// colour scale and bias, with maps of several sizes (on for the draw only).
+// Red and green only: Mesa's lowering (nir_lower_drawpixels) gives its
+// second lookup, for blue and alpha, no texture, so it samples the image
+// itself at (b, a) and keeps that texel's red and green (measured);
+// FixedGL looks blue and alpha up in their own maps, the way red and green
+// are, and the colour mask keeps them out of the comparison.
+TEST(PixelMap, ColourMapsOnRgbaImages) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    std::vector<GLfloat> r, g, b, a;
+    for (int i = 0; i < 256; ++i) {
+      r.push_back(1.0f - float(i) / 255.0f);
+      g.push_back(float((i * 37) % 256) / 255.0f);
+      b.push_back(i % 2 ? 0.25f : 0.75f);
+      a.push_back(float(i) / 300.0f);
+    }
+    gl.PixelMapfv(GL_PIXEL_MAP_R_TO_R, 256, r.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_G_TO_G, 7, g.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_B_TO_B, 2, b.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_A_TO_A, 100, a.data());
+    GLubyte image[8 * 4 * 4];
+    for (int i = 0; i < 8 * 4 * 4; ++i) image[i] = GLubyte(i * 29 + 3);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.ClearColor(0.1f, 0.3f, 0.5f, 0.7f);
+    // The transfer state is on for the draws only: glReadPixels applies it too.
+    auto transfer = [&](bool scale_bias, bool map) {
+      gl.PixelTransferf(GL_RED_SCALE, scale_bias ? 1.7f : 1.0f);
+      gl.PixelTransferf(GL_GREEN_BIAS, scale_bias ? -0.3f : 0.0f);
+      gl.PixelTransferf(GL_ALPHA_SCALE, scale_bias ? -1.0f : 1.0f);
+      gl.PixelTransferi(GL_MAP_COLOR, map);
+    };
+    for (bool scale_bias : {false, true}) {
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_FALSE, GL_FALSE);
+      gl.WindowPos2i(1, 1);
+      transfer(scale_bias, true);
+      gl.DrawPixels(8, 4, GL_RGBA, GL_UNSIGNED_BYTE, fresh_copy(image));
+      transfer(false, false);
+      t.pixels(scale_bias ? "drawn after scale and bias" : "drawn", 10, 6);
+      gl.WindowPos2i(1, 6);
+      transfer(scale_bias, true);
+      gl.CopyPixels(1, 1, 8, 4, GL_COLOR);
+      transfer(false, false);
+      t.pixels(scale_bias ? "copied after scale and bias" : "copied", 10, 11);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
+    t.error("after the images");
+  });
+}
+
 // The stencil buffer's bottom-left 4x4 values read as `type`, in hex.
 void read_stencil(Trace& t, GLenum type, const std::string& label) {
   std::vector<uint8_t> bytes(16 * 4, 0xcd);

@@ -445,16 +445,37 @@ struct FragmentSource {
   float window_z;              // the raster position's depth (colour images)
   bool scale_bias, fused;
   std::array<float, 4> scale, bias;
+  const PixelMaps* color_maps;  // GL_MAP_COLOR on an RGBA image, else nullptr
 };
+
+// GL_MAP_COLOR as st_DrawPixels does it: the R_TO_R .. A_TO_A maps packed
+// into a 256x256 RGBA8 texture (load_color_map_texture: R and B along s, G
+// and A along t, entry k * size / 256 at texel k, util_pack_color), looked
+// up nearest with clamp-to-edge at (r, g) and at (b, a) (nir_lower_drawpixels).
+// Mesa's second lookup has no texture and samples the image itself, so its
+// blue and alpha are that texel's red and green; FixedGL does not copy that
+// and maps blue and alpha as red and green are mapped.
+std::array<float, 4> map_color(const PixelMaps& maps, const std::array<float, 4>& c) {
+  constexpr int kTexSize = 256;
+  std::array<float, 4> mapped;
+  for (int i = 0; i < 4; ++i) {
+    const GLenum name = GLenum(GL_PIXEL_MAP_R_TO_R + i);
+    const int texel = nearest(c[size_t(i)], kTexSize);
+    const float v = maps.find(name)->values[size_t(texel * maps.find(name)->size / kTexSize)];
+    mapped[size_t(i)] = unorm_to_float(numerics::clear_float_to_ubyte(v), 8);
+  }
+  return mapped;
+}
 
 std::array<float, 4> fragment_color(const FragmentSource& f, const Texel& t) {
   if (f.kind != PixelKind::kColor) return f.color;
-  if (!f.scale_bias) return t.rgba;
-  std::array<float, 4> c;
-  for (size_t i = 0; i < 4; ++i)
-    c[i] = f.fused ? numerics::mul_add<true>(t.rgba[i], f.scale[i], f.bias[i])
-                   : numerics::mul_add<false>(t.rgba[i], f.scale[i], f.bias[i]);
-  return c;
+  std::array<float, 4> c = t.rgba;
+  if (f.scale_bias) {
+    for (size_t i = 0; i < 4; ++i)
+      c[i] = f.fused ? numerics::mul_add<true>(t.rgba[i], f.scale[i], f.bias[i])
+                     : numerics::mul_add<false>(t.rgba[i], f.scale[i], f.bias[i]);
+  }
+  return f.color_maps ? map_color(*f.color_maps, c) : c;
 }
 
 // Draws the quad's pieces: each covered pixel samples its texel at the
@@ -495,15 +516,20 @@ void draw_quad(const RasterKey& base, const DrawTarget& target, const std::vecto
   }
 }
 
-FragmentSource fragment_source(const Context& ctx, PixelKind kind, const Vec4& color) {
+// `format`: the image's, GL_RGBA for glCopyPixels. Colour-index images take
+// neither scale and bias nor GL_MAP_COLOR (get_color_index_fp_variant).
+FragmentSource fragment_source(const Context& ctx, PixelKind kind, GLenum format,
+                               const Vec4& color) {
   FragmentSource f;
   f.kind = kind;
   for (size_t c = 0; c < 4; ++c) f.color[c] = color[c];
   f.window_z = meta_quad_window_z(ctx, ctx.current.raster_pos[2] * 2.0f - 1.0f);
-  f.scale_bias = ctx.pixel_mode.scale_bias();
+  const bool index_image = format == GL_COLOR_INDEX;
+  f.scale_bias = ctx.pixel_mode.scale_bias() && !index_image;
   f.fused = ctx.derived.fused_mul_add;
   f.scale = ctx.pixel_mode.scale;
   f.bias = ctx.pixel_mode.bias;
+  f.color_maps = ctx.pixel_mode.map_color && !index_image ? &ctx.pixel_maps : nullptr;
   return f;
 }
 
@@ -791,7 +817,7 @@ GLenum draw_pixels(Context& ctx, const ClientImage& image) {
   if (!im.pixels) return GL_OUT_OF_MEMORY;  // make_texture finds no image
   const PixelKind kind = kind_of_format(im.format);
   const std::vector<QuadPiece> pieces = quad(ctx, target, x, y, im.width, im.height, false);
-  const FragmentSource f = fragment_source(ctx, kind, ctx.current.raster_color);
+  const FragmentSource f = fragment_source(ctx, kind, im.format, ctx.current.raster_color);
   draw_quad(pixel_key(ctx, kind), target, pieces, im.width, im.height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return client_texel(ctx, im, i, j); });
   return GL_NO_ERROR;
@@ -833,7 +859,7 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
   if (width > kMaxTextureSize || height > kMaxTextureSize) return GL_NO_ERROR;
   const DrawTarget target = draw_target(ctx);
   const std::vector<QuadPiece> pieces = quad(ctx, target, dx, dy, width, height, true);
-  const FragmentSource f = fragment_source(ctx, kind, ctx.current.color);
+  const FragmentSource f = fragment_source(ctx, kind, GL_RGBA, ctx.current.color);
   draw_quad(pixel_key(ctx, kind), target, pieces, width, height, f, ctx.derived.fused_mul_add,
             [&](int i, int j) { return src.texel(*fb, kind, i, j); });
   return GL_NO_ERROR;
