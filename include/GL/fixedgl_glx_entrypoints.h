@@ -1,6 +1,6 @@
 /*
- * The single list of exported GLX entry points (GLX 1.4 and
- * GLX_ARB_get_proc_address).
+ * The single list of exported GLX entry points (GLX 1.4,
+ * GLX_ARB_get_proc_address and the extensions GLX_EXTENSIONS names).
  *
  * Each line is FGL_GLX_ENTRY(return type, name without the "glX" prefix,
  * (parameters)). GL/glx.h generates the prototypes from it, the GLX layer its
@@ -48,6 +48,9 @@ FGL_GLX_ENTRY(GLXDrawable, GetCurrentReadDrawable, (void))
 FGL_GLX_ENTRY(int, QueryContext, (Display *dpy, GLXContext ctx, int attribute, int *value))
 FGL_GLX_ENTRY(void, SelectEvent, (Display *dpy, GLXDrawable draw, unsigned long event_mask))
 FGL_GLX_ENTRY(void, GetSelectedEvent, (Display *dpy, GLXDrawable draw, unsigned long *event_mask))
+/* GLX_SGI_make_current_read */
+FGL_GLX_ENTRY(Bool, MakeCurrentReadSGI, (Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx))
+FGL_GLX_ENTRY(GLXDrawable, GetCurrentReadDrawableSGI, (void))
 /* GLX 1.4 and GLX_ARB_get_proc_address */
 FGL_GLX_ENTRY(__GLXextFuncPtr, GetProcAddress, (const GLubyte *proc_name))
 FGL_GLX_ENTRY(__GLXextFuncPtr, GetProcAddressARB, (const GLubyte *proc_name))

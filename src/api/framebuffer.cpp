@@ -89,8 +89,9 @@ void pixel_store(GLenum pname, GLint value) {
 void select_color_buffer(Context* ctx, GLenum name, bool read) {
   if (!ctx) return;
   api::flush_vertices(*ctx);
-  if (name != GL_NONE && ctx->draw_buffer) {
-    const Framebuffer& fb = *ctx->draw_buffer;
+  Framebuffer* const selected = read ? ctx->read_framebuffer : ctx->draw_buffer;
+  if (name != GL_NONE && selected) {
+    const Framebuffer& fb = *selected;
     const uint8_t bits = color_buffer_bits(fb, name, read);
     if (bits == 0) return ctx->record_error(GL_INVALID_ENUM);
     if (!(bits & fb.existing_buffers())) return ctx->record_error(GL_INVALID_OPERATION);

@@ -41,12 +41,30 @@ void mult(Context& ctx, float value) {
 // value * 32767 in float, truncated; GL_ACCUM adds that to the buffer
 // (wrapping in 16 bits), GL_LOAD replaces it. The colour comes from the
 // read buffer; without one (glReadBuffer(GL_NONE)) nothing happens.
+// The read framebuffer's index of the draw framebuffer's pixel `i`: the
+// same window coordinates (both with row 0 on top), as accum.c maps both
+// renderbuffers at the draw buffer's rectangle. GLX lets a separate read
+// drawable differ in size; kNoPixel where it has no such pixel (Mesa would
+// read past its buffer).
+constexpr size_t kNoPixel = ~size_t(0);
+
+size_t read_index(const Framebuffer& draw, const Framebuffer& read, size_t i) {
+  if (&draw == &read) return i;
+  const int x = int(i % size_t(draw.width));
+  const int y = draw.height - 1 - int(i / size_t(draw.width));  // GL window y
+  if (x >= read.width || y >= read.height) return kNoPixel;
+  return size_t(read.height - 1 - y) * size_t(read.width) + size_t(x);
+}
+
 void accum_or_load(Context& ctx, float value, bool load) {
   if (ctx.pixel_mode.read_buffer == GL_NONE) return;
   const float scale = value * kAccumOne;
-  const uint32_t* colors = ctx.draw_buffer->pixels(read_buffer(ctx));
+  const Framebuffer& read = *ctx.read_framebuffer;
+  const uint32_t* colors = ctx.read_framebuffer->pixels(read_buffer(ctx));
   for_each_accum_pixel(ctx, [&](int16_t* acc, size_t i) {
-    const uint32_t rgba = colors[i];
+    const size_t j = read_index(*ctx.draw_buffer, read, i);
+    if (j == kNoPixel) return;
+    const uint32_t rgba = colors[j];
     for (int c = 0; c < 4; ++c) {
       const int16_t term =
           numerics::truncate_to_short(numerics::unorm8_to_float(channel_byte(rgba, c)) * scale);

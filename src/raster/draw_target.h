@@ -23,10 +23,11 @@ inline uint8_t draw_buffers(const Context& ctx) {
 }
 
 // The buffer glReadBuffer selects (GL_NONE was refused by the caller).
+// It is one of the read framebuffer's.
 inline uint8_t read_buffer(const Context& ctx) {
-  const uint8_t bit = color_buffer_bits(*ctx.draw_buffer, ctx.pixel_mode.read_buffer, true);
-  return bit == kBackLeftBuffer && ctx.draw_buffer->double_buffered ? kBackLeftBuffer
-                                                                    : kFrontLeftBuffer;
+  const Framebuffer& fb = *ctx.read_framebuffer;
+  const uint8_t bit = color_buffer_bits(fb, ctx.pixel_mode.read_buffer, true);
+  return bit == kBackLeftBuffer && fb.double_buffered ? kBackLeftBuffer : kFrontLeftBuffer;
 }
 
 // Also notes a draw into a double-buffered framebuffer's front buffer, which

@@ -786,7 +786,7 @@ GLenum copy_pixels(Context& ctx, int x, int y, int width, int height, GLenum typ
     case kDepthStencil: kind = PixelKind::kDepthStencil; break;
     default: return GL_INVALID_ENUM;
   }
-  Framebuffer* fb = ctx.draw_buffer;
+  Framebuffer* fb = ctx.read_framebuffer;  // the source; draw_target is the destination
   if (!fb) return GL_INVALID_OPERATION;
   if (kind == PixelKind::kColor ? ctx.pixel_mode.read_buffer == GL_NONE
                                 : !buffers_exist(fb, kind))

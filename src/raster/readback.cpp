@@ -166,7 +166,7 @@ GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLen
     const GLenum err = check_format_and_type(format, type);  // the packed types' formats
     if (err != GL_NO_ERROR) return err;
   }
-  Framebuffer* fb = ctx.draw_buffer;
+  Framebuffer* fb = ctx.read_framebuffer;
   if (!fb) return GL_INVALID_OPERATION;
   if (layout && ctx.pixel_mode.read_buffer == GL_NONE) return GL_INVALID_OPERATION;  // no colour read buffer
   if ((is_depth && !fb->has_depth()) || (is_stencil && !fb->has_stencil()))

@@ -651,7 +651,11 @@ struct Context {
   std::map<GLenum, bool> pending_caps;
   std::set<GLenum> warned_caps;
 
-  Framebuffer* draw_buffer = nullptr;
+  Framebuffer* draw_buffer = nullptr;  // Mesa's ctx->DrawBuffer
+  // Mesa's ctx->ReadBuffer, which glReadPixels, glCopyPixels and glAccum's
+  // GL_LOAD/GL_ACCUM read: the draw framebuffer unless the window system
+  // binds a separate read drawable (glXMakeContextCurrent).
+  Framebuffer* read_framebuffer = nullptr;
   // What glFlush/glFinish do with the finished image (winsys/).
   void (*present)(Context&) = nullptr;
   // What glViewport tells the window system: GLX re-reads its drawable's

@@ -15,10 +15,11 @@ void observe(OSMesaContext c, bool double_buffered) {
 
 std::shared_ptr<void> drawable_buffers() { return std::make_shared<Framebuffer>(); }
 
-bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
-                  int height) {
-  return winsys::make_osmesa_current(c, std::static_pointer_cast<Framebuffer>(buffers), image,
-                                     width, height);
+bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffers& read) {
+  const winsys::ReadFramebuffer read_fb{std::static_pointer_cast<Framebuffer>(read.buffers),
+                                        read.width, read.height};
+  return winsys::make_osmesa_current(c, std::static_pointer_cast<Framebuffer>(draw.buffers), image,
+                                     draw.width, draw.height, read_fb);
 }
 
 void finish() { glFinish(); }
@@ -26,6 +27,12 @@ void finish() { glFinish(); }
 void swap_buffers() {
   glFinish();
   winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
+}
+
+bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
+                           int height) {
+  return winsys::swap_framebuffer(*std::static_pointer_cast<Framebuffer>(buffers), image, width,
+                                  height);
 }
 
 bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {

@@ -28,6 +28,9 @@ struct osmesa_context {
   fgl::Framebuffer own_fb;
   std::shared_ptr<fgl::Framebuffer> attached_fb, next_fb;
   fgl::Framebuffer* fb = &own_fb;
+  // A window system's separate read framebuffer (glXMakeContextCurrent's
+  // read drawable), held while bound; none reads `fb`.
+  std::shared_ptr<fgl::Framebuffer> read_fb;
   // The bound user buffer, and the size it was bound with: another context
   // may resize an attached framebuffer under it.
   void* buffer = nullptr;
@@ -193,6 +196,14 @@ void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
   c->fb->swap_buffers();
 }
 
+bool fgl::winsys::swap_framebuffer(Framebuffer& fb, void* image, int width, int height) {
+  if (!fb.double_buffered || fb.width != width || fb.height != height) return false;
+  // The framebuffer's own layout: RGBA bytes, row 0 on top.
+  std::memcpy(image, fb.color.data(), size_t(width) * size_t(height) * 4);
+  fb.swap_buffers();
+  return true;
+}
+
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
                                                                OSMesaContext sharelist) {
   GLenum format = GL_RGBA;
@@ -266,16 +277,21 @@ FGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
 
 namespace {
 
-// The framebuffer `c` draws into from now on: `attached` when given (and
-// then resized only when its size or depth format changes, as other
-// contexts share it), else the context's own (remade on a new type too, as
-// Mesa's OSMesa finds another buffer for another format).
+// Whether `fb` must be remade for `c` at a size: a window system's
+// framebuffer only when its size or buffers change, as other contexts
+// share it (and their drawing in it is kept).
+bool needs_resize(const osmesa_context& c, const fgl::Framebuffer& fb, int width, int height) {
+  return fb.width != width || fb.height != height || fb.depth_format != c.depth_format ||
+         fb.has_accum() != c.accum;
+}
+
+// The framebuffer `c` draws into from now on: `attached` when given, else
+// the context's own (remade on a new type too, as Mesa's OSMesa finds
+// another buffer for another format).
 void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attached, GLenum type,
                       int width, int height) {
   fgl::Framebuffer* fb = attached ? attached.get() : &c.own_fb;
-  const bool remade = fb->width != width || fb->height != height ||
-                      fb->depth_format != c.depth_format || fb->has_accum() != c.accum ||
-                      (!attached && c.type != type);
+  const bool remade = needs_resize(c, *fb, width, height) || (!attached && c.type != type);
   if (remade) fb->resize(width, height, c.depth_format, c.accum);
   if (remade || fb != c.fb || c.type != type) c.depth_copy.clear();
   fb->double_buffered = c.hooks.double_buffered;
@@ -283,8 +299,23 @@ void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attac
   c.fb = fb;
 }
 
+// A separate read framebuffer at the read drawable's size, with the
+// context's buffers (GLX requires the read drawable to be compatible).
+void bind_read_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> read, int width,
+                           int height) {
+  if (read && read.get() != c.fb) {
+    if (needs_resize(c, *read, width, height)) read->resize(width, height, c.depth_format, c.accum);
+    read->double_buffered = c.hooks.double_buffered;
+  } else {
+    read.reset();
+  }
+  c.read_fb = std::move(read);
+  c.gl.read_framebuffer = c.read_fb ? c.read_fb.get() : c.fb;
+}
+
 GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attached, void* buffer,
-                       GLenum type, GLsizei width, GLsizei height) {
+                       GLenum type, GLsizei width, GLsizei height,
+                       const fgl::winsys::ReadFramebuffer& read = {}) {
   // Leaving a context flushes its buffered vertices (_mesa_make_current).
   if (fgl::Context* old = fgl::current_context(); old && !old->inside_begin_end)
     fgl::tnl::flush_vertices(*old);
@@ -304,6 +335,7 @@ GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attach
   c->buffer_height = height;
   c->type = type;
   c->gl.draw_buffer = c->fb;
+  bind_read_framebuffer(*c, read.fb, read.width, read.height);
   c->gl.dirty = true;
   if (!c->gl.viewport.initialized) {
     c->gl.viewport.width = width;
@@ -319,8 +351,9 @@ GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attach
 }  // namespace
 
 GLboolean fgl::winsys::make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb,
-                                           void* buffer, GLsizei width, GLsizei height) {
-  return make_current(c, std::move(fb), buffer, GL_UNSIGNED_BYTE, width, height);
+                                           void* buffer, GLsizei width, GLsizei height,
+                                           const ReadFramebuffer& read) {
+  return make_current(c, std::move(fb), buffer, GL_UNSIGNED_BYTE, width, height, read);
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,

@@ -27,11 +27,19 @@ struct OSMesaHooks {
 // Set before the context is first made current.
 void set_osmesa_hooks(OSMesaContext c, const OSMesaHooks& hooks);
 
+// A separate framebuffer to read from (GLX's read drawable), at its size;
+// `fb` nullptr or the draw framebuffer: reads use the draw framebuffer.
+struct ReadFramebuffer {
+  std::shared_ptr<Framebuffer> fb;
+  int width = 0, height = 0;
+};
+
 // OSMesaMakeCurrent into a framebuffer the window system owns (a GLX
 // drawable's colour, depth and stencil buffers, which every context bound
-// to the drawable draws into), with `buffer` receiving its image as RGBA8.
+// to the drawable draws into), with `buffer` receiving its image as RGBA8,
+// and glReadPixels/glCopyPixels/glAccum reading `read`.
 GLboolean make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb, void* buffer,
-                              GLsizei width, GLsizei height);
+                              GLsizei width, GLsizei height, const ReadFramebuffer& read = {});
 
 // glXCopyContext: glPushAttrib's groups of `mask` copied from src to dst,
 // as a push on src and a pop on dst would (Mesa's _mesa_copy_context).
@@ -41,5 +49,12 @@ void copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsigned long mas
 // buffer lands in the OSMesa buffer and becomes the front (Framebuffer::
 // swap_buffers says what the back holds then).
 void swap_osmesa_buffers(OSMesaContext c);
+
+// The same for a framebuffer no context of the calling thread draws into
+// (glXSwapBuffers of a drawable current in another thread, or in none):
+// the back buffer lands in `image` (width x height RGBA8, row 0 on top) and
+// becomes the front. False when the framebuffer is not double-buffered or
+// not of that size.
+bool swap_framebuffer(Framebuffer& fb, void* image, int width, int height);
 
 }  // namespace fgl::winsys

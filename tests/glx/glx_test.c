@@ -372,6 +372,45 @@ static void check_pixmap_and_pbuffer(void) {
   glXDestroyContext(dpy, ctx);
 }
 
+/* The last X error the handler saw; main installs the handler, since GLX
+ * reports failures such as a failed glXMakeCurrent as X errors. */
+static XErrorEvent last_error;
+static int error_count = 0;
+static int record_error(Display *d, XErrorEvent *e) {
+  (void)d;
+  last_error = *e;
+  ++error_count;
+  return 0;
+}
+
+/* Exactly one X error since the last call, `code` of GLX request `minor`. */
+static int expect_error_of(int code, int minor) {
+  int glx_major = 0, first_event = 0, first_error = 0;
+  XQueryExtension(dpy, "GLX", &glx_major, &first_event, &first_error);
+  const int ok = error_count == 1 && last_error.error_code == code &&
+                 last_error.request_code == glx_major && last_error.minor_code == minor;
+  if (!ok)
+    fprintf(stderr, "X errors: %d, last code %d minor %d (wanted code %d minor %d)\n",
+            error_count, last_error.error_code, last_error.minor_code, code, minor);
+  error_count = 0;
+  return ok;
+}
+
+static int glx_error(int glx_code) {
+  int major = 0, first_event = 0, first_error = 0;
+  XQueryExtension(dpy, "GLX", &major, &first_event, &first_error);
+  return first_error + glx_code;
+}
+
+enum { kGLXBadContext = 0, kGLXBadDrawable = 2 };
+enum { kMakeCurrent = 5, kCopyContext = 10, kSwapBuffers = 11, kVendorPrivateWithReply = 17,
+       kMakeContextCurrent = 26 };
+
+static int expect_x_error(int code, int glx_major) {
+  (void)glx_major;
+  return expect_error_of(code, kCopyContext);
+}
+
 /* Contexts are current per thread (GLX 1.3 section 3.3.7). */
 struct thread_args {
   GLXContext main_ctx;
@@ -386,6 +425,7 @@ static void *other_thread(void *p) {
   GLubyte px[4] = {0};
   CHECK(glXGetCurrentContext() == NULL);
   CHECK(!glXMakeCurrent(dpy, pb, a->main_ctx)); /* current on the main thread */
+  CHECK(expect_error_of(BadAccess, kMakeCurrent));
   CHECK(glXMakeCurrent(dpy, pb, mine));
   clear_to(0.0f, 0.0f, 1.0f);
   glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
@@ -420,28 +460,189 @@ static void check_destroyed_window(Window win, GLXContext ctx) {
   glXSwapBuffers(dpy, win);
   glFinish();
   CHECK(!glXMakeCurrent(dpy, win, ctx));
+  CHECK(expect_error_of(glx_error(kGLXBadDrawable), kMakeCurrent));
   CHECK(glXMakeCurrent(dpy, None, NULL));
   glXDestroyContext(dpy, ctx);
 }
 
-/* glXGetProcAddress gives the exported function itself for every gl* and
- * glX* name read from stdin (nm -D of the library): no display needed. */
-/* The last X error the handler saw. */
-static XErrorEvent last_error;
-static int error_count = 0;
-static int record_error(Display *d, XErrorEvent *e) {
-  (void)d;
-  last_error = *e;
-  ++error_count;
-  return 0;
+/* The colour GL reads at (x, y) from the read drawable's `buffer`, as
+ * 0xRRGGBB. */
+static unsigned long rgb_at(GLenum buffer, int x, int y) {
+  GLubyte px[4] = {0};
+  glReadBuffer(buffer);
+  glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+  return (unsigned long)px[0] << 16 | (unsigned long)px[1] << 8 | px[2];
 }
 
-static int expect_x_error(int code, int glx_major) {
-  const int ok = error_count == 1 && last_error.error_code == code &&
-                 last_error.request_code == glx_major && last_error.minor_code == 10;
-  error_count = 0;
-  return ok;
+static float depth_at(int x, int y) {
+  GLfloat z = -1.0f;
+  glReadPixels(x, y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
+  return z;
 }
+
+static int near_depth(float have, float want) { return have > want - 1e-5f && have < want + 1e-5f; }
+
+static int near_byte(unsigned long rgb, int shift, int want) {
+  const int have = (int)(rgb >> shift & 0xff);
+  return have >= want - 1 && have <= want + 1;
+}
+
+static GLXPbuffer make_pbuffer(GLXFBConfig c, int w, int h) {
+  const int attribs[] = {GLX_PBUFFER_WIDTH, w, GLX_PBUFFER_HEIGHT, h, None};
+  return glXCreatePbuffer(dpy, c, attribs);
+}
+
+static void clear_drawable(GLXDrawable d, GLXContext ctx, float r, float g, float b,
+                           float depth) {
+  CHECK(glXMakeContextCurrent(dpy, d, d, ctx));
+  glClearDepth(depth);
+  clear_to(r, g, b);
+}
+
+/* A read drawable beside the draw drawable (GLX 1.3 glXMakeContextCurrent,
+ * GLX_SGI_make_current_read): glReadPixels, glCopyPixels and glAccum's
+ * GL_LOAD/GL_ACCUM read it, drawing and GL_RETURN go to the draw drawable.
+ * The expected values are the clear colours each drawable was given. */
+static void check_read_drawable(void) {
+  const int attribs[] = {GLX_DOUBLEBUFFER, True, GLX_ACCUM_RED_SIZE, 16,
+                         GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, None};
+  int n = 0;
+  GLXFBConfig *list = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n);
+  GLXFBConfig c = list && n > 0 ? list[0] : NULL;
+  if (list) XFree(list);
+  CHECK(c != NULL);
+  if (!c) return;
+  CHECK(config_attrib(c, GLX_ACCUM_GREEN_SIZE) == 16 &&
+        config_attrib(c, GLX_ACCUM_ALPHA_SIZE) == 16);
+  GLXContext ctx = glXCreateNewContext(dpy, c, GLX_RGBA_TYPE, NULL, True);
+  GLXPbuffer a = make_pbuffer(c, 32, 24), b = make_pbuffer(c, 32, 24);
+  GLXPbuffer small = make_pbuffer(c, 16, 12);
+  CHECK(ctx && a && b && small);
+  clear_drawable(small, ctx, 0.0f, 1.0f, 0.0f, 0.5f);
+  clear_drawable(b, ctx, 0.0f, 0.0f, 1.0f, 0.25f);
+  clear_drawable(a, ctx, 1.0f, 0.0f, 0.0f, 1.0f);
+  CHECK(glXMakeContextCurrent(dpy, a, b, ctx));
+  CHECK(glXGetCurrentDrawable() == a && glXGetCurrentReadDrawable() == b);
+  CHECK(rgb_at(GL_BACK, 5, 5) == 0x0000ff && near_depth(depth_at(5, 5), 0.25f));
+  /* b's corner copied into a's: a shows it once read from itself. */
+  glWindowPos2i(0, 0);
+  glCopyPixels(0, 0, 8, 8, GL_COLOR);
+  glReadBuffer(GL_BACK);
+  glAccum(GL_LOAD, 0.5f); /* half of b's blue */
+  CHECK(glXMakeContextCurrent(dpy, a, a, ctx));
+  CHECK(rgb_at(GL_BACK, 3, 3) == 0x0000ff && rgb_at(GL_BACK, 20, 20) == 0xff0000);
+  glAccum(GL_ACCUM, 0.5f); /* and half of a's own pixels */
+  glAccum(GL_RETURN, 1.0f);
+  {
+    const unsigned long mixed = rgb_at(GL_BACK, 20, 20), corner = rgb_at(GL_BACK, 3, 3);
+    CHECK(near_byte(mixed, 16, 128) && near_byte(mixed, 0, 128) && near_byte(mixed, 8, 0));
+    CHECK(near_byte(corner, 16, 0) && near_byte(corner, 0, 255));
+  }
+  /* A read drawable of another size. */
+  CHECK(glXMakeContextCurrent(dpy, a, small, ctx));
+  CHECK(rgb_at(GL_BACK, 15, 11) == 0x00ff00 && near_depth(depth_at(0, 0), 0.5f));
+  {
+    typedef Bool (*MakeCurrentRead)(Display *, GLXDrawable, GLXDrawable, GLXContext);
+    MakeCurrentRead make_current_read =
+        (MakeCurrentRead)glXGetProcAddress((const GLubyte *)"glXMakeCurrentReadSGI");
+    CHECK(make_current_read != NULL &&
+          strstr(glXQueryExtensionsString(dpy, DefaultScreen(dpy)), "GLX_SGI_make_current_read"));
+    if (make_current_read) {
+      CHECK(make_current_read(dpy, small, b, ctx));
+      CHECK(glXGetCurrentReadDrawable() == b && rgb_at(GL_BACK, 0, 0) == 0x0000ff);
+      CHECK(!make_current_read(dpy, small, None, ctx));
+      CHECK(expect_error_of(BadMatch, kVendorPrivateWithReply));
+    }
+  }
+  CHECK(glGetError() == GL_NO_ERROR);
+  /* GLX 1.4 section 3.3.7's errors; the binding stays as it was. */
+  CHECK(!glXMakeContextCurrent(dpy, a, None, ctx));
+  CHECK(expect_error_of(BadMatch, kMakeContextCurrent));
+  CHECK(!glXMakeContextCurrent(dpy, None, None, ctx));
+  CHECK(expect_error_of(BadMatch, kMakeContextCurrent));
+  CHECK(!glXMakeContextCurrent(dpy, a, b, NULL));
+  CHECK(expect_error_of(BadMatch, kMakeContextCurrent));
+  CHECK(!glXMakeContextCurrent(dpy, a, (GLXDrawable)0x7ffff0, ctx));
+  CHECK(expect_error_of(glx_error(kGLXBadDrawable), kMakeContextCurrent));
+  CHECK(!glXMakeContextCurrent(dpy, a, b, (GLXContext)&last_error));
+  CHECK(expect_error_of(glx_error(kGLXBadContext), kMakeContextCurrent));
+  CHECK(glXGetCurrentContext() == ctx && glXGetCurrentReadDrawable() == b);
+  CHECK(glXMakeContextCurrent(dpy, None, None, NULL));
+  CHECK(glXGetCurrentReadDrawable() == None && error_count == 0);
+  glXDestroyPbuffer(dpy, a);
+  glXDestroyPbuffer(dpy, b);
+  glXDestroyPbuffer(dpy, small);
+  glXDestroyContext(dpy, ctx);
+}
+
+/* glXSwapBuffers of a window whose context is current in another thread,
+ * and of one current nowhere: the window's buffers are swapped (GLX 1.4
+ * section 3.3.10), not only the calling thread's own drawable's. */
+struct swap_args {
+  Window win;
+  GLXFBConfig config;
+  pthread_mutex_t lock;
+  pthread_cond_t changed;
+  int drawn, swapped;
+};
+
+static void *draw_then_wait(void *p) {
+  struct swap_args *a = p;
+  GLXContext mine = glXCreateNewContext(dpy, a->config, GLX_RGBA_TYPE, NULL, True);
+  CHECK(mine && glXMakeCurrent(dpy, a->win, mine));
+  clear_to(0.0f, 1.0f, 0.0f);
+  glFinish();
+  pthread_mutex_lock(&a->lock);
+  a->drawn = 1;
+  pthread_cond_broadcast(&a->changed);
+  while (!a->swapped) pthread_cond_wait(&a->changed, &a->lock);
+  pthread_mutex_unlock(&a->lock);
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  glXDestroyContext(dpy, mine);
+  return NULL;
+}
+
+static void check_swap_elsewhere(XVisualInfo *vis, GLXFBConfig config) {
+  struct swap_args a;
+  pthread_t t;
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  GLXPbuffer pb = make_pbuffer(config, 8, 8);
+  a.win = make_window(vis, 40, 30);
+  a.config = config;
+  a.drawn = a.swapped = 0;
+  pthread_mutex_init(&a.lock, NULL);
+  pthread_cond_init(&a.changed, NULL);
+  CHECK(ctx && pb && glXMakeCurrent(dpy, pb, ctx)); /* the caller's context draws elsewhere */
+  clear_to(1.0f, 0.0f, 1.0f);
+  CHECK(pthread_create(&t, NULL, draw_then_wait, &a) == 0);
+  pthread_mutex_lock(&a.lock);
+  while (!a.drawn) pthread_cond_wait(&a.changed, &a.lock);
+  CHECK(shown_pixel(a.win, 5, 5) != 0x00ff00); /* the back buffer is not shown yet */
+  glXSwapBuffers(dpy, a.win);
+  CHECK(shown_pixel(a.win, 5, 5) == 0x00ff00);
+  a.swapped = 1;
+  pthread_cond_broadcast(&a.changed);
+  pthread_mutex_unlock(&a.lock);
+  pthread_join(t, NULL);
+  /* Current nowhere: drawn, released (which flushes but shows no back
+   * buffer), then swapped from a thread whose context draws elsewhere. */
+  CHECK(glXMakeCurrent(dpy, a.win, ctx));
+  clear_to(1.0f, 1.0f, 0.0f);
+  CHECK(glXMakeCurrent(dpy, pb, ctx));
+  CHECK(shown_pixel(a.win, 5, 5) == 0x00ff00);
+  glXSwapBuffers(dpy, a.win);
+  CHECK(shown_pixel(a.win, 5, 5) == 0xffff00);
+  CHECK(rgb_at(GL_BACK, 1, 1) == 0xff00ff); /* the caller's own drawable is untouched */
+  glXSwapBuffers(dpy, (GLXDrawable)0x7ffff0); /* no such drawable */
+  CHECK(expect_error_of(glx_error(kGLXBadDrawable), kSwapBuffers));
+  CHECK(glXMakeCurrent(dpy, None, NULL) && error_count == 0);
+  glXDestroyContext(dpy, ctx);
+  glXDestroyPbuffer(dpy, pb);
+  XDestroyWindow(dpy, a.win);
+  pthread_mutex_destroy(&a.lock);
+  pthread_cond_destroy(&a.changed);
+}
+
 
 /* glXCopyContext: the groups of the mask reach the destination, nothing
  * else does; errors are X errors to the program's handler (GLXBadContext
@@ -485,6 +686,8 @@ static void check_copy_context(Window win, GLXFBConfig config) {
   glXDestroyContext(dpy, all);
 }
 
+/* glXGetProcAddress gives the exported function itself for every gl* and
+ * glX* name read from stdin (nm -D of the library): no display needed. */
 static int check_every_export(void) {
   char name[256];
   int checked = 0;
@@ -518,6 +721,7 @@ int main(int argc, char **argv) {
     fprintf(stderr, "no X display\n");
     return 2;
   }
+  XSetErrorHandler(record_error);
   check_versions();
   check_visuals();
   check_fbconfigs();
@@ -532,11 +736,9 @@ int main(int argc, char **argv) {
     check_resize(win, w, h);
     check_drawable_buffers(win, ctx, c, vis, w, h);
     check_threads(win, ctx, c);
-    {
-      XErrorHandler previous = XSetErrorHandler(record_error);
-      check_copy_context(win, c);
-      XSetErrorHandler(previous);
-    }
+    check_copy_context(win, c);
+    check_swap_elsewhere(vis, c);
+    check_read_drawable();
     check_destroyed_window(win, ctx);
   }
   check_single_buffered();

@@ -40,15 +40,28 @@ void observe(OSMesaContext c, bool double_buffered);
 // behind the reference shim two contexts never draw into one window's
 // pixels).
 std::shared_ptr<void> drawable_buffers();
-// OSMesaMakeCurrent into `buffers` (from drawable_buffers), with `image`
-// (RGBA8, width x height) receiving what glFlush/glFinish and swaps show.
-bool make_current(OSMesaContext c, const std::shared_ptr<void>& buffers, void* image, int width,
-                  int height);
+// A drawable's buffers (from drawable_buffers) and its size.
+struct Buffers {
+  std::shared_ptr<void> buffers;
+  int width, height;
+};
+// OSMesaMakeCurrent into `draw`'s buffers, with `image` (RGBA8, of draw's
+// size) receiving what glFlush/glFinish and swaps show, and
+// glReadPixels/glCopyPixels/glAccum reading `read`'s (FixedGL's; Mesa's
+// OSMesa context reads the buffer it draws).
+bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffers& read);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
 // glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
 // buffer and becomes the front.
 void swap_buffers();
+// The same for a drawable's `buffers` (from drawable_buffers) without a
+// context: the back buffer lands in `image` (its size, RGBA8, row 0 on top)
+// and becomes the front. False when the buffers are not of that size.
+// Behind the reference shim each context keeps its buffer, and the image
+// already holds what the last glFinish of a context bound to it finished.
+bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
+                           int height);
 // glXCopyContext's copy: the attribute groups of `mask` (glPushAttrib's
 // bits) from src to dst, neither current elsewhere, src's pending vertices
 // flushed first when current. False where the backend cannot (Mesa's OSMesa

@@ -12,12 +12,15 @@ namespace fgl::glx {
 namespace {
 
 // RGBA8 colour always (the only colour format FixedGL renders); depth 24
-// with and without stencil 8, and no depth, each double- and single-buffered.
+// with and without stencil 8, and no depth, each double- and single-buffered;
+// depth 24 + stencil 8 with a 16-bit accumulation buffer, as Mesa's xlib GLX
+// offers it (default_accum_bits), double- and single-buffered.
 // Depth 24 + stencil 8 first: it is the config a visual without a remembered
-// choice falls back to.
+// choice falls back to. New configs go at the end, so that the visuals of
+// the others stay (config_visual).
 const Config kConfigs[] = {
-    {1, true, 24, 8},  {2, true, 24, 0},  {3, false, 24, 8},
-    {4, false, 24, 0}, {5, true, 0, 0},   {6, false, 0, 0},
+    {1, true, 24, 8, 0},  {2, true, 24, 0, 0},  {3, false, 24, 8, 0},  {4, false, 24, 0, 0},
+    {5, true, 0, 0, 0},   {6, false, 0, 0, 0},  {7, true, 24, 8, 16},  {8, false, 24, 8, 16},
 };
 
 constexpr int kColorBits = 8;
@@ -54,6 +57,7 @@ constexpr int zero(const Config&) { return 0; }
 constexpr int yes(const Config&) { return True; }
 constexpr int none(const Config&) { return GLX_NONE; }
 constexpr int color_bits(const Config&) { return kColorBits; }
+constexpr int accum_bits(const Config& c) { return c.accum_bits; }
 
 // Every attribute a config answers, with its selection rule: the one table
 // behind glXGetConfig, glXGetFBConfigAttrib, glXChooseVisual and
@@ -73,10 +77,10 @@ const Attribute kAttributes[] = {
     {GLX_ALPHA_SIZE, Rule::kMinimum, color_bits},
     {GLX_DEPTH_SIZE, Rule::kMinimum, [](const Config& c) { return c.depth_bits; }},
     {GLX_STENCIL_SIZE, Rule::kMinimum, [](const Config& c) { return c.stencil_bits; }},
-    {GLX_ACCUM_RED_SIZE, Rule::kMinimum, zero},
-    {GLX_ACCUM_GREEN_SIZE, Rule::kMinimum, zero},
-    {GLX_ACCUM_BLUE_SIZE, Rule::kMinimum, zero},
-    {GLX_ACCUM_ALPHA_SIZE, Rule::kMinimum, zero},
+    {GLX_ACCUM_RED_SIZE, Rule::kMinimum, accum_bits},
+    {GLX_ACCUM_GREEN_SIZE, Rule::kMinimum, accum_bits},
+    {GLX_ACCUM_BLUE_SIZE, Rule::kMinimum, accum_bits},
+    {GLX_ACCUM_ALPHA_SIZE, Rule::kMinimum, accum_bits},
     {GLX_CONFIG_CAVEAT, Rule::kExact, none},
     {GLX_X_VISUAL_TYPE, Rule::kExact, [](const Config&) { return GLX_TRUE_COLOR; }},
     {GLX_TRANSPARENT_TYPE, Rule::kExact, none},
@@ -135,11 +139,13 @@ std::vector<const Config*> matching(const std::vector<Requirement>& reqs) {
 bool larger_or_zero_first(int a, int b) { return a == 0 ? b != 0 : (b != 0 && a > b); }
 
 // glXChooseFBConfig's order among configs that differ only where the table
-// does: single-buffered first, depth larger-or-zero, stencil smaller.
+// does: single-buffered first, depth larger-or-zero, stencil smaller,
+// accumulation larger-or-zero.
 bool fbconfig_before(const Config* a, const Config* b) {
   if (a->double_buffer != b->double_buffer) return !a->double_buffer;
   if (a->depth_bits != b->depth_bits) return larger_or_zero_first(a->depth_bits, b->depth_bits);
-  return a->stencil_bits < b->stencil_bits;
+  if (a->stencil_bits != b->stencil_bits) return a->stencil_bits < b->stencil_bits;
+  return larger_or_zero_first(a->accum_bits, b->accum_bits);
 }
 
 // The config each XVisualInfo we handed out was chosen for, with its visual
@@ -220,11 +226,12 @@ const Config* choose_visual_config(const int* attrib_list) {
   reqs.push_back({GLX_DOUBLEBUFFER, double_buffer});
   std::vector<const Config*> found = matching(reqs);
   // The smallest depth buffer when none is asked for, else the largest; the
-  // smallest stencil buffer (glXChooseVisual's man page).
+  // smallest stencil and accumulation buffers (glXChooseVisual's man page).
   auto before = [depth_wanted](const Config* a, const Config* b) {
     if (a->depth_bits != b->depth_bits)
       return depth_wanted == 0 ? a->depth_bits < b->depth_bits : a->depth_bits > b->depth_bits;
-    return a->stencil_bits < b->stencil_bits;
+    if (a->stencil_bits != b->stencil_bits) return a->stencil_bits < b->stencil_bits;
+    return a->accum_bits < b->accum_bits;
   };
   std::stable_sort(found.begin(), found.end(), before);
   return found.empty() ? nullptr : found.front();

@@ -12,6 +12,7 @@ struct __GLXFBConfigRec {
   bool double_buffer;
   int depth_bits;
   int stencil_bits;
+  int accum_bits;  // each of R, G, B, A; 0 for no accumulation buffer
 };
 
 namespace fgl::glx {

@@ -22,7 +22,7 @@ std::set<GLXContext>& contexts() {
 GLXContext create_context(Display* dpy, int screen, const Config* config, GLXContext share) {
   if (share && !is_context(share)) return nullptr;  // GLXBadContext
   OSMesaContext osmesa = OSMesaCreateContextExt(OSMESA_RGBA, config->depth_bits,
-                                                config->stencil_bits, 0,
+                                                config->stencil_bits, config->accum_bits,
                                                 share ? share->osmesa : nullptr);
   if (!osmesa) return nullptr;
   backend::observe(osmesa, config->double_buffer);
@@ -45,33 +45,42 @@ void destroy_now(GLXContext ctx) {
   delete ctx;
 }
 
-// Points OSMesa at the drawable's buffers and an image of its current size.
-// OSMesa keeps the context's state (and its viewport) across buffers, as a
-// resized X window keeps them under Mesa's xlib driver.
+// Points OSMesa at the draw drawable's buffers and an image of its current
+// size, reading from the read drawable's buffers. OSMesa keeps the
+// context's state (and its viewport) across buffers, as a resized X window
+// keeps them under Mesa's xlib driver.
 bool bind_buffer(GLXContext ctx) {
-  std::lock_guard lock(registry_mutex());  // the drawable's image and buffers
+  std::lock_guard lock(registry_mutex());  // the drawables' images and buffers
   GlxDrawable& d = *ctx->draw;
-  if (d.width < 1 || d.height < 1) return false;
+  GlxDrawable& r = *ctx->read;
+  if (d.width < 1 || d.height < 1 || r.width < 1 || r.height < 1) return false;
   if (!d.image || d.image->width != d.width || d.image->height != d.height)
     d.image = std::make_shared<Image>(d.width, d.height);
   if (!d.buffers) d.buffers = backend::drawable_buffers();
+  if (!r.buffers) r.buffers = backend::drawable_buffers();
   // The old image is let go only once OSMesa has the new one: it may
   // still flush into the one it has while switching.
-  if (!backend::make_current(ctx->osmesa, d.buffers, d.image->pixels.data(), d.width, d.height))
+  const backend::Buffers read{r.buffers, r.width, r.height};
+  if (!backend::make_current(ctx->osmesa, {d.buffers, d.width, d.height}, d.image->pixels.data(),
+                             read))
     return false;
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 on top, as X images are
   ctx->image = d.image;
+  ctx->read_width = r.width;
+  ctx->read_height = r.height;
   return true;
 }
 
-// Re-reads the drawable's size and follows it (Mesa's xlib driver checks at
-// glViewport and at swaps: xmesa_check_and_update_buffer_size).
+// Re-reads the drawables' sizes and follows them (Mesa's xlib driver checks
+// at glViewport and at swaps: xmesa_check_and_update_buffer_size).
 void follow_drawable_size(GLXContext ctx) {
   const Xlib* x = x_for(ctx->dpy);
-  std::lock_guard lock(registry_mutex());  // the drawable may be bound elsewhere too
-  if (!x || !ctx->draw || !refresh_size(*x, *ctx->draw)) return;
-  if (!ctx->image || ctx->draw->width != ctx->image->width ||
-      ctx->draw->height != ctx->image->height)
+  std::lock_guard lock(registry_mutex());  // the drawables may be bound elsewhere too
+  if (!x || !ctx->draw || !ctx->read || !refresh_size(*x, *ctx->draw)) return;
+  if (ctx->read != ctx->draw && !refresh_size(*x, *ctx->read)) return;
+  const GlxDrawable &d = *ctx->draw, &r = *ctx->read;
+  if (!ctx->image || d.width != ctx->image->width || d.height != ctx->image->height ||
+      r.width != ctx->read_width || r.height != ctx->read_height)
     bind_buffer(ctx);
 }
 
@@ -87,51 +96,78 @@ void unbind_current() {
   if (old->destroy_requested) destroy_now(old);
 }
 
-bool release_current() {
+// An X error to report, when `failed` (GLXBadContext's code is 0).
+struct XError {
+  bool failed = false;
+  int code = Success;
+  bool glx_error = false;
+  XID resource = None;
+};
+
+constexpr XError kNoError{};
+
+XError release_current() {
   if (t_current) backend::finish();  // the implicit glFlush of a context switch
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   unbind_current();
-  return true;
+  return kNoError;
 }
 
-bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx) {
-  if (!ctx) return draw == None && read == None && release_current();  // else BadMatch
+// The drawable to bind `id` as, its size read from X; nullptr when X says
+// there is no such drawable (an XID first seen here is then forgotten).
+DrawablePtr existing_drawable(const Xlib& x, Display* dpy, GLXDrawable id, const Config* config) {
+  const bool known = find_drawable(dpy, id) != nullptr;
+  DrawablePtr d = drawable_for_binding(dpy, id, config);
+  if (refresh_size(x, *d)) return d;
+  if (!known) unregister_drawable(dpy, id);
+  debug_note("glXMakeCurrent: the drawable does not exist");
+  return nullptr;
+}
+
+// glXMakeContextCurrent's checks (GLX 1.4 section 3.3.7) and the binding.
+XError make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx) {
+  if (!ctx) {
+    if (draw != None || read != None) return {true, BadMatch, false, draw ? draw : read};
+    return release_current();
+  }
   const Xlib* x = x_for(dpy);
   std::lock_guard lock(registry_mutex());
-  if (!x || !is_context(ctx) || ctx->destroy_requested) return false;  // GLXBadContext
-  if (ctx->bound && ctx != t_current) return false;                    // BadAccess
-  if (draw == None || read == None) return false;                      // BadMatch
-  DrawablePtr d = drawable_for_binding(dpy, draw, ctx->config);
-  DrawablePtr r = read == draw ? d : drawable_for_binding(dpy, read, ctx->config);
-  if (!refresh_size(*x, *d) || !refresh_size(*x, *r)) {
-    debug_note("glXMakeCurrent: the drawable does not exist");
-    return false;  // GLXBadDrawable
-  }
+  if (!x || !is_context(ctx) || ctx->destroy_requested) return {true, kGlxBadContext, true};
+  if (ctx->bound && ctx != t_current) return {true, BadAccess, false};
+  if (draw == None || read == None) return {true, BadMatch, false, draw ? draw : read};
+  DrawablePtr d = existing_drawable(*x, dpy, draw, ctx->config);
+  if (!d) return {true, kGlxBadDrawable, true, draw};
+  DrawablePtr r = read == draw ? d : existing_drawable(*x, dpy, read, ctx->config);
+  if (!r) return {true, kGlxBadDrawable, true, read};
   if (t_current && t_current != ctx) backend::finish();
-  DrawablePtr keep_old = ctx->draw;
+  DrawablePtr keep_draw = ctx->draw, keep_read = ctx->read;
   ctx->draw = d;
   ctx->read = r;
-  if (!bind_buffer(ctx)) {
-    ctx->draw = keep_old;
-    return false;
+  if (!bind_buffer(ctx)) {  // a drawable of no pixels, which X does not make
+    ctx->draw = keep_draw;
+    ctx->read = keep_read;
+    return {true, BadAlloc, false};
   }
   if (t_current != ctx) unbind_current();
   t_current = ctx;
   ctx->bound = true;
-  return true;
+  return kNoError;
 }
 
-// An X error to report, when `failed` (GLXBadContext's code is 0).
-struct CopyError {
-  bool failed = false;
-  int code = Success;
-  bool glx_error = false;
-};
+// The binding, reporting its error as an X error of request `minor_opcode`.
+Bool make_current_reporting(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx,
+                            int minor_opcode) {
+  const XError e = make_current(dpy, draw, read, ctx);
+  if (!e.failed) return True;
+  if (const Xlib* x = x_for(dpy))
+    send_x_error(*x, dpy, e.code, e.glx_error, e.resource, minor_opcode);
+  return False;
+}
 
 // glXCopyContext's checks (GLX 1.4 section 3.3.7) and the copy: contexts
 // that are not ones are GLXBadContext, contexts of different displays or
 // screens BadMatch, a destination current to any thread BadAccess.
-CopyError copy_context(GLXContext src, GLXContext dst, unsigned long mask) {
+XError copy_context(GLXContext src, GLXContext dst, unsigned long mask) {
   std::lock_guard lock(registry_mutex());
   if (!is_context(src) || !is_context(dst)) return {true, kGlxBadContext, true};
   if (src->dpy != dst->dpy || src->screen != dst->screen) return {true, BadMatch, false};
@@ -202,23 +238,41 @@ FGL_GLX_EXPORT void glXDestroyContext(Display* /*dpy*/, GLXContext ctx) {
 }
 
 FGL_GLX_EXPORT Bool glXMakeCurrent(Display* dpy, GLXDrawable drawable, GLXContext ctx) {
-  return make_current(dpy, drawable, drawable, ctx);
+  return make_current_reporting(dpy, drawable, drawable, ctx, kGlxMakeCurrentRequest);
 }
 
 FGL_GLX_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDrawable read,
                                           GLXContext ctx) {
-  return make_current(dpy, draw, read, ctx);
+  return make_current_reporting(dpy, draw, read, ctx, kGlxMakeContextCurrentRequest);
 }
 
+// GLX_SGI_make_current_read: glXMakeContextCurrent before GLX 1.3.
+FGL_GLX_EXPORT Bool glXMakeCurrentReadSGI(Display* dpy, GLXDrawable draw, GLXDrawable read,
+                                          GLXContext ctx) {
+  return make_current_reporting(dpy, draw, read, ctx, kGlxVendorPrivateWithReplyRequest);
+}
+
+FGL_GLX_EXPORT GLXDrawable glXGetCurrentReadDrawableSGI(void) {
+  return glXGetCurrentReadDrawable();
+}
+
+// GLX 1.4 section 3.3.10: the drawable's buffers are swapped whichever
+// thread's context (if any) draws into it; only the calling thread's
+// context, when the drawable is its draw drawable, is flushed first.
 FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
+  const Xlib* x = x_for(dpy);
+  if (!x) return;
   GLXContext ctx = t_current;
-  // The swap goes through the calling thread's context; a drawable current
-  // to no context of this thread is left as it is (GLX would swap it).
-  if (!ctx || ctx->dpy != dpy || !ctx->draw || ctx->draw->id != drawable) return;
-  if (!ctx->config->double_buffer) return;  // no back buffer: no effect
-  backend::swap_buffers();
-  present(ctx);
-  follow_drawable_size(ctx);
+  if (ctx && ctx->dpy == dpy && ctx->draw && ctx->draw->id == drawable) {
+    if (!ctx->config->double_buffer) return;  // no back buffer: no effect
+    backend::swap_buffers();
+    present(ctx);
+    follow_drawable_size(ctx);
+    return;
+  }
+  DrawablePtr d = find_drawable(dpy, drawable);
+  if (!d) return send_x_error(*x, dpy, kGlxBadDrawable, true, drawable, kGlxSwapBuffersRequest);
+  swap_drawable(*d);
 }
 
 FGL_GLX_EXPORT GLXContext glXGetCurrentContext(void) { return t_current; }
@@ -249,7 +303,7 @@ FGL_GLX_EXPORT void glXCopyContext(Display* dpy, GLXContext src, GLXContext dst,
                                    unsigned long mask) {
   const Xlib* x = x_for(dpy);
   if (!x) return;
-  if (const CopyError e = copy_context(src, dst, mask); e.failed)
+  if (const XError e = copy_context(src, dst, mask); e.failed)
     send_x_error(*x, dpy, e.code, e.glx_error, None, kGlxCopyContextRequest);
 }
 

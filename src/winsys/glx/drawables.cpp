@@ -4,6 +4,7 @@
 #include <map>
 #include <utility>
 
+#include "winsys/glx/backend.h"
 #include "winsys/glx/state.h"
 
 namespace fgl::glx {
@@ -107,20 +108,40 @@ bool refresh_size(const Xlib& x, GlxDrawable& d) {
   return true;
 }
 
-void present(GLXContext ctx) {
-  GlxDrawable* d = ctx->draw.get();
-  const Xlib* x = x_for(ctx->dpy);
-  const Image* image = ctx->image.get();
-  if (!d || !x || !image) return;
-  capture_frame(image->pixels.data(), image->width, image->height);
-  if (d->kind == DrawableKind::kPbuffer || d->gone) return;
-  if (!d->presenter)
-    d->presenter = std::make_unique<Presenter>(*x, d->dpy, d->id,
-                                               presentation_visual(*x, *d, ctx->screen), d->depth);
-  if (!d->presenter->put(image->pixels.data(), image->width, image->height)) {
-    d->gone = true;  // GLXBadDrawable: drawing goes on into the buffer
+namespace {
+
+// Shows `image` in `d`. Under the registry lock: threads whose contexts
+// draw into one drawable, or swap it, present through its one presenter.
+void present_image(const Xlib& x, GlxDrawable& d, const Image& image, int screen) {
+  capture_frame(image.pixels.data(), image.width, image.height);
+  if (d.kind == DrawableKind::kPbuffer || d.gone) return;
+  if (!d.presenter)
+    d.presenter = std::make_unique<Presenter>(x, d.dpy, d.id,
+                                              presentation_visual(x, d, screen), d.depth);
+  if (!d.presenter->put(image.pixels.data(), image.width, image.height)) {
+    d.gone = true;  // GLXBadDrawable: drawing goes on into the buffer
     debug_note("the drawable is gone; frames are no longer shown");
   }
+}
+
+}  // namespace
+
+void present(GLXContext ctx) {
+  const Xlib* x = x_for(ctx->dpy);
+  std::lock_guard lock(registry_mutex());
+  if (x && ctx->draw && ctx->image) present_image(*x, *ctx->draw, *ctx->image, ctx->screen);
+}
+
+void swap_drawable(GlxDrawable& d) {
+  const Xlib* x = x_for(d.dpy);
+  std::lock_guard lock(registry_mutex());
+  // The image the contexts bound to it receive; none before the first bind.
+  const std::shared_ptr<Image> image = d.image;
+  if (!x || !d.config->double_buffer || !image || !d.buffers) return;
+  if (!backend::swap_drawable_buffers(d.buffers, image->pixels.data(), image->width,
+                                      image->height))
+    return;
+  present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
 }
 
 void debug_note(const char* what) {

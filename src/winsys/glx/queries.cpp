@@ -19,7 +19,8 @@ constexpr const char* kVersionString = "1.4";
 // GLX_ARB_create_context is left out on purpose: waffle and glretrace then
 // use glXCreateNewContext, which is all a GL 1.x library can honour.
 constexpr const char* kExtensions =
-    "GLX_ARB_get_proc_address GLX_EXT_visual_info GLX_EXT_visual_rating ";
+    "GLX_ARB_get_proc_address GLX_EXT_visual_info GLX_EXT_visual_rating "
+    "GLX_SGI_make_current_read ";
 
 const char* glx_string(int name) {
   switch (name) {

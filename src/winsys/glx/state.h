@@ -63,6 +63,7 @@ struct __GLXcontextRec {
   std::shared_ptr<fgl::glx::Image> image;  // the one given to OSMesaMakeCurrent
   // Held while bound, so a drawable destroyed meanwhile lives until unbound.
   fgl::glx::DrawablePtr draw, read;
+  int read_width = 0, read_height = 0;  // the read drawable's size when bound
   bool bound = false;              // current to some thread
   bool destroy_requested = false;  // glXDestroyContext while bound
 };
@@ -94,6 +95,10 @@ bool refresh_size(const Xlib& x, GlxDrawable& d);
 // Shows the context's buffer in the drawable it draws to, and captures it
 // when FIXEDGL_CAPTURE is set.
 void present(GLXContext ctx);
+// glXSwapBuffers of a drawable that is not the calling thread's draw
+// drawable: its back buffer becomes the front and is shown, without a
+// flush of any context; no effect where it has no back buffer.
+void swap_drawable(GlxDrawable& d);
 
 // FIXEDGL_DEBUG: the reason a GLX call failed, on stderr.
 void debug_note(const char* what);

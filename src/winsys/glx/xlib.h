@@ -87,7 +87,12 @@ class ErrorTrap {
 // GLX's error numbers (glxproto.h) and the minor opcodes of the requests
 // whose errors FixedGL reports as X errors.
 constexpr int kGlxBadContext = 0;
-constexpr int kGlxCopyContextRequest = 10;  // X_GLXCopyContext
+constexpr int kGlxBadDrawable = 2;
+constexpr int kGlxMakeCurrentRequest = 5;                // X_GLXMakeCurrent
+constexpr int kGlxCopyContextRequest = 10;               // X_GLXCopyContext
+constexpr int kGlxSwapBuffersRequest = 11;               // X_GLXSwapBuffers
+constexpr int kGlxVendorPrivateWithReplyRequest = 17;    // SGI/MESA extensions' requests
+constexpr int kGlxMakeContextCurrentRequest = 26;        // X_GLXMakeContextCurrent
 
 // How GLX reports the error of a call that returns nothing: an X error
 // event given to the program's error handler as if the server had sent it

@@ -58,9 +58,10 @@ void observe(OSMesaContext, bool) {}  // the wrappers above see every context
 
 std::shared_ptr<void> drawable_buffers() { return nullptr; }
 
-bool make_current(OSMesaContext c, const std::shared_ptr<void>&, void* image, int width,
-                  int height) {
-  return OSMesaMakeCurrent(c, image, GL_UNSIGNED_BYTE, width, height);
+// A separate read drawable is not reachable through Mesa's OSMesa: reads
+// come from the draw drawable's buffer.
+bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffers&) {
+  return OSMesaMakeCurrent(c, image, GL_UNSIGNED_BYTE, draw.width, draw.height);
 }
 
 void finish() { mesa_finish()(); }
@@ -68,6 +69,8 @@ void finish() { mesa_finish()(); }
 // Mesa's OSMesa context has one colour buffer: the finished image is the one
 // to show.
 void swap_buffers() { mesa_finish()(); }
+
+bool swap_drawable_buffers(const std::shared_ptr<void>&, void*, int, int) { return true; }
 
 // Mesa's OSMesa has no context copy (and Mesa's own GLX leaves
 // glXCopyContext undone for direct contexts).
