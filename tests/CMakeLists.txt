@@ -143,9 +143,9 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
     # A GLX program of our own, linked as any would be, compared with Mesa
     # case by case: front and back buffers, shared lists, glXUseXFont.
     add_executable(glx_compare glx/glx_compare.c)
-    target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11)
+    target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11 Threads::Threads)
     add_dependencies(glx_compare fixedgl glx_over_mesa_osmesa)
-    foreach(glx_case buffers shared-lists xfont)
+    foreach(glx_case buffers shared-lists xfont accum swap-thread)
       add_test(NAME glx.${glx_case}_vs_mesa
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
                 ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_glx.sh $<TARGET_FILE_DIR:fixedgl>

@@ -31,8 +31,8 @@ void swap_buffers() {
 
 bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
                            int height) {
-  return winsys::swap_framebuffer(*std::static_pointer_cast<Framebuffer>(buffers), image, width,
-                                  height);
+  return buffers && winsys::swap_framebuffer(*std::static_pointer_cast<Framebuffer>(buffers),
+                                             image, width, height);
 }
 
 bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {

@@ -3,7 +3,8 @@
 # layer (build/mesa-glx): the readbacks of each case must be equal pixel for
 # pixel. The buffers case runs double-buffered on FixedGL against its
 # single-buffered --reference on Mesa (Mesa's OSMesa has one colour buffer);
-# xfont's --reference lets Mesa 22.3.6 fail to compile empty bitmaps.
+# xfont's --reference lets Mesa 22.3.6 fail to compile empty bitmaps; accum's
+# draws in single-buffer order too.
 set -euo pipefail
 build_dir=$1 program=$2 ppm_diff=$3 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -26,5 +27,8 @@ compare() {  # compare CASE [MESA-ARGS...]
   "$ppm_diff" --expect-equal --label "$case" "$work/$case.fixedgl" "$work/$case.mesa"
 }
 
-# Every case but shared-lists needs the reference's allowances.
-compare "${4:-buffers}" $( [ "${4:-buffers}" != shared-lists ] && echo --reference )
+# Every case but these needs the reference's allowances.
+case "${4:-buffers}" in
+  shared-lists|swap-thread) compare "$4" ;;
+  *) compare "${4:-buffers}" --reference ;;
+esac

@@ -16,12 +16,21 @@
  *     xfont         text drawn with glXUseXFont's bitmap display lists;
  *                   --reference tolerates Mesa 22.3.6's GL_OUT_OF_MEMORY
  *                   for the empty bitmaps of inkless glyphs.
+ *     accum         glAccum in a double-buffered window with a 16-bit
+ *                   accumulation buffer: GL_LOAD from the front, GL_ACCUM
+ *                   from the back, GL_RETURN into the back and into both;
+ *                   --reference draws the scenes in single-buffer order.
+ *     swap-thread   a window drawn in a second thread and swapped by the
+ *                   main thread, which has no context; frames are read
+ *                   from the window with XGetImage.
  */
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/glx.h>
 #include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -391,10 +400,203 @@ static void run_xfont(int reference) {
   glXDestroyContext(dpy, ctx);
 }
 
+/* --- accum --- */
+
+/* The window's pixels as X shows them (XGetImage), as the next frame. */
+static void save_window(Window win) {
+  static unsigned char rgb[kWidth * kHeight * 3];
+  char path[512];
+  XImage *img = XGetImage(dpy, win, 0, 0, kWidth, kHeight, AllPlanes, ZPixmap);
+  if (!img) fail("XGetImage failed");
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const unsigned long p = XGetPixel(img, x, y);
+      unsigned char *out = rgb + 3 * (y * kWidth + x);
+      out[0] = (unsigned char)(p >> 16), out[1] = (unsigned char)(p >> 8), out[2] = (unsigned char)p;
+    }
+  XDestroyImage(img);
+  snprintf(path, sizeof path, "%s/frame_%05d.ppm", out_dir, next_image++);
+  FILE *f = fopen(path, "wb");
+  if (!f) fail("cannot write the output");
+  fprintf(f, "P6\n%d %d\n255\n", kWidth, kHeight);
+  fwrite(rgb, 1, sizeof rgb, f);
+  fclose(f);
+}
+
+static GLXFBConfig pick_accum_config(void) {
+  const int attribs[] = {GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
+                         GLX_DOUBLEBUFFER, True, GLX_ACCUM_RED_SIZE, 16, GLX_ACCUM_GREEN_SIZE, 16,
+                         GLX_ACCUM_BLUE_SIZE, 16, GLX_ACCUM_ALPHA_SIZE, 16, None};
+  int n = 0;
+  GLXFBConfig *configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), attribs, &n);
+  if (!configs || n == 0) fail("no FBConfig with an accumulation buffer");
+  GLXFBConfig c = configs[0];
+  XFree(configs);
+  return c;
+}
+
+/* Mesa's OSMesa copies its buffer out at glFlush/glFinish only when a draw
+ * (not glAccum) touched it since the last copy (st_manager_flush_frontbuffer
+ * checks `defined`): a point drawn after GL_RETURN makes the reference show
+ * what GL_RETURN wrote. */
+static void mark_drawn(void) {
+  glBegin(GL_POINTS);
+  glColor3f(1.0f, 1.0f, 1.0f);
+  glVertex2f(0.0f, 0.0f);
+  glEnd();
+}
+
+/* Scaling and biasing what is accumulated, then GL_RETURN. */
+static void accum_finish(void) {
+  glAccum(GL_MULT, 0.9f);
+  glAccum(GL_ADD, 0.05f);
+  glAccum(GL_RETURN, 1.0f);
+}
+
+/* A frame mixed in the accumulation buffer of a double-buffered window:
+ * GL_LOAD from the front (the last frame shown), GL_ACCUM from the back,
+ * GL_RETURN into the back, shown by the swap, then GL_RETURN into both. */
+static void accum_double(Window win) {
+  glClearAccum(0.1f, 0.2f, 0.3f, 0.4f);
+  glClear(GL_ACCUM_BUFFER_BIT);
+  glDrawBuffer(GL_BACK);
+  scene_a();
+  glXSwapBuffers(dpy, win);
+  scene_c();
+  glReadBuffer(GL_FRONT);
+  glAccum(GL_LOAD, 0.5f);
+  glReadBuffer(GL_BACK);
+  glAccum(GL_ACCUM, 0.5f);
+  accum_finish();
+  save_readback(GL_BACK);
+  glXSwapBuffers(dpy, win);
+  save_window(win);
+  glAccum(GL_RETURN, 1.0f); /* the back again: a swap leaves it undefined */
+  glDrawBuffer(GL_FRONT_AND_BACK);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(10, 5, kWidth / 2, kHeight / 2);
+  glAccum(GL_RETURN, 0.6f);
+  glDisable(GL_SCISSOR_TEST);
+  mark_drawn();
+  glFlush();
+  save_readback(GL_BACK);
+  save_readback(GL_FRONT);
+  save_window(win);
+}
+
+/* The same on Mesa, whose OSMesa buffer behind the GLX layer is one colour
+ * buffer: each accumulation reads the scene drawn just before. */
+static void accum_reference(Window win) {
+  glClearAccum(0.1f, 0.2f, 0.3f, 0.4f);
+  glClear(GL_ACCUM_BUFFER_BIT);
+  scene_a();
+  glAccum(GL_LOAD, 0.5f);
+  scene_c();
+  glAccum(GL_ACCUM, 0.5f);
+  accum_finish();
+  save_readback(GL_BACK);
+  glXSwapBuffers(dpy, win);
+  save_window(win);
+  glAccum(GL_RETURN, 1.0f);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(10, 5, kWidth / 2, kHeight / 2);
+  glAccum(GL_RETURN, 0.6f);
+  glDisable(GL_SCISSOR_TEST);
+  mark_drawn();
+  glXSwapBuffers(dpy, win); /* the reference's way to show its one buffer */
+  save_readback(GL_BACK);
+  save_readback(GL_FRONT);
+  save_window(win);
+}
+
+static void run_accum(int reference) {
+  GLXFBConfig config = pick_accum_config();
+  Window win = make_window(config);
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  GLint bits = 0;
+  if (!ctx || !glXMakeContextCurrent(dpy, win, win, ctx)) fail("no context");
+  glGetIntegerv(GL_ACCUM_RED_BITS, &bits);
+  if (bits != 16) fail("the context has no 16-bit accumulation buffer");
+  projection();
+  if (reference)
+    accum_reference(win);
+  else
+    accum_double(win);
+  if (glGetError() != GL_NO_ERROR) fail("GL error in the accum case");
+  glXMakeContextCurrent(dpy, None, None, NULL);
+  glXDestroyContext(dpy, ctx);
+}
+
+/* --- swap-thread --- */
+
+/* A window drawn by a context current in another thread and swapped by the
+ * main thread, which has no context (GLX 1.4 section 3.3.10): each swap
+ * shows what the other thread finished. */
+struct swap_thread {
+  Window win;
+  GLXFBConfig config;
+  pthread_mutex_t lock;
+  pthread_cond_t changed;
+  int frames_drawn, frames_swapped;
+};
+
+static void wait_for(struct swap_thread *s, const int *counter, int value) {
+  pthread_mutex_lock(&s->lock);
+  while (*counter < value) pthread_cond_wait(&s->changed, &s->lock);
+  pthread_mutex_unlock(&s->lock);
+}
+
+static void bump(struct swap_thread *s, int *counter) {
+  pthread_mutex_lock(&s->lock);
+  ++*counter;
+  pthread_cond_broadcast(&s->changed);
+  pthread_mutex_unlock(&s->lock);
+}
+
+static void *swap_thread_draw(void *p) {
+  struct swap_thread *s = p;
+  GLXContext ctx = glXCreateNewContext(dpy, s->config, GLX_RGBA_TYPE, NULL, True);
+  if (!ctx || !glXMakeContextCurrent(dpy, s->win, s->win, ctx)) fail("no context");
+  projection();
+  void (*scenes[])(void) = {scene_a, scene_c};
+  for (int i = 0; i < 2; ++i) {
+    scenes[i]();
+    if (i == 1) scene_b();
+    glFinish();
+    bump(s, &s->frames_drawn);
+    wait_for(s, &s->frames_swapped, i + 1);
+  }
+  glXMakeContextCurrent(dpy, None, None, NULL);
+  glXDestroyContext(dpy, ctx);
+  return NULL;
+}
+
+static void run_swap_thread(void) {
+  struct swap_thread s;
+  pthread_t t;
+  s.config = pick_config(True);
+  s.win = make_window(s.config);
+  s.frames_drawn = s.frames_swapped = 0;
+  pthread_mutex_init(&s.lock, NULL);
+  pthread_cond_init(&s.changed, NULL);
+  if (pthread_create(&t, NULL, swap_thread_draw, &s) != 0) fail("no thread");
+  for (int i = 0; i < 2; ++i) {
+    wait_for(&s, &s.frames_drawn, i + 1);
+    glXSwapBuffers(dpy, s.win);
+    XSync(dpy, False);
+    save_window(s.win);
+    bump(&s, &s.frames_swapped);
+  }
+  pthread_join(t, NULL);
+  pthread_mutex_destroy(&s.lock);
+  pthread_cond_destroy(&s.changed);
+}
+
 int main(int argc, char **argv) {
   if (argc < 3) fail("usage: glx_compare CASE OUT [--reference]");
   out_dir = argv[2];
   const int reference = argc > 3 && strcmp(argv[3], "--reference") == 0;
+  XInitThreads(); /* swap-thread binds in a second thread */
   dpy = XOpenDisplay(NULL);
   if (!dpy) fail("no display");
   if (strcmp(argv[1], "buffers") == 0)
@@ -403,6 +605,10 @@ int main(int argc, char **argv) {
     run_shared_lists();
   else if (strcmp(argv[1], "xfont") == 0)
     run_xfont(reference);
+  else if (strcmp(argv[1], "accum") == 0)
+    run_accum(reference);
+  else if (strcmp(argv[1], "swap-thread") == 0)
+    run_swap_thread();
   else
     fail("unknown case");
   XCloseDisplay(dpy);

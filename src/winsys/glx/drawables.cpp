@@ -137,7 +137,7 @@ void swap_drawable(GlxDrawable& d) {
   std::lock_guard lock(registry_mutex());
   // The image the contexts bound to it receive; none before the first bind.
   const std::shared_ptr<Image> image = d.image;
-  if (!x || !d.config->double_buffer || !image || !d.buffers) return;
+  if (!x || !d.config->double_buffer || !image) return;
   if (!backend::swap_drawable_buffers(d.buffers, image->pixels.data(), image->width,
                                       image->height))
     return;
