@@ -51,6 +51,8 @@ FGL_GLX_ENTRY(void, GetSelectedEvent, (Display *dpy, GLXDrawable draw, unsigned 
 /* GLX_SGI_make_current_read */
 FGL_GLX_ENTRY(Bool, MakeCurrentReadSGI, (Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx))
 FGL_GLX_ENTRY(GLXDrawable, GetCurrentReadDrawableSGI, (void))
+/* GLX_MESA_copy_sub_buffer */
+FGL_GLX_ENTRY(void, CopySubBufferMESA, (Display *dpy, GLXDrawable drawable, int x, int y, int width, int height))
 /* GLX 1.4 and GLX_ARB_get_proc_address */
 FGL_GLX_ENTRY(__GLXextFuncPtr, GetProcAddress, (const GLubyte *proc_name))
 FGL_GLX_ENTRY(__GLXextFuncPtr, GetProcAddressARB, (const GLubyte *proc_name))

@@ -35,6 +35,13 @@ bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, in
                                              image, width, height);
 }
 
+bool copy_sub_buffer(const std::shared_ptr<void>& buffers, void* image, int width, int height,
+                     const Rect& rect) {
+  const winsys::FramebufferRect r{rect.x, rect.y, rect.width, rect.height};
+  return buffers && winsys::copy_framebuffer_rect(*std::static_pointer_cast<Framebuffer>(buffers),
+                                                  image, width, height, r);
+}
+
 bool copy_context(OSMesaContext src, OSMesaContext dst, unsigned long mask) {
   winsys::copy_osmesa_context(src, dst, mask);
   return true;

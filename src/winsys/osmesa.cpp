@@ -204,6 +204,24 @@ bool fgl::winsys::swap_framebuffer(Framebuffer& fb, void* image, int width, int 
   return true;
 }
 
+bool fgl::winsys::copy_framebuffer_rect(Framebuffer& fb, void* image, int width, int height,
+                                        const FramebufferRect& rect) {
+  if (!fb.double_buffered || fb.width != width || fb.height != height) return false;
+  // In 64 bits: the program's rectangle may reach past INT_MAX.
+  const auto cut = [](int64_t v, int64_t lo, int64_t hi) { return int(std::clamp(v, lo, hi)); };
+  const int x0 = cut(rect.x, 0, width), x1 = cut(int64_t(rect.x) + rect.width, x0, width);
+  const int y0 = cut(rect.y, 0, height), y1 = cut(int64_t(rect.y) + rect.height, y0, height);
+  uint32_t* front = fb.pixels(kFrontLeftBuffer);
+  auto* shown = static_cast<uint32_t*>(image);
+  for (int y = y0; y < y1; ++y) {
+    const size_t row = size_t(height - 1 - y) * size_t(width);  // GL y is up
+    const size_t bytes = size_t(x1 - x0) * 4;
+    std::memcpy(&front[row + size_t(x0)], &fb.color[row + size_t(x0)], bytes);
+    std::memcpy(&shown[row + size_t(x0)], &fb.color[row + size_t(x0)], bytes);
+  }
+  return true;
+}
+
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
                                                                OSMesaContext sharelist) {
   GLenum format = GL_RGBA;

@@ -57,4 +57,13 @@ void swap_osmesa_buffers(OSMesaContext c);
 // not of that size.
 bool swap_framebuffer(Framebuffer& fb, void* image, int width, int height);
 
+// glXCopySubBufferMESA: the rectangle (GL window coordinates, cut to the
+// framebuffer) of the back buffer copied into the front buffer and into
+// `image`, as swap_framebuffer's image. False as swap_framebuffer's.
+struct FramebufferRect {
+  int x, y, width, height;
+};
+bool copy_framebuffer_rect(Framebuffer& fb, void* image, int width, int height,
+                           const FramebufferRect& rect);
+
 }  // namespace fgl::winsys

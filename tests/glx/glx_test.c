@@ -575,6 +575,35 @@ static void check_read_drawable(void) {
   glXDestroyContext(dpy, ctx);
 }
 
+/* GLX_MESA_copy_sub_buffer: a rectangle of the back buffer reaches the
+ * front and the window; the rest of both, and the back, stay. */
+static void check_copy_sub_buffer(XVisualInfo *vis, GLXFBConfig config) {
+  typedef void (*CopySubBuffer)(Display *, GLXDrawable, int, int, int, int);
+  CopySubBuffer copy_sub_buffer =
+      (CopySubBuffer)glXGetProcAddress((const GLubyte *)"glXCopySubBufferMESA");
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  Window win = make_window(vis, 40, 30);
+  CHECK(copy_sub_buffer != NULL &&
+        strstr(glXQueryExtensionsString(dpy, DefaultScreen(dpy)), "GLX_MESA_copy_sub_buffer"));
+  if (!copy_sub_buffer) return;
+  CHECK(ctx && glXMakeCurrent(dpy, win, ctx));
+  clear_to(1.0f, 0.0f, 0.0f);
+  glXSwapBuffers(dpy, win);
+  clear_to(0.0f, 1.0f, 0.0f);
+  copy_sub_buffer(dpy, win, 10, 5, 20, 10); /* GL rows 5..14: window rows 15..24 */
+  CHECK(shown_pixel(win, 12, 20) == 0x00ff00 && shown_pixel(win, 12, 10) == 0xff0000);
+  CHECK(shown_pixel(win, 5, 20) == 0xff0000 && shown_pixel(win, 35, 28) == 0xff0000);
+  CHECK(rgb_at(GL_FRONT, 12, 8) == 0x00ff00 && rgb_at(GL_FRONT, 12, 20) == 0xff0000);
+  CHECK(rgb_at(GL_BACK, 1, 1) == 0x00ff00);
+  copy_sub_buffer(dpy, win, -5, -5, 0x7fffffff, 0x7fffffff); /* cut to the window */
+  CHECK(shown_pixel(win, 0, 0) == 0x00ff00 && shown_pixel(win, 39, 29) == 0x00ff00);
+  copy_sub_buffer(dpy, (GLXDrawable)0x7ffff0, 0, 0, 1, 1);
+  CHECK(expect_error_of(glx_error(kGLXBadDrawable), 16 /* X_GLXVendorPrivate */));
+  CHECK(glXMakeCurrent(dpy, None, NULL) && glGetError() == GL_NO_ERROR);
+  glXDestroyContext(dpy, ctx);
+  XDestroyWindow(dpy, win);
+}
+
 /* glXSwapBuffers of a window whose context is current in another thread,
  * and of one current nowhere: the window's buffers are swapped (GLX 1.4
  * section 3.3.10), not only the calling thread's own drawable's. */
@@ -738,6 +767,7 @@ int main(int argc, char **argv) {
     check_threads(win, ctx, c);
     check_copy_context(win, c);
     check_swap_elsewhere(vis, c);
+    check_copy_sub_buffer(vis, c);
     check_read_drawable();
     check_destroyed_window(win, ctx);
   }

@@ -30,7 +30,7 @@ import sys
 import time
 
 PIGLIT = "/usr/lib/x86_64-linux-gnu/piglit"
-GROUPS = re.compile(r"^spec@!opengl 1\.[0-5]@")
+GROUPS = re.compile(r"^(spec@!opengl 1\.[0-5]@|glx@)")
 RESULT = re.compile(r'PIGLIT: \{"result": "([a-z]+)"')
 RANK = {"pass": 3, "warn": 2, "skip": 1, "notrun": 1}  # anything else ranks 0
 
@@ -66,7 +66,7 @@ def run_one(argv, libdir, timeout, log=None):
                                  timeout=timeout).stdout.decode(errors="replace")
         except subprocess.TimeoutExpired:
             return "timeout", timeout
-        if "XOpenDisplay failed" not in out:
+        if "XOpenDisplay failed" not in out and "couldn't open display" not in out:
             break
         time.sleep(0.5 * (attempt + 1))
     if log:

@@ -62,6 +62,15 @@ void swap_buffers();
 // already holds what the last glFinish of a context bound to it finished.
 bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
                            int height);
+// A rectangle in GL window coordinates (x, y from the bottom left).
+struct Rect {
+  int x, y, width, height;
+};
+// glXCopySubBufferMESA's part, after the flush: `rect` of the back buffer
+// lands in the front buffer and in `image` (the drawable's size). Behind
+// the reference shim the image already holds the one buffer's image.
+bool copy_sub_buffer(const std::shared_ptr<void>& buffers, void* image, int width, int height,
+                     const Rect& rect);
 // glXCopyContext's copy: the attribute groups of `mask` (glPushAttrib's
 // bits) from src to dst, neither current elsewhere, src's pending vertices
 // flushed first when current. False where the backend cannot (Mesa's OSMesa

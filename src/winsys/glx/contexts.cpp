@@ -132,6 +132,11 @@ XError make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext
   }
   const Xlib* x = x_for(dpy);
   std::lock_guard lock(registry_mutex());
+  // The thread's binding again: nothing to do, even for a context whose
+  // destruction waits for its release (Mesa's MakeContextCurrent).
+  if (ctx == t_current && ctx->dpy == dpy && ctx->draw && ctx->draw->id == draw &&
+      ctx->read && ctx->read->id == read)
+    return kNoError;
   if (!x || !is_context(ctx) || ctx->destroy_requested) return {true, kGlxBadContext, true};
   if (ctx->bound && ctx != t_current) return {true, BadAccess, false};
   if (draw == None || read == None) return {true, BadMatch, false, draw ? draw : read};
@@ -225,7 +230,8 @@ FGL_GLX_EXPORT GLXContext glXCreateNewContext(Display* dpy, GLXFBConfig config, 
   if (!x || render_type != GLX_RGBA_TYPE) return nullptr;
   for (const Config* c : all_configs())
     if (c == config) return create_context(dpy, x->XDefaultScreen(dpy), c, share_list);
-  return nullptr;  // GLXBadFBConfig
+  send_x_error(*x, dpy, kGlxBadFBConfig, true, None, kGlxCreateNewContextRequest);
+  return nullptr;
 }
 
 FGL_GLX_EXPORT void glXDestroyContext(Display* /*dpy*/, GLXContext ctx) {
@@ -256,14 +262,19 @@ FGL_GLX_EXPORT GLXDrawable glXGetCurrentReadDrawableSGI(void) {
   return glXGetCurrentReadDrawable();
 }
 
+// The calling thread's context when `drawable` is its draw drawable.
+GLXContext drawing_into(Display* dpy, GLXDrawable drawable) {
+  GLXContext ctx = t_current;
+  return ctx && ctx->dpy == dpy && ctx->draw && ctx->draw->id == drawable ? ctx : nullptr;
+}
+
 // GLX 1.4 section 3.3.10: the drawable's buffers are swapped whichever
 // thread's context (if any) draws into it; only the calling thread's
 // context, when the drawable is its draw drawable, is flushed first.
 FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   const Xlib* x = x_for(dpy);
   if (!x) return;
-  GLXContext ctx = t_current;
-  if (ctx && ctx->dpy == dpy && ctx->draw && ctx->draw->id == drawable) {
+  if (GLXContext ctx = drawing_into(dpy, drawable)) {
     if (!ctx->config->double_buffer) return;  // no back buffer: no effect
     backend::swap_buffers();
     present(ctx);
@@ -273,6 +284,24 @@ FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   DrawablePtr d = find_drawable(dpy, drawable);
   if (!d) return send_x_error(*x, dpy, kGlxBadDrawable, true, drawable, kGlxSwapBuffersRequest);
   swap_drawable(*d);
+}
+
+// GLX_MESA_copy_sub_buffer: a rectangle of the back buffer (x, y from the
+// bottom left) is copied to the front and shown, flushing as
+// glXSwapBuffers does; the back buffer keeps its image.
+FGL_GLX_EXPORT void glXCopySubBufferMESA(Display* dpy, GLXDrawable drawable, int x, int y,
+                                         int width, int height) {
+  const Xlib* xl = x_for(dpy);
+  if (!xl) return;
+  DrawablePtr d;
+  if (GLXContext ctx = drawing_into(dpy, drawable)) {
+    backend::finish();
+    d = ctx->draw;
+  } else {
+    d = find_drawable(dpy, drawable);
+  }
+  if (!d) return send_x_error(*xl, dpy, kGlxBadDrawable, true, drawable, kGlxVendorPrivateRequest);
+  copy_sub_buffer(*d, {x, y, width, height});
 }
 
 FGL_GLX_EXPORT GLXContext glXGetCurrentContext(void) { return t_current; }

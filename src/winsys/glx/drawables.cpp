@@ -132,6 +132,16 @@ void present(GLXContext ctx) {
   if (x && ctx->draw && ctx->image) present_image(*x, *ctx->draw, *ctx->image, ctx->screen);
 }
 
+void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect) {
+  const Xlib* x = x_for(d.dpy);
+  std::lock_guard lock(registry_mutex());
+  const std::shared_ptr<Image> image = d.image;
+  if (!x || !d.config->double_buffer || !image) return;
+  // The image is what the window shows: outside the rectangle it stays so.
+  if (backend::copy_sub_buffer(d.buffers, image->pixels.data(), image->width, image->height, rect))
+    present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
+}
+
 void swap_drawable(GlxDrawable& d) {
   const Xlib* x = x_for(d.dpy);
   std::lock_guard lock(registry_mutex());
@@ -158,8 +168,15 @@ FGL_GLX_EXPORT GLXWindow glXCreateWindow(Display* dpy, GLXFBConfig config, Windo
   return create_drawable(dpy, config, win, DrawableKind::kWindow);
 }
 
+// A GLXWindow goes with its X window (GLX 1.4 section 3.3.5): destroying
+// it after the X window is GLXBadWindow.
 FGL_GLX_EXPORT void glXDestroyWindow(Display* dpy, GLXWindow window) {
-  unregister_drawable(dpy, window);
+  const Xlib* x = x_for(dpy);
+  DrawablePtr d = find_drawable(dpy, window);
+  if (!x) return;
+  if (!d || d->kind != DrawableKind::kWindow || !refresh_size(*x, *d))
+    send_x_error(*x, dpy, kGlxBadWindow, true, window, kGlxDestroyWindowRequest);
+  if (d) unregister_drawable(dpy, window);
 }
 
 FGL_GLX_EXPORT GLXPixmap glXCreatePixmap(Display* dpy, GLXFBConfig config, Pixmap pixmap,
@@ -224,7 +241,8 @@ FGL_GLX_EXPORT void glXQueryDrawable(Display* dpy, GLXDrawable draw, int attribu
     plain.id = draw;
   }
   GlxDrawable& q = d ? *d : plain;
-  if (!refresh_size(*x, q) && !d) return;  // GLXBadDrawable
+  if (draw == None || (!refresh_size(*x, q) && !d))
+    return send_x_error(*x, dpy, kGlxBadDrawable, true, draw, kGlxGetDrawableAttributesRequest);
   switch (attribute) {
     case GLX_WIDTH: *value = unsigned(q.width); return;
     case GLX_HEIGHT: *value = unsigned(q.height); return;

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "winsys/glx/backend.h"
 #include "winsys/glx/configs.h"
 #include "winsys/glx/present.h"
 #include "winsys/glx/xlib.h"
@@ -99,6 +100,9 @@ void present(GLXContext ctx);
 // drawable: its back buffer becomes the front and is shown, without a
 // flush of any context; no effect where it has no back buffer.
 void swap_drawable(GlxDrawable& d);
+// glXCopySubBufferMESA's copy of `rect` (GL window coordinates) from the
+// back buffer to the front, shown; no effect where there is no back buffer.
+void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect);
 
 // FIXEDGL_DEBUG: the reason a GLX call failed, on stderr.
 void debug_note(const char* what);

@@ -88,11 +88,17 @@ class ErrorTrap {
 // whose errors FixedGL reports as X errors.
 constexpr int kGlxBadContext = 0;
 constexpr int kGlxBadDrawable = 2;
+constexpr int kGlxBadFBConfig = 9;
+constexpr int kGlxBadWindow = 12;
 constexpr int kGlxMakeCurrentRequest = 5;                // X_GLXMakeCurrent
 constexpr int kGlxCopyContextRequest = 10;               // X_GLXCopyContext
 constexpr int kGlxSwapBuffersRequest = 11;               // X_GLXSwapBuffers
-constexpr int kGlxVendorPrivateWithReplyRequest = 17;    // SGI/MESA extensions' requests
+constexpr int kGlxVendorPrivateRequest = 16;             // extensions' requests without a reply
+constexpr int kGlxVendorPrivateWithReplyRequest = 17;    // and with one
+constexpr int kGlxCreateNewContextRequest = 24;          // X_GLXCreateNewContext
 constexpr int kGlxMakeContextCurrentRequest = 26;        // X_GLXMakeContextCurrent
+constexpr int kGlxGetDrawableAttributesRequest = 29;     // X_GLXGetDrawableAttributes
+constexpr int kGlxDestroyWindowRequest = 32;             // X_GLXDestroyWindow
 
 // How GLX reports the error of a call that returns nothing: an X error
 // event given to the program's error handler as if the server had sent it

@@ -72,6 +72,8 @@ void swap_buffers() { mesa_finish()(); }
 
 bool swap_drawable_buffers(const std::shared_ptr<void>&, void*, int, int) { return true; }
 
+bool copy_sub_buffer(const std::shared_ptr<void>&, void*, int, int, const Rect&) { return true; }
+
 // Mesa's OSMesa has no context copy (and Mesa's own GLX leaves
 // glXCopyContext undone for direct contexts).
 bool copy_context(OSMesaContext, OSMesaContext, unsigned long) { return false; }
