@@ -165,18 +165,19 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
     set_tests_properties(glx.glxgears_retrace_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
   endif()
 
-  # piglit's GL 1.x groups on FixedGL and on the Mesa shim, FixedGL's results
+  # piglit's GL 1.x groups and its glx group on FixedGL and on the Mesa shim,
+  # in one run, FixedGL's results
   # held to tests/piglit/expected.txt (run_piglit.py). Release builds only:
   # the piglit programs are not instrumented, and one run takes minutes.
   set(PIGLIT_BIN /usr/lib/x86_64-linux-gnu/piglit/bin)
   find_package(Python3 COMPONENTS Interpreter)
   if(EXISTS ${PIGLIT_BIN} AND Python3_FOUND AND NOT FIXEDGL_SANITIZE)
-    add_test(NAME glx.piglit_gl1x_vs_mesa
+    add_test(NAME glx.piglit_vs_mesa
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
               ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/piglit/run_piglit.py
               --fixedgl $<TARGET_FILE_DIR:fixedgl>
               --mesa $<TARGET_FILE_DIR:fixedgl>/mesa-glx
               --expect ${CMAKE_CURRENT_SOURCE_DIR}/piglit/expected.txt)
-    set_tests_properties(glx.piglit_gl1x_vs_mesa PROPERTIES TIMEOUT 1500)
+    set_tests_properties(glx.piglit_vs_mesa PROPERTIES TIMEOUT 1500)
   endif()
 endif()

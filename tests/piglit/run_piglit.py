@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Runs piglit's GL 1.x tests on FixedGL and on Mesa's OSMesa behind the GLX
-shim, and checks FixedGL's results against an expectation file.
+"""Runs piglit's GL 1.x and GLX tests on FixedGL and on Mesa's OSMesa behind
+the GLX shim, and checks FixedGL's results against an expectation file.
 
 The test list is read at run time from the installed piglit (every test of
-the 'spec@!opengl 1.0' .. '1.5' groups in opengl.xml.gz), so a new piglit
-brings its new tests in. Mesa's results are measured in the same run, never
+the 'spec@!opengl 1.0' .. '1.5' groups and of the 'glx' group in
+opengl.xml.gz), so a new piglit brings its new tests in. The glx group is
+taken whole: tests of extensions FixedGL does not advertise (the
+GLX_ARB_create_context family, GLX_OML_sync_control, GLX_EXT_import_context,
+which only indirect rendering has) skip quickly, and the file says so. Mesa's results are measured in the same run, never
 stored: the expectation file holds FixedGL's side only.
 
 The expectation file has one line per test, "NAME<TAB>RESULT[<TAB>WHY]",
@@ -31,6 +34,8 @@ import time
 
 PIGLIT = "/usr/lib/x86_64-linux-gnu/piglit"
 GROUPS = re.compile(r"^(spec@!opengl 1\.[0-5]@|glx@)")
+# The groups counted apart in the summary.
+SUMMARY_GROUPS = (("piglit GL 1.x", "spec@"), ("piglit glx", "glx@"))
 RESULT = re.compile(r'PIGLIT: \{"result": "([a-z]+)"')
 RANK = {"pass": 3, "warn": 2, "skip": 1, "notrun": 1}  # anything else ranks 0
 
@@ -92,7 +97,8 @@ def write_expectations(path, tests, fixedgl, mesa, expected):
     """Rewrites the file with this run's results; tests not run keep theirs."""
     ran = {name for name, _ in tests}
     with open(path, "w") as f:
-        f.write("# FixedGL's expected result for each piglit GL 1.x test (see run_piglit.py).\n"
+        f.write("# FixedGL's expected result for each piglit GL 1.x and glx test\n"
+                "# (see run_piglit.py).\n"
                 "# NAME<TAB>RESULT[<TAB>why it differs from Mesa's pass]\n")
         for name, _ in tests:
             # A reason stays while FixedGL does not pass: Mesa's own result
@@ -149,11 +155,13 @@ def main():
         elif m == "pass" and f != "pass" and not why:
             problems.append("%s: passes on Mesa, %s on FixedGL, no reason given" % (name, f))
 
-    count = lambda table: sum(1 for n, _ in tests if table[n] == "pass")
     gaps = [n for n, _ in tests if mesa[n] == "pass" and fixedgl[n] != "pass"]
-    print("piglit GL 1.x: %d tests; pass on FixedGL %d, on Mesa %d; "
-          "passing on Mesa but not on FixedGL: %d" % (len(tests), count(fixedgl), count(mesa),
-                                                       len(gaps)))
+    for title, prefix in SUMMARY_GROUPS:
+        names = [n for n, _ in tests if n.startswith(prefix)]
+        count = lambda table: sum(1 for n in names if table[n] == "pass")
+        print("%s: %d tests; pass on FixedGL %d, on Mesa %d; passing on Mesa but not on "
+              "FixedGL: %d" % (title, len(names), count(fixedgl), count(mesa),
+                               sum(1 for n in names if n in gaps)))
     slow = sorted(seconds, key=seconds.get, reverse=True)[:5]
     print("slowest: " + ", ".join("%s %.1f s" % (n.split("@")[-1], seconds[n]) for n in slow))
     for name in gaps:
