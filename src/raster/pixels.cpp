@@ -615,7 +615,9 @@ bool copy_is_blit(const Context& ctx, PixelKind kind, int sx, int sy, int dx, in
   const uint8_t drawn = draw_buffers(ctx);
   if (kind != PixelKind::kColor || !zoom_is_one(ctx) || !no_ops || !std::has_single_bit(drawn))
     return false;
-  if (drawn != read_buffer(ctx)) return true;  // another buffer: no overlap possible
+  // Another buffer, or another drawable's (st_CopyPixels: rbRead != rbDraw):
+  // no overlap possible.
+  if (drawn != read_buffer(ctx) || ctx.read_framebuffer != ctx.draw_buffer) return true;
   // _mesa_regions_overlap on the clipped regions: touching is no overlap.
   const bool overlap = int64_t(sx) < int64_t(dx) + w && int64_t(dx) < int64_t(sx) + w &&
                        int64_t(sy) < int64_t(dy) + h && int64_t(dy) < int64_t(sy) + h;

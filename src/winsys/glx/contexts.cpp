@@ -96,6 +96,12 @@ void unbind_current() {
   if (old->destroy_requested) destroy_now(old);
 }
 
+// The calling thread's context when `drawable` is its draw drawable.
+GLXContext drawing_into(Display* dpy, GLXDrawable drawable) {
+  GLXContext ctx = t_current;
+  return ctx && ctx->dpy == dpy && ctx->draw && ctx->draw->id == drawable ? ctx : nullptr;
+}
+
 // An X error to report, when `failed` (GLXBadContext's code is 0).
 struct XError {
   bool failed = false;
@@ -260,12 +266,6 @@ FGL_GLX_EXPORT Bool glXMakeCurrentReadSGI(Display* dpy, GLXDrawable draw, GLXDra
 
 FGL_GLX_EXPORT GLXDrawable glXGetCurrentReadDrawableSGI(void) {
   return glXGetCurrentReadDrawable();
-}
-
-// The calling thread's context when `drawable` is its draw drawable.
-GLXContext drawing_into(Display* dpy, GLXDrawable drawable) {
-  GLXContext ctx = t_current;
-  return ctx && ctx->dpy == dpy && ctx->draw && ctx->draw->id == drawable ? ctx : nullptr;
 }
 
 // GLX 1.4 section 3.3.10: the drawable's buffers are swapped whichever
