@@ -102,6 +102,12 @@ static void check_no_display(void) {
   CHECK(glXGetFBConfigs(NULL, 0, &n) == NULL && n == 0);
   CHECK(glXCreateNewContext(NULL, NULL, GLX_RGBA_TYPE, NULL, True) == NULL);
   CHECK(!glXMakeCurrent(NULL, 1234, (GLXContext)8));
+  CHECK(!glXMakeContextCurrent(NULL, 1234, 1235, (GLXContext)8));
+  CHECK(!glXMakeCurrentReadSGI(NULL, 1234, None, NULL));
+  glXSwapBuffers(NULL, 1234);
+  glXCopySubBufferMESA(NULL, 1234, 0, 0, 1, 1);
+  glXDestroyWindow(NULL, 1234);
+  glXQueryDrawable(NULL, None, GLX_WIDTH, (unsigned int *)&n);
 }
 
 static void check_visuals(void) {
