@@ -544,9 +544,18 @@ static void check_read_drawable(void) {
     CHECK(near_byte(mixed, 16, 128) && near_byte(mixed, 0, 128) && near_byte(mixed, 8, 0));
     CHECK(near_byte(corner, 16, 0) && near_byte(corner, 0, 255));
   }
-  /* A read drawable of another size. */
+  /* A read drawable of another size: read at the same window coordinates;
+   * glAccum leaves the accumulation buffer alone where it has no pixel. */
   CHECK(glXMakeContextCurrent(dpy, a, small, ctx));
   CHECK(rgb_at(GL_BACK, 15, 11) == 0x00ff00 && near_depth(depth_at(0, 0), 0.5f));
+  glAccum(GL_LOAD, 1.0f);
+  glAccum(GL_RETURN, 1.0f);
+  CHECK(glXMakeContextCurrent(dpy, a, a, ctx));
+  {
+    const unsigned long mixed = rgb_at(GL_BACK, 20, 20);
+    CHECK(rgb_at(GL_BACK, 15, 11) == 0x00ff00 && rgb_at(GL_BACK, 0, 0) == 0x00ff00);
+    CHECK(near_byte(mixed, 16, 128) && near_byte(mixed, 0, 128) && near_byte(mixed, 8, 0));
+  }
   {
     typedef Bool (*MakeCurrentRead)(Display *, GLXDrawable, GLXDrawable, GLXContext);
     MakeCurrentRead make_current_read =
