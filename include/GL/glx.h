@@ -118,6 +118,9 @@ extern "C" {
 #define GLX_SAMPLE_BUFFERS 0x186a0
 #define GLX_SAMPLES 0x186a1
 
+/* GLX_EXT_buffer_age */
+#define GLX_BACK_BUFFER_AGE_EXT 0x20F4
+
 typedef struct __GLXcontextRec *GLXContext;
 typedef XID GLXPixmap;
 typedef XID GLXDrawable;

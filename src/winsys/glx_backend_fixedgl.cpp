@@ -24,15 +24,28 @@ bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffe
 
 void finish() { glFinish(); }
 
-void swap_buffers() {
-  glFinish();
-  winsys::swap_osmesa_buffers(OSMesaGetCurrentContext());
+namespace {
+
+BackBuffer back_buffer(winsys::SwappedBack s) {
+  switch (s) {
+    case winsys::SwappedBack::kKept: return BackBuffer::kKept;
+    case winsys::SwappedBack::kOldFront: return BackBuffer::kOldFront;
+    default: return BackBuffer::kNoSwap;
+  }
 }
 
-bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
-                           int height) {
-  return buffers && winsys::swap_framebuffer(*std::static_pointer_cast<Framebuffer>(buffers),
-                                             image, width, height);
+}  // namespace
+
+BackBuffer swap_buffers() {
+  glFinish();
+  return back_buffer(winsys::swap_osmesa_buffers(OSMesaGetCurrentContext()));
+}
+
+BackBuffer swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
+                                 int height) {
+  if (!buffers) return BackBuffer::kNoSwap;
+  return back_buffer(winsys::swap_framebuffer(*std::static_pointer_cast<Framebuffer>(buffers),
+                                              image, width, height));
 }
 
 bool copy_sub_buffer(const std::shared_ptr<void>& buffers, void* image, int width, int height,

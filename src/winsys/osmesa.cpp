@@ -190,18 +190,30 @@ void fgl::winsys::copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsi
   fgl::restore_attribs(dst->gl, fgl::save_attribs(src->gl, GLbitfield(mask)));
 }
 
-void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
-  if (!c || !buffer_fits(*c) || !c->fb->double_buffered) return;
-  copy_color_to_user(*c, c->fb->color.data());
-  c->fb->swap_buffers();
+namespace {
+
+fgl::winsys::SwappedBack swap_saying_what(fgl::Framebuffer& fb) {
+  // Framebuffer::swap_buffers exchanges the two once the front is in use.
+  const bool exchanged = fb.front_in_use;
+  fb.swap_buffers();
+  return exchanged ? fgl::winsys::SwappedBack::kOldFront : fgl::winsys::SwappedBack::kKept;
 }
 
-bool fgl::winsys::swap_framebuffer(Framebuffer& fb, void* image, int width, int height) {
-  if (!fb.double_buffered || fb.width != width || fb.height != height) return false;
+}  // namespace
+
+fgl::winsys::SwappedBack fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
+  if (!c || !buffer_fits(*c) || !c->fb->double_buffered) return SwappedBack::kNoSwap;
+  copy_color_to_user(*c, c->fb->color.data());
+  return swap_saying_what(*c->fb);
+}
+
+fgl::winsys::SwappedBack fgl::winsys::swap_framebuffer(Framebuffer& fb, void* image, int width,
+                                                       int height) {
+  if (!fb.double_buffered || fb.width != width || fb.height != height)
+    return SwappedBack::kNoSwap;
   // The framebuffer's own layout: RGBA bytes, row 0 on top.
   std::memcpy(image, fb.color.data(), size_t(width) * size_t(height) * 4);
-  fb.swap_buffers();
-  return true;
+  return swap_saying_what(fb);
 }
 
 bool fgl::winsys::copy_framebuffer_rect(Framebuffer& fb, void* image, int width, int height,

@@ -45,17 +45,20 @@ GLboolean make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb, 
 // as a push on src and a pop on dst would (Mesa's _mesa_copy_context).
 void copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsigned long mask);
 
+// What a swap left in the back buffer (Framebuffer::swap_buffers): nothing
+// (no swap was made), the image it just showed, or the front it had.
+enum class SwappedBack { kNoSwap, kKept, kOldFront };
+
 // glXSwapBuffers for a double-buffered context, after its glFinish: the back
-// buffer lands in the OSMesa buffer and becomes the front (Framebuffer::
-// swap_buffers says what the back holds then).
-void swap_osmesa_buffers(OSMesaContext c);
+// buffer lands in the OSMesa buffer and becomes the front.
+SwappedBack swap_osmesa_buffers(OSMesaContext c);
 
 // The same for a framebuffer no context of the calling thread draws into
 // (glXSwapBuffers of a drawable current in another thread, or in none):
 // the back buffer lands in `image` (width x height RGBA8, row 0 on top) and
-// becomes the front. False when the framebuffer is not double-buffered or
+// becomes the front. No swap when the framebuffer is not double-buffered or
 // not of that size.
-bool swap_framebuffer(Framebuffer& fb, void* image, int width, int height);
+SwappedBack swap_framebuffer(Framebuffer& fb, void* image, int width, int height);
 
 // glXCopySubBufferMESA: the rectangle (GL window coordinates, cut to the
 // framebuffer) of the back buffer copied into the front buffer and into

@@ -619,6 +619,41 @@ static void check_copy_sub_buffer(XVisualInfo *vis, GLXFBConfig config) {
   XDestroyWindow(dpy, win);
 }
 
+static unsigned int back_buffer_age(GLXDrawable d) {
+  unsigned int age = 12345;
+  glXQueryDrawable(dpy, d, GLX_BACK_BUFFER_AGE_EXT, &age);
+  return age;
+}
+
+/* GLX_EXT_buffer_age: 0 before a frame, 1 while the back keeps the image
+ * just shown (the front unused), 2 once the two are exchanged: the back then
+ * holds the frame of two swaps ago. */
+static void check_buffer_age(XVisualInfo *vis, GLXFBConfig config) {
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, NULL, True);
+  Window win = make_window(vis, 20, 20);
+  CHECK(strstr(glXQueryExtensionsString(dpy, DefaultScreen(dpy)), "GLX_EXT_buffer_age") != NULL);
+  back_buffer_age(win); /* not current: GLXBadDrawable */
+  CHECK(expect_error_of(glx_error(kGLXBadDrawable), 29 /* X_GLXGetDrawableAttributes */));
+  CHECK(ctx && glXMakeCurrent(dpy, win, ctx));
+  CHECK(back_buffer_age(win) == 0);
+  clear_to(1.0f, 0.0f, 0.0f);
+  glXSwapBuffers(dpy, win);
+  CHECK(back_buffer_age(win) == 1 && rgb_at(GL_BACK, 1, 1) == 0xff0000);
+  CHECK(rgb_at(GL_FRONT, 1, 1) == 0xff0000); /* the front is in use from now on */
+  clear_to(0.0f, 1.0f, 0.0f);
+  glXSwapBuffers(dpy, win);
+  CHECK(back_buffer_age(win) == 2 && rgb_at(GL_BACK, 1, 1) == 0xff0000);
+  glXSwapBuffers(dpy, win);
+  CHECK(back_buffer_age(win) == 2 && rgb_at(GL_BACK, 1, 1) == 0x00ff00);
+  XResizeWindow(dpy, win, 30, 20); /* new buffers: no frame in them */
+  XSync(dpy, False);
+  glViewport(0, 0, 30, 20);
+  CHECK(back_buffer_age(win) == 0 && error_count == 0);
+  CHECK(glXMakeCurrent(dpy, None, NULL));
+  glXDestroyContext(dpy, ctx);
+  XDestroyWindow(dpy, win);
+}
+
 /* glXSwapBuffers of a window whose context is current in another thread,
  * and of one current nowhere: the window's buffers are swapped (GLX 1.4
  * section 3.3.10), not only the calling thread's own drawable's. */
@@ -783,6 +818,7 @@ int main(int argc, char **argv) {
     check_copy_context(win, c);
     check_swap_elsewhere(vis, c);
     check_copy_sub_buffer(vis, c);
+    check_buffer_age(vis, c);
     check_read_drawable();
     check_destroyed_window(win, ctx);
   }

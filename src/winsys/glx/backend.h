@@ -52,16 +52,19 @@ struct Buffers {
 bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffers& read);
 // The backend's own glFinish: the image drawn so far lands in the buffer.
 void finish();
+// What a swap left in the back buffer, for GLX_EXT_buffer_age: nothing (no
+// swap was made), the image just shown, or the front of before the swap.
+enum class BackBuffer { kNoSwap, kKept, kOldFront };
 // glXSwapBuffers' part: glFinish, then the back buffer lands in the OSMesa
 // buffer and becomes the front.
-void swap_buffers();
+BackBuffer swap_buffers();
 // The same for a drawable's `buffers` (from drawable_buffers) without a
 // context: the back buffer lands in `image` (its size, RGBA8, row 0 on top)
-// and becomes the front. False when the buffers are not of that size.
+// and becomes the front. No swap when the buffers are not of that size.
 // Behind the reference shim each context keeps its buffer, and the image
 // already holds what the last glFinish of a context bound to it finished.
-bool swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
-                           int height);
+BackBuffer swap_drawable_buffers(const std::shared_ptr<void>& buffers, void* image, int width,
+                                 int height);
 // A rectangle in GL window coordinates (x, y from the bottom left).
 struct Rect {
   int x, y, width, height;

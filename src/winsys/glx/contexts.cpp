@@ -54,8 +54,11 @@ bool bind_buffer(GLXContext ctx) {
   GlxDrawable& d = *ctx->draw;
   GlxDrawable& r = *ctx->read;
   if (d.width < 1 || d.height < 1 || r.width < 1 || r.height < 1) return false;
-  if (!d.image || d.image->width != d.width || d.image->height != d.height)
+  if (!d.image || d.image->width != d.width || d.image->height != d.height) {
     d.image = std::make_shared<Image>(d.width, d.height);
+    d.swaps = 0;  // the buffers are made anew at the new size
+    d.back_age = 0;
+  }
   if (!d.buffers) d.buffers = backend::drawable_buffers();
   if (!r.buffers) r.buffers = backend::drawable_buffers();
   // The old image is let go only once OSMesa has the new one: it may
@@ -276,7 +279,7 @@ FGL_GLX_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   if (!x) return;
   if (GLXContext ctx = drawing_into(dpy, drawable)) {
     if (!ctx->config->double_buffer) return;  // no back buffer: no effect
-    backend::swap_buffers();
+    note_swap(*ctx->draw, backend::swap_buffers());
     present(ctx);
     follow_drawable_size(ctx);
     return;

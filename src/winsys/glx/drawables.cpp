@@ -132,6 +132,18 @@ void present(GLXContext ctx) {
   if (x && ctx->draw && ctx->image) present_image(*x, *ctx->draw, *ctx->image, ctx->screen);
 }
 
+void note_swap(GlxDrawable& d, backend::BackBuffer back) {
+  std::lock_guard lock(registry_mutex());
+  if (back == backend::BackBuffer::kNoSwap) return;
+  // The old front holds the frame the swap before showed, if there was one
+  // at this size (before it, only what was drawn into the front).
+  if (back == backend::BackBuffer::kKept)
+    d.back_age = 1;
+  else
+    d.back_age = d.swaps > 0 ? 2 : 0;
+  ++d.swaps;
+}
+
 void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect) {
   const Xlib* x = x_for(d.dpy);
   std::lock_guard lock(registry_mutex());
@@ -148,10 +160,10 @@ void swap_drawable(GlxDrawable& d) {
   // The image the contexts bound to it receive; none before the first bind.
   const std::shared_ptr<Image> image = d.image;
   if (!x || !d.config->double_buffer || !image) return;
-  if (!backend::swap_drawable_buffers(d.buffers, image->pixels.data(), image->width,
-                                      image->height))
-    return;
-  present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
+  const backend::BackBuffer back =
+      backend::swap_drawable_buffers(d.buffers, image->pixels.data(), image->width, image->height);
+  note_swap(d, back);
+  if (back != backend::BackBuffer::kNoSwap) present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
 }
 
 void debug_note(const char* what) {
@@ -249,6 +261,16 @@ FGL_GLX_EXPORT void glXQueryDrawable(Display* dpy, GLXDrawable draw, int attribu
     case GLX_PRESERVED_CONTENTS: *value = True; return;
     case GLX_LARGEST_PBUFFER: *value = False; return;
     case GLX_FBCONFIG_ID: *value = q.config ? unsigned(q.config->id) : 0; return;
+    case GLX_BACK_BUFFER_AGE_EXT: {
+      // Of the calling thread's draw drawable only (GLX_EXT_buffer_age).
+      const GLXContext ctx = current_context();
+      if (!d || !ctx || ctx->draw != d)
+        return send_x_error(*x, dpy, kGlxBadDrawable, true, draw,
+                            kGlxGetDrawableAttributesRequest);
+      std::lock_guard lock(registry_mutex());
+      *value = d->back_age;
+      return;
+    }
     default: *value = 0;  // GLX_SWAP_INTERVAL_EXT and others not offered
   }
 }

@@ -20,7 +20,7 @@ constexpr const char* kVersionString = "1.4";
 // use glXCreateNewContext, which is all a GL 1.x library can honour.
 constexpr const char* kExtensions =
     "GLX_ARB_get_proc_address GLX_EXT_visual_info GLX_EXT_visual_rating "
-    "GLX_MESA_copy_sub_buffer GLX_SGI_make_current_read ";
+    "GLX_EXT_buffer_age GLX_MESA_copy_sub_buffer GLX_SGI_make_current_read ";
 
 const char* glx_string(int name) {
   switch (name) {

@@ -40,6 +40,10 @@ struct GlxDrawable {
   int depth = 0;       // the X drawable's depth, from XGetGeometry
   bool gone = false;   // X said the drawable no longer exists
   unsigned long event_mask = 0;  // glXSelectEvent's, kept to be returned
+  // GLX_EXT_buffer_age: swaps since the buffers got their size, and the
+  // age of the back buffer's image (0: no image of a frame).
+  int swaps = 0;
+  unsigned back_age = 0;
   std::unique_ptr<Presenter> presenter;  // made at the first presentation
   // The image the contexts bound to the drawable flush into. A new size
   // makes a new one; a context still bound to the old one flushes there
@@ -100,6 +104,8 @@ void present(GLXContext ctx);
 // drawable: its back buffer becomes the front and is shown, without a
 // flush of any context; no effect where it has no back buffer.
 void swap_drawable(GlxDrawable& d);
+// Counts a swap of `d`, for GLX_EXT_buffer_age.
+void note_swap(GlxDrawable& d, backend::BackBuffer back);
 // glXCopySubBufferMESA's copy of `rect` (GL window coordinates) from the
 // back buffer to the front, shown; no effect where there is no back buffer.
 void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect);

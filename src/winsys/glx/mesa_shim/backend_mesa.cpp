@@ -67,10 +67,15 @@ bool make_current(OSMesaContext c, const Buffers& draw, void* image, const Buffe
 void finish() { mesa_finish()(); }
 
 // Mesa's OSMesa context has one colour buffer: the finished image is the one
-// to show.
-void swap_buffers() { mesa_finish()(); }
+// to show, and stays in the buffer.
+BackBuffer swap_buffers() {
+  mesa_finish()();
+  return BackBuffer::kKept;
+}
 
-bool swap_drawable_buffers(const std::shared_ptr<void>&, void*, int, int) { return true; }
+BackBuffer swap_drawable_buffers(const std::shared_ptr<void>&, void*, int, int) {
+  return BackBuffer::kKept;
+}
 
 bool copy_sub_buffer(const std::shared_ptr<void>&, void*, int, int, const Rect&) { return true; }
 
