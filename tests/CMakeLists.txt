@@ -144,9 +144,9 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
     # A GLX program of our own, linked as any would be, compared with Mesa
     # case by case: front and back buffers, shared lists, glXUseXFont.
     add_executable(glx_compare glx/glx_compare.c)
-    target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11)
+    target_link_libraries(glx_compare PRIVATE ${SYSTEM_GL_LIBRARY} X11::X11 Threads::Threads)
     add_dependencies(glx_compare fixedgl glx_over_mesa_osmesa)
-    foreach(glx_case buffers shared-lists xfont)
+    foreach(glx_case buffers shared-lists xfont accum swap-thread)
       add_test(NAME glx.${glx_case}_vs_mesa
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
                 ${CMAKE_CURRENT_SOURCE_DIR}/glx/compare_glx.sh $<TARGET_FILE_DIR:fixedgl>
@@ -166,18 +166,19 @@ if(X11_FOUND AND TARGET glx_over_mesa_osmesa)
     set_tests_properties(glx.glxgears_retrace_vs_mesa PROPERTIES ENVIRONMENT "${glx_asan_env}")
   endif()
 
-  # piglit's GL 1.x groups on FixedGL and on the Mesa shim, FixedGL's results
+  # piglit's GL 1.x groups and its glx group on FixedGL and on the Mesa shim,
+  # in one run, FixedGL's results
   # held to tests/piglit/expected.txt (run_piglit.py). Release builds only:
   # the piglit programs are not instrumented, and one run takes minutes.
   set(PIGLIT_BIN /usr/lib/x86_64-linux-gnu/piglit/bin)
   find_package(Python3 COMPONENTS Interpreter)
   if(EXISTS ${PIGLIT_BIN} AND Python3_FOUND AND NOT FIXEDGL_SANITIZE)
-    add_test(NAME glx.piglit_gl1x_vs_mesa
+    add_test(NAME glx.piglit_vs_mesa
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb_run.sh
               ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/piglit/run_piglit.py
               --fixedgl $<TARGET_FILE_DIR:fixedgl>
               --mesa $<TARGET_FILE_DIR:fixedgl>/mesa-glx
               --expect ${CMAKE_CURRENT_SOURCE_DIR}/piglit/expected.txt)
-    set_tests_properties(glx.piglit_gl1x_vs_mesa PROPERTIES TIMEOUT 1500)
+    set_tests_properties(glx.piglit_vs_mesa PROPERTIES TIMEOUT 1500)
   endif()
 endif()

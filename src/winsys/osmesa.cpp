@@ -28,6 +28,9 @@ struct osmesa_context {
   fgl::Framebuffer own_fb;
   std::shared_ptr<fgl::Framebuffer> attached_fb, next_fb;
   fgl::Framebuffer* fb = &own_fb;
+  // A window system's separate read framebuffer (glXMakeContextCurrent's
+  // read drawable), held while bound; none reads `fb`.
+  std::shared_ptr<fgl::Framebuffer> read_fb;
   // The bound user buffer, and the size it was bound with: another context
   // may resize an attached framebuffer under it.
   void* buffer = nullptr;
@@ -187,10 +190,48 @@ void fgl::winsys::copy_osmesa_context(OSMesaContext src, OSMesaContext dst, unsi
   fgl::restore_attribs(dst->gl, fgl::save_attribs(src->gl, GLbitfield(mask)));
 }
 
-void fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
-  if (!c || !buffer_fits(*c) || !c->fb->double_buffered) return;
+namespace {
+
+fgl::winsys::SwappedBack swap_saying_what(fgl::Framebuffer& fb) {
+  // Framebuffer::swap_buffers exchanges the two once the front is in use.
+  const bool exchanged = fb.front_in_use;
+  fb.swap_buffers();
+  return exchanged ? fgl::winsys::SwappedBack::kOldFront : fgl::winsys::SwappedBack::kKept;
+}
+
+}  // namespace
+
+fgl::winsys::SwappedBack fgl::winsys::swap_osmesa_buffers(OSMesaContext c) {
+  if (!c || !buffer_fits(*c) || !c->fb->double_buffered) return SwappedBack::kNoSwap;
   copy_color_to_user(*c, c->fb->color.data());
-  c->fb->swap_buffers();
+  return swap_saying_what(*c->fb);
+}
+
+fgl::winsys::SwappedBack fgl::winsys::swap_framebuffer(Framebuffer& fb, void* image, int width,
+                                                       int height) {
+  if (!fb.double_buffered || fb.width != width || fb.height != height)
+    return SwappedBack::kNoSwap;
+  // The framebuffer's own layout: RGBA bytes, row 0 on top.
+  std::memcpy(image, fb.color.data(), size_t(width) * size_t(height) * 4);
+  return swap_saying_what(fb);
+}
+
+bool fgl::winsys::copy_framebuffer_rect(Framebuffer& fb, void* image, int width, int height,
+                                        const FramebufferRect& rect) {
+  if (!fb.double_buffered || fb.width != width || fb.height != height) return false;
+  // In 64 bits: the program's rectangle may reach past INT_MAX.
+  const auto cut = [](int64_t v, int64_t lo, int64_t hi) { return int(std::clamp(v, lo, hi)); };
+  const int x0 = cut(rect.x, 0, width), x1 = cut(int64_t(rect.x) + rect.width, x0, width);
+  const int y0 = cut(rect.y, 0, height), y1 = cut(int64_t(rect.y) + rect.height, y0, height);
+  uint32_t* front = fb.pixels(kFrontLeftBuffer);
+  auto* shown = static_cast<uint32_t*>(image);
+  for (int y = y0; y < y1; ++y) {
+    const size_t row = size_t(height - 1 - y) * size_t(width);  // GL y is up
+    const size_t bytes = size_t(x1 - x0) * 4;
+    std::memcpy(&front[row + size_t(x0)], &fb.color[row + size_t(x0)], bytes);
+    std::memcpy(&shown[row + size_t(x0)], &fb.color[row + size_t(x0)], bytes);
+  }
+  return true;
 }
 
 FGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribs,
@@ -266,16 +307,21 @@ FGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c) {
 
 namespace {
 
-// The framebuffer `c` draws into from now on: `attached` when given (and
-// then resized only when its size or depth format changes, as other
-// contexts share it), else the context's own (remade on a new type too, as
-// Mesa's OSMesa finds another buffer for another format).
+// Whether `fb` must be remade for `c` at a size: a window system's
+// framebuffer only when its size or buffers change, as other contexts
+// share it (and their drawing in it is kept).
+bool needs_resize(const osmesa_context& c, const fgl::Framebuffer& fb, int width, int height) {
+  return fb.width != width || fb.height != height || fb.depth_format != c.depth_format ||
+         fb.has_accum() != c.accum;
+}
+
+// The framebuffer `c` draws into from now on: `attached` when given, else
+// the context's own (remade on a new type too, as Mesa's OSMesa finds
+// another buffer for another format).
 void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attached, GLenum type,
                       int width, int height) {
   fgl::Framebuffer* fb = attached ? attached.get() : &c.own_fb;
-  const bool remade = fb->width != width || fb->height != height ||
-                      fb->depth_format != c.depth_format || fb->has_accum() != c.accum ||
-                      (!attached && c.type != type);
+  const bool remade = needs_resize(c, *fb, width, height) || (!attached && c.type != type);
   if (remade) fb->resize(width, height, c.depth_format, c.accum);
   if (remade || fb != c.fb || c.type != type) c.depth_copy.clear();
   fb->double_buffered = c.hooks.double_buffered;
@@ -283,8 +329,23 @@ void bind_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> attac
   c.fb = fb;
 }
 
+// A separate read framebuffer at the read drawable's size, with the
+// context's buffers (GLX requires the read drawable to be compatible).
+void bind_read_framebuffer(osmesa_context& c, std::shared_ptr<fgl::Framebuffer> read, int width,
+                           int height) {
+  if (read && read.get() != c.fb) {
+    if (needs_resize(c, *read, width, height)) read->resize(width, height, c.depth_format, c.accum);
+    read->double_buffered = c.hooks.double_buffered;
+  } else {
+    read.reset();
+  }
+  c.read_fb = std::move(read);
+  c.gl.read_framebuffer = c.read_fb ? c.read_fb.get() : c.fb;
+}
+
 GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attached, void* buffer,
-                       GLenum type, GLsizei width, GLsizei height) {
+                       GLenum type, GLsizei width, GLsizei height,
+                       const fgl::winsys::ReadFramebuffer& read = {}) {
   // Leaving a context flushes its buffered vertices (_mesa_make_current).
   if (fgl::Context* old = fgl::current_context(); old && !old->inside_begin_end)
     fgl::tnl::flush_vertices(*old);
@@ -304,6 +365,7 @@ GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attach
   c->buffer_height = height;
   c->type = type;
   c->gl.draw_buffer = c->fb;
+  bind_read_framebuffer(*c, read.fb, read.width, read.height);
   c->gl.dirty = true;
   if (!c->gl.viewport.initialized) {
     c->gl.viewport.width = width;
@@ -319,8 +381,9 @@ GLboolean make_current(OSMesaContext c, std::shared_ptr<fgl::Framebuffer> attach
 }  // namespace
 
 GLboolean fgl::winsys::make_osmesa_current(OSMesaContext c, std::shared_ptr<Framebuffer> fb,
-                                           void* buffer, GLsizei width, GLsizei height) {
-  return make_current(c, std::move(fb), buffer, GL_UNSIGNED_BYTE, width, height);
+                                           void* buffer, GLsizei width, GLsizei height,
+                                           const ReadFramebuffer& read) {
+  return make_current(c, std::move(fb), buffer, GL_UNSIGNED_BYTE, width, height, read);
 }
 
 FGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLenum type,

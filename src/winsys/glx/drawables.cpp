@@ -4,6 +4,7 @@
 #include <map>
 #include <utility>
 
+#include "winsys/glx/backend.h"
 #include "winsys/glx/state.h"
 
 namespace fgl::glx {
@@ -107,20 +108,62 @@ bool refresh_size(const Xlib& x, GlxDrawable& d) {
   return true;
 }
 
-void present(GLXContext ctx) {
-  GlxDrawable* d = ctx->draw.get();
-  const Xlib* x = x_for(ctx->dpy);
-  const Image* image = ctx->image.get();
-  if (!d || !x || !image) return;
-  capture_frame(image->pixels.data(), image->width, image->height);
-  if (d->kind == DrawableKind::kPbuffer || d->gone) return;
-  if (!d->presenter)
-    d->presenter = std::make_unique<Presenter>(*x, d->dpy, d->id,
-                                               presentation_visual(*x, *d, ctx->screen), d->depth);
-  if (!d->presenter->put(image->pixels.data(), image->width, image->height)) {
-    d->gone = true;  // GLXBadDrawable: drawing goes on into the buffer
+namespace {
+
+// Shows `image` in `d`. Under the registry lock: threads whose contexts
+// draw into one drawable, or swap it, present through its one presenter.
+void present_image(const Xlib& x, GlxDrawable& d, const Image& image, int screen) {
+  capture_frame(image.pixels.data(), image.width, image.height);
+  if (d.kind == DrawableKind::kPbuffer || d.gone) return;
+  if (!d.presenter)
+    d.presenter = std::make_unique<Presenter>(x, d.dpy, d.id,
+                                              presentation_visual(x, d, screen), d.depth);
+  if (!d.presenter->put(image.pixels.data(), image.width, image.height)) {
+    d.gone = true;  // GLXBadDrawable: drawing goes on into the buffer
     debug_note("the drawable is gone; frames are no longer shown");
   }
+}
+
+}  // namespace
+
+void present(GLXContext ctx) {
+  const Xlib* x = x_for(ctx->dpy);
+  std::lock_guard lock(registry_mutex());
+  if (x && ctx->draw && ctx->image) present_image(*x, *ctx->draw, *ctx->image, ctx->screen);
+}
+
+void note_swap(GlxDrawable& d, backend::BackBuffer back) {
+  std::lock_guard lock(registry_mutex());
+  if (back == backend::BackBuffer::kNoSwap) return;
+  // The old front holds the frame the swap before showed, if there was one
+  // at this size (before it, only what was drawn into the front).
+  if (back == backend::BackBuffer::kKept)
+    d.back_age = 1;
+  else
+    d.back_age = d.swaps > 0 ? 2 : 0;
+  ++d.swaps;
+}
+
+void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect) {
+  const Xlib* x = x_for(d.dpy);
+  std::lock_guard lock(registry_mutex());
+  const std::shared_ptr<Image> image = d.image;
+  if (!x || !d.config->double_buffer || !image) return;
+  // The image is what the window shows: outside the rectangle it stays so.
+  if (backend::copy_sub_buffer(d.buffers, image->pixels.data(), image->width, image->height, rect))
+    present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
+}
+
+void swap_drawable(GlxDrawable& d) {
+  const Xlib* x = x_for(d.dpy);
+  std::lock_guard lock(registry_mutex());
+  // The image the contexts bound to it receive; none before the first bind.
+  const std::shared_ptr<Image> image = d.image;
+  if (!x || !d.config->double_buffer || !image) return;
+  const backend::BackBuffer back =
+      backend::swap_drawable_buffers(d.buffers, image->pixels.data(), image->width, image->height);
+  note_swap(d, back);
+  if (back != backend::BackBuffer::kNoSwap) present_image(*x, d, *image, x->XDefaultScreen(d.dpy));
 }
 
 void debug_note(const char* what) {
@@ -137,8 +180,15 @@ FGL_GLX_EXPORT GLXWindow glXCreateWindow(Display* dpy, GLXFBConfig config, Windo
   return create_drawable(dpy, config, win, DrawableKind::kWindow);
 }
 
+// A GLXWindow goes with its X window (GLX 1.4 section 3.3.5): destroying
+// it after the X window is GLXBadWindow.
 FGL_GLX_EXPORT void glXDestroyWindow(Display* dpy, GLXWindow window) {
-  unregister_drawable(dpy, window);
+  const Xlib* x = x_for(dpy);
+  DrawablePtr d = find_drawable(dpy, window);
+  if (!x) return;
+  if (!d || d->kind != DrawableKind::kWindow || !refresh_size(*x, *d))
+    send_x_error(*x, dpy, kGlxBadWindow, true, window, kGlxDestroyWindowRequest);
+  if (d) unregister_drawable(dpy, window);
 }
 
 FGL_GLX_EXPORT GLXPixmap glXCreatePixmap(Display* dpy, GLXFBConfig config, Pixmap pixmap,
@@ -203,13 +253,24 @@ FGL_GLX_EXPORT void glXQueryDrawable(Display* dpy, GLXDrawable draw, int attribu
     plain.id = draw;
   }
   GlxDrawable& q = d ? *d : plain;
-  if (!refresh_size(*x, q) && !d) return;  // GLXBadDrawable
+  if (draw == None || (!refresh_size(*x, q) && !d))
+    return send_x_error(*x, dpy, kGlxBadDrawable, true, draw, kGlxGetDrawableAttributesRequest);
   switch (attribute) {
     case GLX_WIDTH: *value = unsigned(q.width); return;
     case GLX_HEIGHT: *value = unsigned(q.height); return;
     case GLX_PRESERVED_CONTENTS: *value = True; return;
     case GLX_LARGEST_PBUFFER: *value = False; return;
     case GLX_FBCONFIG_ID: *value = q.config ? unsigned(q.config->id) : 0; return;
+    case GLX_BACK_BUFFER_AGE_EXT: {
+      // Of the calling thread's draw drawable only (GLX_EXT_buffer_age).
+      const GLXContext ctx = current_context();
+      if (!d || !ctx || ctx->draw != d)
+        return send_x_error(*x, dpy, kGlxBadDrawable, true, draw,
+                            kGlxGetDrawableAttributesRequest);
+      std::lock_guard lock(registry_mutex());
+      *value = d->back_age;
+      return;
+    }
     default: *value = 0;  // GLX_SWAP_INTERVAL_EXT and others not offered
   }
 }

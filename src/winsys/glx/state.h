@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "winsys/glx/backend.h"
 #include "winsys/glx/configs.h"
 #include "winsys/glx/present.h"
 #include "winsys/glx/xlib.h"
@@ -39,6 +40,10 @@ struct GlxDrawable {
   int depth = 0;       // the X drawable's depth, from XGetGeometry
   bool gone = false;   // X said the drawable no longer exists
   unsigned long event_mask = 0;  // glXSelectEvent's, kept to be returned
+  // GLX_EXT_buffer_age: swaps since the buffers got their size, and the
+  // age of the back buffer's image (0: no image of a frame).
+  int swaps = 0;
+  unsigned back_age = 0;
   std::unique_ptr<Presenter> presenter;  // made at the first presentation
   // The image the contexts bound to the drawable flush into. A new size
   // makes a new one; a context still bound to the old one flushes there
@@ -63,6 +68,7 @@ struct __GLXcontextRec {
   std::shared_ptr<fgl::glx::Image> image;  // the one given to OSMesaMakeCurrent
   // Held while bound, so a drawable destroyed meanwhile lives until unbound.
   fgl::glx::DrawablePtr draw, read;
+  int read_width = 0, read_height = 0;  // the read drawable's size when bound
   bool bound = false;              // current to some thread
   bool destroy_requested = false;  // glXDestroyContext while bound
 };
@@ -94,6 +100,15 @@ bool refresh_size(const Xlib& x, GlxDrawable& d);
 // Shows the context's buffer in the drawable it draws to, and captures it
 // when FIXEDGL_CAPTURE is set.
 void present(GLXContext ctx);
+// glXSwapBuffers of a drawable that is not the calling thread's draw
+// drawable: its back buffer becomes the front and is shown, without a
+// flush of any context; no effect where it has no back buffer.
+void swap_drawable(GlxDrawable& d);
+// Counts a swap of `d`, for GLX_EXT_buffer_age.
+void note_swap(GlxDrawable& d, backend::BackBuffer back);
+// glXCopySubBufferMESA's copy of `rect` (GL window coordinates) from the
+// back buffer to the front, shown; no effect where there is no back buffer.
+void copy_sub_buffer(GlxDrawable& d, const backend::Rect& rect);
 
 // FIXEDGL_DEBUG: the reason a GLX call failed, on stderr.
 void debug_note(const char* what);
