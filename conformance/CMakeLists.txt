@@ -54,6 +54,7 @@ add_executable(fixedgl_conformance
   scenes_clip_planes.cpp
   scenes_polygon_mode.cpp
   scenes_fog.cpp
+  scenes_texture.cpp
   scenes_pixels.cpp
   scenes_gl14.cpp
   scenes_eval.cpp)

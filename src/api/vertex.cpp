@@ -28,7 +28,7 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   b.normal.push_back(ctx->current.normal);
   b.secondary_color.push_back(ctx->current.secondary_color);
   b.fog_coord.push_back(ctx->current.fog_coord);
-  if (ctx->render_mode == GL_FEEDBACK) b.texcoord.push_back(ctx->current.texcoord);
+  if (ctx->keeps_texcoords()) b.texcoord.push_back(ctx->current.texcoord);
   b.edge.push_back(ctx->current.edge_flag == 1.0f);
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);

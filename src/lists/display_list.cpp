@@ -258,7 +258,7 @@ void fill_batch(Context& ctx, const VertexNode& node, const MergedPrim& m,
   const VertexNode::Attrib &color = at[kListColor], &normal = at[kListNormal],
                            &secondary = at[kListSecondaryColor], &fog = at[kListFogCoord],
                            &texcoord = at[kListTexCoord], &edge = at[kListEdgeFlag];
-  const bool feedback = ctx.render_mode == GL_FEEDBACK;  // the only reader of texcoords
+  const bool feedback = ctx.keeps_texcoords();  // the readers of texcoords
   VertexBatch& b = ctx.batch;
   b.clear();
   b.materials = materials;

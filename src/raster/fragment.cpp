@@ -102,6 +102,61 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
   return rgba;
 }
 
+// The projected texture coordinates at a pixel: the perspective-corrected
+// varyings (plane * w, w the pixel's 1/(1/w)), then nir_lower_tex's
+// projector, coord * rcp(q).
+template <bool kFused>
+FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float& sc,
+                                    float& tc) {
+  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
+  const float rq = 1.0f / (eval<kFused>(s.tex[2], fx, fy) * w);
+  sc = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
+  tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
+}
+
+// The image filter of the fragment at (px, py): with different
+// minification and magnification filters, llvmpipe decides per shader
+// invocation, a 4x2 block of two quads, from the first quad's rho
+// (lp_build_sample_aos uses lod_positive's first element).
+template <bool kFused>
+GLenum texture_filter(const TextureSampler& t, const PrimitiveSetup& s, int px, int py) {
+  if (!t.per_block_filter()) return t.mag_filter;
+  const float x = float(px & ~3), y = float(py & ~1);
+  float s0, t0, s1, t1, s2, t2;
+  texcoords_at<kFused>(s, x, y, s0, t0);
+  texcoords_at<kFused>(s, x + 1.0f, y, s1, t1);
+  texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
+  return minified(t, s0, t0, s1, t1, s2, t2) ? t.min_filter : t.mag_filter;
+}
+
+// The fragment colour of a textured primitive: the primary colour through
+// the texture environment, then the colour sum and fog as untextured.
+template <bool kFused, bool kFlat, bool kSpec>
+FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveSetup& s, int px,
+                                          int py, float& alpha) {
+  const float fx = float(px), fy = float(py);
+  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
+  float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+  for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
+  if constexpr (kSpec) {
+    for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, kFlat>(s, c, fx, fy, w);
+  }
+  const TextureSampler& t = *key.texture;
+  float sc, tc;
+  texcoords_at<kFused>(s, fx, fy, sc, tc);
+  apply_texture_env(t, sample_texture(t, texture_filter<kFused>(t, s, px, py), sc, tc), color);
+  alpha = color[3];
+  if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
+  const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);
+  uint32_t rgba = uint32_t(numerics::float_to_unorm8(color[3])) << 24;
+  for (int c = 0; c < 3; ++c) {
+    const float sum = kSpec ? color[c] + spec[c] : color[c];
+    const float v = key.fog_color[size_t(c)] * (1.0f - f) + sum * f;
+    rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
+  }
+  return rgba;
+}
+
 // Blending as llvmpipe does it for 8-bit buffers (lp_bld_blend_aos.c,
 // lp_bld_blend.c): in bytes, each product rounded as lp_build_mul_norm
 // computes a*b/255, sums and differences saturating. GL_MIN and GL_MAX take
@@ -506,14 +561,14 @@ FGL_ALWAYS_INLINE void write_color(const RasterKey& key, uint32_t keep, uint32_t
   dst = (dst & keep) | (rgba & key.color_write_mask);
 }
 
-template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest, bool kTex>
 FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
                             const PrimitiveSetup& s) {
   Framebuffer& fb = *target.fb;
   const DrawColors colors = draw_colors(target);
   const uint32_t keep = ~key.color_write_mask;
   uint32_t flat_rgba = 0;
-  if constexpr (kFlat) {
+  if constexpr (kFlat && !kTex) {
     const float color[4] = {s.color[0].a0, s.color[1].a0, s.color[2].a0, s.color[3].a0};
     const float spec[3] = {s.spec[0].a0, s.spec[1].a0, s.spec[2].a0};
     flat_rgba = pack_fragment<kSpec>(color, spec);
@@ -526,7 +581,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   const bool fogged = key.fog_mode != kFogNone;
   const bool stippled = key.polygon_stipple;
   // One colour buffer only: GL_FRONT_AND_BACK takes the scalar loop.
-  if constexpr (kFused && !kAlphaTest && kDepthBits != 16) {
+  if constexpr (kFused && !kAlphaTest && kDepthBits != 16 && !kTex) {
     if (!key.stencil_test && !key.blend && !key.logic_op && !fogged && !stippled &&
         !colors.second) {
       const uint64_t passed = simd::fill<kFlat, kSpec, kDepthBits>(
@@ -550,6 +605,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       const size_t idx = row + size_t(px);
       float alpha = 0.0f;  // the unclamped fragment alpha
       auto shade = [&]() -> uint32_t {
+        if constexpr (kTex) return shade_textured<kFused, kFlat, kSpec>(key, s, px, py, alpha);
         if (fogged) return shade_fogged<kFused, kFlat, kSpec>(key, s, fx, fy, alpha);
         if constexpr (kFlat) {
           return flat_rgba;
@@ -567,13 +623,13 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       // Without the alpha test the colour is only computed for pixels that
       // pass the depth test (llvmpipe's early depth test).
       uint32_t rgba = 0;
-      if constexpr (kAlphaTest && !kFlat) {
+      if constexpr (kAlphaTest && (!kFlat || kTex)) {
         rgba = shade();
         if (!test_passes(key.alpha_func, alpha_test_byte(alpha, rgba), key.alpha_ref)) continue;
       }
       if (!depth_stencil_passes<kFused, kDepthBits>(key, s, fb, idx, fx, fy)) continue;
       ++passed;
-      if constexpr (!kAlphaTest || kFlat) rgba = shade();
+      if constexpr (!kAlphaTest || (kFlat && !kTex)) rgba = shade();
       write_color(key, keep, rgba, colors.first[idx]);
       if (colors.second) write_color(key, keep, rgba, colors.second[idx]);
     }
@@ -585,44 +641,50 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
 // change the per-pixel work, chosen once per triangle batch.
 // The kernel entry points: fill inlined into an FMA-compiled wrapper for
 // the fused path, a plain one otherwise (see FGL_FMA_KERNEL).
-template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest, bool kTex>
 FGL_FMA_KERNEL void fill_fused(const RasterKey& key, const DrawTarget& target,
                                const PrimitiveSetup& s) {
-  fill<true, kFlat, kSpec, kDepthBits, kAlphaTest>(key, target, s);
+  fill<true, kFlat, kSpec, kDepthBits, kAlphaTest, kTex>(key, target, s);
 }
 
-template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
+template <bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest, bool kTex>
 void fill_unfused(const RasterKey& key, const DrawTarget& target, const PrimitiveSetup& s) {
-  fill<false, kFlat, kSpec, kDepthBits, kAlphaTest>(key, target, s);
+  fill<false, kFlat, kSpec, kDepthBits, kAlphaTest, kTex>(key, target, s);
 }
 
+// Textured primitives get kernels of their own (kTex), so the untextured
+// ones are exactly what they were.
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits, bool kAlphaTest>
-FillFn kernel() {
+FillFn kernel(bool textured) {
   if constexpr (kFused)
-    return &fill_fused<kFlat, kSpec, kDepthBits, kAlphaTest>;
+    return textured ? &fill_fused<kFlat, kSpec, kDepthBits, kAlphaTest, true>
+                    : &fill_fused<kFlat, kSpec, kDepthBits, kAlphaTest, false>;
   else
-    return &fill_unfused<kFlat, kSpec, kDepthBits, kAlphaTest>;
+    return textured ? &fill_unfused<kFlat, kSpec, kDepthBits, kAlphaTest, true>
+                    : &fill_unfused<kFlat, kSpec, kDepthBits, kAlphaTest, false>;
 }
 
 template <bool kFused, bool kFlat, bool kSpec, int kDepthBits>
-FillFn pick_alpha(bool alpha_test) {
-  return alpha_test ? kernel<kFused, kFlat, kSpec, kDepthBits, true>()
-                    : kernel<kFused, kFlat, kSpec, kDepthBits, false>();
+FillFn pick_alpha(bool alpha_test, bool textured) {
+  return alpha_test ? kernel<kFused, kFlat, kSpec, kDepthBits, true>(textured)
+                    : kernel<kFused, kFlat, kSpec, kDepthBits, false>(textured);
 }
 
 template <bool kFused, bool kFlat, bool kSpec>
-FillFn pick_depth(int depth_bits, bool alpha_test) {
+FillFn pick_depth(int depth_bits, bool alpha_test, bool textured) {
   switch (depth_bits) {
-    case 16: return pick_alpha<kFused, kFlat, kSpec, 16>(alpha_test);
-    case 24: return pick_alpha<kFused, kFlat, kSpec, 24>(alpha_test);
-    default: return pick_alpha<kFused, kFlat, kSpec, 0>(alpha_test);
+    case 16: return pick_alpha<kFused, kFlat, kSpec, 16>(alpha_test, textured);
+    case 24: return pick_alpha<kFused, kFlat, kSpec, 24>(alpha_test, textured);
+    default: return pick_alpha<kFused, kFlat, kSpec, 0>(alpha_test, textured);
   }
 }
 
 template <bool kFused, bool kFlat>
 FillFn pick_spec(const RasterKey& key, int depth_bits) {
-  return key.separate_specular ? pick_depth<kFused, kFlat, true>(depth_bits, key.alpha_test)
-                               : pick_depth<kFused, kFlat, false>(depth_bits, key.alpha_test);
+  const bool textured = key.texture != nullptr;
+  return key.separate_specular
+             ? pick_depth<kFused, kFlat, true>(depth_bits, key.alpha_test, textured)
+             : pick_depth<kFused, kFlat, false>(depth_bits, key.alpha_test, textured);
 }
 
 FillFn pick_fill(const RasterKey& key, int depth_bits) {

@@ -27,8 +27,7 @@ constexpr GLenum kFloat32UnsignedInt24_8Rev = 0x8DAD, kHalfFloat = 0x140B;
 constexpr GLenum kRG = 0x8227, kAbgrExt = GL_ABGR_EXT;
 constexpr GLenum kUnsignedInt10f11f11fRev = 0x8C3B, kUnsignedInt5999Rev = 0x8C3E;
 
-// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, to which st_DrawPixels clamps.
-constexpr int kMaxTextureSize = 16384;
+// st_DrawPixels clamps to llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE, fgl::kMaxTextureSize.
 
 enum class PixelKind { kColor, kDepth, kStencil, kDepthStencil };
 
@@ -699,6 +698,19 @@ GLenum check_format_and_type(GLenum format, GLenum type) {
       return is_base_type(type) ? GL_NO_ERROR : GL_INVALID_ENUM;
     default: return GL_INVALID_ENUM;
   }
+}
+
+std::array<float, 4> client_color(const ClientImage& image, int i, int j) {
+  Texel t;
+  const ImageLayout l = image_layout(image.unpack, image.width, pixel_bytes(image.format, image.type));
+  decode_color(image, image.pixels + l.offset(i, j), t);
+  return t.rgba;
+}
+
+size_t client_image_bytes(const ClientImage& image) {
+  const ImageLayout l = image_layout(image.unpack, image.width, pixel_bytes(image.format, image.type));
+  if (image.width <= 0 || image.height <= 0) return 0;
+  return l.offset(image.width, image.height - 1);
 }
 
 GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type) {

@@ -10,6 +10,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -39,6 +40,13 @@ GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type);
 // display list (save_DrawPixels copies the client data at compile time).
 // An image whose format or type is invalid, or without pixels, copies none.
 ClientImage copy_client_image(const ClientImage& image);
+
+// Pixel (i, j) of a colour image (format and type already checked, not
+// GL_BITMAP) as the unpack path reads it: RGBA floats, missing components
+// 0 and alpha 1, luminance in R, G and B (glTexImage's source).
+std::array<float, 4> client_color(const ClientImage& image, int i, int j);
+// The bytes an image spans from its first pixel under its unpack state.
+size_t client_image_bytes(const ClientImage& image);
 
 // Draws the checked image at the current raster position; returns the GL
 // error to record (GL_OUT_OF_MEMORY for a null image, as make_texture).

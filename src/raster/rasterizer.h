@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.h"
+#include "raster/texture_sample.h"
 
 namespace fgl::raster {
 
@@ -22,7 +23,7 @@ struct RasterVertex {
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
   float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
-  std::array<float, 4> texcoord{};  // under GL_FEEDBACK only
+  std::array<float, 4> texcoord{};  // under GL_FEEDBACK or with a texture enabled
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is
@@ -87,6 +88,10 @@ struct RasterKey {
   std::array<uint32_t, 32> stipple_rows{};
   std::array<float, 4> fog_params{};
   std::array<float, 3> fog_color{};
+  // GL_TEXTURE_1D/2D with a complete texture: the fragment colour goes
+  // through the texture environment (nullptr: the untextured kernels).
+  // Points at the context's per-draw sampler, valid for the draw.
+  const TextureSampler* texture = nullptr;
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

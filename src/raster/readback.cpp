@@ -153,6 +153,22 @@ void store_color(uint32_t rgba, const ColorLayout& layout, GLenum type, uint8_t*
 
 }  // namespace
 
+void pack_color(uint32_t rgba, GLenum format, GLenum type, uint8_t* dst) {
+  const ColorLayout* layout = find_layout(format);
+  if (!layout) return;
+  if (const PackedType* packed = find_packed(type))
+    store_packed(rgba, *layout, *packed, dst);
+  else
+    store_color(rgba, *layout, type, dst);
+}
+
+size_t packed_color_bytes(GLenum format, GLenum type) {
+  const ColorLayout* layout = find_layout(format);
+  if (!layout) return 0;
+  if (const PackedType* packed = find_packed(type)) return size_t(packed->bytes);
+  return size_t(layout->count) * size_t(type_size(type));
+}
+
 GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLenum format,
                    GLenum type, void* pixels) {
   if (width < 0 || height < 0) return GL_INVALID_VALUE;

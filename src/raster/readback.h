@@ -10,4 +10,10 @@ namespace fgl::raster {
 GLenum read_pixels(const Context& ctx, int x, int y, int width, int height, GLenum format,
                    GLenum type, void* pixels);
 
+// One RGBA8 colour packed as glReadPixels packs it (luminance as the
+// clamped sum of R, G and B), for glGetTexImage; pack_color does nothing
+// for a format that is not a colour one.
+void pack_color(uint32_t rgba, GLenum format, GLenum type, uint8_t* dst);
+size_t packed_color_bytes(GLenum format, GLenum type);
+
 }  // namespace fgl::raster

@@ -68,6 +68,13 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   const float w0 = key.affine ? 1.0f : v0.oow, w1 = key.affine ? 1.0f : v1.oow,
               w2 = key.affine ? 1.0f : v2.oow;
   if (key.fog_mode != kFogNone) s.fog = make_plane(b, v0.fog * w0, v1.fog * w1, v2.fog * w2);
+  if (key.texture) {
+    constexpr size_t kComponent[3] = {0, 1, 3};  // s, t, q
+    for (size_t i = 0; i < 3; ++i) {
+      const size_t k = kComponent[i];
+      s.tex[i] = make_plane(b, v0.texcoord[k] * w0, v1.texcoord[k] * w1, v2.texcoord[k] * w2);
+    }
+  }
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return make_plane(b, (v0.*attr)[size_t(c)] * w0, (v1.*attr)[size_t(c)] * w1,
                       (v2.*attr)[size_t(c)] * w2);

@@ -30,6 +30,9 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_POLYGON_STIPPLE_BIT), &AttribSnapshot::polygon_stipple,
     &Context::polygon_stipple);
   f(GLbitfield(GL_EVAL_BIT), &AttribSnapshot::eval, &Context::eval);
+  // The unit's enables, bindings and environment. Not followed: Mesa's
+  // GL_TEXTURE_BIT also saves and restores the bound objects' parameters.
+  f(GLbitfield(GL_TEXTURE_BIT), &AttribSnapshot::texture_unit, &Context::texture_unit);
 }
 
 }  // namespace

@@ -53,6 +53,8 @@ const DerivedState& Context::validate() {
   modelview.top().analyse();
   projection.top().analyse();
   derived.mvp = multiply(projection.top(), modelview.top()).m;
+  texture.top().analyse();
+  derived.texture_matrix = texture.top().type != MatrixType::kIdentity;
   derived.user_clip_mask = 0;
   for (int i = 0; i < kMaxClipPlanes; ++i) {
     if (!transform.clip_plane_enabled[size_t(i)]) continue;

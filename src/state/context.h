@@ -15,6 +15,7 @@
 #include "raster/framebuffer.h"
 #include "raster/rasterizer.h"
 #include "state/matrix.h"
+#include "state/texture.h"
 
 namespace fgl {
 
@@ -30,7 +31,7 @@ using Vec4 = std::array<float, 4>;
 struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
-  Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0; nothing samples it yet
+  Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0
   Vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};  // GL 1.4 glSecondaryColor (alpha unused)
   float fog_coord = 0.0f;                        // GL 1.4 glFogCoord
   // Mesa keeps the edge flag as a float attribute (glEdgeFlag(b) stores
@@ -504,8 +505,8 @@ struct VertexBatch {
   std::vector<Vec3> normal;
   std::vector<Vec4> secondary_color;
   std::vector<float> fog_coord;
-  // Texture coordinates, kept only under GL_FEEDBACK (nothing else reads
-  // them yet); empty otherwise, and the current one is used.
+  // Texture coordinates, kept only under GL_FEEDBACK or while a texture
+  // is enabled (keeps_texcoords); empty otherwise, and the current one is used.
   std::vector<Vec4> texcoord;
   std::vector<uint32_t> material_index;
   // The vertex's edge flag as the draw module sees it: the float attribute
@@ -567,6 +568,9 @@ struct DerivedState {
   float scale[3];
   float translate[3];
   bool fused_mul_add = false;
+  // The texture matrix is not the identity (Mesa's _TexMatEnabled: the
+  // fixed-function vertex program transforms the texture coordinates).
+  bool texture_matrix = false;
 };
 
 struct Context {
@@ -624,6 +628,9 @@ struct Context {
   QueryState queries;
   EvalState eval;
   EvalMaps eval_maps;
+  TextureUnitState texture_unit;  // GL_TEXTURE_BIT
+  // GL_PROXY_TEXTURE_1D and GL_PROXY_TEXTURE_2D (images without texels).
+  std::array<TextureObject, 2> proxy_texture;
   // Buffers the draw paths reuse from draw to draw. They belong to the
   // context rather than to thread_local storage: programs draw from atexit
   // handlers (piglit's teardown, GLUT demos), after the thread's
@@ -660,12 +667,22 @@ struct Context {
   void (*viewport_changed)(Context&) = nullptr;
   void* winsys = nullptr;
 
+  // The bound texture as the kernels sample it, made by each draw that
+  // textures (tnl::texture_sampler); raster keys point at it.
+  mutable raster::TextureSampler texture_sampler;
+
   // Validation: setters that affect derived state set `dirty`.
   bool dirty = true;
   DerivedState derived;
   const DerivedState& validate();
 
   MatrixStack& current_matrix_stack();
+
+  // Whether vertices keep their texture coordinates: feedback reports them,
+  // an enabled texture samples with them.
+  bool keeps_texcoords() const {
+    return render_mode == GL_FEEDBACK || texture_unit.enabled_1d || texture_unit.enabled_2d;
+  }
 };
 
 // The calling thread's current context (GLX and OSMesa: current per thread).

@@ -52,8 +52,8 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     FGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),
     FGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.logic_op),
-    FGL_PENDING_CAP(GL_TEXTURE_1D),
-    FGL_PENDING_CAP(GL_TEXTURE_2D),
+    FGL_CAP(GL_TEXTURE_1D, texture_unit.enabled_1d),
+    FGL_CAP(GL_TEXTURE_2D, texture_unit.enabled_2d),
     // The evaluator maps, in EvalTarget order.
     FGL_CAP(GL_MAP1_COLOR_4 + 0, eval.map1[0]),
     FGL_CAP(GL_MAP1_COLOR_4 + 1, eval.map1[1]),

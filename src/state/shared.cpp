@@ -67,4 +67,61 @@ std::shared_ptr<BufferObject> SharedState::bind_buffer(GLuint name) {
   return object;
 }
 
+std::shared_ptr<TextureObject> SharedState::texture(GLuint name) {
+  std::lock_guard lock(mutex_);
+  const auto it = textures_.find(name);
+  return it == textures_.end() ? nullptr : it->second;
+}
+
+bool SharedState::is_texture(GLuint name) {
+  const std::shared_ptr<TextureObject> t = texture(name);
+  return t && t->target != 0;  // _mesa_IsTexture: a name never bound is none
+}
+
+// _mesa_HashFindFreeKeyBlock without name reuse: after the highest name.
+void SharedState::gen_textures(GLsizei n, GLuint* names) {
+  std::lock_guard lock(mutex_);
+  GLuint next = textures_.empty() ? 1 : textures_.rbegin()->first + 1;
+  for (GLsizei i = 0; i < n; ++i) {
+    auto object = std::make_shared<TextureObject>();
+    object->name = next;
+    names[i] = next;
+    textures_[next++] = std::move(object);
+  }
+}
+
+std::shared_ptr<TextureObject> SharedState::delete_texture(GLuint name) {
+  std::lock_guard lock(mutex_);
+  const auto it = textures_.find(name);
+  if (it == textures_.end()) return nullptr;
+  std::shared_ptr<TextureObject> object = it->second;
+  textures_.erase(it);
+  return object;
+}
+
+std::shared_ptr<TextureObject> SharedState::bind_texture(GLuint name, GLenum target) {
+  std::lock_guard lock(mutex_);
+  std::shared_ptr<TextureObject>& object = textures_[name];
+  if (!object) {
+    object = std::make_shared<TextureObject>();
+    object->name = name;
+  }
+  if (object->target == 0) {
+    object->target = target;
+    // _mesa_initialize_texture_object: no wrap or filter differs by target
+    // among 1D and 2D.
+  }
+  return object->target == target ? object : nullptr;
+}
+
+std::shared_ptr<TextureObject> SharedState::default_texture(GLenum target) {
+  std::lock_guard lock(mutex_);
+  std::shared_ptr<TextureObject>& object = target == GL_TEXTURE_1D ? default_1d_ : default_2d_;
+  if (!object) {
+    object = std::make_shared<TextureObject>();
+    object->target = target;
+  }
+  return object;
+}
+
 }  // namespace fgl

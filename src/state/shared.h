@@ -40,11 +40,26 @@ class SharedState {
   // The object named `name`, made now if this is its first binding.
   std::shared_ptr<BufferObject> bind_buffer(GLuint name);
 
+  // Texture objects (GL 1.1). Names glGenTextures reserved have no object
+  // until first bound; name 0 is the group's default texture of each target
+  // (Mesa's Shared->DefaultTex).
+  std::shared_ptr<TextureObject> texture(GLuint name);
+  bool is_texture(GLuint name);
+  void gen_textures(GLsizei n, GLuint* names);
+  // The object removed, or nullptr when the name had none.
+  std::shared_ptr<TextureObject> delete_texture(GLuint name);
+  // The object named `name`, made now for `target` at its first binding;
+  // nullptr when it exists for another target.
+  std::shared_ptr<TextureObject> bind_texture(GLuint name, GLenum target);
+  std::shared_ptr<TextureObject> default_texture(GLenum target);
+
  private:
   std::mutex mutex_;
   std::map<GLuint, std::shared_ptr<const lists::DisplayList>> lists_;
   std::map<GLuint, std::shared_ptr<BufferObject>> buffers_;
   GLuint next_buffer_name_ = 1;
+  std::map<GLuint, std::shared_ptr<TextureObject>> textures_;
+  std::shared_ptr<TextureObject> default_1d_, default_2d_;
 };
 
 }  // namespace fgl

@@ -85,7 +85,7 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
                                   : ctx.current.secondary_color);
   b.fog_coord.push_back(arrays.fog_coord.active() ? element(arrays.fog_coord, index, false)[0]
                                                  : ctx.current.fog_coord);
-  if (ctx.render_mode == GL_FEEDBACK)
+  if (ctx.keeps_texcoords())
     b.texcoord.push_back(arrays.texcoord.active() ? element(arrays.texcoord, index, false)
                                                   : ctx.current.texcoord);
   if (arrays.edge_flag.active())

@@ -8,6 +8,7 @@
 #include "raster/bitmap.h"
 #include "raster/draw_target.h"
 #include "raster/rasterizer.h"
+#include "state/shared.h"
 #include "tnl/assembly.h"
 #include "tnl/clip.h"
 #include "tnl/feedback.h"
@@ -200,6 +201,53 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
   for (; i < count; ++i) light_one(i);
 }
 
+// The texture the unit samples (update_texture_state for fixed function:
+// the enabled targets from 2D down to 1D, the first complete one; an
+// incomplete texture leaves the unit disabled). nullptr: no texturing.
+const TextureObject* current_texture(const Context& ctx) {
+  const TextureUnitState& u = ctx.texture_unit;
+  auto complete = [&](bool enabled, const std::shared_ptr<TextureObject>& bound,
+                      GLenum target) -> const TextureObject* {
+    if (!enabled) return nullptr;
+    const TextureObject* t = bound ? bound.get() : ctx.shared->default_texture(target).get();
+    return texture_complete(*t) ? t : nullptr;
+  };
+  if (const TextureObject* t = complete(u.enabled_2d, u.binding_2d, GL_TEXTURE_2D)) return t;
+  return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
+}
+
+// The image filters of a mipmap filter (the level choice is not followed
+// yet: the base level is sampled).
+GLenum image_filter(GLenum filter) {
+  return filter == GL_LINEAR || filter == GL_LINEAR_MIPMAP_NEAREST ||
+                 filter == GL_LINEAR_MIPMAP_LINEAR
+             ? GL_LINEAR
+             : GL_NEAREST;
+}
+
+// GL_CLAMP and GL_CLAMP_TO_BORDER take llvmpipe's SoA sampler, not followed
+// yet: sampled as GL_CLAMP_TO_EDGE (the same for GL_NEAREST and GL_CLAMP).
+GLenum simple_wrap(GLenum wrap) { return wrap == GL_REPEAT ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
+
+const raster::TextureSampler* texture_sampler(const Context& ctx) {
+  const TextureObject* t = current_texture(ctx);
+  if (!t) return nullptr;
+  const TextureImage& img = t->images[size_t(t->params.base_level)];
+  raster::TextureSampler& s = ctx.texture_sampler;
+  s.texels = img.texels.data();
+  s.width = img.width;
+  s.height = img.height;
+  s.one_d = t->target == GL_TEXTURE_1D;
+  s.min_filter = image_filter(t->params.min_filter);
+  s.mag_filter = t->params.mag_filter;
+  s.wrap_s = simple_wrap(t->params.wrap_s);
+  s.wrap_t = simple_wrap(t->params.wrap_t);
+  s.env_mode = ctx.texture_unit.env_mode;
+  s.base_format = img.base_format;
+  s.env_color = ctx.texture_unit.env_color;
+  return &s;
+}
+
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
@@ -212,8 +260,12 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
   // Feedback's texture coordinate: each vertex's when the batch kept them,
   // else the current one (decided once, not per vertex).
-  const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
+  const bool feedback_texcoords = ctx.keeps_texcoords();
   const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
+  // build_texture_transform: the texture matrix of an enabled unit that is
+  // not the identity, as a MUL/MAD chain like the position.
+  const bool texture_matrix = ctx.derived.texture_matrix && current_texture(ctx);
+  const Mat4& texmat = ctx.texture.top().m;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -228,7 +280,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     if (feedback_texcoords) {
       const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
-      v.win.texcoord = {t[0], t[1], t[2], t[3]};
+      const Vec4 tt = texture_matrix ? transform_point(texmat, t.data()) : t;
+      v.win.texcoord = {tt[0], tt[1], tt[2], tt[3]};
     }
     viewport_map<kFused>(v.clip, vp, v.win);
     if (lighting.enabled) continue;  // light_batch, below
@@ -286,6 +339,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
   // the y-flipped viewport already turns GL's winding into llvmpipe's.
   key.ccw_is_front = ctx.polygon.front_face == GL_CCW;
+  if (ctx.render_mode == GL_RENDER) key.texture = texture_sampler(ctx);
   if (ctx.polygon.cull) {
     key.draw_front = ctx.polygon.cull_face == GL_BACK;
     key.draw_back = ctx.polygon.cull_face == GL_FRONT;

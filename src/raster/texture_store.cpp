@@ -1,0 +1,123 @@
+#include "raster/texture_store.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "numerics/numerics.h"
+#include "raster/draw_target.h"
+#include "raster/image_layout.h"
+#include "raster/readback.h"
+
+namespace fgl::raster {
+
+namespace {
+
+// One channel at `bits` bits (format_utils.h): _mesa_float_to_unorm
+// (round half to even of the clamped value times the maximum) from a float
+// source, _mesa_unorm_to_unorm from a byte one (Mesa's format conversion
+// goes through bytes when neither side has more than 8 bits). Widened back
+// to a byte by repeating the bits, as llvmpipe's AoS fetch widens the 4-
+// and 5-bit formats (measured on glDrawPixels' 5-6-5 textures).
+uint32_t quantize(float v, int bits, bool byte_source) {
+  if (bits >= 8 || bits <= 0) return numerics::float_to_unorm8(v);
+  const uint32_t max = (1u << bits) - 1;
+  uint32_t q;
+  if (byte_source) {
+    q = (uint32_t(numerics::float_to_unorm8(v)) * max + 127) / 255;
+  } else {
+    const float c = v > 0.0f ? (v > 1.0f ? 1.0f : v) : 0.0f;  // NaN to 0
+    q = uint32_t(std::nearbyint(c * float(max)));
+  }
+  uint32_t wide = 0;
+  for (int filled = 0; filled < 8 + bits; filled += bits) wide = (wide << bits) | q;
+  return (wide >> (((8 + bits - 1) / bits) * bits - 8)) & 0xffu;
+}
+
+// RGBA as the base format keeps it (Mesa's rebase in _mesa_texstore:
+// luminance and intensity take red), quantized and packed.
+uint32_t texel_of(const TextureFormat& f, const std::array<float, 4>& c, bool byte_source) {
+  auto q = [&](float v, int bits) { return quantize(v, bits, byte_source); };
+  uint32_t r = 0, g = 0, b = 0, a = 255;
+  switch (f.base_format) {
+    case GL_ALPHA: a = q(c[3], f.alpha); break;
+    case GL_LUMINANCE: r = g = b = q(c[0], f.luminance); break;
+    case GL_LUMINANCE_ALPHA:
+      r = g = b = q(c[0], f.luminance);
+      a = q(c[3], f.alpha);
+      break;
+    case GL_INTENSITY: r = g = b = a = q(c[0], f.intensity); break;
+    case GL_RGB:
+      r = q(c[0], f.red);
+      g = q(c[1], f.green);
+      b = q(c[2], f.blue);
+      break;
+    default:
+      r = q(c[0], f.red);
+      g = q(c[1], f.green);
+      b = q(c[2], f.blue);
+      a = q(c[3], f.alpha);
+      break;
+  }
+  return r | (g << 8) | (b << 16) | (a << 24);
+}
+
+// _mesa_scale_and_bias_rgba, then the clamp of the float unpack path.
+std::array<float, 4> transfer(const PixelModeState& pm, std::array<float, 4> c) {
+  if (!pm.scale_bias()) return c;
+  for (size_t i = 0; i < 4; ++i) c[i] = numerics::clamp01(c[i] * pm.scale[i] + pm.bias[i]);
+  return c;
+}
+
+bool is_byte_source(GLenum type) { return type == GL_UNSIGNED_BYTE; }
+
+}  // namespace
+
+void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
+                         int x, int y, TextureImage& img) {
+  const bool byte_source = is_byte_source(image.type) && !ctx.pixel_mode.scale_bias();
+  for (int j = 0; j < image.height; ++j)
+    for (int i = 0; i < image.width; ++i) {
+      uint32_t texel = 0;
+      if (image.pixels)
+        texel = texel_of(format, transfer(ctx.pixel_mode, client_color(image, i, j)), byte_source);
+      img.texels[size_t(y + j) * size_t(img.width) + size_t(x + i)] = texel;
+    }
+}
+
+void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
+                        int width, int height, int x, int y, TextureImage& img) {
+  Framebuffer* fb = ctx.draw_buffer;
+  const uint32_t* color = fb ? fb->pixels(read_buffer(ctx)) : nullptr;
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      const int64_t wx = int64_t(src_x) + i, wy = int64_t(src_y) + j;
+      std::array<float, 4> c{0.0f, 0.0f, 0.0f, 0.0f};
+      if (color && wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height) {
+        const uint32_t p = color[size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx)];
+        for (int k = 0; k < 4; ++k) c[size_t(k)] = numerics::ubyte_to_float(uint8_t(p >> (8 * k)));
+      }
+      img.texels[size_t(y + j) * size_t(img.width) + size_t(x + i)] =
+          texel_of(format, transfer(ctx.pixel_mode, c), !ctx.pixel_mode.scale_bias());
+    }
+}
+
+void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
+                       void* pixels) {
+  const size_t bytes = packed_color_bytes(format, type);
+  if (!pixels || bytes == 0) return;
+  const ImageLayout l = image_layout(ctx.pack, img.width, bytes);
+  // A luminance or intensity texture read as luminance gives L, not the
+  // sum of three copies of it (the rebase swizzle of _mesa_GetTexImage).
+  const bool single = img.base_format == GL_LUMINANCE || img.base_format == GL_LUMINANCE_ALPHA ||
+                      img.base_format == GL_INTENSITY;
+  const bool as_luminance = format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA;
+  uint8_t* out = static_cast<uint8_t*>(pixels);
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i) {
+      uint32_t t = img.texels[size_t(j) * size_t(img.width) + size_t(i)];
+      if (single && as_luminance) t &= 0xff0000ffu;
+      pack_color(t, format, type, out + l.offset(i, j));
+    }
+}
+
+}  // namespace fgl::raster

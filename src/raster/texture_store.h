@@ -1,0 +1,26 @@
+// Texture images in and out: glTexImage/glTexSubImage store client images
+// as Mesa's texstore does for the format llvmpipe chose (texture.h), and
+// glCopyTexImage/glCopyTexSubImage store framebuffer pixels; glGetTexImage
+// packs them back as glReadPixels packs.
+#pragma once
+
+#include "raster/pixels.h"
+#include "state/context.h"
+
+namespace fgl::raster {
+
+// Stores the client image (format and type already checked; pixels may be
+// null: the texels become zero) into `img` at (x, y), which must fit.
+void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
+                         int x, int y, TextureImage& img);
+
+// Stores the read buffer's pixels from GL window (src_x, src_y), width by
+// height, into `img` at (x, y). Pixels outside the framebuffer read as zero.
+void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
+                        int width, int height, int x, int y, TextureImage& img);
+
+// Packs the image in the colour format and type (checked) under the pack state.
+void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
+                       void* pixels);
+
+}  // namespace fgl::raster

@@ -1,0 +1,83 @@
+// GL 1.x texture state (GL 1.5 spec 3.8): texture objects with their images
+// and sampler parameters, and the texture unit's enables, bindings and
+// environment (GL_TEXTURE_BIT). Images are kept as llvmpipe samples them:
+// every format FixedGL stores is 8-bit unorm per channel (st_choose_format
+// picks R8G8B8A8/X8, L8, A8, I8 or L8A8 for the base and 8-bit sized
+// formats), so texels are RGBA8 words already expanded by the base format's
+// swizzle (L -> L,L,L,1; A -> 0,0,0,A; I -> I,I,I,I).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace fgl {
+
+// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE (16384) and its levels.
+constexpr int kMaxTextureSize = 16384;
+constexpr int kMaxTextureLevels = 15;
+
+// One internal format FixedGL accepts: what glTexImage's internalformat
+// names, the base format it has, and the component sizes of the format
+// llvmpipe stores it in (what glGetTexLevelParameter reports).
+struct TextureFormat {
+  GLint internal_format;
+  GLenum base_format;
+  uint8_t red, green, blue, alpha, luminance, intensity;
+};
+
+// The table of internal formats; nullptr for one FixedGL does not take.
+const TextureFormat* find_texture_format(GLint internal_format);
+
+struct TextureImage {
+  int width = 0, height = 0, border = 0;
+  GLint internal_format = 1;  // as given (Mesa reports 1..4 as given)
+  GLenum base_format = 0;     // 0: no image at this level
+  std::vector<uint32_t> texels;  // RGBA8, row 0 first, border excluded
+  bool defined() const { return base_format != 0 && width > 0 && height > 0; }
+};
+
+// Sampler parameters (glTexParameter), Mesa's defaults.
+struct TextureParams {
+  GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR;
+  GLenum mag_filter = GL_LINEAR;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
+  std::array<float, 4> border_color{0.0f, 0.0f, 0.0f, 0.0f};
+  float min_lod = -1000.0f, max_lod = 1000.0f;
+  int base_level = 0, max_level = 1000;
+  float priority = 1.0f;
+  bool generate_mipmap = false;
+};
+
+struct TextureObject {
+  GLuint name = 0;
+  GLenum target = 0;  // 0 until first bound
+  TextureParams params;
+  std::array<TextureImage, kMaxTextureLevels> images;
+  // Bumped on every change of images or parameters.
+  uint64_t serial = 0;
+};
+
+// The texture unit (GL_TEXTURE_BIT; the two enables also travel with
+// GL_ENABLE_BIT). Only unit 0 exists so far.
+struct TextureUnitState {
+  bool enabled_1d = false, enabled_2d = false;
+  std::shared_ptr<TextureObject> binding_1d, binding_2d;  // never null once made current
+  GLenum env_mode = GL_MODULATE;
+  std::array<float, 4> env_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped, as Mesa stores it
+  float lod_bias = 0.0f;
+};
+
+// Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for
+// a 1D or 2D texture: the levels the sampler may read exist, with halving
+// sizes and the base level's format. Only the base level is needed when the
+// minification filter uses no mipmaps.
+bool texture_complete(const TextureObject& t);
+
+// The levels a complete texture's sampler reads: [base, last].
+int texture_last_level(const TextureObject& t);
+
+}  // namespace fgl
