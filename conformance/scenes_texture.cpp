@@ -145,6 +145,331 @@ const TexCase kCases[] = {
     {"tex_format_rgb5", 16, 16, false, GL_RGB5, L, L, R, GL_REPLACE, 1.0f, 0.0f, false},
 };
 
+
+// A full mipmap chain of a w x h image: each level a checkerboard of its
+// own hue, so the level choice and blend show.
+void upload_mipmaps(const GLDispatch& gl, GLenum target, int w, int h) {
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (int level = 0;; ++level) {
+    std::vector<uint8_t> img = checker_image(w, h, w >= 4 ? 2 : 1);
+    for (size_t k = 0; k < img.size(); k += 4) {
+      img[k + 0] = uint8_t((img[k + 0] + level * 70) % 256);
+      img[k + 2] = uint8_t((img[k + 2] + level * 45) % 256);
+    }
+    if (target == GL_TEXTURE_1D)
+      gl.TexImage1D(target, level, GL_RGBA, w, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    else
+      gl.TexImage2D(target, level, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    if (w == 1 && h == 1) break;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
+  }
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+// A floor receding from the eye, 16 texture repeats deep.
+void receding_floor(const GLDispatch& gl, float repeat) {
+  gl.Begin(GL_QUADS);
+  gl.Color3f(1.0f, 1.0f, 1.0f);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex3f(-2.0f, -1.0f, -1.2f);
+  gl.TexCoord2f(repeat * 0.25f, 0.0f);
+  gl.Vertex3f(2.0f, -1.0f, -1.2f);
+  gl.TexCoord2f(repeat * 0.25f, repeat);
+  gl.Vertex3f(2.0f, -1.0f, -40.0f);
+  gl.TexCoord2f(0.0f, repeat);
+  gl.Vertex3f(-2.0f, -1.0f, -40.0f);
+  gl.End();
+}
+
+struct MipCase {
+  const char* name;
+  int w, h;
+  GLenum min_filter, mag_filter;
+  float angle;
+  int base_level, max_level;
+};
+
+const MipCase kMipCases[] = {
+    {"tex_mip_nearest_nearest", 32, 32, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, 0.0f, 0, 1000},
+    {"tex_mip_linear_nearest", 32, 32, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR, 0.0f, 0, 1000},
+    {"tex_mip_nearest_linear", 32, 32, GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, 0.0f, 0, 1000},
+    {"tex_mip_linear_linear", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 0.0f, 0, 1000},
+    {"tex_mip_linear_linear_rotated", 64, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 25.0f, 0, 1000},
+    {"tex_mip_linear_linear_mag_nearest", 16, 16, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, 40.0f, 0, 1000},
+    {"tex_mip_nearest_npot", 24, 10, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR, 10.0f, 0, 1000},
+    {"tex_mip_base_max_level", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 0.0f, 1, 3},
+};
+
+void draw_mip(const GLDispatch& gl, int w, int h, const MipCase& c) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 50.0);
+  clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 2);
+  upload_mipmaps(gl, GL_TEXTURE_2D, c.w, c.h);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.min_filter));
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.mag_filter));
+  gl.TexParameteri(GL_TEXTURE_2D, 0x813C, c.base_level);  // GL_TEXTURE_BASE_LEVEL
+  gl.TexParameteri(GL_TEXTURE_2D, 0x813D, c.max_level);   // GL_TEXTURE_MAX_LEVEL
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.Rotatef(c.angle, 0.0f, 0.0f, 1.0f);
+  receding_floor(gl, 16.0f);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+// A lit, fogged, depth-tested sphere-ish strip with a modulated texture
+// and separate specular colour.
+void draw_lit_fogged(const GLDispatch& gl, int w, int h, bool fog) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 20.0);
+  clear_all(gl, 0.3f, 0.3f, 0.35f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.BindTexture(GL_TEXTURE_2D, 3);
+  const std::vector<uint8_t> img = checker_image(16, 16, 4);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  const float pos[] = {1.0f, 2.0f, 1.0f, 0.0f};
+  gl.Lightfv(GL_LIGHT0, GL_POSITION, pos);
+  const float spec[] = {1.0f, 1.0f, 1.0f, 1.0f};
+  gl.Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+  gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, 20.0f);
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  if (fog) {
+    gl.Enable(GL_FOG);
+    gl.Fogi(GL_FOG_MODE, GL_LINEAR);
+    gl.Fogf(GL_FOG_START, 2.0f);
+    gl.Fogf(GL_FOG_END, 8.0f);
+    const float fc[4] = {0.3f, 0.3f, 0.35f, 1.0f};
+    gl.Fogfv(GL_FOG_COLOR, fc);
+  }
+  gl.Translatef(0.0f, 0.0f, -4.0f);
+  gl.Rotatef(30.0f, 1.0f, 0.3f, 0.0f);
+  for (int j = 0; j < 8; ++j) {
+    gl.Begin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 16; ++i) {
+      for (int e = 0; e < 2; ++e) {
+        const float th = 3.14159f * float(j + e) / 8.0f, ph = 6.28318f * float(i) / 16.0f;
+        const float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+        gl.Normal3f(x, y, z);
+        gl.TexCoord2f(float(i) / 4.0f, float(j + e) / 4.0f);
+        gl.Vertex3f(1.5f * x, 1.5f * y, 1.5f * z);
+      }
+    }
+    gl.End();
+  }
+  gl.Disable(GL_FOG);
+  gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  gl.Disable(GL_LIGHT0);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+// The texture matrix rotating, scaling and projecting (q != 1) the
+// coordinates of a quad; glTexCoord4f with q varying too.
+void draw_texture_matrix(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.2f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 4);
+  const std::vector<uint8_t> img = gradient_image(8, 8);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.MatrixMode(GL_TEXTURE);
+  gl.Translatef(0.5f, 0.5f, 0.0f);
+  gl.Rotatef(30.0f, 0.0f, 0.0f, 1.0f);
+  gl.Scalef(2.0f, 1.5f, 1.0f);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Begin(GL_TRIANGLES);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(-0.9f, -0.9f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(0.0f, -0.9f);
+  gl.TexCoord2f(1.0f, 1.0f);
+  gl.Vertex2f(0.0f, 0.0f);
+  gl.End();
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Begin(GL_TRIANGLES);
+  gl.TexCoord4f(0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Vertex2f(0.1f, 0.1f);
+  gl.TexCoord4f(2.0f, 0.0f, 0.0f, 2.0f);
+  gl.Vertex2f(0.9f, 0.1f);
+  gl.TexCoord4f(0.5f, 0.5f, 0.0f, 0.5f);
+  gl.Vertex2f(0.9f, 0.9f);
+  gl.End();
+  gl.Disable(GL_TEXTURE_2D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+// Two texture objects switched between primitives, a display list that
+// binds and sets parameters, and a 1D texture.
+void draw_objects_and_lists(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.2f, 0.1f, 1.0f);
+  const std::vector<uint8_t> a = checker_image(8, 8, 1), b = gradient_image(4, 4);
+  gl.BindTexture(GL_TEXTURE_2D, 5);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, a.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.BindTexture(GL_TEXTURE_2D, 6);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, b.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  gl.BindTexture(GL_TEXTURE_2D, 5);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+  gl.Begin(GL_TRIANGLES);
+  gl.Color3f(0.2f, 0.9f, 0.3f);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(-0.9f, -0.9f);
+  gl.TexCoord2f(2.0f, 0.0f);
+  gl.Vertex2f(-0.1f, -0.9f);
+  gl.TexCoord2f(0.0f, 2.0f);
+  gl.Vertex2f(-0.9f, -0.1f);
+  gl.End();
+  gl.EndList();
+  gl.BindTexture(GL_TEXTURE_2D, 6);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.Begin(GL_QUADS);
+  gl.Color3f(1.0f, 0.5f, 0.2f);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(0.1f, -0.9f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(0.9f, -0.9f);
+  gl.TexCoord2f(1.0f, 1.0f);
+  gl.Vertex2f(0.9f, -0.1f);
+  gl.TexCoord2f(0.0f, 1.0f);
+  gl.Vertex2f(0.1f, -0.1f);
+  gl.End();
+  gl.CallList(list);
+  gl.DeleteLists(list, 1);
+  // Back to 6 through the list's binding: the quad above again, offset.
+  gl.BindTexture(GL_TEXTURE_2D, 6);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.Begin(GL_TRIANGLES);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(0.1f, 0.1f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(0.9f, 0.1f);
+  gl.TexCoord2f(0.5f, 1.0f);
+  gl.Vertex2f(0.5f, 0.9f);
+  gl.End();
+  gl.Disable(GL_BLEND);
+  gl.Disable(GL_TEXTURE_2D);
+  // A 1D texture along a strip.
+  gl.BindTexture(GL_TEXTURE_1D, 7);
+  const std::vector<uint8_t> line = gradient_image(16, 1);
+  gl.TexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, line.data());
+  gl.TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl.Enable(GL_TEXTURE_1D);
+  gl.Begin(GL_QUADS);
+  gl.TexCoord1f(-0.5f);
+  gl.Vertex2f(-0.9f, 0.1f);
+  gl.TexCoord1f(1.5f);
+  gl.Vertex2f(-0.1f, 0.1f);
+  gl.TexCoord1f(1.5f);
+  gl.Vertex2f(-0.1f, 0.9f);
+  gl.TexCoord1f(-0.5f);
+  gl.Vertex2f(-0.9f, 0.9f);
+  gl.End();
+  gl.Disable(GL_TEXTURE_1D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.BindTexture(GL_TEXTURE_1D, 0);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+// Textured lines and points, and the alpha test on textured alpha.
+void draw_lines_points_alpha(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 8);
+  const std::vector<uint8_t> img = checker_image(8, 8, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.LineWidth(3.0f);
+  gl.Begin(GL_LINES);
+  for (int i = 0; i < 6; ++i) {
+    gl.TexCoord2f(0.0f, 0.15f * float(i));
+    gl.Vertex2f(-0.9f, -0.9f + 0.15f * float(i));
+    gl.TexCoord2f(1.0f, 0.2f * float(i));
+    gl.Vertex2f(0.9f, -0.8f + 0.1f * float(i));
+  }
+  gl.End();
+  gl.LineWidth(1.0f);
+  gl.PointSize(4.0f);
+  gl.Begin(GL_POINTS);
+  for (int i = 0; i < 10; ++i) {
+    gl.TexCoord2f(0.11f * float(i), 0.07f * float(i));
+    gl.Vertex2f(-0.9f + 0.18f * float(i), 0.0f);
+  }
+  gl.End();
+  gl.PointSize(1.0f);
+  gl.Enable(GL_ALPHA_TEST);
+  gl.AlphaFunc(GL_GREATER, 0.5f);
+  gl.Begin(GL_QUADS);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(-0.9f, 0.2f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(0.9f, 0.2f);
+  gl.TexCoord2f(1.0f, 1.0f);
+  gl.Vertex2f(0.9f, 0.9f);
+  gl.TexCoord2f(0.0f, 1.0f);
+  gl.Vertex2f(-0.9f, 0.9f);
+  gl.End();
+  gl.Disable(GL_ALPHA_TEST);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
+// glTexSubImage and glCopyTexImage/glCopyTexSubImage from the framebuffer.
+void draw_sub_and_copy(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  gl.Begin(GL_TRIANGLES);
+  gl.Color3f(1.0f, 0.0f, 0.0f);
+  gl.Vertex2f(-1.0f, -1.0f);
+  gl.Color3f(0.0f, 1.0f, 0.0f);
+  gl.Vertex2f(-0.5f, -1.0f);
+  gl.Color3f(0.0f, 0.0f, 1.0f);
+  gl.Vertex2f(-1.0f, -0.5f);
+  gl.End();
+  gl.BindTexture(GL_TEXTURE_2D, 9);
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 16, 16, 0);
+  const std::vector<uint8_t> patch = checker_image(4, 4, 1);
+  gl.TexSubImage2D(GL_TEXTURE_2D, 0, 10, 10, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, patch.data());
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 12, 4, 2, 4, 4);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.Begin(GL_QUADS);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(0.0f, 0.0f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(1.0f, 0.0f);
+  gl.TexCoord2f(1.0f, 1.0f);
+  gl.Vertex2f(1.0f, 1.0f);
+  gl.TexCoord2f(0.0f, 1.0f);
+  gl.Vertex2f(0.0f, 1.0f);
+  gl.End();
+  gl.Disable(GL_TEXTURE_2D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -152,4 +477,18 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
     scenes.push_back(make(c.name, 64, 64, [c](const GLDispatch& gl, int w, int h) {
       draw_case(gl, w, h, c);
     }));
+  for (const MipCase& c : kMipCases)
+    scenes.push_back(make(c.name, 64, 64, [c](const GLDispatch& gl, int w, int h) {
+      draw_mip(gl, w, h, c);
+    }));
+  scenes.push_back(make("tex_lit", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_lit_fogged(gl, w, h, false);
+  }));
+  scenes.push_back(make("tex_lit_fogged", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_lit_fogged(gl, w, h, true);
+  }));
+  scenes.push_back(make("tex_matrix_projective", 64, 64, draw_texture_matrix));
+  scenes.push_back(make("tex_objects_lists_1d", 64, 64, draw_objects_and_lists));
+  scenes.push_back(make("tex_lines_points_alpha", 64, 64, draw_lines_points_alpha));
+  scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
 }

@@ -114,19 +114,23 @@ FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy,
   tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
 }
 
-// The image filter of the fragment at (px, py): with different
-// minification and magnification filters, llvmpipe decides per shader
-// invocation, a 4x2 block of two quads, from the first quad's rho
-// (lp_build_sample_aos uses lod_positive's first element).
+// The texel of the fragment at (px, py). The level of detail is the
+// quad's: with AVX2, llvmpipe samples eight fragments (two quads) at once
+// unless per-quad lods meet different minification and magnification
+// filters, which it samples quad by quad (lp_build_sample_soa_code).
 template <bool kFused>
-GLenum texture_filter(const TextureSampler& t, const PrimitiveSetup& s, int px, int py) {
-  if (!t.per_block_filter()) return t.mag_filter;
-  const float x = float(px & ~3), y = float(py & ~1);
+uint32_t texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
+                       float tc) {
+  using texture_detail::sample_image;
+  if (!t.needs_lod()) return sample_image(t, t.level[0], t.mag_filter, sc, tc);
+  const float x = float(px & ~1), y = float(py & ~1);
   float s0, t0, s1, t1, s2, t2;
   texcoords_at<kFused>(s, x, y, s0, t0);
   texcoords_at<kFused>(s, x + 1.0f, y, s1, t1);
   texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
-  return minified(t, s0, t0, s1, t1, s2, t2) ? t.min_filter : t.mag_filter;
+  const LevelOfDetail lod = level_of_detail(t, quad_rho(t, s0, t0, s1, t1, s2, t2));
+  if (t.per_quad_filter() && !lod.minified) return sample_image(t, t.level[0], t.mag_filter, sc, tc);
+  return sample_minified(t, lod, sc, tc);
 }
 
 // The fragment colour of a textured primitive: the primary colour through
@@ -144,7 +148,7 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   const TextureSampler& t = *key.texture;
   float sc, tc;
   texcoords_at<kFused>(s, fx, fy, sc, tc);
-  apply_texture_env(t, sample_texture(t, texture_filter<kFused>(t, s, px, py), sc, tc), color);
+  apply_texture_env(t, texture_texel<kFused>(t, s, px, py, sc, tc), color);
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
   const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);

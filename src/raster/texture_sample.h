@@ -18,19 +18,29 @@
 
 namespace fgl::raster {
 
+// One mipmap level: RGBA8 texels, row 0 first.
+struct TextureLevel {
+  const uint32_t* texels = nullptr;
+  int width = 1, height = 1;
+};
+
 // What the kernels need of the bound texture, resolved per draw.
 struct TextureSampler {
-  const uint32_t* texels = nullptr;  // the base level, RGBA8, row 0 first
-  int width = 1, height = 1;
+  // The levels the sampler view holds, level[0] the base level (the view's
+  // first_level) up to level[last_level].
+  std::array<TextureLevel, 15> level{};
+  int last_level = 0;
   bool one_d = false;
-  GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;  // image filters only
+  GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;  // image filters
+  GLenum mip_filter = GL_NONE;  // GL_NONE, GL_NEAREST or GL_LINEAR
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
   GLenum env_mode = GL_MODULATE;
   GLenum base_format = GL_RGBA;
   std::array<float, 4> env_color{};
-  // min_img_filter != mag_img_filter: each 4x2 block of fragments (one
-  // shader invocation) picks one filter from its first quad's rho.
-  bool per_block_filter() const { return min_filter != mag_filter; }
+  // min_img_filter != mag_img_filter: each quad picks its filter.
+  bool per_quad_filter() const { return min_filter != mag_filter; }
+  // The level of detail is needed at all (lp_build_sample_soa_code).
+  bool needs_lod() const { return min_filter != mag_filter || mip_filter != GL_NONE; }
 };
 
 namespace texture_detail {
@@ -110,43 +120,123 @@ inline uint32_t lerp8(uint32_t w, uint32_t v0, uint32_t v1) {
   return out;
 }
 
-inline uint32_t texel(const TextureSampler& t, int i, int j) {
-  return t.texels[size_t(j) * size_t(t.width) + size_t(i)];
+inline uint32_t texel(const TextureLevel& l, int i, int j) {
+  return l.texels[size_t(j) * size_t(l.width) + size_t(i)];
 }
 
-inline uint32_t sample_nearest(const TextureSampler& t, float s, float tc) {
-  const int i = wrap_nearest(s, t.width, t.wrap_s);
-  const int j = t.one_d ? 0 : wrap_nearest(tc, t.height, t.wrap_t);
-  return texel(t, i, j);
+inline uint32_t sample_nearest(const TextureSampler& t, const TextureLevel& l, float s, float tc) {
+  const int i = wrap_nearest(s, l.width, t.wrap_s);
+  const int j = t.one_d ? 0 : wrap_nearest(tc, l.height, t.wrap_t);
+  return texel(l, i, j);
 }
 
-inline uint32_t sample_linear(const TextureSampler& t, float s, float tc) {
-  const LinearAxis x = wrap_linear(s, t.width, t.wrap_s);
-  if (t.one_d) return lerp8(x.weight, texel(t, x.i0, 0), texel(t, x.i1, 0));
-  const LinearAxis y = wrap_linear(tc, t.height, t.wrap_t);
-  const uint32_t r0 = lerp8(x.weight, texel(t, x.i0, y.i0), texel(t, x.i1, y.i0));
-  const uint32_t r1 = lerp8(x.weight, texel(t, x.i0, y.i1), texel(t, x.i1, y.i1));
+inline uint32_t sample_linear(const TextureSampler& t, const TextureLevel& l, float s, float tc) {
+  const LinearAxis x = wrap_linear(s, l.width, t.wrap_s);
+  if (t.one_d) return lerp8(x.weight, texel(l, x.i0, 0), texel(l, x.i1, 0));
+  const LinearAxis y = wrap_linear(tc, l.height, t.wrap_t);
+  const uint32_t r0 = lerp8(x.weight, texel(l, x.i0, y.i0), texel(l, x.i1, y.i0));
+  const uint32_t r1 = lerp8(x.weight, texel(l, x.i0, y.i1), texel(l, x.i1, y.i1));
   return lerp8(y.weight, r0, r1);
+}
+
+inline uint32_t sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter, float s,
+                             float tc) {
+  return filter == GL_LINEAR ? sample_linear(t, l, s, tc) : sample_nearest(t, l, s, tc);
+}
+
+inline int32_t float_bits(float x) {
+  int32_t b;
+  __builtin_memcpy(&b, &x, 4);
+  return b;
+}
+
+// lp_build_extract_exponent: the biased exponent field less 127.
+inline int exponent_of(float x) { return ((float_bits(x) >> 23) & 0xff) - 127; }
+
+// lp_build_extract_mantissa: x scaled into [1, 2).
+inline float mantissa_of(float x) {
+  const int32_t b = (float_bits(x) & 0x7fffff) | 0x3f800000;
+  float m;
+  __builtin_memcpy(&m, &b, 4);
+  return m;
 }
 
 }  // namespace texture_detail
 
-// lp_build_rho without derivatives (the packed ddx/ddy of the quad's top
-// left, top right and bottom left fragments), rho approximation on:
-// max(max(|dsdx|, |dsdy|) * width, max(|dtdx|, |dtdy|) * height);
-// the minification filter applies when rho > 1.
-inline bool minified(const TextureSampler& t, float s_tl, float t_tl, float s_tr, float t_tr,
-                     float s_bl, float t_bl) {
-  const float rho_s = std::fmax(std::fabs(s_tr - s_tl), std::fabs(s_bl - s_tl)) * float(t.width);
-  if (t.one_d) return rho_s > 1.0f;
-  const float rho_t = std::fmax(std::fabs(t_tr - t_tl), std::fabs(t_bl - t_tl)) * float(t.height);
-  return std::fmax(rho_s, rho_t) > 1.0f;
+// lp_build_rho without derivatives, from the packed ddx/ddy of a quad's top
+// left, top right and bottom left fragments, with the base level's size.
+// Mesa 22.3 turns the rho approximation off by default (GALLIVM_PERF
+// rho_approx is opt-in): for 2D textures rho is returned squared,
+// max(dsdx^2 + dtdx^2, dsdy^2 + dtdy^2) with the derivatives scaled by the
+// size first; 1D textures keep the approximation max(|dsdx|, |dsdy|) * w.
+inline float quad_rho(const TextureSampler& t, float s_tl, float t_tl, float s_tr, float t_tr,
+                      float s_bl, float t_bl) {
+  const TextureLevel& base = t.level[0];
+  const float w = float(base.width), h = float(base.height);
+  if (t.one_d) return std::fmax(std::fabs(s_tr - s_tl), std::fabs(s_bl - s_tl)) * w;
+  const float dsdx = (s_tr - s_tl) * w, dsdy = (s_bl - s_tl) * w;
+  const float dtdx = (t_tr - t_tl) * h, dtdy = (t_bl - t_tl) * h;
+  const float rho_x = dsdx * dsdx + dtdx * dtdx, rho_y = dsdy * dsdy + dtdy * dtdy;
+  return std::fmax(rho_x, rho_y);
 }
 
-// The texel at projected coordinates (s, t), filtered by `filter`.
-inline uint32_t sample_texture(const TextureSampler& t, GLenum filter, float s, float tc) {
-  return filter == GL_LINEAR ? texture_detail::sample_linear(t, s, tc)
-                             : texture_detail::sample_nearest(t, s, tc);
+// What lp_build_lod_selector and the mip level helpers make of a quad's rho
+// (no lod bias, no min/max lod): whether the minification filter applies,
+// the levels (relative to the base level, clamped to the view as
+// lp_build_nearest_mip_level and lp_build_linear_mip_levels clamp them)
+// and the 8-bit weight of the second level.
+struct LevelOfDetail {
+  bool minified = false;
+  int level0 = 0, level1 = 0;
+  int weight = 0;
+};
+
+inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
+  using namespace texture_detail;
+  LevelOfDetail lod;
+  const bool squared = !t.one_d;
+  if (t.mip_filter != GL_LINEAR) {
+    // The special case without post-log2 adjustments: lp_build_ilog2_sqrt
+    // (2D) or lp_build_ilog2 (1D), and rho > 1.
+    lod.minified = rho > 1.0f;
+    int level = squared ? (((float_bits(rho) >> 23) & 0xff) - 126) >> 1
+                        : exponent_of(rho * float(M_SQRT2));
+    level = level < 0 ? 0 : (level > t.last_level ? t.last_level : level);
+    lod.level0 = lod.level1 = t.mip_filter == GL_NEAREST ? level : 0;
+    return lod;
+  }
+  // No brilinear filtering by default either: lod = 0.5 * fast_log2(rho^2),
+  // split by lp_build_ifloor_fract.
+  const float rho2 = squared ? rho : rho * rho;
+  const float log2 = float(((float_bits(rho2) >> 23) & 0xff) - 128) + mantissa_of(rho2);
+  const float value = log2 * 0.5f;
+  lod.minified = value > 0.0f;
+  const float floor_value = std::floor(value);
+  int level0 = itrunc(floor_value), level1 = level0 + 1;
+  float fpart = value - floor_value;
+  if (level0 < 0) {
+    level0 = level1 = 0;
+    fpart = 0.0f;
+  }
+  if (level0 >= t.last_level) {
+    level0 = level1 = t.last_level;
+    fpart = 0.0f;
+  }
+  lod.level0 = level0;
+  lod.level1 = level1;
+  lod.weight = itrunc(fpart * 256.0f);  // FPToSI
+  return lod;
+}
+
+// The texel of the minification path (lp_build_sample_mipmap: the second
+// level blended in with the 8-bit weight when it is positive).
+inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lod, float s,
+                                float tc) {
+  using namespace texture_detail;
+  const uint32_t c0 = sample_image(t, t.level[size_t(lod.level0)], t.min_filter, s, tc);
+  if (t.mip_filter != GL_LINEAR || lod.weight <= 0) return c0;
+  const uint32_t c1 = sample_image(t, t.level[size_t(lod.level1)], t.min_filter, s, tc);
+  return lerp8(uint32_t(lod.weight) & 0xffu, c0, c1);
 }
 
 // The texture environment for the texel (RGBA8) and fragment colour

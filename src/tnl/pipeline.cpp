@@ -216,13 +216,21 @@ const TextureObject* current_texture(const Context& ctx) {
   return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
 }
 
-// The image filters of a mipmap filter (the level choice is not followed
-// yet: the base level is sampled).
+// A minification filter as the state tracker splits it (st_atom_sampler.c
+// gl_filter_to_img_filter, gl_filter_to_mip_filter).
 GLenum image_filter(GLenum filter) {
   return filter == GL_LINEAR || filter == GL_LINEAR_MIPMAP_NEAREST ||
                  filter == GL_LINEAR_MIPMAP_LINEAR
              ? GL_LINEAR
              : GL_NEAREST;
+}
+
+GLenum mip_filter(GLenum filter) {
+  switch (filter) {
+    case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: return GL_NEAREST;
+    case GL_NEAREST_MIPMAP_LINEAR: case GL_LINEAR_MIPMAP_LINEAR: return GL_LINEAR;
+    default: return GL_NONE;
+  }
 }
 
 // GL_CLAMP and GL_CLAMP_TO_BORDER take llvmpipe's SoA sampler, not followed
@@ -232,13 +240,17 @@ GLenum simple_wrap(GLenum wrap) { return wrap == GL_REPEAT ? GL_REPEAT : GL_CLAM
 const raster::TextureSampler* texture_sampler(const Context& ctx) {
   const TextureObject* t = current_texture(ctx);
   if (!t) return nullptr;
-  const TextureImage& img = t->images[size_t(t->params.base_level)];
+  const int base = t->params.base_level;
+  const TextureImage& img = t->images[size_t(base)];
   raster::TextureSampler& s = ctx.texture_sampler;
-  s.texels = img.texels.data();
-  s.width = img.width;
-  s.height = img.height;
+  s.last_level = texture_last_level(*t) - base;
+  for (int i = 0; i <= s.last_level; ++i) {
+    const TextureImage& level = t->images[size_t(base + i)];
+    s.level[size_t(i)] = {level.texels.data(), level.width, level.height};
+  }
   s.one_d = t->target == GL_TEXTURE_1D;
   s.min_filter = image_filter(t->params.min_filter);
+  s.mip_filter = mip_filter(t->params.min_filter);
   s.mag_filter = t->params.mag_filter;
   s.wrap_s = simple_wrap(t->params.wrap_s);
   s.wrap_t = simple_wrap(t->params.wrap_t);
