@@ -56,6 +56,7 @@ struct TexCase {
   float repeat;  // texture coordinates run from 0 to this over the quad
   float angle;   // rotation of the quad about z
   bool perspective;
+  GLenum wrap_t = 0;  // 0: as wrap
 };
 
 void upload(const GLDispatch& gl, const TexCase& c) {
@@ -67,7 +68,9 @@ void upload(const GLDispatch& gl, const TexCase& c) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(c.min_filter));
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.mag_filter));
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(c.wrap));
-  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(c.wrap));
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(c.wrap_t ? c.wrap_t : c.wrap));
+  const float border[4] = {0.9f, 0.2f, 0.5f, 0.7f};
+  gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
 }
 
 // A quad with smooth colours and texture coordinates [-r/4, r] (a little
@@ -111,6 +114,7 @@ void draw_case(const GLDispatch& gl, int w, int h, const TexCase& c) {
 }
 
 constexpr GLenum N = GL_NEAREST, L = GL_LINEAR, R = GL_REPEAT, E = GL_CLAMP_TO_EDGE;
+constexpr GLenum C = GL_CLAMP, B = 0x812D /* GL_CLAMP_TO_BORDER */, M = 0x8370 /* GL_MIRRORED_REPEAT */;
 
 const TexCase kCases[] = {
     {"tex_nearest_magnified", 8, 8, true, GL_RGBA, N, N, R, GL_REPLACE, 1.0f, 0.0f, false},
@@ -143,6 +147,16 @@ const TexCase kCases[] = {
     {"tex_format_rgba4", 16, 16, false, GL_RGBA4, L, L, R, GL_REPLACE, 1.0f, 0.0f, false},
     {"tex_format_rgb5_a1", 16, 16, false, GL_RGB5_A1, N, N, R, GL_REPLACE, 1.0f, 0.0f, false},
     {"tex_format_rgb5", 16, 16, false, GL_RGB5, L, L, R, GL_REPLACE, 1.0f, 0.0f, false},
+    {"tex_wrap_clamp_linear", 8, 8, true, GL_RGBA, L, L, C, GL_REPLACE, 1.5f, 7.0f, false},
+    {"tex_wrap_clamp_nearest", 8, 8, true, GL_RGBA, N, N, C, GL_MODULATE, 1.5f, 7.0f, false},
+    {"tex_wrap_border_linear", 8, 8, true, GL_RGB, L, L, B, GL_REPLACE, 1.5f, 7.0f, false},
+    {"tex_wrap_border_nearest", 8, 8, true, GL_RGBA, N, N, B, GL_REPLACE, 1.5f, 7.0f, false},
+    {"tex_wrap_border_luminance", 8, 8, false, GL_LUMINANCE, L, L, B, GL_MODULATE, 1.5f, 7.0f, false},
+    {"tex_wrap_mirror_linear", 8, 8, false, GL_RGBA, L, L, M, GL_REPLACE, 3.0f, 7.0f, false},
+    {"tex_wrap_mirror_nearest", 5, 6, true, GL_RGBA, N, N, M, GL_REPLACE, 3.0f, 7.0f, false},
+    {"tex_wrap_clamp_s_repeat_t", 8, 8, false, GL_RGBA, L, L, C, GL_MODULATE, 2.0f, 7.0f, false, R},
+    {"tex_wrap_repeat_npot_soa", 6, 5, false, GL_RGBA, L, L, R, GL_REPLACE, 2.0f, 7.0f, false, M},
+    {"tex_wrap_clamp_perspective", 16, 16, true, GL_RGBA, L, L, C, GL_MODULATE, 2.0f, 0.0f, true},
 };
 
 
@@ -188,6 +202,7 @@ struct MipCase {
   GLenum min_filter, mag_filter;
   float angle;
   int base_level, max_level;
+  GLenum wrap = GL_REPEAT;
 };
 
 const MipCase kMipCases[] = {
@@ -199,6 +214,8 @@ const MipCase kMipCases[] = {
     {"tex_mip_linear_linear_mag_nearest", 16, 16, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, 40.0f, 0, 1000},
     {"tex_mip_nearest_npot", 24, 10, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR, 10.0f, 0, 1000},
     {"tex_mip_base_max_level", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 0.0f, 1, 3},
+    {"tex_mip_linear_linear_clamp", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 20.0f, 0, 1000, GL_CLAMP},
+    {"tex_mip_nearest_nearest_clamp", 32, 32, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, 20.0f, 0, 1000, GL_CLAMP},
 };
 
 void draw_mip(const GLDispatch& gl, int w, int h, const MipCase& c) {
@@ -210,6 +227,8 @@ void draw_mip(const GLDispatch& gl, int w, int h, const MipCase& c) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(c.mag_filter));
   gl.TexParameteri(GL_TEXTURE_2D, 0x813C, c.base_level);  // GL_TEXTURE_BASE_LEVEL
   gl.TexParameteri(GL_TEXTURE_2D, 0x813D, c.max_level);   // GL_TEXTURE_MAX_LEVEL
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(c.wrap));
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(c.wrap));
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   gl.Enable(GL_TEXTURE_2D);
   gl.Rotatef(c.angle, 0.0f, 0.0f, 1.0f);

@@ -114,23 +114,46 @@ FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy,
   tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
 }
 
-// The texel of the fragment at (px, py). The level of detail is the
-// quad's: with AVX2, llvmpipe samples eight fragments (two quads) at once
-// unless per-quad lods meet different minification and magnification
+// The texel of the fragment at (px, py), as floats. The level of detail
+// is the quad's: with AVX2, llvmpipe samples eight fragments (two quads) at
+// once unless per-quad lods meet different minification and magnification
 // filters, which it samples quad by quad (lp_build_sample_soa_code).
+// Not followed: the SoA path's blend of both filters for that case
+// (lp_build_sample_mipmap_both); each quad takes one.
 template <bool kFused>
-uint32_t texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
-                       float tc) {
-  using texture_detail::sample_image;
-  if (!t.needs_lod()) return sample_image(t, t.level[0], t.mag_filter, sc, tc);
+void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
+                   float tc, float (&out)[4]) {
+  auto image = [&](const TextureLevel& l, GLenum filter) {
+    if (t.soa) {
+      const soa::Texel v = soa::sample_image<kFused>(t, l, filter, sc, tc);
+      for (int c = 0; c < 4; ++c) out[c] = v.c[c];
+    } else {
+      const uint32_t v = texture_detail::sample_image(t, l, filter, sc, tc);
+      for (int c = 0; c < 4; ++c) out[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+    }
+  };
+  if (!t.needs_lod()) return image(t.level[0], t.mag_filter);
   const float x = float(px & ~1), y = float(py & ~1);
   float s0, t0, s1, t1, s2, t2;
   texcoords_at<kFused>(s, x, y, s0, t0);
   texcoords_at<kFused>(s, x + 1.0f, y, s1, t1);
   texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
   const LevelOfDetail lod = level_of_detail(t, quad_rho(t, s0, t0, s1, t1, s2, t2));
-  if (t.per_quad_filter() && !lod.minified) return sample_image(t, t.level[0], t.mag_filter, sc, tc);
-  return sample_minified(t, lod, sc, tc);
+  if (t.per_quad_filter() && !lod.minified) return image(t.level[0], t.mag_filter);
+  if (!t.soa) {
+    const uint32_t v = sample_minified(t, lod, sc, tc);
+    for (int c = 0; c < 4; ++c) out[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+    return;
+  }
+  // lp_build_sample_mipmap (SoA): the second level blended in with the
+  // float weight.
+  const TextureLevel& l0 = t.level[size_t(lod.level0)];
+  const soa::Texel c0 = soa::sample_image<kFused>(t, l0, t.min_filter, sc, tc);
+  soa::Texel v = c0;
+  if (t.mip_filter == GL_LINEAR && lod.fraction > 0.0f)
+    v = soa::lerp<kFused>(lod.fraction, c0,
+                          soa::sample_image<kFused>(t, t.level[size_t(lod.level1)], t.min_filter, sc, tc));
+  for (int c = 0; c < 4; ++c) out[c] = v.c[c];
 }
 
 // The fragment colour of a textured primitive: the primary colour through
@@ -148,7 +171,9 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   const TextureSampler& t = *key.texture;
   float sc, tc;
   texcoords_at<kFused>(s, fx, fy, sc, tc);
-  apply_texture_env(t, texture_texel<kFused>(t, s, px, py, sc, tc), color);
+  float texel[4];
+  texture_texel<kFused>(t, s, px, py, sc, tc, texel);
+  apply_texture_env(t, texel, color);
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
   const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);

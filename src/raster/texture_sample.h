@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "numerics/numerics.h"
+
 namespace fgl::raster {
 
 // One mipmap level: RGBA8 texels, row 0 first.
@@ -34,6 +36,11 @@ struct TextureSampler {
   GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;  // image filters
   GLenum mip_filter = GL_NONE;  // GL_NONE, GL_NEAREST or GL_LINEAR
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  // llvmpipe's AoS path takes 8-bit unorm textures whose wrap modes are all
+  // REPEAT or CLAMP_TO_EDGE (lp_is_simple_wrap_mode); others go through the
+  // float SoA path (lp_bld_sample_soa.c), with the border colour.
+  bool soa = false;
+  std::array<float, 4> border{};  // st_translate_color'd, clamped to [0, 1]
   GLenum env_mode = GL_MODULATE;
   GLenum base_format = GL_RGBA;
   std::array<float, 4> env_color{};
@@ -163,6 +170,142 @@ inline float mantissa_of(float x) {
 
 }  // namespace texture_detail
 
+// The float SoA sampler (lp_build_sample_image_nearest/linear of
+// lp_bld_sample_soa.c): texels as floats, float weights, lerps as fmuladd.
+namespace soa {
+
+using texture_detail::ifloor;
+using texture_detail::itrunc;
+
+// lp_build_coord_mirror(posOnly): 2 * (x/2 - round(x/2)), made positive,
+// NaN to 0.
+inline float mirror(float x) {
+  const float c = x * 0.5f;
+  const float f = c - std::nearbyint(c);
+  const float m = std::fabs(f + f);
+  return m > 0.0f ? m : 0.0f;
+}
+
+inline bool uses_border(GLenum wrap, bool linear) {
+  return wrap == 0x812D /* GL_CLAMP_TO_BORDER */ || (wrap == GL_CLAMP && linear);
+}
+
+inline int clamp_index(int i, int len) { return i < 0 ? 0 : (i > len - 1 ? len - 1 : i); }
+
+// lp_build_sample_wrap_nearest.
+inline int wrap_nearest(float s, int len, GLenum wrap) {
+  const float lf = float(len);
+  switch (wrap) {
+    case GL_REPEAT:
+      if (texture_detail::is_pot(len)) return ifloor(s * lf) & (len - 1);
+      return clamp_index(itrunc(texture_detail::fract_safe(s) * lf), len);
+    case GL_CLAMP:
+    case 0x812F:  // GL_CLAMP_TO_EDGE
+      return clamp_index(itrunc(s * lf), len);
+    case 0x8370:  // GL_MIRRORED_REPEAT
+      return clamp_index(itrunc(mirror(s) * lf), len);
+    default:  // GL_CLAMP_TO_BORDER: out of range reads the border
+      return ifloor(s * lf);
+  }
+}
+
+struct Axis {
+  int i0, i1;
+  float w;
+};
+
+// ifloor_fract: floor, the difference, then FPToSI.
+inline Axis floor_fract(float c) {
+  const float f = std::floor(c);
+  return {itrunc(f), itrunc(f) + 1, c - f};
+}
+
+// lp_build_sample_wrap_linear.
+inline Axis wrap_linear(float s, int len, GLenum wrap) {
+  const float lf = float(len);
+  Axis a;
+  switch (wrap) {
+    case GL_REPEAT:
+      if (texture_detail::is_pot(len)) {
+        a = floor_fract(s * lf - 0.5f);
+        a.i0 &= len - 1;
+        a.i1 &= len - 1;
+      } else {
+        const float c = (s - std::floor(s)) * lf - 0.5f;
+        a = floor_fract(c);
+        if (!(c >= 0.0f)) a.i0 = len - 1;  // unordered: NaN too
+        a.i1 = a.i0 != len - 1 ? a.i0 + 1 : 0;
+      }
+      return a;
+    case GL_CLAMP: {
+      float c = s * lf;
+      c = std::fmin(std::fmax(c, 0.0f), lf);
+      return floor_fract(c - 0.5f);
+    }
+    case 0x812F: {  // GL_CLAMP_TO_EDGE
+      float c = s * lf;
+      c = c < lf ? c : lf;  // NaN: the length
+      c = c - 0.5f;
+      c = c > 0.0f ? c : 0.0f;
+      a = floor_fract(c);
+      a.i1 = a.i1 < len - 1 ? a.i1 : len - 1;
+      return a;
+    }
+    case 0x8370:  // GL_MIRRORED_REPEAT
+      a = floor_fract(mirror(s) * lf - 0.5f);
+      a.i0 = a.i0 > 0 ? a.i0 : 0;
+      a.i1 = a.i1 < len - 1 ? a.i1 : len - 1;
+      return a;
+    default:  // GL_CLAMP_TO_BORDER
+      return floor_fract(s * lf - 0.5f);
+  }
+}
+
+struct Texel {
+  float c[4];
+};
+
+// lp_build_sample_texel_soa: the texel as floats (unorm8 * 1/255), or the
+// border colour where a border-using axis falls outside the image.
+inline Texel fetch(const TextureSampler& t, const TextureLevel& l, int i, int j, bool linear) {
+  Texel out;
+  const bool border = (uses_border(t.wrap_s, linear) && (i < 0 || i >= l.width)) ||
+                      (!t.one_d && uses_border(t.wrap_t, linear) && (j < 0 || j >= l.height));
+  if (border) {
+    for (int c = 0; c < 4; ++c) out.c[c] = t.border[size_t(c)];
+    return out;
+  }
+  const uint32_t v = texture_detail::texel(l, clamp_index(i, l.width), clamp_index(j, l.height));
+  for (int c = 0; c < 4; ++c) out.c[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+  return out;
+}
+
+// lp_build_lerp on floats: lp_build_mad(w, v1 - v0, v0).
+template <bool kFused>
+inline Texel lerp(float w, const Texel& a, const Texel& b) {
+  Texel r;
+  for (int c = 0; c < 4; ++c) r.c[c] = numerics::mul_add<kFused>(w, b.c[c] - a.c[c], a.c[c]);
+  return r;
+}
+
+template <bool kFused>
+inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter, float s,
+                          float tc) {
+  if (filter != GL_LINEAR) {
+    const int i = wrap_nearest(s, l.width, t.wrap_s);
+    const int j = t.one_d ? 0 : wrap_nearest(tc, l.height, t.wrap_t);
+    return fetch(t, l, i, j, false);
+  }
+  const Axis x = wrap_linear(s, l.width, t.wrap_s);
+  if (t.one_d) return lerp<kFused>(x.w, fetch(t, l, x.i0, 0, true), fetch(t, l, x.i1, 0, true));
+  const Axis y = wrap_linear(tc, l.height, t.wrap_t);
+  const Texel r0 = lerp<kFused>(x.w, fetch(t, l, x.i0, y.i0, true), fetch(t, l, x.i1, y.i0, true));
+  const Texel r1 = lerp<kFused>(x.w, fetch(t, l, x.i0, y.i1, true), fetch(t, l, x.i1, y.i1, true));
+  return lerp<kFused>(y.w, r0, r1);
+}
+
+}  // namespace soa
+
 // lp_build_rho without derivatives, from the packed ddx/ddy of a quad's top
 // left, top right and bottom left fragments, with the base level's size.
 // Mesa 22.3 turns the rho approximation off by default (GALLIVM_PERF
@@ -188,7 +331,8 @@ inline float quad_rho(const TextureSampler& t, float s_tl, float t_tl, float s_t
 struct LevelOfDetail {
   bool minified = false;
   int level0 = 0, level1 = 0;
-  int weight = 0;
+  int weight = 0;         // the AoS path's 8-bit level weight
+  float fraction = 0.0f;  // the SoA path's
 };
 
 inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
@@ -225,6 +369,7 @@ inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
   lod.level0 = level0;
   lod.level1 = level1;
   lod.weight = itrunc(fpart * 256.0f);  // FPToSI
+  lod.fraction = fpart;
   return lod;
 }
 
@@ -239,12 +384,10 @@ inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lo
   return lerp8(uint32_t(lod.weight) & 0xffu, c0, c1);
 }
 
-// The texture environment for the texel (RGBA8) and fragment colour
+// The texture environment for the texel and fragment colour
 // (calculate_derived_texenv's terms, emit_combine's float arithmetic:
 // INTERPOLATE as src0*src2 + src1*(1 - src2); ADD saturated).
-inline void apply_texture_env(const TextureSampler& t, uint32_t texel_rgba, float (&color)[4]) {
-  float tex[4];
-  for (int c = 0; c < 4; ++c) tex[c] = float((texel_rgba >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+inline void apply_texture_env(const TextureSampler& t, const float (&tex)[4], float (&color)[4]) {
   const GLenum bf = t.base_format;
   const bool tex_rgb = bf != GL_ALPHA;                                // rgb from the texture
   const bool tex_alpha = bf != GL_LUMINANCE && bf != GL_RGB;          // alpha from it

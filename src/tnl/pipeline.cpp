@@ -1,6 +1,7 @@
 #include "tnl/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "numerics/numerics.h"
@@ -233,9 +234,26 @@ GLenum mip_filter(GLenum filter) {
   }
 }
 
-// GL_CLAMP and GL_CLAMP_TO_BORDER take llvmpipe's SoA sampler, not followed
-// yet: sampled as GL_CLAMP_TO_EDGE (the same for GL_NEAREST and GL_CLAMP).
-GLenum simple_wrap(GLenum wrap) { return wrap == GL_REPEAT ? GL_REPEAT : GL_CLAMP_TO_EDGE; }
+bool simple_wrap(GLenum wrap) { return wrap == GL_REPEAT || wrap == GL_CLAMP_TO_EDGE; }
+
+// The border colour as the sampler gets it: st_translate_color for the
+// base format when it is not all zero, then llvmpipe's clamp to [0, 1]
+// for unorm formats (lp_build_clamp_border_color).
+std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base_format) {
+  std::array<float, 4> c = given;
+  if (c != std::array<float, 4>{}) {
+    switch (base_format) {
+      case GL_RGB: c[3] = 1.0f; break;
+      case GL_ALPHA: c[0] = c[1] = c[2] = 0.0f; break;
+      case GL_LUMINANCE: c[1] = c[2] = c[0]; c[3] = 1.0f; break;
+      case GL_LUMINANCE_ALPHA: c[1] = c[2] = c[0]; break;
+      case GL_INTENSITY: c[1] = c[2] = c[3] = c[0]; break;
+      default: break;
+    }
+  }
+  for (float& v : c) v = std::fmin(std::fmax(v, 0.0f), 1.0f);
+  return c;
+}
 
 const raster::TextureSampler* texture_sampler(const Context& ctx) {
   const TextureObject* t = current_texture(ctx);
@@ -252,8 +270,10 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.min_filter = image_filter(t->params.min_filter);
   s.mip_filter = mip_filter(t->params.min_filter);
   s.mag_filter = t->params.mag_filter;
-  s.wrap_s = simple_wrap(t->params.wrap_s);
-  s.wrap_t = simple_wrap(t->params.wrap_t);
+  s.wrap_s = t->params.wrap_s;
+  s.wrap_t = t->params.wrap_t;
+  s.soa = !simple_wrap(s.wrap_s) || (!s.one_d && !simple_wrap(s.wrap_t));
+  s.border = border_color(t->params.border_color, img.base_format);
   s.env_mode = ctx.texture_unit.env_mode;
   s.base_format = img.base_format;
   s.env_color = ctx.texture_unit.env_color;
