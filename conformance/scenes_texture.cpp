@@ -489,6 +489,51 @@ void draw_sub_and_copy(const GLDispatch& gl, int w, int h) {
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
+
+// glTexGen: object-linear S and eye-linear T on a rotated, lit strip, with
+// the texture matrix after the generation.
+void draw_texgen(const GLDispatch& gl, int w, int h, bool texmat) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 20.0);
+  clear_all(gl, 0.1f, 0.1f, 0.2f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 10);
+  const std::vector<uint8_t> img = checker_image(16, 16, 2);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  const float splane[4] = {0.5f, 0.1f, 0.2f, 0.3f}, tplane[4] = {0.05f, 0.4f, -0.3f, 0.1f};
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+  gl.TexGenfv(GL_S, GL_OBJECT_PLANE, splane);
+  gl.Translatef(0.0f, 0.0f, -3.0f);  // the eye plane goes through this modelview
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  gl.TexGenfv(GL_T, GL_EYE_PLANE, tplane);
+  gl.Enable(GL_TEXTURE_GEN_S);
+  gl.Enable(GL_TEXTURE_GEN_T);
+  if (texmat) {
+    gl.MatrixMode(GL_TEXTURE);
+    gl.Rotatef(20.0f, 0.0f, 0.0f, 1.0f);
+    gl.Scalef(1.5f, 1.0f, 1.0f);
+    gl.MatrixMode(GL_MODELVIEW);
+  }
+  gl.Rotatef(35.0f, 0.3f, 1.0f, 0.1f);
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i <= 10; ++i) {
+    const float x = -1.2f + 0.24f * float(i);
+    gl.Color3f(1.0f, 0.8f - 0.05f * float(i), 0.6f);
+    gl.Vertex3f(x, -1.0f, 0.3f * std::sin(float(i)));
+    gl.Vertex3f(x, 1.0f, 0.3f * std::cos(float(i)));
+  }
+  gl.End();
+  if (texmat) {
+    gl.MatrixMode(GL_TEXTURE);
+    gl.LoadIdentity();
+    gl.MatrixMode(GL_MODELVIEW);
+  }
+  gl.Disable(GL_TEXTURE_GEN_S);
+  gl.Disable(GL_TEXTURE_GEN_T);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -510,4 +555,10 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("tex_objects_lists_1d", 64, 64, draw_objects_and_lists));
   scenes.push_back(make("tex_lines_points_alpha", 64, 64, draw_lines_points_alpha));
   scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
+  scenes.push_back(make("tex_gen_object_eye", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_texgen(gl, w, h, false);
+  }));
+  scenes.push_back(make("tex_gen_with_matrix", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_texgen(gl, w, h, true);
+  }));
 }

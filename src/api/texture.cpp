@@ -21,7 +21,7 @@ constexpr GLenum kMirroredRepeat = 0x8370, kClampToBorder = 0x812D, kClampToEdge
 constexpr GLenum kTextureMinLod = 0x813A, kTextureMaxLod = 0x813B;
 constexpr GLenum kTextureBaseLevel = 0x813C, kTextureMaxLevel = 0x813D;
 constexpr GLenum kGenerateMipmap = 0x8191, kTextureLodBias = 0x8501;
-constexpr GLenum kTextureFilterControl = 0x8500;
+constexpr GLenum kTextureFilterControl = 0x8500, kRgbScale = 0x8573;
 
 bool is_proxy(GLenum target) { return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D; }
 
@@ -413,6 +413,14 @@ void tex_env(Context& ctx, GLenum target, GLenum pname, const float* p) {
       for (size_t i = 0; i < 4; ++i) c[i] = numerics::clamp01(p[i]);
       return api::set_state(ctx, u.env_color, c);
     }
+    case kRgbScale:
+    case GL_ALPHA_SCALE: {
+      // set_combiner_scale: 1, 2 or 4. Kept for the queries: the legacy
+      // modes never scale (calculate_derived_texenv), GL_COMBINE is not
+      // implemented yet.
+      if (p[0] != 1.0f && p[0] != 2.0f && p[0] != 4.0f) return ctx.record_error(GL_INVALID_VALUE);
+      return api::set_state(ctx, pname == kRgbScale ? u.rgb_scale : u.alpha_scale, p[0]);
+    }
     default: return ctx.record_error(GL_INVALID_ENUM);
   }
 }
@@ -440,6 +448,8 @@ void get_tex_env_entry(GLenum target, GLenum pname, T* params) {
   if (target != GL_TEXTURE_ENV) return ctx->record_error(GL_INVALID_ENUM);
   if (pname == GL_TEXTURE_ENV_MODE) {
     *params = T(u.env_mode);
+  } else if (pname == kRgbScale || pname == GL_ALPHA_SCALE) {
+    *params = T(pname == kRgbScale ? u.rgb_scale : u.alpha_scale);
   } else if (pname == GL_TEXTURE_ENV_COLOR) {
     for (size_t c = 0; c < 4; ++c) {
       if constexpr (std::is_same_v<T, GLint>)
@@ -648,12 +658,9 @@ FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum form
   raster::get_texture_image(*ctx, img, format, type, pixels);
 }
 
+// _mesa_TexParameterf: a vector parameter takes (param, 0, 0, 0).
 FGL_EXPORT void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
   const float p[4] = {param, 0.0f, 0.0f, 0.0f};
-  if (pname == GL_TEXTURE_BORDER_COLOR) {  // needs four values
-    if (Context* ctx = api::context_outside_begin_end()) ctx->record_error(GL_INVALID_ENUM);
-    return;
-  }
   tex_parameter_entry(target, pname, p);
 }
 
@@ -687,12 +694,9 @@ FGL_EXPORT void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, 
   get_tex_level_parameter_entry(target, level, pname, params);
 }
 
+// _mesa_TexEnvf: (param, 0, 0, 0) for every pname.
 FGL_EXPORT void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
   const float p[4] = {param, 0.0f, 0.0f, 0.0f};
-  if (pname == GL_TEXTURE_ENV_COLOR) {
-    if (Context* ctx = api::context_outside_begin_end()) ctx->record_error(GL_INVALID_ENUM);
-    return;
-  }
   tex_env_entry(target, pname, p);
 }
 

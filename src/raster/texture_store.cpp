@@ -70,10 +70,32 @@ std::array<float, 4> transfer(const PixelModeState& pm, std::array<float, 4> c) 
 
 bool is_byte_source(GLenum type) { return type == GL_UNSIGNED_BYTE; }
 
+// The common upload, GL_RGBA or GL_RGB bytes into an 8-bit RGBA or RGB
+// texture without transfer operations: the bytes as they are.
+bool store_bytes(const ClientImage& image, const TextureFormat& f, int x, int y, TextureImage& img) {
+  const int n = image.format == GL_RGBA ? 4 : image.format == GL_RGB ? 3 : 0;
+  const bool rgba8 = f.red == 8 && f.green == 8 && f.blue == 8 &&
+                     (f.base_format == GL_RGBA ? f.alpha == 8 : f.base_format == GL_RGB);
+  if (n == 0 || image.type != GL_UNSIGNED_BYTE || !rgba8 || image.unpack.swap_bytes) return false;
+  const ImageLayout l = image_layout(image.unpack, image.width, size_t(n));
+  const uint32_t alpha_fill = f.base_format == GL_RGB || n == 3 ? 0xff000000u : 0u;
+  for (int j = 0; j < image.height; ++j) {
+    const uint8_t* src = image.pixels + l.offset(0, j);
+    uint32_t* dst = &img.texels[size_t(y + j) * size_t(img.width) + size_t(x)];
+    for (int i = 0; i < image.width; ++i, src += n) {
+      uint32_t v = uint32_t(src[0]) | (uint32_t(src[1]) << 8) | (uint32_t(src[2]) << 16);
+      if (!alpha_fill) v |= uint32_t(src[3]) << 24;
+      dst[i] = v | alpha_fill;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
                          int x, int y, TextureImage& img) {
+  if (image.pixels && !ctx.pixel_mode.scale_bias() && store_bytes(image, format, x, y, img)) return;
   const bool byte_source = is_byte_source(image.type) && !ctx.pixel_mode.scale_bias();
   for (int j = 0; j < image.height; ++j)
     for (int i = 0; i < image.width; ++i) {

@@ -61,14 +61,33 @@ struct TextureObject {
   uint64_t serial = 0;
 };
 
-// The texture unit (GL_TEXTURE_BIT; the two enables also travel with
+// glTexGen for one coordinate (Mesa's gl_texgen): eye planes are kept in
+// eye space, transformed by the inverse modelview of the call.
+struct TexGen {
+  bool enabled = false;  // GL_TEXTURE_GEN_S .. Q
+  GLenum mode = GL_EYE_LINEAR;
+  std::array<float, 4> object_plane{}, eye_plane{};
+};
+
+// The texture unit (GL_TEXTURE_BIT; the enables also travel with
 // GL_ENABLE_BIT). Only unit 0 exists so far.
 struct TextureUnitState {
+  // S, T, R, Q; S and T planes start as (1,0,0,0) and (0,1,0,0).
+  std::array<TexGen, 4> gen = [] {
+    std::array<TexGen, 4> g{};
+    g[0].object_plane = g[0].eye_plane = {1.0f, 0.0f, 0.0f, 0.0f};
+    g[1].object_plane = g[1].eye_plane = {0.0f, 1.0f, 0.0f, 0.0f};
+    return g;
+  }();
+  bool any_texgen() const {
+    return gen[0].enabled || gen[1].enabled || gen[2].enabled || gen[3].enabled;
+  }
   bool enabled_1d = false, enabled_2d = false;
   std::shared_ptr<TextureObject> binding_1d, binding_2d;  // never null once made current
   GLenum env_mode = GL_MODULATE;
   std::array<float, 4> env_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped, as Mesa stores it
   float lod_bias = 0.0f;
+  float rgb_scale = 1.0f, alpha_scale = 1.0f;  // GL_COMBINE's, not used yet
 };
 
 // Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for

@@ -280,6 +280,33 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   return &s;
 }
 
+// build_texture_transform's texgen: each enabled coordinate the DP4 of the
+// object or eye position with its plane, summed as llvmpipe's lowered
+// fdot4 sums, x*x' + (y*y' + (z*z' + w*w')), nothing fused. The eye
+// position is the modelview's MUL/MAD chain (get_eye_position). Not
+// followed yet: GL_SPHERE_MAP (the coordinate passes through).
+float texgen_dot(const Vec4& v, const std::array<float, 4>& p) {
+  return v[0] * p[0] + (v[1] * p[1] + (v[2] * p[2] + v[3] * p[3]));
+}
+
+Vec4 generate_texcoord(const Context& ctx, const Vec4& object, Vec4 t) {
+  const TextureUnitState& u = ctx.texture_unit;
+  bool have_eye = false;
+  Vec4 eye{};
+  for (size_t j = 0; j < 4; ++j) {
+    const TexGen& g = u.gen[j];
+    if (!g.enabled) continue;
+    if (g.mode == GL_OBJECT_LINEAR) {
+      t[j] = texgen_dot(object, g.object_plane);
+    } else if (g.mode == GL_EYE_LINEAR) {
+      if (!have_eye) eye = transform_point(ctx.modelview.top().m, object.data());
+      have_eye = true;
+      t[j] = texgen_dot(eye, g.eye_plane);
+    }
+  }
+  return t;
+}
+
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
@@ -296,7 +323,9 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
   // build_texture_transform: the texture matrix of an enabled unit that is
   // not the identity, as a MUL/MAD chain like the position.
-  const bool texture_matrix = ctx.derived.texture_matrix && current_texture(ctx);
+  const bool textured = current_texture(ctx) != nullptr;
+  const bool texture_matrix = ctx.derived.texture_matrix && textured;
+  const bool texgen = textured && ctx.texture_unit.any_texgen();
   const Mat4& texmat = ctx.texture.top().m;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
@@ -312,7 +341,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     if (feedback_texcoords) {
       const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
-      const Vec4 tt = texture_matrix ? transform_point(texmat, t.data()) : t;
+      const Vec4 g = texgen ? generate_texcoord(ctx, batch.position[i], t) : t;
+      const Vec4 tt = texture_matrix ? transform_point(texmat, g.data()) : g;
       v.win.texcoord = {tt[0], tt[1], tt[2], tt[3]};
     }
     viewport_map<kFused>(v.clip, vp, v.win);
