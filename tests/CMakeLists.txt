@@ -45,6 +45,7 @@ add_executable(fixedgl_vs_mesa_tests
   list_attribs_test.cpp
   matrix_test.cpp
   api_errors_test.cpp
+  texture_test.cpp
   api_state_test.cpp
   fuzz_findings_test.cpp
   occlusion_query_test.cpp

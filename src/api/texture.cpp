@@ -261,8 +261,10 @@ void tex_parameter(Context& ctx, GLenum target, GLenum pname, const float* p) {
       GLenum& w = pname == GL_TEXTURE_WRAP_S ? tp.wrap_s : pname == GL_TEXTURE_WRAP_T ? tp.wrap_t : tp.wrap_r;
       return set_param(ctx, t, w, e);
     }
-    case GL_TEXTURE_BORDER_COLOR:
-      return set_param(ctx, t, tp.border_color, std::array<float, 4>{p[0], p[1], p[2], p[3]});
+    case GL_TEXTURE_BORDER_COLOR:  // reported clamped, as Mesa's queries do
+      return set_param(ctx, t, tp.border_color,
+                       std::array<float, 4>{numerics::clamp01(p[0]), numerics::clamp01(p[1]),
+                                            numerics::clamp01(p[2]), numerics::clamp01(p[3])});
     case GL_TEXTURE_PRIORITY: return set_param(ctx, t, tp.priority, numerics::clamp01(p[0]));
     case kTextureMinLod: return set_param(ctx, t, tp.min_lod, p[0]);
     case kTextureMaxLod: return set_param(ctx, t, tp.max_lod, p[0]);

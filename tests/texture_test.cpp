@@ -1,0 +1,173 @@
+// Texture state and errors against Mesa: the same calls in a FixedGL and a
+// Mesa context, every glGetError and query compared (support/dual_gl.h).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "support/dual_gl.h"
+
+namespace fgltest {
+namespace {
+
+constexpr GLenum kBadEnum = 0x1234;
+
+// Queries of the bound 2D texture and its level 0, and of the environment.
+void query_texture(Trace& t, const std::string& what) {
+  const GLenum params[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
+                           GL_TEXTURE_WRAP_T, GL_TEXTURE_PRIORITY};
+  for (GLenum p : params) {
+    GLint v = -7;
+    t.gl.GetTexParameteriv(GL_TEXTURE_2D, p, &v);
+    t.note(what + " tex param " + std::to_string(p), std::to_string(v));
+  }
+  GLfloat border[4] = {-7, -7, -7, -7};
+  t.gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  for (float f : border) t.note(what + " border", float_bits(f));
+  const GLenum level_params[] = {GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_BORDER,
+                                 GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_RED_SIZE,
+                                 GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_LUMINANCE_SIZE,
+                                 GL_TEXTURE_INTENSITY_SIZE};
+  for (GLenum p : level_params) {
+    GLint v = -7;
+    t.gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, p, &v);
+    t.note(what + " level param " + std::to_string(p), std::to_string(v));
+  }
+  GLint mode = -7;
+  t.gl.GetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &mode);
+  t.note(what + " env mode", std::to_string(mode));
+  t.integers(GL_TEXTURE_BINDING_2D, 1, what + " binding");
+  t.error(what + " queries");
+}
+
+void upload(Trace& t, GLint internal_format, int w, int h) {
+  std::vector<unsigned char> texels(size_t(w) * size_t(h) * 4, 128);
+  t.gl.TexImage2D(GL_TEXTURE_2D, 0, internal_format, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  texels.data());
+}
+
+TEST(TextureVsMesa, ObjectsAndDefaults) {
+  expect_same_as_mesa([](Trace& t) {
+    query_texture(t, "defaults");
+    GLuint names[3] = {0, 0, 0};
+    t.gl.GenTextures(3, names);
+    for (GLuint n : names) t.note("name", std::to_string(n));
+    t.note("is before bind", std::to_string(t.gl.IsTexture(names[0])));
+    t.gl.BindTexture(GL_TEXTURE_2D, names[0]);
+    t.note("is after bind", std::to_string(t.gl.IsTexture(names[0])));
+    t.gl.BindTexture(GL_TEXTURE_1D, names[0]);
+    t.error("bind to another target", GL_INVALID_OPERATION);
+    t.gl.BindTexture(kBadEnum, names[1]);
+    t.error("bind bad target", GL_INVALID_ENUM);
+    upload(t, GL_RGBA, 4, 2);
+    query_texture(t, "after upload");
+    t.gl.DeleteTextures(1, names);
+    t.integers(GL_TEXTURE_BINDING_2D, 1, "binding after delete");
+    t.note("is after delete", std::to_string(t.gl.IsTexture(names[0])));
+    t.gl.GenTextures(-1, names);
+    t.error("gen negative", GL_INVALID_VALUE);
+  });
+}
+
+TEST(TextureVsMesa, TexImageErrors) {
+  expect_same_as_mesa([](Trace& t) {
+    std::vector<unsigned char> texels(64 * 4, 7);
+    t.gl.TexImage2D(kBadEnum, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("bad target", GL_INVALID_ENUM);
+    t.gl.TexImage2D(GL_TEXTURE_2D, -1, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("negative level", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 15, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("level too large", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("border 2", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, -4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("negative width", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, kBadEnum, GL_UNSIGNED_BYTE, texels.data());
+    t.error("bad format", GL_INVALID_ENUM);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, kBadEnum, texels.data());
+    t.error("bad type", GL_INVALID_ENUM);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, 17, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("bad internal format", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1 << 15, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    t.error("too wide", GL_INVALID_VALUE);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 0, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4,
+                    texels.data());
+    t.error("packed type of another format", GL_INVALID_OPERATION);
+    t.gl.TexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1 << 15, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    nullptr);
+    t.error("proxy too wide");
+    GLint w = -7;
+    t.gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    t.note("proxy width", std::to_string(w));
+    t.gl.TexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_LUMINANCE, 64, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    nullptr);
+    t.gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    t.note("proxy width 64", std::to_string(w));
+    t.gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("sub image of no image", GL_INVALID_OPERATION);
+    upload(t, GL_RGB, 4, 4);
+    t.gl.TexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 3, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("sub image out of range", GL_INVALID_VALUE);
+    t.gl.TexSubImage2D(GL_TEXTURE_2D, 0, 1, 1, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.error("sub image inside");
+    t.gl.Begin(GL_TRIANGLES);
+    t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    t.gl.End();
+    t.error("inside begin/end", GL_INVALID_OPERATION);
+    query_texture(t, "end");
+  });
+}
+
+TEST(TextureVsMesa, ParametersAndEnvironment) {
+  expect_same_as_mesa([](Trace& t) {
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    t.gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 1.5f);
+    const float border[4] = {0.25f, -1.0f, 2.0f, 0.5f};
+    t.gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    t.error("good parameters");
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    t.error("mipmap mag filter", GL_INVALID_ENUM);
+    t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_LINEAR);
+    t.error("bad wrap", GL_INVALID_ENUM);
+    t.gl.TexParameteri(GL_TEXTURE_2D, kBadEnum, 0);
+    t.error("bad pname", GL_INVALID_ENUM);
+    t.gl.TexParameteri(kBadEnum, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    t.error("bad target", GL_INVALID_ENUM);
+    t.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    const float color[4] = {2.0f, 0.5f, -1.0f, 0.25f};
+    t.gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, color);
+    t.error("good env");
+    t.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_LINEAR);
+    t.error("bad env mode", GL_INVALID_ENUM);
+    t.gl.TexEnvi(kBadEnum, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    t.error("bad env target", GL_INVALID_ENUM);
+    GLfloat c[4];
+    t.gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
+    for (float f : c) t.note("env color", float_bits(f));
+    t.gl.Enable(GL_TEXTURE_2D);
+    t.is_enabled(GL_TEXTURE_2D, "GL_TEXTURE_2D");
+    t.gl.PushAttrib(GL_TEXTURE_BIT);
+    t.gl.Disable(GL_TEXTURE_2D);
+    t.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
+    t.gl.PopAttrib();
+    t.is_enabled(GL_TEXTURE_2D, "GL_TEXTURE_2D after pop");
+    query_texture(t, "end");
+    const float plane[4] = {1.0f, 2.0f, 3.0f, 4.0f};
+    t.gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    t.gl.TexGenfv(GL_T, GL_EYE_PLANE, plane);
+    t.gl.TexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    t.error("sphere map for q", GL_INVALID_ENUM);
+    GLfloat p[4];
+    t.gl.GetTexGenfv(GL_T, GL_EYE_PLANE, p);
+    for (float f : p) t.note("eye plane", float_bits(f));
+    GLint m = 0;
+    t.gl.GetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE, &m);
+    t.note("gen mode", std::to_string(m));
+  });
+}
+
+}  // namespace
+}  // namespace fgltest
