@@ -534,6 +534,85 @@ void draw_texgen(const GLDispatch& gl, int w, int h, bool texmat) {
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
+
+// GL_COMBINE: one quad per combiner setup, side by side.
+struct CombineSetup {
+  GLenum rgb, alpha;
+  GLenum src_rgb[3], src_alpha[3], op_rgb[3], op_alpha[3];
+  float rgb_scale, alpha_scale;
+};
+
+constexpr GLenum kTex = GL_TEXTURE, kConst = 0x8576, kPrim = 0x8577, kPrev = 0x8578;
+constexpr GLenum SC = GL_SRC_COLOR, OMC = GL_ONE_MINUS_SRC_COLOR, SA = GL_SRC_ALPHA,
+                 OMA = GL_ONE_MINUS_SRC_ALPHA;
+
+const CombineSetup kCombines[] = {
+    {GL_REPLACE, GL_REPLACE, {kTex, kPrev, kConst}, {kTex, kPrev, kConst}, {SC, SC, SA}, {SA, SA, SA}, 1, 1},
+    {GL_MODULATE, GL_ADD, {kTex, kPrim, kConst}, {kTex, kConst, kConst}, {SC, OMC, SA}, {SA, OMA, SA}, 2, 1},
+    {GL_ADD, GL_MODULATE, {kTex, kConst, kConst}, {kPrim, kTex, kConst}, {SC, SC, SA}, {SA, SA, SA}, 1, 4},
+    {0x8574, 0x8574, {kTex, kPrim, kConst}, {kTex, kPrim, kConst}, {SC, SC, SA}, {SA, SA, SA}, 1, 1},
+    {0x8575, 0x8575, {kTex, kPrim, kConst}, {kTex, kPrim, kConst}, {SC, SC, SA}, {SA, SA, OMA}, 1, 1},
+    {0x84E7, GL_REPLACE, {kTex, kPrim, kConst}, {kConst, kPrim, kConst}, {SC, SA, SA}, {SA, SA, SA}, 2, 2},
+    {0x86AE, GL_REPLACE, {kTex, kPrim, kConst}, {kTex, kPrim, kConst}, {SC, SC, SA}, {SA, SA, SA}, 1, 1},
+    {0x86AF, GL_REPLACE, {kTex, kConst, kConst}, {kTex, kPrim, kConst}, {SC, OMC, SA}, {SA, SA, SA}, 2, 1},
+};
+
+void draw_combine(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.2f, 0.2f, 0.2f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 11);
+  const std::vector<uint8_t> img = gradient_image(8, 8);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, 0x8570);  // GL_COMBINE
+  const float env_color[4] = {0.3f, 0.6f, 0.9f, 0.4f};
+  gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, env_color);
+  for (int k = 0; k < 8; ++k) {
+    const CombineSetup& c = kCombines[k];
+    gl.TexEnvi(GL_TEXTURE_ENV, 0x8571, GLint(c.rgb));
+    gl.TexEnvi(GL_TEXTURE_ENV, 0x8572, GLint(c.alpha));
+    for (int i = 0; i < 3; ++i) {
+      gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8580 + i), GLint(c.src_rgb[i]));
+      gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8588 + i), GLint(c.src_alpha[i]));
+      gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8590 + i), GLint(c.op_rgb[i]));
+      gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8598 + i), GLint(c.op_alpha[i]));
+    }
+    gl.TexEnvf(GL_TEXTURE_ENV, 0x8573, c.rgb_scale);
+    gl.TexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, c.alpha_scale);
+    const float x = -1.0f + 0.5f * float(k % 4), y = k < 4 ? 0.0f : -1.0f;
+    gl.Begin(GL_QUADS);
+    gl.Color4f(0.9f, 0.3f, 0.5f, 0.8f);
+    gl.TexCoord2f(0.0f, 0.0f);
+    gl.Vertex2f(x, y);
+    gl.Color4f(0.2f, 0.8f, 0.4f, 0.3f);
+    gl.TexCoord2f(1.0f, 0.0f);
+    gl.Vertex2f(x + 0.5f, y);
+    gl.Color4f(0.5f, 0.5f, 1.0f, 1.0f);
+    gl.TexCoord2f(1.0f, 1.0f);
+    gl.Vertex2f(x + 0.5f, y + 1.0f);
+    gl.Color4f(1.0f, 1.0f, 0.0f, 0.6f);
+    gl.TexCoord2f(0.0f, 1.0f);
+    gl.Vertex2f(x, y + 1.0f);
+    gl.End();
+  }
+  // Back to the defaults.
+  gl.TexEnvi(GL_TEXTURE_ENV, 0x8571, GL_MODULATE);
+  gl.TexEnvi(GL_TEXTURE_ENV, 0x8572, GL_MODULATE);
+  const GLenum src_defaults[3] = {kTex, kPrev, kConst};
+  for (int i = 0; i < 3; ++i) {
+    gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8580 + i), GLint(src_defaults[i]));
+    gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8588 + i), GLint(src_defaults[i]));
+    gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8590 + i), i < 2 ? GL_SRC_COLOR : GL_SRC_ALPHA);
+    gl.TexEnvi(GL_TEXTURE_ENV, GLenum(0x8598 + i), GL_SRC_ALPHA);
+  }
+  gl.TexEnvf(GL_TEXTURE_ENV, 0x8573, 1.0f);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, 1.0f);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -555,6 +634,7 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("tex_objects_lists_1d", 64, 64, draw_objects_and_lists));
   scenes.push_back(make("tex_lines_points_alpha", 64, 64, draw_lines_points_alpha));
   scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
+  scenes.push_back(make("tex_env_combine", 64, 64, draw_combine));
   scenes.push_back(make("tex_gen_object_eye", 64, 64, [](const GLDispatch& gl, int w, int h) {
     draw_texgen(gl, w, h, false);
   }));

@@ -393,8 +393,77 @@ void get_tex_level_parameter_entry(GLenum target, GLint level, GLenum pname, T* 
 
 // ---- environment ----
 
+constexpr GLenum kCombine = 0x8570, kCombineRgb = 0x8571, kCombineAlpha = 0x8572;
+constexpr GLenum kAddSigned = 0x8574, kInterpolate = 0x8575, kConstant = 0x8576;
+constexpr GLenum kPrimaryColor = 0x8577, kPrevious = 0x8578, kSubtract = 0x84E7;
+constexpr GLenum kDot3Rgb = 0x86AE, kDot3Rgba = 0x86AF;
+constexpr GLenum kSource0Rgb = 0x8580, kSource0Alpha = 0x8588;
+constexpr GLenum kOperand0Rgb = 0x8590, kOperand0Alpha = 0x8598;
+
 bool valid_env_mode(GLenum m) {
-  return m == GL_MODULATE || m == GL_BLEND || m == GL_DECAL || m == GL_REPLACE || m == GL_ADD;
+  return m == GL_MODULATE || m == GL_BLEND || m == GL_DECAL || m == GL_REPLACE || m == GL_ADD ||
+         m == kCombine;
+}
+
+// set_combiner_mode: DOT3 only for RGB.
+bool valid_combine_mode(GLenum m, bool alpha) {
+  switch (m) {
+    case GL_REPLACE: case GL_MODULATE: case GL_ADD: case kAddSigned: case kInterpolate:
+    case kSubtract: return true;
+    case kDot3Rgb: case kDot3Rgba: return !alpha;
+    default: return false;
+  }
+}
+
+// set_combiner_source: one unit, so GL_TEXTURE0 is the only crossbar source.
+bool valid_combine_source(GLenum s) {
+  return s == 0x1702 /* GL_TEXTURE */ || s == kConstant || s == kPrimaryColor || s == kPrevious ||
+         s == GL_TEXTURE0;
+}
+
+// set_combiner_operand: the alpha arguments take alpha operands only.
+bool valid_combine_operand(GLenum o, bool alpha) {
+  if (o == GL_SRC_ALPHA || o == GL_ONE_MINUS_SRC_ALPHA) return true;
+  return !alpha && (o == GL_SRC_COLOR || o == GL_ONE_MINUS_SRC_COLOR);
+}
+
+// The GL_COMBINE parameters of glTexEnv; false for a pname that is none.
+bool combine_param(Context& ctx, GLenum pname, const float* p) {
+  TextureUnitState& u = ctx.texture_unit;
+  const GLenum e = GLenum(numerics::truncate_to_int(p[0]));
+  if (pname == kCombineRgb || pname == kCombineAlpha) {
+    const bool alpha = pname == kCombineAlpha;
+    if (!valid_combine_mode(e, alpha)) return ctx.record_error(GL_INVALID_ENUM), true;
+    api::set_state(ctx, alpha ? u.combine_alpha : u.combine_rgb, e);
+    return true;
+  }
+  for (size_t i = 0; i < 3; ++i) {
+    if (pname == kSource0Rgb + i || pname == kSource0Alpha + i) {
+      if (!valid_combine_source(e)) return ctx.record_error(GL_INVALID_ENUM), true;
+      api::set_state(ctx, pname == kSource0Rgb + i ? u.source_rgb[i] : u.source_alpha[i], e);
+      return true;
+    }
+    if (pname == kOperand0Rgb + i || pname == kOperand0Alpha + i) {
+      const bool alpha = pname == kOperand0Alpha + i;
+      if (!valid_combine_operand(e, alpha)) return ctx.record_error(GL_INVALID_ENUM), true;
+      api::set_state(ctx, alpha ? u.operand_alpha[i] : u.operand_rgb[i], e);
+      return true;
+    }
+  }
+  return false;
+}
+
+// The GL_COMBINE state a glGetTexEnv pname names, or nullptr.
+const GLenum* combine_state(const TextureUnitState& u, GLenum pname) {
+  if (pname == kCombineRgb) return &u.combine_rgb;
+  if (pname == kCombineAlpha) return &u.combine_alpha;
+  for (size_t i = 0; i < 3; ++i) {
+    if (pname == kSource0Rgb + i) return &u.source_rgb[i];
+    if (pname == kSource0Alpha + i) return &u.source_alpha[i];
+    if (pname == kOperand0Rgb + i) return &u.operand_rgb[i];
+    if (pname == kOperand0Alpha + i) return &u.operand_alpha[i];
+  }
+  return nullptr;
 }
 
 void tex_env(Context& ctx, GLenum target, GLenum pname, const float* p) {
@@ -417,13 +486,14 @@ void tex_env(Context& ctx, GLenum target, GLenum pname, const float* p) {
     }
     case kRgbScale:
     case GL_ALPHA_SCALE: {
-      // set_combiner_scale: 1, 2 or 4. Kept for the queries: the legacy
-      // modes never scale (calculate_derived_texenv), GL_COMBINE is not
-      // implemented yet.
+      // set_combiner_scale: 1, 2 or 4 (GL_COMBINE only: the legacy modes
+      // never scale, calculate_derived_texenv).
       if (p[0] != 1.0f && p[0] != 2.0f && p[0] != 4.0f) return ctx.record_error(GL_INVALID_VALUE);
       return api::set_state(ctx, pname == kRgbScale ? u.rgb_scale : u.alpha_scale, p[0]);
     }
-    default: return ctx.record_error(GL_INVALID_ENUM);
+    default:
+      if (!combine_param(ctx, pname, p)) ctx.record_error(GL_INVALID_ENUM);
+      return;
   }
 }
 
@@ -459,6 +529,8 @@ void get_tex_env_entry(GLenum target, GLenum pname, T* params) {
       else
         params[c] = u.env_color[c];
     }
+  } else if (const GLenum* v = combine_state(u, pname)) {
+    *params = T(*v);
   } else {
     ctx->record_error(GL_INVALID_ENUM);
   }

@@ -44,6 +44,12 @@ struct TextureSampler {
   GLenum env_mode = GL_MODULATE;
   GLenum base_format = GL_RGBA;
   std::array<float, 4> env_color{};
+  // GL_COMBINE: modes, sources and operands of the three arguments, scales.
+  struct Combine {
+    GLenum mode_rgb, mode_alpha;
+    std::array<GLenum, 3> source_rgb, source_alpha, operand_rgb, operand_alpha;
+    float rgb_scale, alpha_scale;
+  } combine{};
   // min_img_filter != mag_img_filter: each quad picks its filter.
   bool per_quad_filter() const { return min_filter != mag_filter; }
   // The level of detail is needed at all (lp_build_sample_soa_code).
@@ -384,10 +390,102 @@ inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lo
   return lerp8(uint32_t(lod.weight) & 0xffu, c0, c1);
 }
 
+namespace combine_detail {
+
+// get_source for unit 0: the texel, the constant, or the primary colour
+// (which GL_PREVIOUS also is for the first unit).
+inline const float* source(GLenum src, const float (&tex)[4], const float (&color)[4],
+                           const std::array<float, 4>& constant) {
+  if (src == 0x1702 || src == GL_TEXTURE0) return tex;
+  if (src == 0x8576) return constant.data();
+  return color;
+}
+
+// emit_combine_source: the operand applied to channel c of the source.
+inline float operand(GLenum op, const float* src, int c) {
+  switch (op) {
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0f - src[c];
+    case GL_SRC_ALPHA: return src[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0f - src[3];
+    default: return src[c];
+  }
+}
+
+// emit_combine for one channel with its three arguments.
+inline float combine(GLenum mode, const float (&a)[3]) {
+  switch (mode) {
+    case GL_REPLACE: return a[0];
+    case GL_MODULATE: return a[0] * a[1];
+    case GL_ADD: return a[0] + a[1];
+    case 0x8574: return (a[0] + a[1]) + -0.5f;  // GL_ADD_SIGNED
+    case 0x8575: return a[0] * a[2] + a[1] * (1.0f - a[2]);  // GL_INTERPOLATE
+    case 0x84E7: return a[0] - a[1];  // GL_SUBTRACT
+    default: return a[0];
+  }
+}
+
+inline bool saturates(GLenum mode) {
+  return mode != GL_REPLACE && mode != GL_MODULATE && mode != 0x8575;
+}
+
+inline float sat(float v) { return v > 0.0f ? (v > 1.0f ? 1.0f : v) : 0.0f; }
+
+}  // namespace combine_detail
+
+// GL_COMBINE as emit_texenv builds it: the RGB and alpha combiners (DOT3
+// as 4 * dot3 of the biased arguments, lowered fdot3's order, smeared),
+// saturated unless a scale follows, then the scale and a saturation of all
+// four channels when either scale is not 1.
+inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float (&color)[4]) {
+  using namespace combine_detail;
+  const TextureSampler::Combine& k = t.combine;
+  const int nargs_rgb = k.mode_rgb == GL_REPLACE ? 1 : k.mode_rgb == 0x8575 ? 3 : 2;
+  const int nargs_alpha = k.mode_alpha == GL_REPLACE ? 1 : k.mode_alpha == 0x8575 ? 3 : 2;
+  float out[4];
+  const bool dot3 = k.mode_rgb == 0x86AE || k.mode_rgb == 0x86AF;
+  if (dot3) {
+    float d[2][3];
+    for (int i = 0; i < 2; ++i)
+      for (int c = 0; c < 3; ++c)
+        d[i][c] = operand(k.operand_rgb[size_t(i)],
+                          source(k.source_rgb[size_t(i)], tex, color, t.env_color), c) * 2.0f + -1.0f;
+    const float v = d[0][0] * d[1][0] + (d[0][1] * d[1][1] + d[0][2] * d[1][2]);
+    for (int c = 0; c < 3; ++c) out[c] = v;
+    if (k.mode_rgb == 0x86AF) out[3] = v;
+  } else {
+    for (int c = 0; c < 3; ++c) {
+      float a[3] = {0.0f, 0.0f, 0.0f};
+      for (int i = 0; i < nargs_rgb; ++i)
+        a[i] = operand(k.operand_rgb[size_t(i)], source(k.source_rgb[size_t(i)], tex, color, t.env_color), c);
+      out[c] = combine(k.mode_rgb, a);
+    }
+  }
+  const bool rgb_shift = k.rgb_scale != 1.0f, alpha_shift = k.alpha_scale != 1.0f;
+  const bool rgb_saturate = !rgb_shift && (dot3 || saturates(k.mode_rgb));
+  if (rgb_saturate)
+    for (int c = 0; c < 3; ++c) out[c] = sat(out[c]);
+  if (k.mode_rgb != 0x86AF) {
+    float a[3] = {0.0f, 0.0f, 0.0f};
+    for (int i = 0; i < nargs_alpha; ++i)
+      a[i] = operand(k.operand_alpha[size_t(i)], source(k.source_alpha[size_t(i)], tex, color, t.env_color), 3);
+    out[3] = combine(k.mode_alpha, a);
+    if (!alpha_shift && saturates(k.mode_alpha)) out[3] = sat(out[3]);
+  } else if (rgb_saturate) {
+    out[3] = sat(out[3]);  // DOT3_RGBA's alpha is the smeared dot
+  }
+  if (rgb_shift || alpha_shift) {
+    const float rs = rgb_shift ? k.rgb_scale : 1.0f, as = alpha_shift ? k.alpha_scale : 1.0f;
+    for (int c = 0; c < 3; ++c) out[c] = sat(out[c] * rs);
+    out[3] = sat(out[3] * as);
+  }
+  for (int c = 0; c < 4; ++c) color[c] = out[c];
+}
+
 // The texture environment for the texel and fragment colour
 // (calculate_derived_texenv's terms, emit_combine's float arithmetic:
 // INTERPOLATE as src0*src2 + src1*(1 - src2); ADD saturated).
 inline void apply_texture_env(const TextureSampler& t, const float (&tex)[4], float (&color)[4]) {
+  if (t.env_mode == 0x8570) return apply_combine(t, tex, color);  // GL_COMBINE
   const GLenum bf = t.base_format;
   const bool tex_rgb = bf != GL_ALPHA;                                // rgb from the texture
   const bool tex_alpha = bf != GL_LUMINANCE && bf != GL_RGB;          // alpha from it

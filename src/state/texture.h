@@ -87,7 +87,14 @@ struct TextureUnitState {
   GLenum env_mode = GL_MODULATE;
   std::array<float, 4> env_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped, as Mesa stores it
   float lod_bias = 0.0f;
-  float rgb_scale = 1.0f, alpha_scale = 1.0f;  // GL_COMBINE's, not used yet
+  // GL_COMBINE (GL 1.3): modes, sources and operands of the three
+  // arguments, and the scales; Mesa's defaults.
+  GLenum combine_rgb = GL_MODULATE, combine_alpha = GL_MODULATE;
+  std::array<GLenum, 3> source_rgb{0x1702, 0x8578, 0x8576};    // TEXTURE, PREVIOUS, CONSTANT
+  std::array<GLenum, 3> source_alpha{0x1702, 0x8578, 0x8576};
+  std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
+  std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  float rgb_scale = 1.0f, alpha_scale = 1.0f;
 };
 
 // Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for

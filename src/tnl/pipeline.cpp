@@ -277,6 +277,9 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.env_mode = ctx.texture_unit.env_mode;
   s.base_format = img.base_format;
   s.env_color = ctx.texture_unit.env_color;
+  const TextureUnitState& u = ctx.texture_unit;
+  s.combine = {u.combine_rgb,  u.combine_alpha, u.source_rgb, u.source_alpha,
+               u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
   return &s;
 }
 
