@@ -356,6 +356,7 @@ bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
       case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE:
       case GL_TEXTURE_ALPHA_SIZE: case GL_TEXTURE_LUMINANCE_SIZE: case GL_TEXTURE_INTENSITY_SIZE:
       case 0x8071: case 0x86A1:  // GL_TEXTURE_DEPTH, GL_TEXTURE_COMPRESSED
+      case 0x884A: case 0x88F1:  // GL_TEXTURE_DEPTH_SIZE, GL_TEXTURE_STENCIL_SIZE
         out = 0;
         return true;
       case GL_TEXTURE_INTERNAL_FORMAT: out = GL_RGBA; return true;
@@ -375,6 +376,7 @@ bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
     case GL_TEXTURE_LUMINANCE_SIZE: out = f->luminance; return true;
     case GL_TEXTURE_INTENSITY_SIZE: out = f->intensity; return true;
     case 0x86A1: out = 0; return true;  // GL_TEXTURE_COMPRESSED
+    case 0x884A: case 0x88F1: out = 0; return true;  // no depth or stencil bits
     default: return false;
   }
 }
