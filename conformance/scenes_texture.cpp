@@ -203,6 +203,7 @@ struct MipCase {
   float angle;
   int base_level, max_level;
   GLenum wrap = GL_REPEAT;
+  float min_lod = -1000.0f, max_lod = 1000.0f;
 };
 
 const MipCase kMipCases[] = {
@@ -216,6 +217,9 @@ const MipCase kMipCases[] = {
     {"tex_mip_base_max_level", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 0.0f, 1, 3},
     {"tex_mip_linear_linear_clamp", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 20.0f, 0, 1000, GL_CLAMP},
     {"tex_mip_nearest_nearest_clamp", 32, 32, GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST, 20.0f, 0, 1000, GL_CLAMP},
+    {"tex_mip_lod_clamp_linear", 32, 32, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, 10.0f, 0, 1000, GL_REPEAT, 1.5f, 3.25f},
+    {"tex_mip_lod_clamp_nearest", 32, 32, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR, 10.0f, 0, 1000, GL_REPEAT, 0.0f, 2.0f},
+    {"tex_mip_lod_equal", 32, 32, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST, 10.0f, 0, 1000, GL_REPEAT, 2.0f, 2.0f},
 };
 
 void draw_mip(const GLDispatch& gl, int w, int h, const MipCase& c) {
@@ -229,6 +233,8 @@ void draw_mip(const GLDispatch& gl, int w, int h, const MipCase& c) {
   gl.TexParameteri(GL_TEXTURE_2D, 0x813D, c.max_level);   // GL_TEXTURE_MAX_LEVEL
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(c.wrap));
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(c.wrap));
+  gl.TexParameterf(GL_TEXTURE_2D, 0x813A, c.min_lod);  // GL_TEXTURE_MIN_LOD
+  gl.TexParameterf(GL_TEXTURE_2D, 0x813B, c.max_lod);  // GL_TEXTURE_MAX_LOD
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   gl.Enable(GL_TEXTURE_2D);
   gl.Rotatef(c.angle, 0.0f, 0.0f, 1.0f);

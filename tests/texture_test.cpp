@@ -169,5 +169,27 @@ TEST(TextureVsMesa, ParametersAndEnvironment) {
   });
 }
 
+
+TEST(TextureVsMesa, GetTexImageFormats) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLint internal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA,
+                              GL_INTENSITY, GL_RGBA4, GL_RGB5_A1};
+    const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA};
+    const unsigned char src[16] = {200, 100, 50, 25, 10, 20, 30, 255, 0, 128, 255, 64, 77, 66, 55, 44};
+    for (GLint in : internal) {
+      t.gl.TexImage2D(GL_TEXTURE_2D, 0, in, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, src);
+      for (GLenum f : formats) {
+        unsigned char out[16] = {};
+        t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+        t.gl.GetTexImage(GL_TEXTURE_2D, 0, f, GL_UNSIGNED_BYTE, out);
+        std::string bytes;
+        for (unsigned char b : out) bytes += std::to_string(b) + " ";
+        t.note("internal " + std::to_string(in) + " as " + std::to_string(f), bytes);
+      }
+    }
+    t.error("get tex image");
+  });
+}
+
 }  // namespace
 }  // namespace fgltest

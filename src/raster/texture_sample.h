@@ -36,6 +36,11 @@ struct TextureSampler {
   GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;  // image filters
   GLenum mip_filter = GL_NONE;  // GL_NONE, GL_NEAREST or GL_LINEAR
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  // lp_sampler_static_sampler_state's lod flags (lp_bld_sample.c): the
+  // clamps apply when min_lod > 0 or max_lod < 15, both collapse to
+  // min_lod when equal; a non-zero bias is added after the log2.
+  float min_lod = 0.0f, max_lod = 1000.0f, lod_bias = 0.0f;
+  bool apply_min_lod = false, apply_max_lod = false, min_max_lod_equal = false;
   // llvmpipe's AoS path takes 8-bit unorm textures whose wrap modes are all
   // REPEAT or CLAMP_TO_EDGE (lp_is_simple_wrap_mode); others go through the
   // float SoA path (lp_bld_sample_soa.c), with the border colour.
@@ -341,10 +346,33 @@ struct LevelOfDetail {
   float fraction = 0.0f;  // the SoA path's
 };
 
+inline LevelOfDetail split_lod(const TextureSampler& t, float value, LevelOfDetail& lod);
+
 inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
   using namespace texture_detail;
   LevelOfDetail lod;
   const bool squared = !t.one_d;
+  const bool adjusted = t.apply_min_lod || t.apply_max_lod || t.lod_bias != 0.0f;
+  if (t.min_max_lod_equal || adjusted) {
+    // The general path: lod = 0.5 * fast_log2(rho^2) + bias, clamped;
+    // nearest mipmaps round it (lp_build_iround), linear ones split it.
+    float value = t.min_lod;
+    if (!t.min_max_lod_equal) {
+      const float rho2 = squared ? rho : rho * rho;
+      value = (float(((float_bits(rho2) >> 23) & 0xff) - 128) + mantissa_of(rho2)) * 0.5f;
+      if (t.lod_bias != 0.0f) value = value + t.lod_bias;
+      if (t.apply_max_lod) value = std::fmin(value, t.max_lod);
+      if (t.apply_min_lod) value = std::fmax(value, t.min_lod);
+    }
+    lod.minified = value > 0.0f;
+    if (t.mip_filter != GL_LINEAR) {
+      int level = iround(value);
+      level = level < 0 ? 0 : (level > t.last_level ? t.last_level : level);
+      lod.level0 = lod.level1 = t.mip_filter == GL_NEAREST ? level : 0;
+      return lod;
+    }
+    return split_lod(t, value, lod);
+  }
   if (t.mip_filter != GL_LINEAR) {
     // The special case without post-log2 adjustments: lp_build_ilog2_sqrt
     // (2D) or lp_build_ilog2 (1D), and rho > 1.
@@ -361,6 +389,13 @@ inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
   const float log2 = float(((float_bits(rho2) >> 23) & 0xff) - 128) + mantissa_of(rho2);
   const float value = log2 * 0.5f;
   lod.minified = value > 0.0f;
+  return split_lod(t, value, lod);
+}
+
+// lp_build_ifloor_fract and lp_build_linear_mip_levels: the two levels of
+// a linear mipmap filter and the weight of the second.
+inline LevelOfDetail split_lod(const TextureSampler& t, float value, LevelOfDetail& lod) {
+  using namespace texture_detail;
   const float floor_value = std::floor(value);
   int level0 = itrunc(floor_value), level1 = level0 + 1;
   float fpart = value - floor_value;

@@ -128,16 +128,42 @@ void get_texture_image(const Context& ctx, const TextureImage& img, GLenum forma
   const size_t bytes = packed_color_bytes(format, type);
   if (!pixels || bytes == 0) return;
   const ImageLayout l = image_layout(ctx.pack, img.width, bytes);
-  // A luminance or intensity texture read as luminance gives L, not the
-  // sum of three copies of it (the rebase swizzle of _mesa_GetTexImage).
+  // _mesa_GetTexImage's rebase: a luminance or intensity texture reads as
+  // (L, 0, 0, A), and luminance is taken from red alone (never the sum
+  // glReadPixels makes), so green and blue are zeroed for both.
   const bool single = img.base_format == GL_LUMINANCE || img.base_format == GL_LUMINANCE_ALPHA ||
                       img.base_format == GL_INTENSITY;
   const bool as_luminance = format == GL_LUMINANCE || format == GL_LUMINANCE_ALPHA;
+  // An intensity texture reads with alpha one.
+  const uint32_t alpha_one = img.base_format == GL_INTENSITY ? 0xff000000u : 0u;
+  // Read as luminance, channels stored in fewer than 8 bits go through
+  // _mesa_unorm_to_unorm (x * 255 / max); read as RGB(A) they keep the
+  // bit replication sampling sees (measured against Mesa).
+  int bits[4] = {8, 8, 8, 8};
+  if (const TextureFormat* f = find_texture_format(img.internal_format)) {
+    const int l8 = f->luminance ? f->luminance : f->intensity;
+    bits[0] = f->red ? f->red : l8;
+    bits[1] = f->green ? f->green : l8;
+    bits[2] = f->blue ? f->blue : l8;
+    bits[3] = f->alpha ? f->alpha : 8;
+  }
+  auto widen = [&](uint32_t t) {
+    for (int c = 0; c < 4; ++c) {
+      const int b = bits[c];
+      if (b <= 0 || b >= 8) continue;
+      const uint32_t q = ((t >> (8 * c)) & 0xffu) >> (8 - b);
+      const uint32_t v = q * 255u / ((1u << b) - 1u);
+      t = (t & ~(0xffu << (8 * c))) | (v << (8 * c));
+    }
+    return t;
+  };
   uint8_t* out = static_cast<uint8_t*>(pixels);
   for (int j = 0; j < img.height; ++j)
     for (int i = 0; i < img.width; ++i) {
       uint32_t t = img.texels[size_t(j) * size_t(img.width) + size_t(i)];
-      if (single && as_luminance) t &= 0xff0000ffu;
+      if (as_luminance) t = widen(t);
+      if (single || as_luminance) t &= 0xff0000ffu;
+      if (alpha_one) t |= alpha_one;
       pack_color(t, format, type, out + l.offset(i, j));
     }
 }

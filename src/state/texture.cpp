@@ -39,6 +39,24 @@ constexpr TextureFormat kTextureFormats[] = {
     {GL_RGBA4, GL_RGBA, 4, 4, 4, 4, 0, 0},
     {GL_RGB5_A1, GL_RGBA, 5, 5, 5, 1, 0, 0},
     {GL_RGBA8, GL_RGBA, 8, 8, 8, 8, 0, 0},
+    // Formats llvmpipe keeps in 10 or 16 bits a channel (and samples in
+    // float): stored here in 8 bits, an approximation, with the sizes
+    // Mesa reports for its formats.
+    {GL_RGB10, GL_RGB, 10, 10, 10, 0, 0, 0},
+    {GL_RGB12, GL_RGB, 16, 16, 16, 0, 0, 0},
+    {GL_RGB16, GL_RGB, 16, 16, 16, 0, 0, 0},
+    {GL_RGB10_A2, GL_RGBA, 10, 10, 10, 2, 0, 0},
+    {GL_RGBA12, GL_RGBA, 16, 16, 16, 16, 0, 0},
+    {GL_RGBA16, GL_RGBA, 16, 16, 16, 16, 0, 0},
+    {GL_ALPHA12, GL_ALPHA, 0, 0, 0, 16, 0, 0},
+    {GL_ALPHA16, GL_ALPHA, 0, 0, 0, 16, 0, 0},
+    {GL_LUMINANCE12, GL_LUMINANCE, 0, 0, 0, 0, 16, 0},
+    {GL_LUMINANCE16, GL_LUMINANCE, 0, 0, 0, 0, 16, 0},
+    {GL_LUMINANCE12_ALPHA4, GL_LUMINANCE_ALPHA, 0, 0, 0, 16, 16, 0},
+    {GL_LUMINANCE12_ALPHA12, GL_LUMINANCE_ALPHA, 0, 0, 0, 16, 16, 0},
+    {GL_LUMINANCE16_ALPHA16, GL_LUMINANCE_ALPHA, 0, 0, 0, 16, 16, 0},
+    {GL_INTENSITY12, GL_INTENSITY, 0, 0, 0, 0, 0, 16},
+    {GL_INTENSITY16, GL_INTENSITY, 0, 0, 0, 0, 0, 16},
 };
 
 int levels_for(int size) {

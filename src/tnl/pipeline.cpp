@@ -277,6 +277,15 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.env_mode = ctx.texture_unit.env_mode;
   s.base_format = img.base_format;
   s.env_color = ctx.texture_unit.env_color;
+  // st_convert_sampler / lp_sampler_static_sampler_state: min_lod is kept
+  // non-negative; the flags only matter when a level of detail is computed.
+  s.min_lod = std::fmax(t->params.min_lod, 0.0f);
+  s.max_lod = t->params.max_lod;
+  s.lod_bias = ctx.texture_unit.lod_bias;
+  const bool lod = s.mip_filter != GL_NONE || s.min_filter != s.mag_filter;
+  s.min_max_lod_equal = lod && s.min_lod == s.max_lod;
+  s.apply_min_lod = lod && !s.min_max_lod_equal && s.min_lod > 0.0f;
+  s.apply_max_lod = lod && !s.min_max_lod_equal && s.max_lod < 15.0f;
   const TextureUnitState& u = ctx.texture_unit;
   s.combine = {u.combine_rgb,  u.combine_alpha, u.source_rgb, u.source_alpha,
                u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
