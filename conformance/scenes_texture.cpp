@@ -619,6 +619,70 @@ void draw_combine(const GLDispatch& gl, int w, int h) {
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
+
+// Hostile texture coordinates: NaN, Inf, 1e30, denormals and q = 0 or
+// negative, through every wrap mode and filter, and a NaN texture matrix.
+void draw_hostile(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const float nan = std::nanf(""), inf = INFINITY;
+  gl.BindTexture(GL_TEXTURE_2D, 12);
+  const std::vector<uint8_t> img = checker_image(8, 4, 1);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  const float border[4] = {0.9f, 0.2f, 0.5f, 0.7f};
+  gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  gl.Enable(GL_TEXTURE_2D);
+  const GLenum wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, 0x812D, 0x8370};
+  const GLenum filters[] = {GL_NEAREST, GL_LINEAR};
+  const float bad[][4] = {{nan, 0.5f, 0.0f, 1.0f}, {inf, -inf, 0.0f, 1.0f}, {1e30f, -1e30f, 0.0f, 1.0f},
+                          {1e-40f, 0.5f, 0.0f, 0.0f}, {0.5f, 0.5f, 0.0f, -1.0f}, {0.3f, nan, 0.0f, nan}};
+  int k = 0;
+  for (GLenum wrap : wraps)
+    for (GLenum filter : filters) {
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GLint(wrap));
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GLint(wrap));
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(filter));
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GLint(filter));
+      const float x = -1.0f + 0.2f * float(k % 10), y = -1.0f + 0.4f * float(k / 10);
+      gl.Begin(GL_TRIANGLES);
+      for (int v = 0; v < 3; ++v) {
+        const float* t = bad[(k + v) % 6];
+        gl.TexCoord4f(t[0], t[1], t[2], t[3]);
+        gl.Vertex2f(x + (v == 1 ? 0.2f : 0.0f), y + (v == 2 ? 0.4f : 0.0f));
+      }
+      gl.End();
+      ++k;
+    }
+  // A mipmapped texture under NaN and huge derivatives, and a NaN matrix.
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  upload_mipmaps(gl, GL_TEXTURE_2D, 8, 4);
+  gl.Begin(GL_TRIANGLES);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(-1.0f, 0.0f);
+  gl.TexCoord2f(1e20f, 0.0f);
+  gl.Vertex2f(0.0f, 0.0f);
+  gl.TexCoord2f(nan, 1e-30f);
+  gl.Vertex2f(-1.0f, 1.0f);
+  gl.End();
+  gl.MatrixMode(GL_TEXTURE);
+  const float m[16] = {nan, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, inf, 0, 1};
+  gl.LoadMatrixf(m);
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Begin(GL_TRIANGLES);
+  gl.TexCoord2f(0.0f, 0.0f);
+  gl.Vertex2f(0.0f, 0.0f);
+  gl.TexCoord2f(1.0f, 0.0f);
+  gl.Vertex2f(1.0f, 0.0f);
+  gl.TexCoord2f(0.0f, 1.0f);
+  gl.Vertex2f(0.0f, 1.0f);
+  gl.End();
+  gl.MatrixMode(GL_TEXTURE);
+  gl.LoadIdentity();
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -641,6 +705,7 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("tex_lines_points_alpha", 64, 64, draw_lines_points_alpha));
   scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
   scenes.push_back(make("tex_env_combine", 64, 64, draw_combine));
+  scenes.push_back(make("tex_hostile_coordinates", 64, 64, draw_hostile));
   scenes.push_back(make("tex_gen_object_eye", 64, 64, [](const GLDispatch& gl, int w, int h) {
     draw_texgen(gl, w, h, false);
   }));

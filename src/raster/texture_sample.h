@@ -71,6 +71,11 @@ inline int32_t itrunc(float x) { return _mm_cvtt_ss2si(_mm_set_ss(x)); }
 
 inline bool is_pot(int n) { return (n & (n - 1)) == 0; }
 
+// lp_build_min/lp_build_max on floats (minps/maxps): the second operand
+// when either is NaN.
+inline float min_ps(float a, float b) { return a < b ? a : b; }
+inline float max_ps(float a, float b) { return a > b ? a : b; }
+
 // lp_build_fract_safe: x - floor(x), kept below 1.
 inline float fract_safe(float x) {
   const float f = x - std::floor(x);
@@ -249,8 +254,8 @@ inline Axis wrap_linear(float s, int len, GLenum wrap) {
       }
       return a;
     case GL_CLAMP: {
-      float c = s * lf;
-      c = std::fmin(std::fmax(c, 0.0f), lf);
+      // lp_build_clamp: min first, so a NaN becomes the length.
+      const float c = texture_detail::max_ps(texture_detail::min_ps(s * lf, lf), 0.0f);
       return floor_fract(c - 0.5f);
     }
     case 0x812F: {  // GL_CLAMP_TO_EDGE
@@ -325,13 +330,14 @@ inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum
 // size first; 1D textures keep the approximation max(|dsdx|, |dsdy|) * w.
 inline float quad_rho(const TextureSampler& t, float s_tl, float t_tl, float s_tr, float t_tr,
                       float s_bl, float t_bl) {
+  using texture_detail::max_ps;
   const TextureLevel& base = t.level[0];
   const float w = float(base.width), h = float(base.height);
-  if (t.one_d) return std::fmax(std::fabs(s_tr - s_tl), std::fabs(s_bl - s_tl)) * w;
+  if (t.one_d) return max_ps(std::fabs(s_tr - s_tl), std::fabs(s_bl - s_tl)) * w;
   const float dsdx = (s_tr - s_tl) * w, dsdy = (s_bl - s_tl) * w;
   const float dtdx = (t_tr - t_tl) * h, dtdy = (t_bl - t_tl) * h;
   const float rho_x = dsdx * dsdx + dtdx * dtdx, rho_y = dsdy * dsdy + dtdy * dtdy;
-  return std::fmax(rho_x, rho_y);
+  return max_ps(rho_x, rho_y);
 }
 
 // What lp_build_lod_selector and the mip level helpers make of a quad's rho
@@ -361,8 +367,8 @@ inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
       const float rho2 = squared ? rho : rho * rho;
       value = (float(((float_bits(rho2) >> 23) & 0xff) - 128) + mantissa_of(rho2)) * 0.5f;
       if (t.lod_bias != 0.0f) value = value + t.lod_bias;
-      if (t.apply_max_lod) value = std::fmin(value, t.max_lod);
-      if (t.apply_min_lod) value = std::fmax(value, t.min_lod);
+      if (t.apply_max_lod) value = min_ps(value, t.max_lod);
+      if (t.apply_min_lod) value = max_ps(value, t.min_lod);
     }
     lod.minified = value > 0.0f;
     if (t.mip_filter != GL_LINEAR) {

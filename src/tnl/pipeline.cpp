@@ -251,7 +251,10 @@ std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base
       default: break;
     }
   }
-  for (float& v : c) v = std::fmin(std::fmax(v, 0.0f), 1.0f);
+  for (float& v : c) {  // lp_build_clamp: min, then max (NaN to 1)
+    v = v < 1.0f ? v : 1.0f;
+    v = v > 0.0f ? v : 0.0f;
+  }
   return c;
 }
 
