@@ -683,6 +683,26 @@ void draw_hostile(const GLDispatch& gl, int w, int h) {
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
+
+// GL_GENERATE_MIPMAP: the levels made from the base level, sampled with
+// the linear mipmap filter over a receding floor.
+void draw_generated_mipmaps(const GLDispatch& gl, int w, int h, int tw, int th) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 50.0);
+  clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_2D, 13);
+  gl.TexParameteri(GL_TEXTURE_2D, 0x8191, GL_TRUE);  // GL_GENERATE_MIPMAP
+  const std::vector<uint8_t> img = checker_image(tw, th, 3);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  gl.Enable(GL_TEXTURE_2D);
+  receding_floor(gl, 16.0f);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.TexParameteri(GL_TEXTURE_2D, 0x8191, GL_FALSE);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -706,6 +726,12 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
   scenes.push_back(make("tex_env_combine", 64, 64, draw_combine));
   scenes.push_back(make("tex_hostile_coordinates", 64, 64, draw_hostile));
+  scenes.push_back(make("tex_generate_mipmap", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_generated_mipmaps(gl, w, h, 32, 32);
+  }));
+  scenes.push_back(make("tex_generate_mipmap_npot", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_generated_mipmaps(gl, w, h, 24, 10);
+  }));
   scenes.push_back(make("tex_gen_object_eye", 64, 64, [](const GLDispatch& gl, int w, int h) {
     draw_texgen(gl, w, h, false);
   }));

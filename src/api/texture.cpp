@@ -101,6 +101,14 @@ bool allocate_image(TextureImage& img, const TextureFormat& f, GLint internal_fo
   return true;
 }
 
+// teximage/texsubimage: GL_GENERATE_MIPMAP remakes the levels below a
+// changed base level (while it is below GL_TEXTURE_MAX_LEVEL).
+void maybe_generate_mipmaps(Context& ctx, TextureObject& t, int level) {
+  const TextureParams& p = t.params;
+  if (!p.generate_mipmap || level != p.base_level || level >= p.max_level) return;
+  if (!raster::generate_mipmaps(t)) ctx.record_error(GL_OUT_OF_MEMORY);
+}
+
 void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint internal_format,
                int width, int height, GLint border, raster::ClientImage image) {
   if (dimensions_of(target) != dims) return ctx.record_error(GL_INVALID_ENUM);
@@ -132,6 +140,7 @@ void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint interna
   image.width = img.width;
   image.height = img.height;
   raster::store_texture_image(ctx, f, image, 0, 0, img);
+  maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
@@ -153,6 +162,7 @@ void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int x, in
   image.width = width;
   image.height = height;
   raster::store_texture_image(ctx, *find_texture_format(img.internal_format), image, x, y, img);
+  maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
@@ -174,6 +184,7 @@ void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum i
   if (!allocate_image(img, *f, GLint(internal_format), width, height, border))
     return ctx.record_error(GL_OUT_OF_MEMORY);
   raster::copy_texture_image(ctx, *f, x + border, y + border, img.width, img.height, 0, 0, img);
+  maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
@@ -195,6 +206,7 @@ void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int 
   raster::flush_bitmap_cache(ctx);
   raster::copy_texture_image(ctx, *find_texture_format(img.internal_format), x, y, width, height,
                              xoffset, yoffset, img);
+  maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 
 #include "numerics/numerics.h"
 #include "raster/draw_target.h"
@@ -166,6 +167,46 @@ void get_texture_image(const Context& ctx, const TextureImage& img, GLenum forma
       if (alpha_one) t |= alpha_one;
       pack_color(t, format, type, out + l.offset(i, j));
     }
+}
+
+bool generate_mipmaps(TextureObject& t) {
+  const int base = t.params.base_level;
+  if (base < 0 || base >= kMaxTextureLevels || !t.images[size_t(base)].defined()) return true;
+  const bool is_1d = t.target == GL_TEXTURE_1D;
+  const TextureImage& b = t.images[size_t(base)];
+  int size = std::max(b.width, is_1d ? 1 : b.height), levels = 0;
+  while (size > 1) size /= 2, ++levels;
+  const int last = std::min({base + levels, t.params.max_level, kMaxTextureLevels - 1});
+  // The blit samples the level above with the linear filter at each
+  // destination texel's centre, CLAMP_TO_EDGE, through llvmpipe's AoS path.
+  TextureSampler blit;
+  blit.one_d = is_1d;
+  blit.wrap_s = blit.wrap_t = GL_CLAMP_TO_EDGE;
+  for (int level = base + 1; level <= last; ++level) {
+    const TextureImage& src = t.images[size_t(level - 1)];
+    TextureImage& dst = t.images[size_t(level)];
+    const int w = std::max(src.width / 2, 1), h = is_1d ? 1 : std::max(src.height / 2, 1);
+    dst = TextureImage{};
+    dst.width = w;
+    dst.height = h;
+    dst.internal_format = src.internal_format;
+    dst.base_format = src.base_format;
+    try {
+      dst.texels.assign(size_t(w) * size_t(h), 0u);
+    } catch (const std::bad_alloc&) {
+      dst = TextureImage{};
+      return false;
+    }
+    const TextureLevel from{src.texels.data(), src.width, src.height};
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const float s = (float(i) + 0.5f) / float(w), tc = (float(j) + 0.5f) / float(h);
+        dst.texels[size_t(j) * size_t(w) + size_t(i)] =
+            texture_detail::sample_linear(blit, from, s, tc);
+      }
+  }
+  ++t.serial;
+  return true;
 }
 
 }  // namespace fgl::raster

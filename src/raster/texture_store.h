@@ -19,6 +19,12 @@ void store_texture_image(const Context& ctx, const TextureFormat& format, const 
 void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
                         int width, int height, int x, int y, TextureImage& img);
 
+// GL_GENERATE_MIPMAP after the base level changed (st_generate_mipmap):
+// the levels below it down to 1x1 (or GL_TEXTURE_MAX_LEVEL) made as
+// util_gen_mipmap makes them, each a linear-filtered blit of the level
+// above. False when memory ran out.
+bool generate_mipmaps(TextureObject& t);
+
 // Packs the image in the colour format and type (checked) under the pack state.
 void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
                        void* pixels);
