@@ -703,6 +703,55 @@ void draw_generated_mipmaps(const GLDispatch& gl, int w, int h, int tw, int th) 
   gl.BindTexture(GL_TEXTURE_2D, 0);
 }
 
+
+// GL_SPHERE_MAP on a lit sphere, with GL_NORMALIZE and without, and a
+// rescaled one (eye-space lighting is forced by the texgen).
+void draw_sphere_map(const GLDispatch& gl, int w, int h, GLenum normal_mode, bool lit) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 20.0);
+  clear_all(gl, 0.1f, 0.1f, 0.2f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.BindTexture(GL_TEXTURE_2D, 14);
+  const std::vector<uint8_t> img = gradient_image(16, 16);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  gl.Enable(GL_TEXTURE_GEN_S);
+  gl.Enable(GL_TEXTURE_GEN_T);
+  if (normal_mode) gl.Enable(normal_mode);
+  if (lit) {
+    gl.Enable(GL_LIGHTING);
+    gl.Enable(GL_LIGHT0);
+  }
+  gl.Translatef(0.2f, -0.1f, -4.0f);
+  gl.Rotatef(25.0f, 1.0f, 0.4f, 0.0f);
+  gl.Scalef(1.3f, 1.3f, 1.3f);
+  for (int j = 0; j < 8; ++j) {
+    gl.Begin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 16; ++i)
+      for (int e = 0; e < 2; ++e) {
+        const float th = 3.14159f * float(j + e) / 8.0f, ph = 6.28318f * float(i) / 16.0f;
+        const float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+        gl.Normal3f(x * 2.0f, y * 2.0f, z * 2.0f);
+        gl.Vertex3f(x, y, z);
+      }
+    gl.End();
+  }
+  if (lit) {
+    gl.Disable(GL_LIGHT0);
+    gl.Disable(GL_LIGHTING);
+  }
+  if (normal_mode) gl.Disable(normal_mode);
+  gl.Disable(GL_TEXTURE_GEN_S);
+  gl.Disable(GL_TEXTURE_GEN_T);
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.Disable(GL_DEPTH_TEST);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+}
+
 }  // namespace
 
 void add_texture_scenes(std::vector<Scene>& scenes) {
@@ -726,6 +775,16 @@ void add_texture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("tex_sub_and_copy", 64, 64, draw_sub_and_copy));
   scenes.push_back(make("tex_env_combine", 64, 64, draw_combine));
   scenes.push_back(make("tex_hostile_coordinates", 64, 64, draw_hostile));
+  scenes.push_back(make("tex_gen_sphere_map", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_sphere_map(gl, w, h, 0, false);
+  }));
+  scenes.push_back(make("tex_gen_sphere_map_normalize_lit", 64, 64,
+                        [](const GLDispatch& gl, int w, int h) {
+                          draw_sphere_map(gl, w, h, GL_NORMALIZE, true);
+                        }));
+  scenes.push_back(make("tex_gen_sphere_map_rescale", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_sphere_map(gl, w, h, GL_RESCALE_NORMAL, false);
+  }));
   scenes.push_back(make("tex_generate_mipmap", 64, 64, [](const GLDispatch& gl, int w, int h) {
     draw_generated_mipmaps(gl, w, h, 32, 32);
   }));

@@ -7,6 +7,7 @@
 #include "numerics/lanes.h"
 #include "numerics/numerics.h"
 #include "tnl/assembly.h"
+#include "tnl/pipeline.h"
 
 namespace fgl::tnl {
 
@@ -55,6 +56,8 @@ void normalize3fv(float* v) {
   }
 }
 
+}  // namespace
+
 // update_modelview_scale (light.c).
 float normal_scale(const TrackedMatrix& mv, bool eye_space) {
   if (mv.is_length_preserving()) return 1.0f;
@@ -63,6 +66,8 @@ float normal_scale(const TrackedMatrix& mv, bool eye_space) {
   if (f < 1e-12f) f = 1.0f;
   return eye_space ? 1.0f / std::sqrt(f) : std::sqrt(f);
 }
+
+namespace {
 
 // light.c _mesa_update_lighting + _mesa_update_tnl_spaces.
 bool need_eye_coords(const LightingState& lt, const TrackedMatrix& mv) {
@@ -131,7 +136,7 @@ LightingSetup setup_lighting(Context& ctx) {
   mv.analyse();
   s.modelview = mv.m;
   s.modelview_inverse = mv.inv;
-  s.eye_space = need_eye_coords(lt, mv);
+  s.eye_space = need_eye_coords(lt, mv) || texgen_needs_eye_coords(ctx);
   s.normal_scale = normal_scale(mv, s.eye_space);
   s.normalize = ctx.transform.normalize;
   s.rescale = ctx.transform.rescale_normal;

@@ -112,4 +112,7 @@ struct LightingSetup {
 
 LightingSetup setup_lighting(Context& ctx);
 
+// STATE_NORMAL_SCALE (light.c update_modelview_scale).
+float normal_scale(const TrackedMatrix& mv, bool eye_space);
+
 }  // namespace fgl::tnl

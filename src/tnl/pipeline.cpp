@@ -202,21 +202,6 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
   for (; i < count; ++i) light_one(i);
 }
 
-// The texture the unit samples (update_texture_state for fixed function:
-// the enabled targets from 2D down to 1D, the first complete one; an
-// incomplete texture leaves the unit disabled). nullptr: no texturing.
-const TextureObject* current_texture(const Context& ctx) {
-  const TextureUnitState& u = ctx.texture_unit;
-  auto complete = [&](bool enabled, const std::shared_ptr<TextureObject>& bound,
-                      GLenum target) -> const TextureObject* {
-    if (!enabled) return nullptr;
-    const TextureObject* t = bound ? bound.get() : ctx.shared->default_texture(target).get();
-    return texture_complete(*t) ? t : nullptr;
-  };
-  if (const TextureObject* t = complete(u.enabled_2d, u.binding_2d, GL_TEXTURE_2D)) return t;
-  return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
-}
-
 // A minification filter as the state tracker splits it (st_atom_sampler.c
 // gl_filter_to_img_filter, gl_filter_to_mip_filter).
 GLenum image_filter(GLenum filter) {
@@ -298,25 +283,66 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
 // build_texture_transform's texgen: each enabled coordinate the DP4 of the
 // object or eye position with its plane, summed as llvmpipe's lowered
 // fdot4 sums, x*x' + (y*y' + (z*z' + w*w')), nothing fused. The eye
-// position is the modelview's MUL/MAD chain (get_eye_position). Not
-// followed yet: GL_SPHERE_MAP (the coordinate passes through).
+// position is the modelview's MUL/MAD chain (get_eye_position).
 float texgen_dot(const Vec4& v, const std::array<float, 4>& p) {
   return v[0] * p[0] + (v[1] * p[1] + (v[2] * p[2] + v[3] * p[3]));
 }
 
-Vec4 generate_texcoord(const Context& ctx, const Vec4& object, Vec4 t) {
+// fdot3 summed from the last component, as the lighting's.
+float dot3_reversed(const Vec4& a, const Vec4& b) {
+  return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0];
+}
+
+// build_sphere_texgen: u = normalize(eye), r = u - 2(n.u)n,
+// m = rsq(r + (0,0,1))^2 / 2, s,t = r * m + 1/2, the normal transformed
+// as get_transformed_normal does in eye space (STATE_MODELVIEW_MATRIX_INVTRANS
+// rows, then GL_NORMALIZE or GL_RESCALE_NORMAL).
+Vec4 sphere_map(const Context& ctx, const Vec4& eye, const Vec3& n) {
+  const float* inv = ctx.modelview.top().inv.m.data();
+  Vec4 nt{0.0f, 0.0f, 0.0f, 0.0f};
+  for (int r = 0; r < 3; ++r)
+    nt[size_t(r)] = (n[2] * inv[4 * r + 2] + n[1] * inv[4 * r + 1]) + n[0] * inv[4 * r];
+  auto scale = [](Vec4 v, float k) {
+    for (float& c : v) c = c * k;
+    return v;
+  };
+  if (ctx.transform.normalize) {
+    nt = scale(nt, numerics::rsq(dot3_reversed(nt, nt)));
+  } else if (ctx.transform.rescale_normal) {
+    nt = scale(nt, normal_scale(ctx.modelview.top(), true));
+  }
+  const Vec4 u = scale(eye, numerics::rsq(dot3_reversed(eye, eye)));
+  float d = dot3_reversed(nt, u);
+  d = d + d;
+  Vec4 r;
+  for (size_t c = 0; c < 4; ++c) r[c] = -d * nt[c] + u[c];
+  const Vec4 r1{r[0], r[1], r[2] + 1.0f, r[3]};
+  const float inv_m = numerics::rsq(dot3_reversed(r1, r1)) * 0.5f;
+  return {r[0] * inv_m + 0.5f, r[1] * inv_m + 0.5f, 0.0f, 0.0f};
+}
+
+Vec4 generate_texcoord(const Context& ctx, const Vec4& object, const Vec3& normal, Vec4 t) {
   const TextureUnitState& u = ctx.texture_unit;
   bool have_eye = false;
   Vec4 eye{};
+  auto eye_position = [&]() -> const Vec4& {
+    if (!have_eye) eye = transform_point(ctx.modelview.top().m, object.data());
+    have_eye = true;
+    return eye;
+  };
+  bool have_sphere = false;
+  Vec4 sphere{};
   for (size_t j = 0; j < 4; ++j) {
     const TexGen& g = u.gen[j];
     if (!g.enabled) continue;
     if (g.mode == GL_OBJECT_LINEAR) {
       t[j] = texgen_dot(object, g.object_plane);
     } else if (g.mode == GL_EYE_LINEAR) {
-      if (!have_eye) eye = transform_point(ctx.modelview.top().m, object.data());
-      have_eye = true;
-      t[j] = texgen_dot(eye, g.eye_plane);
+      t[j] = texgen_dot(eye_position(), g.eye_plane);
+    } else if (g.mode == GL_SPHERE_MAP && j < 2) {
+      if (!have_sphere) sphere = sphere_map(ctx, eye_position(), normal);
+      have_sphere = true;
+      t[j] = sphere[j];
     }
   }
   return t;
@@ -356,7 +382,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     if (feedback_texcoords) {
       const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
-      const Vec4 g = texgen ? generate_texcoord(ctx, batch.position[i], t) : t;
+      const Vec4 g = texgen ? generate_texcoord(ctx, batch.position[i], batch.normal[i], t) : t;
       const Vec4 tt = texture_matrix ? transform_point(texmat, g.data()) : g;
       v.win.texcoord = {tt[0], tt[1], tt[2], tt[3]};
     }
@@ -933,6 +959,25 @@ void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key) {
   if (!ctx.fog.color_sum) return;
   key.separate_specular = key.constant_spec = true;
   clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
+}
+
+const TextureObject* current_texture(const Context& ctx) {
+  const TextureUnitState& u = ctx.texture_unit;
+  auto complete = [&](bool enabled, const std::shared_ptr<TextureObject>& bound,
+                      GLenum target) -> const TextureObject* {
+    if (!enabled) return nullptr;
+    const TextureObject* t = bound ? bound.get() : ctx.shared->default_texture(target).get();
+    return texture_complete(*t) ? t : nullptr;
+  };
+  if (const TextureObject* t = complete(u.enabled_2d, u.binding_2d, GL_TEXTURE_2D)) return t;
+  return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
+}
+
+bool texgen_needs_eye_coords(const Context& ctx) {
+  if (!current_texture(ctx)) return false;
+  for (const TexGen& g : ctx.texture_unit.gen)
+    if (g.enabled && (g.mode == GL_EYE_LINEAR || g.mode == GL_SPHERE_MAP)) return true;
+  return false;
 }
 
 raster::RasterKey fragment_key(const Context& ctx) {

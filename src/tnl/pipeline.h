@@ -18,6 +18,16 @@ enum class DrawKind { kLinear, kIndexed };
 // shading, offset and facing. Call after ctx.validate().
 raster::RasterKey fragment_key(const Context& ctx);
 
+// The texture the unit samples (update_texture_state for fixed function:
+// the enabled targets from 2D down to 1D, the first complete one; an
+// incomplete texture leaves the unit disabled). nullptr: no texturing.
+const TextureObject* current_texture(const Context& ctx);
+
+// Texture coordinate generation that needs eye coordinates
+// (TEXGEN_NEED_EYE_COORD: eye-linear or sphere-map coordinates of a unit
+// that samples), which makes Mesa light in eye space too.
+bool texgen_needs_eye_coords(const Context& ctx);
+
 // GL_COLOR_SUM in an unlit draw without a secondary colour attribute: the
 // fixed-function fragment program reads the current secondary colour as a
 // constant (STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED of COLOR1), which the key
