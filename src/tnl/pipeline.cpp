@@ -1,6 +1,7 @@
 #include "tnl/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "numerics/numerics.h"
@@ -8,6 +9,7 @@
 #include "raster/bitmap.h"
 #include "raster/draw_target.h"
 #include "raster/rasterizer.h"
+#include "state/shared.h"
 #include "tnl/assembly.h"
 #include "tnl/clip.h"
 #include "tnl/feedback.h"
@@ -200,6 +202,152 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
   for (; i < count; ++i) light_one(i);
 }
 
+// A minification filter as the state tracker splits it (st_atom_sampler.c
+// gl_filter_to_img_filter, gl_filter_to_mip_filter).
+GLenum image_filter(GLenum filter) {
+  return filter == GL_LINEAR || filter == GL_LINEAR_MIPMAP_NEAREST ||
+                 filter == GL_LINEAR_MIPMAP_LINEAR
+             ? GL_LINEAR
+             : GL_NEAREST;
+}
+
+GLenum mip_filter(GLenum filter) {
+  switch (filter) {
+    case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: return GL_NEAREST;
+    case GL_NEAREST_MIPMAP_LINEAR: case GL_LINEAR_MIPMAP_LINEAR: return GL_LINEAR;
+    default: return GL_NONE;
+  }
+}
+
+bool simple_wrap(GLenum wrap) { return wrap == GL_REPEAT || wrap == GL_CLAMP_TO_EDGE; }
+
+// The border colour as the sampler gets it: st_translate_color for the
+// base format when it is not all zero, then llvmpipe's clamp to [0, 1]
+// for unorm formats (lp_build_clamp_border_color).
+std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base_format) {
+  std::array<float, 4> c = given;
+  if (c != std::array<float, 4>{}) {
+    switch (base_format) {
+      case GL_RGB: c[3] = 1.0f; break;
+      case GL_ALPHA: c[0] = c[1] = c[2] = 0.0f; break;
+      case GL_LUMINANCE: c[1] = c[2] = c[0]; c[3] = 1.0f; break;
+      case GL_LUMINANCE_ALPHA: c[1] = c[2] = c[0]; break;
+      case GL_INTENSITY: c[1] = c[2] = c[3] = c[0]; break;
+      default: break;
+    }
+  }
+  for (float& v : c) {  // lp_build_clamp: min, then max (NaN to 1)
+    v = v < 1.0f ? v : 1.0f;
+    v = v > 0.0f ? v : 0.0f;
+  }
+  return c;
+}
+
+const raster::TextureSampler* texture_sampler(const Context& ctx) {
+  const TextureObject* t = current_texture(ctx);
+  if (!t) return nullptr;
+  const int base = t->params.base_level;
+  const TextureImage& img = t->images[size_t(base)];
+  raster::TextureSampler& s = ctx.texture_sampler;
+  s.last_level = texture_last_level(*t) - base;
+  for (int i = 0; i <= s.last_level; ++i) {
+    const TextureImage& level = t->images[size_t(base + i)];
+    s.level[size_t(i)] = {level.texels.data(), level.width, level.height};
+  }
+  s.one_d = t->target == GL_TEXTURE_1D;
+  s.min_filter = image_filter(t->params.min_filter);
+  s.mip_filter = mip_filter(t->params.min_filter);
+  s.mag_filter = t->params.mag_filter;
+  s.wrap_s = t->params.wrap_s;
+  s.wrap_t = t->params.wrap_t;
+  s.soa = !simple_wrap(s.wrap_s) || (!s.one_d && !simple_wrap(s.wrap_t));
+  s.border = border_color(t->params.border_color, img.base_format);
+  s.env_mode = ctx.texture_unit.env_mode;
+  s.base_format = img.base_format;
+  s.env_color = ctx.texture_unit.env_color;
+  // st_convert_sampler / lp_sampler_static_sampler_state: min_lod is kept
+  // non-negative; the flags only matter when a level of detail is computed.
+  s.min_lod = std::fmax(t->params.min_lod, 0.0f);
+  s.max_lod = t->params.max_lod;
+  s.lod_bias = ctx.texture_unit.lod_bias;
+  const bool lod = s.mip_filter != GL_NONE || s.min_filter != s.mag_filter;
+  s.min_max_lod_equal = lod && s.min_lod == s.max_lod;
+  s.apply_min_lod = lod && !s.min_max_lod_equal && s.min_lod > 0.0f;
+  s.apply_max_lod = lod && !s.min_max_lod_equal && s.max_lod < 15.0f;
+  const TextureUnitState& u = ctx.texture_unit;
+  s.combine = {u.combine_rgb,  u.combine_alpha, u.source_rgb, u.source_alpha,
+               u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
+  return &s;
+}
+
+// build_texture_transform's texgen: each enabled coordinate the DP4 of the
+// object or eye position with its plane, summed as llvmpipe's lowered
+// fdot4 sums, x*x' + (y*y' + (z*z' + w*w')), nothing fused. The eye
+// position is the modelview's MUL/MAD chain (get_eye_position).
+float texgen_dot(const Vec4& v, const std::array<float, 4>& p) {
+  return v[0] * p[0] + (v[1] * p[1] + (v[2] * p[2] + v[3] * p[3]));
+}
+
+// fdot3 summed from the last component, as the lighting's.
+float dot3_reversed(const Vec4& a, const Vec4& b) {
+  return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0];
+}
+
+// build_sphere_texgen: u = normalize(eye), r = u - 2(n.u)n,
+// m = rsq(r + (0,0,1))^2 / 2, s,t = r * m + 1/2, the normal transformed
+// as get_transformed_normal does in eye space (STATE_MODELVIEW_MATRIX_INVTRANS
+// rows, then GL_NORMALIZE or GL_RESCALE_NORMAL).
+Vec4 sphere_map(const Context& ctx, const Vec4& eye, const Vec3& n) {
+  const float* inv = ctx.modelview.top().inv.m.data();
+  Vec4 nt{0.0f, 0.0f, 0.0f, 0.0f};
+  for (int r = 0; r < 3; ++r)
+    nt[size_t(r)] = (n[2] * inv[4 * r + 2] + n[1] * inv[4 * r + 1]) + n[0] * inv[4 * r];
+  auto scale = [](Vec4 v, float k) {
+    for (float& c : v) c = c * k;
+    return v;
+  };
+  if (ctx.transform.normalize) {
+    nt = scale(nt, numerics::rsq(dot3_reversed(nt, nt)));
+  } else if (ctx.transform.rescale_normal) {
+    nt = scale(nt, normal_scale(ctx.modelview.top(), true));
+  }
+  const Vec4 u = scale(eye, numerics::rsq(dot3_reversed(eye, eye)));
+  float d = dot3_reversed(nt, u);
+  d = d + d;
+  Vec4 r;
+  for (size_t c = 0; c < 4; ++c) r[c] = -d * nt[c] + u[c];
+  const Vec4 r1{r[0], r[1], r[2] + 1.0f, r[3]};
+  const float inv_m = numerics::rsq(dot3_reversed(r1, r1)) * 0.5f;
+  return {r[0] * inv_m + 0.5f, r[1] * inv_m + 0.5f, 0.0f, 0.0f};
+}
+
+Vec4 generate_texcoord(const Context& ctx, const Vec4& object, const Vec3& normal, Vec4 t) {
+  const TextureUnitState& u = ctx.texture_unit;
+  bool have_eye = false;
+  Vec4 eye{};
+  auto eye_position = [&]() -> const Vec4& {
+    if (!have_eye) eye = transform_point(ctx.modelview.top().m, object.data());
+    have_eye = true;
+    return eye;
+  };
+  bool have_sphere = false;
+  Vec4 sphere{};
+  for (size_t j = 0; j < 4; ++j) {
+    const TexGen& g = u.gen[j];
+    if (!g.enabled) continue;
+    if (g.mode == GL_OBJECT_LINEAR) {
+      t[j] = texgen_dot(object, g.object_plane);
+    } else if (g.mode == GL_EYE_LINEAR) {
+      t[j] = texgen_dot(eye_position(), g.eye_plane);
+    } else if (g.mode == GL_SPHERE_MAP && j < 2) {
+      if (!have_sphere) sphere = sphere_map(ctx, eye_position(), normal);
+      have_sphere = true;
+      t[j] = sphere[j];
+    }
+  }
+  return t;
+}
+
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
@@ -212,8 +360,14 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
   // Feedback's texture coordinate: each vertex's when the batch kept them,
   // else the current one (decided once, not per vertex).
-  const bool feedback_texcoords = ctx.render_mode == GL_FEEDBACK;
+  const bool feedback_texcoords = ctx.keeps_texcoords();
   const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
+  // build_texture_transform: the texture matrix of an enabled unit that is
+  // not the identity, as a MUL/MAD chain like the position.
+  const bool textured = current_texture(ctx) != nullptr;
+  const bool texture_matrix = ctx.derived.texture_matrix && textured;
+  const bool texgen = textured && ctx.texture_unit.any_texgen();
+  const Mat4& texmat = ctx.texture.top().m;
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -228,7 +382,9 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     if (feedback_texcoords) {
       const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
-      v.win.texcoord = {t[0], t[1], t[2], t[3]};
+      const Vec4 g = texgen ? generate_texcoord(ctx, batch.position[i], batch.normal[i], t) : t;
+      const Vec4 tt = texture_matrix ? transform_point(texmat, g.data()) : g;
+      v.win.texcoord = {tt[0], tt[1], tt[2], tt[3]};
     }
     viewport_map<kFused>(v.clip, vp, v.win);
     if (lighting.enabled) continue;  // light_batch, below
@@ -286,6 +442,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
   // the y-flipped viewport already turns GL's winding into llvmpipe's.
   key.ccw_is_front = ctx.polygon.front_face == GL_CCW;
+  if (ctx.render_mode == GL_RENDER) key.texture = texture_sampler(ctx);
   if (ctx.polygon.cull) {
     key.draw_front = ctx.polygon.cull_face == GL_BACK;
     key.draw_back = ctx.polygon.cull_face == GL_FRONT;
@@ -802,6 +959,25 @@ void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key) {
   if (!ctx.fog.color_sum) return;
   key.separate_specular = key.constant_spec = true;
   clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
+}
+
+const TextureObject* current_texture(const Context& ctx) {
+  const TextureUnitState& u = ctx.texture_unit;
+  auto complete = [&](bool enabled, const std::shared_ptr<TextureObject>& bound,
+                      GLenum target) -> const TextureObject* {
+    if (!enabled) return nullptr;
+    const TextureObject* t = bound ? bound.get() : ctx.shared->default_texture(target).get();
+    return texture_complete(*t) ? t : nullptr;
+  };
+  if (const TextureObject* t = complete(u.enabled_2d, u.binding_2d, GL_TEXTURE_2D)) return t;
+  return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
+}
+
+bool texgen_needs_eye_coords(const Context& ctx) {
+  if (!current_texture(ctx)) return false;
+  for (const TexGen& g : ctx.texture_unit.gen)
+    if (g.enabled && (g.mode == GL_EYE_LINEAR || g.mode == GL_SPHERE_MAP)) return true;
+  return false;
 }
 
 raster::RasterKey fragment_key(const Context& ctx) {
