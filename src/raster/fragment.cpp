@@ -81,17 +81,23 @@ FGL_ALWAYS_INLINE float secondary_at(const PrimitiveSetup& s, int c, float fx, f
   return eval<kFused>(s.spec[c], fx, fy) * w;
 }
 
-// The fragment colour with fog, for flat or interpolated colours.
+// The primary and secondary colours at a pixel, flat or interpolated (w is
+// the pixel's 1/(1/w)).
 template <bool kFused, bool kFlat, bool kSpec>
-FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSetup& s, float fx, float fy,
-                      float& alpha) {
-  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
-  float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+FGL_ALWAYS_INLINE void colors_at(const PrimitiveSetup& s, float fx, float fy, float w,
+                                 float (&color)[4], float (&spec)[3]) {
   for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
   if constexpr (kSpec) {
     for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, kFlat>(s, c, fx, fy, w);
   }
-  alpha = color[3];
+}
+
+// The colour sum under fog, packed: fog_colour * (1 - f) + sum * f, all
+// unfused; alpha keeps its value.
+template <bool kFused, bool kSpec>
+FGL_ALWAYS_INLINE uint32_t pack_fogged(const RasterKey& key, const PrimitiveSetup& s,
+                                       const float (&color)[4], const float (&spec)[3], float fx,
+                                       float fy, float w) {
   const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);
   uint32_t rgba = uint32_t(numerics::float_to_unorm8(color[3])) << 24;
   for (int c = 0; c < 3; ++c) {
@@ -100,6 +106,17 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
     rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
   }
   return rgba;
+}
+
+// The fragment colour with fog, for flat or interpolated colours.
+template <bool kFused, bool kFlat, bool kSpec>
+FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSetup& s, float fx, float fy,
+                      float& alpha) {
+  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
+  float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
+  colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
+  alpha = color[3];
+  return pack_fogged<kFused, kSpec>(key, s, color, spec, fx, fy, w);
 }
 
 // The projected texture coordinates at a pixel: the perspective-corrected
@@ -164,10 +181,7 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   const float fx = float(px), fy = float(py);
   const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
-  for (int c = 0; c < 4; ++c) color[c] = kFlat ? s.color[c].a0 : eval<kFused>(s.color[c], fx, fy) * w;
-  if constexpr (kSpec) {
-    for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, kFlat>(s, c, fx, fy, w);
-  }
+  colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
   const TextureSampler& t = *key.texture;
   float sc, tc;
   texcoords_at<kFused>(s, fx, fy, sc, tc);
@@ -176,14 +190,7 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   apply_texture_env(t, texel, color);
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
-  const float f = fog_factor<kFused>(key, eval<kFused>(s.fog, fx, fy) * w);
-  uint32_t rgba = uint32_t(numerics::float_to_unorm8(color[3])) << 24;
-  for (int c = 0; c < 3; ++c) {
-    const float sum = kSpec ? color[c] + spec[c] : color[c];
-    const float v = key.fog_color[size_t(c)] * (1.0f - f) + sum * f;
-    rgba |= uint32_t(numerics::float_to_unorm8(v)) << (8 * c);
-  }
-  return rgba;
+  return pack_fogged<kFused, kSpec>(key, s, color, spec, fx, fy, w);
 }
 
 // Blending as llvmpipe does it for 8-bit buffers (lp_bld_blend_aos.c,
@@ -653,10 +660,7 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       } else {
         const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
         float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
-        for (int c = 0; c < 4; ++c) color[c] = eval<kFused>(s.color[c], fx, fy) * w;
-        if constexpr (kSpec) {
-          for (int c = 0; c < 3; ++c) spec[c] = secondary_at<kFused, false>(s, c, fx, fy, w);
-        }
+        colors_at<kFused, false, kSpec>(s, fx, fy, w, color, spec);
         alpha = color[3];
         return pack_fragment<kSpec>(color, spec);
       }
