@@ -118,6 +118,38 @@ TEST(TextureVsMesa, TexImageErrors) {
   });
 }
 
+// 1D images with a border: the border is along x only, the height stays 1
+// (a fuzzer input once made FixedGL allocate a height of -1 here).
+TEST(TextureVsMesa, OneDimensionalBorders) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    std::vector<GLubyte> texels(18 * 4, 0x80);
+    auto level_sizes = [&](const std::string& what) {
+      for (GLenum p : {GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_BORDER}) {
+        GLint v = -7;
+        gl.GetTexLevelParameteriv(GL_TEXTURE_1D, 0, p, &v);
+        t.note(what + " " + std::to_string(p), std::to_string(v));
+      }
+      t.error(what);
+    };
+    gl.TexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 18, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    level_sizes("glTexImage1D, border 1");
+    gl.TexImage1D(GL_PROXY_TEXTURE_1D, 0, GL_RGBA, 10, 1, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    GLint w = -7, h = -7;
+    gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_WIDTH, &w);
+    gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_1D, 0, GL_TEXTURE_HEIGHT, &h);
+    t.note("proxy, border 1", std::to_string(w) + " x " + std::to_string(h));
+    gl.TexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 10, 6, 1, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    GLint b = -7;
+    gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+    gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_BORDER, &b);
+    t.note("2D proxy, border 1", std::to_string(w) + " x " + std::to_string(h) + ", " + std::to_string(b));
+    gl.CopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 0, 10, 1);
+    level_sizes("glCopyTexImage1D, border 1");
+  });
+}
+
 TEST(TextureVsMesa, ParametersAndEnvironment) {
   expect_same_as_mesa([](Trace& t) {
     t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);

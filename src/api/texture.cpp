@@ -84,14 +84,22 @@ GLenum teximage_error(int level, GLint internal_format, GLenum format, GLenum ty
 }
 
 // A fresh image of the level (strip_texture_border: Mesa's state tracker
-// drops the border texels, the image keeps its inner size).
+// drops the border texels, the image keeps its inner size). A 1D image's
+// border is along x only: its height stays 1. A proxy (`texels` false)
+// keeps the sizes as given, border included, as Mesa reports them.
 bool allocate_image(TextureImage& img, const TextureFormat& f, GLint internal_format, int width,
-                    int height, int border) {
+                    int height, int border, int dims, bool texels = true) {
   img = TextureImage{};
-  img.width = width - 2 * border;
-  img.height = height - 2 * border;
   img.internal_format = internal_format;
   img.base_format = f.base_format;
+  if (!texels) {
+    img.width = width;
+    img.height = height;
+    img.border = border;
+    return true;
+  }
+  img.width = width - 2 * border;
+  img.height = dims == 2 ? height - 2 * border : height;
   try {
     img.texels.assign(size_t(img.width) * size_t(img.height), 0u);
   } catch (const std::bad_alloc&) {
@@ -123,15 +131,8 @@ void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint interna
     if (is_proxy(target)) return void(img = TextureImage{});
     return ctx.record_error(GL_INVALID_VALUE);
   }
-  if (is_proxy(target)) {
-    img = TextureImage{};
-    img.width = width - 2 * border;
-    img.height = height - 2 * border;
-    img.internal_format = internal_format;
-    img.base_format = f.base_format;
-    return;
-  }
-  if (!allocate_image(img, f, internal_format, width, height, border))
+  if (is_proxy(target)) return void(allocate_image(img, f, internal_format, width, height, border, dims, false));
+  if (!allocate_image(img, f, internal_format, width, height, border, dims))
     return ctx.record_error(GL_OUT_OF_MEMORY);
   // The border texels are skipped as strip_texture_border skips them.
   image.unpack.skip_pixels += border;
@@ -181,9 +182,10 @@ void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum i
   raster::flush_bitmap_cache(ctx);
   TextureObject& t = *bound_texture(ctx, target);
   TextureImage& img = t.images[size_t(level)];
-  if (!allocate_image(img, *f, GLint(internal_format), width, height, border))
+  if (!allocate_image(img, *f, GLint(internal_format), width, height, border, dims))
     return ctx.record_error(GL_OUT_OF_MEMORY);
-  raster::copy_texture_image(ctx, *f, x + border, y + border, img.width, img.height, 0, 0, img);
+  raster::copy_texture_image(ctx, *f, x + border, dims == 2 ? y + border : y, img.width,
+                             img.height, 0, 0, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }

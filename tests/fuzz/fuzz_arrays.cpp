@@ -477,12 +477,121 @@ void op_gen_delete_names(Harness& h) {
   const GLsizei n = GLsizei(in.below(40)) - 2;
   std::vector<GLuint> names(64);
   for (GLuint& name : names) name = in.chance(4) ? in.u32() : in.below(8);
+  std::vector<GLclampf> priorities(64);
+  for (GLclampf& p : priorities) p = in.any_float();
+  std::vector<GLboolean> resident(64, 7);
   h.expect(outside_only(h, kAnyError));
-  switch (in.below(4)) {
+  switch (in.below(8)) {
     case 0: glGenBuffers(n, names.data()); break;
     case 1: glDeleteBuffers(n, names.data()); break;
     case 2: glGenQueries(n, names.data()); break;
-    default: glDeleteQueries(n, names.data()); break;
+    case 3: glDeleteQueries(n, names.data()); break;
+    case 4: glGenTextures(n, names.data()); break;
+    case 5: glDeleteTextures(n, names.data()); break;
+    case 6: glPrioritizeTextures(n, names.data(), priorities.data()); break;
+    default: glAreTexturesResident(n, names.data(), resident.data()); break;
+  }
+}
+
+// glPixelMap and glGetPixelMap with tables as long as any size they may
+// read or write (MAX_PIXEL_MAP_TABLE, 256), and sizes around the limits.
+void op_pixel_map(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kMaps[] = {GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_S_TO_S, GL_PIXEL_MAP_I_TO_R,
+                                 GL_PIXEL_MAP_I_TO_G, GL_PIXEL_MAP_I_TO_B, GL_PIXEL_MAP_I_TO_A,
+                                 GL_PIXEL_MAP_R_TO_R, GL_PIXEL_MAP_G_TO_G, GL_PIXEL_MAP_B_TO_B,
+                                 GL_PIXEL_MAP_A_TO_A, GL_PIXEL_MAP_I_TO_I_SIZE, 0x1234};
+  static const GLsizei kSizes[] = {-1, 0, 1, 2, 3, 4, 16, 100, 255, 256, 257, 1 << 30};
+  const GLenum map = kMaps[in.below(12)];
+  const GLsizei size = kSizes[in.below(12)];
+  std::vector<GLfloat> f(300);
+  std::vector<GLuint> ui(300);
+  std::vector<GLushort> us(300);
+  for (size_t i = 0; i < f.size(); ++i) {
+    f[i] = in.chance(4) ? in.any_float() : float(in.below(300)) / 255.0f;
+    ui[i] = in.u32();
+    us[i] = in.u16();
+  }
+  h.expect(outside_only(h, kAnyError));
+  switch (in.below(6)) {
+    case 0: glPixelMapfv(map, size, f.data()); break;
+    case 1: glPixelMapuiv(map, size, ui.data()); break;
+    case 2: glPixelMapusv(map, size, us.data()); break;
+    case 3: glGetPixelMapfv(map, f.data()); break;
+    case 4: glGetPixelMapuiv(map, ui.data()); break;
+    default: glGetPixelMapusv(map, us.data()); break;
+  }
+}
+
+// glTexImage1D/2D, glTexSubImage1D/2D and glGetTexImage with images sized
+// for the unpack or pack state and the level's size (between glBegin and
+// glEnd the state cannot be asked and the calls fail without touching
+// memory: no image then), bad targets, levels, formats and borders too.
+void op_tex_image(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kTargets[] = {GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_2D,
+                                    GL_PROXY_TEXTURE_1D, 0x1234, GL_TEXTURE_2D};
+  static const GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA,
+                                    GL_INTENSITY, GL_RGBA4, GL_RGB5_A1, GL_RGB10_A2, 3, 0x1234,
+                                    GL_RGBA8};
+  static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                                    GL_ALPHA, GL_RED, GL_COLOR_INDEX, GL_DEPTH_COMPONENT,
+                                    0x1234, GL_RGBA, GL_RGBA};
+  static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                                  GL_UNSIGNED_INT, GL_FLOAT, GL_BITMAP, GL_UNSIGNED_SHORT_4_4_4_4,
+                                  GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_INT_8_8_8_8_REV, 0x1234,
+                                  GL_UNSIGNED_BYTE};
+  const GLenum target = kTargets[in.below(6)];
+  const GLint level = GLint(in.below(16)) - 2;
+  const GLint internal = kInternal[in.below(12)];
+  const GLenum format = kFormats[in.below(12)], type = kTypes[in.below(12)];
+  const GLsizei w = GLsizei(in.below(70)) - 2, hgt = GLsizei(in.below(70)) - 2;
+  const GLint x = GLint(in.below(40)) - 8, y = GLint(in.below(40)) - 8;
+  const GLint border = in.chance(8) ? GLint(in.below(3)) : 0;
+  const bool one_d = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D;
+  const bool can_ask = can_ask_state(h);
+  const int kind = int(in.below(5));
+  const bool no_image = in.chance(16);
+  h.expect(outside_only(h, kAnyError));
+  if (kind == 4) {  // glGetTexImage into a buffer for the level's size
+    GLint lw = 0, lh = 0;
+    if (can_ask && level >= 0 && level <= 12 && !one_d) {  // levels every texture has
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &lw);
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &lh);
+    }
+    const size_t bytes = can_ask ? image_bytes(std::max(lw, 1), std::max(lh, 1), format, type, true) : 0;
+    if (can_ask && bytes == 0) return;  // too large to bother
+    std::vector<uint8_t> out(bytes + 64);
+    glGetTexImage(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D, level, format, type,
+                  no_image || !can_ask ? nullptr : out.data());
+    return;
+  }
+  const GLsizei rows = one_d ? 1 : hgt;
+  size_t bytes = 0;
+  if (can_ask)
+    bytes = type == GL_BITMAP ? bitmap_bytes(w, rows, false) : image_bytes(w, rows, format, type, false);
+  if (can_ask && w > 0 && rows > 0 && bytes == 0) return;  // too large to bother
+  const std::vector<uint8_t> image = arena_bytes(h, no_image ? 0 : bytes);
+  const void* pixels = image.empty() ? nullptr : image.data();
+  switch (kind) {
+    case 0:
+      if (one_d)
+        glTexImage1D(target, level, internal, w, border, format, type, pixels);
+      else
+        glTexImage2D(target, level, internal, w, hgt, border, format, type, pixels);
+      break;
+    case 1:
+      if (one_d)
+        glTexSubImage1D(target, level, x, w, format, type, pixels);
+      else
+        glTexSubImage2D(target, level, x, y, w, hgt, format, type, pixels);
+      break;
+    case 2: glBindTexture(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D, in.below(4)); break;
+    default:
+      glTexParameteri(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D,
+                      in.chance(2) ? GL_TEXTURE_MIN_FILTER : GL_TEXTURE_WRAP_S,
+                      in.chance(2) ? GL_NEAREST_MIPMAP_LINEAR : GL_CLAMP_TO_BORDER);
+      break;
   }
 }
 
@@ -577,6 +686,8 @@ std::span<const Op> array_ops() {
       {"Map", op_map},
       {"GetPolygonStipple", op_get_polygon_stipple},
       {"DrawPixels", op_draw_pixels},
+      {"PixelMap", op_pixel_map},
+      {"TexImage", op_tex_image},
   };
   return kOps;
 }

@@ -27,6 +27,10 @@ constexpr const char* kHandGenerated[] = {
     "GetMapfv", "GetMapdv", "GetMapiv",
     "VertexPointerEXT", "NormalPointerEXT", "ColorPointerEXT", "IndexPointerEXT",
     "TexCoordPointerEXT", "EdgeFlagPointerEXT",
+    "GenTextures", "DeleteTextures", "PrioritizeTextures", "AreTexturesResident",
+    "PixelMapfv", "PixelMapuiv", "PixelMapusv", "GetPixelMapfv", "GetPixelMapuiv",
+    "GetPixelMapusv", "TexImage1D", "TexImage2D", "TexSubImage1D", "TexSubImage2D",
+    "GetTexImage",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
