@@ -308,13 +308,20 @@ void tex_parameter_entry(GLenum target, GLenum pname, const float* p) {
   if (ctx) tex_parameter(*ctx, target, pname, p);
 }
 
-void tex_parameter_ints(GLenum target, GLenum pname, const GLint* params) {
+// The integer forms of glTexParameter and glTexEnv: a colour's four values
+// as normalized integers (INT_TO_FLOAT), any other parameter's one value as
+// a number.
+std::array<float, 4> int_params(const GLint* params, bool color) {
   std::array<float, 4> p{};
-  if (pname == GL_TEXTURE_BORDER_COLOR)
+  if (color)
     for (size_t c = 0; c < 4; ++c) p[c] = numerics::int_to_float(params[c]);
   else
     p[0] = float(params[0]);
-  tex_parameter_entry(target, pname, p.data());
+  return p;
+}
+
+void tex_parameter_ints(GLenum target, GLenum pname, const GLint* params) {
+  tex_parameter_entry(target, pname, int_params(params, pname == GL_TEXTURE_BORDER_COLOR).data());
 }
 
 // _mesa_GetTexParameterfv; false for an unknown pname.
@@ -799,13 +806,7 @@ FGL_EXPORT void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat
 }
 
 FGL_EXPORT void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
-  if (!params) return;
-  std::array<float, 4> p{};
-  if (pname == GL_TEXTURE_ENV_COLOR)
-    for (size_t c = 0; c < 4; ++c) p[c] = numerics::int_to_float(params[c]);
-  else
-    p[0] = float(params[0]);
-  tex_env_entry(target, pname, p.data());
+  if (params) tex_env_entry(target, pname, int_params(params, pname == GL_TEXTURE_ENV_COLOR).data());
 }
 
 FGL_EXPORT void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {

@@ -122,13 +122,19 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
 // The projected texture coordinates at a pixel: the perspective-corrected
 // varyings (plane * w, w the pixel's 1/(1/w)), then nir_lower_tex's
 // projector, coord * rcp(q).
+// `w`: the pixel's, which its shading has computed already.
 template <bool kFused>
-FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float& sc,
-                                    float& tc) {
-  const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
+FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float w,
+                                    float& sc, float& tc) {
   const float rq = 1.0f / (eval<kFused>(s.tex[2], fx, fy) * w);
   sc = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
   tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
+}
+
+template <bool kFused>
+FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float& sc,
+                                    float& tc) {
+  texcoords_at<kFused>(s, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy), sc, tc);
 }
 
 // The texel of the fragment at (px, py), as floats. The level of detail
@@ -140,13 +146,15 @@ FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy,
 template <bool kFused>
 void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
                    float tc, float (&out)[4]) {
+  auto unpack = [&](uint32_t rgba8) {  // the 8-bit texel as the AoS path returns it
+    for (int c = 0; c < 4; ++c) out[c] = float((rgba8 >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+  };
   auto image = [&](const TextureLevel& l, GLenum filter) {
     if (t.soa) {
       const soa::Texel v = soa::sample_image<kFused>(t, l, filter, sc, tc);
       for (int c = 0; c < 4; ++c) out[c] = v.c[c];
     } else {
-      const uint32_t v = texture_detail::sample_image(t, l, filter, sc, tc);
-      for (int c = 0; c < 4; ++c) out[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+      unpack(texture_detail::sample_image(t, l, filter, sc, tc));
     }
   };
   if (!t.needs_lod()) return image(t.level[0], t.mag_filter);
@@ -157,11 +165,7 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
   const LevelOfDetail lod = level_of_detail(t, quad_rho(t, s0, t0, s1, t1, s2, t2));
   if (t.per_quad_filter() && !lod.minified) return image(t.level[0], t.mag_filter);
-  if (!t.soa) {
-    const uint32_t v = sample_minified(t, lod, sc, tc);
-    for (int c = 0; c < 4; ++c) out[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
-    return;
-  }
+  if (!t.soa) return unpack(sample_minified(t, lod, sc, tc));
   // lp_build_sample_mipmap (SoA): the second level blended in with the
   // float weight.
   const TextureLevel& l0 = t.level[size_t(lod.level0)];
@@ -184,7 +188,7 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
   const TextureSampler& t = *key.texture;
   float sc, tc;
-  texcoords_at<kFused>(s, fx, fy, sc, tc);
+  texcoords_at<kFused>(s, fx, fy, w, sc, tc);
   float texel[4];
   texture_texel<kFused>(t, s, px, py, sc, tc, texel);
   apply_texture_env(t, texel, color);

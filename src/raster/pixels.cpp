@@ -458,9 +458,9 @@ std::array<float, 4> map_color(const PixelMaps& maps, const std::array<float, 4>
   constexpr int kTexSize = 256;
   std::array<float, 4> mapped;
   for (int i = 0; i < 4; ++i) {
-    const GLenum name = GLenum(GL_PIXEL_MAP_R_TO_R + i);
+    const PixelMap& map = *maps.find(GLenum(GL_PIXEL_MAP_R_TO_R + i));
     const int texel = nearest(c[size_t(i)], kTexSize);
-    const float v = maps.find(name)->values[size_t(texel * maps.find(name)->size / kTexSize)];
+    const float v = map.values[size_t(texel * map.size / kTexSize)];
     mapped[size_t(i)] = unorm_to_float(numerics::clear_float_to_ubyte(v), 8);
   }
   return mapped;

@@ -236,10 +236,7 @@ std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base
       default: break;
     }
   }
-  for (float& v : c) {  // lp_build_clamp: min, then max (NaN to 1)
-    v = v < 1.0f ? v : 1.0f;
-    v = v > 0.0f ? v : 0.0f;
-  }
+  numerics::clamp01_nan_to_one4(c.data(), c.data());  // lp_build_clamp: min, then max
   return c;
 }
 
