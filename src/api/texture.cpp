@@ -23,22 +23,42 @@ constexpr GLenum kTextureBaseLevel = 0x813C, kTextureMaxLevel = 0x813D;
 constexpr GLenum kGenerateMipmap = 0x8191, kTextureLodBias = 0x8501;
 constexpr GLenum kTextureFilterControl = 0x8500, kRgbScale = 0x8573;
 
-bool is_proxy(GLenum target) { return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D; }
+// The texture targets of a unit: one row each, with the proxy target that
+// tests its images, the unit's binding and the context's proxy object.
+struct TextureTarget {
+  GLenum target, proxy;
+  int dims;
+  std::shared_ptr<TextureObject> TextureUnitState::*binding;
+};
+constexpr TextureTarget kTargets[] = {
+    {GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D, 1, &TextureUnitState::binding_1d},
+    {GL_TEXTURE_2D, GL_PROXY_TEXTURE_2D, 2, &TextureUnitState::binding_2d},
+    {GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, 3, &TextureUnitState::binding_3d},
+};
 
-// 1 for the 1D targets, 2 for the 2D ones, 0 for any other.
-int dimensions_of(GLenum target) {
-  switch (target) {
-    case GL_TEXTURE_1D: case GL_PROXY_TEXTURE_1D: return 1;
-    case GL_TEXTURE_2D: case GL_PROXY_TEXTURE_2D: return 2;
-    default: return 0;
-  }
+// The row of a target or of its proxy; nullptr for any other enum.
+const TextureTarget* find_target(GLenum target) {
+  for (const TextureTarget& t : kTargets)
+    if (t.target == target || t.proxy == target) return &t;
+  return nullptr;
 }
+
+bool is_proxy(GLenum target) {
+  const TextureTarget* t = find_target(target);
+  return t && t->proxy == target;
+}
+
+// 1, 2 or 3 for the targets of that many dimensions and their proxies, 0
+// for any other.
+int dimensions_of(GLenum target) { return texture_dimensions(target); }
+
+// A target glBindTexture, glTexParameter and glGetTexImage take (no proxy).
+bool is_bindable(GLenum target) { return dimensions_of(target) && !is_proxy(target); }
 
 // The object bound to a (non-proxy) target of the unit: the share group's
 // default texture until one is bound.
 std::shared_ptr<TextureObject> bound_texture(Context& ctx, GLenum target) {
-  TextureUnitState& u = ctx.texture_unit;
-  std::shared_ptr<TextureObject>& b = target == GL_TEXTURE_1D ? u.binding_1d : u.binding_2d;
+  std::shared_ptr<TextureObject>& b = ctx.texture_unit.*(find_target(target)->binding);
   if (!b) b = ctx.shared->default_texture(target);
   return b;
 }
@@ -46,8 +66,7 @@ std::shared_ptr<TextureObject> bound_texture(Context& ctx, GLenum target) {
 // The object a target names for glTexImage and the queries: the bound one
 // or the context's proxy.
 TextureObject* target_object(Context& ctx, GLenum target) {
-  if (target == GL_PROXY_TEXTURE_1D) return &ctx.proxy_texture[0];
-  if (target == GL_PROXY_TEXTURE_2D) return &ctx.proxy_texture[1];
+  if (is_proxy(target)) return &ctx.proxy_texture[size_t(find_target(target) - kTargets)];
   return bound_texture(ctx, target).get();
 }
 
@@ -56,13 +75,48 @@ void changed(Context& ctx, TextureObject& t) {
   ctx.dirty = true;
 }
 
-// _mesa_legal_texture_dimensions for 1D and 2D: up to the maximum for the
+// An image's sizes as glTexImage gives them (height and depth are 1 below
+// the target's dimensions), and a texel's place in it.
+struct Extent {
+  int width, height, depth;
+};
+using Offset = raster::TexelOffset;
+
+// _mesa_legal_texture_dimensions: up to the maximum for the target and
 // level, border included; non-power-of-two sizes are legal.
-bool legal_dimensions(int level, int width, int height, int border, int dims) {
-  const int max = (1 << (kMaxTextureLevels - 1)) >> level;
-  if (width < 2 * border || width > 2 * border + max) return false;
-  if (dims == 2 && (height < 2 * border || height > 2 * border + max)) return false;
-  return true;
+bool legal_dimensions(int dims, int level, const Extent& e, int border) {
+  const int max = (dims == 3 ? kMax3DTextureSize : kMaxTextureSize) >> level;
+  auto legal = [&](int size) { return size >= 2 * border && size <= 2 * border + max; };
+  return legal(e.width) && (dims < 2 || legal(e.height)) && (dims < 3 || legal(e.depth));
+}
+
+// The bytes of one texel of the format llvmpipe stores: the components'
+// bits rounded up to a power of two (R8G8B8X8 for RGB, L8, B5G5R5X1, ...).
+uint64_t texel_bytes(const TextureFormat& f) {
+  const int bits = f.red + f.green + f.blue + f.alpha + f.luminance + f.intensity;
+  uint64_t bytes = 1;
+  while (bytes * 8 < uint64_t(bits)) bytes *= 2;
+  return bytes;
+}
+
+// st_TestProxyTexImage on llvmpipe: the texture as llvmpipe_texture_layout
+// would lay it out (4x4-aligned blocks, 64-byte rows and levels) with a
+// whole mipmap chain below this level (the proxy object's filter is never
+// a non-mipmap one), fits in LP_MAX_TEXTURE_SIZE. Sizes include the border.
+bool size_fits(int dims, const TextureFormat& f, Extent e) {
+  if (e.width == 0 || e.height == 0 || e.depth == 0) return true;
+  auto align = [](uint64_t v, uint64_t a) { return (v + a - 1) / a * a; };
+  const int largest = std::max({e.width, e.height, e.depth});
+  int last = 0;
+  while ((largest >> (last + 1)) > 0) ++last;
+  uint64_t total = 0;
+  for (int level = 0; level <= last; ++level) {
+    const uint64_t row = align(align(uint64_t(e.width), 4) * texel_bytes(f), 64);
+    const uint64_t image = row * (dims == 1 ? uint64_t(e.height) : align(uint64_t(e.height), 4));
+    total += align(image * uint64_t(dims == 3 ? e.depth : 1), 64);
+    e = {std::max(e.width / 2, 1), std::max(e.height / 2, 1), std::max(e.depth / 2, 1)};
+  }
+  return total <= kMaxTextureBytes;
 }
 
 // texture_formats_agree: colour internal formats take colour data only.
@@ -71,11 +125,11 @@ bool formats_agree(GLenum format) {
 }
 
 // texture_error_check (after the target check): the error, or GL_NO_ERROR.
-GLenum teximage_error(int level, GLint internal_format, GLenum format, GLenum type, int width,
-                      int height, int border) {
-  if (level < 0 || level >= kMaxTextureLevels) return GL_INVALID_VALUE;
+GLenum teximage_error(GLenum target, int level, GLint internal_format, GLenum format, GLenum type,
+                      const Extent& e, int border) {
+  if (level < 0 || level >= max_texture_levels(target)) return GL_INVALID_VALUE;
   if (border < 0 || border > 1) return GL_INVALID_VALUE;
-  if (width < 0 || height < 0) return GL_INVALID_VALUE;
+  if (e.width < 0 || e.height < 0 || e.depth < 0) return GL_INVALID_VALUE;
   const GLenum err = raster::check_format_and_type(format, type);
   if (err != GL_NO_ERROR) return err;
   if (!find_texture_format(internal_format)) return GL_INVALID_VALUE;
@@ -83,25 +137,48 @@ GLenum teximage_error(int level, GLint internal_format, GLenum format, GLenum ty
   return GL_NO_ERROR;
 }
 
-// A fresh image of the level (strip_texture_border: Mesa's state tracker
-// drops the border texels, the image keeps its inner size). A 1D image's
-// border is along x only: its height stays 1. A proxy (`texels` false)
-// keeps the sizes as given, border included, as Mesa reports them.
-bool allocate_image(TextureImage& img, const TextureFormat& f, GLint internal_format, int width,
-                    int height, int border, int dims, bool texels = true) {
+// strip_texture_border: Mesa's state tracker drops the border texels, x
+// always, y and z where the size is at least 3; the image keeps the inner
+// size and no border. `unpack` then skips the border as Mesa's does.
+Extent strip_border(int dims, Extent e, int border, PixelStoreState* unpack = nullptr) {
+  if (border == 0) return e;
+  if (unpack) {
+    if (unpack->row_length == 0) unpack->row_length = e.width;
+    if (unpack->image_height == 0) unpack->image_height = e.height;
+    ++unpack->skip_pixels;
+  }
+  e.width -= 2;
+  if (dims >= 2 && e.height >= 3) {
+    e.height -= 2;
+    if (unpack) ++unpack->skip_rows;
+  }
+  if (dims == 3 && e.depth >= 3) {
+    e.depth -= 2;
+    if (unpack) ++unpack->skip_images;
+  }
+  return e;
+}
+
+// A proxy's image: the sizes as given, border included, as Mesa reports
+// them, and no texels.
+void set_proxy_image(TextureImage& img, const TextureFormat& f, GLint internal_format,
+                     const Extent& e, int border) {
   img = TextureImage{};
   img.internal_format = internal_format;
   img.base_format = f.base_format;
-  if (!texels) {
-    img.width = width;
-    img.height = height;
-    img.border = border;
-    return true;
-  }
-  img.width = width - 2 * border;
-  img.height = dims == 2 ? height - 2 * border : height;
+  img.width = e.width;
+  img.height = e.height;
+  img.depth = e.depth;
+  img.border = border;
+}
+
+// A fresh image of the level with the inner (border-stripped) size, its
+// texels zero. False when memory ran out.
+bool allocate_image(TextureImage& img, const TextureFormat& f, GLint internal_format,
+                    const Extent& inner) {
+  set_proxy_image(img, f, internal_format, inner, 0);
   try {
-    img.texels.assign(size_t(img.width) * size_t(img.height), 0u);
+    img.texels.assign(size_t(inner.width) * size_t(inner.height) * size_t(inner.depth), 0u);
   } catch (const std::bad_alloc&) {
     img = TextureImage{};
     return false;
@@ -118,51 +195,59 @@ void maybe_generate_mipmaps(Context& ctx, TextureObject& t, int level) {
 }
 
 void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint internal_format,
-               int width, int height, GLint border, raster::ClientImage image) {
+               const Extent& e, GLint border, raster::ClientImage image) {
   if (dimensions_of(target) != dims) return ctx.record_error(GL_INVALID_ENUM);
-  const GLenum err = teximage_error(level, internal_format, image.format, image.type, width,
-                                    height, border);
+  const GLenum err =
+      teximage_error(target, level, internal_format, image.format, image.type, e, border);
   if (err != GL_NO_ERROR) return ctx.record_error(err);
   api::flush_vertices(ctx);
   TextureObject& t = *target_object(ctx, target);
   TextureImage& img = t.images[size_t(level)];
   const TextureFormat& f = *find_texture_format(internal_format);
-  if (!legal_dimensions(level, width, height, border, dims)) {
-    if (is_proxy(target)) return void(img = TextureImage{});
-    return ctx.record_error(GL_INVALID_VALUE);
+  const bool legal = legal_dimensions(dims, level, e, border);
+  const bool fits = size_fits(dims, f, e);
+  if (is_proxy(target)) {
+    if (!legal || !fits) return void(img = TextureImage{});
+    return set_proxy_image(img, f, internal_format, e, border);
   }
-  if (is_proxy(target)) return void(allocate_image(img, f, internal_format, width, height, border, dims, false));
-  if (!allocate_image(img, f, internal_format, width, height, border, dims))
+  if (!legal) return ctx.record_error(GL_INVALID_VALUE);
+  if (!fits || !allocate_image(img, f, internal_format, strip_border(dims, e, border)))
     return ctx.record_error(GL_OUT_OF_MEMORY);
-  // The border texels are skipped as strip_texture_border skips them.
-  image.unpack.skip_pixels += border;
-  if (dims == 2) image.unpack.skip_rows += border;
-  if (image.unpack.row_length == 0) image.unpack.row_length = width;
+  if (image.unpack.row_length == 0) image.unpack.row_length = e.width;
+  strip_border(dims, e, border, &image.unpack);
   image.width = img.width;
   image.height = img.height;
-  raster::store_texture_image(ctx, f, image, 0, 0, img);
+  image.depth = img.depth;
+  raster::store_texture_image(ctx, f, image, {0, 0, 0}, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
-void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int x, int y, int width,
-                   int height, raster::ClientImage image) {
+// error_check_subtexture_dimensions: the region lies inside the image.
+bool region_inside(const TextureImage& img, int dims, const Offset& o, const Extent& e) {
+  if (o.x < 0 || int64_t(o.x) + e.width > img.width) return false;
+  if (dims >= 2 && (o.y < 0 || int64_t(o.y) + e.height > img.height)) return false;
+  return dims < 3 || (o.z >= 0 && int64_t(o.z) + e.depth <= img.depth);
+}
+
+void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Offset& o,
+                   const Extent& e, raster::ClientImage image) {
   if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return ctx.record_error(GL_INVALID_VALUE);
-  if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
+  if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
+  if (e.width < 0 || e.height < 0 || e.depth < 0) return ctx.record_error(GL_INVALID_VALUE);
   const GLenum err = raster::check_format_and_type(image.format, image.type);
   if (err != GL_NO_ERROR) return ctx.record_error(err);
   TextureObject& t = *target_object(ctx, target);
   TextureImage& img = t.images[size_t(level)];
   if (!img.defined()) return ctx.record_error(GL_INVALID_OPERATION);
   if (!formats_agree(image.format)) return ctx.record_error(GL_INVALID_OPERATION);
-  if (x < 0 || int64_t(x) + width > img.width || y < 0 || int64_t(y) + height > img.height)
-    return ctx.record_error(GL_INVALID_VALUE);
-  if (width == 0 || height == 0) return;
+  if (!region_inside(img, dims, o, e)) return ctx.record_error(GL_INVALID_VALUE);
+  if (e.width == 0 || e.height == 0 || e.depth == 0) return;
   api::flush_vertices(ctx);
-  image.width = width;
-  image.height = height;
-  raster::store_texture_image(ctx, *find_texture_format(img.internal_format), image, x, y, img);
+  image.width = e.width;
+  image.height = e.height;
+  image.depth = e.depth;
+  raster::store_texture_image(ctx, *find_texture_format(img.internal_format), image, o, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
@@ -170,53 +255,57 @@ void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int x, in
 void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum internal_format,
                     int x, int y, int width, int height, GLint border) {
   if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return ctx.record_error(GL_INVALID_VALUE);
+  if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (border < 0 || border > 1) return ctx.record_error(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   const TextureFormat* f = find_texture_format(GLint(internal_format));
   if (!f) return ctx.record_error(GL_INVALID_VALUE);
   if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
     return ctx.record_error(GL_INVALID_OPERATION);
-  if (!legal_dimensions(level, width, height, border, dims)) return ctx.record_error(GL_INVALID_VALUE);
+  const Extent e{width, height, 1};
+  if (!legal_dimensions(dims, level, e, border)) return ctx.record_error(GL_INVALID_VALUE);
   api::flush_vertices(ctx);
   raster::flush_bitmap_cache(ctx);
   TextureObject& t = *bound_texture(ctx, target);
   TextureImage& img = t.images[size_t(level)];
-  if (!allocate_image(img, *f, GLint(internal_format), width, height, border, dims))
+  // copy_texture_image strips the border along x, and y in 2D, whatever
+  // the size.
+  const int border_y = dims == 2 ? border : 0;
+  if (!allocate_image(img, *f, GLint(internal_format),
+                      {width - 2 * border, height - 2 * border_y, 1}))
     return ctx.record_error(GL_OUT_OF_MEMORY);
-  raster::copy_texture_image(ctx, *f, x + border, dims == 2 ? y + border : y, img.width,
-                             img.height, 0, 0, img);
+  raster::copy_texture_image(ctx, *f, x + border, y + border_y, img.width, img.height, {0, 0, 0},
+                             img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
-void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int xoffset,
-                        int yoffset, int x, int y, int width, int height) {
+void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Offset& o, int x,
+                        int y, int width, int height) {
   if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return ctx.record_error(GL_INVALID_VALUE);
+  if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
     return ctx.record_error(GL_INVALID_OPERATION);
   TextureObject& t = *bound_texture(ctx, target);
   TextureImage& img = t.images[size_t(level)];
   if (!img.defined()) return ctx.record_error(GL_INVALID_OPERATION);
-  if (xoffset < 0 || int64_t(xoffset) + width > img.width || yoffset < 0 ||
-      int64_t(yoffset) + height > img.height)
-    return ctx.record_error(GL_INVALID_VALUE);
+  if (!region_inside(img, dims, o, {width, height, 1})) return ctx.record_error(GL_INVALID_VALUE);
   if (width == 0 || height == 0) return;
   api::flush_vertices(ctx);
   raster::flush_bitmap_cache(ctx);
   raster::copy_texture_image(ctx, *find_texture_format(img.internal_format), x, y, width, height,
-                             xoffset, yoffset, img);
+                             o, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
 
-raster::ClientImage client_image(const Context& ctx, int width, int height, GLenum format,
-                                 GLenum type, const void* pixels) {
+raster::ClientImage client_image(const Context& ctx, const Extent& e, GLenum format, GLenum type,
+                                 const void* pixels) {
   raster::ClientImage image;
-  image.width = width;
-  image.height = height;
+  image.width = e.width;
+  image.height = e.height;
+  image.depth = e.depth;
   image.format = format;
   image.type = type;
   image.unpack = ctx.unpack;
@@ -224,9 +313,38 @@ raster::ClientImage client_image(const Context& ctx, int width, int height, GLen
   return image;
 }
 
-// What a list keeps of a glTexImage's pixels: a packed copy (save_TexImage2D).
+// What a list keeps of a glTexImage's pixels: a packed copy (save_TexImage*D).
 raster::ClientImage list_copy(const raster::ClientImage& image) {
   return raster::copy_client_image(image);
+}
+
+// glTexImage*D and glTexSubImage*D: compiled with a copy of the pixels
+// (save_TexImage*D), executed with the client's.
+void tex_image_entry(GLenum target, int dims, GLint level, GLint internal_format, const Extent& e,
+                     GLint border, GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  const raster::ClientImage image = client_image(*ctx, e, format, type, pixels);
+  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
+    const raster::ClientImage copy = list_copy(image);
+    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
+                         tex_image(*c, target, dims, level, internal_format, e, border, copy));
+  }
+  if ((ctx = api::context_outside_begin_end()))
+    tex_image(*ctx, target, dims, level, internal_format, e, border, image);
+}
+
+void tex_sub_image_entry(GLenum target, int dims, GLint level, const Offset& o, const Extent& e,
+                         GLenum format, GLenum type, const void* pixels) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  const raster::ClientImage image = client_image(*ctx, e, format, type, pixels);
+  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
+    const raster::ClientImage copy = list_copy(image);
+    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
+                         tex_sub_image(*c, target, dims, level, o, e, copy));
+  }
+  if ((ctx = api::context_outside_begin_end())) tex_sub_image(*ctx, target, dims, level, o, e, image);
 }
 
 // ---- parameters ----
@@ -257,7 +375,7 @@ void set_param(Context& ctx, TextureObject& t, T& field, const T& value) {
 // when they came through the integer entry points (the border colour then
 // normalizes them).
 void tex_parameter(Context& ctx, GLenum target, GLenum pname, const float* p) {
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx.record_error(GL_INVALID_ENUM);
+  if (!is_bindable(target)) return ctx.record_error(GL_INVALID_ENUM);
   TextureObject& t = *bound_texture(ctx, target);
   TextureParams& tp = t.params;
   const GLenum e = GLenum(numerics::truncate_to_int(p[0]));
@@ -353,7 +471,7 @@ template <class T>
 void get_tex_parameter_entry(GLenum target, GLenum pname, T* params) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx->record_error(GL_INVALID_ENUM);
+  if (!is_bindable(target)) return ctx->record_error(GL_INVALID_ENUM);
   float v[4];
   int n = 0;
   if (!get_tex_parameter(*bound_texture(*ctx, target), pname, v, n))
@@ -368,7 +486,7 @@ void get_tex_parameter_entry(GLenum target, GLenum pname, T* params) {
   }
 }
 
-// _mesa_GetTexLevelParameteriv for 1D and 2D images.
+// _mesa_GetTexLevelParameteriv for 1D, 2D and 3D images.
 bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
   const TextureFormat* f = img.defined() || img.base_format ? find_texture_format(img.internal_format) : nullptr;
   if (!f) {
@@ -387,7 +505,7 @@ bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
   switch (pname) {
     case GL_TEXTURE_WIDTH: out = img.width; return true;
     case GL_TEXTURE_HEIGHT: out = img.height; return true;
-    case 0x8071: out = 1; return true;  // GL_TEXTURE_DEPTH
+    case GL_TEXTURE_DEPTH: out = img.depth; return true;
     case GL_TEXTURE_BORDER: out = img.border; return true;
     case GL_TEXTURE_INTERNAL_FORMAT: out = img.internal_format; return true;
     case GL_TEXTURE_RED_SIZE: out = f->red; return true;
@@ -407,7 +525,7 @@ void get_tex_level_parameter_entry(GLenum target, GLint level, GLenum pname, T* 
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   if (!dimensions_of(target)) return ctx->record_error(GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return ctx->record_error(GL_INVALID_VALUE);
+  if (level < 0 || level >= max_texture_levels(target)) return ctx->record_error(GL_INVALID_VALUE);
   GLint v = 0;
   if (!get_level_parameter(target_object(*ctx, target)->images[size_t(level)], pname, v))
     return ctx->record_error(GL_INVALID_ENUM);
@@ -562,25 +680,25 @@ void get_tex_env_entry(GLenum target, GLenum pname, T* params) {
 // ---- objects ----
 
 void bind_texture(Context& ctx, GLenum target, GLuint name) {
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx.record_error(GL_INVALID_ENUM);
+  if (!is_bindable(target)) return ctx.record_error(GL_INVALID_ENUM);
   std::shared_ptr<TextureObject> t =
       name == 0 ? ctx.shared->default_texture(target) : ctx.shared->bind_texture(name, target);
   if (!t) return ctx.record_error(GL_INVALID_OPERATION);  // made for another target
-  std::shared_ptr<TextureObject>& b =
-      target == GL_TEXTURE_1D ? ctx.texture_unit.binding_1d : ctx.texture_unit.binding_2d;
+  std::shared_ptr<TextureObject>& b = ctx.texture_unit.*(find_target(target)->binding);
   if (b == t) return;
   api::flush_vertices(ctx);
   b = std::move(t);
   ctx.dirty = true;
 }
 
-}  // namespace
-
-static void unbind_deleted(Context& ctx, const TextureObject* t) {
-  TextureUnitState& u = ctx.texture_unit;
-  if (u.binding_1d.get() == t) u.binding_1d = ctx.shared->default_texture(GL_TEXTURE_1D);
-  if (u.binding_2d.get() == t) u.binding_2d = ctx.shared->default_texture(GL_TEXTURE_2D);
+void unbind_deleted(Context& ctx, const TextureObject* t) {
+  for (const TextureTarget& target : kTargets) {
+    std::shared_ptr<TextureObject>& b = ctx.texture_unit.*(target.binding);
+    if (b.get() == t) b = ctx.shared->default_texture(target.target);
+  }
 }
+
+}  // namespace
 
 FGL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint* textures) {
   Context* ctx = api::immediate_context_outside_begin_end();
@@ -652,59 +770,41 @@ FGL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint* texture
 FGL_EXPORT void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalFormat,
                                         GLsizei width, GLint border, GLenum format, GLenum type,
                                         const GLvoid* pixels) {
-  Context* ctx = api::context();
-  if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, width, 1, format, type, pixels);
-  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
-    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
-                         tex_image(*c, target, 1, level, internalFormat, width, 1, border, copy));
-  }
-  if ((ctx = api::context_outside_begin_end())) tex_image(*ctx, target, 1, level, internalFormat, width, 1, border, image);
+  tex_image_entry(target, 1, level, internalFormat, {width, 1, 1}, border, format, type, pixels);
 }
 
 FGL_EXPORT void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat,
                                         GLsizei width, GLsizei height, GLint border, GLenum format,
                                         GLenum type, const GLvoid* pixels) {
-  Context* ctx = api::context();
-  if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, width, height, format, type, pixels);
-  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
-    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
-                         tex_image(*c, target, 2, level, internalFormat, width, height, border, copy));
-  }
-  if ((ctx = api::context_outside_begin_end()))
-    tex_image(*ctx, target, 2, level, internalFormat, width, height, border, image);
+  tex_image_entry(target, 2, level, internalFormat, {width, height, 1}, border, format, type,
+                  pixels);
+}
+
+FGL_EXPORT void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint internalFormat,
+                                        GLsizei width, GLsizei height, GLsizei depth, GLint border,
+                                        GLenum format, GLenum type, const GLvoid* pixels) {
+  tex_image_entry(target, 3, level, internalFormat, {width, height, depth}, border, format, type,
+                  pixels);
 }
 
 FGL_EXPORT void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width,
                                            GLenum format, GLenum type, const GLvoid* pixels) {
-  Context* ctx = api::context();
-  if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, width, 1, format, type, pixels);
-  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
-    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
-                         tex_sub_image(*c, target, 1, level, xoffset, 0, width, 1, copy));
-  }
-  if ((ctx = api::context_outside_begin_end()))
-    tex_sub_image(*ctx, target, 1, level, xoffset, 0, width, 1, image);
+  tex_sub_image_entry(target, 1, level, {xoffset, 0, 0}, {width, 1, 1}, format, type, pixels);
 }
 
 FGL_EXPORT void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset,
                                            GLint yoffset, GLsizei width, GLsizei height,
                                            GLenum format, GLenum type, const GLvoid* pixels) {
-  Context* ctx = api::context();
-  if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, width, height, format, type, pixels);
-  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
-    FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end()) tex_sub_image(
-                         *c, target, 2, level, xoffset, yoffset, width, height, copy));
-  }
-  if ((ctx = api::context_outside_begin_end()))
-    tex_sub_image(*ctx, target, 2, level, xoffset, yoffset, width, height, image);
+  tex_sub_image_entry(target, 2, level, {xoffset, yoffset, 0}, {width, height, 1}, format, type,
+                      pixels);
+}
+
+FGL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint xoffset,
+                                           GLint yoffset, GLint zoffset, GLsizei width,
+                                           GLsizei height, GLsizei depth, GLenum format,
+                                           GLenum type, const GLvoid* pixels) {
+  tex_sub_image_entry(target, 3, level, {xoffset, yoffset, zoffset}, {width, height, depth},
+                      format, type, pixels);
 }
 
 FGL_EXPORT void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat,
@@ -729,7 +829,7 @@ FGL_EXPORT void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint
   if (Context* ctx = api::context())
     FGL_COMPILE(ctx, glCopyTexSubImage1D(target, level, xoffset, x, y, width));
   if (Context* ctx = api::context_outside_begin_end())
-    copy_tex_sub_image(*ctx, target, 1, level, xoffset, 0, x, y, width, 1);
+    copy_tex_sub_image(*ctx, target, 1, level, {xoffset, 0, 0}, x, y, width, 1);
 }
 
 FGL_EXPORT void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset,
@@ -738,15 +838,25 @@ FGL_EXPORT void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint
   if (Context* ctx = api::context())
     FGL_COMPILE(ctx, glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height));
   if (Context* ctx = api::context_outside_begin_end())
-    copy_tex_sub_image(*ctx, target, 2, level, xoffset, yoffset, x, y, width, height);
+    copy_tex_sub_image(*ctx, target, 2, level, {xoffset, yoffset, 0}, x, y, width, height);
+}
+
+FGL_EXPORT void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset,
+                                               GLint yoffset, GLint zoffset, GLint x, GLint y,
+                                               GLsizei width, GLsizei height) {
+  if (Context* ctx = api::context())
+    FGL_COMPILE(ctx, glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width,
+                                         height));
+  if (Context* ctx = api::context_outside_begin_end())
+    copy_tex_sub_image(*ctx, target, 3, level, {xoffset, yoffset, zoffset}, x, y, width, height);
 }
 
 FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type,
                                          GLvoid* pixels) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return ctx->record_error(GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return ctx->record_error(GL_INVALID_VALUE);
+  if (!is_bindable(target)) return ctx->record_error(GL_INVALID_ENUM);
+  if (level < 0 || level >= max_texture_levels(target)) return ctx->record_error(GL_INVALID_VALUE);
   const GLenum err = raster::check_format_and_type(format, type);
   if (err != GL_NO_ERROR) return ctx->record_error(err);
   if (!formats_agree(format) || format == GL_COLOR_INDEX) return ctx->record_error(GL_INVALID_OPERATION);

@@ -121,20 +121,23 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
 
 // The projected texture coordinates at a pixel: the perspective-corrected
 // varyings (plane * w, w the pixel's 1/(1/w)), then nir_lower_tex's
-// projector, coord * rcp(q).
+// projector, coord * rcp(q); r only for a 3D texture, which reads it.
 // `w`: the pixel's, which its shading has computed already.
 template <bool kFused>
-FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float w,
-                                    float& sc, float& tc) {
+FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const PrimitiveSetup& s, float fx,
+                                        float fy, float w) {
   const float rq = 1.0f / (eval<kFused>(s.tex[2], fx, fy) * w);
-  sc = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
-  tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
+  TexCoord c;
+  c.s = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
+  c.t = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
+  c.r = t.dims == 3 ? (eval<kFused>(s.tex[3], fx, fy) * w) * rq : 0.0f;
+  return c;
 }
 
 template <bool kFused>
-FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float& sc,
-                                    float& tc) {
-  texcoords_at<kFused>(s, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy), sc, tc);
+FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const PrimitiveSetup& s, float fx,
+                                        float fy) {
+  return texcoords_at<kFused>(t, s, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy));
 }
 
 // The texel of the fragment at (px, py), as floats. The level of detail
@@ -144,37 +147,36 @@ FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy,
 // Not followed: the SoA path's blend of both filters for that case
 // (lp_build_sample_mipmap_both); each quad takes one.
 template <bool kFused>
-void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
-                   float tc, float (&out)[4]) {
+void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py,
+                   const TexCoord& c, float (&out)[4]) {
   auto unpack = [&](uint32_t rgba8) {  // the 8-bit texel as the AoS path returns it
-    for (int c = 0; c < 4; ++c) out[c] = float((rgba8 >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
+    for (int i = 0; i < 4; ++i) out[i] = float((rgba8 >> (8 * i)) & 0xffu) * (1.0f / 255.0f);
   };
   auto image = [&](const TextureLevel& l, GLenum filter) {
     if (t.soa) {
-      const soa::Texel v = soa::sample_image<kFused>(t, l, filter, sc, tc);
-      for (int c = 0; c < 4; ++c) out[c] = v.c[c];
+      const soa::Texel v = soa::sample_image<kFused>(t, l, filter, c);
+      for (int i = 0; i < 4; ++i) out[i] = v.c[i];
     } else {
-      unpack(texture_detail::sample_image(t, l, filter, sc, tc));
+      unpack(texture_detail::sample_image(t, l, filter, c));
     }
   };
   if (!t.needs_lod()) return image(t.level[0], t.mag_filter);
   const float x = float(px & ~1), y = float(py & ~1);
-  float s0, t0, s1, t1, s2, t2;
-  texcoords_at<kFused>(s, x, y, s0, t0);
-  texcoords_at<kFused>(s, x + 1.0f, y, s1, t1);
-  texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
-  const LevelOfDetail lod = level_of_detail(t, quad_rho(t, s0, t0, s1, t1, s2, t2));
+  const TexCoord tl = texcoords_at<kFused>(t, s, x, y);
+  const TexCoord tr = texcoords_at<kFused>(t, s, x + 1.0f, y);
+  const TexCoord bl = texcoords_at<kFused>(t, s, x, y + 1.0f);
+  const LevelOfDetail lod = level_of_detail(t, quad_rho(t, tl, tr, bl));
   if (t.per_quad_filter() && !lod.minified) return image(t.level[0], t.mag_filter);
-  if (!t.soa) return unpack(sample_minified(t, lod, sc, tc));
+  if (!t.soa) return unpack(sample_minified(t, lod, c));
   // lp_build_sample_mipmap (SoA): the second level blended in with the
   // float weight.
   const TextureLevel& l0 = t.level[size_t(lod.level0)];
-  const soa::Texel c0 = soa::sample_image<kFused>(t, l0, t.min_filter, sc, tc);
+  const soa::Texel c0 = soa::sample_image<kFused>(t, l0, t.min_filter, c);
   soa::Texel v = c0;
   if (t.mip_filter == GL_LINEAR && lod.fraction > 0.0f)
     v = soa::lerp<kFused>(lod.fraction, c0,
-                          soa::sample_image<kFused>(t, t.level[size_t(lod.level1)], t.min_filter, sc, tc));
-  for (int c = 0; c < 4; ++c) out[c] = v.c[c];
+                          soa::sample_image<kFused>(t, t.level[size_t(lod.level1)], t.min_filter, c));
+  for (int i = 0; i < 4; ++i) out[i] = v.c[i];
 }
 
 // The fragment colour of a textured primitive: the primary colour through
@@ -187,10 +189,8 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
   colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
   const TextureSampler& t = *key.texture;
-  float sc, tc;
-  texcoords_at<kFused>(s, fx, fy, w, sc, tc);
   float texel[4];
-  texture_texel<kFused>(t, s, px, py, sc, tc, texel);
+  texture_texel<kFused>(t, s, px, py, texcoords_at<kFused>(t, s, fx, fy, w), texel);
   apply_texture_env(t, texel, color);
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);

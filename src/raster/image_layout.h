@@ -87,4 +87,23 @@ inline ImageLayout image_layout(const PixelStoreState& store, int width, size_t 
   return l;
 }
 
+// The rows from one image of a 3D image to the next
+// (_mesa_image_image_stride): GL_*_IMAGE_HEIGHT, or the image's height.
+inline int64_t rows_per_image(const PixelStoreState& store, int height) {
+  return store.image_height > 0 ? store.image_height : height;
+}
+
+// The pixel store state that reads slice `k` of a 3D image of `height`
+// rows a slice as a 2D image: the images before it (GL_*_SKIP_IMAGES and
+// the k slices) become skipped rows. Saturates where the client's offsets
+// could not address memory anyway.
+inline PixelStoreState slice_store(const PixelStoreState& store, int height, int k) {
+  PixelStoreState s = store;
+  const int64_t rows =
+      int64_t(store.skip_rows) + (int64_t(store.skip_images) + k) * rows_per_image(store, height);
+  s.skip_rows = int(rows < INT32_MAX ? rows : INT32_MAX);
+  s.skip_images = 0;
+  return s;
+}
+
 }  // namespace fgl::raster

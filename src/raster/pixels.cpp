@@ -769,7 +769,31 @@ GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type) {
   return GL_NO_ERROR;
 }
 
+// A 3D image's slices lie an image's rows apart: copied as one tall image
+// of the rows they span, which the copy reads back slice by slice with that
+// image height.
+static ClientImage copy_slices(const ClientImage& image) {
+  const int64_t rows = rows_per_image(image.unpack, image.height);
+  const int64_t tall_rows = rows * (image.depth - 1) + image.height;
+  const int64_t skip = int64_t(image.unpack.skip_rows) + int64_t(image.unpack.skip_images) * rows;
+  ClientImage copy = image;
+  copy.pixels = nullptr;
+  copy.owned.reset();
+  if (tall_rows > INT32_MAX || skip > INT32_MAX) return copy;  // as a failed malloc
+  ClientImage tall = image;
+  tall.height = int(tall_rows);
+  tall.depth = 1;
+  tall.unpack.skip_rows = int(skip);
+  tall.unpack.skip_images = 0;
+  copy = copy_client_image(tall);
+  copy.height = image.height;
+  copy.depth = image.depth;
+  copy.unpack.image_height = int(rows);
+  return copy;
+}
+
 ClientImage copy_client_image(const ClientImage& image) {
+  if (image.depth > 1 && image.height > 0 && image.width > 0) return copy_slices(image);
   ClientImage copy = image;
   copy.pixels = nullptr;
   copy.owned.reset();

@@ -22,7 +22,7 @@ namespace fgl::raster {
 // A client image: where its bytes are, read with the unpack state, or a
 // packed copy of them owned by a display list.
 struct ClientImage {
-  int width = 0, height = 0;
+  int width = 0, height = 0, depth = 1;  // depth: the slices of a 3D image
   GLenum format = 0, type = 0;
   PixelStoreState unpack;
   const uint8_t* pixels = nullptr;

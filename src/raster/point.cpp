@@ -54,6 +54,7 @@ void draw_point(const RasterKey& key, const DrawTarget& target, const RasterVert
   s.tex[0] = {v.texcoord[0] * v.oow, 0.0f, 0.0f};
   s.tex[1] = {v.texcoord[1] * v.oow, 0.0f, 0.0f};
   s.tex[2] = {v.texcoord[3] * v.oow, 0.0f, 0.0f};
+  s.tex[3] = {v.texcoord[2] * v.oow, 0.0f, 0.0f};
   setup_color_planes(key, v, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return Plane{(v.*attr)[size_t(c)] * v.oow, 0.0f, 0.0f};
   });

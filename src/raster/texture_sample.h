@@ -20,10 +20,15 @@
 
 namespace fgl::raster {
 
-// One mipmap level: RGBA8 texels, row 0 first.
+// One mipmap level: RGBA8 texels, slice 0 and row 0 first.
 struct TextureLevel {
   const uint32_t* texels = nullptr;
-  int width = 1, height = 1;
+  int width = 1, height = 1, depth = 1;
+};
+
+// A texture coordinate after the projection; r is read by 3D textures only.
+struct TexCoord {
+  float s, t, r;
 };
 
 // What the kernels need of the bound texture, resolved per draw.
@@ -32,10 +37,10 @@ struct TextureSampler {
   // first_level) up to level[last_level].
   std::array<TextureLevel, 15> level{};
   int last_level = 0;
-  bool one_d = false;
+  int dims = 2;  // 1D, 2D or 3D
   GLenum min_filter = GL_NEAREST, mag_filter = GL_NEAREST;  // image filters
   GLenum mip_filter = GL_NONE;  // GL_NONE, GL_NEAREST or GL_LINEAR
-  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT;
+  GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
   // lp_sampler_static_sampler_state's lod flags (lp_bld_sample.c): the
   // clamps apply when min_lod > 0 or max_lod < 15, both collapse to
   // min_lod when equal; a non-zero bias is added after the log2.
@@ -143,28 +148,38 @@ inline uint32_t lerp8(uint32_t w, uint32_t v0, uint32_t v1) {
   return out;
 }
 
-inline uint32_t texel(const TextureLevel& l, int i, int j) {
-  return l.texels[size_t(j) * size_t(l.width) + size_t(i)];
+inline uint32_t texel(const TextureLevel& l, int i, int j, int k = 0) {
+  return l.texels[(size_t(k) * size_t(l.height) + size_t(j)) * size_t(l.width) + size_t(i)];
 }
 
-inline uint32_t sample_nearest(const TextureSampler& t, const TextureLevel& l, float s, float tc) {
-  const int i = wrap_nearest(s, l.width, t.wrap_s);
-  const int j = t.one_d ? 0 : wrap_nearest(tc, l.height, t.wrap_t);
-  return texel(l, i, j);
+inline uint32_t sample_nearest(const TextureSampler& t, const TextureLevel& l, const TexCoord& c) {
+  const int i = wrap_nearest(c.s, l.width, t.wrap_s);
+  const int j = t.dims >= 2 ? wrap_nearest(c.t, l.height, t.wrap_t) : 0;
+  const int k = t.dims == 3 ? wrap_nearest(c.r, l.depth, t.wrap_r) : 0;
+  return texel(l, i, j, k);
 }
 
-inline uint32_t sample_linear(const TextureSampler& t, const TextureLevel& l, float s, float tc) {
-  const LinearAxis x = wrap_linear(s, l.width, t.wrap_s);
-  if (t.one_d) return lerp8(x.weight, texel(l, x.i0, 0), texel(l, x.i1, 0));
-  const LinearAxis y = wrap_linear(tc, l.height, t.wrap_t);
-  const uint32_t r0 = lerp8(x.weight, texel(l, x.i0, y.i0), texel(l, x.i1, y.i0));
-  const uint32_t r1 = lerp8(x.weight, texel(l, x.i0, y.i1), texel(l, x.i1, y.i1));
+// The bilinear texel of slice k (lp_build_lerp_2d: along x, then y).
+inline uint32_t lerp_slice(const TextureLevel& l, const LinearAxis& x, const LinearAxis& y, int k) {
+  const uint32_t r0 = lerp8(x.weight, texel(l, x.i0, y.i0, k), texel(l, x.i1, y.i0, k));
+  const uint32_t r1 = lerp8(x.weight, texel(l, x.i0, y.i1, k), texel(l, x.i1, y.i1, k));
   return lerp8(y.weight, r0, r1);
 }
 
-inline uint32_t sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter, float s,
-                             float tc) {
-  return filter == GL_LINEAR ? sample_linear(t, l, s, tc) : sample_nearest(t, l, s, tc);
+// lp_build_sample_image_linear: 3D lerps two slices' bilinear texels
+// (lp_build_lerp_3d), each axis wrapped as s is.
+inline uint32_t sample_linear(const TextureSampler& t, const TextureLevel& l, const TexCoord& c) {
+  const LinearAxis x = wrap_linear(c.s, l.width, t.wrap_s);
+  if (t.dims == 1) return lerp8(x.weight, texel(l, x.i0, 0), texel(l, x.i1, 0));
+  const LinearAxis y = wrap_linear(c.t, l.height, t.wrap_t);
+  if (t.dims == 2) return lerp_slice(l, x, y, 0);
+  const LinearAxis z = wrap_linear(c.r, l.depth, t.wrap_r);
+  return lerp8(z.weight, lerp_slice(l, x, y, z.i0), lerp_slice(l, x, y, z.i1));
+}
+
+inline uint32_t sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter,
+                             const TexCoord& c) {
+  return filter == GL_LINEAR ? sample_linear(t, l, c) : sample_nearest(t, l, c);
 }
 
 inline int32_t float_bits(float x) {
@@ -283,15 +298,19 @@ struct Texel {
 
 // lp_build_sample_texel_soa: the texel as floats (unorm8 * 1/255), or the
 // border colour where a border-using axis falls outside the image.
-inline Texel fetch(const TextureSampler& t, const TextureLevel& l, int i, int j, bool linear) {
+inline Texel fetch(const TextureSampler& t, const TextureLevel& l, int i, int j, int k,
+                   bool linear) {
   Texel out;
-  const bool border = (uses_border(t.wrap_s, linear) && (i < 0 || i >= l.width)) ||
-                      (!t.one_d && uses_border(t.wrap_t, linear) && (j < 0 || j >= l.height));
+  const bool border =
+      (uses_border(t.wrap_s, linear) && (i < 0 || i >= l.width)) ||
+      (t.dims >= 2 && uses_border(t.wrap_t, linear) && (j < 0 || j >= l.height)) ||
+      (t.dims == 3 && uses_border(t.wrap_r, linear) && (k < 0 || k >= l.depth));
   if (border) {
     for (int c = 0; c < 4; ++c) out.c[c] = t.border[size_t(c)];
     return out;
   }
-  const uint32_t v = texture_detail::texel(l, clamp_index(i, l.width), clamp_index(j, l.height));
+  const uint32_t v = texture_detail::texel(l, clamp_index(i, l.width), clamp_index(j, l.height),
+                                           clamp_index(k, l.depth));
   for (int c = 0; c < 4; ++c) out.c[c] = float((v >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
   return out;
 }
@@ -304,20 +323,35 @@ inline Texel lerp(float w, const Texel& a, const Texel& b) {
   return r;
 }
 
+// The bilinear texel of slice k.
 template <bool kFused>
-inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter, float s,
-                          float tc) {
-  if (filter != GL_LINEAR) {
-    const int i = wrap_nearest(s, l.width, t.wrap_s);
-    const int j = t.one_d ? 0 : wrap_nearest(tc, l.height, t.wrap_t);
-    return fetch(t, l, i, j, false);
-  }
-  const Axis x = wrap_linear(s, l.width, t.wrap_s);
-  if (t.one_d) return lerp<kFused>(x.w, fetch(t, l, x.i0, 0, true), fetch(t, l, x.i1, 0, true));
-  const Axis y = wrap_linear(tc, l.height, t.wrap_t);
-  const Texel r0 = lerp<kFused>(x.w, fetch(t, l, x.i0, y.i0, true), fetch(t, l, x.i1, y.i0, true));
-  const Texel r1 = lerp<kFused>(x.w, fetch(t, l, x.i0, y.i1, true), fetch(t, l, x.i1, y.i1, true));
+inline Texel lerp_slice(const TextureSampler& t, const TextureLevel& l, const Axis& x,
+                        const Axis& y, int k) {
+  const Texel r0 =
+      lerp<kFused>(x.w, fetch(t, l, x.i0, y.i0, k, true), fetch(t, l, x.i1, y.i0, k, true));
+  const Texel r1 =
+      lerp<kFused>(x.w, fetch(t, l, x.i0, y.i1, k, true), fetch(t, l, x.i1, y.i1, k, true));
   return lerp<kFused>(y.w, r0, r1);
+}
+
+// lp_build_sample_image_nearest/linear; 3D lerps the bilinear texels of
+// two slices along r.
+template <bool kFused>
+inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter,
+                          const TexCoord& c) {
+  if (filter != GL_LINEAR) {
+    const int i = wrap_nearest(c.s, l.width, t.wrap_s);
+    const int j = t.dims >= 2 ? wrap_nearest(c.t, l.height, t.wrap_t) : 0;
+    const int k = t.dims == 3 ? wrap_nearest(c.r, l.depth, t.wrap_r) : 0;
+    return fetch(t, l, i, j, k, false);
+  }
+  const Axis x = wrap_linear(c.s, l.width, t.wrap_s);
+  if (t.dims == 1)
+    return lerp<kFused>(x.w, fetch(t, l, x.i0, 0, 0, true), fetch(t, l, x.i1, 0, 0, true));
+  const Axis y = wrap_linear(c.t, l.height, t.wrap_t);
+  if (t.dims == 2) return lerp_slice<kFused>(t, l, x, y, 0);
+  const Axis z = wrap_linear(c.r, l.depth, t.wrap_r);
+  return lerp<kFused>(z.w, lerp_slice<kFused>(t, l, x, y, z.i0), lerp_slice<kFused>(t, l, x, y, z.i1));
 }
 
 }  // namespace soa
@@ -325,18 +359,25 @@ inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum
 // lp_build_rho without derivatives, from the packed ddx/ddy of a quad's top
 // left, top right and bottom left fragments, with the base level's size.
 // Mesa 22.3 turns the rho approximation off by default (GALLIVM_PERF
-// rho_approx is opt-in): for 2D textures rho is returned squared,
-// max(dsdx^2 + dtdx^2, dsdy^2 + dtdy^2) with the derivatives scaled by the
-// size first; 1D textures keep the approximation max(|dsdx|, |dsdy|) * w.
-inline float quad_rho(const TextureSampler& t, float s_tl, float t_tl, float s_tr, float t_tr,
-                      float s_bl, float t_bl) {
+// rho_approx is opt-in): for 2D and 3D textures rho is returned squared,
+// max(dsdx^2 + dtdx^2 (+ drdx^2), dsdy^2 + dtdy^2 (+ drdy^2)) with the
+// derivatives scaled by the size first (r's added last, as its own packed
+// ddx/ddy vector); 1D textures keep the approximation max(|dsdx|, |dsdy|) * w.
+inline float quad_rho(const TextureSampler& t, const TexCoord& tl, const TexCoord& tr,
+                      const TexCoord& bl) {
   using texture_detail::max_ps;
   const TextureLevel& base = t.level[0];
   const float w = float(base.width), h = float(base.height);
-  if (t.one_d) return max_ps(std::fabs(s_tr - s_tl), std::fabs(s_bl - s_tl)) * w;
-  const float dsdx = (s_tr - s_tl) * w, dsdy = (s_bl - s_tl) * w;
-  const float dtdx = (t_tr - t_tl) * h, dtdy = (t_bl - t_tl) * h;
-  const float rho_x = dsdx * dsdx + dtdx * dtdx, rho_y = dsdy * dsdy + dtdy * dtdy;
+  if (t.dims == 1) return max_ps(std::fabs(tr.s - tl.s), std::fabs(bl.s - tl.s)) * w;
+  const float dsdx = (tr.s - tl.s) * w, dsdy = (bl.s - tl.s) * w;
+  const float dtdx = (tr.t - tl.t) * h, dtdy = (bl.t - tl.t) * h;
+  float rho_x = dsdx * dsdx + dtdx * dtdx, rho_y = dsdy * dsdy + dtdy * dtdy;
+  if (t.dims == 3) {
+    const float d = float(base.depth);
+    const float drdx = (tr.r - tl.r) * d, drdy = (tl.r - bl.r) * d;
+    rho_x = rho_x + drdx * drdx;
+    rho_y = rho_y + drdy * drdy;
+  }
   return max_ps(rho_x, rho_y);
 }
 
@@ -357,7 +398,7 @@ inline LevelOfDetail split_lod(const TextureSampler& t, float value, LevelOfDeta
 inline LevelOfDetail level_of_detail(const TextureSampler& t, float rho) {
   using namespace texture_detail;
   LevelOfDetail lod;
-  const bool squared = !t.one_d;
+  const bool squared = t.dims >= 2;
   const bool adjusted = t.apply_min_lod || t.apply_max_lod || t.lod_bias != 0.0f;
   if (t.min_max_lod_equal || adjusted) {
     // The general path: lod = 0.5 * fast_log2(rho^2) + bias, clamped;
@@ -422,12 +463,12 @@ inline LevelOfDetail split_lod(const TextureSampler& t, float value, LevelOfDeta
 
 // The texel of the minification path (lp_build_sample_mipmap: the second
 // level blended in with the 8-bit weight when it is positive).
-inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lod, float s,
-                                float tc) {
+inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lod,
+                                const TexCoord& c) {
   using namespace texture_detail;
-  const uint32_t c0 = sample_image(t, t.level[size_t(lod.level0)], t.min_filter, s, tc);
+  const uint32_t c0 = sample_image(t, t.level[size_t(lod.level0)], t.min_filter, c);
   if (t.mip_filter != GL_LINEAR || lod.weight <= 0) return c0;
-  const uint32_t c1 = sample_image(t, t.level[size_t(lod.level1)], t.min_filter, s, tc);
+  const uint32_t c1 = sample_image(t, t.level[size_t(lod.level1)], t.min_filter, c);
   return lerp8(uint32_t(lod.weight) & 0xffu, c0, c1);
 }
 

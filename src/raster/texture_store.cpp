@@ -73,7 +73,8 @@ bool is_byte_source(GLenum type) { return type == GL_UNSIGNED_BYTE; }
 
 // The common upload, GL_RGBA or GL_RGB bytes into an 8-bit RGBA or RGB
 // texture without transfer operations: the bytes as they are.
-bool store_bytes(const ClientImage& image, const TextureFormat& f, int x, int y, TextureImage& img) {
+bool store_bytes(const ClientImage& image, const TextureFormat& f, const TexelOffset& at,
+                 TextureImage& img) {
   const int n = image.format == GL_RGBA ? 4 : image.format == GL_RGB ? 3 : 0;
   const bool rgba8 = f.red == 8 && f.green == 8 && f.blue == 8 &&
                      (f.base_format == GL_RGBA ? f.alpha == 8 : f.base_format == GL_RGB);
@@ -82,7 +83,7 @@ bool store_bytes(const ClientImage& image, const TextureFormat& f, int x, int y,
   const uint32_t alpha_fill = f.base_format == GL_RGB || n == 3 ? 0xff000000u : 0u;
   for (int j = 0; j < image.height; ++j) {
     const uint8_t* src = image.pixels + l.offset(0, j);
-    uint32_t* dst = &img.texels[size_t(y + j) * size_t(img.width) + size_t(x)];
+    uint32_t* dst = &img.texels[img.index(at.x, at.y + j, at.z)];
     for (int i = 0; i < image.width; ++i, src += n) {
       uint32_t v = uint32_t(src[0]) | (uint32_t(src[1]) << 8) | (uint32_t(src[2]) << 16);
       if (!alpha_fill) v |= uint32_t(src[3]) << 24;
@@ -92,23 +93,34 @@ bool store_bytes(const ClientImage& image, const TextureFormat& f, int x, int y,
   return true;
 }
 
-}  // namespace
-
-void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
-                         int x, int y, TextureImage& img) {
-  if (image.pixels && !ctx.pixel_mode.scale_bias() && store_bytes(image, format, x, y, img)) return;
+// One slice: a 2D client image into slice at.z.
+void store_slice(const Context& ctx, const TextureFormat& format, const ClientImage& image,
+                 const TexelOffset& at, TextureImage& img) {
+  if (image.pixels && !ctx.pixel_mode.scale_bias() && store_bytes(image, format, at, img)) return;
   const bool byte_source = is_byte_source(image.type) && !ctx.pixel_mode.scale_bias();
   for (int j = 0; j < image.height; ++j)
     for (int i = 0; i < image.width; ++i) {
       uint32_t texel = 0;
       if (image.pixels)
         texel = texel_of(format, transfer(ctx.pixel_mode, client_color(image, i, j)), byte_source);
-      img.texels[size_t(y + j) * size_t(img.width) + size_t(x + i)] = texel;
+      img.texels[img.index(at.x + i, at.y + j, at.z)] = texel;
     }
 }
 
+}  // namespace
+
+void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
+                         const TexelOffset& at, TextureImage& img) {
+  for (int k = 0; k < image.depth; ++k) {
+    ClientImage slice = image;
+    slice.depth = 1;
+    slice.unpack = slice_store(image.unpack, image.height, k);
+    store_slice(ctx, format, slice, {at.x, at.y, at.z + k}, img);
+  }
+}
+
 void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
-                        int width, int height, int x, int y, TextureImage& img) {
+                        int width, int height, const TexelOffset& at, TextureImage& img) {
   Framebuffer* fb = ctx.draw_buffer;
   const uint32_t* color = fb ? fb->pixels(read_buffer(ctx)) : nullptr;
   for (int j = 0; j < height; ++j)
@@ -119,7 +131,7 @@ void copy_texture_image(const Context& ctx, const TextureFormat& format, int src
         const uint32_t p = color[size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx)];
         for (int k = 0; k < 4; ++k) c[size_t(k)] = numerics::ubyte_to_float(uint8_t(p >> (8 * k)));
       }
-      img.texels[size_t(y + j) * size_t(img.width) + size_t(x + i)] =
+      img.texels[img.index(at.x + i, at.y + j, at.z)] =
           texel_of(format, transfer(ctx.pixel_mode, c), !ctx.pixel_mode.scale_bias());
     }
 }
@@ -128,7 +140,6 @@ void get_texture_image(const Context& ctx, const TextureImage& img, GLenum forma
                        void* pixels) {
   const size_t bytes = packed_color_bytes(format, type);
   if (!pixels || bytes == 0) return;
-  const ImageLayout l = image_layout(ctx.pack, img.width, bytes);
   // _mesa_GetTexImage's rebase: a luminance or intensity texture reads as
   // (L, 0, 0, A), and luminance is taken from red alone (never the sum
   // glReadPixels makes), so green and blue are zeroed for both.
@@ -159,51 +170,64 @@ void get_texture_image(const Context& ctx, const TextureImage& img, GLenum forma
     return t;
   };
   uint8_t* out = static_cast<uint8_t*>(pixels);
-  for (int j = 0; j < img.height; ++j)
-    for (int i = 0; i < img.width; ++i) {
-      uint32_t t = img.texels[size_t(j) * size_t(img.width) + size_t(i)];
-      if (as_luminance) t = widen(t);
-      if (single || as_luminance) t &= 0xff0000ffu;
-      if (alpha_one) t |= alpha_one;
-      pack_color(t, format, type, out + l.offset(i, j));
-    }
+  for (int k = 0; k < img.depth; ++k) {
+    const ImageLayout l = image_layout(slice_store(ctx.pack, img.height, k), img.width, bytes);
+    for (int j = 0; j < img.height; ++j)
+      for (int i = 0; i < img.width; ++i) {
+        uint32_t t = img.texels[img.index(i, j, k)];
+        if (as_luminance) t = widen(t);
+        if (single || as_luminance) t &= 0xff0000ffu;
+        if (alpha_one) t |= alpha_one;
+        pack_color(t, format, type, out + l.offset(i, j));
+      }
+  }
 }
 
 bool generate_mipmaps(TextureObject& t) {
   const int base = t.params.base_level;
-  if (base < 0 || base >= kMaxTextureLevels || !t.images[size_t(base)].defined()) return true;
-  const bool is_1d = t.target == GL_TEXTURE_1D;
+  const int max_levels = max_texture_levels(t.target);
+  if (base < 0 || base >= max_levels || !t.images[size_t(base)].defined()) return true;
+  const int dims = texture_dimensions(t.target);
   const TextureImage& b = t.images[size_t(base)];
-  int size = std::max(b.width, is_1d ? 1 : b.height), levels = 0;
+  int size = std::max({b.width, dims >= 2 ? b.height : 1, dims == 3 ? b.depth : 1}), levels = 0;
   while (size > 1) size /= 2, ++levels;
-  const int last = std::min({base + levels, t.params.max_level, kMaxTextureLevels - 1});
+  const int last = std::min({base + levels, t.params.max_level, max_levels - 1});
   // The blit samples the level above with the linear filter at each
   // destination texel's centre, CLAMP_TO_EDGE, through llvmpipe's AoS path.
   TextureSampler blit;
-  blit.one_d = is_1d;
-  blit.wrap_s = blit.wrap_t = GL_CLAMP_TO_EDGE;
+  blit.dims = dims;
+  blit.wrap_s = blit.wrap_t = blit.wrap_r = GL_CLAMP_TO_EDGE;
   for (int level = base + 1; level <= last; ++level) {
     const TextureImage& src = t.images[size_t(level - 1)];
     TextureImage& dst = t.images[size_t(level)];
-    const int w = std::max(src.width / 2, 1), h = is_1d ? 1 : std::max(src.height / 2, 1);
+    const int w = std::max(src.width / 2, 1), h = dims >= 2 ? std::max(src.height / 2, 1) : 1;
+    const int d = dims == 3 ? std::max(src.depth / 2, 1) : 1;
     dst = TextureImage{};
     dst.width = w;
     dst.height = h;
+    dst.depth = d;
     dst.internal_format = src.internal_format;
     dst.base_format = src.base_format;
     try {
-      dst.texels.assign(size_t(w) * size_t(h), 0u);
+      dst.texels.assign(size_t(w) * size_t(h) * size_t(d), 0u);
     } catch (const std::bad_alloc&) {
       dst = TextureImage{};
       return false;
     }
-    const TextureLevel from{src.texels.data(), src.width, src.height};
-    for (int j = 0; j < h; ++j)
-      for (int i = 0; i < w; ++i) {
-        const float s = (float(i) + 0.5f) / float(w), tc = (float(j) + 0.5f) / float(h);
-        dst.texels[size_t(j) * size_t(w) + size_t(i)] =
-            texture_detail::sample_linear(blit, from, s, tc);
-      }
+    const TextureLevel from{src.texels.data(), src.width, src.height, src.depth};
+    for (int k = 0; k < d; ++k) {
+      // util_blitter_blit_generic: slice k samples the source at the centre
+      // of the slices it covers, (k * step + offset) / source depth, in
+      // float (the offset computed in double).
+      const float step = float(src.depth) / float(d);
+      const float offset = float(0.5 / d * src.depth);
+      const float r = (float(k) * step + offset) / float(src.depth);
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+          const TexCoord c{(float(i) + 0.5f) / float(w), (float(j) + 0.5f) / float(h), r};
+          dst.texels[dst.index(i, j, k)] = texture_detail::sample_linear(blit, from, c);
+        }
+    }
   }
   ++t.serial;
   return true;

@@ -9,15 +9,22 @@
 
 namespace fgl::raster {
 
+// Where a region of a texture image starts.
+struct TexelOffset {
+  int x, y, z;
+};
+
 // Stores the client image (format and type already checked; pixels may be
-// null: the texels become zero) into `img` at (x, y), which must fit.
+// null: the texels become zero), its depth slices one after the other,
+// into `img` at `at`, where it must fit.
 void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
-                         int x, int y, TextureImage& img);
+                         const TexelOffset& at, TextureImage& img);
 
 // Stores the read buffer's pixels from GL window (src_x, src_y), width by
-// height, into `img` at (x, y). Pixels outside the framebuffer read as zero.
+// height, into slice at.z of `img` at (at.x, at.y). Pixels outside the
+// framebuffer read as zero.
 void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
-                        int width, int height, int x, int y, TextureImage& img);
+                        int width, int height, const TexelOffset& at, TextureImage& img);
 
 // GL_GENERATE_MIPMAP after the base level changed (st_generate_mipmap):
 // the levels below it down to 1x1 (or GL_TEXTURE_MAX_LEVEL) made as
@@ -25,7 +32,8 @@ void copy_texture_image(const Context& ctx, const TextureFormat& format, int src
 // above. False when memory ran out.
 bool generate_mipmaps(TextureObject& t);
 
-// Packs the image in the colour format and type (checked) under the pack state.
+// Packs the image (every slice) in the colour format and type (checked)
+// under the pack state.
 void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
                        void* pixels);
 

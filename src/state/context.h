@@ -658,8 +658,8 @@ struct Context {
   EvalState eval;
   EvalMaps eval_maps;
   TextureUnitState texture_unit;  // GL_TEXTURE_BIT
-  // GL_PROXY_TEXTURE_1D and GL_PROXY_TEXTURE_2D (images without texels).
-  std::array<TextureObject, 2> proxy_texture;
+  // GL_PROXY_TEXTURE_1D, _2D and _3D (images without texels).
+  std::array<TextureObject, 3> proxy_texture;
   // Buffers the draw paths reuse from draw to draw. They belong to the
   // context rather than to thread_local storage: programs draw from atexit
   // handlers (piglit's teardown, GLUT demos), after the thread's
@@ -714,7 +714,8 @@ struct Context {
   // Whether vertices keep their texture coordinates: feedback reports them,
   // an enabled texture samples with them.
   bool keeps_texcoords() const {
-    return render_mode == GL_FEEDBACK || texture_unit.enabled_1d || texture_unit.enabled_2d;
+    return render_mode == GL_FEEDBACK || texture_unit.enabled_1d || texture_unit.enabled_2d ||
+           texture_unit.enabled_3d;
   }
 };
 

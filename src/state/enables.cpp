@@ -54,6 +54,7 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.logic_op),
     FGL_CAP(GL_TEXTURE_1D, texture_unit.enabled_1d),
     FGL_CAP(GL_TEXTURE_2D, texture_unit.enabled_2d),
+    FGL_CAP(GL_TEXTURE_3D, texture_unit.enabled_3d),
     FGL_CAP(GL_TEXTURE_GEN_S, texture_unit.gen[0].enabled),
     FGL_CAP(GL_TEXTURE_GEN_T, texture_unit.gen[1].enabled),
     FGL_CAP(GL_TEXTURE_GEN_R, texture_unit.gen[2].enabled),

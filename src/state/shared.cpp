@@ -109,14 +109,15 @@ std::shared_ptr<TextureObject> SharedState::bind_texture(GLuint name, GLenum tar
   if (object->target == 0) {
     object->target = target;
     // _mesa_initialize_texture_object: no wrap or filter differs by target
-    // among 1D and 2D.
+    // among 1D, 2D and 3D.
   }
   return object->target == target ? object : nullptr;
 }
 
 std::shared_ptr<TextureObject> SharedState::default_texture(GLenum target) {
   std::lock_guard lock(mutex_);
-  std::shared_ptr<TextureObject>& object = target == GL_TEXTURE_1D ? default_1d_ : default_2d_;
+  std::shared_ptr<TextureObject>& object =
+      target == GL_TEXTURE_1D ? default_1d_ : target == GL_TEXTURE_3D ? default_3d_ : default_2d_;
   if (!object) {
     object = std::make_shared<TextureObject>();
     object->target = target;

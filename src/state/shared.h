@@ -59,7 +59,7 @@ class SharedState {
   std::map<GLuint, std::shared_ptr<BufferObject>> buffers_;
   GLuint next_buffer_name_ = 1;
   std::map<GLuint, std::shared_ptr<TextureObject>> textures_;
-  std::shared_ptr<TextureObject> default_1d_, default_2d_;
+  std::shared_ptr<TextureObject> default_1d_, default_2d_, default_3d_;
 };
 
 }  // namespace fgl

@@ -80,30 +80,44 @@ const TextureFormat* find_texture_format(GLint internal_format) {
   return nullptr;
 }
 
+int texture_dimensions(GLenum target) {
+  switch (target) {
+    case GL_TEXTURE_1D: case GL_PROXY_TEXTURE_1D: return 1;
+    case GL_TEXTURE_2D: case GL_PROXY_TEXTURE_2D: return 2;
+    case GL_TEXTURE_3D: case GL_PROXY_TEXTURE_3D: return 3;
+    default: return 0;
+  }
+}
+
+// The size of a level `n` below the base along one axis.
+static int minify(int size, int n) { return std::max(size >> n, 1); }
+
 int texture_last_level(const TextureObject& t) {
   const TextureParams& p = t.params;
   const int base = p.base_level;
-  if (!uses_mipmaps(p.min_filter) || base >= kMaxTextureLevels) return base;
+  const int max_levels = max_texture_levels(t.target);
+  if (!uses_mipmaps(p.min_filter) || base >= max_levels) return base;
   const TextureImage& b = t.images[size_t(base)];
-  const int size = std::max(b.width, t.target == GL_TEXTURE_1D ? 1 : b.height);
-  const int last = std::min({base + levels_for(size) - 1, p.max_level, kMaxTextureLevels - 1});
+  const int dims = texture_dimensions(t.target);
+  const int size = std::max({b.width, dims >= 2 ? b.height : 1, dims == 3 ? b.depth : 1});
+  const int last = std::min({base + levels_for(size) - 1, p.max_level, max_levels - 1});
   return std::max(last, base);
 }
 
 bool texture_complete(const TextureObject& t) {
   const TextureParams& p = t.params;
-  if (p.base_level < 0 || p.base_level >= kMaxTextureLevels || p.max_level < p.base_level)
+  if (p.base_level < 0 || p.base_level >= max_texture_levels(t.target) || p.max_level < p.base_level)
     return false;
   const TextureImage& base = t.images[size_t(p.base_level)];
   if (!base.defined()) return false;
   if (!uses_mipmaps(p.min_filter)) return true;
-  int w = base.width, h = base.height;
-  const bool is_1d = t.target == GL_TEXTURE_1D;
+  const int dims = texture_dimensions(t.target);
   for (int level = p.base_level + 1; level <= texture_last_level(t); ++level) {
-    w = std::max(w / 2, 1);
-    h = is_1d ? 1 : std::max(h / 2, 1);
+    const int n = level - p.base_level;
+    const int w = minify(base.width, n), h = dims >= 2 ? minify(base.height, n) : 1;
+    const int d = dims == 3 ? minify(base.depth, n) : 1;
     const TextureImage& img = t.images[size_t(level)];
-    if (!img.defined() || img.width != w || img.height != h ||
+    if (!img.defined() || img.width != w || img.height != h || img.depth != d ||
         img.internal_format != base.internal_format || img.border != base.border)
       return false;
   }

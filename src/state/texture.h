@@ -16,9 +16,22 @@
 
 namespace fgl {
 
-// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE (16384) and its levels.
+// llvmpipe's PIPE_CAP_MAX_TEXTURE_2D_SIZE (16384) and its levels; 3D
+// textures have LP_MAX_TEXTURE_3D_LEVELS (12: 2048 texels a side), and a
+// texture of all its levels takes at most LP_MAX_TEXTURE_SIZE bytes
+// (llvmpipe_can_create_resource).
 constexpr int kMaxTextureSize = 16384;
 constexpr int kMaxTextureLevels = 15;
+constexpr int kMax3DTextureLevels = 12;
+constexpr int kMax3DTextureSize = 1 << (kMax3DTextureLevels - 1);
+constexpr uint64_t kMaxTextureBytes = uint64_t(2) << 30;
+
+// 1, 2 or 3 for GL_TEXTURE_1D, _2D, _3D and their proxies, 0 for others.
+int texture_dimensions(GLenum target);
+// _mesa_max_texture_levels for those targets.
+inline int max_texture_levels(GLenum target) {
+  return texture_dimensions(target) == 3 ? kMax3DTextureLevels : kMaxTextureLevels;
+}
 
 // One internal format FixedGL accepts: what glTexImage's internalformat
 // names, the base format it has, and the component sizes of the format
@@ -33,11 +46,14 @@ struct TextureFormat {
 const TextureFormat* find_texture_format(GLint internal_format);
 
 struct TextureImage {
-  int width = 0, height = 0, border = 0;
+  int width = 0, height = 0, depth = 1, border = 0;
   GLint internal_format = 1;  // as given (Mesa reports 1..4 as given)
   GLenum base_format = 0;     // 0: no image at this level
-  std::vector<uint32_t> texels;  // RGBA8, row 0 first, border excluded
-  bool defined() const { return base_format != 0 && width > 0 && height > 0; }
+  std::vector<uint32_t> texels;  // RGBA8, slice 0 and row 0 first, border excluded
+  bool defined() const { return base_format != 0 && width > 0 && height > 0 && depth > 0; }
+  size_t index(int x, int y, int z) const {
+    return (size_t(z) * size_t(height) + size_t(y)) * size_t(width) + size_t(x);
+  }
 };
 
 // Sampler parameters (glTexParameter), Mesa's defaults.
@@ -82,8 +98,9 @@ struct TextureUnitState {
   bool any_texgen() const {
     return gen[0].enabled || gen[1].enabled || gen[2].enabled || gen[3].enabled;
   }
-  bool enabled_1d = false, enabled_2d = false;
-  std::shared_ptr<TextureObject> binding_1d, binding_2d;  // never null once made current
+  bool enabled_1d = false, enabled_2d = false, enabled_3d = false;
+  // Never null once made current.
+  std::shared_ptr<TextureObject> binding_1d, binding_2d, binding_3d;
   GLenum env_mode = GL_MODULATE;
   std::array<float, 4> env_color{0.0f, 0.0f, 0.0f, 0.0f};  // clamped, as Mesa stores it
   float lod_bias = 0.0f;
@@ -98,7 +115,7 @@ struct TextureUnitState {
 };
 
 // Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for
-// a 1D or 2D texture: the levels the sampler may read exist, with halving
+// a 1D, 2D or 3D texture: the levels the sampler may read exist, with halving
 // sizes and the base level's format. Only the base level is needed when the
 // minification filter uses no mipmaps.
 bool texture_complete(const TextureObject& t);

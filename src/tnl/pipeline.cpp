@@ -249,15 +249,18 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.last_level = texture_last_level(*t) - base;
   for (int i = 0; i <= s.last_level; ++i) {
     const TextureImage& level = t->images[size_t(base + i)];
-    s.level[size_t(i)] = {level.texels.data(), level.width, level.height};
+    s.level[size_t(i)] = {level.texels.data(), level.width, level.height, level.depth};
   }
-  s.one_d = t->target == GL_TEXTURE_1D;
+  s.dims = texture_dimensions(t->target);
   s.min_filter = image_filter(t->params.min_filter);
   s.mip_filter = mip_filter(t->params.min_filter);
   s.mag_filter = t->params.mag_filter;
   s.wrap_s = t->params.wrap_s;
   s.wrap_t = t->params.wrap_t;
-  s.soa = !simple_wrap(s.wrap_s) || (!s.one_d && !simple_wrap(s.wrap_t));
+  s.wrap_r = t->params.wrap_r;
+  // lp_build_sample_soa_code: every wrap mode the target reads must be simple.
+  s.soa = !simple_wrap(s.wrap_s) || (s.dims >= 2 && !simple_wrap(s.wrap_t)) ||
+          (s.dims == 3 && !simple_wrap(s.wrap_r));
   s.border = border_color(t->params.border_color, img.base_format);
   s.env_mode = ctx.texture_unit.env_mode;
   s.base_format = img.base_format;
@@ -966,6 +969,9 @@ const TextureObject* current_texture(const Context& ctx) {
     const TextureObject* t = bound ? bound.get() : ctx.shared->default_texture(target).get();
     return texture_complete(*t) ? t : nullptr;
   };
+  // update_ff_texture_state: the first complete one of the enabled
+  // targets in gl_texture_index order (3D, 2D, 1D).
+  if (const TextureObject* t = complete(u.enabled_3d, u.binding_3d, GL_TEXTURE_3D)) return t;
   if (const TextureObject* t = complete(u.enabled_2d, u.binding_2d, GL_TEXTURE_2D)) return t;
   return complete(u.enabled_1d, u.binding_1d, GL_TEXTURE_1D);
 }
