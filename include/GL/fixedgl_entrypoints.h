@@ -569,6 +569,11 @@ FGL_ENTRY(void, GetQueryObjectiv, (GLuint id, GLenum pname, GLint *params), (id,
 FGL_ENTRY(void, GetQueryObjectuiv, (GLuint id, GLenum pname, GLuint *params), (id, pname, params))
 /* Extension names of core entry points: the same functions under the names
  * the extensions in GL_EXTENSIONS promise (api/extensions.cpp). */
+/* GL_EXT_texture3D (glTexImage3DEXT takes a GLenum internal format, as
+ * the extension declares it) */
+FGL_ALIAS(void, TexImage3DEXT, (GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid *pixels), (target, level, internalformat, width, height, depth, border, format, type, pixels), TexImage3D)
+FGL_ALIAS(void, TexSubImage3DEXT, (GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const GLvoid *pixels), (target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels), TexSubImage3D)
+FGL_ALIAS(void, CopyTexSubImage3DEXT, (GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height), (target, level, xoffset, yoffset, zoffset, x, y, width, height), CopyTexSubImage3D)
 /* GL_ARB_occlusion_query */
 FGL_ALIAS(void, GenQueriesARB, (GLsizei n, GLuint *ids), (n, ids), GenQueries)
 FGL_ALIAS(void, DeleteQueriesARB, (GLsizei n, const GLuint *ids), (n, ids), DeleteQueries)

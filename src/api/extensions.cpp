@@ -55,7 +55,8 @@ constexpr const char* kExtensions[] = {
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax",        "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",           "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",    "GL_EXT_rescale_normal",      "GL_EXT_secondary_color",
-    "GL_EXT_separate_specular_color", "GL_EXT_stencil_wrap",    "GL_EXT_vertex_array",
+    "GL_EXT_separate_specular_color", "GL_EXT_stencil_wrap",    "GL_EXT_texture3D",
+    "GL_EXT_vertex_array",
     "GL_NV_fog_distance",
 };
 

@@ -9,6 +9,7 @@
 #include "api/api.h"
 #include "numerics/numerics.h"
 #include "raster/bitmap.h"
+#include "raster/image_layout.h"
 #include "raster/pixels.h"
 #include "raster/texture_store.h"
 #include "state/shared.h"
@@ -300,21 +301,32 @@ void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, cons
   changed(ctx, t);
 }
 
-raster::ClientImage client_image(const Context& ctx, const Extent& e, GLenum format, GLenum type,
-                                 const void* pixels) {
+// The pixel store state a texture image of `dims` dimensions is read or
+// written with: the image height and skipped images are for 3D images only
+// (_mesa_image_address ignores them below three dimensions).
+PixelStoreState image_store(PixelStoreState store, int dims) {
+  if (dims < 3) store.image_height = store.skip_images = 0;
+  return store;
+}
+
+raster::ClientImage client_image(const Context& ctx, int dims, const Extent& e, GLenum format,
+                                 GLenum type, const void* pixels) {
   raster::ClientImage image;
   image.width = e.width;
   image.height = e.height;
   image.depth = e.depth;
   image.format = format;
   image.type = type;
-  image.unpack = ctx.unpack;
+  image.unpack = image_store(ctx.unpack, dims);
   image.pixels = static_cast<const uint8_t*>(pixels);
   return image;
 }
 
-// What a list keeps of a glTexImage's pixels: a packed copy (save_TexImage*D).
-raster::ClientImage list_copy(const raster::ClientImage& image) {
+// What a list keeps of a glTexImage's pixels: a packed copy
+// (save_TexImage*D). A 3D image's skipped images are skipped rows first,
+// so that a single slice skips them too.
+raster::ClientImage list_copy(raster::ClientImage image, int dims) {
+  if (dims == 3) image.unpack = raster::slice_store(image.unpack, image.height, 0);
   return raster::copy_client_image(image);
 }
 
@@ -324,9 +336,9 @@ void tex_image_entry(GLenum target, int dims, GLint level, GLint internal_format
                      GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, e, format, type, pixels);
+  const raster::ClientImage image = client_image(*ctx, dims, e, format, type, pixels);
   if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
+    const raster::ClientImage copy = list_copy(image, dims);
     FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
                          tex_image(*c, target, dims, level, internal_format, e, border, copy));
   }
@@ -338,9 +350,9 @@ void tex_sub_image_entry(GLenum target, int dims, GLint level, const Offset& o, 
                          GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
-  const raster::ClientImage image = client_image(*ctx, e, format, type, pixels);
+  const raster::ClientImage image = client_image(*ctx, dims, e, format, type, pixels);
   if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
-    const raster::ClientImage copy = list_copy(image);
+    const raster::ClientImage copy = list_copy(image, dims);
     FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
                          tex_sub_image(*c, target, dims, level, o, e, copy));
   }
@@ -862,7 +874,7 @@ FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum form
   if (!formats_agree(format) || format == GL_COLOR_INDEX) return ctx->record_error(GL_INVALID_OPERATION);
   const TextureImage& img = bound_texture(*ctx, target)->images[size_t(level)];
   if (!img.defined()) return;
-  raster::get_texture_image(*ctx, img, format, type, pixels);
+  raster::get_texture_image(img, image_store(ctx->pack, dimensions_of(target)), format, type, pixels);
 }
 
 // _mesa_TexParameterf: a vector parameter takes (param, 0, 0, 0).

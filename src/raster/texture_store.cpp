@@ -35,31 +35,44 @@ uint32_t quantize(float v, int bits, bool byte_source) {
 }
 
 // RGBA as the base format keeps it (Mesa's rebase in _mesa_texstore:
-// luminance and intensity take red), quantized and packed.
-uint32_t texel_of(const TextureFormat& f, const std::array<float, 4>& c, bool byte_source) {
-  auto q = [&](float v, int bits) { return quantize(v, bits, byte_source); };
+// luminance and intensity take red), packed; `q(c, bits)` gives channel c
+// of the source stored in `bits` bits.
+template <class Quantize>
+uint32_t rebase(const TextureFormat& f, Quantize q) {
   uint32_t r = 0, g = 0, b = 0, a = 255;
   switch (f.base_format) {
-    case GL_ALPHA: a = q(c[3], f.alpha); break;
-    case GL_LUMINANCE: r = g = b = q(c[0], f.luminance); break;
+    case GL_ALPHA: a = q(3, f.alpha); break;
+    case GL_LUMINANCE: r = g = b = q(0, f.luminance); break;
     case GL_LUMINANCE_ALPHA:
-      r = g = b = q(c[0], f.luminance);
-      a = q(c[3], f.alpha);
+      r = g = b = q(0, f.luminance);
+      a = q(3, f.alpha);
       break;
-    case GL_INTENSITY: r = g = b = a = q(c[0], f.intensity); break;
+    case GL_INTENSITY: r = g = b = a = q(0, f.intensity); break;
     case GL_RGB:
-      r = q(c[0], f.red);
-      g = q(c[1], f.green);
-      b = q(c[2], f.blue);
+      r = q(0, f.red);
+      g = q(1, f.green);
+      b = q(2, f.blue);
       break;
     default:
-      r = q(c[0], f.red);
-      g = q(c[1], f.green);
-      b = q(c[2], f.blue);
-      a = q(c[3], f.alpha);
+      r = q(0, f.red);
+      g = q(1, f.green);
+      b = q(2, f.blue);
+      a = q(3, f.alpha);
       break;
   }
   return r | (g << 8) | (b << 16) | (a << 24);
+}
+
+uint32_t texel_of(const TextureFormat& f, const std::array<float, 4>& c, bool byte_source) {
+  return rebase(f, [&](int i, int bits) { return quantize(c[size_t(i)], bits, byte_source); });
+}
+
+// Every component of the format is stored in 8 bits (bytes go through
+// _mesa_unorm_to_unorm unchanged).
+bool all_8_bit(const TextureFormat& f) {
+  for (int bits : {f.red, f.green, f.blue, f.alpha, f.luminance, f.intensity})
+    if (bits != 0 && bits != 8) return false;
+  return true;
 }
 
 // _mesa_scale_and_bias_rgba, then the clamp of the float unpack path.
@@ -71,23 +84,25 @@ std::array<float, 4> transfer(const PixelModeState& pm, std::array<float, 4> c) 
 
 bool is_byte_source(GLenum type) { return type == GL_UNSIGNED_BYTE; }
 
-// The common upload, GL_RGBA or GL_RGB bytes into an 8-bit RGBA or RGB
-// texture without transfer operations: the bytes as they are.
+// The common upload, GL_RGBA or GL_RGB bytes into a texture of 8-bit
+// components without transfer operations: the bytes rebased as they are.
 bool store_bytes(const ClientImage& image, const TextureFormat& f, const TexelOffset& at,
                  TextureImage& img) {
   const int n = image.format == GL_RGBA ? 4 : image.format == GL_RGB ? 3 : 0;
-  const bool rgba8 = f.red == 8 && f.green == 8 && f.blue == 8 &&
-                     (f.base_format == GL_RGBA ? f.alpha == 8 : f.base_format == GL_RGB);
-  if (n == 0 || image.type != GL_UNSIGNED_BYTE || !rgba8 || image.unpack.swap_bytes) return false;
+  if (n == 0 || image.type != GL_UNSIGNED_BYTE || !all_8_bit(f) || image.unpack.swap_bytes)
+    return false;
   const ImageLayout l = image_layout(image.unpack, image.width, size_t(n));
-  const uint32_t alpha_fill = f.base_format == GL_RGB || n == 3 ? 0xff000000u : 0u;
+  const bool rgba = f.base_format == GL_RGBA;
   for (int j = 0; j < image.height; ++j) {
     const uint8_t* src = image.pixels + l.offset(0, j);
     uint32_t* dst = &img.texels[img.index(at.x, at.y + j, at.z)];
     for (int i = 0; i < image.width; ++i, src += n) {
-      uint32_t v = uint32_t(src[0]) | (uint32_t(src[1]) << 8) | (uint32_t(src[2]) << 16);
-      if (!alpha_fill) v |= uint32_t(src[3]) << 24;
-      dst[i] = v | alpha_fill;
+      if (rgba && n == 4) {  // the most common case, without the rebase
+        dst[i] = uint32_t(src[0]) | (uint32_t(src[1]) << 8) | (uint32_t(src[2]) << 16) |
+                 (uint32_t(src[3]) << 24);
+        continue;
+      }
+      dst[i] = rebase(f, [&](int c, int) { return c < n ? uint32_t(src[c]) : 255u; });
     }
   }
   return true;
@@ -136,8 +151,8 @@ void copy_texture_image(const Context& ctx, const TextureFormat& format, int src
     }
 }
 
-void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
-                       void* pixels) {
+void get_texture_image(const TextureImage& img, const PixelStoreState& pack, GLenum format,
+                       GLenum type, void* pixels) {
   const size_t bytes = packed_color_bytes(format, type);
   if (!pixels || bytes == 0) return;
   // _mesa_GetTexImage's rebase: a luminance or intensity texture reads as
@@ -171,7 +186,7 @@ void get_texture_image(const Context& ctx, const TextureImage& img, GLenum forma
   };
   uint8_t* out = static_cast<uint8_t*>(pixels);
   for (int k = 0; k < img.depth; ++k) {
-    const ImageLayout l = image_layout(slice_store(ctx.pack, img.height, k), img.width, bytes);
+    const ImageLayout l = image_layout(slice_store(pack, img.height, k), img.width, bytes);
     for (int j = 0; j < img.height; ++j)
       for (int i = 0; i < img.width; ++i) {
         uint32_t t = img.texels[img.index(i, j, k)];

@@ -33,8 +33,8 @@ void copy_texture_image(const Context& ctx, const TextureFormat& format, int src
 bool generate_mipmaps(TextureObject& t);
 
 // Packs the image (every slice) in the colour format and type (checked)
-// under the pack state.
-void get_texture_image(const Context& ctx, const TextureImage& img, GLenum format, GLenum type,
-                       void* pixels);
+// under the pack state `pack`.
+void get_texture_image(const TextureImage& img, const PixelStoreState& pack, GLenum format,
+                       GLenum type, void* pixels);
 
 }  // namespace fgl::raster
