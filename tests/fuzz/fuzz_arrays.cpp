@@ -338,10 +338,12 @@ int pixel_bytes(GLenum format, GLenum type) {
 
 // The bytes a w x h image of format/type spans under the current pack or
 // unpack state (GL 1.x 3.6.4 and 4.3.2: row length, alignment, skipped rows
-// and pixels): what glReadPixels may write, glDrawPixels may read. 0 when
-// more than the harness wants to allocate.
-size_t image_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type, bool pack) {
-  if (w <= 0 || h <= 0) return 0;
+// and pixels): what glReadPixels may write, glDrawPixels may read. A 3D
+// image (`depth` > 0) of that many w x h slices adds the image height and
+// skipped images (GL 1.2 3.8.1). 0 when more than the harness wants to
+// allocate.
+size_t image_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type, bool pack, GLsizei depth = 0) {
+  if (w <= 0 || h <= 0 || depth < 0) return 0;
   const int64_t bpp = pixel_bytes(format, type);
   const GLint row_length = get_int(pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH);
   const int64_t pixels = row_length > 0 ? row_length : w;
@@ -349,8 +351,19 @@ size_t image_bytes(GLsizei w, GLsizei h, GLenum format, GLenum type, bool pack) 
   const int64_t row_bytes = (pixels * bpp + alignment - 1) / alignment * alignment;
   const int64_t skip_rows = get_int(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS);
   const int64_t skip_pixels = get_int(pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS);
-  const int64_t bytes = (skip_rows + h - 1) * row_bytes + (skip_pixels + w) * bpp;
-  return bytes > 0 && bytes <= (int64_t(8) << 20) ? size_t(bytes) : 0;
+  constexpr int64_t kLimit = int64_t(8) << 20;
+  int64_t image_rows = 0;  // rows before the last image's first
+  if (depth > 0) {
+    const int64_t image_height = get_int(pack ? GL_PACK_IMAGE_HEIGHT : GL_UNPACK_IMAGE_HEIGHT);
+    const int64_t images = get_int(pack ? GL_PACK_SKIP_IMAGES : GL_UNPACK_SKIP_IMAGES) + depth - 1;
+    const int64_t rows = image_height > 0 ? image_height : h;
+    // Beyond the limit (and the products' range) whatever the rows hold.
+    if (images > kLimit || rows > kLimit || row_bytes > kLimit) return 0;
+    image_rows = images * rows;
+    if (image_rows > kLimit) return 0;
+  }
+  const int64_t bytes = (image_rows + skip_rows + h - 1) * row_bytes + (skip_pixels + w) * bpp;
+  return bytes > 0 && bytes <= kLimit ? size_t(bytes) : 0;
 }
 
 void op_read_pixels(Harness& h) {
@@ -595,6 +608,73 @@ void op_tex_image(Harness& h) {
   }
 }
 
+// glTexImage3D, glTexSubImage3D (and their EXT names) and glGetTexImage of
+// GL_TEXTURE_3D with volumes sized for the unpack or pack state, the image
+// height and skipped images included, and the level's size; bad targets,
+// levels, sizes and borders too.
+void op_tex_image_3d(Harness& h) {
+  Input& in = h.in;
+  static const GLenum kTargets[] = {GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_2D, 0x1234};
+  static const GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_INTENSITY8, GL_RGBA4, 0x1234};
+  static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_DEPTH_COMPONENT, 0x1234, GL_RGBA};
+  static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT_4_4_4_4, GL_BITMAP,
+                                  0x1234, GL_UNSIGNED_BYTE};
+  static const GLsizei kHuge[] = {2048, 2049, 2050, 1 << 16, 1 << 30, -1};
+  const GLenum target = kTargets[in.below(4)];
+  const GLint level = GLint(in.below(16)) - 2;
+  const GLint internal = kInternal[in.below(6)];
+  const GLenum format = kFormats[in.below(6)], type = kTypes[in.below(6)];
+  auto size = [&] { return in.chance(16) ? kHuge[in.below(6)] : GLsizei(in.below(20)) - 2; };
+  const GLsizei w = size(), hgt = size(), d = size();
+  const GLint x = GLint(in.below(20)) - 4, y = GLint(in.below(20)) - 4, z = GLint(in.below(20)) - 4;
+  const GLint border = in.chance(8) ? GLint(in.below(3)) : 0;
+  const bool can_ask = can_ask_state(h);
+  const int kind = int(in.below(6));
+  const bool no_image = in.chance(16);
+  h.expect(outside_only(h, kAnyError));
+  if (kind == 5) {  // glGetTexImage into a buffer for the level's size
+    GLint lw = 0, lh = 0, ld = 0;
+    if (can_ask && level >= 0 && level <= 10) {  // levels every 3D texture has
+      glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &lw);
+      glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &lh);
+      glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &ld);
+    }
+    const size_t bytes =
+        can_ask ? image_bytes(std::max(lw, 1), std::max(lh, 1), format, type, true, std::max(ld, 1)) : 0;
+    if (can_ask && bytes == 0) return;  // too large to bother
+    std::vector<uint8_t> out(bytes + 64);
+    glGetTexImage(GL_TEXTURE_3D, level, format, type, no_image || !can_ask ? nullptr : out.data());
+    return;
+  }
+  size_t bytes = 0;
+  if (can_ask) bytes = image_bytes(w, hgt, type == GL_BITMAP ? GL_LUMINANCE : format,
+                                   type == GL_BITMAP ? GL_UNSIGNED_BYTE : type, false, d);
+  if (can_ask && w > 0 && hgt > 0 && d > 0 && bytes == 0) return;  // too large to bother
+  const std::vector<uint8_t> image = arena_bytes(h, no_image ? 0 : bytes);
+  const void* pixels = image.empty() ? nullptr : image.data();
+  const bool ext = in.chance(4);
+  switch (kind) {
+    case 0:
+      if (ext)
+        glTexImage3DEXT(target, level, GLenum(internal), w, hgt, d, border, format, type, pixels);
+      else
+        glTexImage3D(target, level, internal, w, hgt, d, border, format, type, pixels);
+      break;
+    case 1:
+      if (ext)
+        glTexSubImage3DEXT(target, level, x, y, z, w, hgt, d, format, type, pixels);
+      else
+        glTexSubImage3D(target, level, x, y, z, w, hgt, d, format, type, pixels);
+      break;
+    case 2: glBindTexture(GL_TEXTURE_3D, in.below(4)); break;
+    case 3: glPixelStorei(in.chance(2) ? GL_UNPACK_IMAGE_HEIGHT : GL_UNPACK_SKIP_IMAGES, size()); break;
+    default:
+      glTexParameteri(GL_TEXTURE_3D, in.chance(2) ? GL_TEXTURE_MIN_FILTER : GL_TEXTURE_WRAP_R,
+                      in.chance(2) ? GL_LINEAR_MIPMAP_LINEAR : GL_CLAMP_TO_BORDER);
+      break;
+  }
+}
+
 // glSelectBuffer and glFeedbackBuffer keep their pointer until the next
 // call: both point into the arena, which outlives every context, with a
 // size that fits it (or a null pointer, which FixedGL never writes).
@@ -688,6 +768,7 @@ std::span<const Op> array_ops() {
       {"DrawPixels", op_draw_pixels},
       {"PixelMap", op_pixel_map},
       {"TexImage", op_tex_image},
+      {"TexImage3D", op_tex_image_3d},
   };
   return kOps;
 }
