@@ -89,6 +89,19 @@ TEST(Texture3DVsMesa, TexImageErrorsAndProxies) {
     gl.TexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_INTENSITY8, 1024, 1024, 2048, 0, GL_RGBA,
                   GL_UNSIGNED_BYTE, nullptr);
     level_sizes(t, GL_PROXY_TEXTURE_3D, 0, "intensity proxy 2 GB");
+    // A proxy of the call's own target is executed at once, not compiled;
+    // another one is compiled (and fails when played).
+    gl.NewList(1, GL_COMPILE);
+    gl.TexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 8, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.TexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.TexImage3D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.EndList();
+    t.error("proxies in a list");
+    level_sizes(t, GL_PROXY_TEXTURE_3D, 0, "proxy while compiling");
+    level_sizes(t, GL_PROXY_TEXTURE_2D, 0, "2D proxy while compiling");
+    gl.CallList(1);
+    t.error("proxies played", GL_INVALID_ENUM);
+    gl.DeleteLists(1, 1);
     gl.TexImage3D(GL_PROXY_TEXTURE_3D, 12, GL_RGBA, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                   nullptr);
     t.error("proxy level 12", GL_INVALID_VALUE);

@@ -331,13 +331,15 @@ raster::ClientImage list_copy(raster::ClientImage image, int dims) {
 }
 
 // glTexImage*D and glTexSubImage*D: compiled with a copy of the pixels
-// (save_TexImage*D), executed with the client's.
+// (save_TexImage*D), executed with the client's. The proxy of the call's
+// own dimensions is never compiled: save_TexImage*D executes it at once.
 void tex_image_entry(GLenum target, int dims, GLint level, GLint internal_format, const Extent& e,
                      GLint border, GLenum format, GLenum type, const void* pixels) {
   Context* ctx = api::context();
   if (!ctx) return;
   const raster::ClientImage image = client_image(*ctx, dims, e, format, type, pixels);
-  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx)) {
+  const bool own_proxy = is_proxy(target) && dimensions_of(target) == dims;
+  if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx) && !own_proxy) {
     const raster::ClientImage copy = list_copy(image, dims);
     FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
                          tex_image(*c, target, dims, level, internal_format, e, border, copy));
