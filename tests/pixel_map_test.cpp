@@ -219,6 +219,92 @@ TEST(PixelMap, ColourIndexImages) {
   });
 }
 
+// Colour-index texture images (texstore.c through
+// _mesa_unpack_color_index_to_rgba_ubyte): unlike glDrawPixels, the index
+// shift and offset apply; read back with glGetTexImage, for byte, short,
+// float and GL_BITMAP indices, glTexSubImage and a display list.
+TEST(PixelMap, ColourIndexTextures) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    std::vector<GLfloat> r, g, b, a;
+    for (int i = 0; i < 16; ++i) {
+      r.push_back(float(i) / 15.0f);
+      g.push_back(1.0f - float(i) / 20.0f);
+      b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
+      a.push_back(0.5f + float(i) / 64.0f);
+    }
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const GLubyte bytes[8] = {0, 1, 5, 9, 14, 15, 200, 77};
+    const GLshort shorts[8] = {-3, 2, 31, 7, 1000, -1, 6, 12};
+    const GLfloat floats[8] = {1.9f, -2.5f, 3.0f, 15.5f, 1e9f, 4.2f, 8.0f, 0.5f};
+    const GLubyte bits[2] = {0xa5, 0x3c};
+    auto readback = [&](const std::string& label) {
+      GLubyte out[32] = {};
+      gl.GetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+      std::string v;
+      for (GLubyte x : out) v += std::to_string(x) + " ";
+      t.note(label, v);
+      t.error(label);
+    };
+    for (int shift : {0, 1, -1}) {
+      gl.PixelTransferi(GL_INDEX_SHIFT, shift);
+      gl.PixelTransferi(GL_INDEX_OFFSET, shift == 0 ? 0 : 3);
+      gl.PixelTransferf(GL_RED_SCALE, shift == 0 ? 1.0f : 0.5f);  // not applied to indices
+      const std::string s = " shift " + std::to_string(shift);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes);
+      readback("ubyte" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB5_A1, 4, 2, 0, GL_COLOR_INDEX, GL_SHORT, shorts);
+      readback("short rgb5_a1" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 2, 0, GL_COLOR_INDEX, GL_FLOAT, floats);
+      readback("float luminance alpha" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_BITMAP, bits);
+      readback("bitmap" + s);
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+      gl.TexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 3, 2, GL_COLOR_INDEX, GL_BITMAP, bits);
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+      readback("bitmap sub lsb first" + s);
+    }
+    // Mesa reads the indices as one run, across the row padding: 3-wide
+    // rows, 4-byte alignment, both bit orders. (No skipped pixels: Mesa
+    // applies the skips again to its RGBA copy of the indices and reads
+    // past that copy's end.)
+    const GLubyte padded[16] = {1, 2, 3, 99, 4, 5, 6, 98, 7, 8, 9, 97, 10, 11, 12, 96};
+    const GLubyte bit_rows[8] = {0xe1, 0x5a, 0x0f, 0x33, 0x96, 0xc3, 0x18, 0x7e};
+    auto uploads = [&](const std::string& label, bool listed) {
+      // Each upload direct, or compiled into a list (which copies the
+      // pixels as save_TexImage2D does) and called.
+      auto upload = [&](GLsizei w, GLenum type, const GLubyte* pixels) {
+        if (listed) gl.NewList(2, GL_COMPILE);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, 2, 0, GL_COLOR_INDEX, type, pixels);
+        if (listed) gl.EndList(), gl.CallList(2);
+      };
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      upload(3, GL_UNSIGNED_BYTE, padded);
+      readback(label + " padded bytes");
+      for (GLboolean lsb : {GL_FALSE, GL_TRUE}) {
+        gl.PixelStorei(GL_UNPACK_LSB_FIRST, lsb);
+        upload(3, GL_BITMAP, bit_rows);
+        readback(label + " bitmap rows lsb " + std::to_string(lsb));
+      }
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    };
+    uploads("immediate", false);
+    gl.NewList(1, GL_COMPILE);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes);
+    gl.EndList();
+    gl.PixelTransferi(GL_INDEX_OFFSET, 5);  // at execution, not compilation
+    gl.CallList(1);
+    readback("from a list");
+    uploads("list", true);
+  });
+}
+
 // GL_MAP_COLOR on RGBA glDrawPixels and glCopyPixels, alone and after the
 // colour scale and bias, with maps of several sizes (on for the draw only).
 // Red and green only: Mesa's lowering (nir_lower_drawpixels) gives its

@@ -755,6 +755,33 @@ std::array<float, 4> client_color(const ClientImage& image, int i, int j) {
   return t.rgba;
 }
 
+uint32_t shifted_index(const PixelModeState& pm, uint32_t index) {
+  if (pm.index_shift > 0) return (index << (pm.index_shift & 31)) + uint32_t(pm.index_offset);
+  if (pm.index_shift < 0) return (index >> (-pm.index_shift & 31)) + uint32_t(pm.index_offset);
+  return index + uint32_t(pm.index_offset);
+}
+
+std::array<float, 4> client_index_color(const Context& ctx, const ClientImage& image, int i, int j) {
+  // Mesa reads the image's width * height indices as one run from its
+  // first pixel (extract_uint_indexes over the whole image), so the row
+  // padding and GL_UNPACK_ROW_LENGTH are not skipped. Rows shorter than the
+  // image's width would take that run past the client's rows: those are
+  // read row by row instead.
+  const int row_length = image.unpack.row_length > 0 ? image.unpack.row_length : image.width;
+  if (row_length >= image.width) {
+    i += j * image.width;
+    j = 0;
+  }
+  uint32_t index;
+  if (image.type == GL_BITMAP) {
+    index = bitmap_bit(image.unpack, image.width, image.pixels, i, j);
+  } else {
+    const ImageLayout l = image_layout(image.unpack, image.width, pixel_bytes(image.format, image.type));
+    index = index_element(image.type, image.pixels + l.offset(i, j), image.unpack.swap_bytes);
+  }
+  return index_color(ctx.pixel_maps, shifted_index(ctx.pixel_mode, index));
+}
+
 size_t client_image_bytes(const ClientImage& image) {
   const ImageLayout l = image_layout(image.unpack, image.width, pixel_bytes(image.format, image.type));
   if (image.width <= 0 || image.height <= 0) return 0;
@@ -769,6 +796,29 @@ GLenum check_draw_pixels(const Context& ctx, GLenum format, GLenum type) {
   return GL_NO_ERROR;
 }
 
+namespace {
+
+// The list's copy of a bitmap as _mesa_unpack_image makes it: rows of whole
+// bytes, most significant bit first, the skipped bits dropped and the
+// padding zero. (Colour-index texture uploads read the copy as one run of
+// bits, padding included, so its layout is Mesa's own.)
+ClientImage copy_bitmap(const ClientImage& image) {
+  ClientImage copy = image;
+  const size_t row_bytes = (size_t(image.width) + 7) / 8;
+  auto data = std::make_shared<std::vector<uint8_t>>(row_bytes * size_t(image.height), 0);
+  for (int j = 0; j < image.height; ++j)
+    for (int i = 0; i < image.width; ++i)
+      if (bitmap_bit(image.unpack, image.width, image.pixels, i, j))
+        (*data)[size_t(j) * row_bytes + size_t(i / 8)] |= uint8_t(0x80u >> (i & 7));
+  copy.unpack = PixelStoreState{};
+  copy.unpack.alignment = 1;
+  copy.owned = data;
+  copy.pixels = data->data();
+  return copy;
+}
+
+}  // namespace
+
 ClientImage copy_client_image(const ClientImage& image) {
   ClientImage copy = image;
   copy.pixels = nullptr;
@@ -777,29 +827,20 @@ ClientImage copy_client_image(const ClientImage& image) {
       is_integer_format(image.format) ||
       check_format_and_type(image.format, image.type) != GL_NO_ERROR)
     return copy;
-  // Each row's bytes, packed one after the other (a bitmap keeps the bit
-  // offset within its first byte); byte order and bit order stay as given.
-  const PixelStoreState& u = image.unpack;
-  const bool bitmap = image.type == GL_BITMAP;
-  const size_t stride = bitmap ? bitmap_row_stride(u, image.width)
-                               : image_layout(u, image.width, pixel_bytes(image.format, image.type)).row_stride;
-  const size_t first = bitmap ? size_t(u.skip_rows) * stride + size_t(u.skip_pixels / 8)
-                              : image_layout(u, image.width, pixel_bytes(image.format, image.type)).offset(0, 0);
-  const size_t row_bytes = bitmap ? size_t((u.skip_pixels & 7) + image.width + 7) / 8
-                                  : size_t(image.width) * pixel_bytes(image.format, image.type);
+  const size_t bytes = pixel_bytes(image.format, image.type);
+  const size_t row_bytes = image.type == GL_BITMAP ? (size_t(image.width) + 7) / 8
+                                                   : size_t(image.width) * bytes;
   if (row_bytes * size_t(image.height) > (size_t(1) << 30)) return copy;  // as a failed malloc
+  if (image.type == GL_BITMAP) return copy_bitmap(image);
+  // Each row's bytes, packed one after the other; the byte order stays as
+  // given.
+  const ImageLayout l = image_layout(image.unpack, image.width, bytes);
   auto data = std::make_shared<std::vector<uint8_t>>(row_bytes * size_t(image.height));
   for (int j = 0; j < image.height; ++j)
-    std::memcpy(data->data() + size_t(j) * row_bytes, image.pixels + first + size_t(j) * stride,
-                row_bytes);
+    std::memcpy(data->data() + size_t(j) * row_bytes, image.pixels + l.offset(0, j), row_bytes);
   copy.unpack = PixelStoreState{};
   copy.unpack.alignment = 1;
-  copy.unpack.swap_bytes = u.swap_bytes;
-  copy.unpack.lsb_first = u.lsb_first;
-  if (bitmap) {
-    copy.unpack.skip_pixels = u.skip_pixels & 7;
-    copy.unpack.row_length = int(row_bytes * 8);
-  }
+  copy.unpack.swap_bytes = image.unpack.swap_bytes;
   copy.owned = data;
   copy.pixels = data->data();
   return copy;

@@ -45,6 +45,15 @@ ClientImage copy_client_image(const ClientImage& image);
 // GL_BITMAP) as the unpack path reads it: RGBA floats, missing components
 // 0 and alpha 1, luminance in R, G and B (glTexImage's source).
 std::array<float, 4> client_color(const ClientImage& image, int i, int j);
+// _mesa_shift_and_offset_ci: GL_INDEX_SHIFT and GL_INDEX_OFFSET on an
+// unsigned index, so it wraps; the shift count is taken mod 32, as x86
+// shifts an int.
+uint32_t shifted_index(const PixelModeState& pm, uint32_t index);
+// Pixel (i, j) of a GL_COLOR_INDEX image (GL_BITMAP included) as glTexImage
+// stores it (_mesa_unpack_color_index_to_rgba_ubyte): the index shifted and
+// offset, through the I_TO_* maps, clamped to bytes; no scale, bias or
+// GL_MAP_COLOR.
+std::array<float, 4> client_index_color(const Context& ctx, const ClientImage& image, int i, int j);
 // The bytes an image spans from its first pixel under its unpack state.
 size_t client_image_bytes(const ClientImage& image);
 

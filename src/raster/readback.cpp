@@ -85,17 +85,11 @@ uint8_t stencil_value(const Framebuffer& fb, size_t idx) {
 }
 
 // _mesa_pack_stencil_span's transfer (_mesa_apply_stencil_transfer_ops):
-// index shift and offset in the byte it reads (so they wrap, and the shift
-// count is taken mod 32 as x86 shifts an int), then GL_MAP_STENCIL's S_TO_S
-// table, its float entry cast to the byte.
+// index shift and offset in the byte it reads (so they wrap), then
+// GL_MAP_STENCIL's S_TO_S table, its float entry cast to the byte.
 uint8_t transferred_stencil(const Context& ctx, uint8_t s) {
   const PixelModeState& pm = ctx.pixel_mode;
-  if (pm.index_shift > 0)
-    s = uint8_t((uint32_t(s) << (pm.index_shift & 31)) + uint32_t(pm.index_offset));
-  else if (pm.index_shift < 0)
-    s = uint8_t((uint32_t(s) >> (-pm.index_shift & 31)) + uint32_t(pm.index_offset));
-  else
-    s = uint8_t(s + pm.index_offset);
+  s = uint8_t(shifted_index(pm, s));
   if (pm.map_stencil)
     s = uint8_t(numerics::truncate_to_int(ctx.pixel_maps.lookup(GL_PIXEL_MAP_S_TO_S, s)));
   return s;

@@ -101,7 +101,9 @@ void store_texture_image(const Context& ctx, const TextureFormat& format, const 
   for (int j = 0; j < image.height; ++j)
     for (int i = 0; i < image.width; ++i) {
       uint32_t texel = 0;
-      if (image.pixels)
+      if (image.pixels && image.format == GL_COLOR_INDEX)
+        texel = texel_of(format, client_index_color(ctx, image, i, j), true);
+      else if (image.pixels)
         texel = texel_of(format, transfer(ctx.pixel_mode, client_color(image, i, j)), byte_source);
       img.texels[size_t(y + j) * size_t(img.width) + size_t(x + i)] = texel;
     }
