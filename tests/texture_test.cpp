@@ -118,6 +118,40 @@ TEST(TextureVsMesa, TexImageErrors) {
   });
 }
 
+// glCopyTexImage's checks in copytexture_error_check's order, and the GL 1.3
+// generic compressed formats (accepted by both; llvmpipe compresses some of
+// them, so only the errors and sizes are compared).
+TEST(TextureVsMesa, CopyTexImageErrors) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    for (GLint count = 1; count <= 4; ++count) {
+      gl.CopyTexImage1D(GL_TEXTURE_1D, 0, GLenum(count), 0, 0, 8, 0);
+      t.error("1D component count " + std::to_string(count), GL_INVALID_ENUM);
+      gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GLenum(count), 0, 0, 8, 8, 0);
+      t.error("2D component count " + std::to_string(count), GL_INVALID_ENUM);
+    }
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 17, 0, 0, 8, 8, 0);
+    t.error("unknown internal format", GL_INVALID_ENUM);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 17, 0, 0, -8, 8, 2);
+    t.error("border first", GL_INVALID_VALUE);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 2, 0, 0, -8, 8, 0);
+    t.error("format before size", GL_INVALID_ENUM);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, -8, 8, 0);
+    t.error("negative width", GL_INVALID_VALUE);
+    for (GLenum f : {GL_COMPRESSED_ALPHA, GL_COMPRESSED_INTENSITY, GL_COMPRESSED_LUMINANCE,
+                     GL_COMPRESSED_LUMINANCE_ALPHA, GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA}) {
+      gl.CopyTexImage2D(GL_TEXTURE_2D, 0, f, 0, 0, 8, 4, 0);
+      t.error("copy generic compressed " + std::to_string(f));
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GLint(f), 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      t.error("generic compressed " + std::to_string(f));
+      GLint w = 0, h = 0;
+      gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+      gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+      t.note("size of " + std::to_string(f), std::to_string(w) + "x" + std::to_string(h));
+    }
+  });
+}
+
 // 1D images with a border: the border is along x only, the height stays 1
 // (a fuzzer input once made FixedGL allocate a height of -1 here).
 TEST(TextureVsMesa, OneDimensionalBorders) {

@@ -169,12 +169,14 @@ void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, int x, in
 
 void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum internal_format,
                     int x, int y, int width, int height, GLint border) {
+  // copytexture_error_check's order. The internal format may not be a
+  // component count (GL 1.x 3.8.2), and an unknown one is GL_INVALID_ENUM
+  // here, where glTexImage says GL_INVALID_VALUE.
   if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= kMaxTextureLevels) return ctx.record_error(GL_INVALID_VALUE);
   if (border < 0 || border > 1) return ctx.record_error(GL_INVALID_VALUE);
-  if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   const TextureFormat* f = find_texture_format(GLint(internal_format));
-  if (!f) return ctx.record_error(GL_INVALID_VALUE);
+  if (!f || internal_format <= 4) return ctx.record_error(GL_INVALID_ENUM);
   if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
     return ctx.record_error(GL_INVALID_OPERATION);
   if (!legal_dimensions(level, width, height, border, dims)) return ctx.record_error(GL_INVALID_VALUE);

@@ -57,6 +57,16 @@ constexpr TextureFormat kTextureFormats[] = {
     {GL_LUMINANCE16_ALPHA16, GL_LUMINANCE_ALPHA, 0, 0, 0, 16, 16, 0},
     {GL_INTENSITY12, GL_INTENSITY, 0, 0, 0, 0, 0, 16},
     {GL_INTENSITY16, GL_INTENSITY, 0, 0, 0, 0, 0, 16},
+    // GL 1.3's generic compressed formats, which an implementation may keep
+    // uncompressed. llvmpipe does for alpha and intensity (A8, I8: exact);
+    // it compresses luminance (LATC1), luminance-alpha (LATC2), RGB (DXT1)
+    // and RGBA (DXT5), which FixedGL stores uncompressed: an approximation.
+    {GL_COMPRESSED_ALPHA, GL_ALPHA, 0, 0, 0, 8, 0, 0},
+    {GL_COMPRESSED_INTENSITY, GL_INTENSITY, 0, 0, 0, 0, 0, 8},
+    {GL_COMPRESSED_LUMINANCE, GL_LUMINANCE, 0, 0, 0, 0, 8, 0},
+    {GL_COMPRESSED_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, 0, 0, 0, 8, 8, 0},
+    {GL_COMPRESSED_RGB, GL_RGB, 8, 8, 8, 0, 0, 0},
+    {GL_COMPRESSED_RGBA, GL_RGBA, 8, 8, 8, 8, 0, 0},
 };
 
 int levels_for(int size) {
