@@ -152,6 +152,65 @@ TEST(TextureVsMesa, CopyTexImageErrors) {
   });
 }
 
+// Textured glDrawPixels and glCopyPixels fragments: unit 0's texel at the
+// current texture coordinates (not the raster position's; no texture
+// matrix), through each environment, nearest and linear, a projective q,
+// and a minimum level of detail that selects the minification filter.
+TEST(TextureVsMesa, TexturedPixelRectangles) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    gl.ClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    std::vector<GLubyte> texels;
+    for (int i = 0; i < 16; ++i)
+      for (int c = 0; c < 4; ++c) texels.push_back(GLubyte(i * 16 + c * 50 + 7));
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data() + 20);
+    gl.TexImage2D(GL_TEXTURE_2D, 2, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data() + 40);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.Enable(GL_TEXTURE_2D);
+    std::vector<GLubyte> image;
+    for (int i = 0; i < 6 * 5; ++i)
+      for (int c = 0; c < 4; ++c) image.push_back(GLubyte(255 - i * 7 - c * 30));
+    gl.RasterPos2f(-0.9f, -0.9f);  // its texture coordinates are not used
+    gl.MatrixMode(GL_TEXTURE);
+    gl.Scalef(0.5f, 0.25f, 1.0f);  // nor the texture matrix
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.TexCoord2f(0.6f, 0.3f);
+    int col = 0;
+    auto draw = [&](const std::string& label) {
+      gl.WindowPos2i(2 + 8 * (col % 7), 2 + 7 * (col / 7));
+      ++col;
+      gl.DrawPixels(6, 5, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+      t.error(label);
+    };
+    for (GLint env : {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD}) {
+      gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+      draw("env " + std::to_string(env));
+    }
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    draw("linear");
+    gl.TexCoord4f(0.9f, 1.3f, 0.0f, 2.0f);
+    draw("projective");
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 1.0f);
+    draw("min lod 1");
+    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, -1000.0f);
+    draw("mipmapped, magnified");
+    gl.PixelTransferf(GL_RED_SCALE, 0.5f);
+    draw("scaled");
+    gl.PixelTransferf(GL_RED_SCALE, 1.0f);
+    gl.Enable(GL_BLEND);  // a copy with no other operation would blit
+    gl.BlendFunc(GL_ONE, GL_ZERO);
+    gl.WindowPos2i(40, 40);
+    gl.CopyPixels(2, 2, 12, 8, GL_COLOR);
+    t.error("copy");
+    t.pixels("textured rectangles", 64, 64);
+  });
+}
+
 // 1D images with a border: the border is along x only, the height stays 1
 // (a fuzzer input once made FixedGL allocate a height of -1 here).
 TEST(TextureVsMesa, OneDimensionalBorders) {

@@ -825,6 +825,12 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
   for (size_t c = 0; c < 3; ++c)
     s.spec[c] = {key.constant_spec ? key.constant_spec_rgb[c] : 0.0f, 0.0f, 0.0f};
   s.spec_constant = true;
+  // Constant coordinates: no derivatives, so the level of detail is the
+  // one llvmpipe computes for a constant (rho 0).
+  const std::array<float, 4>& tc = key.constant_texcoord;
+  s.tex[0] = {tc[0], 0.0f, 0.0f};
+  s.tex[1] = {tc[1], 0.0f, 0.0f};
+  s.tex[2] = {tc[3], 0.0f, 0.0f};
   fill_primitive(key, target, s);
 }
 

@@ -422,6 +422,10 @@ RasterKey pixel_key(const Context& ctx, PixelKind kind) {
   key.separate_specular = false;
   key.polygon_stipple = false;
   key.polygon_offset = false;
+  if (kind == PixelKind::kColor) {
+    key.texture = tnl::texture_sampler(ctx);
+    for (size_t c = 0; c < 4; ++c) key.constant_texcoord[c] = ctx.current.texcoord[c];
+  }
   if (kind == PixelKind::kStencil || kind == PixelKind::kDepthStencil) {
     key.stencil_test = ctx.draw_buffer->has_stencil();
     const uint32_t write_mask = ctx.stencil.face[0].write_mask & 0xffu;

@@ -92,6 +92,12 @@ struct RasterKey {
   // through the texture environment (nullptr: the untextured kernels).
   // Points at the context's per-draw sampler, valid for the draw.
   const TextureSampler* texture = nullptr;
+  // The texture coordinates of textured boxes (fill_run): glDrawPixels'
+  // fragments sample at unit 0's current texture coordinates, which the
+  // drawpixels lowering reads as a constant in place of the varying
+  // (nir_lower_drawpixels lower_texcoord, STATE_CURRENT_ATTRIB TEX0), with
+  // neither the texture matrix nor texgen.
+  std::array<float, 4> constant_texcoord{0.0f, 0.0f, 0.0f, 1.0f};
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

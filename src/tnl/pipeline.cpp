@@ -240,6 +240,8 @@ std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base
   return c;
 }
 
+}  // namespace
+
 const raster::TextureSampler* texture_sampler(const Context& ctx) {
   const TextureObject* t = current_texture(ctx);
   if (!t) return nullptr;
@@ -276,6 +278,8 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
                u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
   return &s;
 }
+
+namespace {
 
 // build_texture_transform's texgen: each enabled coordinate the DP4 of the
 // object or eye position with its plane, summed as llvmpipe's lowered

@@ -22,6 +22,9 @@ raster::RasterKey fragment_key(const Context& ctx);
 // the enabled targets from 2D down to 1D, the first complete one; an
 // incomplete texture leaves the unit disabled). nullptr: no texturing.
 const TextureObject* current_texture(const Context& ctx);
+// What the kernels need of that texture for this draw (the context's
+// sampler, refilled), or nullptr: no texturing.
+const raster::TextureSampler* texture_sampler(const Context& ctx);
 
 // Texture coordinate generation that needs eye coordinates
 // (TEXGEN_NEED_EYE_COORD: eye-linear or sphere-map coordinates of a unit
