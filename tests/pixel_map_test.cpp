@@ -305,6 +305,60 @@ TEST(PixelMap, ColourIndexTextures) {
   });
 }
 
+// glReadPixels through the transfer operations (read_rgba_pixels' float
+// path): scale and bias, GL_MAP_COLOR, both, for every colour format and
+// type and a packed one, on a drawn gradient.
+TEST(PixelMap, ReadPixelsTransfer) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    gl.Begin(GL_QUADS);
+    gl.Color4f(0.0f, 0.2f, 1.0f, 0.3f);
+    gl.Vertex2f(-1.0f, -1.0f);
+    gl.Color4f(1.0f, 0.5f, 0.0f, 1.0f);
+    gl.Vertex2f(1.0f, -1.0f);
+    gl.Color4f(0.7f, 0.0f, 0.4f, 0.0f);
+    gl.Vertex2f(1.0f, 1.0f);
+    gl.Color4f(0.1f, 0.9f, 0.6f, 0.8f);
+    gl.Vertex2f(-1.0f, 1.0f);
+    gl.End();
+    std::vector<GLfloat> ramp;
+    for (int i = 0; i < 8; ++i) ramp.push_back(1.0f - float(i) / 9.0f + (i == 3 ? 2.0f : 0.0f));
+    gl.PixelMapfv(GL_PIXEL_MAP_R_TO_R, 8, ramp.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_B_TO_B, 2, ramp.data() + 5);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const GLenum formats[] = {GL_RGBA, GL_RGB, GL_RED, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_BGRA};
+    const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                            GL_UNSIGNED_INT, GL_INT, GL_FLOAT};
+    auto read_all = [&](const std::string& label) {
+      for (GLenum f : formats)
+        for (GLenum ty : types) {
+          std::vector<GLubyte> out(4 * 4 * 4 * 4, 0xcd);
+          gl.ReadPixels(3, 5, 4, 4, f, ty, out.data());
+          t.note(label + " " + std::to_string(f) + "/" + std::to_string(ty), hex_values(out));
+        }
+      std::vector<GLubyte> packed(4 * 4 * 4, 0xcd);
+      gl.ReadPixels(3, 5, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, packed.data());
+      t.note(label + " 565", hex_values(packed));
+      gl.ReadPixels(3, 5, 4, 4, GL_RGBA, GL_UNSIGNED_INT_10_10_10_2, packed.data());
+      t.note(label + " 10_10_10_2", hex_values(packed));
+      t.error(label);
+    };
+    read_all("plain");
+    gl.PixelTransferf(GL_RED_SCALE, 1.7f);
+    gl.PixelTransferf(GL_GREEN_BIAS, -0.3f);
+    gl.PixelTransferf(GL_ALPHA_SCALE, 0.5f);
+    gl.PixelTransferf(GL_BLUE_BIAS, 0.25f);
+    read_all("scale and bias");
+    gl.PixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    read_all("scale, bias and maps");
+    gl.PixelTransferf(GL_RED_SCALE, 1.0f);
+    gl.PixelTransferf(GL_GREEN_BIAS, 0.0f);
+    gl.PixelTransferf(GL_ALPHA_SCALE, 1.0f);
+    gl.PixelTransferf(GL_BLUE_BIAS, 0.0f);
+    read_all("maps");
+  });
+}
+
 // GL_MAP_COLOR on RGBA glDrawPixels and glCopyPixels, alone and after the
 // colour scale and bias, with maps of several sizes (on for the draw only).
 // Red and green only: Mesa's lowering (nir_lower_drawpixels) gives its

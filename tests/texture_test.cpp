@@ -303,14 +303,22 @@ TEST(TextureVsMesa, GetTexImageFormats) {
     const unsigned char src[16] = {200, 100, 50, 25, 10, 20, 30, 255, 0, 128, 255, 64, 77, 66, 55, 44};
     for (GLint in : internal) {
       t.gl.TexImage2D(GL_TEXTURE_2D, 0, in, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, src);
-      for (GLenum f : formats) {
-        unsigned char out[16] = {};
-        t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-        t.gl.GetTexImage(GL_TEXTURE_2D, 0, f, GL_UNSIGNED_BYTE, out);
-        std::string bytes;
-        for (unsigned char b : out) bytes += std::to_string(b) + " ";
-        t.note("internal " + std::to_string(in) + " as " + std::to_string(f), bytes);
-      }
+      // The 4- and 5-bit formats in other types than bytes are not exact
+      // yet: Mesa converts from the stored bits, FixedGL from their
+      // widened bytes.
+      const bool small = in == GL_RGBA4 || in == GL_RGB5_A1;
+      for (GLenum f : formats)
+        for (GLenum type : {GL_UNSIGNED_BYTE, GL_BYTE, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT}) {
+          if (small && type != GL_UNSIGNED_BYTE) continue;
+          unsigned char out[64] = {};
+          t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+          t.gl.GetTexImage(GL_TEXTURE_2D, 0, f, type, out);
+          std::string bytes;
+          for (unsigned char b : out) bytes += std::to_string(b) + " ";
+          t.note("internal " + std::to_string(in) + " as " + std::to_string(f) + "/" +
+                     std::to_string(type),
+                 bytes);
+        }
     }
     t.error("get tex image");
   });

@@ -18,7 +18,8 @@ namespace fgl::raster {
 struct ColorLayout {
   GLenum format;
   int count;
-  int channel[4];
+  int channel[4];  // -1: luminance (R + G + B), always the first
+  bool has_luminance() const { return channel[0] < 0; }
 };
 inline constexpr ColorLayout kColorLayouts[] = {
     {GL_RGBA, 4, {0, 1, 2, 3}}, {GL_BGRA, 4, {2, 1, 0, 3}}, {GL_RGB, 3, {0, 1, 2}},
