@@ -511,16 +511,8 @@ TEST(StateVsMesa, ReadPixelsPackedTypesMatch) {
   expect_same_as_mesa(
       [](Trace& t) {
         const GLDispatch& gl = t.gl;
-        gl.Begin(GL_QUADS);
-        gl.Color4f(0.0f, 1.0f, 0.3f, 0.0f);
-        gl.Vertex2f(-1.0f, -1.0f);
-        gl.Color4f(1.0f, 0.0f, 0.7f, 1.0f);
-        gl.Vertex2f(1.0f, -1.0f);
-        gl.Color4f(0.5f, 0.2f, 1.0f, 0.6f);
-        gl.Vertex2f(1.0f, 1.0f);
-        gl.Color4f(0.1f, 0.9f, 0.0f, 0.3f);
-        gl.Vertex2f(-1.0f, 1.0f);
-        gl.End();
+        corner_gradient_quad(gl, {{0.0f, 1.0f, 0.3f, 0.0f}, {1.0f, 0.0f, 0.7f, 1.0f},
+                                  {0.5f, 0.2f, 1.0f, 0.6f}, {0.1f, 0.9f, 0.0f, 0.3f}});
         gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
         const GLenum types[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV,
                                 GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_SHORT_5_6_5_REV,

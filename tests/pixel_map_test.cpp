@@ -195,21 +195,27 @@ void index_images(Trace& t, bool map_color = false) {
   }
 }
 
+// I_TO_R/G/B/A maps of 16, 8, 16 and 4 entries (indices wrap at each size)
+// with values inside and beyond [0, 1].
+void index_to_rgba_maps(const GLDispatch& gl) {
+  std::vector<GLfloat> r, g, b, a;
+  for (int i = 0; i < 16; ++i) {
+    r.push_back(float(i) / 15.0f);
+    g.push_back(1.0f - float(i) / 20.0f);
+    b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
+    a.push_back(0.5f + float(i) / 64.0f);
+  }
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+}
+
 TEST(PixelMap, ColourIndexImages) {
   expect_same_as_mesa([](Trace& t) {
     const GLDispatch& gl = t.gl;
     index_images(t);  // the default one-entry maps: every index is black
-    std::vector<GLfloat> r, g, b, a;
-    for (int i = 0; i < 16; ++i) {
-      r.push_back(float(i) / 15.0f);
-      g.push_back(1.0f - float(i) / 20.0f);
-      b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
-      a.push_back(0.5f + float(i) / 64.0f);
-    }
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());  // indices wrap at 8
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+    index_to_rgba_maps(gl);
     index_images(t);
     // Index shift and offset and GL_MAP_COLOR: st_DrawPixels uploads without them.
     gl.PixelTransferi(GL_INDEX_SHIFT, 1);
@@ -226,17 +232,7 @@ TEST(PixelMap, ColourIndexImages) {
 TEST(PixelMap, ColourIndexTextures) {
   expect_same_as_mesa([](Trace& t) {
     const GLDispatch& gl = t.gl;
-    std::vector<GLfloat> r, g, b, a;
-    for (int i = 0; i < 16; ++i) {
-      r.push_back(float(i) / 15.0f);
-      g.push_back(1.0f - float(i) / 20.0f);
-      b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
-      a.push_back(0.5f + float(i) / 64.0f);
-    }
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+    index_to_rgba_maps(gl);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     const GLubyte bytes[8] = {0, 1, 5, 9, 14, 15, 200, 77};
@@ -311,16 +307,8 @@ TEST(PixelMap, ColourIndexTextures) {
 TEST(PixelMap, ReadPixelsTransfer) {
   expect_same_as_mesa([](Trace& t) {
     const GLDispatch& gl = t.gl;
-    gl.Begin(GL_QUADS);
-    gl.Color4f(0.0f, 0.2f, 1.0f, 0.3f);
-    gl.Vertex2f(-1.0f, -1.0f);
-    gl.Color4f(1.0f, 0.5f, 0.0f, 1.0f);
-    gl.Vertex2f(1.0f, -1.0f);
-    gl.Color4f(0.7f, 0.0f, 0.4f, 0.0f);
-    gl.Vertex2f(1.0f, 1.0f);
-    gl.Color4f(0.1f, 0.9f, 0.6f, 0.8f);
-    gl.Vertex2f(-1.0f, 1.0f);
-    gl.End();
+    corner_gradient_quad(gl, {{0.0f, 0.2f, 1.0f, 0.3f}, {1.0f, 0.5f, 0.0f, 1.0f},
+                              {0.7f, 0.0f, 0.4f, 0.0f}, {0.1f, 0.9f, 0.6f, 0.8f}});
     std::vector<GLfloat> ramp;
     for (int i = 0; i < 8; ++i) ramp.push_back(1.0f - float(i) / 9.0f + (i == 3 ? 2.0f : 0.0f));
     gl.PixelMapfv(GL_PIXEL_MAP_R_TO_R, 8, ramp.data());

@@ -9,6 +9,16 @@
 
 namespace fgltest {
 
+void corner_gradient_quad(const GLDispatch& gl, const float (&colors)[4][4]) {
+  const float corners[4][2] = {{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}};
+  gl.Begin(GL_QUADS);
+  for (int i = 0; i < 4; ++i) {
+    gl.Color4fv(colors[i]);
+    gl.Vertex2fv(corners[i]);
+  }
+  gl.End();
+}
+
 namespace {
 
 Implementations* load_both() {

@@ -97,4 +97,8 @@ std::string error_name(GLenum e);
 std::string float_bits(float f);    // "1.5 (0x3fc00000)"
 std::string double_bits(double d);  // "1.5 (0x3ff8000000000000)"
 
+// A full-window quad with one colour per corner (lower left, lower right,
+// upper right, upper left): a gradient for the readback tests.
+void corner_gradient_quad(const GLDispatch& gl, const float (&colors)[4][4]);
+
 }  // namespace fgltest
