@@ -554,15 +554,16 @@ void op_tex_image(Harness& h) {
   const bool no_image = in.chance(16);
   h.expect(outside_only(h, kAnyError));
   if (kind == 4) {  // glGetTexImage into a buffer for the level's size
+    const GLenum read_target = one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D;
     GLint lw = 0, lh = 0;
-    if (can_ask && level >= 0 && level <= 12 && !one_d) {  // levels every texture has
-      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_WIDTH, &lw);
-      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, GL_TEXTURE_HEIGHT, &lh);
+    if (can_ask && level >= 0 && level <= 12) {  // levels every texture has
+      glGetTexLevelParameteriv(read_target, level, GL_TEXTURE_WIDTH, &lw);
+      glGetTexLevelParameteriv(read_target, level, GL_TEXTURE_HEIGHT, &lh);
     }
     const size_t bytes = can_ask ? image_bytes(std::max(lw, 1), std::max(lh, 1), format, type, true) : 0;
     if (can_ask && bytes == 0) return;  // too large to bother
     std::vector<uint8_t> out(bytes + 64);
-    glGetTexImage(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D, level, format, type,
+    glGetTexImage(read_target, level, format, type,
                   no_image || !can_ask ? nullptr : out.data());
     return;
   }
