@@ -118,6 +118,99 @@ TEST(TextureVsMesa, TexImageErrors) {
   });
 }
 
+// glCopyTexImage's checks in copytexture_error_check's order, and the GL 1.3
+// generic compressed formats (accepted by both; llvmpipe compresses some of
+// them, so only the errors and sizes are compared).
+TEST(TextureVsMesa, CopyTexImageErrors) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    for (GLint count = 1; count <= 4; ++count) {
+      gl.CopyTexImage1D(GL_TEXTURE_1D, 0, GLenum(count), 0, 0, 8, 0);
+      t.error("1D component count " + std::to_string(count), GL_INVALID_ENUM);
+      gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GLenum(count), 0, 0, 8, 8, 0);
+      t.error("2D component count " + std::to_string(count), GL_INVALID_ENUM);
+    }
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 17, 0, 0, 8, 8, 0);
+    t.error("unknown internal format", GL_INVALID_ENUM);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 17, 0, 0, -8, 8, 2);
+    t.error("border first", GL_INVALID_VALUE);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 2, 0, 0, -8, 8, 0);
+    t.error("format before size", GL_INVALID_ENUM);
+    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, -8, 8, 0);
+    t.error("negative width", GL_INVALID_VALUE);
+    for (GLenum f : {GL_COMPRESSED_ALPHA, GL_COMPRESSED_INTENSITY, GL_COMPRESSED_LUMINANCE,
+                     GL_COMPRESSED_LUMINANCE_ALPHA, GL_COMPRESSED_RGB, GL_COMPRESSED_RGBA}) {
+      gl.CopyTexImage2D(GL_TEXTURE_2D, 0, f, 0, 0, 8, 4, 0);
+      t.error("copy generic compressed " + std::to_string(f));
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GLint(f), 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      t.error("generic compressed " + std::to_string(f));
+      GLint w = 0, h = 0;
+      gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+      gl.GetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h);
+      t.note("size of " + std::to_string(f), std::to_string(w) + "x" + std::to_string(h));
+    }
+  });
+}
+
+// Textured glDrawPixels and glCopyPixels fragments: unit 0's texel at the
+// current texture coordinates (not the raster position's; no texture
+// matrix), through each environment, nearest and linear, a projective q,
+// and a minimum level of detail that selects the minification filter.
+TEST(TextureVsMesa, TexturedPixelRectangles) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    gl.ClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    std::vector<GLubyte> texels;
+    for (int i = 0; i < 16; ++i)
+      for (int c = 0; c < 4; ++c) texels.push_back(GLubyte(i * 16 + c * 50 + 7));
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 1, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data() + 20);
+    gl.TexImage2D(GL_TEXTURE_2D, 2, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data() + 40);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.Enable(GL_TEXTURE_2D);
+    std::vector<GLubyte> image;
+    for (int i = 0; i < 6 * 5; ++i)
+      for (int c = 0; c < 4; ++c) image.push_back(GLubyte(255 - i * 7 - c * 30));
+    gl.RasterPos2f(-0.9f, -0.9f);  // its texture coordinates are not used
+    gl.MatrixMode(GL_TEXTURE);
+    gl.Scalef(0.5f, 0.25f, 1.0f);  // nor the texture matrix
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.TexCoord2f(0.6f, 0.3f);
+    int col = 0;
+    auto draw = [&](const std::string& label) {
+      gl.WindowPos2i(2 + 8 * (col % 7), 2 + 7 * (col / 7));
+      ++col;
+      gl.DrawPixels(6, 5, GL_RGBA, GL_UNSIGNED_BYTE, image.data());
+      t.error(label);
+    };
+    for (GLint env : {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD}) {
+      gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, env);
+      draw("env " + std::to_string(env));
+    }
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    draw("linear");
+    gl.TexCoord4f(0.9f, 1.3f, 0.0f, 2.0f);
+    draw("projective");
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 1.0f);
+    draw("min lod 1");
+    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, -1000.0f);
+    draw("mipmapped, magnified");
+    gl.PixelTransferf(GL_RED_SCALE, 0.5f);
+    draw("scaled");
+    gl.PixelTransferf(GL_RED_SCALE, 1.0f);
+    gl.Enable(GL_BLEND);  // a copy with no other operation would blit
+    gl.BlendFunc(GL_ONE, GL_ZERO);
+    gl.WindowPos2i(40, 40);
+    gl.CopyPixels(2, 2, 12, 8, GL_COLOR);
+    t.error("copy");
+    t.pixels("textured rectangles", 64, 64);
+  });
+}
+
 // 1D images with a border: the border is along x only, the height stays 1
 // (a fuzzer input once made FixedGL allocate a height of -1 here).
 TEST(TextureVsMesa, OneDimensionalBorders) {
@@ -210,14 +303,22 @@ TEST(TextureVsMesa, GetTexImageFormats) {
     const unsigned char src[16] = {200, 100, 50, 25, 10, 20, 30, 255, 0, 128, 255, 64, 77, 66, 55, 44};
     for (GLint in : internal) {
       t.gl.TexImage2D(GL_TEXTURE_2D, 0, in, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, src);
-      for (GLenum f : formats) {
-        unsigned char out[16] = {};
-        t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-        t.gl.GetTexImage(GL_TEXTURE_2D, 0, f, GL_UNSIGNED_BYTE, out);
-        std::string bytes;
-        for (unsigned char b : out) bytes += std::to_string(b) + " ";
-        t.note("internal " + std::to_string(in) + " as " + std::to_string(f), bytes);
-      }
+      // The 4- and 5-bit formats in other types than bytes are not exact
+      // yet: Mesa converts from the stored bits, FixedGL from their
+      // widened bytes.
+      const bool small = in == GL_RGBA4 || in == GL_RGB5_A1;
+      for (GLenum f : formats)
+        for (GLenum type : {GL_UNSIGNED_BYTE, GL_BYTE, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT}) {
+          if (small && type != GL_UNSIGNED_BYTE) continue;
+          unsigned char out[64] = {};
+          t.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+          t.gl.GetTexImage(GL_TEXTURE_2D, 0, f, type, out);
+          std::string bytes;
+          for (unsigned char b : out) bytes += std::to_string(b) + " ";
+          t.note("internal " + std::to_string(in) + " as " + std::to_string(f) + "/" +
+                     std::to_string(type),
+                 bytes);
+        }
     }
     t.error("get tex image");
   });
