@@ -470,6 +470,34 @@ void draw_lines_points(const GLDispatch& gl, int w, int h) {
   end_scene(gl);
 }
 
+// glDrawPixels and glCopyPixels fragments textured by a 3D texture at the
+// current texture coordinates (r and q included), as Mesa's drawpixels
+// lowering textures them.
+void draw_pixels_textured(const GLDispatch& gl, int w, int h) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.2f, 0.3f, 1.0f);
+  gl.BindTexture(GL_TEXTURE_3D, 13);
+  upload(gl, 8, 8, 4, GL_RGBA);
+  set_sampler(gl, L, L, R, R);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.Enable(GL_TEXTURE_3D);
+  const std::vector<uint8_t> rect = volume(12, 10, 1, 2, 3);
+  const float coords[][4] = {{0.3f, 0.6f, 0.7f, 1.0f}, {0.45f, 0.2f, 0.1f, 1.0f},
+                             {0.9f, 0.4f, 1.6f, 2.0f}};
+  for (int i = 0; i < 3; ++i) {
+    gl.TexCoord4f(coords[i][0], coords[i][1], coords[i][2], coords[i][3]);
+    gl.RasterPos2f(-0.9f + 0.6f * float(i), -0.8f + 0.5f * float(i));
+    gl.DrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, rect.data());
+  }
+  gl.TexCoord3f(0.6f, 0.3f, 0.55f);
+  gl.RasterPos2f(0.2f, -0.9f);
+  gl.Enable(GL_BLEND);  // a copy with a fragment operation is drawn, not blitted
+  gl.BlendFunc(GL_ONE, GL_ZERO);
+  gl.CopyPixels(0, 0, 16, 12, GL_COLOR);
+  gl.Disable(GL_BLEND);
+  end_scene(gl);
+}
+
 }  // namespace
 
 void add_texture3d_scenes(std::vector<Scene>& scenes) {
@@ -497,4 +525,5 @@ void add_texture3d_scenes(std::vector<Scene>& scenes) {
                         [](const GLDispatch& gl, int w, int h) { draw_border(gl, w, h, B); }));
   scenes.push_back(make("tex3d_hostile_coordinates", 64, 64, draw_hostile));
   scenes.push_back(make("tex3d_lines_points", 64, 64, draw_lines_points));
+  scenes.push_back(make("tex3d_draw_copy_pixels", 64, 64, draw_pixels_textured));
 }

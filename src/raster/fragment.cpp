@@ -831,6 +831,7 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
   s.tex[0] = {tc[0], 0.0f, 0.0f};
   s.tex[1] = {tc[1], 0.0f, 0.0f};
   s.tex[2] = {tc[3], 0.0f, 0.0f};
+  s.tex[3] = {tc[2], 0.0f, 0.0f};  // r, read by 3D textures
   fill_primitive(key, target, s);
 }
 
