@@ -49,12 +49,8 @@ bool is_proxy(GLenum target) {
   return t && t->proxy == target;
 }
 
-// 1, 2 or 3 for the targets of that many dimensions and their proxies, 0
-// for any other.
-int dimensions_of(GLenum target) { return texture_dimensions(target); }
-
 // A target glBindTexture, glTexParameter and glGetTexImage take (no proxy).
-bool is_bindable(GLenum target) { return dimensions_of(target) && !is_proxy(target); }
+bool is_bindable(GLenum target) { return texture_dimensions(target) && !is_proxy(target); }
 
 // The object bound to a (non-proxy) target of the unit: the share group's
 // default texture until one is bound.
@@ -197,7 +193,7 @@ void maybe_generate_mipmaps(Context& ctx, TextureObject& t, int level) {
 
 void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint internal_format,
                const Extent& e, GLint border, raster::ClientImage image) {
-  if (dimensions_of(target) != dims) return ctx.record_error(GL_INVALID_ENUM);
+  if (texture_dimensions(target) != dims) return ctx.record_error(GL_INVALID_ENUM);
   const GLenum err =
       teximage_error(target, level, internal_format, image.format, image.type, e, border);
   if (err != GL_NO_ERROR) return ctx.record_error(err);
@@ -233,7 +229,7 @@ bool region_inside(const TextureImage& img, int dims, const Offset& o, const Ext
 
 void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Offset& o,
                    const Extent& e, raster::ClientImage image) {
-  if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
+  if (texture_dimensions(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (e.width < 0 || e.height < 0 || e.depth < 0) return ctx.record_error(GL_INVALID_VALUE);
   const GLenum err = raster::check_format_and_type(image.format, image.type);
@@ -258,7 +254,7 @@ void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum i
   // copytexture_error_check's order. The internal format may not be a
   // component count (GL 1.x 3.8.2), and an unknown one is GL_INVALID_ENUM
   // here, where glTexImage says GL_INVALID_VALUE.
-  if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
+  if (texture_dimensions(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (border < 0 || border > 1) return ctx.record_error(GL_INVALID_VALUE);
   const TextureFormat* f = find_texture_format(GLint(internal_format));
@@ -285,7 +281,7 @@ void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum i
 
 void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Offset& o, int x,
                         int y, int width, int height) {
-  if (dimensions_of(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
+  if (texture_dimensions(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
   if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
@@ -340,7 +336,7 @@ void tex_image_entry(GLenum target, int dims, GLint level, GLint internal_format
   Context* ctx = api::context();
   if (!ctx) return;
   const raster::ClientImage image = client_image(*ctx, dims, e, format, type, pixels);
-  const bool own_proxy = is_proxy(target) && dimensions_of(target) == dims;
+  const bool own_proxy = is_proxy(target) && texture_dimensions(target) == dims;
   if (lists::compiling(*ctx) && !lists::inside_compiled_begin_end(*ctx) && !own_proxy) {
     const raster::ClientImage copy = list_copy(image, dims);
     FGL_COMPILE(ctx, if (Context* c = api::context_outside_begin_end())
@@ -540,7 +536,7 @@ template <class T>
 void get_tex_level_parameter_entry(GLenum target, GLint level, GLenum pname, T* params) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  if (!dimensions_of(target)) return ctx->record_error(GL_INVALID_ENUM);
+  if (!texture_dimensions(target)) return ctx->record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= max_texture_levels(target)) return ctx->record_error(GL_INVALID_VALUE);
   GLint v = 0;
   if (!get_level_parameter(target_object(*ctx, target)->images[size_t(level)], pname, v))
@@ -878,7 +874,7 @@ FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum form
   if (!formats_agree(format) || format == GL_COLOR_INDEX) return ctx->record_error(GL_INVALID_OPERATION);
   const TextureImage& img = bound_texture(*ctx, target)->images[size_t(level)];
   if (!img.defined()) return;
-  raster::get_texture_image(img, image_store(ctx->pack, dimensions_of(target)), format, type, pixels);
+  raster::get_texture_image(img, image_store(ctx->pack, texture_dimensions(target)), format, type, pixels);
 }
 
 // _mesa_TexParameterf: a vector parameter takes (param, 0, 0, 0).
