@@ -71,6 +71,11 @@ TEST(Texture3DVsMesa, TexImageErrorsAndProxies) {
     gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 0, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     t.error("zero width");
     level_sizes(t, GL_TEXTURE_3D, 0, "zero width");
+    gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 0, 0, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+    t.error("zero depth");
+    level_sizes(t, GL_TEXTURE_3D, 0, "zero depth");
+    gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, v.data());
+    t.error("depth 1 with a border", GL_INVALID_VALUE);
     // Proxies: legal sizes are reported as given, illegal and too large
     // ones as zeros, without errors.
     const int proxies[][4] = {{16, 8, 4, 0}, {18, 10, 6, 1}, {2048, 1, 1, 0}, {2049, 1, 1, 0},
