@@ -128,6 +128,7 @@ void store_slice(const Context& ctx, const TextureFormat& format, const ClientIm
 
 void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
                          const TexelOffset& at, TextureImage& img) {
+  if (image.width <= 0 || image.height <= 0) return;  // no texels (a bordered 2-wide image)
   for (int k = 0; k < image.depth; ++k) {
     ClientImage slice = image;
     slice.depth = 1;
