@@ -901,6 +901,23 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_BLEND_EQUATION_ALPHA                  0x883D
 #define GL_INCR_WRAP                             0x8507
 #define GL_DECR_WRAP                             0x8508
+/* OpenGL 1.4 depth textures (ARB_depth_texture, ARB_shadow). */
+#define GL_DEPTH_COMPONENT16                     0x81A5
+#define GL_DEPTH_COMPONENT24                     0x81A6
+#define GL_DEPTH_COMPONENT32                     0x81A7
+#define GL_TEXTURE_DEPTH_SIZE                    0x884A
+#define GL_DEPTH_TEXTURE_MODE                    0x884B
+#define GL_TEXTURE_COMPARE_MODE                  0x884C
+#define GL_TEXTURE_COMPARE_FUNC                  0x884D
+#define GL_COMPARE_R_TO_TEXTURE                  0x884E
+#define GL_DEPTH_COMPONENT16_ARB                 0x81A5
+#define GL_DEPTH_COMPONENT24_ARB                 0x81A6
+#define GL_DEPTH_COMPONENT32_ARB                 0x81A7
+#define GL_TEXTURE_DEPTH_SIZE_ARB                0x884A
+#define GL_DEPTH_TEXTURE_MODE_ARB                0x884B
+#define GL_TEXTURE_COMPARE_MODE_ARB              0x884C
+#define GL_TEXTURE_COMPARE_FUNC_ARB              0x884D
+#define GL_COMPARE_R_TO_TEXTURE_ARB              0x884E
 /* OpenGL 2.0 separate stencil state. */
 #define GL_STENCIL_BACK_FUNC                     0x8800
 #define GL_STENCIL_BACK_FAIL                     0x8801

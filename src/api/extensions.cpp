@@ -49,13 +49,18 @@ namespace {
 // Sorted by name, as Mesa lists them. The ones without entry points of their
 // own are enums or behaviour FixedGL has (GL_NV_fog_distance: fog.cpp).
 constexpr const char* kExtensions[] = {
-    "GL_ARB_occlusion_query",     "GL_ARB_point_parameters",    "GL_ARB_transpose_matrix",
+    "GL_ARB_depth_texture",
+    "GL_ARB_occlusion_query",     "GL_ARB_point_parameters",
+    "GL_ARB_shadow",
+    "GL_ARB_transpose_matrix",
     "GL_EXT_abgr",
     "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",         "GL_EXT_blend_color",
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax",        "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",           "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",    "GL_EXT_rescale_normal",      "GL_EXT_secondary_color",
-    "GL_EXT_separate_specular_color", "GL_EXT_stencil_wrap",    "GL_EXT_texture3D",
+    "GL_EXT_separate_specular_color",
+    "GL_EXT_shadow_funcs",
+    "GL_EXT_stencil_wrap",    "GL_EXT_texture3D",
     "GL_EXT_vertex_array",
     "GL_NV_fog_distance",
 };

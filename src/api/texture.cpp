@@ -11,6 +11,7 @@
 #include "raster/bitmap.h"
 #include "raster/image_layout.h"
 #include "raster/pixels.h"
+#include "raster/texture_depth.h"
 #include "raster/texture_store.h"
 #include "state/shared.h"
 
@@ -90,7 +91,7 @@ bool legal_dimensions(int dims, int level, const Extent& e, int border) {
 // The bytes of one texel of the format llvmpipe stores: the components'
 // bits rounded up to a power of two (R8G8B8X8 for RGB, L8, B5G5R5X1, ...).
 uint64_t texel_bytes(const TextureFormat& f) {
-  const int bits = f.red + f.green + f.blue + f.alpha + f.luminance + f.intensity;
+  const int bits = f.red + f.green + f.blue + f.alpha + f.luminance + f.intensity + f.depth + f.stencil;
   uint64_t bytes = 1;
   while (bytes * 8 < uint64_t(bits)) bytes *= 2;
   return bytes;
@@ -116,9 +117,29 @@ bool size_fits(int dims, const TextureFormat& f, Extent e) {
   return total <= kMaxTextureBytes;
 }
 
-// texture_formats_agree: colour internal formats take colour data only.
-bool formats_agree(GLenum format) {
-  return format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != 0x84F9;
+constexpr GLenum kDepthStencil = 0x84F9;
+
+// texture_formats_agree: colour internal formats take colour (or index)
+// data only, depth ones depth (or depth-stencil) data only.
+bool formats_agree(GLenum base_format, GLenum format) {
+  const bool depth_data = format == GL_DEPTH_COMPONENT || format == kDepthStencil;
+  if (is_depth_base(base_format)) return depth_data;
+  return !depth_data && format != GL_STENCIL_INDEX;
+}
+
+// _mesa_legal_texture_base_format_for_target: depth textures are 1D or 2D
+// (Mesa's other depth targets are no part of FixedGL).
+bool legal_base_format_for_target(GLenum base_format, int dims) {
+  return !is_depth_base(base_format) || dims <= 2;
+}
+
+// _mesa_source_buffer_exists for the image a copy reads: the read colour
+// buffer, or the depth buffer for a depth texture.
+bool source_buffer_exists(const Context& ctx, GLenum base_format) {
+  if (!ctx.draw_buffer) return false;
+  if (is_depth_base(base_format))
+    return ctx.read_framebuffer && ctx.read_framebuffer->has_depth();
+  return ctx.pixel_mode.read_buffer != GL_NONE;
 }
 
 // texture_error_check (after the target check): the error, or GL_NO_ERROR.
@@ -129,8 +150,11 @@ GLenum teximage_error(GLenum target, int level, GLint internal_format, GLenum fo
   if (e.width < 0 || e.height < 0 || e.depth < 0) return GL_INVALID_VALUE;
   const GLenum err = raster::check_format_and_type(format, type);
   if (err != GL_NO_ERROR) return err;
-  if (!find_texture_format(internal_format)) return GL_INVALID_VALUE;
-  if (!formats_agree(format)) return GL_INVALID_OPERATION;
+  const TextureFormat* f = find_texture_format(internal_format);
+  if (!f) return GL_INVALID_VALUE;
+  if (!formats_agree(f->base_format, format)) return GL_INVALID_OPERATION;
+  if (!legal_base_format_for_target(f->base_format, texture_dimensions(target)))
+    return GL_INVALID_OPERATION;
   return GL_NO_ERROR;
 }
 
@@ -237,7 +261,7 @@ void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Off
   TextureObject& t = *target_object(ctx, target);
   TextureImage& img = t.images[size_t(level)];
   if (!img.defined()) return ctx.record_error(GL_INVALID_OPERATION);
-  if (!formats_agree(image.format)) return ctx.record_error(GL_INVALID_OPERATION);
+  if (!formats_agree(img.base_format, image.format)) return ctx.record_error(GL_INVALID_OPERATION);
   if (!region_inside(img, dims, o, e)) return ctx.record_error(GL_INVALID_VALUE);
   if (e.width == 0 || e.height == 0 || e.depth == 0) return;
   api::flush_vertices(ctx);
@@ -259,8 +283,7 @@ void copy_tex_image(Context& ctx, GLenum target, int dims, GLint level, GLenum i
   if (border < 0 || border > 1) return ctx.record_error(GL_INVALID_VALUE);
   const TextureFormat* f = find_texture_format(GLint(internal_format));
   if (!f || internal_format <= 4) return ctx.record_error(GL_INVALID_ENUM);
-  if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
-    return ctx.record_error(GL_INVALID_OPERATION);
+  if (!source_buffer_exists(ctx, f->base_format)) return ctx.record_error(GL_INVALID_OPERATION);
   const Extent e{width, height, 1};
   if (!legal_dimensions(dims, level, e, border)) return ctx.record_error(GL_INVALID_VALUE);
   api::flush_vertices(ctx);
@@ -284,10 +307,10 @@ void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, cons
   if (texture_dimensions(target) != dims || is_proxy(target)) return ctx.record_error(GL_INVALID_ENUM);
   if (level < 0 || level >= max_texture_levels(target)) return ctx.record_error(GL_INVALID_VALUE);
   if (width < 0 || height < 0) return ctx.record_error(GL_INVALID_VALUE);
-  if (ctx.pixel_mode.read_buffer == GL_NONE || !ctx.draw_buffer)
-    return ctx.record_error(GL_INVALID_OPERATION);
   TextureObject& t = *bound_texture(ctx, target);
   TextureImage& img = t.images[size_t(level)];
+  if (!source_buffer_exists(ctx, img.defined() ? img.base_format : GL_RGBA))
+    return ctx.record_error(GL_INVALID_OPERATION);
   if (!img.defined()) return ctx.record_error(GL_INVALID_OPERATION);
   if (!region_inside(img, dims, o, {width, height, 1})) return ctx.record_error(GL_INVALID_VALUE);
   if (width == 0 || height == 0) return;
@@ -423,6 +446,16 @@ void tex_parameter(Context& ctx, GLenum target, GLenum pname, const float* p) {
       return set_param(ctx, t, tp.max_level, v);
     }
     case kGenerateMipmap: return set_param(ctx, t, tp.generate_mipmap, p[0] != 0.0f);
+    case GL_DEPTH_TEXTURE_MODE:
+      if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA && e != GL_RED)
+        return ctx.record_error(GL_INVALID_ENUM);
+      return set_param(ctx, t, tp.depth_mode, e);
+    case GL_TEXTURE_COMPARE_MODE:
+      if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) return ctx.record_error(GL_INVALID_ENUM);
+      return set_param(ctx, t, tp.compare_mode, e);
+    case GL_TEXTURE_COMPARE_FUNC:
+      if (e < GL_NEVER || e > GL_ALWAYS) return ctx.record_error(GL_INVALID_ENUM);  // the eight
+      return set_param(ctx, t, tp.compare_func, e);
     default: return ctx.record_error(GL_INVALID_ENUM);
   }
 }
@@ -475,6 +508,9 @@ bool get_tex_parameter(const TextureObject& t, GLenum pname, float* out, int& co
     case kTextureBaseLevel: out[0] = float(p.base_level); return true;
     case kTextureMaxLevel: out[0] = float(p.max_level); return true;
     case kGenerateMipmap: out[0] = p.generate_mipmap ? 1.0f : 0.0f; return true;
+    case GL_DEPTH_TEXTURE_MODE: out[0] = float(p.depth_mode); return true;
+    case GL_TEXTURE_COMPARE_MODE: out[0] = float(p.compare_mode); return true;
+    case GL_TEXTURE_COMPARE_FUNC: out[0] = float(p.compare_func); return true;
     default: return false;
   }
 }
@@ -527,7 +563,8 @@ bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
     case GL_TEXTURE_LUMINANCE_SIZE: out = f->luminance; return true;
     case GL_TEXTURE_INTENSITY_SIZE: out = f->intensity; return true;
     case 0x86A1: out = 0; return true;  // GL_TEXTURE_COMPRESSED
-    case 0x884A: case 0x88F1: out = 0; return true;  // no depth or stencil bits
+    case GL_TEXTURE_DEPTH_SIZE: out = f->depth; return true;
+    case 0x88F1: out = f->stencil; return true;  // GL_TEXTURE_STENCIL_SIZE
     default: return false;
   }
 }
@@ -871,10 +908,16 @@ FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum form
   if (level < 0 || level >= max_texture_levels(target)) return ctx->record_error(GL_INVALID_VALUE);
   const GLenum err = raster::check_format_and_type(format, type);
   if (err != GL_NO_ERROR) return ctx->record_error(err);
-  if (!formats_agree(format) || format == GL_COLOR_INDEX) return ctx->record_error(GL_INVALID_OPERATION);
   const TextureImage& img = bound_texture(*ctx, target)->images[size_t(level)];
+  // getteximage_error_check: the data's kind must be the texture's (depth
+  // data of a depth texture, not depth-stencil); no colour indices.
+  const GLenum base = img.defined() ? img.base_format : GL_RGBA;
+  if (!formats_agree(base, format) || format == GL_COLOR_INDEX || format == kDepthStencil)
+    return ctx->record_error(GL_INVALID_OPERATION);
   if (!img.defined()) return;
-  raster::get_texture_image(img, image_store(ctx->pack, texture_dimensions(target)), format, type, pixels);
+  const PixelStoreState pack = image_store(ctx->pack, texture_dimensions(target));
+  if (format == GL_DEPTH_COMPONENT) return raster::get_depth_texture_image(*ctx, img, pack, type, pixels);
+  raster::get_texture_image(img, pack, format, type, pixels);
 }
 
 // _mesa_TexParameterf: a vector parameter takes (param, 0, 0, 0).

@@ -130,7 +130,7 @@ FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const Primitive
   TexCoord c;
   c.s = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
   c.t = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
-  c.r = t.dims == 3 ? (eval<kFused>(s.tex[3], fx, fy) * w) * rq : 0.0f;
+  c.r = t.reads_r() ? (eval<kFused>(s.tex[3], fx, fy) * w) * rq : 0.0f;
   return c;
 }
 
@@ -154,7 +154,7 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   };
   auto image = [&](const TextureLevel& l, GLenum filter) {
     if (t.soa) {
-      const soa::Texel v = soa::sample_image<kFused>(t, l, filter, c);
+      const soa::Texel v = soa::sample_level<kFused>(t, l, filter, c);
       for (int i = 0; i < 4; ++i) out[i] = v.c[i];
     } else {
       unpack(texture_detail::sample_image(t, l, filter, c));
@@ -171,11 +171,11 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   // lp_build_sample_mipmap (SoA): the second level blended in with the
   // float weight.
   const TextureLevel& l0 = t.level[size_t(lod.level0)];
-  const soa::Texel c0 = soa::sample_image<kFused>(t, l0, t.min_filter, c);
+  const soa::Texel c0 = soa::sample_level<kFused>(t, l0, t.min_filter, c);
   soa::Texel v = c0;
   if (t.mip_filter == GL_LINEAR && lod.fraction > 0.0f)
     v = soa::lerp<kFused>(lod.fraction, c0,
-                          soa::sample_image<kFused>(t, t.level[size_t(lod.level1)], t.min_filter, c));
+                          soa::sample_level<kFused>(t, t.level[size_t(lod.level1)], t.min_filter, c));
   for (int i = 0; i < 4; ++i) out[i] = v.c[i];
 }
 

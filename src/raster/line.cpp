@@ -219,7 +219,7 @@ void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVerte
   if (key.fog_mode != kFogNone) s.fog = linear(v1.fog * v1.oow, v2.fog * v2.oow);
   if (key.texture) {
     constexpr size_t kComponent[4] = {0, 1, 3, 2};  // s, t, q, r
-    for (size_t i = 0; i < (key.texture->dims == 3 ? 4u : 3u); ++i)
+    for (size_t i = 0; i < (key.texture->reads_r() ? 4u : 3u); ++i)
       s.tex[i] = linear(v1.texcoord[kComponent[i]] * v1.oow, v2.texcoord[kComponent[i]] * v2.oow);
   }
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {

@@ -51,8 +51,15 @@ struct TextureSampler {
   // float SoA path (lp_bld_sample_soa.c), with the border colour.
   bool soa = false;
   std::array<float, 4> border{};  // st_translate_color'd, clamped to [0, 1]
+  // A depth texture (its stored bits; 0 for colour): sampled through the
+  // SoA path as one float channel, compared when `shadow`
+  // (GL_COMPARE_R_TO_TEXTURE), then swizzled by GL_DEPTH_TEXTURE_MODE.
+  int depth_bits = 0;
+  bool depth_float = false;  // Z32_FLOAT: the texel is the float
+  bool shadow = false;
+  GLenum compare_func = GL_LEQUAL, depth_mode = GL_LUMINANCE;
   GLenum env_mode = GL_MODULATE;
-  GLenum base_format = GL_RGBA;
+  GLenum base_format = GL_RGBA;  // a depth texture's is its depth mode
   std::array<float, 4> env_color{};
   // GL_COMBINE: modes, sources and operands of the three arguments, scales.
   struct Combine {
@@ -64,6 +71,9 @@ struct TextureSampler {
   bool per_quad_filter() const { return min_filter != mag_filter; }
   // The level of detail is needed at all (lp_build_sample_soa_code).
   bool needs_lod() const { return min_filter != mag_filter || mip_filter != GL_NONE; }
+  // The r coordinate is interpolated: 3D textures read it, 2D shadow
+  // textures compare with it.
+  bool reads_r() const { return dims == 3 || shadow; }
 };
 
 namespace texture_detail {
@@ -352,6 +362,119 @@ inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum
   if (t.dims == 2) return lerp_slice<kFused>(t, l, x, y, 0);
   const Axis z = wrap_linear(c.r, l.depth, t.wrap_r);
   return lerp<kFused>(z.w, lerp_slice<kFused>(t, l, x, y, z.i0), lerp_slice<kFused>(t, l, x, y, z.i1));
+}
+
+// Depth textures (lp_bld_sample_soa.c with a Z format): the texel is the
+// depth as a float (the border colour's red outside the image), compared
+// when the sampler is a shadow one.
+namespace depth {
+
+// A stored depth value as llvmpipe's SoA fetch converts it
+// (lp_build_unsigned_norm_to_float): 16 and 24 bits as x * 1/(2^n - 1),
+// 32 bits through the top 23 bits of the mantissa trick.
+inline float texel_to_float(uint32_t z, int bits) {
+  if (bits == 16) return float(int32_t(z)) * float(1.0 / 65535.0);
+  if (bits == 24) return float(int32_t(z)) * float(1.0 / 16777215.0);
+  const uint32_t b = (z >> 9) | 0x3f800000u;
+  float f;
+  __builtin_memcpy(&f, &b, 4);
+  return (f - 1.0f) * float(double(1u << 23) / double((1u << 23) - 1));
+}
+
+
+// lp_build_sample_comparefunc: `ref FUNC texel`, ordered (false with a
+// NaN) except NOTEQUAL.
+inline bool compare(GLenum func, float ref, float texel) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return ref < texel;
+    case GL_EQUAL: return ref == texel;
+    case GL_LEQUAL: return ref <= texel;
+    case GL_GREATER: return ref > texel;
+    case GL_NOTEQUAL: return !(ref == texel);
+    case GL_GEQUAL: return ref >= texel;
+    default: return true;  // GL_ALWAYS
+  }
+}
+
+inline float fetch(const TextureSampler& t, const TextureLevel& l, int i, int j, bool linear) {
+  const bool border = (uses_border(t.wrap_s, linear) && (i < 0 || i >= l.width)) ||
+                      (t.dims >= 2 && uses_border(t.wrap_t, linear) && (j < 0 || j >= l.height));
+  if (border) return t.border[0];
+  const uint32_t z = texture_detail::texel(l, clamp_index(i, l.width), clamp_index(j, l.height));
+  if (t.depth_float) {
+    float f;
+    __builtin_memcpy(&f, &z, 4);
+    return f;
+  }
+  return texel_to_float(z, t.depth_bits);
+}
+
+// lp_build_masklerp: the weights of the texels that passed, added.
+inline float mask_lerp(float w, bool pass0, bool pass1) {
+  return (pass1 ? w : 0.0f) + (pass0 ? 1.0f - w : 0.0f);
+}
+
+// One level, nearest or linear; `ref` is the comparator, already clamped.
+template <bool kFused>
+inline float sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter,
+                          const TexCoord& c, float ref) {
+  auto cmp = [&](float texel) { return compare(t.compare_func, ref, texel); };
+  if (filter != GL_LINEAR) {
+    const int i = wrap_nearest(c.s, l.width, t.wrap_s);
+    const int j = t.dims >= 2 ? wrap_nearest(c.t, l.height, t.wrap_t) : 0;
+    const float z = fetch(t, l, i, j, false);
+    return t.shadow ? (cmp(z) ? 1.0f : 0.0f) : z;
+  }
+  const Axis x = wrap_linear(c.s, l.width, t.wrap_s);
+  if (t.dims == 1) {
+    const float z0 = fetch(t, l, x.i0, 0, true), z1 = fetch(t, l, x.i1, 0, true);
+    if (t.shadow) return mask_lerp(x.w, cmp(z0), cmp(z1));
+    return numerics::mul_add<kFused>(x.w, z1 - z0, z0);
+  }
+  const Axis y = wrap_linear(c.t, l.height, t.wrap_t);
+  const float z00 = fetch(t, l, x.i0, y.i0, true), z01 = fetch(t, l, x.i1, y.i0, true);
+  const float z10 = fetch(t, l, x.i0, y.i1, true), z11 = fetch(t, l, x.i1, y.i1, true);
+  float v0, v1;
+  if (t.shadow) {  // lp_build_masklerp2d
+    v0 = mask_lerp(x.w, cmp(z00), cmp(z01));
+    v1 = mask_lerp(x.w, cmp(z10), cmp(z11));
+  } else {
+    v0 = numerics::mul_add<kFused>(x.w, z01 - z00, z00);
+    v1 = numerics::mul_add<kFused>(x.w, z11 - z10, z10);
+  }
+  return numerics::mul_add<kFused>(y.w, v1 - v0, v0);
+}
+
+// The value as GL_DEPTH_TEXTURE_MODE presents it (st_sampler_view's
+// swizzle: LUMINANCE xxx1, INTENSITY xxxx, ALPHA 000x, RED x001).
+inline Texel swizzle(GLenum mode, float v) {
+  switch (mode) {
+    case GL_INTENSITY: return {{v, v, v, v}};
+    case GL_ALPHA: return {{0.0f, 0.0f, 0.0f, v}};
+    case GL_RED: return {{v, 0.0f, 0.0f, 1.0f}};
+    default: return {{v, v, v, 1.0f}};
+  }
+}
+
+// The comparator: r (t for 1D textures, ff_fragment_shader's coordinate
+// after the used ones), clamped to [0, 1] for unorm formats (lp_build_clamp:
+// a NaN becomes 1).
+inline float reference(const TextureSampler& t, const TexCoord& c) {
+  const float r = t.dims == 1 ? c.t : c.r;
+  if (t.depth_float) return r;
+  return texture_detail::max_ps(texture_detail::min_ps(r, 1.0f), 0.0f);
+}
+
+}  // namespace depth
+
+// The SoA sampler for one level: colour or depth.
+template <bool kFused>
+inline Texel sample_level(const TextureSampler& t, const TextureLevel& l, GLenum filter,
+                          const TexCoord& c) {
+  if (t.depth_bits == 0) return sample_image<kFused>(t, l, filter, c);
+  return depth::swizzle(t.depth_mode,
+                        depth::sample_image<kFused>(t, l, filter, c, depth::reference(t, c)));
 }
 
 }  // namespace soa

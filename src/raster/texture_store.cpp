@@ -8,6 +8,7 @@
 #include "raster/draw_target.h"
 #include "raster/image_layout.h"
 #include "raster/readback.h"
+#include "raster/texture_depth.h"
 
 namespace fgl::raster {
 
@@ -128,6 +129,8 @@ void store_slice(const Context& ctx, const TextureFormat& format, const ClientIm
 
 void store_texture_image(const Context& ctx, const TextureFormat& format, const ClientImage& image,
                          const TexelOffset& at, TextureImage& img) {
+  if (is_depth_base(format.base_format))
+    return store_depth_texture_image(ctx, format, image, at, img);
   if (image.width <= 0 || image.height <= 0) return;  // no texels (a bordered 2-wide image)
   for (int k = 0; k < image.depth; ++k) {
     ClientImage slice = image;
@@ -139,6 +142,8 @@ void store_texture_image(const Context& ctx, const TextureFormat& format, const 
 
 void copy_texture_image(const Context& ctx, const TextureFormat& format, int src_x, int src_y,
                         int width, int height, const TexelOffset& at, TextureImage& img) {
+  if (is_depth_base(format.base_format))
+    return copy_depth_texture_image(ctx, format, src_x, src_y, width, height, at, img);
   Framebuffer* fb = ctx.draw_buffer;
   const uint32_t* color = fb ? fb->pixels(read_buffer(ctx)) : nullptr;
   for (int j = 0; j < height; ++j)
@@ -205,6 +210,9 @@ bool generate_mipmaps(TextureObject& t) {
   const int base = t.params.base_level;
   const int max_levels = max_texture_levels(t.target);
   if (base < 0 || base >= max_levels || !t.images[size_t(base)].defined()) return true;
+  // Not followed: util_gen_mipmap's depth blit; depth levels are left as
+  // they are.
+  if (is_depth_base(t.images[size_t(base)].base_format)) return true;
   const int dims = texture_dimensions(t.target);
   const TextureImage& b = t.images[size_t(base)];
   int size = std::max({b.width, dims >= 2 ? b.height : 1, dims == 3 ? b.depth : 1}), levels = 0;

@@ -76,7 +76,7 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   if (key.fog_mode != kFogNone) s.fog = make_plane(b, v0.fog * w0, v1.fog * w1, v2.fog * w2);
   if (key.texture) {
     constexpr size_t kComponent[4] = {0, 1, 3, 2};  // s, t, q, r
-    for (size_t i = 0; i < (key.texture->dims == 3 ? 4u : 3u); ++i) {
+    for (size_t i = 0; i < (key.texture->reads_r() ? 4u : 3u); ++i) {
       const size_t k = kComponent[i];
       s.tex[i] = make_plane(b, v0.texcoord[k] * w0, v1.texcoord[k] * w1, v2.texcoord[k] * w2);
     }

@@ -67,6 +67,17 @@ constexpr TextureFormat kTextureFormats[] = {
     {GL_COMPRESSED_LUMINANCE_ALPHA, GL_LUMINANCE_ALPHA, 0, 0, 0, 8, 8, 0},
     {GL_COMPRESSED_RGB, GL_RGB, 8, 8, 8, 0, 0, 0},
     {GL_COMPRESSED_RGBA, GL_RGBA, 8, 8, 8, 8, 0, 0},
+    // Depth formats: Z16_UNORM, Z24X8_UNORM (the unsized one too, the first
+    // of DEFAULT_DEPTH_FORMATS) and Z32_UNORM.
+    {GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 24},
+    {GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 16},
+    {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 24},
+    {GL_DEPTH_COMPONENT32, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 32},
+    // ARB_depth_buffer_float's and EXT_packed_depth_stencil's, which Mesa
+    // takes in any GL: Z32_FLOAT, Z24_UNORM_S8_UINT, Z32_FLOAT_S8X24_UINT.
+    {0x8CAC, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 32, 0, true},  // GL_DEPTH_COMPONENT32F
+    {0x88F0, kDepthStencilBase, 0, 0, 0, 0, 0, 0, 24, 8},         // GL_DEPTH24_STENCIL8
+    {0x8CAD, kDepthStencilBase, 0, 0, 0, 0, 0, 0, 32, 8, true},   // GL_DEPTH32F_STENCIL8
 };
 
 int levels_for(int size) {

@@ -4,7 +4,10 @@
 // every format FixedGL stores is 8-bit unorm per channel (st_choose_format
 // picks R8G8B8A8/X8, L8, A8, I8 or L8A8 for the base and 8-bit sized
 // formats), so texels are RGBA8 words already expanded by the base format's
-// swizzle (L -> L,L,L,1; A -> 0,0,0,A; I -> I,I,I,I).
+// swizzle (L -> L,L,L,1; A -> 0,0,0,A; I -> I,I,I,I). Depth textures
+// (GL_DEPTH_COMPONENT*, and the depth of GL_DEPTH*_STENCIL8) keep their
+// depth values instead, one a word, in the bits of the pipe format llvmpipe
+// picked (Z16, Z24X8 or Z24S8, Z32_UNORM; Z32_FLOAT's float bits).
 #pragma once
 
 #include <GL/gl.h>
@@ -40,7 +43,18 @@ struct TextureFormat {
   GLint internal_format;
   GLenum base_format;
   uint8_t red, green, blue, alpha, luminance, intensity;
+  uint8_t depth = 0;  // GL_TEXTURE_DEPTH_SIZE: 16, 24 or 32 for depth formats
+  uint8_t stencil = 0;  // GL_TEXTURE_STENCIL_SIZE (not stored: depth is sampled)
+  bool depth_float = false;  // Z32_FLOAT (or Z32_FLOAT_S8X24_UINT)
 };
+
+// GL_DEPTH_STENCIL, the base format of the packed depth-stencil formats.
+constexpr GLenum kDepthStencilBase = 0x84F9;
+
+// A base format whose texels are depth values.
+inline bool is_depth_base(GLenum base_format) {
+  return base_format == GL_DEPTH_COMPONENT || base_format == kDepthStencilBase;
+}
 
 // The table of internal formats; nullptr for one FixedGL does not take.
 const TextureFormat* find_texture_format(GLint internal_format);
@@ -49,7 +63,9 @@ struct TextureImage {
   int width = 0, height = 0, depth = 1, border = 0;
   GLint internal_format = 1;  // as given (Mesa reports 1..4 as given)
   GLenum base_format = 0;     // 0: no image at this level
-  std::vector<uint32_t> texels;  // RGBA8, slice 0 and row 0 first, border excluded
+  // RGBA8 (or the depth value of a depth texture), slice 0 and row 0
+  // first, border excluded.
+  std::vector<uint32_t> texels;
   bool defined() const { return base_format != 0 && width > 0 && height > 0 && depth > 0; }
   size_t index(int x, int y, int z) const {
     return (size_t(z) * size_t(height) + size_t(y)) * size_t(width) + size_t(x);
@@ -66,6 +82,10 @@ struct TextureParams {
   int base_level = 0, max_level = 1000;
   float priority = 1.0f;
   bool generate_mipmap = false;
+  // GL 1.4 depth textures (ARB_depth_texture, ARB_shadow).
+  GLenum depth_mode = GL_LUMINANCE;
+  GLenum compare_mode = GL_NONE;  // or GL_COMPARE_R_TO_TEXTURE
+  GLenum compare_func = GL_LEQUAL;
 };
 
 struct TextureObject {

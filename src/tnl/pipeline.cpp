@@ -264,8 +264,17 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.soa = !simple_wrap(s.wrap_s) || (s.dims >= 2 && !simple_wrap(s.wrap_t)) ||
           (s.dims == 3 && !simple_wrap(s.wrap_r));
   s.border = border_color(t->params.border_color, img.base_format);
+  // A depth texture: the SoA path always (no 8-bit unorm format), and
+  // the environment sees its depth mode as the base format (texstate.c).
+  const TextureFormat* format = find_texture_format(img.internal_format);
+  s.depth_bits = is_depth_base(img.base_format) && format ? format->depth : 0;
+  s.depth_float = s.depth_bits && format->depth_float;
+  s.shadow = s.depth_bits && t->params.compare_mode == GL_COMPARE_R_TO_TEXTURE;
+  s.compare_func = t->params.compare_func;
+  s.depth_mode = t->params.depth_mode;
+  if (s.depth_bits) s.soa = true;
   s.env_mode = ctx.texture_unit.env_mode;
-  s.base_format = img.base_format;
+  s.base_format = s.depth_bits ? s.depth_mode : img.base_format;
   s.env_color = ctx.texture_unit.env_color;
   // st_convert_sampler / lp_sampler_static_sampler_state: min_lod is kept
   // non-negative; the flags only matter when a level of detail is computed.
