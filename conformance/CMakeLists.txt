@@ -56,6 +56,7 @@ add_executable(fixedgl_conformance
   scenes_fog.cpp
   scenes_texture.cpp
   scenes_texture3d.cpp
+  scenes_depthtex.cpp
   scenes_pixels.cpp
   scenes_gl14.cpp
   scenes_eval.cpp)

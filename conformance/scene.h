@@ -62,6 +62,8 @@ void add_fog_scenes(std::vector<Scene>& scenes);
 void add_texture_scenes(std::vector<Scene>& scenes);
 // 3D textures (scenes_texture3d.cpp).
 void add_texture3d_scenes(std::vector<Scene>& scenes);
+// GL 1.4 depth textures and shadow comparison (scenes_depthtex.cpp).
+void add_depth_texture_scenes(std::vector<Scene>& scenes);
 // GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.
 void add_gl14_scenes(std::vector<Scene>& scenes);
 // Evaluators: curves, surfaces, automatic normals (scenes_eval.cpp).

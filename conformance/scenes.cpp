@@ -24,6 +24,7 @@ std::vector<Scene> all_scenes() {
   add_fog_scenes(scenes);
   add_texture_scenes(scenes);
   add_texture3d_scenes(scenes);
+  add_depth_texture_scenes(scenes);
   add_gl14_scenes(scenes);
   add_eval_scenes(scenes);
   add_random_scenes(scenes);

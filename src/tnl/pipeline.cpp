@@ -274,7 +274,9 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.depth_mode = t->params.depth_mode;
   if (s.depth_bits) s.soa = true;
   s.env_mode = ctx.texture_unit.env_mode;
-  s.base_format = s.depth_bits ? s.depth_mode : img.base_format;
+  // calculate_derived_texenv treats GL_RED as GL_RGB in every mode.
+  const GLenum depth_base = s.depth_mode == GL_RED ? GL_RGB : s.depth_mode;
+  s.base_format = s.depth_bits ? depth_base : img.base_format;
   s.env_color = ctx.texture_unit.env_color;
   // st_convert_sampler / lp_sampler_static_sampler_state: min_lod is kept
   // non-negative; the flags only matter when a level of detail is computed.
