@@ -228,7 +228,7 @@ FGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei st
                                              const GLvoid* pointer) {
   // Stored for queries and glPushClientAttrib; texturing is not implemented.
   if (Context* ctx = api::immediate_context_outside_begin_end())
-    set_pointer(*ctx, ctx->arrays.texcoord, size, type, stride, pointer, size >= 1 && size <= 4,
+    set_pointer(*ctx, ctx->arrays.texcoord[size_t(ctx->arrays.client_active_texture)], size, type, stride, pointer, size >= 1 && size <= 4,
                 valid_type(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}));
 }
 
@@ -270,7 +270,7 @@ FGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
     case GL_VERTEX_ARRAY_POINTER: *params = const_cast<void*>(a.vertex.pointer); break;
     case GL_NORMAL_ARRAY_POINTER: *params = const_cast<void*>(a.normal.pointer); break;
     case GL_COLOR_ARRAY_POINTER: *params = const_cast<void*>(a.color.pointer); break;
-    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texcoord.pointer); break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = const_cast<void*>(a.texcoord[size_t(a.client_active_texture)].pointer); break;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = const_cast<void*>(a.edge_flag.pointer); break;
     case GL_INDEX_ARRAY_POINTER: *params = const_cast<void*>(a.index.pointer); break;
     case GL_SECONDARY_COLOR_ARRAY_POINTER:
@@ -357,7 +357,7 @@ FGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride,
   ClientArrayState& a = ctx->arrays;
   a.edge_flag.enabled = false;
   a.index.enabled = false;
-  set_interleaved(a.texcoord, l->texcoord_size, GL_FLOAT, stride, base, 0);
+  set_interleaved(a.texcoord[size_t(a.client_active_texture)], l->texcoord_size, GL_FLOAT, stride, base, 0);
   set_interleaved(a.color, l->color_size, l->color_type, stride, base, l->color_offset);
   set_interleaved(a.normal, l->normal ? 3 : 0, GL_FLOAT, stride, base, l->normal_offset);
   set_interleaved(a.vertex, l->vertex_size, GL_FLOAT, stride, base, l->vertex_offset);

@@ -120,6 +120,7 @@ FGL_EXPORT GLint GLAPIENTRY glRenderMode(GLenum mode) {
       (mode == GL_FEEDBACK && ctx->feedback.size == 0))
     ctx->record_error(GL_INVALID_OPERATION);
   ctx->render_mode = mode;
+  ctx->update_texcoord_units();
   ctx->dirty = true;
   return result;
 }

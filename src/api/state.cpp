@@ -26,6 +26,7 @@ void set_enable(GLenum cap, bool value) {
   // Switching the scissor test draws the bitmap cache first (enable.c).
   if (cap == GL_SCISSOR_TEST && ctx->scissor.test != value) raster::flush_bitmap_cache(*ctx);
   api::set_state(*ctx, enable_flag(*ctx, *entry), value);
+  if (entry->unit_flag) ctx->update_texcoord_units();
   // Enabling colour material copies the current colour in at once; either
   // way later vertices need a fresh material snapshot.
   if (cap == GL_COLOR_MATERIAL) {

@@ -11,7 +11,7 @@ namespace {
 
 TexGen* texgen_of(Context& ctx, GLenum coord) {
   const GLuint i = coord - GL_S;  // GL_S .. GL_Q are consecutive
-  return i < 4 ? &ctx.texture_unit.gen[i] : nullptr;
+  return i < 4 ? &ctx.texture.active().gen[i] : nullptr;
 }
 
 bool valid_mode(GLenum coord, GLenum mode) {

@@ -37,7 +37,7 @@ int dimensions_of(GLenum target) {
 // The object bound to a (non-proxy) target of the unit: the share group's
 // default texture until one is bound.
 std::shared_ptr<TextureObject> bound_texture(Context& ctx, GLenum target) {
-  TextureUnitState& u = ctx.texture_unit;
+  TextureUnitState& u = ctx.texture.active();
   std::shared_ptr<TextureObject>& b = target == GL_TEXTURE_1D ? u.binding_1d : u.binding_2d;
   if (!b) b = ctx.shared->default_texture(target);
   return b;
@@ -438,10 +438,11 @@ bool valid_combine_mode(GLenum m, bool alpha) {
   }
 }
 
-// set_combiner_source: one unit, so GL_TEXTURE0 is the only crossbar source.
+// set_combiner_source: ARB_texture_env_crossbar (always on in Mesa) names
+// any unit below MaxTextureUnits.
 bool valid_combine_source(GLenum s) {
   return s == 0x1702 /* GL_TEXTURE */ || s == kConstant || s == kPrimaryColor || s == kPrevious ||
-         s == GL_TEXTURE0;
+         s - GL_TEXTURE0 < GLenum(kMaxTextureUnits);
 }
 
 // set_combiner_operand: the alpha arguments take alpha operands only.
@@ -452,7 +453,7 @@ bool valid_combine_operand(GLenum o, bool alpha) {
 
 // The GL_COMBINE parameters of glTexEnv; false for a pname that is none.
 bool combine_param(Context& ctx, GLenum pname, const float* p) {
-  TextureUnitState& u = ctx.texture_unit;
+  TextureUnitState& u = ctx.texture.active();
   const GLenum e = GLenum(numerics::truncate_to_int(p[0]));
   if (pname == kCombineRgb || pname == kCombineAlpha) {
     const bool alpha = pname == kCombineAlpha;
@@ -490,7 +491,7 @@ const GLenum* combine_state(const TextureUnitState& u, GLenum pname) {
 }
 
 void tex_env(Context& ctx, GLenum target, GLenum pname, const float* p) {
-  TextureUnitState& u = ctx.texture_unit;
+  TextureUnitState& u = ctx.texture.active();
   if (target == kTextureFilterControl) {
     if (pname != kTextureLodBias) return ctx.record_error(GL_INVALID_ENUM);
     return api::set_state(ctx, u.lod_bias, p[0]);
@@ -535,7 +536,7 @@ template <class T>
 void get_tex_env_entry(GLenum target, GLenum pname, T* params) {
   Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
-  const TextureUnitState& u = ctx->texture_unit;
+  const TextureUnitState& u = ctx->texture.active();
   if (target == kTextureFilterControl && pname == kTextureLodBias) {
     *params = T(u.lod_bias);
     return;
@@ -567,7 +568,7 @@ void bind_texture(Context& ctx, GLenum target, GLuint name) {
       name == 0 ? ctx.shared->default_texture(target) : ctx.shared->bind_texture(name, target);
   if (!t) return ctx.record_error(GL_INVALID_OPERATION);  // made for another target
   std::shared_ptr<TextureObject>& b =
-      target == GL_TEXTURE_1D ? ctx.texture_unit.binding_1d : ctx.texture_unit.binding_2d;
+      target == GL_TEXTURE_1D ? ctx.texture.active().binding_1d : ctx.texture.active().binding_2d;
   if (b == t) return;
   api::flush_vertices(ctx);
   b = std::move(t);
@@ -576,10 +577,13 @@ void bind_texture(Context& ctx, GLenum target, GLuint name) {
 
 }  // namespace
 
+// unbind_texobj_from_texunits: every unit bound to it goes back to the
+// default texture.
 static void unbind_deleted(Context& ctx, const TextureObject* t) {
-  TextureUnitState& u = ctx.texture_unit;
-  if (u.binding_1d.get() == t) u.binding_1d = ctx.shared->default_texture(GL_TEXTURE_1D);
-  if (u.binding_2d.get() == t) u.binding_2d = ctx.shared->default_texture(GL_TEXTURE_2D);
+  for (TextureUnitState& u : ctx.texture.unit) {
+    if (u.binding_1d.get() == t) u.binding_1d = ctx.shared->default_texture(GL_TEXTURE_1D);
+    if (u.binding_2d.get() == t) u.binding_2d = ctx.shared->default_texture(GL_TEXTURE_2D);
+  }
 }
 
 FGL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint* textures) {
@@ -815,4 +819,32 @@ FGL_EXPORT void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* p
 
 FGL_EXPORT void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
   get_tex_env_entry(target, pname, params);
+}
+
+// ---- units (GL 1.3 multitexture) ----
+
+// glActiveTexture: the unit later texture state commands address. Checked
+// against the units FixedGL has (Mesa checks against
+// MAX2(MaxCombinedTextureImageUnits, MaxTextureCoordUnits), which only its
+// shader units exceed); GL_TEXTURE_BIT saves it.
+FGL_EXPORT void GLAPIENTRY glActiveTexture(GLenum texture) {
+  if (Context* ctx = api::context()) FGL_COMPILE(ctx, glActiveTexture(texture));
+  Context* ctx = api::context_outside_begin_end();
+  if (!ctx) return;
+  const GLenum unit = texture - GL_TEXTURE0;
+  if (int(unit) == ctx->texture.active_unit) return;
+  if (unit >= GLenum(kMaxTextureUnits)) return ctx->record_error(GL_INVALID_ENUM);
+  api::flush_vertices(*ctx);  // as Mesa's FLUSH_VERTICES(ctx, _NEW_TEXTURE_STATE)
+  ctx->texture.active_unit = int(unit);
+}
+
+// glClientActiveTexture: the unit of glTexCoordPointer and
+// GL_TEXTURE_COORD_ARRAY; client state, so never compiled and never
+// flushing (Mesa: "Don't flush vertices").
+FGL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum texture) {
+  Context* ctx = api::context();
+  if (!ctx) return;
+  const GLenum unit = texture - GL_TEXTURE0;
+  if (unit >= GLenum(kMaxTextureUnits)) return ctx->record_error(GL_INVALID_ENUM);
+  ctx->arrays.client_active_texture = int(unit);
 }

@@ -16,6 +16,12 @@ bool is_primitive_mode(GLenum mode) { return mode <= GL_POLYGON; }  // GL_POINTS
 // vertex command comes with none.
 bool list_open(const Context& ctx) { return ctx.lists->compiler != nullptr; }
 
+// The current texture coordinates of the units whose vertices keep them.
+void keep_texcoords(Context& ctx) {
+  raster::for_each_unit(ctx.texcoord_units,
+                        [&](size_t u) { ctx.batch.texcoord[u].push_back(ctx.current.texcoord[u]); });
+}
+
 void emit_vertex(int components, float x, float y, float z, float w) {
   Context* ctx = context();
   if (!ctx || (list_open(*ctx) && lists::record_vertex(*ctx, {x, y, z, w}))) return;
@@ -28,7 +34,7 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   b.normal.push_back(ctx->current.normal);
   b.secondary_color.push_back(ctx->current.secondary_color);
   b.fog_coord.push_back(ctx->current.fog_coord);
-  if (ctx->keeps_texcoords()) b.texcoord.push_back(ctx->current.texcoord);
+  if (ctx->texcoord_units) keep_texcoords(*ctx);
   b.edge.push_back(ctx->current.edge_flag == 1.0f);
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);
@@ -69,16 +75,24 @@ void set_normal(float x, float y, float z) {
 // In a list being compiled, texture coordinates, secondary colours, fog
 // coordinates and edge flags are kept per vertex between glBegin and glEnd
 // and recorded as commands outside (lists::kListAttribs).
-void set_texcoord(int n, float s, float t, float r, float q) {
+// glMultiTexCoord names its unit, glTexCoord unit 0.
+void set_texcoord(int unit, int n, float s, float t, float r, float q) {
   Context* ctx = context();
   if (!ctx) return;
   const Vec4 texcoord{s, n > 1 ? t : 0.0f, n > 2 ? r : 0.0f, n > 3 ? q : 1.0f};
-  if (lists::record_vertex_attrib(*ctx, lists::kListTexCoord, texcoord, n,
-                                  [=] { set_texcoord(n, s, t, r, q); }))
+  if (lists::record_vertex_attrib(*ctx, lists::texcoord_list_attrib(unit), texcoord, n,
+                                  [=] { set_texcoord(unit, n, s, t, r, q); }))
     return;
-  tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kTexCoord, n);
-  ctx->current.texcoord = texcoord;
+  tnl::fix_up_attribute(*ctx, tnl::texcoord_attrib(unit), n);
+  ctx->current.texcoord[size_t(unit)] = texcoord;
 }
+
+void set_texcoord(int n, float s, float t, float r, float q) { set_texcoord(0, n, s, t, r, q); }
+
+// glMultiTexCoord's unit as Mesa takes it (vbo_attrib_tmp.h and dlist.c:
+// `(target & 0x7) + VBO_ATTRIB_TEX0`): never an error, any enum names the
+// unit of its low three bits.
+int multitexcoord_unit(GLenum target) { return int(target & 0x7u); }
 
 // glSecondaryColor3* (GL 1.4): always three components (ATTR3F).
 void set_secondary_color(float r, float g, float b) {
@@ -131,6 +145,7 @@ using fgl::api::normalized;
 using fgl::api::set_color;
 using fgl::api::set_normal;
 using fgl::api::set_secondary_color;
+using fgl::api::multitexcoord_unit;
 using fgl::api::set_texcoord;
 
 FGL_EXPORT void GLAPIENTRY glBegin(GLenum mode) {
@@ -299,6 +314,39 @@ FGL_TEXCOORD_VARIANTS(f, GLfloat)
 FGL_TEXCOORD_VARIANTS(d, GLdouble)
 #undef FGL_TEXCOORD_VARIANTS
 
+// glMultiTexCoord{1,2,3,4}{s,i,f,d}[v] (GL 1.3): glTexCoord for the unit
+// of `target`.
+#define FGL_MULTITEXCOORD_VARIANTS(sfx, T)                                                    \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord1##sfx(GLenum target, T s) {                      \
+    set_texcoord(multitexcoord_unit(target), 1, float(s), 0, 0, 1);                           \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord2##sfx(GLenum target, T s, T t) {                 \
+    set_texcoord(multitexcoord_unit(target), 2, float(s), float(t), 0, 1);                    \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord3##sfx(GLenum target, T s, T t, T r) {            \
+    set_texcoord(multitexcoord_unit(target), 3, float(s), float(t), float(r), 1);             \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord4##sfx(GLenum target, T s, T t, T r, T q) {       \
+    set_texcoord(multitexcoord_unit(target), 4, float(s), float(t), float(r), float(q));      \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord1##sfx##v(GLenum target, const T* v) {            \
+    glMultiTexCoord1##sfx(target, v[0]);                                                      \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord2##sfx##v(GLenum target, const T* v) {            \
+    glMultiTexCoord2##sfx(target, v[0], v[1]);                                                \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord3##sfx##v(GLenum target, const T* v) {            \
+    glMultiTexCoord3##sfx(target, v[0], v[1], v[2]);                                          \
+  }                                                                                           \
+  FGL_EXPORT void GLAPIENTRY glMultiTexCoord4##sfx##v(GLenum target, const T* v) {            \
+    glMultiTexCoord4##sfx(target, v[0], v[1], v[2], v[3]);                                    \
+  }
+FGL_MULTITEXCOORD_VARIANTS(s, GLshort)
+FGL_MULTITEXCOORD_VARIANTS(i, GLint)
+FGL_MULTITEXCOORD_VARIANTS(f, GLfloat)
+FGL_MULTITEXCOORD_VARIANTS(d, GLdouble)
+#undef FGL_MULTITEXCOORD_VARIANTS
+
 FGL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag) { fgl::api::set_edge_flag(flag); }
 FGL_EXPORT void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { fgl::api::set_edge_flag(*flag); }
 
@@ -340,10 +388,10 @@ void replay_vertex(int size, const void* p) {
 }
 
 template <class T>
-void replay_texcoord(int size, const void* p) {
+void replay_texcoord(int unit, int size, const void* p) {
   T v[4] = {T(0), T(0), T(0), T(1)};
   std::memcpy(v, p, sizeof(T) * size_t(size));
-  set_texcoord(size, float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+  set_texcoord(unit, size, float(v[0]), float(v[1]), float(v[2]), float(v[3]));
 }
 
 template <class Fn>
@@ -385,11 +433,13 @@ FGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) {
       std::memcpy(&f, a.fog_coord.element_ptr(size_t(i), sizeof t), sizeof f);
       fgl::api::set_fog_coord(float(f));
     });
-  if (a.texcoord.active())
-    by_type(a.texcoord.type, [&](auto t) {
-      replay_texcoord<decltype(t)>(a.texcoord.size,
-                                   a.texcoord.element_ptr(size_t(i), sizeof t));
-    });
+  for (int u = 0; u < fgl::kMaxTextureUnits; ++u) {
+    const fgl::ClientArray& tc = a.texcoord[size_t(u)];
+    if (tc.active())
+      by_type(tc.type, [&](auto t) {
+        replay_texcoord<decltype(t)>(u, tc.size, tc.element_ptr(size_t(i), sizeof t));
+      });
+  }
   if (a.edge_flag.active())
     fgl::api::set_edge_flag(*static_cast<const GLboolean*>(a.edge_flag.element_ptr(size_t(i), 1)));
   if (a.vertex.active())

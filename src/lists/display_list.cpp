@@ -32,13 +32,20 @@ struct ListAttribInfo {
   void (*replay)(const Vec4& v, int size);
 };
 
+template <int kUnit>
 void replay_texcoord(const Vec4& v, int size) {
+  constexpr GLenum unit = GL_TEXTURE0 + kUnit;
   switch (size) {
-    case 1: glTexCoord1fv(v.data()); break;
-    case 2: glTexCoord2fv(v.data()); break;
-    case 3: glTexCoord3fv(v.data()); break;
-    default: glTexCoord4fv(v.data()); break;
+    case 1: glMultiTexCoord1fv(unit, v.data()); break;
+    case 2: glMultiTexCoord2fv(unit, v.data()); break;
+    case 3: glMultiTexCoord3fv(unit, v.data()); break;
+    default: glMultiTexCoord4fv(unit, v.data()); break;
   }
+}
+
+template <int kUnit>
+constexpr ListAttribInfo texcoord_info() {
+  return {false, tnl::texcoord_attrib(kUnit), replay_texcoord<kUnit>};
 }
 
 const ListAttribInfo kListAttribs[kListAttribCount] = {
@@ -46,7 +53,8 @@ const ListAttribInfo kListAttribs[kListAttribCount] = {
     {true, tnl::VboAttrib::kColor, [](const Vec4& v, int) { glColor4fv(v.data()); }},
     {false, tnl::VboAttrib::kSecondaryColor, [](const Vec4& v, int) { glSecondaryColor3fv(v.data()); }},
     {false, tnl::VboAttrib::kFogCoord, [](const Vec4& v, int) { glFogCoordf(v[0]); }},
-    {false, tnl::VboAttrib::kTexCoord, replay_texcoord},
+    texcoord_info<0>(), texcoord_info<1>(), texcoord_info<2>(), texcoord_info<3>(),
+    texcoord_info<4>(), texcoord_info<5>(), texcoord_info<6>(), texcoord_info<7>(),
     // Kept as the float Mesa keeps (glEdgeFlag(7) stores 7.0, see CurrentState).
     {false, tnl::VboAttrib::kEdgeFlag, [](const Vec4& v, int) { glEdgeFlag(GLboolean(v[0])); }},
 };
@@ -257,8 +265,7 @@ void fill_batch(Context& ctx, const VertexNode& node, const MergedPrim& m,
   const auto& at = node.attribs;
   const VertexNode::Attrib &color = at[kListColor], &normal = at[kListNormal],
                            &secondary = at[kListSecondaryColor], &fog = at[kListFogCoord],
-                           &texcoord = at[kListTexCoord], &edge = at[kListEdgeFlag];
-  const bool feedback = ctx.keeps_texcoords();  // the readers of texcoords
+                           &edge = at[kListEdgeFlag];
   VertexBatch& b = ctx.batch;
   b.clear();
   b.materials = materials;
@@ -272,7 +279,10 @@ void fill_batch(Context& ctx, const VertexNode& node, const MergedPrim& m,
     b.normal.push_back(normal.set_at(i) ? Vec3{n[0], n[1], n[2]} : cur.normal);
     b.secondary_color.push_back(secondary.set_at(i) ? secondary.value[i] : cur.secondary_color);
     b.fog_coord.push_back(fog.set_at(i) ? fog.value[i][0] : cur.fog_coord);
-    if (feedback) b.texcoord.push_back(texcoord.set_at(i) ? texcoord.value[i] : cur.texcoord);
+    raster::for_each_unit(ctx.texcoord_units, [&](size_t u) {  // the units whose coordinates are read
+      const VertexNode::Attrib& texcoord = at[size_t(texcoord_list_attrib(int(u)))];
+      b.texcoord[u].push_back(texcoord.set_at(i) ? texcoord.value[i] : cur.texcoord[u]);
+    });
     b.edge.push_back((edge.set_at(i) ? edge.value[i][0] : cur.edge_flag) == 1.0f);
     b.material_index.push_back(material_index[i]);
   }

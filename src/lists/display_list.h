@@ -22,8 +22,10 @@ namespace fgl::lists {
 // Mesa's loopback replays them (vbo_save_loopback.c: VERT_ATTRIB order).
 // Each is kept as four floats; the table in display_list.cpp says how it is
 // given, replayed and made current.
+// Unit u's texture coordinate is kListTexCoord + u.
 enum ListAttrib { kListNormal, kListColor, kListSecondaryColor, kListFogCoord, kListTexCoord,
-                  kListEdgeFlag, kListAttribCount };
+                  kListEdgeFlag = kListTexCoord + kMaxTextureUnits, kListAttribCount };
+constexpr ListAttrib texcoord_list_attrib(int unit) { return ListAttrib(kListTexCoord + unit); }
 
 // glBegin/glEnd vertices compiled into a list. Attributes the list did not
 // set before a vertex are taken from the current state when the list runs.

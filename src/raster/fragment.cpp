@@ -124,17 +124,17 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
 // projector, coord * rcp(q).
 // `w`: the pixel's, which its shading has computed already.
 template <bool kFused>
-FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float w,
+FGL_ALWAYS_INLINE void texcoords_at(const Plane (&tex)[3], float fx, float fy, float w,
                                     float& sc, float& tc) {
-  const float rq = 1.0f / (eval<kFused>(s.tex[2], fx, fy) * w);
-  sc = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
-  tc = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
+  const float rq = 1.0f / (eval<kFused>(tex[2], fx, fy) * w);
+  sc = (eval<kFused>(tex[0], fx, fy) * w) * rq;
+  tc = (eval<kFused>(tex[1], fx, fy) * w) * rq;
 }
 
 template <bool kFused>
-FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy, float& sc,
-                                    float& tc) {
-  texcoords_at<kFused>(s, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy), sc, tc);
+FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, const Plane (&tex)[3], float fx,
+                                    float fy, float& sc, float& tc) {
+  texcoords_at<kFused>(tex, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy), sc, tc);
 }
 
 // The texel of the fragment at (px, py), as floats. The level of detail
@@ -144,8 +144,8 @@ FGL_ALWAYS_INLINE void texcoords_at(const PrimitiveSetup& s, float fx, float fy,
 // Not followed: the SoA path's blend of both filters for that case
 // (lp_build_sample_mipmap_both); each quad takes one.
 template <bool kFused>
-void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py, float sc,
-                   float tc, float (&out)[4]) {
+void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, const Plane (&tex)[3], int px,
+                   int py, float sc, float tc, float (&out)[4]) {
   auto unpack = [&](uint32_t rgba8) {  // the 8-bit texel as the AoS path returns it
     for (int c = 0; c < 4; ++c) out[c] = float((rgba8 >> (8 * c)) & 0xffu) * (1.0f / 255.0f);
   };
@@ -160,9 +160,9 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   if (!t.needs_lod()) return image(t.level[0], t.mag_filter);
   const float x = float(px & ~1), y = float(py & ~1);
   float s0, t0, s1, t1, s2, t2;
-  texcoords_at<kFused>(s, x, y, s0, t0);
-  texcoords_at<kFused>(s, x + 1.0f, y, s1, t1);
-  texcoords_at<kFused>(s, x, y + 1.0f, s2, t2);
+  texcoords_at<kFused>(s, tex, x, y, s0, t0);
+  texcoords_at<kFused>(s, tex, x + 1.0f, y, s1, t1);
+  texcoords_at<kFused>(s, tex, x, y + 1.0f, s2, t2);
   const LevelOfDetail lod = level_of_detail(t, quad_rho(t, s0, t0, s1, t1, s2, t2));
   if (t.per_quad_filter() && !lod.minified) return image(t.level[0], t.mag_filter);
   if (!t.soa) return unpack(sample_minified(t, lod, sc, tc));
@@ -177,8 +177,9 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   for (int c = 0; c < 4; ++c) out[c] = v.c[c];
 }
 
-// The fragment colour of a textured primitive: the primary colour through
-// the texture environment, then the colour sum and fog as untextured.
+// The fragment colour of a textured primitive: every enabled unit's texel,
+// then the primary colour through the units' environments in order, then
+// the colour sum and fog as untextured.
 template <bool kFused, bool kFlat, bool kSpec>
 FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveSetup& s, int px,
                                           int py, float& alpha) {
@@ -186,12 +187,16 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
   colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
-  const TextureSampler& t = *key.texture;
-  float sc, tc;
-  texcoords_at<kFused>(s, fx, fy, w, sc, tc);
-  float texel[4];
-  texture_texel<kFused>(t, s, px, py, sc, tc, texel);
-  apply_texture_env(t, texel, color);
+  const TextureUnits& units = *key.texture;
+  float texel[kMaxTextureUnits][4];
+  for_each_unit(units.enabled, [&](size_t u) {
+    float sc, tc;
+    texcoords_at<kFused>(s.tex[u], fx, fy, w, sc, tc);
+    texture_texel<kFused>(units.unit[u], s, s.tex[u], px, py, sc, tc, texel[u]);
+  });
+  const float primary[4] = {color[0], color[1], color[2], color[3]};
+  const EnvInputs in{texel, units.enabled, primary};
+  for_each_unit(units.enabled, [&](size_t u) { apply_texture_env(units.unit[u], u, in, color); });
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
   return pack_fogged<kFused, kSpec>(key, s, color, spec, fx, fy, w);

@@ -219,8 +219,11 @@ void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVerte
   if (key.fog_mode != kFogNone) s.fog = linear(v1.fog * v1.oow, v2.fog * v2.oow);
   if (key.texture) {
     constexpr size_t kComponent[3] = {0, 1, 3};  // s, t, q
-    for (size_t i = 0; i < 3; ++i)
-      s.tex[i] = linear(v1.texcoord[kComponent[i]] * v1.oow, v2.texcoord[kComponent[i]] * v2.oow);
+    for_each_unit(key.texture->enabled, [&](size_t u) {
+      for (size_t i = 0; i < 3; ++i)
+        s.tex[u][i] = linear(v1.texcoord[u][kComponent[i]] * v1.oow,
+                             v2.texcoord[u][kComponent[i]] * v2.oow);
+    });
   }
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return linear((v1.*attr)[size_t(c)] * v1.oow, (v2.*attr)[size_t(c)] * v2.oow);

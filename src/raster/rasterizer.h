@@ -23,7 +23,9 @@ struct RasterVertex {
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
   float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
-  std::array<float, 4> texcoord{};  // under GL_FEEDBACK or with a texture enabled
+  // Per unit, for the units of Context::texcoord_units only (the others
+  // are left undefined: no one reads them).
+  std::array<std::array<float, 4>, kMaxTextureUnits> texcoord{};
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is
@@ -91,7 +93,7 @@ struct RasterKey {
   // GL_TEXTURE_1D/2D with a complete texture: the fragment colour goes
   // through the texture environment (nullptr: the untextured kernels).
   // Points at the context's per-draw sampler, valid for the draw.
-  const TextureSampler* texture = nullptr;
+  const TextureUnits* texture = nullptr;
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

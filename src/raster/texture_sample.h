@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "numerics/numerics.h"
+#include "state/texture.h"
 
 namespace fgl::raster {
 
@@ -60,6 +61,21 @@ struct TextureSampler {
   // The level of detail is needed at all (lp_build_sample_soa_code).
   bool needs_lod() const { return min_filter != mag_filter || mip_filter != GL_NONE; }
 };
+
+// The units a draw textures with, as the fixed-function fragment program
+// runs them (ff_fragment_shader.cpp emit_instructions): each enabled unit's
+// texel is fetched first, then the units' environments apply in order, each
+// taking the previous one's result as GL_PREVIOUS.
+struct TextureUnits {
+  std::array<TextureSampler, kMaxTextureUnits> unit;
+  uint32_t enabled = 0;  // bit u: unit u has a complete texture enabled
+};
+
+// Calls f(unit) for each unit of `mask`, lowest first.
+template <class F>
+FGL_ALWAYS_INLINE void for_each_unit(uint32_t mask, F&& f) {
+  for (; mask; mask &= mask - 1) f(size_t(__builtin_ctz(mask)));
+}
 
 namespace texture_detail {
 
@@ -431,15 +447,30 @@ inline uint32_t sample_minified(const TextureSampler& t, const LevelOfDetail& lo
   return lerp8(uint32_t(lod.weight) & 0xffu, c0, c1);
 }
 
+// What one unit's environment reads besides the previous unit's result:
+// every unit's texel (fetched before any environment applies) and the
+// primary colour.
+struct EnvInputs {
+  const float (*texel)[4];  // indexed by unit; only enabled units' are set
+  uint32_t enabled;         // TextureUnits::enabled
+  const float* primary;
+};
+
 namespace combine_detail {
 
-// get_source for unit 0: the texel, the constant, or the primary colour
-// (which GL_PREVIOUS also is for the first unit).
-inline const float* source(GLenum src, const float (&tex)[4], const float (&color)[4],
+// get_source: the unit's own texel (GL_TEXTURE), another unit's
+// (ARB_texture_env_crossbar's GL_TEXTUREn, zero when that unit is not
+// enabled: load_texture's dummy_tex), the constant, the primary colour, or
+// the previous unit's result (the primary colour for the first).
+inline const float* source(GLenum src, size_t unit, const EnvInputs& in, const float (&previous)[4],
                            const std::array<float, 4>& constant) {
-  if (src == 0x1702 || src == GL_TEXTURE0) return tex;
-  if (src == 0x8576) return constant.data();
-  return color;
+  static constexpr float kZero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+  if (src == 0x1702) return in.texel[unit];  // GL_TEXTURE
+  const unsigned n = src - GL_TEXTURE0;
+  if (n < unsigned(kMaxTextureUnits)) return (in.enabled >> n) & 1u ? in.texel[n] : kZero;
+  if (src == 0x8576) return constant.data();  // GL_CONSTANT
+  if (src == 0x8577) return in.primary;       // GL_PRIMARY_COLOR
+  return previous;                            // GL_PREVIOUS
 }
 
 // emit_combine_source: the operand applied to channel c of the source.
@@ -477,9 +508,11 @@ inline float sat(float v) { return v > 0.0f ? (v > 1.0f ? 1.0f : v) : 0.0f; }
 // as 4 * dot3 of the biased arguments, lowered fdot3's order, smeared),
 // saturated unless a scale follows, then the scale and a saturation of all
 // four channels when either scale is not 1.
-inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float (&color)[4]) {
+inline void apply_combine(const TextureSampler& t, size_t unit, const EnvInputs& in,
+                          float (&color)[4]) {
   using namespace combine_detail;
   const TextureSampler::Combine& k = t.combine;
+  auto src = [&](GLenum s) { return source(s, unit, in, color, t.env_color); };
   const int nargs_rgb = k.mode_rgb == GL_REPLACE ? 1 : k.mode_rgb == 0x8575 ? 3 : 2;
   const int nargs_alpha = k.mode_alpha == GL_REPLACE ? 1 : k.mode_alpha == 0x8575 ? 3 : 2;
   float out[4];
@@ -488,8 +521,7 @@ inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float 
     float d[2][3];
     for (int i = 0; i < 2; ++i)
       for (int c = 0; c < 3; ++c)
-        d[i][c] = operand(k.operand_rgb[size_t(i)],
-                          source(k.source_rgb[size_t(i)], tex, color, t.env_color), c) * 2.0f + -1.0f;
+        d[i][c] = operand(k.operand_rgb[size_t(i)], src(k.source_rgb[size_t(i)]), c) * 2.0f + -1.0f;
     const float v = d[0][0] * d[1][0] + (d[0][1] * d[1][1] + d[0][2] * d[1][2]);
     for (int c = 0; c < 3; ++c) out[c] = v;
     if (k.mode_rgb == 0x86AF) out[3] = v;
@@ -497,7 +529,7 @@ inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float 
     for (int c = 0; c < 3; ++c) {
       float a[3] = {0.0f, 0.0f, 0.0f};
       for (int i = 0; i < nargs_rgb; ++i)
-        a[i] = operand(k.operand_rgb[size_t(i)], source(k.source_rgb[size_t(i)], tex, color, t.env_color), c);
+        a[i] = operand(k.operand_rgb[size_t(i)], src(k.source_rgb[size_t(i)]), c);
       out[c] = combine(k.mode_rgb, a);
     }
   }
@@ -508,7 +540,7 @@ inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float 
   if (k.mode_rgb != 0x86AF) {
     float a[3] = {0.0f, 0.0f, 0.0f};
     for (int i = 0; i < nargs_alpha; ++i)
-      a[i] = operand(k.operand_alpha[size_t(i)], source(k.source_alpha[size_t(i)], tex, color, t.env_color), 3);
+      a[i] = operand(k.operand_alpha[size_t(i)], src(k.source_alpha[size_t(i)]), 3);
     out[3] = combine(k.mode_alpha, a);
     if (!alpha_shift && saturates(k.mode_alpha)) out[3] = sat(out[3]);
   } else if (rgb_saturate) {
@@ -522,11 +554,13 @@ inline void apply_combine(const TextureSampler& t, const float (&tex)[4], float 
   for (int c = 0; c < 4; ++c) color[c] = out[c];
 }
 
-// The texture environment for the texel and fragment colour
+// One unit's texture environment over the previous unit's result `color`
 // (calculate_derived_texenv's terms, emit_combine's float arithmetic:
 // INTERPOLATE as src0*src2 + src1*(1 - src2); ADD saturated).
-inline void apply_texture_env(const TextureSampler& t, const float (&tex)[4], float (&color)[4]) {
-  if (t.env_mode == 0x8570) return apply_combine(t, tex, color);  // GL_COMBINE
+inline void apply_texture_env(const TextureSampler& t, size_t unit, const EnvInputs& in,
+                              float (&color)[4]) {
+  if (t.env_mode == 0x8570) return apply_combine(t, unit, in, color);  // GL_COMBINE
+  const float* tex = in.texel[unit];
   const GLenum bf = t.base_format;
   const bool tex_rgb = bf != GL_ALPHA;                                // rgb from the texture
   const bool tex_alpha = bf != GL_LUMINANCE && bf != GL_RGB;          // alpha from it

@@ -76,10 +76,13 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   if (key.fog_mode != kFogNone) s.fog = make_plane(b, v0.fog * w0, v1.fog * w1, v2.fog * w2);
   if (key.texture) {
     constexpr size_t kComponent[3] = {0, 1, 3};  // s, t, q
-    for (size_t i = 0; i < 3; ++i) {
-      const size_t k = kComponent[i];
-      s.tex[i] = make_plane(b, v0.texcoord[k] * w0, v1.texcoord[k] * w1, v2.texcoord[k] * w2);
-    }
+    for_each_unit(key.texture->enabled, [&](size_t u) {
+      for (size_t i = 0; i < 3; ++i) {
+        const size_t k = kComponent[i];
+        s.tex[u][i] = make_plane(b, v0.texcoord[u][k] * w0, v1.texcoord[u][k] * w1,
+                                 v2.texcoord[u][k] * w2);
+      }
+    });
   }
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return make_plane(b, (v0.*attr)[size_t(c)] * w0, (v1.*attr)[size_t(c)] * w1,

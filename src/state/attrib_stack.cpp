@@ -30,9 +30,10 @@ void for_each_group(F&& f) {
   f(GLbitfield(GL_POLYGON_STIPPLE_BIT), &AttribSnapshot::polygon_stipple,
     &Context::polygon_stipple);
   f(GLbitfield(GL_EVAL_BIT), &AttribSnapshot::eval, &Context::eval);
-  // The unit's enables, bindings and environment. Not followed: Mesa's
-  // GL_TEXTURE_BIT also saves and restores the bound objects' parameters.
-  f(GLbitfield(GL_TEXTURE_BIT), &AttribSnapshot::texture_unit, &Context::texture_unit);
+  // Every unit's enables, bindings and environment, and the active unit.
+  // Not followed: Mesa's GL_TEXTURE_BIT also saves and restores the bound
+  // objects' parameters.
+  f(GLbitfield(GL_TEXTURE_BIT), &AttribSnapshot::texture, &Context::texture);
 }
 
 }  // namespace
@@ -45,8 +46,14 @@ AttribSnapshot save_attribs(Context& ctx, GLbitfield mask) {
   });
   if (mask & GL_LIST_BIT) s.list_base = ctx.lists->base;
   if (mask & GL_ENABLE_BIT)
-    for (const EnableCap& cap : enable_caps())
-      if (cap.saved) s.enables.push_back(enable_flag(ctx, cap));
+    for (const EnableCap& cap : enable_caps()) {
+      if (!cap.saved) continue;
+      if (!cap.unit_flag) {
+        s.enables.push_back(enable_flag(ctx, cap));
+        continue;
+      }
+      for (TextureUnitState& u : ctx.texture.unit) s.enables.push_back(cap.unit_flag(u));
+    }
   return s;
 }
 
@@ -59,9 +66,16 @@ void restore_attribs(Context& ctx, const AttribSnapshot& s) {
   if (s.mask & GL_LIST_BIT) ctx.lists->base = s.list_base;
   if (s.mask & GL_ENABLE_BIT) {
     size_t i = 0;
-    for (const EnableCap& cap : enable_caps())
-      if (cap.saved) enable_flag(ctx, cap) = s.enables[i++];
+    for (const EnableCap& cap : enable_caps()) {
+      if (!cap.saved) continue;
+      if (!cap.unit_flag) {
+        enable_flag(ctx, cap) = s.enables[i++];
+        continue;
+      }
+      for (TextureUnitState& u : ctx.texture.unit) cap.unit_flag(u) = s.enables[i++];
+    }
   }
+  ctx.update_texcoord_units();
   // Restored materials must reach vertices stored from now on.
   ++ctx.lighting.material_serial;
   ctx.dirty = true;

@@ -33,7 +33,7 @@ struct AttribSnapshot {
   FogState fog;
   PolygonStippleState polygon_stipple;
   EvalState eval;
-  TextureUnitState texture_unit;
+  TextureState texture;
   GLuint list_base = 0;
   std::vector<bool> enables;  // GL_ENABLE_BIT: every capability of the table
 };

@@ -41,7 +41,7 @@ Context::~Context() = default;
 MatrixStack& Context::current_matrix_stack() {
   switch (transform.matrix_mode) {
     case GL_PROJECTION: return projection;
-    case GL_TEXTURE: return texture;
+    case GL_TEXTURE: return texture_matrix[size_t(texture.active_unit)];
     default: return modelview;
   }
 }
@@ -53,8 +53,12 @@ const DerivedState& Context::validate() {
   modelview.top().analyse();
   projection.top().analyse();
   derived.mvp = multiply(projection.top(), modelview.top()).m;
-  texture.top().analyse();
-  derived.texture_matrix = texture.top().type != MatrixType::kIdentity;
+  derived.texture_matrix = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    TrackedMatrix& m = texture_matrix[size_t(u)].top();
+    m.analyse();
+    if (m.type != MatrixType::kIdentity) derived.texture_matrix |= 1u << u;
+  }
   derived.user_clip_mask = 0;
   for (int i = 0; i < kMaxClipPlanes; ++i) {
     if (!transform.clip_plane_enabled[size_t(i)]) continue;

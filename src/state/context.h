@@ -27,11 +27,19 @@ class SharedState;
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
 
+// A texture coordinate per unit, each (0, 0, 0, 1) at first.
+using TexCoords = std::array<Vec4, kMaxTextureUnits>;
+inline TexCoords initial_texcoords() {
+  TexCoords t;
+  t.fill({0.0f, 0.0f, 0.0f, 1.0f});
+  return t;
+}
+
 // GL_CURRENT_BIT
 struct CurrentState {
   Vec4 color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec3 normal{0.0f, 0.0f, 1.0f};
-  Vec4 texcoord{0.0f, 0.0f, 0.0f, 1.0f};  // texture unit 0
+  TexCoords texcoord = initial_texcoords();  // glMultiTexCoord, per unit
   Vec4 secondary_color{0.0f, 0.0f, 0.0f, 1.0f};  // GL 1.4 glSecondaryColor (alpha unused)
   float fog_coord = 0.0f;                        // GL 1.4 glFogCoord
   // Mesa keeps the edge flag as a float attribute (glEdgeFlag(b) stores
@@ -44,7 +52,7 @@ struct CurrentState {
   Vec4 raster_color{1.0f, 1.0f, 1.0f, 1.0f};
   Vec4 raster_secondary_color{0.0f, 0.0f, 0.0f, 1.0f};
   float raster_distance = 0.0f;
-  Vec4 raster_texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  TexCoords raster_texcoord = initial_texcoords();
 };
 
 // Mesa's glBitmap cache (st_cb_bitmap.c): consecutive bitmaps of one colour
@@ -74,13 +82,15 @@ struct VboState {
   int color_size = 0;
   int color_active_size = 0;  // vtx.attr[].active_size: may lag behind size
   int normal_size = 0;
-  int texcoord_size = 0;
+  std::array<int, kMaxTextureUnits> texcoord_size{};
   int edge_flag_size = 0;
   int secondary_color_size = 0;
   int fog_coord_size = 0;
   int vertex_size() const {
-    return position_size + color_size + normal_size + texcoord_size + edge_flag_size +
-           secondary_color_size + fog_coord_size;
+    int size = position_size + color_size + normal_size + edge_flag_size + secondary_color_size +
+               fog_coord_size;
+    for (int t : texcoord_size) size += t;
+    return size;
   }
 
   size_t buffer_used = 0;  // bytes of the 512 KiB buffer taken by earlier flushes
@@ -98,7 +108,7 @@ struct VboState {
   // vertices take and the next vbo_exec_copy_to_current makes current
   // again. Bit i of `stale` for tnl::VboAttrib i.
   uint32_t stale = 0;
-  std::array<Vec4, 7> template_value{};
+  std::array<Vec4, 6 + kMaxTextureUnits> template_value{};  // tnl::VboAttrib order
 };
 
 // Depths as Mesa reports them (main/config.h MAX_*_STACK_DEPTH).
@@ -519,8 +529,12 @@ struct ClientArray {
 
 // GL_CLIENT_VERTEX_ARRAY_BIT
 struct ClientArrayState {
-  ClientArray vertex, normal{false, 3}, color, texcoord, edge_flag{false, 1, GL_UNSIGNED_BYTE},
+  ClientArray vertex, normal{false, 3}, color, edge_flag{false, 1, GL_UNSIGNED_BYTE},
       index{false, 1}, secondary_color{false, 3}, fog_coord{false, 1};
+  std::array<ClientArray, kMaxTextureUnits> texcoord;  // per unit
+  // glClientActiveTexture: the unit glTexCoordPointer and
+  // GL_TEXTURE_COORD_ARRAY address (part of this group, GL 1.3 table 6.8).
+  int client_active_texture = 0;
   GLuint array_buffer = 0, element_array_buffer = 0;  // the buffer bindings
 };
 
@@ -533,9 +547,10 @@ struct VertexBatch {
   std::vector<Vec3> normal;
   std::vector<Vec4> secondary_color;
   std::vector<float> fog_coord;
-  // Texture coordinates, kept only under GL_FEEDBACK or while a texture
-  // is enabled (keeps_texcoords); empty otherwise, and the current one is used.
-  std::vector<Vec4> texcoord;
+  // Texture coordinates per unit, kept only for the units of
+  // Context::texcoord_units (feedback's unit 0, enabled units); empty
+  // otherwise, and the current one is used.
+  std::array<std::vector<Vec4>, kMaxTextureUnits> texcoord;
   std::vector<uint32_t> material_index;
   // The vertex's edge flag as the draw module sees it: the float attribute
   // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
@@ -561,7 +576,7 @@ struct VertexBatch {
     normal.clear();
     secondary_color.clear();
     fog_coord.clear();
-    texcoord.clear();
+    for (std::vector<Vec4>& t : texcoord) t.clear();
     edge.clear();
     edge_varying = false;
     secondary_color_varying = false;
@@ -577,7 +592,8 @@ struct VertexBatch {
     normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
     secondary_color.erase(secondary_color.begin(), secondary_color.begin() + ptrdiff_t(n));
     fog_coord.erase(fog_coord.begin(), fog_coord.begin() + ptrdiff_t(n));
-    if (!texcoord.empty()) texcoord.erase(texcoord.begin(), texcoord.begin() + ptrdiff_t(n));
+    for (std::vector<Vec4>& t : texcoord)
+      if (!t.empty()) t.erase(t.begin(), t.begin() + ptrdiff_t(n));
     edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
     material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
   }
@@ -596,9 +612,10 @@ struct DerivedState {
   float scale[3];
   float translate[3];
   bool fused_mul_add = false;
-  // The texture matrix is not the identity (Mesa's _TexMatEnabled: the
-  // fixed-function vertex program transforms the texture coordinates).
-  bool texture_matrix = false;
+  // Bit u: unit u's texture matrix is not the identity (Mesa's
+  // _TexMatEnabled: the fixed-function vertex program transforms the unit's
+  // texture coordinates).
+  uint32_t texture_matrix = 0;
 };
 
 struct Context {
@@ -636,7 +653,15 @@ struct Context {
   TransformState transform;
   MatrixStack modelview{kMaxModelviewStackDepth};
   MatrixStack projection{kMaxProjectionStackDepth};
-  MatrixStack texture{kMaxTextureStackDepth};
+  // glMatrixMode(GL_TEXTURE): one stack per unit, the active unit's.
+  std::array<MatrixStack, kMaxTextureUnits> texture_matrix = [] {
+    std::array<MatrixStack, kMaxTextureUnits> stacks{
+        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
+        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
+        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
+        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth}};
+    return stacks;
+  }();
   ViewportState viewport;
   DepthState depth;
   ColorBufferState color_buffer;
@@ -657,7 +682,7 @@ struct Context {
   QueryState queries;
   EvalState eval;
   EvalMaps eval_maps;
-  TextureUnitState texture_unit;  // GL_TEXTURE_BIT
+  TextureState texture;  // GL_TEXTURE_BIT
   // GL_PROXY_TEXTURE_1D and GL_PROXY_TEXTURE_2D (images without texels).
   std::array<TextureObject, 2> proxy_texture;
   // Buffers the draw paths reuse from draw to draw. They belong to the
@@ -700,9 +725,9 @@ struct Context {
   void (*viewport_changed)(Context&) = nullptr;
   void* winsys = nullptr;
 
-  // The bound texture as the kernels sample it, made by each draw that
-  // textures (tnl::texture_sampler); raster keys point at it.
-  mutable raster::TextureSampler texture_sampler;
+  // Each unit's bound texture as the kernels sample it, made by each draw
+  // that textures (tnl::texture_samplers); raster keys point at them.
+  mutable raster::TextureUnits texture_samplers;
 
   // Validation: setters that affect derived state set `dirty`.
   bool dirty = true;
@@ -711,10 +736,15 @@ struct Context {
 
   MatrixStack& current_matrix_stack();
 
-  // Whether vertices keep their texture coordinates: feedback reports them,
-  // an enabled texture samples with them.
-  bool keeps_texcoords() const {
-    return render_mode == GL_FEEDBACK || texture_unit.enabled_1d || texture_unit.enabled_2d;
+  // The units whose texture coordinates vertices keep (bit u for unit u):
+  // feedback reports unit 0's, an enabled unit samples with its own. Kept
+  // up to date by update_texcoord_units, since every vertex reads it.
+  uint32_t texcoord_units = 0;
+  void update_texcoord_units() {
+    uint32_t units = render_mode == GL_FEEDBACK ? 1u : 0u;
+    for (int u = 0; u < kMaxTextureUnits; ++u)
+      if (texture.unit[size_t(u)].enabled()) units |= 1u << u;
+    texcoord_units = units;
   }
 };
 

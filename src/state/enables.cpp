@@ -10,6 +10,12 @@ namespace {
 
 #define FGL_CAP(e, member) \
   EnableCap { e, #e, [](Context& c) -> bool& { return c.member; } }
+// A capability of each texture unit: glEnable sets the active unit's.
+#define FGL_UNIT_CAP(e, member)                                                  \
+  EnableCap {                                                                   \
+    e, #e, [](Context& c) -> bool& { return c.texture.active().member; }, true, \
+        [](TextureUnitState& u) -> bool& { return u.member; }                   \
+  }
 #define FGL_PENDING_CAP(e) \
   EnableCap { e, #e, nullptr }
 
@@ -52,12 +58,12 @@ const std::array kEnableCaps = {
     FGL_CAP(GL_POLYGON_OFFSET_LINE, polygon.offset_line),
     FGL_CAP(GL_POLYGON_OFFSET_POINT, polygon.offset_point),
     FGL_CAP(GL_COLOR_LOGIC_OP, color_buffer.logic_op),
-    FGL_CAP(GL_TEXTURE_1D, texture_unit.enabled_1d),
-    FGL_CAP(GL_TEXTURE_2D, texture_unit.enabled_2d),
-    FGL_CAP(GL_TEXTURE_GEN_S, texture_unit.gen[0].enabled),
-    FGL_CAP(GL_TEXTURE_GEN_T, texture_unit.gen[1].enabled),
-    FGL_CAP(GL_TEXTURE_GEN_R, texture_unit.gen[2].enabled),
-    FGL_CAP(GL_TEXTURE_GEN_Q, texture_unit.gen[3].enabled),
+    FGL_UNIT_CAP(GL_TEXTURE_1D, enabled_1d),
+    FGL_UNIT_CAP(GL_TEXTURE_2D, enabled_2d),
+    FGL_UNIT_CAP(GL_TEXTURE_GEN_S, gen[0].enabled),
+    FGL_UNIT_CAP(GL_TEXTURE_GEN_T, gen[1].enabled),
+    FGL_UNIT_CAP(GL_TEXTURE_GEN_R, gen[2].enabled),
+    FGL_UNIT_CAP(GL_TEXTURE_GEN_Q, gen[3].enabled),
     // The evaluator maps, in EvalTarget order.
     FGL_CAP(GL_MAP1_COLOR_4 + 0, eval.map1[0]),
     FGL_CAP(GL_MAP1_COLOR_4 + 1, eval.map1[1]),
@@ -81,6 +87,7 @@ const std::array kEnableCaps = {
 };
 
 #undef FGL_CAP
+#undef FGL_UNIT_CAP
 #undef FGL_PENDING_CAP
 
 }  // namespace
@@ -98,7 +105,7 @@ ClientArray* find_client_array(ClientArrayState& a, GLenum cap) {
     case GL_VERTEX_ARRAY: return &a.vertex;
     case GL_NORMAL_ARRAY: return &a.normal;
     case GL_COLOR_ARRAY: return &a.color;
-    case GL_TEXTURE_COORD_ARRAY: return &a.texcoord;
+    case GL_TEXTURE_COORD_ARRAY: return &a.texcoord[size_t(a.client_active_texture)];
     case GL_EDGE_FLAG_ARRAY: return &a.edge_flag;
     case GL_INDEX_ARRAY: return &a.index;
     case GL_SECONDARY_COLOR_ARRAY: return &a.secondary_color;

@@ -19,6 +19,9 @@ struct EnableCap {
   // Saved by glPushAttrib(GL_ENABLE_BIT). Mesa's attrib.c saves every
   // capability but GL_COLOR_SUM (in neither GL_ENABLE_BIT nor GL_FOG_BIT).
   bool saved = true;
+  // For a texture unit's capability, its flag in any unit (GL_ENABLE_BIT
+  // saves every unit's); nullptr for the others.
+  bool& (*unit_flag)(TextureUnitState&) = nullptr;
 };
 
 std::span<const EnableCap> enable_caps();

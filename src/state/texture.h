@@ -69,8 +69,12 @@ struct TexGen {
   std::array<float, 4> object_plane{}, eye_plane{};
 };
 
-// The texture unit (GL_TEXTURE_BIT; the enables also travel with
-// GL_ENABLE_BIT). Only unit 0 exists so far.
+// llvmpipe's fixed-function texture units: Mesa's MaxTextureUnits is
+// MIN2(MaxTextureImageUnits, MaxTextureCoordUnits) = MAX_TEXTURE_COORD_UNITS.
+constexpr int kMaxTextureUnits = 8;
+
+// One texture unit (GL_TEXTURE_BIT; the enables also travel with
+// GL_ENABLE_BIT).
 struct TextureUnitState {
   // S, T, R, Q; S and T planes start as (1,0,0,0) and (0,1,0,0).
   std::array<TexGen, 4> gen = [] {
@@ -95,6 +99,17 @@ struct TextureUnitState {
   std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
   std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
   float rgb_scale = 1.0f, alpha_scale = 1.0f;
+  bool enabled() const { return enabled_1d || enabled_2d; }
+};
+
+// GL_TEXTURE_BIT: every unit's state and glActiveTexture's unit, which
+// glTexEnv, glTexGen, glBindTexture, the texture enables and
+// glMatrixMode(GL_TEXTURE) address.
+struct TextureState {
+  std::array<TextureUnitState, kMaxTextureUnits> unit;
+  int active_unit = 0;
+  TextureUnitState& active() { return unit[size_t(active_unit)]; }
+  const TextureUnitState& active() const { return unit[size_t(active_unit)]; }
 };
 
 // Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for

@@ -85,9 +85,10 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
                                   : ctx.current.secondary_color);
   b.fog_coord.push_back(arrays.fog_coord.active() ? element(arrays.fog_coord, index, false)[0]
                                                  : ctx.current.fog_coord);
-  if (ctx.keeps_texcoords())
-    b.texcoord.push_back(arrays.texcoord.active() ? element(arrays.texcoord, index, false)
-                                                  : ctx.current.texcoord);
+  raster::for_each_unit(ctx.texcoord_units, [&](size_t u) {
+    const ClientArray& a = arrays.texcoord[u];
+    b.texcoord[u].push_back(a.active() ? element(a, index, false) : ctx.current.texcoord[u]);
+  });
   if (arrays.edge_flag.active())
     b.edge.push_back(*arrays.edge_flag.element_ptr(index, 1) == 1);
   else

@@ -123,7 +123,8 @@ void wrap_buffers(Context& ctx) {
     rest.normal.push_back(ctx.batch.normal[i]);
     rest.secondary_color.push_back(ctx.batch.secondary_color[i]);
     rest.fog_coord.push_back(ctx.batch.fog_coord[i]);
-    if (!ctx.batch.texcoord.empty()) rest.texcoord.push_back(ctx.batch.texcoord[i]);
+    for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+      if (!ctx.batch.texcoord[u].empty()) rest.texcoord[u].push_back(ctx.batch.texcoord[u][i]);
     rest.edge.push_back(ctx.batch.edge[i]);
     rest.material_index.push_back(ctx.batch.material_index[i]);
   };
@@ -153,7 +154,8 @@ void reset_format(Context& ctx) {
   copy_template_to_current(ctx);
   if (vbo.color_size == 3) ctx.current.color[3] = 1.0f;
   vbo.position_size = vbo.color_size = vbo.color_active_size = vbo.normal_size = 0;
-  vbo.texcoord_size = vbo.edge_flag_size = vbo.secondary_color_size = vbo.fog_coord_size = 0;
+  vbo.edge_flag_size = vbo.secondary_color_size = vbo.fog_coord_size = 0;
+  vbo.texcoord_size.fill(0);
 }
 
 }  // namespace
@@ -173,8 +175,8 @@ void upgrade_attribute(Context& ctx, VboAttrib attrib, int components) {
   vbo.max_vert = compute_max_vert(vbo);
   // vbo_exec_wrap_upgrade_vertex fills a new attribute of the vertices it
   // kept from the current value, cut to the new size (the rest defaults).
-  if (attrib == VboAttrib::kTexCoord && old_size == 0)
-    for (Vec4& t : ctx.batch.texcoord)
+  if (const int unit = texcoord_unit(attrib); unit >= 0 && old_size == 0)
+    for (Vec4& t : ctx.batch.texcoord[size_t(unit)])
       for (int k = components; k < 4; ++k) t[size_t(k)] = k == 3 ? 1.0f : 0.0f;
 }
 
@@ -243,11 +245,11 @@ Vec4 current_attrib(const Context& ctx, VboAttrib attrib) {
   switch (attrib) {
     case VboAttrib::kColor: return c.color;
     case VboAttrib::kNormal: return {c.normal[0], c.normal[1], c.normal[2], 1.0f};
-    case VboAttrib::kTexCoord: return c.texcoord;
     case VboAttrib::kEdgeFlag: return {c.edge_flag, 0.0f, 0.0f, 1.0f};
     case VboAttrib::kSecondaryColor: return c.secondary_color;
     case VboAttrib::kFogCoord: return {c.fog_coord, 0.0f, 0.0f, 1.0f};
-    default: return {};
+    case VboAttrib::kPosition: return {};
+    default: return c.texcoord[size_t(texcoord_unit(attrib))];
   }
 }
 
@@ -259,11 +261,11 @@ void set_current_attrib(Context& ctx, VboAttrib attrib, const Vec4& v) {
       if (ctx.lighting.color_material) track_color_material(ctx);
       break;
     case VboAttrib::kNormal: c.normal = {v[0], v[1], v[2]}; break;
-    case VboAttrib::kTexCoord: c.texcoord = v; break;
     case VboAttrib::kEdgeFlag: c.edge_flag = v[0]; break;
     case VboAttrib::kSecondaryColor: c.secondary_color = {v[0], v[1], v[2], 1.0f}; break;
     case VboAttrib::kFogCoord: c.fog_coord = v[0]; break;
-    default: break;
+    case VboAttrib::kPosition: break;
+    default: c.texcoord[size_t(texcoord_unit(attrib))] = v; break;
   }
 }
 
@@ -290,7 +292,9 @@ void apply_stale_template(Context& ctx) {
   if (const Vec4* v = stale(VboAttrib::kSecondaryColor)) b.secondary_color.back() = *v;
   if (const Vec4* v = stale(VboAttrib::kFogCoord)) b.fog_coord.back() = (*v)[0];
   if (const Vec4* v = stale(VboAttrib::kEdgeFlag)) b.edge.back() = (*v)[0] == 1.0f;
-  if (const Vec4* v = stale(VboAttrib::kTexCoord); v && !b.texcoord.empty()) b.texcoord.back() = *v;
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (const Vec4* v = stale(texcoord_attrib(u)); v && !b.texcoord[size_t(u)].empty())
+      b.texcoord[size_t(u)].back() = *v;
 }
 
 }  // namespace fgl::tnl

@@ -13,8 +13,17 @@
 
 namespace fgl::tnl {
 
-// The vertex attributes whose size is part of the vertex format.
-enum class VboAttrib { kPosition, kColor, kNormal, kTexCoord, kEdgeFlag, kSecondaryColor, kFogCoord };
+// The vertex attributes whose size is part of the vertex format; the
+// texture coordinates of unit u are kTexCoord + u (texcoord_attrib).
+enum class VboAttrib { kPosition, kColor, kNormal, kEdgeFlag, kSecondaryColor, kFogCoord, kTexCoord };
+constexpr int kVboAttribCount = int(VboAttrib::kTexCoord) + kMaxTextureUnits;
+static_assert(kVboAttribCount == int(std::tuple_size_v<decltype(VboState::template_value)>));
+
+constexpr VboAttrib texcoord_attrib(int unit) { return VboAttrib(int(VboAttrib::kTexCoord) + unit); }
+// The unit of a texture coordinate attribute, -1 for the others.
+constexpr int texcoord_unit(VboAttrib a) {
+  return a >= VboAttrib::kTexCoord ? int(a) - int(VboAttrib::kTexCoord) : -1;
+}
 
 // The attribute's bit in VboState's masks (stale).
 constexpr uint32_t attrib_bit(VboAttrib a) { return 1u << int(a); }
@@ -24,11 +33,11 @@ inline int& format_size(VboState& vbo, VboAttrib a) {
   switch (a) {
     case VboAttrib::kPosition: return vbo.position_size;
     case VboAttrib::kColor: return vbo.color_size;
-    case VboAttrib::kTexCoord: return vbo.texcoord_size;
     case VboAttrib::kEdgeFlag: return vbo.edge_flag_size;
     case VboAttrib::kSecondaryColor: return vbo.secondary_color_size;
     case VboAttrib::kFogCoord: return vbo.fog_coord_size;
-    default: return vbo.normal_size;
+    case VboAttrib::kNormal: return vbo.normal_size;
+    default: return vbo.texcoord_size[size_t(texcoord_unit(a))];
   }
 }
 

@@ -40,7 +40,8 @@ ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, con
   v.win.oow = oow;
   v.win.fog = lerp(out.win.fog, in.win.fog);
   v.win.point_size = lerp(out.win.point_size, in.win.point_size);
-  for (int k = 0; k < 4; ++k) v.win.texcoord[k] = lerp(out.win.texcoord[k], in.win.texcoord[k]);
+  for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+    for (size_t k = 0; k < 4; ++k) v.win.texcoord[u][k] = lerp(out.win.texcoord[u][k], in.win.texcoord[u][k]);
   for (int k = 0; k < 4; ++k) {
     v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
     v.win.spec[k] = lerp(out.win.spec[k], in.win.spec[k]);

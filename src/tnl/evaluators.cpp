@@ -195,9 +195,9 @@ void evaluate_vertex(Context& ctx, const ActiveMaps& maps, bool auto_normal, Eva
   if (maps.normal >= 0) fix_up_attribute(ctx, VboAttrib::kNormal, 3);
   if (maps.color >= 0) fix_up_attribute(ctx, VboAttrib::kColor, 4);
   if (maps.texcoord >= 0)
-    fix_up_attribute(ctx, VboAttrib::kTexCoord, kEvalComponents[maps.texcoord]);
+    fix_up_attribute(ctx, texcoord_attrib(0), kEvalComponents[maps.texcoord]);
   if (auto_normal && maps.normal < 0) fix_up_attribute(ctx, VboAttrib::kNormal, 3);
-  const Vec4 saved_color = ctx.current.color, saved_texcoord = ctx.current.texcoord;
+  const Vec4 saved_color = ctx.current.color, saved_texcoord = ctx.current.texcoord[0];
   const Vec3 saved_normal = ctx.current.normal;
   // Each map's value starts from (0, 0, 0, 1), as the missing components read.
   auto evaluated = [&](int target, Vec3* normal) {
@@ -206,7 +206,8 @@ void evaluate_vertex(Context& ctx, const ActiveMaps& maps, bool auto_normal, Eva
     return Vec4{v[0], v[1], v[2], v[3]};
   };
   if (maps.color >= 0) ctx.current.color = evaluated(maps.color, nullptr);
-  if (maps.texcoord >= 0) ctx.current.texcoord = evaluated(maps.texcoord, nullptr);
+  // GL_MAP*_TEXTURE_COORD_* evaluate unit 0's coordinate only.
+  if (maps.texcoord >= 0) ctx.current.texcoord[0] = evaluated(maps.texcoord, nullptr);
   if (maps.normal >= 0) {
     const Vec4 n = evaluated(maps.normal, nullptr);
     ctx.current.normal = {n[0], n[1], n[2]};
@@ -219,7 +220,7 @@ void evaluate_vertex(Context& ctx, const ActiveMaps& maps, bool auto_normal, Eva
       glVertex3fv(position.data());
   }
   ctx.current.color = saved_color;
-  ctx.current.texcoord = saved_texcoord;
+  ctx.current.texcoord[0] = saved_texcoord;
   ctx.current.normal = saved_normal;
 }
 

@@ -63,7 +63,7 @@ void feedback_vertex(Context& ctx, const Vec4& window, const Vec4& color, const 
 void feedback_raster_position(Context& ctx, GLenum token) {
   const CurrentState& cur = ctx.current;
   feedback_token(ctx, float(token));
-  feedback_vertex(ctx, cur.raster_pos, cur.raster_color, cur.raster_texcoord);
+  feedback_vertex(ctx, cur.raster_pos, cur.raster_color, cur.raster_texcoord[0]);
 }
 
 }  // namespace fgl::tnl

@@ -240,12 +240,10 @@ std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base
   return c;
 }
 
-const raster::TextureSampler* texture_sampler(const Context& ctx) {
-  const TextureObject* t = current_texture(ctx);
-  if (!t) return nullptr;
+// One unit's sampler and environment for texture `t`.
+void make_sampler(const TextureObject* t, const TextureUnitState& u, raster::TextureSampler& s) {
   const int base = t->params.base_level;
   const TextureImage& img = t->images[size_t(base)];
-  raster::TextureSampler& s = ctx.texture_sampler;
   s.last_level = texture_last_level(*t) - base;
   for (int i = 0; i <= s.last_level; ++i) {
     const TextureImage& level = t->images[size_t(base + i)];
@@ -259,22 +257,34 @@ const raster::TextureSampler* texture_sampler(const Context& ctx) {
   s.wrap_t = t->params.wrap_t;
   s.soa = !simple_wrap(s.wrap_s) || (!s.one_d && !simple_wrap(s.wrap_t));
   s.border = border_color(t->params.border_color, img.base_format);
-  s.env_mode = ctx.texture_unit.env_mode;
+  s.env_mode = u.env_mode;
   s.base_format = img.base_format;
-  s.env_color = ctx.texture_unit.env_color;
+  s.env_color = u.env_color;
   // st_convert_sampler / lp_sampler_static_sampler_state: min_lod is kept
   // non-negative; the flags only matter when a level of detail is computed.
   s.min_lod = std::fmax(t->params.min_lod, 0.0f);
   s.max_lod = t->params.max_lod;
-  s.lod_bias = ctx.texture_unit.lod_bias;
+  s.lod_bias = u.lod_bias;
   const bool lod = s.mip_filter != GL_NONE || s.min_filter != s.mag_filter;
   s.min_max_lod_equal = lod && s.min_lod == s.max_lod;
   s.apply_min_lod = lod && !s.min_max_lod_equal && s.min_lod > 0.0f;
   s.apply_max_lod = lod && !s.min_max_lod_equal && s.max_lod < 15.0f;
-  const TextureUnitState& u = ctx.texture_unit;
   s.combine = {u.combine_rgb,  u.combine_alpha, u.source_rgb, u.source_alpha,
                u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
-  return &s;
+}
+
+// The units that texture this draw (nullptr: none, the untextured kernels).
+const raster::TextureUnits* texture_samplers(const Context& ctx) {
+  raster::TextureUnits& units = ctx.texture_samplers;
+  units.enabled = 0;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(ctx.texcoord_units >> u & 1u)) continue;  // not enabled
+    const TextureObject* t = current_texture(ctx, u);
+    if (!t) continue;
+    make_sampler(t, ctx.texture.unit[size_t(u)], units.unit[size_t(u)]);
+    units.enabled |= 1u << u;
+  }
+  return units.enabled ? &units : nullptr;
 }
 
 // build_texture_transform's texgen: each enabled coordinate the DP4 of the
@@ -318,8 +328,8 @@ Vec4 sphere_map(const Context& ctx, const Vec4& eye, const Vec3& n) {
   return {r[0] * inv_m + 0.5f, r[1] * inv_m + 0.5f, 0.0f, 0.0f};
 }
 
-Vec4 generate_texcoord(const Context& ctx, const Vec4& object, const Vec3& normal, Vec4 t) {
-  const TextureUnitState& u = ctx.texture_unit;
+Vec4 generate_texcoord(const Context& ctx, const TextureUnitState& u, const Vec4& object,
+                       const Vec3& normal, Vec4 t) {
   bool have_eye = false;
   Vec4 eye{};
   auto eye_position = [&]() -> const Vec4& {
@@ -345,6 +355,41 @@ Vec4 generate_texcoord(const Context& ctx, const Vec4& object, const Vec3& norma
   return t;
 }
 
+// What the vertex stage does to each kept unit's texture coordinate
+// (build_texture_transform), decided once per draw: texgen and the texture
+// matrix of a unit that samples, as a MUL/MAD chain like the position.
+struct TexCoordSetup {
+  uint32_t per_vertex = 0;  // the batch kept the unit's coordinates (else the current one)
+  uint32_t texgen = 0, texture_matrix = 0;
+};
+
+TexCoordSetup texcoord_setup(const Context& ctx) {
+  TexCoordSetup t;
+  const VertexBatch& batch = ctx.batch;
+  raster::for_each_unit(ctx.texcoord_units, [&](size_t u) {
+    if (batch.texcoord[u].size() == batch.size()) t.per_vertex |= 1u << u;
+    if (!current_texture(ctx, int(u))) return;
+    if (ctx.texture.unit[u].any_texgen()) t.texgen |= 1u << u;
+    if (ctx.derived.texture_matrix >> u & 1u) t.texture_matrix |= 1u << u;
+  });
+  return t;
+}
+
+void transform_texcoords(const Context& ctx, const TexCoordSetup& setup, size_t i,
+                         raster::RasterVertex& win) {
+  const VertexBatch& batch = ctx.batch;
+  raster::for_each_unit(ctx.texcoord_units, [&](size_t u) {
+    const uint32_t bit = 1u << u;
+    const Vec4& t = setup.per_vertex & bit ? batch.texcoord[u][i] : ctx.current.texcoord[u];
+    const Vec4 g = setup.texgen & bit ? generate_texcoord(ctx, ctx.texture.unit[u], batch.position[i],
+                                                           batch.normal[i], t)
+                                      : t;
+    const Vec4 tt = setup.texture_matrix & bit ? transform_point(ctx.texture_matrix[u].top().m, g.data())
+                                               : g;
+    win.texcoord[u] = {tt[0], tt[1], tt[2], tt[3]};
+  });
+}
+
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
 template <bool kFused>
@@ -355,16 +400,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
-  // Feedback's texture coordinate: each vertex's when the batch kept them,
-  // else the current one (decided once, not per vertex).
-  const bool feedback_texcoords = ctx.keeps_texcoords();
-  const bool per_vertex_texcoords = batch.texcoord.size() == batch.size();
-  // build_texture_transform: the texture matrix of an enabled unit that is
-  // not the identity, as a MUL/MAD chain like the position.
-  const bool textured = current_texture(ctx) != nullptr;
-  const bool texture_matrix = ctx.derived.texture_matrix && textured;
-  const bool texgen = textured && ctx.texture_unit.any_texgen();
-  const Mat4& texmat = ctx.texture.top().m;
+  const TexCoordSetup texcoords = texcoord_setup(ctx);
   out.resize(count);
   for (size_t i = 0; i < count; ++i) {
     ClipVertex& v = out[i];
@@ -377,12 +413,7 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
                     ? 0.0f
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
-    if (feedback_texcoords) {
-      const Vec4& t = per_vertex_texcoords ? batch.texcoord[i] : ctx.current.texcoord;
-      const Vec4 g = texgen ? generate_texcoord(ctx, batch.position[i], batch.normal[i], t) : t;
-      const Vec4 tt = texture_matrix ? transform_point(texmat, g.data()) : g;
-      v.win.texcoord = {tt[0], tt[1], tt[2], tt[3]};
-    }
+    if (ctx.texcoord_units) transform_texcoords(ctx, texcoords, i, v.win);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (lighting.enabled) continue;  // light_batch, below
     clamp_vertex_color(batch.color[i], v.win.color);
@@ -439,7 +470,7 @@ raster::RasterKey make_raster_key(const Context& ctx, const LightingSetup& light
   // for y-bottom (FBO) surfaces; OSMesa's is a y-top window-system one, where
   // the y-flipped viewport already turns GL's winding into llvmpipe's.
   key.ccw_is_front = ctx.polygon.front_face == GL_CCW;
-  if (ctx.render_mode == GL_RENDER) key.texture = texture_sampler(ctx);
+  if (ctx.render_mode == GL_RENDER && ctx.texcoord_units) key.texture = texture_samplers(ctx);
   if (ctx.polygon.cull) {
     key.draw_front = ctx.polygon.cull_face == GL_BACK;
     key.draw_back = ctx.polygon.cull_face == GL_FRONT;
@@ -592,7 +623,7 @@ class PrimitiveOutput {
     const float height = float(ctx_.draw_buffer->height);
     feedback_vertex(ctx_, {v.x, height - v.y, v.z, 1.0f / v.oow},
                     {v.color[0], v.color[1], v.color[2], v.color[3]},
-                    {v.texcoord[0], v.texcoord[1], v.texcoord[2], v.texcoord[3]});
+                    {v.texcoord[0][0], v.texcoord[0][1], v.texcoord[0][2], v.texcoord[0][3]});
   }
 
   static raster::BinStorage& bin_storage(Context& ctx) {
@@ -958,8 +989,8 @@ void use_constant_secondary_color(const Context& ctx, raster::RasterKey& key) {
   clamp_color(ctx.current.secondary_color, key.constant_spec_rgb);
 }
 
-const TextureObject* current_texture(const Context& ctx) {
-  const TextureUnitState& u = ctx.texture_unit;
+const TextureObject* current_texture(const Context& ctx, int unit) {
+  const TextureUnitState& u = ctx.texture.unit[size_t(unit)];
   auto complete = [&](bool enabled, const std::shared_ptr<TextureObject>& bound,
                       GLenum target) -> const TextureObject* {
     if (!enabled) return nullptr;
@@ -971,9 +1002,11 @@ const TextureObject* current_texture(const Context& ctx) {
 }
 
 bool texgen_needs_eye_coords(const Context& ctx) {
-  if (!current_texture(ctx)) return false;
-  for (const TexGen& g : ctx.texture_unit.gen)
-    if (g.enabled && (g.mode == GL_EYE_LINEAR || g.mode == GL_SPHERE_MAP)) return true;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(ctx.texcoord_units >> u & 1u) || !current_texture(ctx, u)) continue;
+    for (const TexGen& g : ctx.texture.unit[size_t(u)].gen)
+      if (g.enabled && (g.mode == GL_EYE_LINEAR || g.mode == GL_SPHERE_MAP)) return true;
+  }
   return false;
 }
 

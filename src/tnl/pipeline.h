@@ -18,10 +18,11 @@ enum class DrawKind { kLinear, kIndexed };
 // shading, offset and facing. Call after ctx.validate().
 raster::RasterKey fragment_key(const Context& ctx);
 
-// The texture the unit samples (update_texture_state for fixed function:
+// The texture a unit samples (update_texture_state for fixed function:
 // the enabled targets from 2D down to 1D, the first complete one; an
-// incomplete texture leaves the unit disabled). nullptr: no texturing.
-const TextureObject* current_texture(const Context& ctx);
+// incomplete texture leaves the unit disabled). nullptr: the unit does not
+// texture.
+const TextureObject* current_texture(const Context& ctx, int unit);
 
 // Texture coordinate generation that needs eye coordinates
 // (TEXGEN_NEED_EYE_COORD: eye-linear or sphere-map coordinates of a unit

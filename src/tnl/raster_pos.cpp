@@ -72,7 +72,10 @@ void set_raster_pos(Context& ctx, const Vec4& object) {
     cur.raster_color = vertex_color(ctx);  // unclamped, as Mesa copies them
     cur.raster_secondary_color = cur.secondary_color;
   }
-  cur.raster_texcoord = transform_point(ctx.texture.top().m, cur.texcoord.data());
+  // Every unit's coordinate through its texture matrix (Mesa's
+  // _mesa_RasterPos: all MaxTextureCoordUnits, without texgen).
+  for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+    cur.raster_texcoord[u] = transform_point(ctx.texture_matrix[u].top().m, cur.texcoord[u].data());
   if (ctx.render_mode == GL_SELECT) select_hit(ctx, cur.raster_pos[2]);
 }
 
