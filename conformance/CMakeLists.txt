@@ -55,6 +55,7 @@ add_executable(fixedgl_conformance
   scenes_polygon_mode.cpp
   scenes_fog.cpp
   scenes_texture.cpp
+  scenes_multitexture.cpp
   scenes_pixels.cpp
   scenes_gl14.cpp
   scenes_eval.cpp)

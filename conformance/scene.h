@@ -60,6 +60,8 @@ void add_list_attrib_scenes(std::vector<Scene>& scenes);
 void add_fog_scenes(std::vector<Scene>& scenes);
 // Texturing (scenes_texture.cpp).
 void add_texture_scenes(std::vector<Scene>& scenes);
+// GL 1.3 multitexture (scenes_multitexture.cpp).
+void add_multitexture_scenes(std::vector<Scene>& scenes);
 // GL 1.4 vertex attributes: secondary colour (GL_COLOR_SUM), fog coordinate.
 void add_gl14_scenes(std::vector<Scene>& scenes);
 // Evaluators: curves, surfaces, automatic normals (scenes_eval.cpp).

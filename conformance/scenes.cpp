@@ -23,6 +23,7 @@ std::vector<Scene> all_scenes() {
   add_polygon_mode_scenes(scenes);
   add_fog_scenes(scenes);
   add_texture_scenes(scenes);
+  add_multitexture_scenes(scenes);
   add_gl14_scenes(scenes);
   add_eval_scenes(scenes);
   add_random_scenes(scenes);
