@@ -47,6 +47,7 @@ add_executable(fixedgl_vs_mesa_tests
   matrix_test.cpp
   api_errors_test.cpp
   texture_test.cpp
+  multitexture_test.cpp
   api_state_test.cpp
   fuzz_findings_test.cpp
   occlusion_query_test.cpp
