@@ -49,6 +49,7 @@ namespace {
 // Sorted by name, as Mesa lists them. The ones without entry points of their
 // own are enums or behaviour FixedGL has (GL_NV_fog_distance: fog.cpp).
 constexpr const char* kExtensions[] = {
+    "GL_ARB_multitexture",
     "GL_ARB_occlusion_query",     "GL_ARB_point_parameters",    "GL_ARB_transpose_matrix",
     "GL_EXT_abgr",
     "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",         "GL_EXT_blend_color",
