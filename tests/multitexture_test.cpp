@@ -102,6 +102,11 @@ TEST(MultitextureVsMesa, UnitErrors) {
     t.gl.ActiveTexture(GL_TEXTURE1);
     t.gl.End();
     t.error("active inside begin", GL_INVALID_OPERATION);
+    t.gl.Begin(GL_TRIANGLES);
+    t.gl.ClientActiveTexture(GL_TEXTURE2);
+    t.gl.End();
+    t.error("client active inside begin", GL_INVALID_OPERATION);
+    t.integers(GL_CLIENT_ACTIVE_TEXTURE, 1, "client active after begin");
     t.integers(GL_ACTIVE_TEXTURE, 1, "active after begin");
     // Combine sources of any unit (ARB_texture_env_crossbar), none past it.
     t.gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, 0x8570);
@@ -157,6 +162,18 @@ TEST(MultitextureVsMesa, CurrentCoordinates) {
     t.gl.ActiveTexture(GL_TEXTURE3);
     t.gl.RasterPos2f(0.0f, 0.0f);
     t.floats(GL_CURRENT_RASTER_TEXTURE_COORDS, 4, "raster texcoord unit 3");
+    // A texture matrix on a disabled unit and on an enabled one.
+    t.gl.MatrixMode(GL_TEXTURE);
+    t.gl.Translatef(1.0f, 2.0f, 3.0f);
+    t.gl.ActiveTexture(GL_TEXTURE1);
+    t.gl.Scalef(2.0f, 4.0f, 8.0f);
+    t.gl.Enable(GL_TEXTURE_2D);
+    t.gl.MatrixMode(GL_MODELVIEW);
+    t.gl.RasterPos2f(0.0f, 0.0f);
+    for (int u : {1, 3}) {
+      t.gl.ActiveTexture(unit(u));
+      t.floats(GL_CURRENT_RASTER_TEXTURE_COORDS, 4, "matrix raster texcoord unit " + std::to_string(u));
+    }
   });
 }
 

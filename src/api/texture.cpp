@@ -842,7 +842,7 @@ FGL_EXPORT void GLAPIENTRY glActiveTexture(GLenum texture) {
 // GL_TEXTURE_COORD_ARRAY; client state, so never compiled and never
 // flushing (Mesa: "Don't flush vertices").
 FGL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum texture) {
-  Context* ctx = api::context();
+  Context* ctx = api::immediate_context_outside_begin_end();
   if (!ctx) return;
   const GLenum unit = texture - GL_TEXTURE0;
   if (unit >= GLenum(kMaxTextureUnits)) return ctx->record_error(GL_INVALID_ENUM);

@@ -167,6 +167,18 @@ void op_client_state(Harness& h) {
     glDisableClientState(cap);
 }
 
+// glActiveTexture or glClientActiveTexture, nearly always of a real unit
+// (the generic generator's enums would seldom name one), so that the other
+// units' state, arrays and draws are reached.
+void op_texture_unit(Harness& h) {
+  const int unit = h.in.below(10);  // 8 and 9 are past the last unit
+  h.expect(outside_only(h, unit < 8 ? kNoError : kInvalidEnum));
+  if (h.in.chance(2))
+    glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  else
+    glClientActiveTexture(GLenum(GL_TEXTURE0 + unit));
+}
+
 void op_interleaved(Harness& h) {
   static const GLenum kFormats[] = {GL_V2F, GL_V3F, GL_C4UB_V2F, GL_C4UB_V3F, GL_C3F_V3F,
                                     GL_N3F_V3F, GL_C4F_N3F_V3F, GL_T2F_V3F, GL_T4F_V4F,
@@ -688,6 +700,7 @@ std::span<const Op> array_ops() {
       {"DrawPixels", op_draw_pixels},
       {"PixelMap", op_pixel_map},
       {"TexImage", op_tex_image},
+      {"TextureUnit", op_texture_unit},
   };
   return kOps;
 }

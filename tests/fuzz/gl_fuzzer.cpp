@@ -30,7 +30,7 @@ constexpr const char* kHandGenerated[] = {
     "GenTextures", "DeleteTextures", "PrioritizeTextures", "AreTexturesResident",
     "PixelMapfv", "PixelMapuiv", "PixelMapusv", "GetPixelMapfv", "GetPixelMapuiv",
     "GetPixelMapusv", "TexImage1D", "TexImage2D", "TexSubImage1D", "TexSubImage2D",
-    "GetTexImage",
+    "GetTexImage", "ActiveTexture", "ClientActiveTexture",
 };
 
 bool starts_with(const char* s, const char* prefix) { return std::strncmp(s, prefix, std::strlen(prefix)) == 0; }
