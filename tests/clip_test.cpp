@@ -74,7 +74,8 @@ ClipResult clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, b
   if (mask == ~0u) mask = a.clipmask | b.clipmask | c.clipmask;
   ClipVertex polygon[kMaxClippedVertices];
   bool edges[kMaxClippedVertices];
-  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, tnl::kAllEdges, polygon, edges);
+  tnl::ClipTexCoords texcoords;
+  r.n = tnl::clip_triangle(a, b, c, mask, window(), flat, tnl::kAllEdges, polygon, edges, texcoords);
   for (int i = 0; i < r.n; ++i) r.polygon[i] = polygon[i].win;
   return r;
 }

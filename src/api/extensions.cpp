@@ -49,10 +49,10 @@ namespace {
 // Sorted by name, as Mesa lists them. The ones without entry points of their
 // own are enums or behaviour FixedGL has (GL_NV_fog_distance: fog.cpp).
 constexpr const char* kExtensions[] = {
-    "GL_ARB_multitexture",
-    "GL_ARB_occlusion_query",     "GL_ARB_point_parameters",    "GL_ARB_transpose_matrix",
-    "GL_EXT_abgr",
-    "GL_ARB_vertex_buffer_object", "GL_ARB_window_pos",         "GL_EXT_blend_color",
+    "GL_ARB_multitexture",        "GL_ARB_occlusion_query",     "GL_ARB_point_parameters",
+    "GL_ARB_texture_env_add",     "GL_ARB_texture_env_combine", "GL_ARB_texture_env_crossbar",
+    "GL_ARB_texture_env_dot3",    "GL_ARB_transpose_matrix",    "GL_ARB_vertex_buffer_object",
+    "GL_ARB_window_pos",          "GL_EXT_abgr",                "GL_EXT_blend_color",
     "GL_EXT_blend_func_separate", "GL_EXT_blend_minmax",        "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements", "GL_EXT_fog_coord",           "GL_EXT_multi_draw_arrays",
     "GL_EXT_point_parameters",    "GL_EXT_rescale_normal",      "GL_EXT_secondary_color",

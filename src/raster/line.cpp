@@ -221,8 +221,8 @@ void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVerte
     constexpr size_t kComponent[3] = {0, 1, 3};  // s, t, q
     for_each_unit(key.texture->enabled, [&](size_t u) {
       for (size_t i = 0; i < 3; ++i)
-        s.tex[u][i] = linear(v1.texcoord[u][kComponent[i]] * v1.oow,
-                             v2.texcoord[u][kComponent[i]] * v2.oow);
+        s.tex[u][i] = linear(v1.texcoord(u)[kComponent[i]] * v1.oow,
+                             v2.texcoord(u)[kComponent[i]] * v2.oow);
     });
   }
   setup_color_planes(key, v2, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {

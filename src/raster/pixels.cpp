@@ -361,7 +361,9 @@ void add_fan_triangle(const DrawTarget& target, const tnl::Viewport& vp, const t
   }
   tnl::ClipVertex polygon[tnl::kMaxClippedVertices];
   bool edges[tnl::kMaxClippedVertices];
-  const int n = tnl::clip_triangle(a, b, c, mask, vp, false, tnl::kAllEdges, polygon, edges);
+  tnl::ClipTexCoords texcoords;  // unused: the quad's vertices carry none
+  const int n =
+      tnl::clip_triangle(a, b, c, mask, vp, false, tnl::kAllEdges, polygon, edges, texcoords);
   for (int i = 2; i < n; ++i) setup_piece(target, polygon[i - 1].win, polygon[i].win, polygon[0].win, pieces);
 }
 

@@ -53,9 +53,9 @@ void draw_point(const RasterKey& key, const DrawTarget& target, const RasterVert
   s.fog = {v.fog * v.oow, 0.0f, 0.0f};
   if (key.texture)
     for_each_unit(key.texture->enabled, [&](size_t u) {
-      s.tex[u][0] = {v.texcoord[u][0] * v.oow, 0.0f, 0.0f};
-      s.tex[u][1] = {v.texcoord[u][1] * v.oow, 0.0f, 0.0f};
-      s.tex[u][2] = {v.texcoord[u][3] * v.oow, 0.0f, 0.0f};
+      s.tex[u][0] = {v.texcoord(u)[0] * v.oow, 0.0f, 0.0f};
+      s.tex[u][1] = {v.texcoord(u)[1] * v.oow, 0.0f, 0.0f};
+      s.tex[u][2] = {v.texcoord(u)[3] * v.oow, 0.0f, 0.0f};
     });
   setup_color_planes(key, v, s, [&](std::array<float, 4> RasterVertex::*attr, int c) {
     return Plane{(v.*attr)[size_t(c)] * v.oow, 0.0f, 0.0f};

@@ -17,15 +17,21 @@ namespace fgl::raster {
 // A vertex after the viewport transform, in the framebuffer's y-down window
 // space; `oow` is 1/w_clip. Colours are already clamped by the vertex stage;
 // `spec` is the secondary colour (GL_SEPARATE_SPECULAR_COLOR only).
+// Each unit's texture coordinate of one vertex.
+using TexCoordSet = std::array<std::array<float, 4>, kMaxTextureUnits>;
+
 struct RasterVertex {
   float x, y, z, oow;
   std::array<float, 4> color;
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
   float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
-  // Per unit, for the units of Context::texcoord_units only (the others
-  // are left undefined: no one reads them).
-  std::array<std::array<float, 4>, kMaxTextureUnits> texcoord{};
+  // The texture coordinates, for the units of Context::texcoord_units only
+  // (the others are undefined: no one reads them); nullptr when no unit's
+  // are kept. Out of line, so that an untextured vertex stays as small as
+  // it was before multitexture (the vertex stage's stores are its cost).
+  const TexCoordSet* texcoords = nullptr;
+  const std::array<float, 4>& texcoord(size_t unit) const { return (*texcoords)[unit]; }
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is

@@ -79,8 +79,8 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
     for_each_unit(key.texture->enabled, [&](size_t u) {
       for (size_t i = 0; i < 3; ++i) {
         const size_t k = kComponent[i];
-        s.tex[u][i] = make_plane(b, v0.texcoord[u][k] * w0, v1.texcoord[u][k] * w1,
-                                 v2.texcoord[u][k] * w2);
+        s.tex[u][i] = make_plane(b, v0.texcoord(u)[k] * w0, v1.texcoord(u)[k] * w1,
+                                 v2.texcoord(u)[k] * w2);
       }
     });
   }

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "raster/framebuffer.h"
@@ -129,6 +130,14 @@ struct MatrixStack {
   TrackedMatrix& top() { return entries.back(); }
   const TrackedMatrix& top() const { return entries.back(); }
 };
+
+// N stacks of `depth` (MatrixStack has no default depth).
+template <size_t N>
+std::array<MatrixStack, N> matrix_stacks(int depth) {
+  return [depth]<size_t... I>(std::index_sequence<I...>) {
+    return std::array<MatrixStack, N>{((void)I, MatrixStack{depth})...};
+  }(std::make_index_sequence<N>{});
+}
 
 // GL_TRANSFORM_BIT
 constexpr int kMaxClipPlanes = 8;  // llvmpipe's MaxClipPlanes (GLSL >= 1.30)
@@ -654,14 +663,8 @@ struct Context {
   MatrixStack modelview{kMaxModelviewStackDepth};
   MatrixStack projection{kMaxProjectionStackDepth};
   // glMatrixMode(GL_TEXTURE): one stack per unit, the active unit's.
-  std::array<MatrixStack, kMaxTextureUnits> texture_matrix = [] {
-    std::array<MatrixStack, kMaxTextureUnits> stacks{
-        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
-        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
-        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth},
-        MatrixStack{kMaxTextureStackDepth}, MatrixStack{kMaxTextureStackDepth}};
-    return stacks;
-  }();
+  std::array<MatrixStack, kMaxTextureUnits> texture_matrix =
+      matrix_stacks<kMaxTextureUnits>(kMaxTextureStackDepth);
   ViewportState viewport;
   DepthState depth;
   ColorBufferState color_buffer;
@@ -691,6 +694,7 @@ struct Context {
   // thread_local objects have been destroyed.
   struct DrawScratch {
     std::shared_ptr<void> clip_vertices;  // std::vector<tnl::ClipVertex>, tnl/pipeline.cpp
+    std::vector<raster::TexCoordSet> vertex_texcoords;  // theirs, when a draw keeps some
     std::shared_ptr<void> triangle_bin;   // raster::BinStorage, tnl/pipeline.cpp
     std::vector<int> segment_indices;     // tnl/segments.h
     std::vector<uint32_t> element_slots;  // api/arrays.cpp

@@ -28,7 +28,9 @@ constexpr int kMaxPolygon = kMaxClippedVertices;
 
 // interp(): the new vertex between `out` and `in` at parameter t, then its
 // window position by a plain (unfused) divide-scale-translate.
-ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, const Viewport& vp) {
+// `tex`: where the new vertex's texture coordinates go, when the ends have some.
+ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, const Viewport& vp,
+                       raster::TexCoordSet& tex) {
   auto lerp = [t](float o, float i) { return o + t * (i - o); };
   ClipVertex v;
   v.clipmask = 0;
@@ -40,8 +42,11 @@ ClipVertex interpolate(float t, const ClipVertex& out, const ClipVertex& in, con
   v.win.oow = oow;
   v.win.fog = lerp(out.win.fog, in.win.fog);
   v.win.point_size = lerp(out.win.point_size, in.win.point_size);
-  for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
-    for (size_t k = 0; k < 4; ++k) v.win.texcoord[u][k] = lerp(out.win.texcoord[u][k], in.win.texcoord[u][k]);
+  if (out.win.texcoords && in.win.texcoords) {
+    for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+      for (size_t k = 0; k < 4; ++k) tex[u][k] = lerp(out.win.texcoord(u)[k], in.win.texcoord(u)[k]);
+    v.win.texcoords = &tex;
+  }
   for (int k = 0; k < 4; ++k) {
     v.win.color[k] = lerp(out.win.color[k], in.win.color[k]);
     v.win.spec[k] = lerp(out.win.spec[k], in.win.spec[k]);
@@ -57,7 +62,8 @@ bool is_inf_or_nan(float x) { return !std::isfinite(x); }
 
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& vp, bool flat, uint32_t edge_flags,
-                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices]) {
+                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices],
+                  ClipTexCoords& texcoords) {
   std::array<ClipVertex, 2 * kMaxPolygon> created;  // storage for new vertices
   int num_created = 0;
   std::array<const ClipVertex*, kMaxPolygon + 1> list_a, list_b;
@@ -99,24 +105,25 @@ int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& 
       }
       if (crosses) {
         if (num_created == int(created.size()) || count == kMaxPolygon) return 0;
+        raster::TexCoordSet& tex = texcoords[size_t(num_created)];
         ClipVertex& nv = created[num_created++];
         const float denom = dp - dp_prev;
         // Always interpolate from the outside vertex, with t taken from the
         // side that keeps it well conditioned (exactly as do_clip_tri).
         if (dp < 0.0f) {
           if (-dp < dp_prev)
-            nv = interpolate(dp / denom, *cur, *prev, vp);
+            nv = interpolate(dp / denom, *cur, *prev, vp, tex);
           else
-            nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
+            nv = interpolate(-dp_prev / denom, *prev, *cur, vp, tex);
           // Going out: the edge along a user plane is drawn, one along the
           // frustum is not (do_clip_tri copies NVIDIA's behaviour).
           nv.edge = user_plane;
           out_edges[count] = user_plane ? true : edge_prev;
         } else {
           if (-dp_prev < dp)
-            nv = interpolate(-dp_prev / denom, *prev, *cur, vp);
+            nv = interpolate(-dp_prev / denom, *prev, *cur, vp, tex);
           else
-            nv = interpolate(dp / denom, *cur, *prev, vp);
+            nv = interpolate(dp / denom, *cur, *prev, vp, tex);
           nv.edge = prev->edge;  // coming back in
           out_edges[count] = edge_prev;
         }
@@ -157,7 +164,7 @@ uint32_t clipped_triangle_edges(const bool* edges, int n, int i) {
 }
 
 bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask, const Viewport& vp,
-               bool flat, ClipVertex out[2]) {
+               bool flat, ClipVertex out[2], ClipTexCoords& texcoords) {
   float t0 = 0.0f, t1 = 0.0f;
   while (clipmask) {
     const float* p = plane_of(__builtin_ctz(clipmask), vp);
@@ -175,8 +182,8 @@ bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask, co
     }
     if (t0 + t1 >= 1.0f) return false;
   }
-  out[0] = v0.clipmask ? interpolate(t0, v0, v1, vp) : v0;
-  out[1] = v1.clipmask ? interpolate(t1, v1, v0, vp) : v1;
+  out[0] = v0.clipmask ? interpolate(t0, v0, v1, vp, texcoords[0]) : v0;
+  out[1] = v1.clipmask ? interpolate(t1, v1, v0, vp, texcoords[1]) : v1;
   for (int i = 0; i < 2; ++i) {
     if (!flat || !(i == 0 ? v0.clipmask : v1.clipmask)) continue;
     out[i].win.color = v1.win.color;  // copy_flat from the provoking vertex

@@ -40,6 +40,11 @@ inline uint32_t compute_clipmask(const Vec4& c) {
 // A triangle grows by at most one vertex per plane.
 constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes + 1;
 
+// Where the vertices the clipper makes keep their texture coordinates: they
+// point into it, so it must outlive them (one per clip_triangle or
+// clip_line call, left uninitialised: only vertices with coordinates use it).
+using ClipTexCoords = std::array<raster::TexCoordSet, 2 * kMaxClippedVertices>;
+
 // Clips the triangle (v0, v1, v2; v2 provoking) whose vertices' outcodes OR
 // to `clipmask`. Writes the clipped convex polygon to `polygon` and returns
 // its vertex count (0 when nothing is left). polygon[0] is the vertex the
@@ -51,7 +56,8 @@ constexpr int kMaxClippedVertices = 3 + kNumFrustumPlanes + kMaxUserClipPlanes +
 // edges clipping creates.
 int clip_triangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2,
                   uint32_t clipmask, const Viewport& viewport, bool flat, uint32_t edge_flags,
-                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices]);
+                  ClipVertex polygon[kMaxClippedVertices], bool edges[kMaxClippedVertices],
+                  ClipTexCoords& texcoords);
 
 // The edge flags of the clipped polygon's triangle (i-1, i, 0), 2 <= i < n.
 uint32_t clipped_triangle_edges(const bool* edges, int n, int i);
@@ -62,6 +68,6 @@ uint32_t clipped_triangle_edges(const bool* edges, int n, int i);
 // when nothing is left (or a distance is NaN/Inf); otherwise out[0], out[1]
 // are the ends, new ones carrying v1's colours under flat shading.
 bool clip_line(const ClipVertex& v0, const ClipVertex& v1, uint32_t clipmask,
-               const Viewport& viewport, bool flat, ClipVertex out[2]);
+               const Viewport& viewport, bool flat, ClipVertex out[2], ClipTexCoords& texcoords);
 
 }  // namespace fgl::tnl

@@ -376,7 +376,7 @@ TexCoordSetup texcoord_setup(const Context& ctx) {
 }
 
 void transform_texcoords(const Context& ctx, const TexCoordSetup& setup, size_t i,
-                         raster::RasterVertex& win) {
+                         raster::TexCoordSet& out) {
   const VertexBatch& batch = ctx.batch;
   raster::for_each_unit(ctx.texcoord_units, [&](size_t u) {
     const uint32_t bit = 1u << u;
@@ -386,7 +386,7 @@ void transform_texcoords(const Context& ctx, const TexCoordSetup& setup, size_t 
                                       : t;
     const Vec4 tt = setup.texture_matrix & bit ? transform_point(ctx.texture_matrix[u].top().m, g.data())
                                                : g;
-    win.texcoord[u] = {tt[0], tt[1], tt[2], tt[3]};
+    out[u] = {tt[0], tt[1], tt[2], tt[3]};
   });
 }
 
@@ -395,7 +395,7 @@ void transform_texcoords(const Context& ctx, const TexCoordSetup& setup, size_t 
 template <bool kFused>
 FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
                                         size_t count, const Viewport& vp,
-                                        std::vector<ClipVertex>& out) {
+                                        std::vector<ClipVertex>& out, raster::TexCoordSet* tex_out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
@@ -413,7 +413,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
                     ? 0.0f
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
-    if (ctx.texcoord_units) transform_texcoords(ctx, texcoords, i, v.win);
+    v.win.texcoords = tex_out ? &tex_out[i] : nullptr;
+    if (tex_out) transform_texcoords(ctx, texcoords, i, tex_out[i]);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (lighting.enabled) continue;  // light_batch, below
     clamp_vertex_color(batch.color[i], v.win.color);
@@ -428,13 +429,15 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
 // for FMA).
 FGL_FMA_KERNEL void run_vertex_stage_fused(const Context& ctx, const LightingSetup& lighting,
                                            size_t count, const Viewport& vp,
-                                           std::vector<ClipVertex>& out) {
-  run_vertex_stage<true>(ctx, lighting, count, vp, out);
+                                           std::vector<ClipVertex>& out,
+                                           raster::TexCoordSet* tex_out) {
+  run_vertex_stage<true>(ctx, lighting, count, vp, out, tex_out);
 }
 
 void run_vertex_stage_unfused(const Context& ctx, const LightingSetup& lighting, size_t count,
-                              const Viewport& vp, std::vector<ClipVertex>& out) {
-  run_vertex_stage<false>(ctx, lighting, count, vp, out);
+                              const Viewport& vp, std::vector<ClipVertex>& out,
+                              raster::TexCoordSet* tex_out) {
+  run_vertex_stage<false>(ctx, lighting, count, vp, out, tex_out);
 }
 
 // glPolygonOffset's units in window z: units * mrd * 2 in double
@@ -623,7 +626,8 @@ class PrimitiveOutput {
     const float height = float(ctx_.draw_buffer->height);
     feedback_vertex(ctx_, {v.x, height - v.y, v.z, 1.0f / v.oow},
                     {v.color[0], v.color[1], v.color[2], v.color[3]},
-                    {v.texcoord[0][0], v.texcoord[0][1], v.texcoord[0][2], v.texcoord[0][3]});
+                    v.texcoords ? Vec4{v.texcoord(0)[0], v.texcoord(0)[1], v.texcoord(0)[2], v.texcoord(0)[3]}
+                                : Vec4{0.0f, 0.0f, 0.0f, 1.0f});
   }
 
   static raster::BinStorage& bin_storage(Context& ctx) {
@@ -674,9 +678,10 @@ class LineStipple {
   }
 
  private:
-  // screen_interp: every attribute linearly, a + t * (b - a).
+  // screen_interp: every attribute linearly, a + t * (b - a); the texture
+  // coordinates, when the ends have some, into `tex`.
   static raster::RasterVertex lerp(const raster::RasterVertex& a, const raster::RasterVertex& b,
-                                   float t) {
+                                   float t, raster::TexCoordSet& tex) {
     auto mix = [t](float p, float q) { return p + t * (q - p); };
     raster::RasterVertex v;
     v.x = mix(a.x, b.x), v.y = mix(a.y, b.y), v.z = mix(a.z, b.z), v.oow = mix(a.oow, b.oow);
@@ -685,13 +690,19 @@ class LineStipple {
       v.color[c] = mix(a.color[c], b.color[c]);
       v.spec[c] = mix(a.spec[c], b.spec[c]);
     }
+    if (a.texcoords && b.texcoords) {
+      for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
+        for (size_t k = 0; k < 4; ++k) tex[u][k] = mix(a.texcoord(u)[k], b.texcoord(u)[k]);
+      v.texcoords = &tex;
+    }
     return v;
   }
 
   template <class Draw>
   static void segment(const raster::RasterVertex& v0, const raster::RasterVertex& v1, float t0,
                       float t1, Draw&& draw) {
-    draw(t0 > 0.0f ? lerp(v0, v1, t0) : v0, t1 < 1.0f ? lerp(v0, v1, t1) : v1);
+    raster::TexCoordSet tex[2];
+    draw(t0 > 0.0f ? lerp(v0, v1, t0, tex[0]) : v0, t1 < 1.0f ? lerp(v0, v1, t1, tex[1]) : v1);
   }
 
   bool enabled_;
@@ -898,8 +909,9 @@ void draw_triangle_segment(GLenum mode, const DrawVertices& verts, const std::ve
     if (a.clipmask & b.clipmask & c.clipmask) return;  // wholly outside one plane
     ClipVertex polygon[kMaxClippedVertices];
     bool polygon_edges[kMaxClippedVertices];
-    const int n =
-        clip_triangle(a, b, c, mask_or, vp, constant_interp, edges, polygon, polygon_edges);
+    ClipTexCoords texcoords;
+    const int n = clip_triangle(a, b, c, mask_or, vp, constant_interp, edges, polygon,
+                                polygon_edges, texcoords);
     for (int i = 2; i < n; ++i)
       stages(polygon[i - 1], polygon[i], polygon[0], clipped_triangle_edges(polygon_edges, n, i),
              true);
@@ -961,7 +973,8 @@ void draw_lines(Context& ctx, const LightingSetup& lighting, GLenum mode,
     if ((a.clipmask | b.clipmask) == 0) return stippled(a.win, b.win);
     if (a.clipmask & b.clipmask) return;  // wholly outside one plane
     ClipVertex ends[2];
-    if (clip_line(a, b, a.clipmask | b.clipmask, vp, constant_interp, ends))
+    ClipTexCoords texcoords;
+    if (clip_line(a, b, a.clipmask | b.clipmask, vp, constant_interp, ends, texcoords))
       stippled(ends[0].win, ends[1].win);
   });
 }
@@ -1067,11 +1080,17 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
   const bool indexed = !batch.elements.empty();
   const size_t unique = indexed ? batch.size() : count;
   const LightingSetup lighting = setup_lighting(ctx);
+  // The kept texture coordinates, out of line (RasterVertex::texcoords).
+  raster::TexCoordSet* texcoords = nullptr;
+  if (ctx.texcoord_units) {
+    ctx.scratch.vertex_texcoords.resize(unique);
+    texcoords = ctx.scratch.vertex_texcoords.data();
+  }
   const numerics::DenormalsAreZero daz;  // from here on, as inside draw_vbo
   if (d.fused_mul_add)
-    run_vertex_stage_fused(ctx, lighting, unique, vp, processed);
+    run_vertex_stage_fused(ctx, lighting, unique, vp, processed, texcoords);
   else
-    run_vertex_stage_unfused(ctx, lighting, unique, vp, processed);
+    run_vertex_stage_unfused(ctx, lighting, unique, vp, processed, texcoords);
   const DrawVertices verts{processed, indexed ? batch.elements.data() : nullptr, count};
   if (mode == GL_POINTS)
     draw_points(ctx, lighting, verts, color_varying);

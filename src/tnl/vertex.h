@@ -25,12 +25,12 @@ constexpr int kMaxUserClipPlanes = kMaxClipPlanes;
 
 struct ClipVertex {
   Vec4 clip;                 // clip coordinates
-  raster::RasterVertex win;  // window position (valid when clipmask == 0) + colours
   // Two-sided lighting's back colours; the draw pipeline's twoside stage
   // swaps them in for back-facing triangles.
   Vec4 back_color, back_spec;
   uint32_t clipmask;
   bool edge = true;  // the vertex's edge flag (glPolygonMode's lines and points)
+  raster::RasterVertex win;  // window position (valid when clipmask == 0) + colours
 };
 
 }  // namespace fgl::tnl
