@@ -385,6 +385,55 @@ void draw_lines_points(const GLDispatch& gl, int w, int h) {
   reset_units(gl);
 }
 
+// Stippled lines (the stipple stage splits them, interpolating every
+// unit's coordinates), lines and a polygon outline through the near plane
+// and the frustum's sides (the clipper does), over three units.
+void draw_stippled_clipped_lines(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 20.0);
+  clear_all(gl, 0.0f, 0.0f, 0.1f, 1.0f);
+  texture_unit(gl, 0, 21, GL_RGBA, 8, 8, 0, GL_NEAREST, GL_REPLACE);
+  texture_unit(gl, 1, 22, GL_RGBA, 8, 8, 1, GL_LINEAR, GL_ADD);
+  texture_unit(gl, 2, 23, GL_LUMINANCE, 4, 4, 2, GL_NEAREST, GL_MODULATE);
+  gl.Enable(GL_LINE_STIPPLE);
+  gl.LineStipple(2, 0x33f5);
+  gl.LineWidth(2.0f);
+  gl.Begin(GL_LINE_STRIP);
+  for (int i = 0; i < 6; ++i) {
+    const float f = float(i) / 5.0f;
+    gl.MultiTexCoord2f(GL_TEXTURE0, f * 3.0f, 0.2f);
+    gl.MultiTexCoord2f(GL_TEXTURE1, 0.5f, f * 2.0f);
+    gl.MultiTexCoord4f(GL_TEXTURE2, f, 1.0f - f, 0.0f, 1.0f + f);
+    gl.Vertex3f(-0.9f + 1.6f * f, -0.6f + 0.5f * float(i % 2), -2.0f);
+  }
+  gl.End();
+  gl.Disable(GL_LINE_STIPPLE);
+  gl.LineWidth(1.0f);
+  gl.Begin(GL_LINES);  // through the near plane and out of the sides
+  gl.MultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f);
+  gl.MultiTexCoord2f(GL_TEXTURE1, 1.0f, 0.0f);
+  gl.MultiTexCoord2f(GL_TEXTURE2, 0.0f, 1.0f);
+  gl.Vertex3f(-0.3f, 0.2f, 0.5f);
+  gl.MultiTexCoord2f(GL_TEXTURE0, 2.0f, 1.0f);
+  gl.MultiTexCoord2f(GL_TEXTURE1, 0.0f, 2.0f);
+  gl.MultiTexCoord2f(GL_TEXTURE2, 1.0f, 0.0f);
+  gl.Vertex3f(0.4f, 0.5f, -3.0f);
+  gl.Vertex3f(-3.0f, -0.5f, -2.0f);
+  gl.MultiTexCoord2f(GL_TEXTURE0, 0.3f, 3.0f);
+  gl.Vertex3f(3.0f, 0.1f, -2.5f);
+  gl.End();
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  gl.Begin(GL_TRIANGLES);
+  gl.MultiTexCoord2f(GL_TEXTURE1, 0.0f, 0.0f);
+  gl.Vertex3f(-0.8f, 0.6f, -1.5f);
+  gl.MultiTexCoord2f(GL_TEXTURE1, 2.0f, 0.5f);
+  gl.Vertex3f(0.9f, 0.7f, -1.5f);
+  gl.MultiTexCoord2f(GL_TEXTURE1, 0.5f, 2.0f);
+  gl.Vertex3f(0.0f, 0.9f, 1.0f);
+  gl.End();
+  gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  reset_units(gl);
+}
+
 // glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT) saves every unit: changes
 // to units 1 and 2 and to the active unit are undone by the pop.
 void draw_push_pop(const GLDispatch& gl, int w, int h) {
@@ -497,6 +546,7 @@ void add_multitexture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("multitex_disabled_gap", 64, 64, draw_gap));
   scenes.push_back(make("multitex_lines_points", 64, 64, draw_lines_points));
   scenes.push_back(make("multitex_push_pop", 64, 64, draw_push_pop));
+  scenes.push_back(make("multitex_stippled_clipped_lines", 64, 64, draw_stippled_clipped_lines));
   scenes.push_back(make("multitex_eight_units", 64, 64, draw_eight_units));
   scenes.push_back(make("multitex_lit_fog_clipped", 64, 64, draw_lit_fog_clipped));
   scenes.push_back(make("multitex_mipmap_lod_bias_unit1", 64, 64, draw_mipmap_unit1));
