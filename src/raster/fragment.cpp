@@ -194,9 +194,15 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
     texcoords_at<kFused>(s.tex[u], fx, fy, w, sc, tc);
     texture_texel<kFused>(units.unit[u], s, s.tex[u], px, py, sc, tc, texel[u]);
   });
-  const float primary[4] = {color[0], color[1], color[2], color[3]};
-  const EnvInputs in{texel, units.enabled, primary};
-  for_each_unit(units.enabled, [&](size_t u) { apply_texture_env(units.unit[u], u, in, color); });
+  if (units.enabled == 1u) {
+    // Unit 0 alone: its GL_PREVIOUS is the primary colour itself (each
+    // environment reads its sources before it writes the result).
+    apply_texture_env(units.unit[0], 0, EnvInputs{texel, 1u, color}, color);
+  } else {
+    const float primary[4] = {color[0], color[1], color[2], color[3]};
+    const EnvInputs in{texel, units.enabled, primary};
+    for_each_unit(units.enabled, [&](size_t u) { apply_texture_env(units.unit[u], u, in, color); });
+  }
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
   return pack_fogged<kFused, kSpec>(key, s, color, spec, fx, fy, w);
