@@ -166,6 +166,12 @@ def seeds(ops):
                         .op("DrawPixels", 9, 8, 20, 6, 1).op("DrawPixels", 10, 13, 6, 6, 1)
                         .op("DrawPixels", 0, 0, 5, 5, 0).new_list(1).op("DrawPixels", 1, 9, 8, 8, 1)
                         .op("EndList").call_list(1).finish())
+    # TextureUnit(unit, which): glActiveTexture or glClientActiveTexture, 8 and
+    # 9 past the last unit; texcoord arrays on units 0, 1 and 3, then drawn.
+    s["multitexture-arrays"] = (P().array(0, 3, 6, 0, 0).array(3, 2, 6, 0, 8).op("TextureUnit", 1, 0)
+                                .op("TextureUnit", 1, 1).array(3, 4, 2, 7, 4).op("TextureUnit", 3, 1)
+                                .array(3, 1, 7, 0, 2).op("TextureUnit", 9, 0).op("TextureUnit", 8, 1)
+                                .draw_arrays(4, 0, 30).op("TextureUnit", 7, 0).triangle().finish())
     s["clears"] = P().op("Clear", 0, 0xff, 0x47, 0, 0).op("Clear", 1, 0).triangle().finish()
     rng = random.Random(7)
     for i in range(4):  # unstructured: whatever the bytes say
