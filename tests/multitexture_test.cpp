@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "support/dual_gl.h"
 
@@ -261,6 +262,50 @@ TEST(MultitextureVsMesa, DisplayLists) {
     t.integers(GL_ACTIVE_TEXTURE, 1, "active after call");
     query_all_units(t, "called");
   });
+}
+
+// Feedback reports unit 0's coordinate only, with unit 0 textured or not
+// and other units textured, texgen and texture matrices on both, from
+// immediate mode and a display list.
+TEST(MultitextureVsMesa, FeedbackReportsUnitZero) {
+  for (bool unit0_enabled : {false, true}) {
+    expect_same_as_mesa([unit0_enabled](Trace& t) {
+      const unsigned char texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 9, 9, 9, 9};
+      for (int u : {0, 1}) {
+        t.gl.ActiveTexture(unit(u));
+        t.gl.BindTexture(GL_TEXTURE_2D, GLuint(3 + u));
+        t.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+        t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        if (u == 1 || unit0_enabled) t.gl.Enable(GL_TEXTURE_2D);
+        t.gl.MatrixMode(GL_TEXTURE);
+        t.gl.Scalef(2.0f + float(u), 0.5f, 1.0f);
+        t.gl.MatrixMode(GL_MODELVIEW);
+      }
+      t.gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+      t.gl.Enable(GL_TEXTURE_GEN_S);  // unit 1's
+      std::vector<GLfloat> buffer(512, -777.0f);
+      t.gl.FeedbackBuffer(GLsizei(buffer.size()), GL_4D_COLOR_TEXTURE, buffer.data());
+      t.gl.RenderMode(GL_FEEDBACK);
+      t.gl.NewList(1, GL_COMPILE_AND_EXECUTE);
+      t.gl.Begin(GL_TRIANGLES);
+      for (int v = 0; v < 3; ++v) {
+        t.gl.MultiTexCoord2f(GL_TEXTURE0, 0.25f * float(v), 0.5f);
+        t.gl.MultiTexCoord3f(GL_TEXTURE1, 0.75f, 0.125f * float(v), 1.0f);
+        t.gl.Vertex2f(v == 1 ? 0.5f : -0.5f, v == 2 ? 0.5f : -0.5f);
+      }
+      t.gl.End();
+      t.gl.EndList();
+      t.gl.CallList(1);
+      t.gl.MultiTexCoord2f(GL_TEXTURE0, 0.3f, 0.6f);
+      t.gl.RasterPos2f(0.1f, 0.1f);
+      t.gl.PassThrough(1.0f);
+      t.gl.DrawPixels(0, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+      const GLint n = t.gl.RenderMode(GL_RENDER);
+      t.note("values", std::to_string(n));
+      for (GLint i = 0; i < n && i < GLint(buffer.size()); ++i) t.note("value", float_bits(buffer[size_t(i)]));
+      t.error("feedback");
+    });
+  }
 }
 
 }  // namespace
