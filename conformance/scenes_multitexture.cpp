@@ -192,6 +192,42 @@ void draw_texgen_matrices(const GLDispatch& gl, int w, int h) {
   reset_units(gl);
 }
 
+// GL_SPHERE_MAP on unit 1 of a lit sphere (a texgen of any unit that
+// samples moves Mesa's lighting to eye space), unit 0 modulating.
+void draw_sphere_map_unit1(const GLDispatch& gl, int w, int h) {
+  setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 20.0);
+  clear_all(gl, 0.1f, 0.1f, 0.2f, 1.0f);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  texture_unit(gl, 0, 21, GL_RGBA, 8, 8, 0, GL_NEAREST, GL_MODULATE);
+  texture_unit(gl, 1, 22, GL_RGBA, 16, 16, 1, GL_LINEAR, GL_ADD);
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+  gl.Enable(GL_TEXTURE_GEN_S);
+  gl.Enable(GL_TEXTURE_GEN_T);
+  gl.Translatef(0.1f, -0.1f, -4.0f);
+  gl.Rotatef(25.0f, 1.0f, 0.4f, 0.0f);
+  for (int j = 0; j < 8; ++j) {
+    gl.Begin(GL_QUAD_STRIP);
+    for (int i = 0; i <= 16; ++i)
+      for (int e = 0; e < 2; ++e) {
+        const float th = 3.14159f * float(j + e) / 8.0f, ph = 6.28318f * float(i) / 16.0f;
+        const float x = std::sin(th) * std::cos(ph), y = std::cos(th), z = std::sin(th) * std::sin(ph);
+        gl.Normal3f(x, y, z);
+        gl.MultiTexCoord2f(GL_TEXTURE0, float(i) / 8.0f, float(j + e) / 4.0f);
+        gl.Vertex3f(x * 1.2f, y * 1.2f, z * 1.2f);
+      }
+    gl.End();
+  }
+  gl.TexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  gl.TexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+  gl.Disable(GL_LIGHT0);
+  gl.Disable(GL_LIGHTING);
+  gl.Disable(GL_DEPTH_TEST);
+  reset_units(gl);
+}
+
 // Vertex arrays per client active unit: different sizes and types, one
 // unit without an array (its current coordinate), through glDrawArrays,
 // glDrawElements and glArrayElement.
@@ -540,6 +576,7 @@ void add_multitexture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("multitex_four_units_legacy", 64, 64, draw_four_units));
   scenes.push_back(make("multitex_combine_crossbar", 64, 64, draw_combine_crossbar));
   scenes.push_back(make("multitex_texgen_matrix_per_unit", 64, 64, draw_texgen_matrices));
+  scenes.push_back(make("multitex_sphere_map_unit1_lit", 64, 64, draw_sphere_map_unit1));
   scenes.push_back(make("multitex_arrays_client_active", 64, 64, draw_arrays));
   scenes.push_back(make("multitex_immediate_types", 64, 64, draw_immediate_types));
   scenes.push_back(make("multitex_display_lists", 64, 64, draw_lists));
