@@ -28,8 +28,9 @@ class SharedState;
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
 
-// A texture coordinate per unit, each (0, 0, 0, 1) at first.
-using TexCoords = std::array<Vec4, kMaxTextureUnits>;
+// A texture coordinate per unit (the rasterizer's TexCoordSet), each
+// (0, 0, 0, 1) at first.
+using TexCoords = raster::TexCoordSet;
 inline TexCoords initial_texcoords() {
   TexCoords t;
   t.fill({0.0f, 0.0f, 0.0f, 1.0f});
