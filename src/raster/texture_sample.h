@@ -1,12 +1,12 @@
 // Texture sampling and the texture environment as llvmpipe runs Mesa's
-// fixed-function fragment program (ff_fragment_shader.cpp) for one unit:
+// fixed-function fragment program (ff_fragment_shader.cpp) for each unit:
 // the projected coordinates (nir_lower_tex's projector: coord * rcp(q)),
 // llvmpipe's AoS sampler for 8-bit unorm textures with REPEAT and
 // CLAMP_TO_EDGE (lp_bld_sample_aos.c: 8-bit fixed-point weights), the
 // per-quad choice between minification and magnification filters
 // (lp_bld_sample.c lp_build_rho, lp_build_lod_selector), and the legacy
 // environment modes as texstate.c derives them into combiner terms,
-// computed in float.
+// computed in float, unit after unit (TextureUnits).
 #pragma once
 
 #include <GL/gl.h>

@@ -1,5 +1,5 @@
 // GL 1.x texture state (GL 1.5 spec 3.8): texture objects with their images
-// and sampler parameters, and the texture unit's enables, bindings and
+// and sampler parameters, and each texture unit's enables, bindings and
 // environment (GL_TEXTURE_BIT). Images are kept as llvmpipe samples them:
 // every format FixedGL stores is 8-bit unorm per channel (st_choose_format
 // picks R8G8B8A8/X8, L8, A8, I8 or L8A8 for the base and 8-bit sized
