@@ -41,14 +41,15 @@ struct PrimitiveSetup {
   Plane spec[3];       // secondary colour, the same way
   bool spec_constant = false;  // spec[c].a0 is the secondary colour at every pixel
   Plane fog{0.0f, 0.0f, 0.0f};  // fog coordinate * (1/w)
-  // Each textured unit's s, t and q * (1/w), with key.texture only.
-  Plane tex[kMaxTextureUnits][3];
   bool affine = false;  // the colour and fog planes hold the values, not value * (1/w)
   int face = 0;        // 0 front, 1 back: which stencil state applies
   // A triangle whose box is at most kTinyBoxSide pixels each way: bit
   // dy * kTinyBoxSide + dx set when pixel (x0 + dx, y0 + dy) is covered.
   // 0: not computed, the kernels scan the box with the edges.
   uint32_t tiny_cover = 0;
+  // Each textured unit's s, t and q * (1/w), with key.texture only. Last,
+  // after the fields every primitive uses.
+  Plane tex[kMaxTextureUnits][3];
 };
 
 constexpr int kTinyBoxSide = 4;
