@@ -470,6 +470,29 @@ void draw_stippled_clipped_lines(const GLDispatch& gl, int w, int h) {
   reset_units(gl);
 }
 
+// glDrawPixels textured by unit 0 (the drawpixels lowering's constant
+// coordinate) after other units were used. With a second unit enabled
+// (`unit1`) Mesa differs: its fragments get what looks like the quad's
+// position as that unit's coordinate (README, not followed), so no scene
+// draws that.
+void draw_pixels_units(const GLDispatch& gl, int w, int h, bool unit1) {
+  setup_ndc(gl, w, h);
+  clear_all(gl, 0.1f, 0.2f, 0.1f, 1.0f);
+  texture_unit(gl, 2, 23, GL_RGBA, 4, 4, 2, GL_NEAREST, GL_ADD);
+  quad(gl, 3, -0.9f, -0.9f, 0.9f, 0.9f, -1.0f);
+  gl.Disable(GL_TEXTURE_2D);
+  texture_unit(gl, 0, 21, GL_RGBA, 8, 8, 0, GL_NEAREST, GL_MODULATE);
+  gl.MultiTexCoord2f(GL_TEXTURE0, 0.3f, 0.6f);
+  if (unit1) {
+    texture_unit(gl, 1, 22, GL_RGBA, 8, 8, 1, GL_NEAREST, GL_ADD);
+    gl.MultiTexCoord4f(GL_TEXTURE1, 0.7f, 0.2f, 0.0f, 1.0f);
+  }
+  const std::vector<uint8_t> img = image(16, 12, 1, 4);
+  gl.RasterPos2f(-0.5f, -0.5f);
+  gl.DrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  reset_units(gl);
+}
+
 // glPushAttrib(GL_TEXTURE_BIT | GL_ENABLE_BIT) saves every unit: changes
 // to units 1 and 2 and to the active unit are undone by the pop.
 void draw_push_pop(const GLDispatch& gl, int w, int h) {
@@ -583,6 +606,9 @@ void add_multitexture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("multitex_disabled_gap", 64, 64, draw_gap));
   scenes.push_back(make("multitex_lines_points", 64, 64, draw_lines_points));
   scenes.push_back(make("multitex_push_pop", 64, 64, draw_push_pop));
+  scenes.push_back(make("multitex_draw_pixels_unit0", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_pixels_units(gl, w, h, false);
+  }));
   scenes.push_back(make("multitex_stippled_clipped_lines", 64, 64, draw_stippled_clipped_lines));
   scenes.push_back(make("multitex_eight_units", 64, 64, draw_eight_units));
   scenes.push_back(make("multitex_lit_fog_clipped", 64, 64, draw_lit_fog_clipped));

@@ -195,27 +195,155 @@ void index_images(Trace& t, bool map_color = false) {
   }
 }
 
+// I_TO_R/G/B/A maps of 16, 8, 16 and 4 entries (indices wrap at each size)
+// with values inside and beyond [0, 1].
+void index_to_rgba_maps(const GLDispatch& gl) {
+  std::vector<GLfloat> r, g, b, a;
+  for (int i = 0; i < 16; ++i) {
+    r.push_back(float(i) / 15.0f);
+    g.push_back(1.0f - float(i) / 20.0f);
+    b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
+    a.push_back(0.5f + float(i) / 64.0f);
+  }
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
+  gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+}
+
 TEST(PixelMap, ColourIndexImages) {
   expect_same_as_mesa([](Trace& t) {
     const GLDispatch& gl = t.gl;
     index_images(t);  // the default one-entry maps: every index is black
-    std::vector<GLfloat> r, g, b, a;
-    for (int i = 0; i < 16; ++i) {
-      r.push_back(float(i) / 15.0f);
-      g.push_back(1.0f - float(i) / 20.0f);
-      b.push_back(i % 3 == 0 ? 1.5f : 0.33f * float(i % 3));
-      a.push_back(0.5f + float(i) / 64.0f);
-    }
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_R, 16, r.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_G, 8, g.data());  // indices wrap at 8
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_B, 16, b.data());
-    gl.PixelMapfv(GL_PIXEL_MAP_I_TO_A, 4, a.data());
+    index_to_rgba_maps(gl);
     index_images(t);
     // Index shift and offset and GL_MAP_COLOR: st_DrawPixels uploads without them.
     gl.PixelTransferi(GL_INDEX_SHIFT, 1);
     gl.PixelTransferi(GL_INDEX_OFFSET, 3);
     index_images(t, true);
     t.error("after the images");
+  });
+}
+
+// Colour-index texture images (texstore.c through
+// _mesa_unpack_color_index_to_rgba_ubyte): unlike glDrawPixels, the index
+// shift and offset apply; read back with glGetTexImage, for byte, short,
+// float and GL_BITMAP indices, glTexSubImage and a display list.
+TEST(PixelMap, ColourIndexTextures) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    index_to_rgba_maps(gl);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const GLubyte bytes[8] = {0, 1, 5, 9, 14, 15, 200, 77};
+    const GLshort shorts[8] = {-3, 2, 31, 7, 1000, -1, 6, 12};
+    const GLfloat floats[8] = {1.9f, -2.5f, 3.0f, 15.5f, 1e9f, 4.2f, 8.0f, 0.5f};
+    const GLubyte bits[2] = {0xa5, 0x3c};
+    auto readback = [&](const std::string& label) {
+      GLubyte out[32] = {};
+      gl.GetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+      std::string v;
+      for (GLubyte x : out) v += std::to_string(x) + " ";
+      t.note(label, v);
+      t.error(label);
+    };
+    for (int shift : {0, 1, -1}) {
+      gl.PixelTransferi(GL_INDEX_SHIFT, shift);
+      gl.PixelTransferi(GL_INDEX_OFFSET, shift == 0 ? 0 : 3);
+      gl.PixelTransferf(GL_RED_SCALE, shift == 0 ? 1.0f : 0.5f);  // not applied to indices
+      const std::string s = " shift " + std::to_string(shift);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes);
+      readback("ubyte" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB5_A1, 4, 2, 0, GL_COLOR_INDEX, GL_SHORT, shorts);
+      readback("short rgb5_a1" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 4, 2, 0, GL_COLOR_INDEX, GL_FLOAT, floats);
+      readback("float luminance alpha" + s);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_BITMAP, bits);
+      readback("bitmap" + s);
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+      gl.TexSubImage2D(GL_TEXTURE_2D, 0, 1, 0, 3, 2, GL_COLOR_INDEX, GL_BITMAP, bits);
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+      readback("bitmap sub lsb first" + s);
+    }
+    // Mesa reads the indices as one run, across the row padding: 3-wide
+    // rows, 4-byte alignment, both bit orders. (No skipped pixels: Mesa
+    // applies the skips again to its RGBA copy of the indices and reads
+    // past that copy's end.)
+    const GLubyte padded[16] = {1, 2, 3, 99, 4, 5, 6, 98, 7, 8, 9, 97, 10, 11, 12, 96};
+    const GLubyte bit_rows[8] = {0xe1, 0x5a, 0x0f, 0x33, 0x96, 0xc3, 0x18, 0x7e};
+    auto uploads = [&](const std::string& label, bool listed) {
+      // Each upload direct, or compiled into a list (which copies the
+      // pixels as save_TexImage2D does) and called.
+      auto upload = [&](GLsizei w, GLenum type, const GLubyte* pixels) {
+        if (listed) gl.NewList(2, GL_COMPILE);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, 2, 0, GL_COLOR_INDEX, type, pixels);
+        if (listed) gl.EndList(), gl.CallList(2);
+      };
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      upload(3, GL_UNSIGNED_BYTE, padded);
+      readback(label + " padded bytes");
+      for (GLboolean lsb : {GL_FALSE, GL_TRUE}) {
+        gl.PixelStorei(GL_UNPACK_LSB_FIRST, lsb);
+        upload(3, GL_BITMAP, bit_rows);
+        readback(label + " bitmap rows lsb " + std::to_string(lsb));
+      }
+      gl.PixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    };
+    uploads("immediate", false);
+    gl.NewList(1, GL_COMPILE);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 2, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, bytes);
+    gl.EndList();
+    gl.PixelTransferi(GL_INDEX_OFFSET, 5);  // at execution, not compilation
+    gl.CallList(1);
+    readback("from a list");
+    uploads("list", true);
+  });
+}
+
+// glReadPixels through the transfer operations (read_rgba_pixels' float
+// path): scale and bias, GL_MAP_COLOR, both, for every colour format and
+// type and a packed one, on a drawn gradient.
+TEST(PixelMap, ReadPixelsTransfer) {
+  expect_same_as_mesa([](Trace& t) {
+    const GLDispatch& gl = t.gl;
+    corner_gradient_quad(gl, {{0.0f, 0.2f, 1.0f, 0.3f}, {1.0f, 0.5f, 0.0f, 1.0f},
+                              {0.7f, 0.0f, 0.4f, 0.0f}, {0.1f, 0.9f, 0.6f, 0.8f}});
+    std::vector<GLfloat> ramp;
+    for (int i = 0; i < 8; ++i) ramp.push_back(1.0f - float(i) / 9.0f + (i == 3 ? 2.0f : 0.0f));
+    gl.PixelMapfv(GL_PIXEL_MAP_R_TO_R, 8, ramp.data());
+    gl.PixelMapfv(GL_PIXEL_MAP_B_TO_B, 2, ramp.data() + 5);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const GLenum formats[] = {GL_RGBA, GL_RGB, GL_RED, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_BGRA};
+    const GLenum types[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
+                            GL_UNSIGNED_INT, GL_INT, GL_FLOAT};
+    auto read_all = [&](const std::string& label) {
+      for (GLenum f : formats)
+        for (GLenum ty : types) {
+          std::vector<GLubyte> out(4 * 4 * 4 * 4, 0xcd);
+          gl.ReadPixels(3, 5, 4, 4, f, ty, out.data());
+          t.note(label + " " + std::to_string(f) + "/" + std::to_string(ty), hex_values(out));
+        }
+      std::vector<GLubyte> packed(4 * 4 * 4, 0xcd);
+      gl.ReadPixels(3, 5, 4, 4, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, packed.data());
+      t.note(label + " 565", hex_values(packed));
+      gl.ReadPixels(3, 5, 4, 4, GL_RGBA, GL_UNSIGNED_INT_10_10_10_2, packed.data());
+      t.note(label + " 10_10_10_2", hex_values(packed));
+      t.error(label);
+    };
+    read_all("plain");
+    gl.PixelTransferf(GL_RED_SCALE, 1.7f);
+    gl.PixelTransferf(GL_GREEN_BIAS, -0.3f);
+    gl.PixelTransferf(GL_ALPHA_SCALE, 0.5f);
+    gl.PixelTransferf(GL_BLUE_BIAS, 0.25f);
+    read_all("scale and bias");
+    gl.PixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    read_all("scale, bias and maps");
+    gl.PixelTransferf(GL_RED_SCALE, 1.0f);
+    gl.PixelTransferf(GL_GREEN_BIAS, 0.0f);
+    gl.PixelTransferf(GL_ALPHA_SCALE, 1.0f);
+    gl.PixelTransferf(GL_BLUE_BIAS, 0.0f);
+    read_all("maps");
   });
 }
 

@@ -273,7 +273,8 @@ void make_sampler(const TextureObject* t, const TextureUnitState& u, raster::Tex
                u.operand_rgb,  u.operand_alpha, u.rgb_scale,  u.alpha_scale};
 }
 
-// The units that texture this draw (nullptr: none, the untextured kernels).
+}  // namespace
+
 const raster::TextureUnits* texture_samplers(const Context& ctx) {
   raster::TextureUnits& units = ctx.texture_samplers;
   units.enabled = 0;
@@ -286,6 +287,8 @@ const raster::TextureUnits* texture_samplers(const Context& ctx) {
   }
   return units.enabled ? &units : nullptr;
 }
+
+namespace {
 
 // build_texture_transform's texgen: each enabled coordinate the DP4 of the
 // object or eye position with its plane, summed as llvmpipe's lowered

@@ -23,6 +23,9 @@ raster::RasterKey fragment_key(const Context& ctx);
 // incomplete texture leaves the unit disabled). nullptr: the unit does not
 // texture.
 const TextureObject* current_texture(const Context& ctx, int unit);
+// What the kernels need of the units that texture this draw (the
+// context's samplers, refilled), or nullptr: no texturing.
+const raster::TextureUnits* texture_samplers(const Context& ctx);
 
 // Texture coordinate generation that needs eye coordinates
 // (TEXGEN_NEED_EYE_COORD: eye-linear or sphere-map coordinates of a unit
