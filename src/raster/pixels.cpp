@@ -361,7 +361,9 @@ void add_fan_triangle(const DrawTarget& target, const tnl::Viewport& vp, const t
   }
   tnl::ClipVertex polygon[tnl::kMaxClippedVertices];
   bool edges[tnl::kMaxClippedVertices];
-  const int n = tnl::clip_triangle(a, b, c, mask, vp, false, tnl::kAllEdges, polygon, edges);
+  tnl::ClipTexCoords texcoords;  // unused: the quad's vertices carry none
+  const int n =
+      tnl::clip_triangle(a, b, c, mask, vp, false, tnl::kAllEdges, polygon, edges, texcoords);
   for (int i = 2; i < n; ++i) setup_piece(target, polygon[i - 1].win, polygon[i].win, polygon[0].win, pieces);
 }
 
@@ -423,8 +425,8 @@ RasterKey pixel_key(const Context& ctx, PixelKind kind) {
   key.polygon_stipple = false;
   key.polygon_offset = false;
   if (kind == PixelKind::kColor) {
-    key.texture = tnl::texture_sampler(ctx);
-    for (size_t c = 0; c < 4; ++c) key.constant_texcoord[c] = ctx.current.texcoord[c];
+    key.texture = ctx.texcoord_units ? tnl::texture_samplers(ctx) : nullptr;
+    key.constant_texcoords = ctx.current.texcoord;
   }
   if (kind == PixelKind::kStencil || kind == PixelKind::kDepthStencil) {
     key.stencil_test = ctx.draw_buffer->has_stencil();

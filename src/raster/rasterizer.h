@@ -17,13 +17,21 @@ namespace fgl::raster {
 // A vertex after the viewport transform, in the framebuffer's y-down window
 // space; `oow` is 1/w_clip. Colours are already clamped by the vertex stage;
 // `spec` is the secondary colour (GL_SEPARATE_SPECULAR_COLOR only).
+// Each unit's texture coordinate of one vertex.
+using TexCoordSet = std::array<std::array<float, 4>, kMaxTextureUnits>;
+
 struct RasterVertex {
   float x, y, z, oow;
   std::array<float, 4> color;
   std::array<float, 4> spec;
   float fog = 0.0f;  // the fog coordinate (GL_FOG only)
   float point_size = 0.0f;  // with GL_POINT_DISTANCE_ATTENUATION only
-  std::array<float, 4> texcoord{};  // under GL_FEEDBACK or with a texture enabled
+  // The texture coordinates, for the units of Context::texcoord_units only
+  // (the others are undefined: no one reads them); nullptr when no unit's
+  // are kept. Out of line, so that an untextured vertex stays as small as
+  // it was before multitexture (the vertex stage's stores are its cost).
+  const TexCoordSet* texcoords = nullptr;
+  const std::array<float, 4>& texcoord(size_t unit) const { return (*texcoords)[unit]; }
 };
 
 // The per-draw pipeline key: everything setup and the kernels branch on is
@@ -91,13 +99,14 @@ struct RasterKey {
   // GL_TEXTURE_1D/2D with a complete texture: the fragment colour goes
   // through the texture environment (nullptr: the untextured kernels).
   // Points at the context's per-draw sampler, valid for the draw.
-  const TextureSampler* texture = nullptr;
-  // The texture coordinates of textured boxes (fill_run): glDrawPixels'
-  // fragments sample at unit 0's current texture coordinates, which the
-  // drawpixels lowering reads as a constant in place of the varying
-  // (nir_lower_drawpixels lower_texcoord, STATE_CURRENT_ATTRIB TEX0), with
-  // neither the texture matrix nor texgen.
-  std::array<float, 4> constant_texcoord{0.0f, 0.0f, 0.0f, 1.0f};
+  const TextureUnits* texture = nullptr;
+  // The texture coordinates of textured boxes (fill_run), per unit:
+  // glDrawPixels' fragments sample at unit 0's current texture coordinates,
+  // which the drawpixels lowering reads as a constant in place of the
+  // varying (nir_lower_drawpixels lower_texcoord, STATE_CURRENT_ATTRIB TEX0),
+  // with neither the texture matrix nor texgen; the other units' current
+  // ones likewise (not measured against Mesa).
+  TexCoordSet constant_texcoords{};
   // Facing: llvmpipe's ccw_is_frontface and which faces survive culling.
   bool ccw_is_front = false;
   bool draw_front = true;

@@ -1,5 +1,5 @@
 // GL 1.x texture state (GL 1.5 spec 3.8): texture objects with their images
-// and sampler parameters, and the texture unit's enables, bindings and
+// and sampler parameters, and each texture unit's enables, bindings and
 // environment (GL_TEXTURE_BIT). Images are kept as llvmpipe samples them:
 // every format FixedGL stores is 8-bit unorm per channel (st_choose_format
 // picks R8G8B8A8/X8, L8, A8, I8 or L8A8 for the base and 8-bit sized
@@ -85,8 +85,12 @@ struct TexGen {
   std::array<float, 4> object_plane{}, eye_plane{};
 };
 
-// The texture unit (GL_TEXTURE_BIT; the enables also travel with
-// GL_ENABLE_BIT). Only unit 0 exists so far.
+// llvmpipe's fixed-function texture units: Mesa's MaxTextureUnits is
+// MIN2(MaxTextureImageUnits, MaxTextureCoordUnits) = MAX_TEXTURE_COORD_UNITS.
+constexpr int kMaxTextureUnits = 8;
+
+// One texture unit (GL_TEXTURE_BIT; the enables also travel with
+// GL_ENABLE_BIT).
 struct TextureUnitState {
   // S, T, R, Q; S and T planes start as (1,0,0,0) and (0,1,0,0).
   std::array<TexGen, 4> gen = [] {
@@ -112,6 +116,17 @@ struct TextureUnitState {
   std::array<GLenum, 3> operand_rgb{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA};
   std::array<GLenum, 3> operand_alpha{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
   float rgb_scale = 1.0f, alpha_scale = 1.0f;
+  bool enabled() const { return enabled_1d || enabled_2d || enabled_3d; }
+};
+
+// GL_TEXTURE_BIT: every unit's state and glActiveTexture's unit, which
+// glTexEnv, glTexGen, glBindTexture, the texture enables and
+// glMatrixMode(GL_TEXTURE) address.
+struct TextureState {
+  std::array<TextureUnitState, kMaxTextureUnits> unit;
+  int active_unit = 0;
+  TextureUnitState& active() { return unit[size_t(active_unit)]; }
+  const TextureUnitState& active() const { return unit[size_t(active_unit)]; }
 };
 
 // Mesa's texture completeness (texobj.c _mesa_test_texobj_completeness) for
