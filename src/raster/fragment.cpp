@@ -124,20 +124,20 @@ FGL_ALWAYS_INLINE uint32_t shade_fogged(const RasterKey& key, const PrimitiveSet
 // projector, coord * rcp(q); r only for a 3D texture, which reads it.
 // `w`: the pixel's, which its shading has computed already.
 template <bool kFused>
-FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const PrimitiveSetup& s, float fx,
+FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const Plane (&tex)[4], float fx,
                                         float fy, float w) {
-  const float rq = 1.0f / (eval<kFused>(s.tex[2], fx, fy) * w);
+  const float rq = 1.0f / (eval<kFused>(tex[2], fx, fy) * w);
   TexCoord c;
-  c.s = (eval<kFused>(s.tex[0], fx, fy) * w) * rq;
-  c.t = (eval<kFused>(s.tex[1], fx, fy) * w) * rq;
-  c.r = t.reads_r() ? (eval<kFused>(s.tex[3], fx, fy) * w) * rq : 0.0f;
+  c.s = (eval<kFused>(tex[0], fx, fy) * w) * rq;
+  c.t = (eval<kFused>(tex[1], fx, fy) * w) * rq;
+  c.r = t.reads_r() ? (eval<kFused>(tex[3], fx, fy) * w) * rq : 0.0f;
   return c;
 }
 
 template <bool kFused>
-FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const PrimitiveSetup& s, float fx,
-                                        float fy) {
-  return texcoords_at<kFused>(t, s, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy));
+FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const PrimitiveSetup& s,
+                                        const Plane (&tex)[4], float fx, float fy) {
+  return texcoords_at<kFused>(t, tex, fx, fy, s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy));
 }
 
 // The texel of the fragment at (px, py), as floats. The level of detail
@@ -147,8 +147,8 @@ FGL_ALWAYS_INLINE TexCoord texcoords_at(const TextureSampler& t, const Primitive
 // Not followed: the SoA path's blend of both filters for that case
 // (lp_build_sample_mipmap_both); each quad takes one.
 template <bool kFused>
-void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int py,
-                   const TexCoord& c, float (&out)[4]) {
+void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, const Plane (&tex)[4], int px,
+                   int py, const TexCoord& c, float (&out)[4]) {
   auto unpack = [&](uint32_t rgba8) {  // the 8-bit texel as the AoS path returns it
     for (int i = 0; i < 4; ++i) out[i] = float((rgba8 >> (8 * i)) & 0xffu) * (1.0f / 255.0f);
   };
@@ -162,9 +162,9 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   };
   if (!t.needs_lod()) return image(t.level[0], t.mag_filter);
   const float x = float(px & ~1), y = float(py & ~1);
-  const TexCoord tl = texcoords_at<kFused>(t, s, x, y);
-  const TexCoord tr = texcoords_at<kFused>(t, s, x + 1.0f, y);
-  const TexCoord bl = texcoords_at<kFused>(t, s, x, y + 1.0f);
+  const TexCoord tl = texcoords_at<kFused>(t, s, tex, x, y);
+  const TexCoord tr = texcoords_at<kFused>(t, s, tex, x + 1.0f, y);
+  const TexCoord bl = texcoords_at<kFused>(t, s, tex, x, y + 1.0f);
   const LevelOfDetail lod = level_of_detail(t, quad_rho(t, tl, tr, bl));
   if (t.per_quad_filter() && !lod.minified) return image(t.level[0], t.mag_filter);
   if (!t.soa) return unpack(sample_minified(t, lod, c));
@@ -179,8 +179,9 @@ void texture_texel(const TextureSampler& t, const PrimitiveSetup& s, int px, int
   for (int i = 0; i < 4; ++i) out[i] = v.c[i];
 }
 
-// The fragment colour of a textured primitive: the primary colour through
-// the texture environment, then the colour sum and fog as untextured.
+// The fragment colour of a textured primitive: every enabled unit's texel,
+// then the primary colour through the units' environments in order, then
+// the colour sum and fog as untextured.
 template <bool kFused, bool kFlat, bool kSpec>
 FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveSetup& s, int px,
                                           int py, float& alpha) {
@@ -188,10 +189,22 @@ FGL_ALWAYS_INLINE uint32_t shade_textured(const RasterKey& key, const PrimitiveS
   const float w = s.affine ? 1.0f : 1.0f / eval<kFused>(s.w, fx, fy);
   float color[4], spec[3] = {0.0f, 0.0f, 0.0f};
   colors_at<kFused, kFlat, kSpec>(s, fx, fy, w, color, spec);
-  const TextureSampler& t = *key.texture;
-  float texel[4];
-  texture_texel<kFused>(t, s, px, py, texcoords_at<kFused>(t, s, fx, fy, w), texel);
-  apply_texture_env(t, texel, color);
+  const TextureUnits& units = *key.texture;
+  float texel[kMaxTextureUnits][4];
+  for_each_unit(units.enabled, [&](size_t u) {
+    const TextureSampler& t = units.unit[u];
+    texture_texel<kFused>(t, s, s.tex[u], px, py, texcoords_at<kFused>(t, s.tex[u], fx, fy, w),
+                          texel[u]);
+  });
+  if (units.enabled == 1u) {
+    // Unit 0 alone: its GL_PREVIOUS is the primary colour itself (each
+    // environment reads its sources before it writes the result).
+    apply_texture_env(units.unit[0], 0, EnvInputs{texel, 1u, color}, color);
+  } else {
+    const float primary[4] = {color[0], color[1], color[2], color[3]};
+    const EnvInputs in{texel, units.enabled, primary};
+    for_each_unit(units.enabled, [&](size_t u) { apply_texture_env(units.unit[u], u, in, color); });
+  }
   alpha = color[3];
   if (key.fog_mode == kFogNone) return pack_fragment<kSpec>(color, spec);
   return pack_fogged<kFused, kSpec>(key, s, color, spec, fx, fy, w);
@@ -827,11 +840,14 @@ void fill_run(const RasterKey& key, const DrawTarget& target, int row, int x0, i
   s.spec_constant = true;
   // Constant coordinates: no derivatives, so the level of detail is the
   // one llvmpipe computes for a constant (rho 0).
-  const std::array<float, 4>& tc = key.constant_texcoord;
-  s.tex[0] = {tc[0], 0.0f, 0.0f};
-  s.tex[1] = {tc[1], 0.0f, 0.0f};
-  s.tex[2] = {tc[3], 0.0f, 0.0f};
-  s.tex[3] = {tc[2], 0.0f, 0.0f};  // r, read by 3D textures
+  if (key.texture)
+    for_each_unit(key.texture->enabled, [&](size_t u) {
+      const std::array<float, 4>& tc = key.constant_texcoords[u];
+      s.tex[u][0] = {tc[0], 0.0f, 0.0f};
+      s.tex[u][1] = {tc[1], 0.0f, 0.0f};
+      s.tex[u][2] = {tc[3], 0.0f, 0.0f};
+      s.tex[u][3] = {tc[2], 0.0f, 0.0f};  // r, read by 3D textures
+    });
   fill_primitive(key, target, s);
 }
 
