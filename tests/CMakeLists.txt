@@ -48,6 +48,7 @@ add_executable(fixedgl_vs_mesa_tests
   api_errors_test.cpp
   texture_test.cpp
   texture3d_test.cpp
+  depth_texture_test.cpp
   multitexture_test.cpp
   api_state_test.cpp
   fuzz_findings_test.cpp

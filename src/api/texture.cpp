@@ -187,6 +187,7 @@ void set_proxy_image(TextureImage& img, const TextureFormat& f, GLint internal_f
   img = TextureImage{};
   img.internal_format = internal_format;
   img.base_format = f.base_format;
+  img.storage_format = f.internal_format;
   img.width = e.width;
   img.height = e.height;
   img.depth = e.depth;
@@ -215,6 +216,18 @@ void maybe_generate_mipmaps(Context& ctx, TextureObject& t, int level) {
   if (!raster::generate_mipmaps(t)) ctx.record_error(GL_OUT_OF_MEMORY);
 }
 
+// st_choose_format: an unsized depth format whose data a pipe format
+// matches exactly (a memcpy upload) is stored in that format, Z16 for
+// unsigned shorts and Z32_UNORM for unsigned ints.
+GLint storage_format(GLint internal_format, const raster::ClientImage& image) {
+  if (internal_format != GL_DEPTH_COMPONENT || image.format != GL_DEPTH_COMPONENT ||
+      image.unpack.swap_bytes)
+    return internal_format;
+  if (image.type == GL_UNSIGNED_SHORT) return GL_DEPTH_COMPONENT16;
+  if (image.type == GL_UNSIGNED_INT) return GL_DEPTH_COMPONENT32;
+  return internal_format;
+}
+
 void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint internal_format,
                const Extent& e, GLint border, raster::ClientImage image) {
   if (texture_dimensions(target) != dims) return ctx.record_error(GL_INVALID_ENUM);
@@ -224,7 +237,7 @@ void tex_image(Context& ctx, GLenum target, int dims, GLint level, GLint interna
   api::flush_vertices(ctx);
   TextureObject& t = *target_object(ctx, target);
   TextureImage& img = t.images[size_t(level)];
-  const TextureFormat& f = *find_texture_format(internal_format);
+  const TextureFormat& f = *find_texture_format(storage_format(internal_format, image));
   const bool legal = legal_dimensions(dims, level, e, border);
   const bool fits = size_fits(dims, f, e);
   if (is_proxy(target)) {
@@ -268,7 +281,7 @@ void tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, const Off
   image.width = e.width;
   image.height = e.height;
   image.depth = e.depth;
-  raster::store_texture_image(ctx, *find_texture_format(img.internal_format), image, o, img);
+  raster::store_texture_image(ctx, *image_format(img), image, o, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
 }
@@ -316,7 +329,7 @@ void copy_tex_sub_image(Context& ctx, GLenum target, int dims, GLint level, cons
   if (width == 0 || height == 0) return;
   api::flush_vertices(ctx);
   raster::flush_bitmap_cache(ctx);
-  raster::copy_texture_image(ctx, *find_texture_format(img.internal_format), x, y, width, height,
+  raster::copy_texture_image(ctx, *image_format(img), x, y, width, height,
                              o, img);
   maybe_generate_mipmaps(ctx, t, level);
   changed(ctx, t);
@@ -536,7 +549,7 @@ void get_tex_parameter_entry(GLenum target, GLenum pname, T* params) {
 
 // _mesa_GetTexLevelParameteriv for 1D, 2D and 3D images.
 bool get_level_parameter(const TextureImage& img, GLenum pname, GLint& out) {
-  const TextureFormat* f = img.defined() || img.base_format ? find_texture_format(img.internal_format) : nullptr;
+  const TextureFormat* f = img.defined() || img.base_format ? image_format(img) : nullptr;
   if (!f) {
     switch (pname) {
       case GL_TEXTURE_WIDTH: case GL_TEXTURE_HEIGHT: case GL_TEXTURE_BORDER:

@@ -1,5 +1,7 @@
 #include "raster/texture_depth.h"
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -83,6 +85,13 @@ float element_value(GLenum type, uint32_t u, bool& clamp) {
   }
 }
 
+// lp_build_clamped_float_to_unsigned_norm for 32 bits: scaled by 2^31,
+// truncated, then rescaled from 2^32 to 2^32 - 1 by subtracting the top bit.
+uint32_t float_to_unorm32(float f) {
+  const uint32_t r = uint32_t(_mm_cvttss_si64(_mm_set_ss(f * 2147483648.0f)));
+  return (r << 1) - (r >> 31);
+}
+
 // One client element as the texture's depth value.
 uint32_t unpack_depth(const PixelModeState& pm, const TextureFormat& f, GLenum type,
                       const uint8_t* p, bool swap) {
@@ -107,7 +116,7 @@ uint32_t unpack_depth(const PixelModeState& pm, const TextureFormat& f, GLenum t
     d = d * pm.depth_scale + pm.depth_bias;
     clamp = true;
   }
-  if (clamp) d = d < 0.0f ? 0.0f : (d > 1.0f ? 1.0f : d);  // CLAMP: NaN stays NaN
+  if (clamp) d = numerics::clamp01(d);  // CLAMP (util/macros.h): NaN to 0
   if (f.depth_float) return float_bits(d);
   // (GLuint)/(GLushort) casts; NaN truncates to 0 as x86-64 does it.
   if (bits == 16) return numerics::truncate_to_uint(d * 65535.0f) & 0xffffu;
@@ -138,6 +147,13 @@ void put(uint8_t* dst, T v, bool swap) {
   std::memcpy(dst, b, sizeof(T));
 }
 
+// get_tex_memcpy: the format's own type, unswapped, is copied as stored.
+bool copies_as_stored(const TextureFormat& f, GLenum type, bool swap) {
+  if (swap || f.stencil) return false;
+  if (f.depth_float) return type == GL_FLOAT;
+  return (f.depth == 16 && type == GL_UNSIGNED_SHORT) || (f.depth == 32 && type == GL_UNSIGNED_INT);
+}
+
 // _mesa_pack_depth_span for one value (depth scale and bias applied first,
 // unclamped, as _mesa_scale_and_bias_depth leaves them).
 void pack_depth(const PixelModeState& pm, float d, GLenum type, bool swap, uint8_t* dst) {
@@ -151,7 +167,7 @@ void pack_depth(const PixelModeState& pm, float d, GLenum type, bool swap, uint8
       break;
     case GL_SHORT: put(dst, int16_t((numerics::truncate_to_int(65535.0f * d) - 1) / 2), swap); break;
     case GL_UNSIGNED_INT: put(dst, numerics::truncate_to_uint(double(d) * 4294967295.0), swap); break;
-    case GL_INT: put(dst, int32_t(numerics::truncate_to_int(float(2147483647.0 * double(d)))), swap); break;
+    case GL_INT: put(dst, int32_t(_mm_cvttsd_si32(_mm_set_sd(2147483647.0 * double(d)))), swap); break;
     case kUnsignedInt24_8:
       put(dst, numerics::truncate_to_uint(double(d) * double(0xffffff)) << 8, swap);
       break;
@@ -194,11 +210,12 @@ void copy_depth_texture_image(const Context& ctx, const TextureFormat& format, i
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const int64_t wx = int64_t(src_x) + i, wy = int64_t(src_y) + j;
-      uint32_t z = 0;
-      if (fb && fb->has_depth() && wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height) {
-        const size_t idx = size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx);
-        z = z16 ? fb->depth16[idx] : fb->depth32[idx] & 0xffffffu;
-      }
+      // _mesa_clip_copytexsubimage: texels whose source lies outside the
+      // buffer are not written.
+      if (!fb || !fb->has_depth() || wx < 0 || wy < 0 || wx >= fb->width || wy >= fb->height)
+        continue;
+      const size_t idx = size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx);
+      uint32_t z = z16 ? fb->depth16[idx] : fb->depth32[idx] & 0xffffffu;
       // The same bits are copied (util_try_blit_via_copy_region); other
       // formats go through the blitter's depth-writing shader: the texel as
       // a float, stored as fragment depth is.
@@ -207,7 +224,7 @@ void copy_depth_texture_image(const Context& ctx, const TextureFormat& format, i
         z = format.depth_float   ? float_bits(f)
             : format.depth == 16 ? numerics::float_to_z16(f)
             : format.depth == 24 ? numerics::float_to_z24(f)
-                                 : numerics::truncate_to_uint(double(f) * 4294967295.0);
+                                 : float_to_unorm32(f);
       }
       img.texels[img.index(at.x + i, at.y + j, at.z)] = z;
     }
@@ -215,15 +232,19 @@ void copy_depth_texture_image(const Context& ctx, const TextureFormat& format, i
 
 void get_depth_texture_image(const Context& ctx, const TextureImage& img,
                              const PixelStoreState& pack, GLenum type, void* pixels) {
-  const TextureFormat* f = find_texture_format(img.internal_format);
+  const TextureFormat* f = image_format(img);
   if (!pixels || !f) return;
   const size_t bytes = pixel_bytes(type);
   uint8_t* out = static_cast<uint8_t*>(pixels);
+  const bool copy = copies_as_stored(*f, type, pack.swap_bytes);
   for (int k = 0; k < img.depth; ++k) {
     const ImageLayout l = image_layout(slice_store(pack, img.height, k), img.width, bytes);
     for (int j = 0; j < img.height; ++j)
       for (int i = 0; i < img.width; ++i)
-        pack_depth(ctx.pixel_mode, depth_to_float(img.texels[img.index(i, j, k)], *f), type,
+        if (copy)
+          std::memcpy(out + l.offset(i, j), &img.texels[img.index(i, j, k)], bytes);
+        else
+          pack_depth(ctx.pixel_mode, depth_to_float(img.texels[img.index(i, j, k)], *f), type,
                    pack.swap_bytes, out + l.offset(i, j));
   }
 }

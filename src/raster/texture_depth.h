@@ -17,8 +17,8 @@ void store_depth_texture_image(const Context& ctx, const TextureFormat& format,
                                const ClientImage& image, const TexelOffset& at, TextureImage& img);
 
 // glCopyTexImage/glCopyTexSubImage of the read framebuffer's depth: the
-// blit st_CopyTexSubImage asks for. Pixels outside the framebuffer read as
-// zero.
+// blit st_CopyTexSubImage asks for. Texels whose source is outside the
+// framebuffer are left as they are.
 void copy_depth_texture_image(const Context& ctx, const TextureFormat& format, int src_x,
                               int src_y, int width, int height, const TexelOffset& at,
                               TextureImage& img);

@@ -234,6 +234,7 @@ bool generate_mipmaps(TextureObject& t) {
     dst.depth = d;
     dst.internal_format = src.internal_format;
     dst.base_format = src.base_format;
+    dst.storage_format = src.storage_format;
     try {
       dst.texels.assign(size_t(w) * size_t(h) * size_t(d), 0u);
     } catch (const std::bad_alloc&) {

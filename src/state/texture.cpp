@@ -78,6 +78,7 @@ constexpr TextureFormat kTextureFormats[] = {
     {0x8CAC, GL_DEPTH_COMPONENT, 0, 0, 0, 0, 0, 0, 32, 0, true},  // GL_DEPTH_COMPONENT32F
     {0x88F0, kDepthStencilBase, 0, 0, 0, 0, 0, 0, 24, 8},         // GL_DEPTH24_STENCIL8
     {0x8CAD, kDepthStencilBase, 0, 0, 0, 0, 0, 0, 32, 8, true},   // GL_DEPTH32F_STENCIL8
+    {kDepthStencilBase, kDepthStencilBase, 0, 0, 0, 0, 0, 0, 24, 8},  // GL_DEPTH_STENCIL
 };
 
 int levels_for(int size) {
@@ -99,6 +100,10 @@ const TextureFormat* find_texture_format(GLint internal_format) {
   for (const TextureFormat& f : kTextureFormats)
     if (f.internal_format == internal_format) return &f;
   return nullptr;
+}
+
+const TextureFormat* image_format(const TextureImage& img) {
+  return find_texture_format(img.storage_format ? img.storage_format : img.internal_format);
 }
 
 int texture_dimensions(GLenum target) {
@@ -139,7 +144,8 @@ bool texture_complete(const TextureObject& t) {
     const int d = dims == 3 ? minify(base.depth, n) : 1;
     const TextureImage& img = t.images[size_t(level)];
     if (!img.defined() || img.width != w || img.height != h || img.depth != d ||
-        img.internal_format != base.internal_format || img.border != base.border)
+        img.internal_format != base.internal_format || img.border != base.border ||
+        img.storage_format != base.storage_format)
       return false;
   }
   return true;

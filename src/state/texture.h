@@ -59,10 +59,17 @@ inline bool is_depth_base(GLenum base_format) {
 // The table of internal formats; nullptr for one FixedGL does not take.
 const TextureFormat* find_texture_format(GLint internal_format);
 
+struct TextureImage;
+// The format an image is stored in (see TextureImage::storage_format).
+const TextureFormat* image_format(const TextureImage& img);
+
 struct TextureImage {
   int width = 0, height = 0, depth = 1, border = 0;
   GLint internal_format = 1;  // as given (Mesa reports 1..4 as given)
   GLenum base_format = 0;     // 0: no image at this level
+  // The table row of the format llvmpipe stores it in: the internal format,
+  // or for an unsized depth one the sized format its data matched.
+  GLint storage_format = 0;
   // RGBA8 (or the depth value of a depth texture), slice 0 and row 0
   // first, border excluded.
   std::vector<uint32_t> texels;

@@ -262,7 +262,7 @@ void make_sampler(const TextureObject* t, const TextureUnitState& u, raster::Tex
   s.border = border_color(t->params.border_color, img.base_format);
   // A depth texture: the SoA path always (no 8-bit unorm format), and
   // the environment sees its depth mode as the base format (texstate.c).
-  const TextureFormat* format = find_texture_format(img.internal_format);
+  const TextureFormat* format = image_format(img);
   s.depth_bits = is_depth_base(img.base_format) && format ? format->depth : 0;
   s.depth_float = s.depth_bits && format->depth_float;
   s.shadow = s.depth_bits && t->params.compare_mode == GL_COMPARE_R_TO_TEXTURE;
