@@ -154,6 +154,21 @@ bool copies_as_stored(const TextureFormat& f, GLenum type, bool swap) {
   return (f.depth == 16 && type == GL_UNSIGNED_SHORT) || (f.depth == 32 && type == GL_UNSIGNED_INT);
 }
 
+// _mesa_float_to_half: round to nearest even, infinities and NaN kept.
+uint16_t float_to_half(float f) {
+  const uint32_t x = float_bits(f);
+  const uint16_t sign = uint16_t((x >> 16) & 0x8000u);
+  const uint32_t a = x & 0x7fffffffu;
+  if (a >= 0x7f800000u) return uint16_t(sign | 0x7c00u | (a > 0x7f800000u ? 0x200u : 0u));
+  if (a >= 0x477ff000u) return uint16_t(sign | 0x7c00u);  // rounds past 65504
+  if (a < 0x38800000u)  // below 2^-14: a subnormal half, in units of 2^-24
+    return uint16_t(sign | uint16_t(std::nearbyint(std::fabs(f) * 16777216.0f)));
+  uint32_t h = (a - 0x38000000u) >> 13;
+  const uint32_t rest = a & 0x1fffu;
+  if (rest > 0x1000u || (rest == 0x1000u && (h & 1u))) ++h;
+  return uint16_t(sign | h);
+}
+
 // _mesa_pack_depth_span for one value (depth scale and bias applied first,
 // unclamped, as _mesa_scale_and_bias_depth leaves them).
 void pack_depth(const PixelModeState& pm, float d, GLenum type, bool swap, uint8_t* dst) {
@@ -171,13 +186,7 @@ void pack_depth(const PixelModeState& pm, float d, GLenum type, bool swap, uint8
     case kUnsignedInt24_8:
       put(dst, numerics::truncate_to_uint(double(d) * double(0xffffff)) << 8, swap);
       break;
-    case kHalfFloat: {  // _mesa_float_to_half: round to nearest even
-      const _Float16 h = _Float16(d);
-      uint16_t bits;
-      std::memcpy(&bits, &h, 2);
-      put(dst, bits, swap);
-      break;
-    }
+    case kHalfFloat: put(dst, float_to_half(d), swap); break;
     default: put(dst, d, swap); break;
   }
 }

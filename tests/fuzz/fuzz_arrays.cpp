@@ -548,36 +548,58 @@ void op_pixel_map(Harness& h) {
   }
 }
 
-// glTexImage1D/2D, glTexSubImage1D/2D and glGetTexImage with images sized
-// for the unpack or pack state and the level's size (between glBegin and
-// glEnd the state cannot be asked and the calls fail without touching
-// memory: no image then), bad targets, levels, formats and borders too.
+// glTexImage1D/2D, glTexSubImage1D/2D, glCopyTexImage1D/2D and
+// glGetTexImage with images sized for the unpack or pack state and the
+// level's size (between glBegin and glEnd the state cannot be asked and the
+// calls fail without touching memory: no image then), bad targets, levels,
+// formats and borders too; colour and depth (GL 1.4) internal formats and
+// the depth textures' parameters.
 void op_tex_image(Harness& h) {
   Input& in = h.in;
   static const GLenum kTargets[] = {GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_2D,
                                     GL_PROXY_TEXTURE_1D, 0x1234, GL_TEXTURE_2D};
-  static const GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA,
-                                    GL_INTENSITY, GL_RGBA4, GL_RGB5_A1, GL_RGB10_A2, 3, 0x1234,
-                                    GL_RGBA8};
+  static const GLint kInternal[] = {
+      GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY, GL_RGBA4,
+      GL_RGB5_A1, GL_RGB10_A2, 3, 0x1234, GL_RGBA8, GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT16,
+      GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32, 0x8CAC /* GL_DEPTH_COMPONENT32F */,
+      0x88F0 /* GL_DEPTH24_STENCIL8 */, 0x8CAD /* GL_DEPTH32F_STENCIL8 */,
+      0x84F9 /* GL_DEPTH_STENCIL */};
   static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
                                     GL_ALPHA, GL_RED, GL_COLOR_INDEX, GL_DEPTH_COMPONENT,
-                                    0x1234, GL_RGBA, GL_RGBA};
+                                    0x1234, GL_RGBA, GL_RGBA, GL_DEPTH_COMPONENT,
+                                    0x84F9 /* GL_DEPTH_STENCIL */, GL_STENCIL_INDEX};
   static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT,
                                   GL_UNSIGNED_INT, GL_FLOAT, GL_BITMAP, GL_UNSIGNED_SHORT_4_4_4_4,
                                   GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_INT_8_8_8_8_REV, 0x1234,
-                                  GL_UNSIGNED_BYTE};
+                                  GL_UNSIGNED_BYTE, GL_INT, 0x140B /* GL_HALF_FLOAT */,
+                                  0x84FA /* GL_UNSIGNED_INT_24_8 */,
+                                  0x8DAD /* GL_FLOAT_32_UNSIGNED_INT_24_8_REV */};
+  static const GLenum kParams[][2] = {
+      {GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_LINEAR}, {GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER},
+      {GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE}, {GL_TEXTURE_COMPARE_MODE, GL_NONE},
+      {GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL}, {GL_TEXTURE_COMPARE_FUNC, 0x1234},
+      {GL_DEPTH_TEXTURE_MODE, GL_ALPHA}, {GL_DEPTH_TEXTURE_MODE, GL_RGBA}};
+  constexpr auto count = [](const auto& table) { return int(sizeof table / sizeof table[0]); };
   const GLenum target = kTargets[in.below(6)];
   const GLint level = GLint(in.below(16)) - 2;
-  const GLint internal = kInternal[in.below(12)];
-  const GLenum format = kFormats[in.below(12)], type = kTypes[in.below(12)];
+  const GLint internal = kInternal[in.below(count(kInternal))];
+  const GLenum format = kFormats[in.below(count(kFormats))];
+  const GLenum type = kTypes[in.below(count(kTypes))];
   const GLsizei w = GLsizei(in.below(70)) - 2, hgt = GLsizei(in.below(70)) - 2;
   const GLint x = GLint(in.below(40)) - 8, y = GLint(in.below(40)) - 8;
   const GLint border = in.chance(8) ? GLint(in.below(3)) : 0;
   const bool one_d = target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D;
   const bool can_ask = can_ask_state(h);
-  const int kind = int(in.below(5));
+  const int kind = int(in.below(6));
   const bool no_image = in.chance(16);
   h.expect(outside_only(h, kAnyError));
+  if (kind == 5) {  // glCopyTexImage from the colour or depth buffer
+    if (one_d)
+      glCopyTexImage1D(target, level, GLenum(internal), x, y, w, border);
+    else
+      glCopyTexImage2D(target, level, GLenum(internal), x, y, w, hgt, border);
+    return;
+  }
   if (kind == 4) {  // glGetTexImage into a buffer for the level's size
     const GLenum read_target = one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D;
     GLint lw = 0, lh = 0;
@@ -613,11 +635,11 @@ void op_tex_image(Harness& h) {
         glTexSubImage2D(target, level, x, y, w, hgt, format, type, pixels);
       break;
     case 2: glBindTexture(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D, in.below(4)); break;
-    default:
-      glTexParameteri(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D,
-                      in.chance(2) ? GL_TEXTURE_MIN_FILTER : GL_TEXTURE_WRAP_S,
-                      in.chance(2) ? GL_NEAREST_MIPMAP_LINEAR : GL_CLAMP_TO_BORDER);
+    default: {
+      const GLenum* p = kParams[in.below(count(kParams))];
+      glTexParameteri(one_d ? GL_TEXTURE_1D : GL_TEXTURE_2D, p[0], GLint(p[1]));
       break;
+    }
   }
 }
 
@@ -628,7 +650,7 @@ void op_tex_image(Harness& h) {
 void op_tex_image_3d(Harness& h) {
   Input& in = h.in;
   static const GLenum kTargets[] = {GL_TEXTURE_3D, GL_PROXY_TEXTURE_3D, GL_TEXTURE_2D, 0x1234};
-  static const GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_INTENSITY8, GL_RGBA4, 0x1234};
+  static const GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_INTENSITY8, GL_RGBA4, GL_DEPTH_COMPONENT24};
   static const GLenum kFormats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_DEPTH_COMPONENT, 0x1234, GL_RGBA};
   static const GLenum kTypes[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT_4_4_4_4, GL_BITMAP,
                                   0x1234, GL_UNSIGNED_BYTE};
