@@ -560,8 +560,9 @@ void draw_lit_fog_clipped(const GLDispatch& gl, int w, int h) {
   reset_units(gl);
 }
 
-// Mipmaps on unit 1 only, with a level-of-detail bias per unit.
-void draw_mipmap_unit1(const GLDispatch& gl, int w, int h) {
+// Mipmaps on unit 1 only, with a level-of-detail bias per unit and one of
+// the texture object's.
+void draw_mipmap_unit1(const GLDispatch& gl, int w, int h, float bias) {
   setup_frustum(gl, w, h, 0.5, 0.5, 1.0, 50.0);
   clear_all(gl, 0.1f, 0.1f, 0.1f, 1.0f);
   texture_unit(gl, 0, 21, GL_RGBA, 8, 8, 0, GL_NEAREST, GL_MODULATE);
@@ -573,6 +574,9 @@ void draw_mipmap_unit1(const GLDispatch& gl, int w, int h) {
   gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD);
   gl.TexEnvf(0x8500, 0x8501, 0.75f);  // GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS
+  // The object's own bias (GL 1.4), added to the unit's; neither 0.3 nor
+  // -0.1234 is a multiple of 1/256, which Mesa rounds them to.
+  gl.TexParameterf(GL_TEXTURE_2D, 0x8501, bias);
   gl.Enable(GL_TEXTURE_2D);
   gl.Begin(GL_QUADS);
   const float xs[4] = {-1, 1, 1, -1}, zs[4] = {-1.5f, -1.5f, -30, -30};
@@ -583,6 +587,7 @@ void draw_mipmap_unit1(const GLDispatch& gl, int w, int h) {
   }
   gl.End();
   gl.TexEnvf(0x8500, 0x8501, 0.0f);
+  gl.TexParameterf(GL_TEXTURE_2D, 0x8501, 0.0f);
   gl.TexParameteri(GL_TEXTURE_2D, 0x8191, GL_FALSE);
   reset_units(gl);
 }
@@ -655,6 +660,8 @@ void add_multitexture_scenes(std::vector<Scene>& scenes) {
   scenes.push_back(make("multitex_stippled_clipped_lines", 64, 64, draw_stippled_clipped_lines));
   scenes.push_back(make("multitex_eight_units", 64, 64, draw_eight_units));
   scenes.push_back(make("multitex_lit_fog_clipped", 64, 64, draw_lit_fog_clipped));
-  scenes.push_back(make("multitex_mipmap_lod_bias_unit1", 64, 64, draw_mipmap_unit1));
+  for (float bias : {0.0f, 0.3f, -0.1234f, 40.0f})
+    scenes.push_back(make("multitex_mipmap_lod_bias_unit1_object_" + std::to_string(int(bias * 10000)), 64, 64,
+                          [bias](const GLDispatch& gl, int w, int h) { draw_mipmap_unit1(gl, w, h, bias); }));
   scenes.push_back(make("multitex_with_3d_unit", 64, 64, draw_with_3d_unit));
 }

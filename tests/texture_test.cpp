@@ -253,6 +253,20 @@ TEST(TextureVsMesa, ParametersAndEnvironment) {
     const float border[4] = {0.25f, -1.0f, 2.0f, 0.5f};
     t.gl.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
     t.error("good parameters");
+    // GL 1.4's per-object GL_TEXTURE_LOD_BIAS: kept as given, read back as is.
+    for (float bias : {0.3f, -123.456f, 20.0f}) {
+      t.gl.TexParameterf(GL_TEXTURE_2D, 0x8501, bias);
+      GLfloat f = 0.0f;
+      GLint i = 0;
+      t.gl.GetTexParameterfv(GL_TEXTURE_2D, 0x8501, &f);
+      t.gl.GetTexParameteriv(GL_TEXTURE_2D, 0x8501, &i);
+      t.note("lod bias", float_bits(f) + " " + std::to_string(i));
+    }
+    t.gl.TexParameteri(GL_TEXTURE_2D, 0x8501, -3);
+    GLfloat lod_bias = 0.0f;
+    t.gl.GetTexParameterfv(GL_TEXTURE_2D, 0x8501, &lod_bias);
+    t.note("integer lod bias", float_bits(lod_bias));
+    t.error("lod bias");
     t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     t.error("mipmap mag filter", GL_INVALID_ENUM);
     t.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_LINEAR);

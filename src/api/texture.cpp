@@ -411,6 +411,7 @@ void tex_parameter(Context& ctx, GLenum target, GLenum pname, const float* p) {
                                             numerics::clamp01(p[2]), numerics::clamp01(p[3])});
     case GL_TEXTURE_PRIORITY: return set_param(ctx, t, tp.priority, numerics::clamp01(p[0]));
     case kTextureMinLod: return set_param(ctx, t, tp.min_lod, p[0]);
+    case kTextureLodBias: return set_param(ctx, t, tp.lod_bias, p[0]);
     case kTextureMaxLod: return set_param(ctx, t, tp.max_lod, p[0]);
     case kTextureBaseLevel: {
       const int v = numerics::truncate_to_int(p[0]);
@@ -471,6 +472,7 @@ bool get_tex_parameter(const TextureObject& t, GLenum pname, float* out, int& co
     case GL_TEXTURE_PRIORITY: out[0] = p.priority; return true;
     case GL_TEXTURE_RESIDENT: out[0] = 1.0f; return true;
     case kTextureMinLod: out[0] = p.min_lod; return true;
+    case kTextureLodBias: out[0] = p.lod_bias; return true;
     case kTextureMaxLod: out[0] = p.max_lod; return true;
     case kTextureBaseLevel: out[0] = float(p.base_level); return true;
     case kTextureMaxLevel: out[0] = float(p.max_level); return true;

@@ -63,6 +63,7 @@ struct TextureParams {
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
   std::array<float, 4> border_color{0.0f, 0.0f, 0.0f, 0.0f};
   float min_lod = -1000.0f, max_lod = 1000.0f;
+  float lod_bias = 0.0f;  // GL 1.4's per-object bias, as given
   int base_level = 0, max_level = 1000;
   float priority = 1.0f;
   bool generate_mipmap = false;

@@ -241,6 +241,12 @@ std::array<float, 4> border_color(const std::array<float, 4>& given, GLenum base
 }
 
 // One unit's sampler and environment for texture `t`.
+// util_quantize_lod_bias: clamped to [-16, 16], rounded to 1/256.
+float quantize_lod_bias(float lod) {
+  lod = lod < -16.0f ? -16.0f : (lod > 16.0f ? 16.0f : lod);
+  return std::round(lod * 256.0f) / 256.0f;
+}
+
 void make_sampler(const TextureObject* t, const TextureUnitState& u, raster::TextureSampler& s) {
   const int base = t->params.base_level;
   const TextureImage& img = t->images[size_t(base)];
@@ -267,7 +273,9 @@ void make_sampler(const TextureObject* t, const TextureUnitState& u, raster::Tex
   // non-negative; the flags only matter when a level of detail is computed.
   s.min_lod = std::fmax(t->params.min_lod, 0.0f);
   s.max_lod = t->params.max_lod;
-  s.lod_bias = u.lod_bias;
+  // st_convert_sampler: the object's bias plus the unit's, each quantized
+  // as Mesa stores them (util_quantize_lod_bias).
+  s.lod_bias = quantize_lod_bias(t->params.lod_bias) + quantize_lod_bias(u.lod_bias);
   const bool lod = s.mip_filter != GL_NONE || s.min_filter != s.mag_filter;
   s.min_max_lod_equal = lod && s.min_lod == s.max_lod;
   s.apply_min_lod = lod && !s.min_max_lod_equal && s.min_lod > 0.0f;
