@@ -91,7 +91,8 @@ bool legal_dimensions(int dims, int level, const Extent& e, int border) {
 // The bytes of one texel of the format llvmpipe stores: the components'
 // bits rounded up to a power of two (R8G8B8X8 for RGB, L8, B5G5R5X1, ...).
 uint64_t texel_bytes(const TextureFormat& f) {
-  const int bits = f.red + f.green + f.blue + f.alpha + f.luminance + f.intensity + f.depth + f.stencil;
+  const int bits =
+      f.red + f.green + f.blue + f.alpha + f.luminance + f.intensity + f.depth + f.stencil;
   uint64_t bytes = 1;
   while (bytes * 8 < uint64_t(bits)) bytes *= 2;
   return bytes;
@@ -117,12 +118,10 @@ bool size_fits(int dims, const TextureFormat& f, Extent e) {
   return total <= kMaxTextureBytes;
 }
 
-constexpr GLenum kDepthStencil = 0x84F9;
-
 // texture_formats_agree: colour internal formats take colour (or index)
 // data only, depth ones depth (or depth-stencil) data only.
 bool formats_agree(GLenum base_format, GLenum format) {
-  const bool depth_data = format == GL_DEPTH_COMPONENT || format == kDepthStencil;
+  const bool depth_data = format == GL_DEPTH_COMPONENT || format == kDepthStencilBase;
   if (is_depth_base(base_format)) return depth_data;
   return !depth_data && format != GL_STENCIL_INDEX;
 }
@@ -931,7 +930,7 @@ FGL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum form
   // getteximage_error_check: the data's kind must be the texture's (depth
   // data of a depth texture, not depth-stencil); no colour indices.
   const GLenum base = img.defined() ? img.base_format : GL_RGBA;
-  if (!formats_agree(base, format) || format == GL_COLOR_INDEX || format == kDepthStencil)
+  if (!formats_agree(base, format) || format == GL_COLOR_INDEX || format == kDepthStencilBase)
     return ctx->record_error(GL_INVALID_OPERATION);
   if (!img.defined()) return;
   const PixelStoreState pack = image_store(ctx->pack, texture_dimensions(target));

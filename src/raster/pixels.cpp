@@ -65,6 +65,8 @@ bool buffers_exist(const Framebuffer* fb, PixelKind kind) {
   }
 }
 
+}  // namespace
+
 int base_type_bytes(GLenum type) {
   switch (type) {
     case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
@@ -72,6 +74,8 @@ int base_type_bytes(GLenum type) {
     default: return 4;
   }
 }
+
+namespace {
 
 int components_of(GLenum format) {
   if (format == kRG || format == GL_LUMINANCE_ALPHA) return 2;
@@ -87,6 +91,8 @@ size_t pixel_bytes(GLenum format, GLenum type) {
   if (type == kFloat32UnsignedInt24_8Rev) return 8;
   return size_t(components_of(format) * base_type_bytes(type));
 }
+
+}  // namespace
 
 // An unsigned element of `bytes` bytes, byte-swapped under GL_UNPACK_SWAP_BYTES.
 uint32_t read_unsigned(const uint8_t* p, int bytes, bool swap) {
@@ -108,6 +114,8 @@ float half_to_float(uint16_t h) {
   else v = std::ldexp(float(mantissa | 0x400), exponent - 25);
   return (h & 0x8000) ? -v : v;
 }
+
+namespace {
 
 // lp_build_unsigned_norm_to_float for an n-bit unorm texel: one multiply by
 // the float reciprocal up to 24 bits; 32-bit texels keep their top 23 bits.

@@ -54,6 +54,12 @@ uint32_t shifted_index(const PixelModeState& pm, uint32_t index);
 // offset, through the I_TO_* maps, clamped to bytes; no scale, bias or
 // GL_MAP_COLOR.
 std::array<float, 4> client_index_color(const Context& ctx, const ClientImage& image, int i, int j);
+// Elements of client images: the bytes of one element of a base type (2
+// for GL_HALF_FLOAT), an unsigned element of `bytes` bytes swapped under
+// GL_UNPACK_SWAP_BYTES, and a half float's value.
+int base_type_bytes(GLenum type);
+uint32_t read_unsigned(const uint8_t* p, int bytes, bool swap);
+float half_to_float(uint16_t h);
 // The bytes an image spans from its first pixel under its unpack state.
 size_t client_image_bytes(const ClientImage& image);
 

@@ -23,44 +23,11 @@ uint32_t float_bits(float f) {
   return u;
 }
 
-int element_bytes(GLenum type) {
-  switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: case kHalfFloat: return 2;
-    default: return 4;
-  }
-}
-
 // The bytes of one client pixel of depth (or depth-stencil) data.
 size_t pixel_bytes(GLenum type) {
   if (type == kUnsignedInt24_8) return 4;
   if (type == kFloat32UnsignedInt24_8Rev) return 8;  // the float, then the stencil word
-  return size_t(element_bytes(type));
-}
-
-uint32_t read_element(const uint8_t* p, int bytes, bool swap) {
-  uint8_t b[4] = {0, 0, 0, 0};
-  std::memcpy(b, p, size_t(bytes));
-  if (swap)
-    for (int i = 0; i < bytes / 2; ++i) std::swap(b[i], b[bytes - 1 - i]);
-  if (bytes == 1) return b[0];
-  if (bytes == 2) {
-    uint16_t s;
-    std::memcpy(&s, b, 2);
-    return s;
-  }
-  uint32_t v;
-  std::memcpy(&v, b, 4);
-  return v;
-}
-
-float half_to_float(uint16_t h) {
-  const int exponent = (h >> 10) & 0x1f, mantissa = h & 0x3ff;
-  float v;
-  if (exponent == 0) v = std::ldexp(float(mantissa), -24);
-  else if (exponent == 31) v = mantissa ? NAN : INFINITY;
-  else v = std::ldexp(float(mantissa | 0x400), exponent - 25);
-  return (h & 0x8000) ? -v : v;
+  return size_t(base_type_bytes(type));
 }
 
 // _mesa_unpack_depth_span's conversion of one element to a float, and
@@ -100,18 +67,18 @@ uint32_t unpack_depth(const PixelModeState& pm, const TextureFormat& f, GLenum t
   if (!transfer && !f.depth_float) {
     // _mesa_texstore_can_use_memcpy (the format's own type, unswapped),
     // then _mesa_unpack_depth_span's special cases, which never swap.
-    if (bits == 16 && type == GL_UNSIGNED_SHORT && !swap) return read_element(p, 2, false);
-    if (bits == 32 && type == GL_UNSIGNED_INT && !swap) return read_element(p, 4, false);
-    if (bits == 16 && type == GL_UNSIGNED_INT) return read_element(p, 4, false) >> 16;
+    if (bits == 16 && type == GL_UNSIGNED_SHORT && !swap) return read_unsigned(p, 2, false);
+    if (bits == 32 && type == GL_UNSIGNED_INT && !swap) return read_unsigned(p, 4, false);
+    if (bits == 16 && type == GL_UNSIGNED_INT) return read_unsigned(p, 4, false) >> 16;
     if (bits == 32 && type == GL_UNSIGNED_SHORT) {
-      const uint32_t s = read_element(p, 2, false);
+      const uint32_t s = read_unsigned(p, 2, false);
       return s | (s << 16);
     }
-    if (bits == 24 && type == kUnsignedInt24_8) return read_element(p, 4, false) >> 8;
+    if (bits == 24 && type == kUnsignedInt24_8) return read_unsigned(p, 4, false) >> 8;
   }
   bool clamp = false;
-  const int bytes = type == kFloat32UnsignedInt24_8Rev ? 4 : element_bytes(type);
-  float d = element_value(type, read_element(p, bytes, swap), clamp);
+  const int bytes = type == kFloat32UnsignedInt24_8Rev ? 4 : base_type_bytes(type);
+  float d = element_value(type, read_unsigned(p, bytes, swap), clamp);
   if (transfer) {
     d = d * pm.depth_scale + pm.depth_bias;
     clamp = true;
