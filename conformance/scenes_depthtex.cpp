@@ -350,6 +350,43 @@ void draw_shadow_map(const GLDispatch& gl, int w, int h, GLint internal_format, 
   end(gl, GL_TEXTURE_2D);
 }
 
+// A depth texture on unit 1 (compared, as luminance) modulating unit 0's
+// colour texture, and the reverse: the depth sampler is per unit.
+void draw_second_unit(const GLDispatch& gl, int w, int h, bool depth_first) {
+  begin(gl, w, h);
+  const GLenum colour_unit = depth_first ? GL_TEXTURE1 : GL_TEXTURE0;
+  const GLenum depth_unit = depth_first ? GL_TEXTURE0 : GL_TEXTURE1;
+  gl.ActiveTexture(colour_unit);
+  gl.BindTexture(GL_TEXTURE_2D, 6);
+  std::vector<uint8_t> checker(8 * 8 * 4);
+  for (size_t i = 0; i < checker.size(); ++i) checker[i] = uint8_t((i * 41 + (i / 32) * 97) & 0xff);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, checker.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.ActiveTexture(depth_unit);
+  gl.BindTexture(GL_TEXTURE_2D, 7);
+  upload_depth(gl, GL_TEXTURE_2D, 0, kDepth24, 16, 12, GL_FLOAT);
+  set_depth_sampler(gl, GL_TEXTURE_2D, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_LEQUAL, true, GL_LUMINANCE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.Begin(GL_QUADS);
+  const float x[4] = {-0.9f, 0.9f, 0.9f, -0.9f}, y[4] = {-0.9f, -0.9f, 0.9f, 0.9f};
+  const float s[4] = {0.0f, 1.0f, 1.0f, 0.0f}, t[4] = {0.0f, 0.0f, 1.0f, 1.0f};
+  for (int i = 0; i < 4; ++i) {
+    gl.Color3f(1.0f, 0.9f, 0.8f);
+    gl.MultiTexCoord2f(colour_unit, 2.0f * s[i], 2.0f * t[i]);
+    gl.MultiTexCoord4f(depth_unit, s[i] * 1.3f, t[i] * 1.3f, (0.2f + 0.2f * float(i)) * 1.3f, 1.3f);
+    gl.Vertex2f(x[i], y[i]);
+  }
+  gl.End();
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  gl.ActiveTexture(colour_unit);
+  gl.Disable(GL_TEXTURE_2D);
+  gl.BindTexture(GL_TEXTURE_2D, 0);
+  gl.ActiveTexture(GL_TEXTURE0);
+}
+
 }  // namespace
 
 void add_depth_texture_scenes(std::vector<Scene>& scenes) {
@@ -373,6 +410,11 @@ void add_depth_texture_scenes(std::vector<Scene>& scenes) {
     draw_mipmaps(gl, w, h, GL_LINEAR_MIPMAP_LINEAR, false);
   }));
   scenes.push_back(make("depthtex_hostile_r", 64, 64, draw_hostile));
+  scenes.push_back(make("depthtex_unit1_shadow", 64, 64, [](const GLDispatch& gl, int w, int h) {
+    draw_second_unit(gl, w, h, false);
+  }));
+  scenes.push_back(make("depthtex_unit0_shadow_unit1_colour", 64, 64,
+                        [](const GLDispatch& gl, int w, int h) { draw_second_unit(gl, w, h, true); }));
   const struct {
     const char* name;
     GLint format;
