@@ -57,6 +57,7 @@ add_executable(fixedgl_conformance
   scenes_texture.cpp
   scenes_texture3d.cpp
   scenes_multitexture.cpp
+  scenes_depthtex.cpp
   scenes_pixels.cpp
   scenes_gl14.cpp
   scenes_eval.cpp)

@@ -220,7 +220,7 @@ void draw_line(const RasterKey& key, const DrawTarget& target, const RasterVerte
   if (key.texture) {
     constexpr size_t kComponent[4] = {0, 1, 3, 2};  // s, t, q, r
     for_each_unit(key.texture->enabled, [&](size_t u) {
-      for (size_t i = 0; i < (key.texture->unit[u].dims == 3 ? 4u : 3u); ++i)
+      for (size_t i = 0; i < (key.texture->unit[u].reads_r() ? 4u : 3u); ++i)
         s.tex[u][i] = linear(v1.texcoord(u)[kComponent[i]] * v1.oow,
                              v2.texcoord(u)[kComponent[i]] * v2.oow);
     });

@@ -77,7 +77,7 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
   if (key.texture) {
     constexpr size_t kComponent[4] = {0, 1, 3, 2};  // s, t, q, r
     for_each_unit(key.texture->enabled, [&](size_t u) {
-      for (size_t i = 0; i < (key.texture->unit[u].dims == 3 ? 4u : 3u); ++i) {
+      for (size_t i = 0; i < (key.texture->unit[u].reads_r() ? 4u : 3u); ++i) {
         const size_t k = kComponent[i];
         s.tex[u][i] = make_plane(b, v0.texcoord(u)[k] * w0, v1.texcoord(u)[k] * w1,
                                  v2.texcoord(u)[k] * w2);
