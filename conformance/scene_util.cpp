@@ -1,5 +1,6 @@
 #include "scene_util.h"
 
+#include <cmath>
 #include <utility>
 
 namespace scene {
@@ -74,6 +75,17 @@ Scene make(std::string name, int width, int height, SizedDraw draw) {
     draw(gl, width, height);
   };
   return s;
+}
+
+void wavy_quad_strip(const GLDispatch& gl) {
+  gl.Begin(GL_QUAD_STRIP);
+  for (int i = 0; i <= 10; ++i) {
+    const float x = -1.2f + 0.24f * float(i);
+    gl.Color3f(1.0f, 0.8f - 0.05f * float(i), 0.6f);
+    gl.Vertex3f(x, -1.0f, 0.3f * std::sin(float(i)));
+    gl.Vertex3f(x, 1.0f, 0.3f * std::cos(float(i)));
+  }
+  gl.End();
 }
 
 }  // namespace scene

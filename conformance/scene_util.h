@@ -49,6 +49,10 @@ void emit_vertices(const GLDispatch& gl, const std::vector<Vertex>& vertices);
 // glBegin(mode), emit_vertices, glEnd.
 void emit(const GLDispatch& gl, GLenum mode, const std::vector<Vertex>& vertices);
 
+// A 2.4 x 2 quad strip of ten quads with wavy z and a colour ramp, for
+// texgen scenes (the coordinates come from the planes).
+void wavy_quad_strip(const GLDispatch& gl);
+
 // The draw function of a scene, given the scene's window size.
 using SizedDraw = std::function<void(const GLDispatch& gl, int width, int height)>;
 

@@ -521,14 +521,7 @@ void draw_texgen(const GLDispatch& gl, int w, int h, bool texmat) {
     gl.MatrixMode(GL_MODELVIEW);
   }
   gl.Rotatef(35.0f, 0.3f, 1.0f, 0.1f);
-  gl.Begin(GL_QUAD_STRIP);
-  for (int i = 0; i <= 10; ++i) {
-    const float x = -1.2f + 0.24f * float(i);
-    gl.Color3f(1.0f, 0.8f - 0.05f * float(i), 0.6f);
-    gl.Vertex3f(x, -1.0f, 0.3f * std::sin(float(i)));
-    gl.Vertex3f(x, 1.0f, 0.3f * std::cos(float(i)));
-  }
-  gl.End();
+  wavy_quad_strip(gl);
   if (texmat) {
     gl.MatrixMode(GL_TEXTURE);
     gl.LoadIdentity();
