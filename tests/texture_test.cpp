@@ -211,6 +211,33 @@ TEST(TextureVsMesa, TexturedPixelRectangles) {
   });
 }
 
+// glCopyTexSubImage from a rectangle partly outside the framebuffer: the
+// texels whose source is outside keep what they held
+// (_mesa_clip_copytexsubimage).
+TEST(TextureVsMesa, CopySubImageOutsideTheFramebuffer) {
+  ContextSpec spec;
+  spec.width = 16;
+  spec.height = 16;
+  expect_same_as_mesa(
+      [](Trace& t) {
+        const GLDispatch& gl = t.gl;
+        gl.ClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+        std::vector<GLubyte> texels(8 * 8 * 4);
+        for (size_t i = 0; i < texels.size(); ++i) texels[i] = GLubyte(i * 7 + 3);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 2, -3, 13, 6, 5);
+        t.error("copy");
+        std::vector<GLubyte> out(8 * 8 * 4);
+        gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+        gl.GetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out.data());
+        std::string v;
+        for (GLubyte b : out) v += std::to_string(b) + " ";
+        t.note("texels", v);
+      },
+      spec);
+}
+
 // 1D images with a border: the border is along x only, the height stays 1
 // (a fuzzer input once made FixedGL allocate a height of -1 here).
 TEST(TextureVsMesa, OneDimensionalBorders) {

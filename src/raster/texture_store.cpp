@@ -146,14 +146,16 @@ void copy_texture_image(const Context& ctx, const TextureFormat& format, int src
     return copy_depth_texture_image(ctx, format, src_x, src_y, width, height, at, img);
   Framebuffer* fb = ctx.draw_buffer;
   const uint32_t* color = fb ? fb->pixels(read_buffer(ctx)) : nullptr;
+  if (!color) return;
+  // _mesa_clip_copytexsubimage: the texels whose source lies outside the
+  // framebuffer are left as they are.
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const int64_t wx = int64_t(src_x) + i, wy = int64_t(src_y) + j;
-      std::array<float, 4> c{0.0f, 0.0f, 0.0f, 0.0f};
-      if (color && wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height) {
-        const uint32_t p = color[size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx)];
-        for (int k = 0; k < 4; ++k) c[size_t(k)] = numerics::ubyte_to_float(uint8_t(p >> (8 * k)));
-      }
+      if (wx < 0 || wy < 0 || wx >= fb->width || wy >= fb->height) continue;
+      const uint32_t p = color[size_t(fb->height - 1 - wy) * size_t(fb->width) + size_t(wx)];
+      std::array<float, 4> c;
+      for (int k = 0; k < 4; ++k) c[size_t(k)] = numerics::ubyte_to_float(uint8_t(p >> (8 * k)));
       img.texels[img.index(at.x + i, at.y + j, at.z)] =
           texel_of(format, transfer(ctx.pixel_mode, c), !ctx.pixel_mode.scale_bias());
     }
