@@ -171,6 +171,17 @@ inline uint32_t clear_depth_z16(double z) {
 inline float ubyte_to_float(uint8_t u) { return float(u) / 255.0f; }  // color table i/255.0F
 inline float byte_to_float(int8_t b) { return (2.0f * float(b) + 1.0f) * (1.0f / 255.0f); }
 inline float ushort_to_float(uint16_t s) { return float(s) * (1.0f / 65535.0f); }
+// lp_build_unsigned_norm_to_float for an n-bit unorm texel: one multiply by
+// the float reciprocal up to 24 bits; 32-bit texels keep their top 23 bits
+// (the mantissa trick). Texture fetches only: vertex arrays convert 32-bit
+// channels in double.
+inline float unorm_texel_to_float(uint32_t x, int bits) {
+  if (bits <= 24) return float(x) * float(1.0 / double((1u << bits) - 1));
+  const uint32_t u = (x >> 9) | 0x3f800000u;
+  float f;
+  std::memcpy(&f, &u, 4);
+  return (f - 1.0f) * float(double(1u << 23) / double((1u << 23) - 1));
+}
 inline float short_to_float(int16_t s) { return (2.0f * float(s) + 1.0f) * (1.0f / 65535.0f); }
 inline float uint_to_float(uint32_t u) { return float(double(u) * (1.0f / 4294967295.0)); }
 inline float int_to_float(int32_t i) {

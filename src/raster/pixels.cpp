@@ -117,15 +117,8 @@ float half_to_float(uint16_t h) {
 
 namespace {
 
-// lp_build_unsigned_norm_to_float for an n-bit unorm texel: one multiply by
-// the float reciprocal up to 24 bits; 32-bit texels keep their top 23 bits.
-float unorm_to_float(uint32_t x, int bits) {
-  if (bits <= 24) return float(x) * float(1.0 / double((1u << bits) - 1));
-  uint32_t u = (x >> 9) | 0x3f800000u;
-  float f;
-  std::memcpy(&f, &u, 4);
-  return (f - 1.0f) * float(double(1u << 23) / double((1u << 23) - 1));
-}
+// lp_build_unsigned_norm_to_float, as the texture fetch converts texels.
+float unorm_to_float(uint32_t x, int bits) { return numerics::unorm_texel_to_float(x, bits); }
 
 // An n-bit value widened to 8 bits by repeating its bits.
 uint32_t replicate_to_byte(uint32_t x, int bits) {

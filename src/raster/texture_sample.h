@@ -386,16 +386,8 @@ inline Texel sample_image(const TextureSampler& t, const TextureLevel& l, GLenum
 namespace depth {
 
 // A stored depth value as llvmpipe's SoA fetch converts it
-// (lp_build_unsigned_norm_to_float): 16 and 24 bits as x * 1/(2^n - 1),
-// 32 bits through the top 23 bits of the mantissa trick.
-inline float texel_to_float(uint32_t z, int bits) {
-  if (bits == 16) return float(int32_t(z)) * float(1.0 / 65535.0);
-  if (bits == 24) return float(int32_t(z)) * float(1.0 / 16777215.0);
-  const uint32_t b = (z >> 9) | 0x3f800000u;
-  float f;
-  __builtin_memcpy(&f, &b, 4);
-  return (f - 1.0f) * float(double(1u << 23) / double((1u << 23) - 1));
-}
+// (lp_build_unsigned_norm_to_float).
+inline float texel_to_float(uint32_t z, int bits) { return numerics::unorm_texel_to_float(z, bits); }
 
 
 // lp_build_sample_comparefunc: `ref FUNC texel`, ordered (false with a
