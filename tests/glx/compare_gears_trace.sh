@@ -59,7 +59,10 @@ replay() {  # replay LIBDIR NAME
   mkdir -p "$2.presented"
   FIXEDGL_CAPTURE="$PWD/$2.presented" traced "$2" "$1" glretrace -s - gears.trace >"$2.pnm"
 }
-replay "$build_dir/mesa-glx" mesa
-replay "$build_dir" fixedgl
+# Once more when the first attempt fails: under load Xvfb now and then
+# refuses a connection to the display it has just announced (seen as
+# glretrace's "unable to open display"), as run_piglit.py also allows for.
+replay "$build_dir/mesa-glx" mesa || replay "$build_dir/mesa-glx" mesa
+replay "$build_dir" fixedgl || replay "$build_dir" fixedgl
 "$ppm_diff" --expect-equal --label glxgears-retrace-snapshot fixedgl.pnm mesa.pnm
 "$ppm_diff" --expect-equal --label glxgears-retrace-presented fixedgl.presented mesa.presented
