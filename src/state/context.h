@@ -5,6 +5,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -595,18 +596,26 @@ struct VertexBatch {
     material_serial = ~uint64_t(0);
     varying_shininess = false;
   }
-  // Drops the first n vertices (material snapshots stay until clear()).
-  void erase_front(size_t n) {
-    position.erase(position.begin(), position.begin() + ptrdiff_t(n));
-    color.erase(color.begin(), color.begin() + ptrdiff_t(n));
-    normal.erase(normal.begin(), normal.begin() + ptrdiff_t(n));
-    secondary_color.erase(secondary_color.begin(), secondary_color.begin() + ptrdiff_t(n));
-    fog_coord.erase(fog_coord.begin(), fog_coord.begin() + ptrdiff_t(n));
-    for (std::vector<Vec4>& t : texcoord)
-      if (!t.empty()) t.erase(t.begin(), t.begin() + ptrdiff_t(n));
-    edge.erase(edge.begin(), edge.begin() + ptrdiff_t(n));
-    material_index.erase(material_index.begin(), material_index.begin() + ptrdiff_t(n));
+  // Keeps vertex 0 when `keep_first`, then the vertices from `from` on, and
+  // drops the others (material snapshots stay until clear()). In place, so
+  // the capacity stays for the vertices that follow a wrapped buffer.
+  void keep_vertices(bool keep_first, size_t from) {
+    const size_t start = keep_first ? 1 : 0;  // from >= start
+    auto keep = [&](auto& v) {
+      if (v.empty()) return;  // texture units whose coordinates are not kept
+      std::copy(v.begin() + ptrdiff_t(from), v.end(), v.begin() + ptrdiff_t(start));
+      v.resize(start + v.size() - from);
+    };
+    keep(position);
+    keep(color);
+    keep(normal);
+    keep(secondary_color);
+    keep(fog_coord);
+    for (std::vector<Vec4>& t : texcoord) keep(t);
+    keep(edge);
+    keep(material_index);
   }
+  void erase_front(size_t n) { keep_vertices(false, n); }
   size_t size() const { return position.size(); }
 };
 

@@ -113,24 +113,10 @@ void wrap_buffers(Context& ctx) {
   const WrapCut cut = wrap_cut(ctx.begin_mode, count);
   mark_varying_attributes(ctx);
   draw_batch(ctx, ctx.begin_mode, cut.drawn, DrawKind::kLinear, vbo.color_size != 0);
-  VertexBatch rest;
-  rest.materials = ctx.batch.materials;
-  rest.material_serial = ctx.batch.material_serial;
-  rest.varying_shininess = ctx.batch.varying_shininess;
-  auto keep = [&](size_t i) {
-    rest.position.push_back(ctx.batch.position[i]);
-    rest.color.push_back(ctx.batch.color[i]);
-    rest.normal.push_back(ctx.batch.normal[i]);
-    rest.secondary_color.push_back(ctx.batch.secondary_color[i]);
-    rest.fog_coord.push_back(ctx.batch.fog_coord[i]);
-    for (size_t u = 0; u < size_t(kMaxTextureUnits); ++u)
-      if (!ctx.batch.texcoord[u].empty()) rest.texcoord[u].push_back(ctx.batch.texcoord[u][i]);
-    rest.edge.push_back(ctx.batch.edge[i]);
-    rest.material_index.push_back(ctx.batch.material_index[i]);
-  };
-  if (cut.copy_first) keep(0);
-  for (size_t i = cut.copied_from; i < count; ++i) keep(i);
-  ctx.batch = std::move(rest);
+  VertexBatch& b = ctx.batch;
+  b.keep_vertices(cut.copy_first, cut.copied_from);
+  b.elements.clear();
+  b.edge_varying = b.secondary_color_varying = false;
   account_flush(ctx);
   vbo.prim_count = 1;
   vbo.vert_count = ctx.batch.size();
