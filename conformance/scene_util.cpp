@@ -88,4 +88,20 @@ void wavy_quad_strip(const GLDispatch& gl) {
   gl.End();
 }
 
+// A w x h RGBA8 image: a checkerboard of `cell` texels whose colours
+// drift across the image, alpha ramping along the rows.
+std::vector<uint8_t> checker_image(int w, int h, int cell) {
+  std::vector<uint8_t> p(size_t(w) * size_t(h) * 4);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      uint8_t* t = &p[(size_t(j) * size_t(w) + size_t(i)) * 4];
+      const bool on = ((i / cell) + (j / cell)) % 2 == 0;
+      t[0] = uint8_t(on ? 230 - (i * 97) % 80 : 20 + (j * 41) % 60);
+      t[1] = uint8_t(on ? 40 + (j * 53) % 120 : 200 - (i * 29) % 90);
+      t[2] = uint8_t(on ? 90 + ((i + j) * 17) % 150 : 10 + (i * j) % 70);
+      t[3] = uint8_t(255 - (j * 255) / (h > 1 ? h - 1 : 1) * 3 / 4);
+    }
+  return p;
+}
+
 }  // namespace scene

@@ -5,6 +5,7 @@
 #include "gl_dispatch.h"
 #include "scene.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace scene {
@@ -54,6 +55,10 @@ void emit(const GLDispatch& gl, GLenum mode, const std::vector<Vertex>& vertices
 void wavy_quad_strip(const GLDispatch& gl);
 
 // The draw function of a scene, given the scene's window size.
+// A w x h RGBA8 image: a checkerboard of `cell` texels whose colours
+// drift across the image, alpha ramping along the rows.
+std::vector<uint8_t> checker_image(int w, int h, int cell);
+
 using SizedDraw = std::function<void(const GLDispatch& gl, int width, int height)>;
 
 // A scene with the default buffer formats whose draw function receives the

@@ -134,6 +134,56 @@ void format_changes(const GLDispatch& gl, int w, int h, bool texcoords = false) 
   }
 }
 
+// Draws longer than one of the draw module's segments: a spiral fan whose
+// second half winds back (back faces), a convex polygon reaching past the
+// view, both cut into 1024-vertex fan segments that restart from the hub,
+// and a band of GL_TRIANGLES cut into 4096-vertex segments. Textured and lit
+// two-sided, so every per-vertex output crosses the cuts (FixedGL shades such
+// draws one segment at a time).
+void long_fans_textured(const GLDispatch& gl, int w, int h) {
+  perspective_setup(gl, w, h);
+  clear_all(gl, 0.0f, 0.0f, 0.0f, 1.0f);
+  const std::vector<uint8_t> img = checker_image(16, 16, 2);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.Enable(GL_TEXTURE_2D);
+  gl.Enable(GL_LIGHTING);
+  gl.Enable(GL_LIGHT0);
+  gl.LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  gl.Enable(GL_COLOR_MATERIAL);
+  auto vertex = [&](float x, float y, int k) {
+    gl.Color3f(0.5f + 0.5f * std::sin(0.01f * float(k)), float(k % 3) * 0.5f, 0.8f);
+    gl.Normal3f(0.3f * std::cos(0.02f * float(k)), 0.2f, 1.0f);
+    gl.TexCoord2f(0.3f * x, 0.3f * y);
+    gl.Vertex3f(x, y, wave(x, y));
+  };
+  const int rim = 5000;
+  gl.Begin(GL_TRIANGLE_FAN);
+  vertex(-1.5f, 0.0f, 0);
+  for (int k = 0; k < rim; ++k) {
+    const bool back = k >= rim / 2;  // winding back along a wider spiral
+    const float turn = float(back ? rim - k : k) / float(rim / 2);
+    const float a = 6.2831853f * 2.0f * turn, r = 0.5f + 2.5f * turn + (back ? 0.8f : 0.0f);
+    vertex(-1.5f + r * std::cos(a), r * std::sin(a), k);
+  }
+  gl.End();
+  gl.Begin(GL_POLYGON);
+  for (int k = 0; k < rim; ++k) {
+    const float a = 6.2831853f * float(k) / float(rim);
+    vertex(2.5f + 2.2f * std::cos(a), 1.0f + 2.2f * std::sin(a), k);
+  }
+  gl.End();
+  gl.Begin(GL_TRIANGLES);
+  for (int t = 0; t < 1800; ++t) {
+    const float x = -4.5f + 9.0f * float(t) / 1800.0f, y = -3.0f + 0.5f * std::sin(0.05f * float(t));
+    const float flip = t % 2 ? -1.0f : 1.0f;  // every other triangle faces away
+    vertex(x, y, t);
+    vertex(x + 0.08f, y + 0.02f * flip, t + 1);
+    vertex(x + 0.02f, y + 0.3f * flip, t + 2);
+  }
+  gl.End();
+}
+
 }  // namespace
 
 void add_batching_scenes(std::vector<Scene>& scenes) {
@@ -174,4 +224,6 @@ void add_batching_scenes(std::vector<Scene>& scenes) {
                         [](const GLDispatch& gl, int w, int h) {
                           quad_grid(gl, w, h, 160, true, false, false, false, true);
                         }));
+  scenes.push_back(make("batch_long_fans_textured", 256, 192,
+                        [](const GLDispatch& gl, int w, int h) { long_fans_textured(gl, w, h); }));
 }

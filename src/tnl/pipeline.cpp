@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 #include "numerics/numerics.h"
@@ -169,11 +170,16 @@ void store_lit(const LightingSetup& lighting, const LitColors& lit, ClipVertex& 
   clamp_vertex_color(lit.back1, v.back_spec);
 }
 
-// Lights the batch's first `count` vertices: eight at a time where eight
-// consecutive ones share a material (their colours may differ under
-// GL_COLOR_MATERIAL), one at a time otherwise. The results are the same.
-void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t count,
-                 std::vector<ClipVertex>& out) {
+// Vertices first .. first + count - 1 of the batch.
+struct VertexRange {
+  size_t first, count;
+};
+
+// Lights the range's vertices: eight at a time where eight consecutive ones
+// share a material (their colours may differ under GL_COLOR_MATERIAL), one
+// at a time otherwise. The results are the same.
+void light_batch(const LightingSetup& lighting, const VertexBatch& batch, VertexRange r,
+                 ClipVertex* out) {
   MaterialCache material;
   auto products = [&](size_t i) -> const MaterialProducts& {
     return material.get(lighting, batch.materials[batch.material_index[i]], batch.color[i]);
@@ -181,12 +187,13 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
   auto light_one = [&](size_t i) {
     LitColors lit;
     lighting.light_vertex(lighting, batch.position[i], batch.normal[i], products(i), lit);
-    store_lit(lighting, lit, out[i]);
+    store_lit(lighting, lit, out[i - r.first]);
   };
-  size_t i = 0;
+  size_t i = r.first;
+  const size_t end = r.first + r.count;
   if (lighting.light_vertices) {
     const bool tracking = lighting.color_material_bits != 0;
-    for (; i + 8 <= count; i += 8) {
+    for (; i + 8 <= end; i += 8) {
       const uint32_t* index = &batch.material_index[i];
       if (!std::all_of(index + 1, index + 8, [&](uint32_t m) { return m == index[0]; })) {
         for (size_t j = i; j < i + 8; ++j) light_one(j);
@@ -196,10 +203,10 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, size_t
       lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i],
                               tracking ? nullptr : &products(i), batch.materials[index[0]],
                               &batch.color[i], lit);
-      for (size_t j = 0; j < 8; ++j) store_lit(lighting, lit[j], out[i + j]);
+      for (size_t j = 0; j < 8; ++j) store_lit(lighting, lit[j], out[i - r.first + j]);
     }
   }
-  for (; i < count; ++i) light_one(i);
+  for (; i < end; ++i) light_one(i);
 }
 
 // A minification filter as the state tracker splits it (st_atom_sampler.c
@@ -417,18 +424,20 @@ void transform_texcoords(const Context& ctx, const TexCoordSetup& setup, size_t 
 
 // The vertex stage: position, clip test, viewport map, then the colour,
 // lit or passed through. Colours are clamped here (clamp_vertex_color).
+// The range's vertices go to out[0 .. r.count) (and their texture
+// coordinates to tex_out[0 .. r.count)).
 template <bool kFused>
 FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup& lighting,
-                                        size_t count, const Viewport& vp,
-                                        std::vector<ClipVertex>& out, raster::TexCoordSet* tex_out) {
+                                        VertexRange r, const Viewport& vp, ClipVertex* out,
+                                        raster::TexCoordSet* tex_out) {
   const VertexBatch& batch = ctx.batch;
   const Mat4& mvp = ctx.derived.mvp;
   const FogCoordinate fog = fog_coordinate_setup(ctx, lighting);
   const PointAttenuation point = point_attenuation_setup(ctx, lighting);
   const TexCoordSetup texcoords = texcoord_setup(ctx);
-  out.resize(count);
-  for (size_t i = 0; i < count; ++i) {
-    ClipVertex& v = out[i];
+  for (size_t i = r.first; i < r.first + r.count; ++i) {
+    ClipVertex& v = out[i - r.first];
+    raster::TexCoordSet* tex = tex_out ? &tex_out[i - r.first] : nullptr;
     // ((x*c0 + y*c1) + z*c2) + w*c3 with the MVP's columns: the fixed-function
     // program's MUL/MAD chain with MAD split (ffvertex_prog.c, lower_ffma32).
     v.clip = transform_point(mvp, batch.position[i].data());
@@ -438,8 +447,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
                     ? 0.0f
                     : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
-    v.win.texcoords = tex_out ? &tex_out[i] : nullptr;
-    if (tex_out) transform_texcoords(ctx, texcoords, i, tex_out[i]);
+    v.win.texcoords = tex;
+    if (tex) transform_texcoords(ctx, texcoords, i, *tex);
     viewport_map<kFused>(v.clip, vp, v.win);
     if (lighting.enabled) continue;  // light_batch, below
     clamp_vertex_color(batch.color[i], v.win.color);
@@ -447,23 +456,64 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     // attribute of the draw (otherwise the key holds it as a constant).
     if (batch.secondary_color_varying) clamp_vertex_color(batch.secondary_color[i], v.win.spec);
   }
-  if (lighting.enabled) light_batch(lighting, batch, count, out);
+  if (lighting.enabled) light_batch(lighting, batch, r, out);
 }
 
 // The vertex stage's entry points (FGL_FMA_KERNEL: the fused one is compiled
 // for FMA).
 FGL_FMA_KERNEL void run_vertex_stage_fused(const Context& ctx, const LightingSetup& lighting,
-                                           size_t count, const Viewport& vp,
-                                           std::vector<ClipVertex>& out,
+                                           VertexRange r, const Viewport& vp, ClipVertex* out,
                                            raster::TexCoordSet* tex_out) {
-  run_vertex_stage<true>(ctx, lighting, count, vp, out, tex_out);
+  run_vertex_stage<true>(ctx, lighting, r, vp, out, tex_out);
 }
 
-void run_vertex_stage_unfused(const Context& ctx, const LightingSetup& lighting, size_t count,
-                              const Viewport& vp, std::vector<ClipVertex>& out,
-                              raster::TexCoordSet* tex_out) {
-  run_vertex_stage<false>(ctx, lighting, count, vp, out, tex_out);
+void run_vertex_stage_unfused(const Context& ctx, const LightingSetup& lighting, VertexRange r,
+                              const Viewport& vp, ClipVertex* out, raster::TexCoordSet* tex_out) {
+  run_vertex_stage<false>(ctx, lighting, r, vp, out, tex_out);
 }
+
+// The vertex stage of one draw, run on all of its vertices at once or, for
+// a long linear draw of triangles, one segment at a time (draw_pt's middle
+// end shades each segment on its own): a segment's vertices then stay in
+// the cache from the vertex stage to setup. A vertex's results do not
+// depend on which run computed them.
+class VertexStage {
+ public:
+  // `slots`: the most vertices one pass holds.
+  VertexStage(Context& ctx, const LightingSetup& lighting, const Viewport& vp, size_t slots)
+      : ctx_(ctx), lighting_(lighting), vp_(vp), processed_(clip_vertices(ctx)) {
+    if (processed_.size() < slots) processed_.resize(slots);
+    // The kept texture coordinates, out of line (RasterVertex::texcoords).
+    if (ctx.texcoord_units) {
+      std::vector<raster::TexCoordSet>& kept = ctx.scratch.vertex_texcoords;
+      if (kept.size() < slots) kept.resize(slots);
+      texcoords_ = kept.data();
+    }
+  }
+
+  // Shades the vertices first .. first + count - 1 into processed()[at ..].
+  void run(size_t first, size_t count, size_t at) {
+    raster::TexCoordSet* tex = texcoords_ ? texcoords_ + at : nullptr;
+    if (ctx_.derived.fused_mul_add)
+      run_vertex_stage_fused(ctx_, lighting_, {first, count}, vp_, processed_.data() + at, tex);
+    else
+      run_vertex_stage_unfused(ctx_, lighting_, {first, count}, vp_, processed_.data() + at, tex);
+  }
+  const std::vector<ClipVertex>& processed() const { return processed_; }
+
+ private:
+  static std::vector<ClipVertex>& clip_vertices(Context& ctx) {
+    std::shared_ptr<void>& kept = ctx.scratch.clip_vertices;
+    if (!kept) kept = std::make_shared<std::vector<ClipVertex>>();
+    return *static_cast<std::vector<ClipVertex>*>(kept.get());
+  }
+
+  Context& ctx_;
+  const LightingSetup& lighting_;
+  const Viewport& vp_;
+  std::vector<ClipVertex>& processed_;
+  raster::TexCoordSet* texcoords_ = nullptr;
+};
 
 // glPolygonOffset's units in window z: units * mrd * 2 in double
 // (util_get_depth_format_mrd: 1 / (2^bits - 1), 24 bits without a depth
@@ -945,9 +995,11 @@ void draw_triangle_segment(GLenum mode, const DrawVertices& verts, const std::ve
                     split_after);
 }
 
+// With `per_segment`, each segment's vertices are shaded just before its
+// triangles are drawn (verts is then that stage's output, slot by slot).
 void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
                     const DrawVertices& verts, const Viewport& vp, DrawKind kind,
-                    bool color_varying) {
+                    bool color_varying, VertexStage* per_segment = nullptr) {
   const raster::RasterKey key = make_raster_key(ctx, lighting, color_varying);
   if (!key.draw_front && !key.draw_back) return;
   const raster::DrawTarget target = raster::draw_target(ctx);
@@ -959,9 +1011,22 @@ void draw_triangles(Context& ctx, const LightingSetup& lighting, GLenum mode,
   const bool constant_interp = key.flat && !key.constant_color;
   TriangleStages stages(ctx, key, out, two_side, constant_interp);
   const int max_segment = kind == DrawKind::kIndexed ? kMaxIndexedSegmentVertices : 0;
+  std::vector<int> slots;  // per_segment: the segment's vertices in their slots
   for_each_segment(mode, int(verts.size()), max_segment, ctx.scratch.segment_indices,
                    [&](const std::vector<int>& indices, bool split_before, bool split_after) {
-                     draw_triangle_segment(mode, verts, indices, stages, vp, two_side,
+                     if (!per_segment)
+                       return draw_triangle_segment(mode, verts, indices, stages, vp, two_side,
+                                                    constant_interp, kind, split_before,
+                                                    split_after);
+                     // Consecutive vertices, after a fan's hub (vertex 0) when it restarts.
+                     const size_t n = indices.size();
+                     const size_t hub = n > 1 && indices[1] != indices[0] + 1 ? 1 : 0;
+                     if (hub) per_segment->run(0, 1, 0);
+                     per_segment->run(size_t(indices[hub]), n - hub, hub);
+                     slots.resize(n);
+                     std::iota(slots.begin(), slots.end(), 0);
+                     const DrawVertices shaded{per_segment->processed(), nullptr, n};
+                     draw_triangle_segment(mode, shaded, slots, stages, vp, two_side,
                                            constant_interp, kind, split_before, split_after);
                    });
 }
@@ -1102,23 +1167,21 @@ void draw_batch(Context& ctx, GLenum mode, size_t count, DrawKind kind, bool col
     vp.scale[k] = d.scale[k];
     vp.translate[k] = d.translate[k];
   }
-  if (!ctx.scratch.clip_vertices) ctx.scratch.clip_vertices = std::make_shared<std::vector<ClipVertex>>();
-  std::vector<ClipVertex>& processed = *static_cast<std::vector<ClipVertex>*>(ctx.scratch.clip_vertices.get());
   const VertexBatch& batch = ctx.batch;
   const bool indexed = !batch.elements.empty();
   const size_t unique = indexed ? batch.size() : count;
   const LightingSetup lighting = setup_lighting(ctx);
-  // The kept texture coordinates, out of line (RasterVertex::texcoords).
-  raster::TexCoordSet* texcoords = nullptr;
-  if (ctx.texcoord_units) {
-    ctx.scratch.vertex_texcoords.resize(unique);
-    texcoords = ctx.scratch.vertex_texcoords.data();
-  }
   const numerics::DenormalsAreZero daz;  // from here on, as inside draw_vbo
-  if (d.fused_mul_add)
-    run_vertex_stage_fused(ctx, lighting, unique, vp, processed, texcoords);
-  else
-    run_vertex_stage_unfused(ctx, lighting, unique, vp, processed, texcoords);
+  const bool triangles = mode != GL_POINTS && !is_line_mode(mode);
+  if (triangles && kind == DrawKind::kLinear && !indexed && count > size_t(kMaxSegmentVertices)) {
+    VertexStage per_segment(ctx, lighting, vp, size_t(kMaxSegmentVertices));
+    const DrawVertices verts{per_segment.processed(), nullptr, count};
+    draw_triangles(ctx, lighting, mode, verts, vp, kind, color_varying, &per_segment);
+    return;
+  }
+  VertexStage stage(ctx, lighting, vp, unique);
+  stage.run(0, unique, 0);
+  const std::vector<ClipVertex>& processed = stage.processed();
   const DrawVertices verts{processed, indexed ? batch.elements.data() : nullptr, count};
   if (mode == GL_POINTS)
     draw_points(ctx, lighting, verts, color_varying);
