@@ -73,7 +73,9 @@ if(TARGET fixedgl)
 endif()
 
 # Twice: with three worker threads (more than CI's cores, so tiles change
-# hands) and with one, so every thread count is held to Mesa's images.
+# hands) and with one, so every thread count is held to Mesa's images. The
+# one-thread run also turns the sixteen-lane fill kernels off, so that on an
+# AVX-512 machine the eight-lane ones are held to the same images.
 add_test(NAME conformance
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-out)
 set_tests_properties(conformance PROPERTIES
@@ -81,7 +83,7 @@ set_tests_properties(conformance PROPERTIES
 add_test(NAME conformance_one_thread
          COMMAND fixedgl_conformance --out ${CMAKE_BINARY_DIR}/conformance-one-thread-out)
 set_tests_properties(conformance_one_thread PROPERTIES
-                     ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV};FIXEDGL_THREADS=1")
+                     ENVIRONMENT "${FIXEDGL_MESA_SANITIZER_ENV};FIXEDGL_THREADS=1;FIXEDGL_AVX512=0")
 
 # The numerical stress suite against refgl, the double-precision reference:
 # fails when FixedGL is farther from the exact image than OSMesa is (mean or

@@ -32,7 +32,33 @@ bool decide_fma() {
   return detect_fma();
 }
 
+// AVX-512 F, DQ, BW and VL (CPUID leaf 7 EBX bits 16, 17, 30, 31), with
+// XCR0 saving YMM, the opmask registers and both halves of the ZMM state.
+bool detect_avx512() {
+  if (!detect_fma()) return false;
+  unsigned eax, ebx, ecx, edx;
+  if (!__get_cpuid_count(7, 0, &eax, &ebx, &ecx, &edx)) return false;
+  constexpr unsigned kNeeded = (1u << 16) | (1u << 17) | (1u << 30) | (1u << 31);
+  if ((ebx & kNeeded) != kNeeded) return false;
+  unsigned xcr0_lo, xcr0_hi;
+  __asm__("xgetbv" : "=a"(xcr0_lo), "=d"(xcr0_hi) : "c"(0));
+  return (xcr0_lo & 0xe6) == 0xe6;
+}
+
+bool decide_avx512() {
+  if (!cpu_has_fma()) return false;  // the wide kernels are the fused ones
+  if (const char* force = std::getenv("FIXEDGL_AVX512")) {
+    if (std::strcmp(force, "0") == 0) return false;
+  }
+  return detect_avx512();
+}
+
 }  // namespace
+
+bool cpu_has_avx512() {
+  static const bool avx512 = decide_avx512();
+  return avx512;
+}
 
 bool cpu_has_fma() {
   static const bool fma = decide_fma();

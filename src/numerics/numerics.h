@@ -7,7 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+// GCC 12's AVX-512 headers make their "undefined" vectors by
+// self-initialisation, which -Wmaybe-uninitialized reports wherever they
+// are inlined (GCC bug 105593, fixed in 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 
 namespace fgl::numerics {
 
@@ -30,6 +36,15 @@ Precision precision();
 // still keeps the compiler from fusing anything mul_add does not.
 #define FGL_FMA_KERNEL __attribute__((target("avx2,fma")))
 #define FGL_ALWAYS_INLINE __attribute__((always_inline)) inline
+
+// Sixteen-lane fill kernels (AVX-512 F, BW, DQ and VL, which include AVX2 and
+// FMA). Lane width changes no result: every lane does the eight-lane
+// kernel's operations, so this is a speed choice only, made once per
+// process: cpu_has_avx512() is false without the CPU's and the OS's support
+// (XCR0 saving the opmask and ZMM state), or with FIXEDGL_AVX512=0, which
+// the tests use to run the eight-lane kernels on the same machine.
+#define FGL_AVX512_KERNEL __attribute__((target("avx2,fma,avx512f,avx512bw,avx512dq,avx512vl")))
+bool cpu_has_avx512();
 
 // a*b + c, fused when kFused (the reference's fmuladd on FMA CPUs), else two
 // rounded operations. Templated so the hot kernels carry no run-time test.

@@ -529,10 +529,11 @@ struct SmallEdges {
   std::array<int32_t, kEdges> step_x;     // change per pixel to the right
   std::array<int32_t, kEdges> step_y;     // change per row down
 
-  // False when some value over the box, widened to whole chunks, needs more
-  // than 32 bits: a linear function is extreme at the corners.
-  bool init(const PrimitiveSetup& s, int chunk_columns) {
-    const int64_t w = int64_t(chunk_columns) * 8 - 1, h = s.y1 - s.y0;
+  // False when some value over the box, widened to whole chunks of `lanes`
+  // pixels, needs more than 32 bits: a linear function is extreme at the
+  // corners.
+  bool init(const PrimitiveSetup& s, int chunks, int lanes) {
+    const int64_t w = int64_t(chunks) * lanes - 1, h = s.y1 - s.y0;
 #pragma GCC unroll 4
     for (int i = 0; i < kEdges; ++i) {
       const Edge& e = s.edge[i];
@@ -540,7 +541,7 @@ struct SmallEdges {
       const int64_t v = e.at(s.x0, s.y0);
       // A bound on |value| over the box (and on a chunk's step), one test.
       const int64_t adx = dx < 0 ? -dx : dx, ady = dy < 0 ? -dy : dy;
-      if ((v < 0 ? -v : v) + adx * (w > 8 ? w : 8) + ady * h > INT32_MAX) return false;
+      if ((v < 0 ? -v : v) + adx * (w > lanes ? w : lanes) + ady * h > INT32_MAX) return false;
       at_origin[i] = int32_t(v);
       step_x[i] = int32_t(dx);
       step_y[i] = int32_t(dy);
@@ -559,7 +560,7 @@ FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t
                                                  Span& span) {
   const int chunks = (s.x1 - s.x0) / 8 + 1;
   SmallEdges<kEdges> edges;
-  if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks)) return false;
+  if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks, 8)) return false;
   constexpr int kSlots = kEdges > 0 ? kEdges : 1;  // no zero-length arrays
   __m256i row_value[kSlots], chunk_step[kSlots];
 #pragma GCC unroll 4
@@ -622,6 +623,215 @@ FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s, Fram
 }
 
 }  // namespace simd
+
+// Sixteen pixels at a time where the CPU has AVX-512 (numerics::
+// cpu_has_avx512): simd's kernel with twice the lanes, every lane doing the
+// same operations in the same order, so the results are those of simd and
+// of the scalar loop. It takes the primitives whose rows are wider than
+// eight pixels; on narrower ones half of every chunk would be empty.
+namespace simd16 {
+
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 eval16(const Plane& p, __m512 fx, __m512 fy) {
+  return _mm512_fmadd_ps(_mm512_set1_ps(p.dady), fy,
+                         _mm512_fmadd_ps(_mm512_set1_ps(p.dadx), fx, _mm512_set1_ps(p.a0)));
+}
+
+// round_even(clamp01(v) * 255), NaN to 0 (vmaxps returns its second operand).
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i unorm8(__m512 v) {
+  const __m512 clamped = _mm512_min_ps(_mm512_max_ps(v, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
+  return _mm512_cvtps_epi32(_mm512_mul_ps(clamped, _mm512_set1_ps(255.0f)));
+}
+
+// simd::depth_passes as a lane mask.
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __mmask16 depth_passes(GLenum func, __m512i frag,
+                                                           __m512i stored) {
+  switch (func) {
+    case GL_NEVER: return 0;
+    case GL_LESS: return _mm512_cmplt_epi32_mask(frag, stored);
+    case GL_EQUAL: return _mm512_cmpeq_epi32_mask(frag, stored);
+    case GL_LEQUAL: return _mm512_cmple_epi32_mask(frag, stored);
+    case GL_GREATER: return _mm512_cmpgt_epi32_mask(frag, stored);
+    case GL_NOTEQUAL: return _mm512_cmpneq_epi32_mask(frag, stored);
+    case GL_GEQUAL: return _mm512_cmpge_epi32_mask(frag, stored);
+    default: return 0xffff;  // GL_ALWAYS
+  }
+}
+
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i lane_index() {
+  return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+}
+
+// px + lane as floats.
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 pixel_x(int px) {
+  return _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(px), lane_index()));
+}
+
+// The first n lanes.
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __mmask16 first_lanes(int n) {
+  return __mmask16((1u << n) - 1u);
+}
+
+template <bool kAffine>
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 perspective16(const Plane& p, __m512 fx, __m512 fy,
+                                                         __m512 w) {
+  if constexpr (kAffine)
+    return eval16(p, fx, fy);
+  else
+    return _mm512_mul_ps(eval16(p, fx, fy), w);
+}
+
+// simd::interpolate8.
+template <bool kSpec, bool kAffine>
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i interpolate16(const PrimitiveSetup& s, __m512 fx,
+                                                          __m512 fy) {
+  __m512 w = _mm512_set1_ps(1.0f);
+  if constexpr (!kAffine) w = _mm512_div_ps(w, eval16(s.w, fx, fy));
+  __m512i channel[4];
+#pragma GCC unroll 4
+  for (int c = 0; c < 4; ++c) {
+    __m512 v = perspective16<kAffine>(s.color[c], fx, fy, w);
+    if constexpr (kSpec) {
+      if (c < 3)
+        v = _mm512_add_ps(v, s.spec_constant ? _mm512_set1_ps(s.spec[c].a0)
+                                             : perspective16<kAffine>(s.spec[c], fx, fy, w));
+    }
+    channel[c] = unorm8(v);
+  }
+  return _mm512_or_si512(
+      _mm512_or_si512(channel[0], _mm512_slli_epi32(channel[1], 8)),
+      _mm512_or_si512(_mm512_slli_epi32(channel[2], 16), _mm512_slli_epi32(channel[3], 24)));
+}
+
+// simd::WideSpan with sixteen lanes.
+template <bool kFlat, bool kSpec, int kDepthBits>
+struct WideSpan {
+  const PrimitiveSetup& s;
+  Framebuffer& fb;
+  uint32_t* colors;
+  uint32_t flat_rgba;
+  GLenum depth_func;
+  bool depth_write;
+  uint32_t color_write_mask;
+  bool counting;
+  uint64_t passed = 0;
+
+  WideSpan(const RasterKey& key, const PrimitiveSetup& setup, Framebuffer& framebuffer,
+           uint32_t* color_buffer, uint32_t flat, bool count)
+      : s(setup), fb(framebuffer), colors(color_buffer), flat_rgba(flat),
+        depth_func(key.depth_func), depth_write(key.depth_write),
+        color_write_mask(key.color_write_mask), counting(count) {}
+
+  FGL_AVX512_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, __m512 fx, __m512 fy,
+                                                 __mmask16 cover) {
+    __mmask16 pass = cover;
+    if constexpr (kDepthBits == 24) {
+      __m512 z = _mm512_add_ps(eval16(s.z, fx, fy), _mm512_set1_ps(s.z_offset));
+      z = _mm512_max_ps(_mm512_min_ps(z, _mm512_set1_ps(1.0f)), _mm512_setzero_ps());
+      const __m512i frag = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(16777215.0f)));
+      int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
+      const __m512i stored = _mm512_maskz_loadu_epi32(cover, depth);
+      const __m512i stored_z = _mm512_and_si512(stored, _mm512_set1_epi32(0xffffff));
+      pass = cover & depth_passes(depth_func, frag, stored_z);
+      if (!pass) return;
+      if (depth_write) {
+        const __m512i updated =
+            _mm512_or_si512(_mm512_and_si512(stored, _mm512_set1_epi32(int(0xff000000u))), frag);
+        _mm512_mask_storeu_epi32(depth, pass, updated);
+      }
+    }
+    if (counting) passed += uint64_t(__builtin_popcount(unsigned(pass)));
+    __m512i rgba;
+    if constexpr (kFlat)
+      rgba = _mm512_set1_epi32(int(flat_rgba));
+    else
+      rgba = s.affine ? interpolate16<kSpec, true>(s, fx, fy) : interpolate16<kSpec, false>(s, fx, fy);
+    int* color = reinterpret_cast<int*>(&colors[idx]);
+    if (color_write_mask != 0xffffffffu) {
+      const __m512i write = _mm512_set1_epi32(int(color_write_mask));
+      const __m512i dst = _mm512_maskz_loadu_epi32(pass, color);
+      // The written bits from rgba, the others from dst (as an xor: GCC 12
+      // warns about its own _mm512_andnot_si512).
+      rgba = _mm512_xor_si512(dst, _mm512_and_si512(_mm512_xor_si512(dst, rgba), write));
+    }
+    _mm512_mask_storeu_epi32(color, pass, rgba);
+  }
+};
+
+// simd::fill_small with sixteen-pixel chunks.
+template <int kEdges, class Span>
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width,
+                                                    Span& span) {
+  const int chunks = (s.x1 - s.x0) / 16 + 1;
+  simd::SmallEdges<kEdges> edges;
+  if (s.x1 - s.x0 >= simd::kSmallWidth || !edges.init(s, chunks, 16)) return false;
+  constexpr int kSlots = kEdges > 0 ? kEdges : 1;
+  __m512i row_value[kSlots], chunk_step[kSlots];
+#pragma GCC unroll 4
+  for (int i = 0; i < kEdges; ++i) {
+    const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(edges.step_x[i]), lane_index());
+    row_value[i] = _mm512_add_epi32(_mm512_set1_epi32(edges.at_origin[i]), across);
+    chunk_step[i] = _mm512_set1_epi32(edges.step_x[i] * 16);
+  }
+  const __mmask16 last = first_lanes((s.x1 - s.x0) % 16 + 1);
+  const __m512 first_fx = pixel_x(s.x0);
+  for (int py = s.y0; py <= s.y1; ++py) {
+    const __m512 fy = _mm512_set1_ps(float(py));
+    const size_t row = size_t(py) * width;
+    __m512i value[kSlots];
+#pragma GCC unroll 4
+    for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
+    __m512 fx = first_fx;
+    for (int k = 0, px = s.x0; k < chunks; ++k, px += 16) {
+      __mmask16 cover = k + 1 < chunks ? __mmask16(0xffff) : last;
+#pragma GCC unroll 4
+      for (int i = 0; i < kEdges; ++i) {
+        cover &= _mm512_cmpgt_epi32_mask(value[i], _mm512_setzero_si512());
+        value[i] = _mm512_add_epi32(value[i], chunk_step[i]);
+      }
+      if (cover) span.chunk(row + size_t(px), fx, fy, cover);
+      fx = _mm512_add_ps(fx, _mm512_set1_ps(16.0f));
+    }
+#pragma GCC unroll 4
+    for (int i = 0; i < kEdges; ++i)
+      row_value[i] = _mm512_add_epi32(row_value[i], _mm512_set1_epi32(edges.step_y[i]));
+  }
+  return true;
+}
+
+// simd::fill with sixteen lanes; false (nothing drawn) for a primitive of
+// at most eight columns, which simd::fill takes.
+template <bool kFlat, bool kSpec, int kDepthBits>
+FGL_AVX512_KERNEL __attribute__((noinline)) bool fill(const RasterKey& key, const PrimitiveSetup& s,
+                                                      Framebuffer& fb, uint32_t* colors,
+                                                      uint32_t flat_rgba, bool counting,
+                                                      uint64_t& passed) {
+  if (s.x1 - s.x0 < 8) return false;
+  WideSpan<kFlat, kSpec, kDepthBits> span(key, s, fb, colors, flat_rgba, counting);
+  const size_t width = size_t(fb.width);
+  const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
+                     : s.num_edges == 4 ? fill_small<4>(s, width, span)
+                     : s.num_edges == 0 ? fill_small<0>(s, width, span)
+                                        : false;
+  if (!small) {
+    for (int py = s.y0; py <= s.y1; ++py) {
+      int xl, xr;
+      if (!row_span(s, py, xl, xr)) continue;
+      const __m512 fy = _mm512_set1_ps(float(py));
+      const size_t row = size_t(py) * width;
+      __m512 fx = pixel_x(xl);
+      int px = xl;
+      for (; px + 15 <= xr; px += 16) {
+        span.chunk(row + size_t(px), fx, fy, 0xffff);
+        fx = _mm512_add_ps(fx, _mm512_set1_ps(16.0f));
+      }
+      if (px <= xr) span.chunk(row + size_t(px), fx, fy, first_lanes(xr - px + 1));
+    }
+  }
+  passed = span.passed;
+  return true;
+}
+
+}  // namespace simd16
 
 // The colour stage for one buffer: logic op or blend against what that
 // buffer holds, then the write mask.
@@ -703,9 +913,13 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
       fragment(s.x0 + i % kTinyBoxSide, s.y0 + i / kTinyBoxSide);
     }
   } else if (wide) {
-    if constexpr (kWideKernel)
-      passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba,
-                                                    target.samples_passed != nullptr);
+    if constexpr (kWideKernel) {
+      const bool counting = target.samples_passed != nullptr;
+      if (!numerics::cpu_has_avx512() ||
+          !simd16::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba, counting,
+                                                  passed))
+        passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba, counting);
+    }
   } else {
     for (int py = s.y0; py <= s.y1; ++py) {
       int xl, xr;
