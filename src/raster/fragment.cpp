@@ -368,156 +368,7 @@ inline uint32_t alpha_test_byte(float alpha, uint32_t rgba) {
   return std::isnan(alpha) ? 255u : rgba >> 24;
 }
 
-// Eight pixels at a time, for the fused kernels (compiled for AVX2 + FMA):
-// the same per-pixel arithmetic as the scalar loop below, lane by lane
-// (vfmadd for fmuladd, vdivps for 1/w, vcvtps2dq for the round-to-even
-// conversions, max-then-min and min-then-max for the two clamps), so the
-// results are bit-identical. It covers the common case: no stencil,
-// blending, logic op, fog, stipple or alpha test, depth off or 24-bit.
-// Buffers are touched only through masked loads and stores, so a chunk may
-// hang over the primitive's box and the framebuffer's edge.
-namespace simd {
-
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 eval8(const Plane& p, __m256 fx, __m256 fy) {
-  return _mm256_fmadd_ps(_mm256_set1_ps(p.dady), fy,
-                         _mm256_fmadd_ps(_mm256_set1_ps(p.dadx), fx, _mm256_set1_ps(p.a0)));
-}
-
-// round_even(clamp01(v) * 255): NaN becomes 0 (maxps returns its second operand).
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i unorm8(__m256 v) {
-  const __m256 clamped = _mm256_min_ps(_mm256_max_ps(v, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
-  return _mm256_cvtps_epi32(_mm256_mul_ps(clamped, _mm256_set1_ps(255.0f)));
-}
-
-// test_passes for eight fragment/stored pairs (both below 2^24, so the
-// signed compares are exact).
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i depth_passes(GLenum func, __m256i frag, __m256i stored) {
-  const __m256i ones = _mm256_set1_epi32(-1);
-  switch (func) {
-    case GL_NEVER: return _mm256_setzero_si256();
-    case GL_LESS: return _mm256_cmpgt_epi32(stored, frag);
-    case GL_EQUAL: return _mm256_cmpeq_epi32(frag, stored);
-    case GL_LEQUAL: return _mm256_xor_si256(_mm256_cmpgt_epi32(frag, stored), ones);
-    case GL_GREATER: return _mm256_cmpgt_epi32(frag, stored);
-    case GL_NOTEQUAL: return _mm256_xor_si256(_mm256_cmpeq_epi32(frag, stored), ones);
-    case GL_GEQUAL: return _mm256_xor_si256(_mm256_cmpgt_epi32(stored, frag), ones);
-    default: return ones;  // GL_ALWAYS
-  }
-}
-
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lane_index() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
-
-// px + lane as floats.
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 pixel_x(int px) {
-  return _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(px), lane_index()));
-}
-
-// Lanes whose pixel px + lane lies in [lo, hi].
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i lanes_within(int px, int lo, int hi) {
-  const __m256i x = _mm256_add_epi32(_mm256_set1_epi32(px), lane_index());
-  return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(lo), x),
-                             _mm256_cmpgt_epi32(_mm256_set1_epi32(hi + 1), x));
-}
-
-// One attribute at eight fragments from its plane, times w unless affine.
-template <bool kAffine>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256 perspective8(const Plane& p, __m256 fx, __m256 fy, __m256 w) {
-  if constexpr (kAffine)
-    return eval8(p, fx, fy);
-  else
-    return _mm256_mul_ps(eval8(p, fx, fy), w);
-}
-
-// The interpolated colour of eight fragments: the planes, divided by the
-// interpolated 1/w unless they are affine (then that 1/w is 1 or ignored).
-template <bool kSpec, bool kAffine>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i interpolate8(const PrimitiveSetup& s, __m256 fx,
-                                                      __m256 fy) {
-  __m256 w = _mm256_set1_ps(1.0f);
-  if constexpr (!kAffine) w = _mm256_div_ps(w, eval8(s.w, fx, fy));
-  __m256i channel[4];
-#pragma GCC unroll 4
-  for (int c = 0; c < 4; ++c) {
-    __m256 v = perspective8<kAffine>(s.color[c], fx, fy, w);
-    if constexpr (kSpec) {
-      if (c < 3)
-        v = _mm256_add_ps(v, s.spec_constant ? _mm256_set1_ps(s.spec[c].a0)
-                                             : perspective8<kAffine>(s.spec[c], fx, fy, w));
-    }
-    channel[c] = unorm8(v);
-  }
-  // Combined as a tree, not a chain: the four conversions finish together.
-  return _mm256_or_si256(
-      _mm256_or_si256(channel[0], _mm256_slli_epi32(channel[1], 8)),
-      _mm256_or_si256(_mm256_slli_epi32(channel[2], 16), _mm256_slli_epi32(channel[3], 24)));
-}
-
-// The colour of eight fragments: the flat one, or the interpolated one.
-template <bool kFlat, bool kSpec>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE __m256i shade8(const PrimitiveSetup& s, __m256 fx, __m256 fy,
-                                                uint32_t flat_rgba) {
-  if constexpr (kFlat)
-    return _mm256_set1_epi32(int(flat_rgba));
-  else
-    return s.affine ? interpolate8<kSpec, true>(s, fx, fy) : interpolate8<kSpec, false>(s, fx, fy);
-}
-
-// The per-draw constants of the eight-wide kernel and its one step: the
-// depth test, the colour and the write of the covered lanes of the eight
-// pixels from framebuffer index idx (pixel px of row fy).
-template <bool kFlat, bool kSpec, int kDepthBits>
-struct WideSpan {
-  const PrimitiveSetup& s;
-  Framebuffer& fb;
-  uint32_t* colors;  // the one colour buffer written
-  uint32_t flat_rgba;
-  // The key's per-fragment state, copied so that the compiler need not
-  // reload it after every store into the buffers.
-  GLenum depth_func;
-  bool depth_write;
-  uint32_t color_write_mask;
-  bool counting;  // an occlusion query is active
-  uint64_t passed = 0;
-
-  WideSpan(const RasterKey& key, const PrimitiveSetup& setup, Framebuffer& framebuffer,
-           uint32_t* color_buffer, uint32_t flat, bool count)
-      : s(setup), fb(framebuffer), colors(color_buffer), flat_rgba(flat),
-        depth_func(key.depth_func), depth_write(key.depth_write),
-        color_write_mask(key.color_write_mask), counting(count) {}
-
-  // fx: the eight pixels' x as floats (px + lane).
-  FGL_FMA_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, __m256 fx, __m256 fy, __m256i cover) {
-    __m256i pass = cover;
-    if constexpr (kDepthBits == 24) {
-      __m256 z = _mm256_add_ps(eval8(s.z, fx, fy), _mm256_set1_ps(s.z_offset));
-      // clamp01_nan_to_one
-      z = _mm256_max_ps(_mm256_min_ps(z, _mm256_set1_ps(1.0f)), _mm256_setzero_ps());
-      const __m256i frag = _mm256_cvtps_epi32(_mm256_mul_ps(z, _mm256_set1_ps(16777215.0f)));
-      int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
-      const __m256i stored = _mm256_maskload_epi32(depth, cover);
-      const __m256i stored_z = _mm256_and_si256(stored, _mm256_set1_epi32(0xffffff));
-      pass = _mm256_and_si256(cover, depth_passes(depth_func, frag, stored_z));
-      if (_mm256_testz_si256(pass, pass)) return;
-      if (depth_write) {
-        const __m256i updated =
-            _mm256_or_si256(_mm256_and_si256(stored, _mm256_set1_epi32(int(0xff000000u))), frag);
-        _mm256_maskstore_epi32(depth, pass, updated);
-      }
-    }
-    if (counting)
-      passed += uint64_t(
-          __builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(pass)))));
-    __m256i rgba = shade8<kFlat, kSpec>(s, fx, fy, flat_rgba);
-    int* color = reinterpret_cast<int*>(&colors[idx]);
-    if (color_write_mask != 0xffffffffu) {
-      const __m256i write = _mm256_set1_epi32(int(color_write_mask));
-      const __m256i dst = _mm256_maskload_epi32(color, pass);
-      rgba = _mm256_or_si256(_mm256_andnot_si256(write, dst), _mm256_and_si256(rgba, write));
-    }
-    _mm256_maskstore_epi32(color, pass, rgba);
-  }
-};
-
+// The wide fill kernel's shared parts (wide_fill.inc), outside its lanes.
 // The edge functions of a small primitive in 32 bits, relative to its box,
 // where llvmpipe's per-pixel test c - dcdx*256*px + dcdy*256*py > 0 can be
 // evaluated lane by lane instead of solving each row for its span.
@@ -555,282 +406,138 @@ struct SmallEdges {
 // long thin primitive does not test the empty part of its box.
 constexpr int kSmallWidth = 64;
 
-template <int kEdges, class Span>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width,
-                                                 Span& span) {
-  const int chunks = (s.x1 - s.x0) / 8 + 1;
-  SmallEdges<kEdges> edges;
-  if (s.x1 - s.x0 >= kSmallWidth || !edges.init(s, chunks, 8)) return false;
-  constexpr int kSlots = kEdges > 0 ? kEdges : 1;  // no zero-length arrays
-  __m256i row_value[kSlots], chunk_step[kSlots];
-#pragma GCC unroll 4
-  for (int i = 0; i < kEdges; ++i) {
-    const __m256i across = _mm256_mullo_epi32(_mm256_set1_epi32(edges.step_x[i]), lane_index());
-    row_value[i] = _mm256_add_epi32(_mm256_set1_epi32(edges.at_origin[i]), across);
-    chunk_step[i] = _mm256_set1_epi32(edges.step_x[i] * 8);
+// The lane sets wide_fill.inc is compiled for: eight lanes of AVX2, whose
+// lane masks are vectors (and masked loads and stores take them), and
+// sixteen of AVX-512, whose masks are mask registers.
+struct Lanes8 {
+  static constexpr int kCount = 8;
+  using F = __m256;
+  using I = __m256i;
+  using Mask = __m256i;
+#define FGL_LANES FGL_FMA_KERNEL FGL_ALWAYS_INLINE static
+  FGL_LANES F splat(float x) { return _mm256_set1_ps(x); }
+  FGL_LANES I splat_int(int x) { return _mm256_set1_epi32(x); }
+  FGL_LANES I index() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+  FGL_LANES F fmadd(F a, F b, F c) { return _mm256_fmadd_ps(a, b, c); }
+  FGL_LANES F add(F a, F b) { return _mm256_add_ps(a, b); }
+  FGL_LANES F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+  FGL_LANES F div(F a, F b) { return _mm256_div_ps(a, b); }
+  FGL_LANES F min(F a, F b) { return _mm256_min_ps(a, b); }
+  FGL_LANES F max(F a, F b) { return _mm256_max_ps(a, b); }
+  FGL_LANES I round(F a) { return _mm256_cvtps_epi32(a); }
+  FGL_LANES F to_float(I a) { return _mm256_cvtepi32_ps(a); }
+  FGL_LANES I add(I a, I b) { return _mm256_add_epi32(a, b); }
+  FGL_LANES I mullo(I a, I b) { return _mm256_mullo_epi32(a, b); }
+  FGL_LANES I and_(I a, I b) { return _mm256_and_si256(a, b); }
+  FGL_LANES I or_(I a, I b) { return _mm256_or_si256(a, b); }
+  FGL_LANES I xor_(I a, I b) { return _mm256_xor_si256(a, b); }
+  template <int kBits>
+  FGL_LANES I shl(I a) { return _mm256_slli_epi32(a, kBits); }
+  FGL_LANES Mask all() { return _mm256_set1_epi32(-1); }
+  FGL_LANES Mask positive(I a) { return _mm256_cmpgt_epi32(a, _mm256_setzero_si256()); }
+  FGL_LANES Mask both(Mask a, Mask b) { return _mm256_and_si256(a, b); }
+  FGL_LANES bool none(Mask m) { return _mm256_testz_si256(m, m); }
+  FGL_LANES int count(Mask m) {
+    return __builtin_popcount(unsigned(_mm256_movemask_ps(_mm256_castsi256_ps(m))));
   }
-  const __m256i zero = _mm256_setzero_si256(), all = _mm256_set1_epi32(-1);
-  const __m256 first_fx = pixel_x(s.x0);
-  for (int py = s.y0; py <= s.y1; ++py) {
-    const __m256 fy = _mm256_set1_ps(float(py));
-    const size_t row = size_t(py) * width;
-    __m256i value[kSlots];
-#pragma GCC unroll 4
-    for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
-    __m256 fx = first_fx;
-    for (int k = 0, px = s.x0; k < chunks; ++k, px += 8) {
-      // Only the last chunk of a row can reach past the box.
-      __m256i cover = k + 1 < chunks ? all : lanes_within(px, s.x0, s.x1);
-#pragma GCC unroll 4
-      for (int i = 0; i < kEdges; ++i) {
-        cover = _mm256_and_si256(cover, _mm256_cmpgt_epi32(value[i], zero));
-        value[i] = _mm256_add_epi32(value[i], chunk_step[i]);
-      }
-      if (!_mm256_testz_si256(cover, cover)) span.chunk(row + size_t(px), fx, fy, cover);
-      fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));  // exact: pixel x stays below 2^24
+  // Lanes whose pixel px + lane lies in [lo, hi].
+  FGL_LANES Mask lanes_within(int px, int lo, int hi) {
+    const I x = add(splat_int(px), index());
+    return _mm256_andnot_si256(_mm256_cmpgt_epi32(splat_int(lo), x),
+                               _mm256_cmpgt_epi32(splat_int(hi + 1), x));
+  }
+  FGL_LANES I load(const uint32_t* p, Mask m) {
+    return _mm256_maskload_epi32(reinterpret_cast<const int*>(p), m);
+  }
+  FGL_LANES void store(uint32_t* p, Mask m, I v) {
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), m, v);
+  }
+  // test_passes for each fragment/stored pair (both below 2^24, so the
+  // signed compares are exact).
+  FGL_LANES Mask depth_passes(GLenum func, I frag, I stored) {
+    const I ones = all();
+    switch (func) {
+      case GL_NEVER: return _mm256_setzero_si256();
+      case GL_LESS: return _mm256_cmpgt_epi32(stored, frag);
+      case GL_EQUAL: return _mm256_cmpeq_epi32(frag, stored);
+      case GL_LEQUAL: return xor_(_mm256_cmpgt_epi32(frag, stored), ones);
+      case GL_GREATER: return _mm256_cmpgt_epi32(frag, stored);
+      case GL_NOTEQUAL: return xor_(_mm256_cmpeq_epi32(frag, stored), ones);
+      case GL_GEQUAL: return xor_(_mm256_cmpgt_epi32(stored, frag), ones);
+      default: return ones;  // GL_ALWAYS
     }
-#pragma GCC unroll 4
-    for (int i = 0; i < kEdges; ++i)
-      row_value[i] = _mm256_add_epi32(row_value[i], _mm256_set1_epi32(edges.step_y[i]));
   }
-  return true;
-}
-
-template <bool kFlat, bool kSpec, int kDepthBits>
-FGL_FMA_KERNEL uint64_t fill(const RasterKey& key, const PrimitiveSetup& s, Framebuffer& fb,
-                             uint32_t* colors, uint32_t flat_rgba, bool counting) {
-  WideSpan<kFlat, kSpec, kDepthBits> span(key, s, fb, colors, flat_rgba, counting);
-  const size_t width = size_t(fb.width);
-  const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
-                     : s.num_edges == 4 ? fill_small<4>(s, width, span)
-                     : s.num_edges == 0 ? fill_small<0>(s, width, span)
-                                        : false;
-  if (small) return span.passed;
-  for (int py = s.y0; py <= s.y1; ++py) {
-    int xl, xr;
-    if (!row_span(s, py, xl, xr)) continue;
-    const __m256 fy = _mm256_set1_ps(float(py));
-    const size_t row = size_t(py) * width;
-    __m256 fx = pixel_x(xl);
-    int px = xl;
-    for (; px + 7 <= xr; px += 8) {
-      span.chunk(row + size_t(px), fx, fy, _mm256_set1_epi32(-1));
-      fx = _mm256_add_ps(fx, _mm256_set1_ps(8.0f));
-    }
-    if (px <= xr) span.chunk(row + size_t(px), fx, fy, lanes_within(px, xl, xr));
-  }
-  return span.passed;
-}
-
-}  // namespace simd
-
-// Sixteen pixels at a time where the CPU has AVX-512 (numerics::
-// cpu_has_avx512): simd's kernel with twice the lanes, every lane doing the
-// same operations in the same order, so the results are those of simd and
-// of the scalar loop. It takes the primitives whose rows are wider than
-// eight pixels; on narrower ones half of every chunk would be empty.
-namespace simd16 {
-
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 eval16(const Plane& p, __m512 fx, __m512 fy) {
-  return _mm512_fmadd_ps(_mm512_set1_ps(p.dady), fy,
-                         _mm512_fmadd_ps(_mm512_set1_ps(p.dadx), fx, _mm512_set1_ps(p.a0)));
-}
-
-// round_even(clamp01(v) * 255), NaN to 0 (vmaxps returns its second operand).
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i unorm8(__m512 v) {
-  const __m512 clamped = _mm512_min_ps(_mm512_max_ps(v, _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
-  return _mm512_cvtps_epi32(_mm512_mul_ps(clamped, _mm512_set1_ps(255.0f)));
-}
-
-// simd::depth_passes as a lane mask.
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __mmask16 depth_passes(GLenum func, __m512i frag,
-                                                           __m512i stored) {
-  switch (func) {
-    case GL_NEVER: return 0;
-    case GL_LESS: return _mm512_cmplt_epi32_mask(frag, stored);
-    case GL_EQUAL: return _mm512_cmpeq_epi32_mask(frag, stored);
-    case GL_LEQUAL: return _mm512_cmple_epi32_mask(frag, stored);
-    case GL_GREATER: return _mm512_cmpgt_epi32_mask(frag, stored);
-    case GL_NOTEQUAL: return _mm512_cmpneq_epi32_mask(frag, stored);
-    case GL_GEQUAL: return _mm512_cmpge_epi32_mask(frag, stored);
-    default: return 0xffff;  // GL_ALWAYS
-  }
-}
-
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i lane_index() {
-  return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-}
-
-// px + lane as floats.
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 pixel_x(int px) {
-  return _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(px), lane_index()));
-}
-
-// The first n lanes.
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __mmask16 first_lanes(int n) {
-  return __mmask16((1u << n) - 1u);
-}
-
-template <bool kAffine>
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512 perspective16(const Plane& p, __m512 fx, __m512 fy,
-                                                         __m512 w) {
-  if constexpr (kAffine)
-    return eval16(p, fx, fy);
-  else
-    return _mm512_mul_ps(eval16(p, fx, fy), w);
-}
-
-// simd::interpolate8.
-template <bool kSpec, bool kAffine>
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE __m512i interpolate16(const PrimitiveSetup& s, __m512 fx,
-                                                          __m512 fy) {
-  __m512 w = _mm512_set1_ps(1.0f);
-  if constexpr (!kAffine) w = _mm512_div_ps(w, eval16(s.w, fx, fy));
-  __m512i channel[4];
-#pragma GCC unroll 4
-  for (int c = 0; c < 4; ++c) {
-    __m512 v = perspective16<kAffine>(s.color[c], fx, fy, w);
-    if constexpr (kSpec) {
-      if (c < 3)
-        v = _mm512_add_ps(v, s.spec_constant ? _mm512_set1_ps(s.spec[c].a0)
-                                             : perspective16<kAffine>(s.spec[c], fx, fy, w));
-    }
-    channel[c] = unorm8(v);
-  }
-  return _mm512_or_si512(
-      _mm512_or_si512(channel[0], _mm512_slli_epi32(channel[1], 8)),
-      _mm512_or_si512(_mm512_slli_epi32(channel[2], 16), _mm512_slli_epi32(channel[3], 24)));
-}
-
-// simd::WideSpan with sixteen lanes.
-template <bool kFlat, bool kSpec, int kDepthBits>
-struct WideSpan {
-  const PrimitiveSetup& s;
-  Framebuffer& fb;
-  uint32_t* colors;
-  uint32_t flat_rgba;
-  GLenum depth_func;
-  bool depth_write;
-  uint32_t color_write_mask;
-  bool counting;
-  uint64_t passed = 0;
-
-  WideSpan(const RasterKey& key, const PrimitiveSetup& setup, Framebuffer& framebuffer,
-           uint32_t* color_buffer, uint32_t flat, bool count)
-      : s(setup), fb(framebuffer), colors(color_buffer), flat_rgba(flat),
-        depth_func(key.depth_func), depth_write(key.depth_write),
-        color_write_mask(key.color_write_mask), counting(count) {}
-
-  FGL_AVX512_KERNEL FGL_ALWAYS_INLINE void chunk(size_t idx, __m512 fx, __m512 fy,
-                                                 __mmask16 cover) {
-    __mmask16 pass = cover;
-    if constexpr (kDepthBits == 24) {
-      __m512 z = _mm512_add_ps(eval16(s.z, fx, fy), _mm512_set1_ps(s.z_offset));
-      z = _mm512_max_ps(_mm512_min_ps(z, _mm512_set1_ps(1.0f)), _mm512_setzero_ps());
-      const __m512i frag = _mm512_cvtps_epi32(_mm512_mul_ps(z, _mm512_set1_ps(16777215.0f)));
-      int* depth = reinterpret_cast<int*>(&fb.depth32[idx]);
-      const __m512i stored = _mm512_maskz_loadu_epi32(cover, depth);
-      const __m512i stored_z = _mm512_and_si512(stored, _mm512_set1_epi32(0xffffff));
-      pass = cover & depth_passes(depth_func, frag, stored_z);
-      if (!pass) return;
-      if (depth_write) {
-        const __m512i updated =
-            _mm512_or_si512(_mm512_and_si512(stored, _mm512_set1_epi32(int(0xff000000u))), frag);
-        _mm512_mask_storeu_epi32(depth, pass, updated);
-      }
-    }
-    if (counting) passed += uint64_t(__builtin_popcount(unsigned(pass)));
-    __m512i rgba;
-    if constexpr (kFlat)
-      rgba = _mm512_set1_epi32(int(flat_rgba));
-    else
-      rgba = s.affine ? interpolate16<kSpec, true>(s, fx, fy) : interpolate16<kSpec, false>(s, fx, fy);
-    int* color = reinterpret_cast<int*>(&colors[idx]);
-    if (color_write_mask != 0xffffffffu) {
-      const __m512i write = _mm512_set1_epi32(int(color_write_mask));
-      const __m512i dst = _mm512_maskz_loadu_epi32(pass, color);
-      // The written bits from rgba, the others from dst (as an xor: GCC 12
-      // warns about its own _mm512_andnot_si512).
-      rgba = _mm512_xor_si512(dst, _mm512_and_si512(_mm512_xor_si512(dst, rgba), write));
-    }
-    _mm512_mask_storeu_epi32(color, pass, rgba);
-  }
+#undef FGL_LANES
 };
 
-// simd::fill_small with sixteen-pixel chunks.
-template <int kEdges, class Span>
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE bool fill_small(const PrimitiveSetup& s, size_t width,
-                                                    Span& span) {
-  const int chunks = (s.x1 - s.x0) / 16 + 1;
-  simd::SmallEdges<kEdges> edges;
-  if (s.x1 - s.x0 >= simd::kSmallWidth || !edges.init(s, chunks, 16)) return false;
-  constexpr int kSlots = kEdges > 0 ? kEdges : 1;
-  __m512i row_value[kSlots], chunk_step[kSlots];
-#pragma GCC unroll 4
-  for (int i = 0; i < kEdges; ++i) {
-    const __m512i across = _mm512_mullo_epi32(_mm512_set1_epi32(edges.step_x[i]), lane_index());
-    row_value[i] = _mm512_add_epi32(_mm512_set1_epi32(edges.at_origin[i]), across);
-    chunk_step[i] = _mm512_set1_epi32(edges.step_x[i] * 16);
+struct Lanes16 {
+  static constexpr int kCount = 16;
+  using F = __m512;
+  using I = __m512i;
+  using Mask = __mmask16;
+#define FGL_LANES FGL_AVX512_KERNEL FGL_ALWAYS_INLINE static
+  FGL_LANES F splat(float x) { return _mm512_set1_ps(x); }
+  FGL_LANES I splat_int(int x) { return _mm512_set1_epi32(x); }
+  FGL_LANES I index() {
+    return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   }
-  const __mmask16 last = first_lanes((s.x1 - s.x0) % 16 + 1);
-  const __m512 first_fx = pixel_x(s.x0);
-  for (int py = s.y0; py <= s.y1; ++py) {
-    const __m512 fy = _mm512_set1_ps(float(py));
-    const size_t row = size_t(py) * width;
-    __m512i value[kSlots];
-#pragma GCC unroll 4
-    for (int i = 0; i < kEdges; ++i) value[i] = row_value[i];
-    __m512 fx = first_fx;
-    for (int k = 0, px = s.x0; k < chunks; ++k, px += 16) {
-      __mmask16 cover = k + 1 < chunks ? __mmask16(0xffff) : last;
-#pragma GCC unroll 4
-      for (int i = 0; i < kEdges; ++i) {
-        cover &= _mm512_cmpgt_epi32_mask(value[i], _mm512_setzero_si512());
-        value[i] = _mm512_add_epi32(value[i], chunk_step[i]);
-      }
-      if (cover) span.chunk(row + size_t(px), fx, fy, cover);
-      fx = _mm512_add_ps(fx, _mm512_set1_ps(16.0f));
-    }
-#pragma GCC unroll 4
-    for (int i = 0; i < kEdges; ++i)
-      row_value[i] = _mm512_add_epi32(row_value[i], _mm512_set1_epi32(edges.step_y[i]));
+  FGL_LANES F fmadd(F a, F b, F c) { return _mm512_fmadd_ps(a, b, c); }
+  FGL_LANES F add(F a, F b) { return _mm512_add_ps(a, b); }
+  FGL_LANES F mul(F a, F b) { return _mm512_mul_ps(a, b); }
+  FGL_LANES F div(F a, F b) { return _mm512_div_ps(a, b); }
+  FGL_LANES F min(F a, F b) { return _mm512_min_ps(a, b); }
+  FGL_LANES F max(F a, F b) { return _mm512_max_ps(a, b); }
+  FGL_LANES I round(F a) { return _mm512_cvtps_epi32(a); }
+  FGL_LANES F to_float(I a) { return _mm512_cvtepi32_ps(a); }
+  FGL_LANES I add(I a, I b) { return _mm512_add_epi32(a, b); }
+  FGL_LANES I mullo(I a, I b) { return _mm512_mullo_epi32(a, b); }
+  FGL_LANES I and_(I a, I b) { return _mm512_and_si512(a, b); }
+  FGL_LANES I or_(I a, I b) { return _mm512_or_si512(a, b); }
+  FGL_LANES I xor_(I a, I b) { return _mm512_xor_si512(a, b); }
+  template <int kBits>
+  FGL_LANES I shl(I a) { return _mm512_slli_epi32(a, kBits); }
+  FGL_LANES Mask all() { return 0xffff; }
+  FGL_LANES Mask positive(I a) { return _mm512_cmpgt_epi32_mask(a, _mm512_setzero_si512()); }
+  FGL_LANES Mask both(Mask a, Mask b) { return Mask(a & b); }
+  FGL_LANES bool none(Mask m) { return m == 0; }
+  FGL_LANES int count(Mask m) { return __builtin_popcount(unsigned(m)); }
+  FGL_LANES Mask lanes_within(int px, int lo, int hi) {
+    const I x = add(splat_int(px), index());
+    return Mask(_mm512_cmpge_epi32_mask(x, splat_int(lo)) & _mm512_cmple_epi32_mask(x, splat_int(hi)));
   }
-  return true;
-}
-
-// simd::fill with sixteen lanes; false (nothing drawn) for a primitive of
-// at most eight columns, which simd::fill takes.
-template <bool kFlat, bool kSpec, int kDepthBits>
-FGL_AVX512_KERNEL __attribute__((noinline)) bool fill(const RasterKey& key, const PrimitiveSetup& s,
-                                                      Framebuffer& fb, uint32_t* colors,
-                                                      uint32_t flat_rgba, bool counting,
-                                                      uint64_t& passed) {
-  if (s.x1 - s.x0 < 8) return false;
-  WideSpan<kFlat, kSpec, kDepthBits> span(key, s, fb, colors, flat_rgba, counting);
-  const size_t width = size_t(fb.width);
-  const bool small = s.num_edges == 3   ? fill_small<3>(s, width, span)
-                     : s.num_edges == 4 ? fill_small<4>(s, width, span)
-                     : s.num_edges == 0 ? fill_small<0>(s, width, span)
-                                        : false;
-  if (!small) {
-    for (int py = s.y0; py <= s.y1; ++py) {
-      int xl, xr;
-      if (!row_span(s, py, xl, xr)) continue;
-      const __m512 fy = _mm512_set1_ps(float(py));
-      const size_t row = size_t(py) * width;
-      __m512 fx = pixel_x(xl);
-      int px = xl;
-      for (; px + 15 <= xr; px += 16) {
-        span.chunk(row + size_t(px), fx, fy, 0xffff);
-        fx = _mm512_add_ps(fx, _mm512_set1_ps(16.0f));
-      }
-      if (px <= xr) span.chunk(row + size_t(px), fx, fy, first_lanes(xr - px + 1));
+  FGL_LANES I load(const uint32_t* p, Mask m) { return _mm512_maskz_loadu_epi32(m, p); }
+  FGL_LANES void store(uint32_t* p, Mask m, I v) { _mm512_mask_storeu_epi32(p, m, v); }
+  FGL_LANES Mask depth_passes(GLenum func, I frag, I stored) {
+    switch (func) {
+      case GL_NEVER: return 0;
+      case GL_LESS: return _mm512_cmplt_epi32_mask(frag, stored);
+      case GL_EQUAL: return _mm512_cmpeq_epi32_mask(frag, stored);
+      case GL_LEQUAL: return _mm512_cmple_epi32_mask(frag, stored);
+      case GL_GREATER: return _mm512_cmpgt_epi32_mask(frag, stored);
+      case GL_NOTEQUAL: return _mm512_cmpneq_epi32_mask(frag, stored);
+      case GL_GEQUAL: return _mm512_cmpge_epi32_mask(frag, stored);
+      default: return 0xffff;  // GL_ALWAYS
     }
   }
-  passed = span.passed;
-  return true;
-}
+#undef FGL_LANES
+};
 
+// Eight pixels at a time for the fused kernels (compiled for AVX2 + FMA).
+namespace simd {
+using L = Lanes8;
+#define FGL_LANE_ATTR FGL_FMA_KERNEL
+#include "raster/wide_fill.inc"
+#undef FGL_LANE_ATTR
+}  // namespace simd
+
+// Sixteen at a time where the CPU has AVX-512 (numerics::cpu_has_avx512),
+// for the primitives wider than eight pixels: on narrower ones half of every
+// chunk would be empty.
+namespace simd16 {
+using L = Lanes16;
+#define FGL_LANE_ATTR FGL_AVX512_KERNEL
+#include "raster/wide_fill.inc"
+#undef FGL_LANE_ATTR
 }  // namespace simd16
 
 // The colour stage for one buffer: logic op or blend against what that
@@ -915,9 +622,9 @@ FGL_ALWAYS_INLINE void fill(const RasterKey& key, const DrawTarget& target,
   } else if (wide) {
     if constexpr (kWideKernel) {
       const bool counting = target.samples_passed != nullptr;
-      if (!numerics::cpu_has_avx512() ||
-          !simd16::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba, counting,
-                                                  passed))
+      if (numerics::cpu_has_avx512() && s.x1 - s.x0 >= 8)
+        passed = simd16::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba, counting);
+      else
         passed = simd::fill<kFlat, kSpec, kDepthBits>(key, s, fb, colors.first, flat_rgba, counting);
     }
   } else {
