@@ -124,7 +124,7 @@ LightUnit make_unit(const LightSource& l, const LightingSetup& s, const Vec3& ey
 namespace {
 // Below, with the kernels.
 LightVertexFn pick_kernel(bool fused, const LightingSetup& s);
-LightVerticesFn pick_eight_lane_kernel(bool fused, const LightingSetup& s);
+LightVerticesFn pick_many_lane_kernel(bool fused, const LightingSetup& s);
 }  // namespace
 
 LightingSetup setup_lighting(Context& ctx) {
@@ -163,7 +163,13 @@ LightingSetup setup_lighting(Context& ctx) {
   }
   if (s.local_viewer) s.needs_eye_position = true;
   s.light_vertex = pick_kernel(ctx.derived.fused_mul_add, s);
-  s.light_vertices = pick_eight_lane_kernel(ctx.derived.fused_mul_add, s);
+  // Sixteen lanes pay where there is lighting to share them: with one light
+  // and one face the gathers and scatters dominate, and sixteen measured a
+  // few percent slower than eight (tiny_triangles_150k), eight lights
+  // two-sided 1.19x faster.
+  const int light_faces = s.num_lights * (s.two_side ? 2 : 1);
+  s.lanes = numerics::cpu_has_avx512() && light_faces >= 2 ? 16 : 8;
+  s.light_vertices = pick_many_lane_kernel(ctx.derived.fused_mul_add, s);
   return s;
 }
 
@@ -178,7 +184,7 @@ enum KernelFlag : unsigned {
   kKernelFlagCount = 1u << 4,
 };
 
-// The lighting program over one vertex (float) and over eight (F8).
+// The lighting program over one vertex (float), eight (F8) and sixteen (F16).
 namespace one_lane {
 using namespace numerics;
 using Lane = float;
@@ -190,11 +196,35 @@ using Lane = float;
 namespace eight_lanes {
 using namespace numerics;
 using Lane = F8;
+constexpr size_t kLaneCount = 8;
 #define FGL_LANE_ATTR FGL_FMA_KERNEL
+template <class... T>
+FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane set_lanes(T... x) { return Lane(_mm256_setr_ps(x...)); }
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_lanes(float* p, Lane v) { _mm256_store_ps(p, v.v); }
 #include "numerics/lane_math.inc"
 #include "tnl/light_kernel.inc"
+#include "tnl/light_lanes.inc"
 #undef FGL_LANE_ATTR
 }  // namespace eight_lanes
+
+namespace sixteen_lanes {
+using namespace numerics;
+using Lane = F16;
+constexpr size_t kLaneCount = 16;
+#define FGL_LANE_ATTR FGL_AVX512_KERNEL
+template <class... T>
+FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane set_lanes(T... x) {
+  const float v[kLaneCount] = {x...};  // two halves: GCC's _mm512_setr_ps is a macro
+  const __m256 low = _mm256_setr_ps(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]);
+  const __m256 high = _mm256_setr_ps(v[8], v[9], v[10], v[11], v[12], v[13], v[14], v[15]);
+  return Lane(_mm512_insertf32x8(_mm512_castps256_ps512(low), high, 1));
+}
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_lanes(float* p, Lane v) { _mm512_store_ps(p, v.v); }
+#include "numerics/lane_math.inc"
+#include "tnl/light_kernel.inc"
+#include "tnl/light_lanes.inc"
+#undef FGL_LANE_ATTR
+}  // namespace sixteen_lanes
 
 // The kernel entry points, the fused ones compiled for FMA (FGL_FMA_KERNEL).
 template <unsigned kFlags>
@@ -212,67 +242,6 @@ void light_vertex_unfused(const LightingSetup& s, const Vec4& position, const Ve
                                        out.back1);
 }
 
-// Lane j of the eight: component k of item j.
-template <size_t N>
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE numerics::F8 gather(const std::array<float, N>* items, size_t k) {
-  return numerics::F8(_mm256_setr_ps(items[0][k], items[1][k], items[2][k], items[3][k],
-                                     items[4][k], items[5][k], items[6][k], items[7][k]));
-}
-
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE void scatter(const eight_lanes::V4& v, LitColors* out,
-                                              Vec4 LitColors::*member) {
-  alignas(32) float lanes[4][8];
-  for (size_t k = 0; k < 4; ++k) _mm256_store_ps(lanes[k], v[k].v);
-  for (size_t j = 0; j < 8; ++j)
-    out[j].*member = {lanes[0][j], lanes[1][j], lanes[2][j], lanes[3][j]};
-}
-
-// The products of eight vertices: the uniform ones in every lane, or those
-// of the material with each vertex's colour.
-FGL_FMA_KERNEL FGL_ALWAYS_INLINE void lane_products(const LightingSetup& s,
-                                                    const MaterialProducts* uniform,
-                                                    const Material& material, const Vec4* colors,
-                                                    eight_lanes::Products& out) {
-  if (!uniform) {
-    eight_lanes::V4 color;
-    for (size_t k = 0; k < 4; ++k) color[k] = gather(colors, k);
-    eight_lanes::compute_products(s, material, color, out);
-    return;
-  }
-  for (int face = 0; face < (s.two_side ? 2 : 1); ++face) {
-    const MaterialProducts::Face& f = uniform->face[face];
-    eight_lanes::Products::Face& l = out.face[face];
-    l.scene = eight_lanes::splat(f.scene);
-    l.shininess = f.shininess;
-    for (int li = 0; li < s.num_lights; ++li) {
-      l.ambient[li] = eight_lanes::splat(f.ambient[li]);
-      l.diffuse[li] = eight_lanes::splat(f.diffuse[li]);
-      l.specular[li] = eight_lanes::splat(f.specular[li]);
-    }
-  }
-}
-
-template <unsigned kFlags>
-FGL_FMA_KERNEL void light_vertices_fused(const LightingSetup& s, const Vec4* positions,
-                                         const Vec3* normals, const MaterialProducts* uniform,
-                                         const Material& material, const Vec4* colors,
-                                         LitColors* out) {
-  eight_lanes::V4 p;
-  eight_lanes::V3 n;
-  for (size_t k = 0; k < 4; ++k) p[k] = gather(positions, k);
-  for (size_t k = 0; k < 3; ++k) n[k] = gather(normals, k);
-  eight_lanes::Products m;
-  lane_products(s, uniform, material, colors, m);
-  eight_lanes::V4 front0, front1, back0, back1;
-  eight_lanes::light_lanes<true, kFlags>(s, p, n, m, front0, front1, back0, back1);
-  scatter(front0, out, &LitColors::front0);
-  scatter(front1, out, &LitColors::front1);
-  if constexpr ((kFlags & kTwoSide) != 0) {
-    scatter(back0, out, &LitColors::back0);
-    scatter(back1, out, &LitColors::back1);
-  }
-}
-
 template <bool kFused, unsigned kFlags>
 constexpr LightVertexFn light_vertex_kernel() {
   if constexpr (kFused)
@@ -287,10 +256,13 @@ constexpr std::array<LightVertexFn, sizeof...(kFlags)> kernel_table(
   return {light_vertex_kernel<kFused, kFlags>()...};
 }
 
-template <unsigned... kFlags>
-constexpr std::array<LightVerticesFn, sizeof...(kFlags)> eight_lane_table(
+template <int kLanes, unsigned... kFlags>
+constexpr std::array<LightVerticesFn, sizeof...(kFlags)> many_lane_table(
     std::integer_sequence<unsigned, kFlags...>) {
-  return {&light_vertices_fused<kFlags>...};
+  if constexpr (kLanes == 16)
+    return {&sixteen_lanes::light_vertices<kFlags>...};
+  else
+    return {&eight_lanes::light_vertices<kFlags>...};
 }
 
 unsigned kernel_flags(const LightingSetup& s) {
@@ -310,11 +282,15 @@ LightVertexFn pick_kernel(bool fused, const LightingSetup& s) {
   return (fused ? fused_table : plain_table)[kernel_flags(s)];
 }
 
-// Eight lanes need AVX2 and FMA, which the fused path implies.
-LightVerticesFn pick_eight_lane_kernel(bool fused, const LightingSetup& s) {
-  static constexpr auto table =
-      eight_lane_table(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
-  return fused ? table[kernel_flags(s)] : nullptr;
+// Eight lanes need AVX2 and FMA, sixteen AVX-512 (s.lanes); either implies
+// the fused path.
+LightVerticesFn pick_many_lane_kernel(bool fused, const LightingSetup& s) {
+  static constexpr auto eight =
+      many_lane_table<8>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  static constexpr auto sixteen =
+      many_lane_table<16>(std::make_integer_sequence<unsigned, kKernelFlagCount>{});
+  if (!fused) return nullptr;
+  return (s.lanes == 16 ? sixteen : eight)[kernel_flags(s)];
 }
 
 }  // namespace

@@ -5,8 +5,7 @@
 // lighting exactly where Mesa chooses it (_NeedEyeCoords).
 #pragma once
 
-#include <immintrin.h>
-
+#include "numerics/numerics.h"  // <immintrin.h>, with GCC 12's AVX-512 warnings off
 #include "state/context.h"
 
 namespace fgl::tnl {
@@ -83,9 +82,10 @@ class MaterialCache {
 // Lights one vertex: object position, raw normal, its material's products.
 using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const Vec3& normal,
                                const MaterialProducts& material, LitColors& out);
-// Lights eight vertices of one material at once, with the same results:
-// with the products `uniform` to all eight, or (nullptr) those of `material`
-// with each vertex's colour in `colors` (GL_COLOR_MATERIAL).
+// Lights LightingSetup::lanes vertices (8 or 16) of one material at once,
+// with the same results: with the products `uniform` to all of them, or
+// (nullptr) those of `material` with each vertex's colour in `colors`
+// (GL_COLOR_MATERIAL).
 using LightVerticesFn = void (*)(const LightingSetup&, const Vec4* positions,
                                  const Vec3* normals, const MaterialProducts* uniform,
                                  const Material& material, const Vec4* colors, LitColors* out);
@@ -108,6 +108,7 @@ struct LightingSetup {
   LightUnit lights[kMaxLights];
   LightVertexFn light_vertex = nullptr;
   LightVerticesFn light_vertices = nullptr;  // nullptr without AVX2 and FMA
+  int lanes = 8;  // light_vertices' vertices: 16 with AVX-512
 };
 
 LightingSetup setup_lighting(Context& ctx);

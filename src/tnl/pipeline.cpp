@@ -175,9 +175,10 @@ struct VertexRange {
   size_t first, count;
 };
 
-// Lights the range's vertices: eight at a time where eight consecutive ones
-// share a material (their colours may differ under GL_COLOR_MATERIAL), one
-// at a time otherwise. The results are the same.
+// Lights the range's vertices: kLanes at a time where that many consecutive
+// ones share a material (their colours may differ under GL_COLOR_MATERIAL),
+// one at a time otherwise. The results are the same.
+template <size_t kLanes>
 void light_batch(const LightingSetup& lighting, const VertexBatch& batch, VertexRange r,
                  ClipVertex* out) {
   MaterialCache material;
@@ -193,20 +194,29 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, Vertex
   const size_t end = r.first + r.count;
   if (lighting.light_vertices) {
     const bool tracking = lighting.color_material_bits != 0;
-    for (; i + 8 <= end; i += 8) {
+    for (; i + kLanes <= end; i += kLanes) {
       const uint32_t* index = &batch.material_index[i];
-      if (!std::all_of(index + 1, index + 8, [&](uint32_t m) { return m == index[0]; })) {
-        for (size_t j = i; j < i + 8; ++j) light_one(j);
+      if (!std::all_of(index + 1, index + kLanes, [&](uint32_t m) { return m == index[0]; })) {
+        for (size_t j = i; j < i + kLanes; ++j) light_one(j);
         continue;
       }
-      LitColors lit[8];
+      LitColors lit[kLanes];
       lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i],
                               tracking ? nullptr : &products(i), batch.materials[index[0]],
                               &batch.color[i], lit);
-      for (size_t j = 0; j < 8; ++j) store_lit(lighting, lit[j], out[i - r.first + j]);
+      for (size_t j = 0; j < kLanes; ++j) store_lit(lighting, lit[j], out[i - r.first + j]);
     }
   }
   for (; i < end; ++i) light_one(i);
+}
+
+// light_batch in the lane count of the setup's kernel (8 or 16).
+void light_batch(const LightingSetup& lighting, const VertexBatch& batch, VertexRange r,
+                 ClipVertex* out) {
+  if (lighting.lanes == 16)
+    light_batch<16>(lighting, batch, r, out);
+  else
+    light_batch<8>(lighting, batch, r, out);
 }
 
 // A minification filter as the state tracker splits it (st_atom_sampler.c
