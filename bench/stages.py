@@ -28,7 +28,7 @@ STAGES = [
     ("setup", ["prepare_triangle", "setup_triangle", "tiny_box", "setup_planes", "plane_basis", "make_plane",
                "TriangleBin", "draw_triangle", "draw_line", "draw_point", "fill_kernel",
                "fill_primitive"]),
-    ("raster", ["fill_", "row_span", "simd::", "run_parallel", "WorkerPool"]),
+    ("raster", ["fill_", "row_span", "simd::", "simd16::", "run_parallel", "WorkerPool"]),
     ("clear+present", ["clear", "present", "copy_depth", "readback", "read_pixels"]),
 ]
 
