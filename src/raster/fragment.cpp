@@ -15,19 +15,10 @@ namespace {
 
 using numerics::mul_add;
 
-// The depth and alpha tests' comparison of a fragment value with the stored
-// or reference one.
+// The depth, stencil and alpha tests' comparison of a fragment value with
+// the stored or reference one.
 inline bool test_passes(GLenum func, uint32_t frag, uint32_t stored) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return frag < stored;
-    case GL_EQUAL: return frag == stored;
-    case GL_LEQUAL: return frag <= stored;
-    case GL_GREATER: return frag > stored;
-    case GL_NOTEQUAL: return frag != stored;
-    case GL_GEQUAL: return frag >= stored;
-    default: return true;  // GL_ALWAYS
-  }
+  return compare_passes(func, frag, stored);
 }
 
 

@@ -21,6 +21,23 @@
 
 namespace fgl::raster {
 
+// `a FUNC b` for GL's comparison functions: the depth, stencil and alpha
+// tests (unsigned values) and the shadow compare (floats: ordered, so false
+// with a NaN, except GL_NOTEQUAL, as lp_build_sample_comparefunc does).
+template <class T>
+inline bool compare_passes(GLenum func, T a, T b) {
+  switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true;  // GL_ALWAYS
+  }
+}
+
 // One mipmap level: RGBA8 texels, slice 0 and row 0 first.
 struct TextureLevel {
   const uint32_t* texels = nullptr;
@@ -390,21 +407,6 @@ namespace depth {
 inline float texel_to_float(uint32_t z, int bits) { return numerics::unorm_texel_to_float(z, bits); }
 
 
-// lp_build_sample_comparefunc: `ref FUNC texel`, ordered (false with a
-// NaN) except NOTEQUAL.
-inline bool compare(GLenum func, float ref, float texel) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return ref < texel;
-    case GL_EQUAL: return ref == texel;
-    case GL_LEQUAL: return ref <= texel;
-    case GL_GREATER: return ref > texel;
-    case GL_NOTEQUAL: return !(ref == texel);
-    case GL_GEQUAL: return ref >= texel;
-    default: return true;  // GL_ALWAYS
-  }
-}
-
 inline float fetch(const TextureSampler& t, const TextureLevel& l, int i, int j, bool linear) {
   const bool border = (uses_border(t.wrap_s, linear) && (i < 0 || i >= l.width)) ||
                       (t.dims >= 2 && uses_border(t.wrap_t, linear) && (j < 0 || j >= l.height));
@@ -427,7 +429,8 @@ inline float mask_lerp(float w, bool pass0, bool pass1) {
 template <bool kFused>
 inline float sample_image(const TextureSampler& t, const TextureLevel& l, GLenum filter,
                           const TexCoord& c, float ref) {
-  auto cmp = [&](float texel) { return compare(t.compare_func, ref, texel); };
+  // lp_build_sample_comparefunc: `ref FUNC texel`.
+  auto cmp = [&](float texel) { return compare_passes(t.compare_func, ref, texel); };
   if (filter != GL_LINEAR) {
     const int i = wrap_nearest(c.s, l.width, t.wrap_s);
     const int j = t.dims >= 2 ? wrap_nearest(c.t, l.height, t.wrap_t) : 0;

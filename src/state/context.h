@@ -615,7 +615,6 @@ struct VertexBatch {
     keep(edge);
     keep(material_index);
   }
-  void erase_front(size_t n) { keep_vertices(false, n); }
   size_t size() const { return position.size(); }
 };
 

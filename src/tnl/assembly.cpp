@@ -50,7 +50,7 @@ void draw_pending(Context& ctx) {
   if (ctx.pending_count == 0) return;
   mark_varying_attributes(ctx);
   draw_batch(ctx, ctx.pending_mode, ctx.pending_count, DrawKind::kLinear, ctx.vbo.color_size != 0);
-  ctx.batch.erase_front(ctx.pending_count);
+  ctx.batch.keep_vertices(false, ctx.pending_count);  // the drawn ones go
   ctx.pending_count = 0;
 }
 
