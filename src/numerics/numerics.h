@@ -10,10 +10,15 @@
 // GCC 12's AVX-512 headers make their "undefined" vectors by
 // self-initialisation, which -Wmaybe-uninitialized reports wherever they
 // are inlined (GCC bug 105593, fixed in 13).
+// Clang (the TSan build) has no such warning, and would warn about the name.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
 #pragma GCC diagnostic pop
+#else
+#include <immintrin.h>
+#endif
 
 namespace fgl::numerics {
 
