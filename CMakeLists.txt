@@ -61,6 +61,13 @@ add_library(fixedgl_core OBJECT ${FIXEDGL_SOURCES})
 target_include_directories(fixedgl_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(fixedgl_core PRIVATE ${FIXEDGL_COMMON_FLAGS})
+# The library itself at -O3 in RelWithDebInfo too (the build the scripts
+# use, -O2 by default): one thread, A/B in both orders, it measured 4-8%
+# faster on the vertex- and setup-bound bench scenes. Not for the sanitizer
+# builds, which check correctness and would only compile slower.
+if(NOT FIXEDGL_SANITIZE AND NOT FIXEDGL_FUZZ AND NOT FIXEDGL_TSAN)
+  target_compile_options(fixedgl_core PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
+endif()
 set_target_properties(fixedgl_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
