@@ -878,10 +878,15 @@ class TriangleStages {
     }
     const float det = draw_determinant(a.win, b.win, c.win);
     if (cull_ && draw_cull_rejects(key_, det)) return;
+    // draw_pipe_twoside.c: back-facing when det * (front_ccw ? -1 : 1) < 0.
+    const bool back_colors = two_side_ && det * (key_.ccw_is_front ? -1.0f : 1.0f) < 0.0f;
+    if (!back_colors && !unfilled_ && !offset_stage_) {
+      out_.binned_triangle(key_, a.win, b.win, c.win);  // as they are: no copies
+      return;
+    }
     const ClipVertex* src[3] = {&a, &b, &c};
     raster::RasterVertex v[3] = {a.win, b.win, c.win};
-    // draw_pipe_twoside.c: back-facing when det * (front_ccw ? -1 : 1) < 0.
-    if (two_side_ && det * (key_.ccw_is_front ? -1.0f : 1.0f) < 0.0f) {
+    if (back_colors) {
       for (int i = 0; i < 3; ++i) {
         v[i].color = src[i]->back_color;
         v[i].spec = src[i]->back_spec;
