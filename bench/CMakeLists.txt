@@ -22,6 +22,10 @@ add_test(NAME bench.smoke
 add_test(NAME bench.smoke_fast
   COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench> -DMODE=fast
           -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke_fast.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
+# The feature-off pairs get their alternately timed ratios.
+add_test(NAME bench.smoke_pairs
+  COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:fixedgl_bench> -DMODE=pairs
+          -DCSV=${CMAKE_CURRENT_BINARY_DIR}/smoke_pairs.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.cmake)
 
 # fixedgl_kernels: Google Benchmark microbenchmarks of the hot kernels, linked
 # with the library's objects like fixedgl_internal_tests (so internal

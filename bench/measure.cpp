@@ -19,3 +19,10 @@ BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int fr
   }
   return r;
 }
+
+void measure_pair(const Libraries& libs, BenchResult& r, const BenchResult& baseline, int frames) {
+  const Scene& scene = r.bench->scene;
+  const Scene& base = baseline.bench->scene;
+  r.fixedgl_pair_ratio = time_ratio(libs.fixedgl, scene, base, frames);
+  r.osmesa_pair_ratio = time_ratio(libs.osmesa, scene, base, frames);
+}

@@ -27,6 +27,9 @@ struct BenchResult {
   ExactError fixedgl_error, osmesa_error;
   // The fresh-context frames: the feature-off pairs' image check and --images.
   Frame fixedgl_frame, osmesa_frame;
+  // A feature-off scene's time over its baseline's, each library timing the
+  // two alternately (measure_pair); 0 until measured.
+  double fixedgl_pair_ratio = 0, osmesa_pair_ratio = 0;
 
   bool failed() const { return !diff.problems.empty(); }
   double speedup() const {
@@ -39,3 +42,8 @@ struct BenchResult {
 };
 
 BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int frames);
+
+// The pair ratios of a feature-off scene `r` against its baseline's result:
+// measured apart, each scene's median would carry whatever the machine did
+// while it alone ran.
+void measure_pair(const Libraries& libs, BenchResult& r, const BenchResult& baseline, int frames);

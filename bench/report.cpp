@@ -21,13 +21,13 @@ std::string error_text(const ExactError& e, double value) {
   return text;
 }
 
+}  // namespace
+
 const BenchResult* find_result(const std::vector<BenchResult>& results, const std::string& name) {
   for (const BenchResult& r : results)
     if (r.bench->scene.name == name) return &r;
   return nullptr;
 }
-
-}  // namespace
 
 RunInfo describe_run(const std::string& run_label) {
   RunInfo run;
@@ -93,13 +93,12 @@ void print_pairs(const std::vector<BenchResult>& results) {
     const BenchResult* base = find_result(results, r.bench->baseline);
     if (!base || base->failed()) continue;
     if (!header) {
-      std::printf("\nfeature-off pairs: time of the scene / time of its baseline "
-                  "(1.00: the feature costs nothing)\n");
+      std::printf("\nfeature-off pairs: time of the scene / time of its baseline, the two "
+                  "timed alternately (1.00: the feature costs nothing)\n");
       header = true;
     }
     std::printf("  %-26s vs %-22s FixedGL %5.2f  OSMesa %5.2f", r.bench->scene.name.c_str(),
-                base->bench->scene.name.c_str(), r.timing.fixedgl_ms / base->timing.fixedgl_ms,
-                r.timing.osmesa_ms / base->timing.osmesa_ms);
+                base->bench->scene.name.c_str(), r.fixedgl_pair_ratio, r.osmesa_pair_ratio);
     if (r.bench->same_image_as_baseline) {
       // Colour only: with the depth test off the depth buffer is not written.
       const bool same = r.fixedgl_frame.color == base->fixedgl_frame.color;
@@ -121,13 +120,15 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
     out << "scene,mode,run,osmesa_driver,osmesa_threads,fixedgl_threads,frames,fixedgl_ms,"
            "osmesa_ms,speedup,mismatching_color_pixels,mismatching_depth_pixels,"
            "fixedgl_error_mean,fixedgl_error_max,osmesa_error_mean,baseline,fixedgl_cpu_ms,"
-           "osmesa_cpu_ms,cpu_speedup\n";
+           "osmesa_cpu_ms,cpu_speedup,fixedgl_pair_ratio,osmesa_pair_ratio\n";
   for (const BenchResult& r : results) {
     if (r.failed()) continue;
     // Empty error cells: refgl did not measure the scene.
     auto cell = [](const ExactError& e, double v) {
       return e.failure.empty() ? std::to_string(v) : std::string();
     };
+    // Empty pair cells: no baseline, or not measured.
+    auto pair_cell = [](double ratio) { return ratio > 0 ? std::to_string(ratio) : std::string(); };
     out << r.bench->scene.name << ',' << run.mode << ',' << run.run << ',' << run.driver << ','
         << run.osmesa_threads << ',' << run.fixedgl_threads << ',' << frames << ','
         << r.timing.fixedgl_ms << ',' << r.timing.osmesa_ms << ',' << r.speedup() << ','
@@ -136,7 +137,7 @@ bool append_csv(const std::string& path, const RunInfo& run, int frames,
         << cell(r.fixedgl_error, r.fixedgl_error.max_all()) << ','
         << cell(r.osmesa_error, r.osmesa_error.mean_all()) << ',' << r.bench->baseline << ','
         << r.timing.fixedgl_cpu_ms << ',' << r.timing.osmesa_cpu_ms << ',' << r.cpu_speedup()
-        << '\n';
+        << ',' << pair_cell(r.fixedgl_pair_ratio) << ',' << pair_cell(r.osmesa_pair_ratio) << '\n';
   }
   if (!out) *err = "error writing " + path;
   return bool(out);

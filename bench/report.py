@@ -86,8 +86,8 @@ def print_pairs(rows):
     pairs = [r for r in rows if r.get("baseline")]
     if not pairs:
         return
-    print("\nFeature-off pairs: ms of the scene / ms of its baseline, FixedGL and OSMesa "
-          "(1.00: the feature costs nothing).\n")
+    print("\nFeature-off pairs: ms of the scene / ms of its baseline, each library timing "
+          "the two alternately, FixedGL and OSMesa (1.00: the feature costs nothing).\n")
     print("| scene | baseline | " + " | ".join(runs_in(rows)) + " |")
     print("|" + "---|" * (2 + len(runs_in(rows))))
     for scene, mode, baseline in OrderedDict(((r["scene"], r["mode"], r["baseline"]), None)
@@ -98,8 +98,11 @@ def print_pairs(rows):
             if a is None or b is None:
                 cells.append("-")
                 continue
-            f = float(a["fixedgl_ms"]) / float(b["fixedgl_ms"])
-            o = float(a["osmesa_ms"]) / float(b["osmesa_ms"])
+            if a.get("fixedgl_pair_ratio"):  # the two timed alternately
+                f, o = float(a["fixedgl_pair_ratio"]), float(a["osmesa_pair_ratio"])
+            else:  # an older CSV: the two scenes' own medians
+                f = float(a["fixedgl_ms"]) / float(b["fixedgl_ms"])
+                o = float(a["osmesa_ms"]) / float(b["osmesa_ms"])
             cells.append(f"{f:.2f} / {o:.2f}")
         print("| " + " | ".join(cells) + " |")
 

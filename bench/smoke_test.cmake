@@ -1,21 +1,31 @@
 # Runs fixedgl_bench on one scene for one frame and checks what it wrote:
-#   cmake -DBENCH=<fixedgl_bench> -DCSV=<path> [-DMODE=fast] -P smoke_test.cmake
+#   cmake -DBENCH=<fixedgl_bench> -DCSV=<path> [-DMODE=fast|pairs] -P smoke_test.cmake
 # Fails when the bench exits non-zero, or the CSV lacks its header or the
 # scene's row with numbers in the time and mismatch columns. With MODE=fast
 # (FIXEDGL_PRECISION=fast) it also measures both libraries against refgl and
 # fails when the fast mode's mean error exceeds OSMesa's by more than 0.05 of
-# a colour step.
+# a colour step. With MODE=pairs it runs the four sphere scenes, two of them
+# feature-off scenes with their baselines, and fails unless exactly those two
+# rows carry both libraries' pair ratios.
 if(NOT MODE)
   set(MODE exact)
 endif()
+set(pair_rows 0)
 set(SCENE gears_display_lists)
 set(ARGS --frames 1 --filter ${SCENE} --csv ${CSV})
 if(MODE STREQUAL fast)
   set(SCENE sphere_20k_specular)
   set(ARGS --frames 1 --filter ${SCENE} --csv ${CSV} --exact-reference)
 endif()
+if(MODE STREQUAL "pairs")
+  set(ARGS --frames 1 --filter sphere_20k_ --csv ${CSV})
+endif()
 file(REMOVE ${CSV})
-execute_process(COMMAND ${CMAKE_COMMAND} -E env FIXEDGL_PRECISION=${MODE} ${BENCH} ${ARGS}
+set(PRECISION ${MODE})
+if(MODE STREQUAL "pairs")
+  set(PRECISION exact)
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env FIXEDGL_PRECISION=${PRECISION} ${BENCH} ${ARGS}
                 RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "fixedgl_bench exited with ${status}")
@@ -25,6 +35,24 @@ if(NOT EXISTS ${CSV})
 endif()
 file(STRINGS ${CSV} lines)
 list(LENGTH lines count)
+if(MODE STREQUAL "pairs")
+  if(NOT count EQUAL 5)
+    message(FATAL_ERROR "expected a header and four rows, got ${count} lines")
+  endif()
+  list(REMOVE_AT lines 0)
+  foreach(row IN LISTS lines)
+    # The last two cells: FixedGL's and OSMesa's pair ratio, or empty.
+    if(row MATCHES "^sphere_20k_(8defined_1on|lighting_off),.*,[0-9.e-]+,[0-9.e-]+$")
+      math(EXPR pair_rows "${pair_rows} + 1")
+    elseif(NOT row MATCHES "^sphere_20k_(specular|never_lit),.*,,$")
+      message(FATAL_ERROR "unexpected pair cells in: ${row}")
+    endif()
+  endforeach()
+  if(NOT pair_rows EQUAL 2)
+    message(FATAL_ERROR "expected two rows with pair ratios, got ${pair_rows}")
+  endif()
+  return()
+endif()
 if(NOT count EQUAL 2)
   message(FATAL_ERROR "expected a header and one row, got ${count} lines")
 endif()

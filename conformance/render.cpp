@@ -194,16 +194,16 @@ void check_repeatable(const char* library, const Frame& last, const Frame& fresh
 
 }  // namespace
 
-Timing time_scene(const GLDispatch& fixedgl, const GLDispatch& osmesa, const Scene& scene,
-                 int frames, const Frame& fixedgl_fresh, const Frame& osmesa_fresh) {
-  Timing timing;
-  Surface a(fixedgl, scene), b(osmesa, scene);  // a: FixedGL, b: OSMesa
-  // Each bind() also makes that library current again: with two Mesa copies
-  // (the self-test) they share libglapi's current context.
-  if (!a.bind() || !b.bind()) {
-    timing.failure = "timing: " + (a.failure().empty() ? b.failure() : a.failure());
-    return timing;
-  }
+namespace {
+
+// The median wall and CPU ms per frame of two bound surfaces drawn
+// alternately, `frames` timed frames each after untimed warm-up frames:
+// whatever the machine does meanwhile falls on both alike.
+struct Alternation {
+  double wall_a, wall_b, cpu_a, cpu_b;
+};
+
+Alternation alternate(Surface& a, Surface& b, int frames) {
   for (int i = 0; i < kWarmupFrames; ++i) {
     a.bind();
     a.draw_frame();
@@ -221,13 +221,36 @@ Timing time_scene(const GLDispatch& fixedgl, const GLDispatch& osmesa, const Sce
     cpu_a.push_back(used_a);
     cpu_b.push_back(used_b);
   }
-  timing.fixedgl_ms = median(ta);
-  timing.osmesa_ms = median(tb);
-  timing.fixedgl_cpu_ms = median(cpu_a);
-  timing.osmesa_cpu_ms = median(cpu_b);
+  return {median(ta), median(tb), median(cpu_a), median(cpu_b)};
+}
+
+}  // namespace
+
+Timing time_scene(const GLDispatch& fixedgl, const GLDispatch& osmesa, const Scene& scene,
+                 int frames, const Frame& fixedgl_fresh, const Frame& osmesa_fresh) {
+  Timing timing;
+  Surface a(fixedgl, scene), b(osmesa, scene);  // a: FixedGL, b: OSMesa
+  // Each bind() also makes that library current again: with two Mesa copies
+  // (the self-test) they share libglapi's current context.
+  if (!a.bind() || !b.bind()) {
+    timing.failure = "timing: " + (a.failure().empty() ? b.failure() : a.failure());
+    return timing;
+  }
+  const Alternation t = alternate(a, b, frames);
+  timing.fixedgl_ms = t.wall_a;
+  timing.osmesa_ms = t.wall_b;
+  timing.fixedgl_cpu_ms = t.cpu_a;
+  timing.osmesa_cpu_ms = t.cpu_b;
   a.bind();
   check_repeatable("FixedGL", a.capture(), fixedgl_fresh, timing.notes);
   b.bind();
   check_repeatable("OSMesa", b.capture(), osmesa_fresh, timing.notes);
   return timing;
+}
+
+double time_ratio(const GLDispatch& gl, const Scene& scene, const Scene& baseline, int frames) {
+  Surface a(gl, scene), b(gl, baseline);
+  if (!a.bind() || !b.bind()) return 0.0;
+  const Alternation t = alternate(a, b, frames);
+  return t.wall_b > 0 ? t.wall_a / t.wall_b : 0.0;
 }

@@ -72,3 +72,9 @@ struct Timing {
 // library whose last timed frame differs from its fresh-context frame.
 Timing time_scene(const GLDispatch& fixedgl, const GLDispatch& osmesa, const Scene& scene,
                  int frames, const Frame& fixedgl_fresh, const Frame& osmesa_fresh);
+
+// One library's time for `scene` over its time for `baseline` (medians),
+// the two drawn alternately frame by frame in the same way: how much a
+// feature costs, with the machine's noise falling on both. 0 when a
+// surface cannot be made.
+double time_ratio(const GLDispatch& gl, const Scene& scene, const Scene& baseline, int frames);
