@@ -28,6 +28,7 @@ struct Options {
   std::string reference = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8";
   std::string filter, csv, run_label, images;
   int frames = 10;
+  int rounds = 3;
   bool exact_reference = false;
   bool list = false;
 };
@@ -36,6 +37,7 @@ void print_usage(const char* program) {
   std::printf(
       "usage: %s [options]\n"
       "  --frames N        timed frames per library and scene (default 10)\n"
+      "  --rounds N        split them into N rounds over all the scenes (default 3)\n"
       "  --filter TEXT     only scenes whose name contains TEXT (=NAME: just that one)\n"
       "  --csv PATH        append one row per scene to PATH (header when new)\n"
       "  --images DIR      write each scene's FixedGL and OSMesa frames (and diffs) as PNG\n"
@@ -68,6 +70,9 @@ bool parse_options(int argc, char** argv, Options& o) {
     if (arg == "--frames" && has_value) {
       o.frames = std::atoi(argv[++i]);
       if (o.frames < 1) return false;
+    } else if (arg == "--rounds" && has_value) {
+      o.rounds = std::atoi(argv[++i]);
+      if (o.rounds < 1) return false;
     } else if (arg == "--exact-reference") {
       o.exact_reference = true;
     } else if (arg == "--list") {
@@ -126,15 +131,16 @@ int main(int argc, char** argv) {
   const Libraries libs{fixedgl, osmesa, options.exact_reference ? &exact : nullptr};
 
   const RunInfo run = describe_run(options.run_label);
-  print_run_header(run, options.fixedgl, options.reference, options.frames);
-  print_table_header();
+  print_run_header(run, options.fixedgl, options.reference, options.frames, options.rounds);
   std::vector<BenchResult> results;
+  for (const BenchScene& s : scenes) results.push_back(check_scene(libs, s));
+  time_scenes(libs, results, options.frames, options.rounds);
+  print_table_header();
   bool failed = false;
-  for (const BenchScene& s : scenes) {
-    results.push_back(measure_scene(libs, s, options.frames));
-    print_row(results.back());
-    if (!options.images.empty()) write_images(options.images, results.back());
-    failed = failed || results.back().failed();
+  for (const BenchResult& r : results) {
+    print_row(r);
+    if (!options.images.empty()) write_images(options.images, r);
+    failed = failed || r.failed();
   }
   for (BenchResult& r : results) {
     if (r.bench->baseline.empty() || r.failed()) continue;

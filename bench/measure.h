@@ -41,7 +41,15 @@ struct BenchResult {
   }
 };
 
-BenchResult measure_scene(const Libraries& libs, const BenchScene& bench, int frames);
+// Exactness (and refgl's error, when asked) of one scene; no timing yet.
+BenchResult check_scene(const Libraries& libs, const BenchScene& bench);
+
+// Times every scene that passed check_scene in `rounds` rounds of about
+// frames / rounds frames each, the rounds going over all the scenes in
+// turn, so that a burst of other work on the machine falls on one round of
+// several scenes rather than on every frame of one. Each library's time is
+// the median of its round medians.
+void time_scenes(const Libraries& libs, std::vector<BenchResult>& results, int frames, int rounds);
 
 // The pair ratios of a feature-off scene `r` against its baseline's result:
 // measured apart, each scene's median would carry whatever the machine did

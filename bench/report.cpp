@@ -55,15 +55,17 @@ RunInfo describe_run(const std::string& run_label) {
 }
 
 void print_run_header(const RunInfo& run, const std::string& fixedgl, const std::string& osmesa,
-                      int frames) {
+                      int frames, int rounds) {
   std::printf("FixedGL: %s\n  mode %s, %d thread%s%s\n", fixedgl.c_str(), run.mode.c_str(),
               run.fixedgl_threads, run.fixedgl_threads == 1 ? "" : "s",
               env("FIXEDGL_THREADS").empty() ? " (default: FIXEDGL_THREADS unset)" : "");
   std::printf("OSMesa:  %s\n  %s, %d thread%s%s\n", osmesa.c_str(), run.driver.c_str(),
               run.osmesa_threads, run.osmesa_threads == 1 ? "" : "s",
               run.run == "default" ? " (default: LP_NUM_THREADS unset)" : "");
-  std::printf("run: %s; median of %d frames per library, alternating, after 2 warm-up frames\n\n",
-              run.run.c_str(), frames);
+  const int used_rounds = rounds < frames ? rounds : frames;
+  std::printf("run: %s; %d frames per library in %d round%s over the scenes (median of the "
+              "rounds' medians), the libraries alternating, each round after 2 warm-up frames\n\n",
+              run.run.c_str(), frames, used_rounds, used_rounds == 1 ? "" : "s");
 }
 
 void print_table_header() {

@@ -23,7 +23,7 @@ struct RunInfo {
 RunInfo describe_run(const std::string& run_label);
 
 void print_run_header(const RunInfo& run, const std::string& fixedgl, const std::string& osmesa,
-                      int frames);
+                      int frames, int rounds);
 void print_table_header();
 void print_row(const BenchResult& r);
 // The result of the scene called `name`, or nullptr.

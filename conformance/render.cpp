@@ -157,14 +157,14 @@ Frame render_frame(const GLDispatch& gl, const Scene& scene) {
   return surface.capture();
 }
 
-namespace {
-
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
   std::size_t mid = values.size() / 2;
   return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
+
+namespace {
 
 double process_cpu_ms() {
   timespec t{};

@@ -57,6 +57,10 @@ class Surface {
 // A fresh context: create, bind, draw, glFinish, capture, destroy.
 Frame render_frame(const GLDispatch& gl, const Scene& scene);
 
+// The median of `values` (the mean of the middle two for an even count), 0
+// for none.
+double median(std::vector<double> values);
+
 struct Timing {
   double fixedgl_ms = 0, osmesa_ms = 0;  // median per frame (draw + glFinish)
   // Median process CPU time per frame, all threads: on a busy machine it
