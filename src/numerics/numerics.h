@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <cstring>
 // GCC 12's AVX-512 headers make their "undefined" vectors by
-// self-initialisation, which -Wmaybe-uninitialized reports wherever they
-// are inlined (GCC bug 105593, fixed in 13).
+// self-initialisation, which -Wmaybe-uninitialized (or, where the value
+// plainly flows into the result, -Wuninitialized) reports wherever they are
+// inlined (GCC bug 105593, fixed in 13).
 // Clang (the TSan build) has no such warning, and would warn about the name.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 #pragma GCC diagnostic pop
 #else

@@ -1,9 +1,9 @@
 // The entry point of a many-lane lighting kernel: its vertices' positions,
 // normals and colours gathered into lanes, the products, light_lanes
-// (light_kernel.inc), and the lit colours scattered back to each vertex.
+// (light_kernel.inc), and the lit colours stored, clamped, into each vertex.
 // Included by lighting.cpp after light_kernel.inc in the namespace of each
-// lane type wider than one, with Lane, kLaneCount, set_lanes, store_lanes and
-// FGL_LANE_ATTR defined. No include guard.
+// lane type wider than one, with Lane, kLaneCount, set_lanes,
+// clamp01_nan_to_one, store_rows and FGL_LANE_ATTR defined. No include guard.
 
 // Lane j: component k of item j (built in registers: lanes stored one by
 // one and loaded as a vector would wait for the stores).
@@ -18,12 +18,20 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane gather(const std::array<float, N>* items, s
   return gather(items, k, std::make_index_sequence<kLaneCount>{});
 }
 
-FGL_LANE_ATTR FGL_ALWAYS_INLINE void scatter(const V4& v, LitColors* out,
-                                             Vec4 LitColors::*member) {
-  alignas(64) float lanes[4][kLaneCount];
-  for (size_t k = 0; k < 4; ++k) store_lanes(lanes[k], v[k]);
-  for (size_t j = 0; j < kLaneCount; ++j)
-    out[j].*member = {lanes[0][j], lanes[1][j], lanes[2][j], lanes[3][j]};
+// clamp_vertex_color lane by lane: min(x, 1) then max(x, 0) with the
+// vector's minps/maxps operand order, so a NaN becomes 1.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE V4 clamp_colors(const V4& v) {
+  V4 c;
+  for (size_t k = 0; k < 4; ++k) c[k] = clamp01_nan_to_one(v[k]);
+  return c;
+}
+
+// Lane j's colour of `v`, clamped, to the four floats at `member` of out[j].
+template <class Member>
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_clamped(const V4& v, ClipVertex* out, Member&& member) {
+  float* rows[kLaneCount];
+  for (size_t j = 0; j < kLaneCount; ++j) rows[j] = member(out[j]);
+  store_rows(clamp_colors(v), rows);
 }
 
 // The products of the lanes' vertices: the uniform ones in every lane, or
@@ -55,7 +63,7 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE void lane_products(const LightingSetup& s,
 template <unsigned kFlags>
 FGL_LANE_ATTR void light_vertices(const LightingSetup& s, const Vec4* positions,
                                   const Vec3* normals, const MaterialProducts* uniform,
-                                  const Material& material, const Vec4* colors, LitColors* out) {
+                                  const Material& material, const Vec4* colors, ClipVertex* out) {
   V4 p;
   V3 n;
   for (size_t k = 0; k < 4; ++k) p[k] = gather(positions, k);
@@ -64,10 +72,10 @@ FGL_LANE_ATTR void light_vertices(const LightingSetup& s, const Vec4* positions,
   lane_products(s, uniform, material, colors, m);
   V4 front0, front1, back0, back1;
   light_lanes<true, kFlags>(s, p, n, m, front0, front1, back0, back1);
-  scatter(front0, out, &LitColors::front0);
-  scatter(front1, out, &LitColors::front1);
+  store_clamped(front0, out, [](ClipVertex& v) { return v.win.color.data(); });
+  store_clamped(front1, out, [](ClipVertex& v) { return v.win.spec.data(); });
   if constexpr ((kFlags & kTwoSide) != 0) {
-    scatter(back0, out, &LitColors::back0);
-    scatter(back1, out, &LitColors::back1);
+    store_clamped(back0, out, [](ClipVertex& v) { return v.back_color.data(); });
+    store_clamped(back1, out, [](ClipVertex& v) { return v.back_spec.data(); });
   }
 }

@@ -200,7 +200,25 @@ constexpr size_t kLaneCount = 8;
 #define FGL_LANE_ATTR FGL_FMA_KERNEL
 template <class... T>
 FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane set_lanes(T... x) { return Lane(_mm256_setr_ps(x...)); }
-FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_lanes(float* p, Lane v) { _mm256_store_ps(p, v.v); }
+FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane clamp01_nan_to_one(Lane x) {
+  return Lane(_mm256_max_ps(_mm256_min_ps(x.v, _mm256_set1_ps(1.0f)), _mm256_setzero_ps()));
+}
+// Lane j of the four vectors to the four floats at rows[j], two 4x4
+// transposes: one vector store per vertex.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_rows(const std::array<Lane, 4>& v,
+                                                float* const (&rows)[kLaneCount]) {
+  __m128 lo[4], hi[4];
+  for (int k = 0; k < 4; ++k) {
+    lo[k] = _mm256_castps256_ps128(v[size_t(k)].v);
+    hi[k] = _mm256_extractf128_ps(v[size_t(k)].v, 1);
+  }
+  _MM_TRANSPOSE4_PS(lo[0], lo[1], lo[2], lo[3]);
+  _MM_TRANSPOSE4_PS(hi[0], hi[1], hi[2], hi[3]);
+  for (int j = 0; j < 4; ++j) {
+    _mm_storeu_ps(rows[j], lo[j]);
+    _mm_storeu_ps(rows[4 + j], hi[j]);
+  }
+}
 #include "numerics/lane_math.inc"
 #include "tnl/light_kernel.inc"
 #include "tnl/light_lanes.inc"
@@ -219,7 +237,25 @@ FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane set_lanes(T... x) {
   const __m256 high = _mm256_setr_ps(v[8], v[9], v[10], v[11], v[12], v[13], v[14], v[15]);
   return Lane(_mm512_insertf32x8(_mm512_castps256_ps512(low), high, 1));
 }
-FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_lanes(float* p, Lane v) { _mm512_store_ps(p, v.v); }
+FGL_LANE_ATTR FGL_ALWAYS_INLINE Lane clamp01_nan_to_one(Lane x) {
+  return Lane(_mm512_max_ps(_mm512_min_ps(x.v, _mm512_set1_ps(1.0f)), _mm512_setzero_ps()));
+}
+// As eight_lanes::store_rows, a 4x4 transpose per quarter.
+FGL_LANE_ATTR FGL_ALWAYS_INLINE void store_rows(const std::array<Lane, 4>& v,
+                                                float* const (&rows)[kLaneCount]) {
+  __m128 q[4][4];
+  for (int k = 0; k < 4; ++k) {
+    q[0][k] = _mm512_extractf32x4_ps(v[size_t(k)].v, 0);
+    q[1][k] = _mm512_extractf32x4_ps(v[size_t(k)].v, 1);
+    q[2][k] = _mm512_extractf32x4_ps(v[size_t(k)].v, 2);
+    q[3][k] = _mm512_extractf32x4_ps(v[size_t(k)].v, 3);
+  }
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    __m128(&r)[4] = q[quarter];
+    _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
+    for (int j = 0; j < 4; ++j) _mm_storeu_ps(rows[4 * quarter + j], r[j]);
+  }
+}
 #include "numerics/lane_math.inc"
 #include "tnl/light_kernel.inc"
 #include "tnl/light_lanes.inc"

@@ -7,6 +7,7 @@
 
 #include "numerics/numerics.h"  // <immintrin.h>, with GCC 12's AVX-512 warnings off
 #include "state/context.h"
+#include "tnl/vertex.h"
 
 namespace fgl::tnl {
 
@@ -85,10 +86,12 @@ using LightVertexFn = void (*)(const LightingSetup&, const Vec4& position, const
 // Lights LightingSetup::lanes vertices (8 or 16) of one material at once,
 // with the same results: with the products `uniform` to all of them, or
 // (nullptr) those of `material` with each vertex's colour in `colors`
-// (GL_COLOR_MATERIAL).
+// (GL_COLOR_MATERIAL). The colours go straight to out[0 .. lanes), clamped
+// as the draw module's clamp_vertex_color does (win.color and win.spec, and
+// with two-sided lighting back_color and back_spec).
 using LightVerticesFn = void (*)(const LightingSetup&, const Vec4* positions,
                                  const Vec3* normals, const MaterialProducts* uniform,
-                                 const Material& material, const Vec4* colors, LitColors* out);
+                                 const Material& material, const Vec4* colors, ClipVertex* out);
 
 // Everything per draw: the program key, its constants, and the per-vertex
 // kernel specialised on the key (two-sided, separate specular, shininess 0,

@@ -200,11 +200,9 @@ void light_batch(const LightingSetup& lighting, const VertexBatch& batch, Vertex
         for (size_t j = i; j < i + kLanes; ++j) light_one(j);
         continue;
       }
-      LitColors lit[kLanes];
       lighting.light_vertices(lighting, &batch.position[i], &batch.normal[i],
                               tracking ? nullptr : &products(i), batch.materials[index[0]],
-                              &batch.color[i], lit);
-      for (size_t j = 0; j < kLanes; ++j) store_lit(lighting, lit[j], out[i - r.first + j]);
+                              &batch.color[i], &out[i - r.first]);
     }
   }
   for (; i < end; ++i) light_one(i);
