@@ -142,11 +142,8 @@ int main(int argc, char** argv) {
     if (!options.images.empty()) write_images(options.images, r);
     failed = failed || r.failed();
   }
-  for (BenchResult& r : results) {
-    if (r.bench->baseline.empty() || r.failed()) continue;
-    const BenchResult* base = find_result(results, r.bench->baseline);
-    if (base && !base->failed()) measure_pair(libs, r, *base, options.frames);
-  }
+  for (BenchResult& r : results)
+    if (const BenchResult* base = baseline_of(results, r)) measure_pair(libs, r, *base, options.frames);
   print_pairs(results);
   std::string err;
   if (!options.csv.empty() && !append_csv(options.csv, run, options.frames, results, &err)) {

@@ -63,6 +63,13 @@ void time_scenes(const Libraries& libs, std::vector<BenchResult>& results, int f
     if (!results[i].failed()) results[i].timing = combine(timings[i]);
 }
 
+const BenchResult* baseline_of(const std::vector<BenchResult>& results, const BenchResult& r) {
+  if (r.bench->baseline.empty() || r.failed()) return nullptr;
+  for (const BenchResult& base : results)
+    if (base.bench->scene.name == r.bench->baseline) return base.failed() ? nullptr : &base;
+  return nullptr;
+}
+
 void measure_pair(const Libraries& libs, BenchResult& r, const BenchResult& baseline, int frames) {
   const Scene& scene = r.bench->scene;
   const Scene& base = baseline.bench->scene;

@@ -51,6 +51,10 @@ BenchResult check_scene(const Libraries& libs, const BenchScene& bench);
 // the median of its round medians.
 void time_scenes(const Libraries& libs, std::vector<BenchResult>& results, int frames, int rounds);
 
+// The result of the baseline of the feature-off scene `r`, or nullptr when
+// `r` has none or either of the two failed.
+const BenchResult* baseline_of(const std::vector<BenchResult>& results, const BenchResult& r);
+
 // The pair ratios of a feature-off scene `r` against its baseline's result:
 // measured apart, each scene's median would carry whatever the machine did
 // while it alone ran.

@@ -23,12 +23,6 @@ std::string error_text(const ExactError& e, double value) {
 
 }  // namespace
 
-const BenchResult* find_result(const std::vector<BenchResult>& results, const std::string& name) {
-  for (const BenchResult& r : results)
-    if (r.bench->scene.name == name) return &r;
-  return nullptr;
-}
-
 RunInfo describe_run(const std::string& run_label) {
   RunInfo run;
   run.mode = env("FIXEDGL_PRECISION") == "fast" ? "fast" : "exact";  // numerics::precision()
@@ -91,9 +85,8 @@ void print_row(const BenchResult& r) {
 void print_pairs(const std::vector<BenchResult>& results) {
   bool header = false;
   for (const BenchResult& r : results) {
-    if (r.bench->baseline.empty() || r.failed()) continue;
-    const BenchResult* base = find_result(results, r.bench->baseline);
-    if (!base || base->failed()) continue;
+    const BenchResult* base = baseline_of(results, r);
+    if (!base) continue;
     if (!header) {
       std::printf("\nfeature-off pairs: time of the scene / time of its baseline, the two "
                   "timed alternately (1.00: the feature costs nothing)\n");

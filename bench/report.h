@@ -26,8 +26,6 @@ void print_run_header(const RunInfo& run, const std::string& fixedgl, const std:
                       int frames, int rounds);
 void print_table_header();
 void print_row(const BenchResult& r);
-// The result of the scene called `name`, or nullptr.
-const BenchResult* find_result(const std::vector<BenchResult>& results, const std::string& name);
 // Each feature-off scene against its baseline: the time ratios (from
 // measure_pair) and whether the images agree where they must.
 void print_pairs(const std::vector<BenchResult>& results);
