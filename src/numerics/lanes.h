@@ -1,18 +1,18 @@
 // Lane types for kernels written once over their float type F: `float`
-// (one vertex), F8 (eight vertices, AVX2) or F16 (sixteen, AVX-512). Each F8 operation is the float
-// operation on every lane with the same IEEE rounding, so an eight-wide
-// kernel gives the bits the scalar one gives (llvmpipe itself runs the
-// vertex program eight vertices at a time).
+// (one vertex), F8 (eight vertices, AVX2) or F16 (sixteen, AVX-512). Each
+// F8 or F16 operation is the float operation on every lane with the same
+// IEEE rounding, so a wide kernel gives the bits the scalar one gives
+// (llvmpipe itself runs the vertex program eight vertices at a time).
 //
-// Comparisons give a mask M (bool, or M8) with C's NaN rules: <, >, <=, >=,
-// == are false for NaN and != is true. select(m, a, b) is m ? a : b.
+// Comparisons give a mask M (bool, M8 or M16) with C's NaN rules: <, >, <=,
+// >=, == are false for NaN and != is true. select(m, a, b) is m ? a : b.
 //
 // The float helpers are in numerics.h. Kernels over F are written in .inc
 // files included once per lane type with FGL_LANE_ATTR set to the target
 // attribute their operations need (nothing for float, FGL_FMA_KERNEL for
-// F8, FGL_AVX512_KERNEL for F16), the way Highway compiles one source per target: GCC will not inline
-// AVX2 operations into a function without the attribute, and the float
-// instantiations must run on any x86-64.
+// F8, FGL_AVX512_KERNEL for F16), the way Highway compiles one source per
+// target: GCC will not inline AVX2 operations into a function without the
+// attribute, and the float instantiations must run on any x86-64.
 #pragma once
 
 #include <cmath>
