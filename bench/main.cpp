@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
     failed = failed || r.failed();
   }
   for (BenchResult& r : results)
-    if (const BenchResult* base = baseline_of(results, r)) measure_pair(libs, r, *base, options.frames);
+    if (const BenchResult* base = baseline_of(results, r))
+      measure_pair(libs, r, *base, options.frames);
   print_pairs(results);
   std::string err;
   if (!options.csv.empty() && !append_csv(options.csv, run, options.frames, results, &err)) {

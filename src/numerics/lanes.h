@@ -140,7 +140,9 @@ FGL_F16_COMPARE(==, _CMP_EQ_OQ)
 FGL_F16_COMPARE(!=, _CMP_NEQ_UQ)
 #undef FGL_F16_COMPARE
 
-FGL_AVX512_KERNEL FGL_ALWAYS_INLINE M16 operator|(M16 a, M16 b) { return M16{__mmask16(a.v | b.v)}; }
+FGL_AVX512_KERNEL FGL_ALWAYS_INLINE M16 operator|(M16 a, M16 b) {
+  return M16{__mmask16(a.v | b.v)};
+}
 
 FGL_AVX512_KERNEL FGL_ALWAYS_INLINE F16 select(M16 m, F16 a, F16 b) {
   return F16(_mm512_mask_blend_ps(m.v, b.v, a.v));
