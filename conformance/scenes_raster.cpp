@@ -5,6 +5,7 @@
 #include "scene_util.h"
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
 
@@ -344,6 +345,127 @@ void depth_slopes(const GLDispatch& gl, int w, int h) {
         vtx(0.7f, 0.9f, 0.05f, palette(3))});
 }
 
+// --- Hidden triangles (raster/depth_bounds.h) -----------------------------------
+
+// A grid of small triangles over a wavy surface (flat with `amplitude` 0),
+// `z_shift` behind it, reaching `reach` from the centre each way.
+std::vector<Vertex> wavy_layer(float z_shift, int first_color, float amplitude = 0.35f,
+                               int cols = 26, int rows = 15, float reach = 0.95f) {
+  auto corner = [&](int i, int j) {
+    const float x = reach * (2.0f * float(i) / float(cols) - 1.0f);
+    const float y = reach * (2.0f * float(j) / float(rows) - 1.0f);
+    const float z = amplitude * std::sin(3.0f * x) * std::cos(2.0f * y) + z_shift;
+    return vtx(x, y, z, palette(first_color + (i * 7 + j * 3) % 11));
+  };
+  std::vector<Vertex> v;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i)
+      for (auto [di, dj] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}})
+        v.push_back(corner(i + di, j + dj));
+  return v;
+}
+
+// Layers drawn behind, at and in front of others, for the test that skips
+// triangles the depth test hides entirely (raster/depth_bounds.h). Here,
+// flat ones: layers in front of a scissored depth clear and of far depths
+// the application wrote through OSMesaGetDepthBuffer, each starting where
+// the draw before ended, so that bounds outliving their draw would hide
+// them; then one at exactly a layer's depth (hidden under GL_LESS, drawn
+// under GL_LEQUAL). glFlush ends each draw (Mesa would merge them), and the
+// first layers are coarse: the test pauses after a run of triangles it
+// cannot hide. The size leaves partial 8x8 blocks.
+void flat_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
+  setup_ndc(gl, w, h);
+  gl.DepthMask(GL_TRUE);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 1.0, 0);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(func);
+  auto layer = [&](std::vector<Vertex> v) {
+    emit(gl, GL_TRIANGLES, v);
+    gl.Flush();
+  };
+  // The layers run bottom to top; these top to bottom.
+  auto top_first = [](std::vector<Vertex> v) { return std::vector<Vertex>(v.rbegin(), v.rend()); };
+  // Coarse and over the whole buffer, so that testing never pauses in it,
+  // then again behind, so that the bounds it reads last, at the top, are
+  // those of its own depths.
+  std::vector<Vertex> first = wavy_layer(-0.5f, 0, 0.0f, 10, 6, 1.0f);
+  const std::vector<Vertex> again = wavy_layer(0.9f, 1, 0.0f, 10, 6, 1.0f);
+  first.insert(first.end(), again.begin(), again.end());
+  layer(first);
+  gl.Enable(GL_SCISSOR_TEST);
+  gl.Scissor(w / 5, h * 3 / 4, w / 3, h / 4);  // the top
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+  gl.Disable(GL_SCISSOR_TEST);
+  layer(top_first(wavy_layer(0.0f, 2, 0.0f)));
+  // Far depths written straight into the bottom rows (Z24S8: depth in the low
+  // 24 bits; OSMesa's rows run bottom to top).
+  GLint bw = 0, bh = 0, bytes = 0;
+  void* buffer = nullptr;
+  if (gl.OSMesaGetDepthBuffer(gl.OSMesaGetCurrentContext(), &bw, &bh, &bytes, &buffer) &&
+      bytes == 4) {
+    auto* depth = static_cast<uint32_t*>(buffer);
+    for (int y = 0; y < bh / 4; ++y)
+      for (int x = bw / 2; x < bw - 3; ++x) depth[size_t(y) * size_t(bw) + size_t(x)] |= 0xffffffu;
+  }
+  layer(wavy_layer(0.1f, 4, 0.0f));
+  std::vector<Vertex> same = wavy_layer(-0.5f, 0, 0.0f, 10, 6, 1.0f);
+  for (Vertex& v : same) v.c = kRed;
+  layer(same);
+}
+
+// The wavy hidden layers (see flat_hidden_layers): ones hidden by a layer
+// drawn before and by a patch in their own draw, hidden ones with depth
+// writes off, hidden ones whose stencil zfail operation must still run, and
+// one that glPolygonOffset pulls in front.
+void wavy_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
+  setup_ndc(gl, w, h);
+  gl.DepthMask(GL_TRUE);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 1.0, 0);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(func);
+  auto layer = [&](std::vector<Vertex> v) {
+    emit(gl, GL_TRIANGLES, v);
+    gl.Flush();
+  };
+  // Coarse, so that the test does not pause before the hidden layers.
+  layer(wavy_layer(0.0f, 0, 0.35f, 10, 6));
+  layer(wavy_layer(0.3f, 7));
+  std::vector<Vertex> patch = wavy_layer(-0.2f, 9);
+  patch.resize(patch.size() / 5);  // the bottom rows
+  const std::vector<Vertex> behind = wavy_layer(0.25f, 4);
+  patch.insert(patch.end(), behind.begin(), behind.end());
+  layer(patch);
+  gl.DepthMask(GL_FALSE);
+  layer(wavy_layer(0.45f, 1));
+  gl.DepthMask(GL_TRUE);
+  gl.Enable(GL_STENCIL_TEST);
+  gl.StencilFunc(GL_ALWAYS, 0, 0xff);
+  gl.StencilOp(GL_KEEP, GL_INCR, GL_KEEP);
+  layer(wavy_layer(0.4f, 5));
+  gl.Disable(GL_STENCIL_TEST);
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(0.0f, -1.5e6f);
+  layer(wavy_layer(0.15f, 6));
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(0.0f, 0.0f);
+  gl.DepthFunc(GL_LESS);
+}
+
+void add_hidden_layer_scenes(std::vector<Scene>& scenes) {
+  for (GLenum func : {GL_LESS, GL_LEQUAL}) {
+    const std::string suffix = func == GL_LESS ? "_less" : "_lequal";
+    scenes.push_back(make("hidden_layers_flat" + suffix, 133, 77,
+                          [func](const GLDispatch& gl, int w, int h) {
+                            flat_hidden_layers(gl, w, h, func);
+                          }));
+    scenes.push_back(make("hidden_layers_wavy" + suffix, 133, 77,
+                          [func](const GLDispatch& gl, int w, int h) {
+                            wavy_hidden_layers(gl, w, h, func);
+                          }));
+  }
+}
+
 // --- Culling -------------------------------------------------------------------
 
 // Counter-clockwise and clockwise triangles side by side, then a strip, a quad
@@ -611,6 +733,7 @@ void add_raster_scenes(std::vector<Scene>& scenes) {
 
   add_primitive_scenes(scenes);
   add_depth_scenes(scenes);
+  add_hidden_layer_scenes(scenes);
   add_cull_scenes(scenes);
 
   scenes.push_back(make("colormask_partial", 97, 61, color_mask_partial));

@@ -23,7 +23,8 @@ include(GoogleTest)
 
 add_executable(fixedgl_internal_tests
   raster_rules_test.cpp
-  clip_test.cpp)
+  clip_test.cpp
+  depth_bounds_test.cpp)
 target_include_directories(fixedgl_internal_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(fixedgl_internal_tests PRIVATE ${FIXEDGL_COMMON_FLAGS})
 target_link_libraries(fixedgl_internal_tests PRIVATE

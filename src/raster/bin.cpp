@@ -26,10 +26,14 @@ void TriangleBin::triangle(const RasterKey& key, const RasterVertex& v0, const R
                            const RasterVertex& v2) {
   if (key_ && key_ != &key) flush();
   PrimitiveSetup s;
-  if (!prepare_triangle(key, target_, v0, v1, v2, s)) return;
+  // Only triangles drawn at once are tested: binned ones are drawn later,
+  // after the depths their test would read.
+  const FillFn fill = kernel(key);
+  DepthBounds* bounds = !key_ && bounds_usable_ ? &storage_.depth_bounds : nullptr;
+  if (!prepare_triangle(key, target_, v0, v1, v2, s, bounds)) return;
   if (!key_) {
     const int64_t area = int64_t(s.x1 - s.x0 + 1) * int64_t(s.y1 - s.y0 + 1);
-    if (area < kBinnedMinArea) return kernel(key)(key, target_, s);
+    if (area < kBinnedMinArea) return fill(key, target_, s);
     key_ = &key;
     tiles_x_ = (target_.fb->width + kTileSize - 1) / kTileSize;
     tiles_y_ = (target_.fb->height + kTileSize - 1) / kTileSize;
@@ -52,6 +56,7 @@ FillFn TriangleBin::kernel(const RasterKey& key) {
   if (&key != kernel_key_) {
     kernel_ = fill_kernel(key, target_);
     kernel_key_ = &key;
+    bounds_usable_ = DepthBounds::usable(key, *target_.fb);
   }
   return kernel_;
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "raster/depth_bounds.h"
 #include "raster/setup.h"
 
 namespace fgl::raster {
@@ -18,11 +19,15 @@ namespace fgl::raster {
 struct BinStorage {
   std::vector<PrimitiveSetup> triangles;  // each tile draws its own cut copy
   std::vector<std::vector<uint32_t>> tiles;  // per tile, indices into triangles
+  DepthBounds depth_bounds;  // for the triangles drawn at once
 };
 
 class TriangleBin {
  public:
-  TriangleBin(BinStorage& storage, const DrawTarget& target) : storage_(storage), target_(target) {}
+  // One bin per draw: the depth bounds start over with it.
+  TriangleBin(BinStorage& storage, const DrawTarget& target) : storage_(storage), target_(target) {
+    if (target.fb) storage.depth_bounds.begin(*target.fb);
+  }
   TriangleBin(const TriangleBin&) = delete;
   TriangleBin& operator=(const TriangleBin&) = delete;
   ~TriangleBin() { flush(); }
@@ -46,6 +51,7 @@ class TriangleBin {
   const RasterKey* key_ = nullptr;  // the binned triangles' key, nullptr when empty
   const RasterKey* kernel_key_ = nullptr;
   FillFn kernel_ = nullptr;  // kernel_key_'s
+  bool bounds_usable_ = false;  // DepthBounds::usable for kernel_key_
   int tiles_x_ = 0, tiles_y_ = 0;
 };
 

@@ -137,8 +137,12 @@ bool setup_triangle(const RasterKey& key, const DrawTarget& target, const Raster
                     const RasterVertex* (&order)[3]);
 
 // setup_triangle and the attribute planes: everything fill_primitive needs.
+// False also when `bounds` (if given: DepthBounds::usable for the key)
+// shows the depth test hides the whole triangle.
+class DepthBounds;
 bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
-                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s);
+                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                      DepthBounds* bounds = nullptr);
 
 // One run of pixels [x0, x1] on framebuffer row `row` (cut to the target)
 // as a box primitive of one colour and depth: how glBitmap and glDrawPixels

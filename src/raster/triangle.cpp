@@ -6,6 +6,7 @@
 #include <emmintrin.h>
 
 #include "numerics/numerics.h"
+#include "raster/depth_bounds.h"
 #include "raster/setup.h"
 
 namespace fgl::raster {
@@ -59,11 +60,15 @@ float polygon_offset(const RasterKey& key, const PlaneBasis& b, const RasterVert
   return key.offset_units + max_slope * key.offset_scale;
 }
 
-void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVertex& v1,
-                  const RasterVertex& v2, PrimitiveSetup& s) {
+// The attribute planes, depth first: false, with the others not made, when
+// `bounds` shows the depth test hides the triangle.
+bool setup_planes(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
+                  const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                  DepthBounds* bounds) {
   const PlaneBasis b = plane_basis(v0, v1, v2);
   s.z = make_plane(b, v0.z, v1.z, v2.z);
   if (key.polygon_offset) s.z_offset = polygon_offset(key, b, v0, v1, v2);
+  if (bounds && bounds->hides(key, *target.fb, s)) return false;
   s.w = make_plane(b, v0.oow, v1.oow, v2.oow);
   // Perspective correction: premultiply by 1/w (apply_perspective_corr);
   // the fast mode's affine planes take the values as they are. Where every
@@ -88,6 +93,7 @@ void setup_planes(const RasterKey& key, const RasterVertex& v0, const RasterVert
     return make_plane(b, (v0.*attr)[size_t(c)] * w0, (v1.*attr)[size_t(c)] * w1,
                       (v2.*attr)[size_t(c)] * w2);
   });
+  return true;
 }
 
 }  // namespace
@@ -175,15 +181,15 @@ uint32_t tiny_box_coverage(const PrimitiveSetup& s) {
 }
 
 bool prepare_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
-                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s) {
+                      const RasterVertex& v1, const RasterVertex& v2, PrimitiveSetup& s,
+                      DepthBounds* bounds) {
   const RasterVertex* order[3];
   if (!setup_triangle(key, target, v0, v1, v2, s, order)) return false;
   if (s.x1 - s.x0 < kTinyBoxSide && s.y1 - s.y0 < kTinyBoxSide) {
     s.tiny_cover = tiny_box_coverage(s);
     if (s.tiny_cover == 0) return false;
   }
-  setup_planes(key, *order[0], *order[1], *order[2], s);
-  return true;
+  return setup_planes(key, target, *order[0], *order[1], *order[2], s, bounds);
 }
 
 void draw_triangle(const RasterKey& key, const DrawTarget& target, const RasterVertex& v0,
