@@ -29,13 +29,16 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   if (!ctx->inside_begin_end) return;
   tnl::fix_up_attribute(*ctx, tnl::VboAttrib::kPosition, components);
   VertexBatch& b = ctx->batch;
+  const VboState& vbo = ctx->vbo;
   b.position.push_back({x, y, z, w});
   b.color.push_back(tnl::vertex_color(*ctx));
   b.normal.push_back(ctx->current.normal);
-  b.secondary_color.push_back(ctx->current.secondary_color);
-  b.fog_coord.push_back(ctx->current.fog_coord);
+  // Only in the vertex format: the draw reads them from the current state
+  // otherwise (see VertexBatch).
+  if (vbo.secondary_color_size) b.secondary_color.push_back(ctx->current.secondary_color);
+  if (vbo.fog_coord_size) b.fog_coord.push_back(ctx->current.fog_coord);
   if (ctx->texcoord_units) keep_texcoords(*ctx);
-  b.edge.push_back(ctx->current.edge_flag == 1.0f);
+  if (vbo.edge_flag_size) b.edge.push_back(ctx->current.edge_flag == 1.0f);
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);
     b.material_serial = ctx->lighting.material_serial;

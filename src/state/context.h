@@ -556,6 +556,11 @@ struct VertexBatch {
   std::vector<Vec4> position;  // object coordinates
   std::vector<Vec4> color;
   std::vector<Vec3> normal;
+  // Immediate mode stores these three (secondary_color, fog_coord, edge)
+  // only while they are in the vertex format, as Mesa's vbo does: each then
+  // holds its attribute for the first vertices only (all of them while in
+  // the format; fog_coord_at gives the current value past its end), and a
+  // draw reads edge and secondary_color only when they vary.
   std::vector<Vec4> secondary_color;
   std::vector<float> fog_coord;
   // Texture coordinates per unit, kept only for the units of
@@ -602,7 +607,9 @@ struct VertexBatch {
   void keep_vertices(bool keep_first, size_t from) {
     const size_t start = keep_first ? 1 : 0;  // from >= start
     auto keep = [&](auto& v) {
-      if (v.empty()) return;  // texture units whose coordinates are not kept
+      // Empty for texture units whose coordinates are not kept; shorter than
+      // the batch for attributes that left the vertex format.
+      if (v.size() <= from) return v.resize(std::min(v.size(), start));
       std::copy(v.begin() + ptrdiff_t(from), v.end(), v.begin() + ptrdiff_t(start));
       v.resize(start + v.size() - from);
     };
@@ -616,6 +623,9 @@ struct VertexBatch {
     keep(material_index);
   }
   size_t size() const { return position.size(); }
+  float fog_coord_at(size_t i, float current) const {
+    return i < fog_coord.size() ? fog_coord[i] : current;
+  }
 };
 
 // Derived at validate time from the state above.

@@ -161,6 +161,11 @@ void upgrade_attribute(Context& ctx, VboAttrib attrib, int components) {
   vbo.max_vert = compute_max_vert(vbo);
   // vbo_exec_wrap_upgrade_vertex fills a new attribute of the vertices it
   // kept from the current value, cut to the new size (the rest defaults).
+  VertexBatch& b = ctx.batch;
+  const CurrentState& current = ctx.current;
+  if (attrib == VboAttrib::kSecondaryColor) b.secondary_color.resize(b.size(), current.secondary_color);
+  if (attrib == VboAttrib::kFogCoord) b.fog_coord.resize(b.size(), current.fog_coord);
+  if (attrib == VboAttrib::kEdgeFlag) b.edge.resize(b.size(), current.edge_flag == 1.0f);
   if (const int unit = texcoord_unit(attrib); unit >= 0 && old_size == 0)
     for (Vec4& t : ctx.batch.texcoord[size_t(unit)])
       for (int k = components; k < 4; ++k) t[size_t(k)] = k == 3 ? 1.0f : 0.0f;
@@ -275,9 +280,14 @@ void apply_stale_template(Context& ctx) {
     if (vbo.color_size == 3) b.color.back()[3] = 1.0f;
   }
   if (const Vec4* v = stale(VboAttrib::kNormal)) b.normal.back() = {(*v)[0], (*v)[1], (*v)[2]};
-  if (const Vec4* v = stale(VboAttrib::kSecondaryColor)) b.secondary_color.back() = *v;
-  if (const Vec4* v = stale(VboAttrib::kFogCoord)) b.fog_coord.back() = (*v)[0];
-  if (const Vec4* v = stale(VboAttrib::kEdgeFlag)) b.edge.back() = (*v)[0] == 1.0f;
+  // The three kept only while in the format, so only if this vertex has one.
+  const auto has = [&](size_t n) { return n == b.size(); };
+  if (const Vec4* v = stale(VboAttrib::kSecondaryColor); v && has(b.secondary_color.size()))
+    b.secondary_color.back() = *v;
+  if (const Vec4* v = stale(VboAttrib::kFogCoord); v && has(b.fog_coord.size()))
+    b.fog_coord.back() = (*v)[0];
+  if (const Vec4* v = stale(VboAttrib::kEdgeFlag); v && has(b.edge.size()))
+    b.edge.back() = (*v)[0] == 1.0f;
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (const Vec4* v = stale(texcoord_attrib(u)); v && !b.texcoord[size_t(u)].empty())
       b.texcoord[size_t(u)].back() = *v;

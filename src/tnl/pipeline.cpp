@@ -453,7 +453,8 @@ FGL_ALWAYS_INLINE void run_vertex_stage(const Context& ctx, const LightingSetup&
     v.edge = !batch.edge_varying || batch.edge[i];
     v.win.fog = fog.distance == FogDistance::kNone
                     ? 0.0f
-                    : fog_coordinate(fog, batch.position[i], batch.fog_coord[i]);
+                    : fog_coordinate(fog, batch.position[i],
+                                     batch.fog_coord_at(i, ctx.current.fog_coord));
     if (point.enabled) v.win.point_size = attenuated_point_size(point, batch.position[i]);
     v.win.texcoords = tex;
     if (tex) transform_texcoords(ctx, texcoords, i, *tex);
