@@ -27,7 +27,7 @@ STAGES = [
                        "wrap_buffers", "draw_pending"]),
     ("setup", ["prepare_triangle", "setup_triangle", "tiny_box", "setup_planes", "plane_basis", "make_plane",
                "TriangleBin", "draw_triangle", "draw_line", "draw_point", "fill_kernel",
-               "fill_primitive"]),
+               "fill_primitive", "DepthBounds", "max_depth_", "lowest_fragment_depth"]),
     ("raster", ["fill_", "row_span", "simd::", "simd16::", "run_parallel", "WorkerPool"]),
     ("clear+present", ["clear", "present", "copy_depth", "readback", "read_pixels"]),
 ]
