@@ -365,6 +365,20 @@ std::vector<Vertex> wavy_layer(float z_shift, int first_color, float amplitude =
   return v;
 }
 
+// The start of a hidden-layer scene: cleared buffers and the depth test;
+// returns how it draws a layer, as a draw of its own.
+auto start_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
+  setup_ndc(gl, w, h);
+  gl.DepthMask(GL_TRUE);
+  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 1.0, 0);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(func);
+  return [&gl](const std::vector<Vertex>& v) {
+    emit(gl, GL_TRIANGLES, v);
+    gl.Flush();
+  };
+}
+
 // Layers drawn behind, at and in front of others, for the test that skips
 // triangles the depth test hides entirely (raster/depth_bounds.h). Here,
 // flat ones: layers in front of a scissored depth clear and of far depths
@@ -375,15 +389,7 @@ std::vector<Vertex> wavy_layer(float z_shift, int first_color, float amplitude =
 // first layers are coarse: the test pauses after a run of triangles it
 // cannot hide. The size leaves partial 8x8 blocks.
 void flat_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
-  setup_ndc(gl, w, h);
-  gl.DepthMask(GL_TRUE);
-  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 1.0, 0);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(func);
-  auto layer = [&](std::vector<Vertex> v) {
-    emit(gl, GL_TRIANGLES, v);
-    gl.Flush();
-  };
+  const auto layer = start_hidden_layers(gl, w, h, func);
   // The layers run bottom to top; these top to bottom.
   auto top_first = [](std::vector<Vertex> v) { return std::vector<Vertex>(v.rbegin(), v.rend()); };
   // Coarse and over the whole buffer, so that testing never pauses in it,
@@ -419,15 +425,7 @@ void flat_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
 // writes off, hidden ones whose stencil zfail operation must still run, and
 // one that glPolygonOffset pulls in front.
 void wavy_hidden_layers(const GLDispatch& gl, int w, int h, GLenum func) {
-  setup_ndc(gl, w, h);
-  gl.DepthMask(GL_TRUE);
-  clear_all(gl, 0.1f, 0.1f, 0.15f, 1.0f, 1.0, 0);
-  gl.Enable(GL_DEPTH_TEST);
-  gl.DepthFunc(func);
-  auto layer = [&](std::vector<Vertex> v) {
-    emit(gl, GL_TRIANGLES, v);
-    gl.Flush();
-  };
+  const auto layer = start_hidden_layers(gl, w, h, func);
   // Coarse, so that the test does not pause before the hidden layers.
   layer(wavy_layer(0.0f, 0, 0.35f, 10, 6));
   layer(wavy_layer(0.3f, 7));
