@@ -25,9 +25,10 @@ STAGES = [
     ("assembly+clip", ["for_each_", "draw_triangle_segment", "TriangleStages", "clip_",
                        "draw_batch", "draw_triangles", "draw_lines", "draw_points",
                        "wrap_buffers", "draw_pending"]),
-    ("setup", ["prepare_triangle", "setup_triangle", "tiny_box", "setup_planes", "plane_basis", "make_plane",
-               "TriangleBin", "draw_triangle", "draw_line", "draw_point", "fill_kernel",
-               "fill_primitive", "DepthBounds", "max_depth_", "lowest_fragment_depth"]),
+    ("setup", ["prepare_triangle", "setup_triangle", "tiny_box", "setup_planes", "plane_basis",
+               "make_plane", "TriangleBin", "draw_triangle", "draw_line", "draw_point",
+               "fill_kernel", "fill_primitive", "DepthBounds", "max_depth_",
+               "lowest_fragment_depth"]),
     ("raster", ["fill_", "row_span", "simd::", "simd16::", "run_parallel", "WorkerPool"]),
     ("clear+present", ["clear", "present", "copy_depth", "readback", "read_pixels"]),
 ]

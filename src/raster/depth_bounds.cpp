@@ -34,7 +34,8 @@ FGL_FMA_KERNEL uint32_t max_depth_avx2(const uint32_t* first, size_t stride, int
   const __m256i depth_bits = _mm256_set1_epi32(0xffffff);  // not the stencil byte
   __m256i m = _mm256_setzero_si256();
   for (int y = 0; y < h; ++y) {
-    const __m256i row = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(first + size_t(y) * stride));
+    const auto* row_pixels = reinterpret_cast<const __m256i*>(first + size_t(y) * stride);
+    const __m256i row = _mm256_loadu_si256(row_pixels);
     m = _mm256_max_epu32(m, _mm256_and_si256(row, depth_bits));
   }
   __m128i q = _mm_max_epu32(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1));
@@ -52,8 +53,10 @@ FGL_FMA_KERNEL uint32_t max_depth_avx2(const uint32_t* first, size_t stride, int
 int64_t lowest_fragment_depth(const PrimitiveSetup& s) {
   const double a0 = s.z.a0, dadx = s.z.dadx, dady = s.z.dady, offset = s.z_offset;
   const double x0 = s.x0, x1 = s.x1, y0 = s.y0, y1 = s.y1;  // all >= 0
-  const double lowest = a0 + std::min(dadx * x0, dadx * x1) + std::min(dady * y0, dady * y1) + offset;
-  const double size = std::fabs(a0) + std::fabs(dadx) * x1 + std::fabs(dady) * y1 + std::fabs(offset) + 1.0;
+  const double lowest =
+      a0 + std::min(dadx * x0, dadx * x1) + std::min(dady * y0, dady * y1) + offset;
+  const double size =
+      std::fabs(a0) + std::fabs(dadx) * x1 + std::fabs(dady) * y1 + std::fabs(offset) + 1.0;
   const double z = lowest - size * 0x1p-20;
   if (!(z > 0.0)) return -1;  // false for NaN too
   return int64_t(std::min(z, 1.0) * 16777215.0) - 1;  // truncated: rounded down

@@ -163,7 +163,8 @@ void upgrade_attribute(Context& ctx, VboAttrib attrib, int components) {
   // kept from the current value, cut to the new size (the rest defaults).
   VertexBatch& b = ctx.batch;
   const CurrentState& current = ctx.current;
-  if (attrib == VboAttrib::kSecondaryColor) b.secondary_color.resize(b.size(), current.secondary_color);
+  if (attrib == VboAttrib::kSecondaryColor)
+    b.secondary_color.resize(b.size(), current.secondary_color);
   if (attrib == VboAttrib::kFogCoord) b.fog_coord.resize(b.size(), current.fog_coord);
   if (attrib == VboAttrib::kEdgeFlag) b.edge.resize(b.size(), current.edge_flag == 1.0f);
   if (const int unit = texcoord_unit(attrib); unit >= 0 && old_size == 0)
