@@ -38,7 +38,7 @@ void emit_vertex(int components, float x, float y, float z, float w) {
   if (vbo.secondary_color_size) b.secondary_color.push_back(ctx->current.secondary_color);
   if (vbo.fog_coord_size) b.fog_coord.push_back(ctx->current.fog_coord);
   if (ctx->texcoord_units) keep_texcoords(*ctx);
-  if (vbo.edge_flag_size) b.edge.push_back(ctx->current.edge_flag == 1.0f);
+  if (vbo.edge_flag_size) b.edge.push_back(b.drawn_edge(ctx->current.edge_flag));
   if (b.material_serial != ctx->lighting.material_serial) {
     b.materials.push_back(ctx->lighting.material);
     b.material_serial = ctx->lighting.material_serial;

@@ -283,7 +283,7 @@ void fill_batch(Context& ctx, const VertexNode& node, const MergedPrim& m,
       const VertexNode::Attrib& texcoord = at[size_t(texcoord_list_attrib(int(u)))];
       b.texcoord[u].push_back(texcoord.set_at(i) ? texcoord.value[i] : cur.texcoord[u]);
     });
-    b.edge.push_back((edge.set_at(i) ? edge.value[i][0] : cur.edge_flag) == 1.0f);
+    b.edge.push_back(b.drawn_edge(edge.set_at(i) ? edge.value[i][0] : cur.edge_flag));
     b.material_index.push_back(material_index[i]);
   }
 }

@@ -15,12 +15,6 @@ constexpr int kBlockSide = 8;
 // A block's bound is read again after this many queries: the draw's own
 // writes lower the true maximum, and a fresh bound hides more.
 constexpr uint64_t kBoundLifetime = 64;
-// Testing pauses when fewer than kMinHidden of the last kWindow triangles
-// tested were hidden (a surface seen from one side): for kFirstPause
-// triangles, and twice as long after each further such window, up to
-// kLongestPause, so that scenes where it never pays soon stop paying for it.
-constexpr int kWindow = 256, kMinHidden = 16;
-constexpr int kFirstPause = 4096, kLongestPause = 1 << 20;
 
 // The highest z24 of the `w` x `h` pixels from `first`, rows `stride` apart.
 uint32_t max_depth_scalar(const uint32_t* first, size_t stride, int w, int h) {

@@ -53,10 +53,15 @@ class DepthBounds {
   std::vector<uint64_t> read_at_;  // per block: query_ when read; below start_: unknown
   uint64_t query_ = 0;  // queries so far, over every draw
   uint64_t start_ = 0;  // query_ at this draw's start
-  // Testing pauses where it hides too few triangles to pay for itself.
+  // Testing pauses when fewer than kMinHidden of the last kWindow triangles
+  // tested were hidden (a surface seen from one side): for kFirstPause
+  // triangles, and twice as long after each further such window, up to
+  // kLongestPause, so that scenes where it never pays soon stop paying for it.
+  static constexpr int kWindow = 256, kMinHidden = 16;
+  static constexpr int kFirstPause = 4096, kLongestPause = 1 << 20;
   int window_queries_ = 0, window_hidden_ = 0;
   int paused_ = 0;  // triangles left untested
-  int pause_ = 4096;  // the next pause (kFirstPause)
+  int pause_ = kFirstPause;  // the next pause
 };
 
 }  // namespace fgl::raster

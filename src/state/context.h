@@ -568,9 +568,11 @@ struct VertexBatch {
   // otherwise, and the current one is used.
   std::array<std::vector<Vec4>, kMaxTextureUnits> texcoord;
   std::vector<uint32_t> material_index;
-  // The vertex's edge flag as the draw module sees it: the float attribute
-  // equal to 1 (glEdgeFlag(7) hides the edge). Used by glPolygonMode.
+  // The vertex's edge flag as the draw module sees it (drawn_edge). Used by
+  // glPolygonMode.
   std::vector<uint8_t> edge;
+  // The float attribute equal to 1: glEdgeFlag(7) hides the edge.
+  static bool drawn_edge(float flag) { return flag == 1.0f; }
   // The edge flag is a per-vertex attribute of this draw (st_update_edgeflags:
   // in the vbo format, or an enabled array); otherwise every vertex's edge
   // is drawn, and a current edge flag of 0 culls the unfilled faces.

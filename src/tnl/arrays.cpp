@@ -90,9 +90,9 @@ void fetch_array_vertex(Context& ctx, uint32_t index) {
     b.texcoord[u].push_back(a.active() ? element(a, index, false) : ctx.current.texcoord[u]);
   });
   if (arrays.edge_flag.active())
-    b.edge.push_back(*arrays.edge_flag.element_ptr(index, 1) == 1);
+    b.edge.push_back(b.drawn_edge(float(*arrays.edge_flag.element_ptr(index, 1))));
   else
-    b.edge.push_back(ctx.current.edge_flag == 1.0f);
+    b.edge.push_back(b.drawn_edge(ctx.current.edge_flag));
   if (b.material_serial != ctx.lighting.material_serial) {
     b.materials.push_back(ctx.lighting.material);
     b.material_serial = ctx.lighting.material_serial;

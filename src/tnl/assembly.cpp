@@ -166,7 +166,7 @@ void upgrade_attribute(Context& ctx, VboAttrib attrib, int components) {
   if (attrib == VboAttrib::kSecondaryColor)
     b.secondary_color.resize(b.size(), current.secondary_color);
   if (attrib == VboAttrib::kFogCoord) b.fog_coord.resize(b.size(), current.fog_coord);
-  if (attrib == VboAttrib::kEdgeFlag) b.edge.resize(b.size(), current.edge_flag == 1.0f);
+  if (attrib == VboAttrib::kEdgeFlag) b.edge.resize(b.size(), b.drawn_edge(current.edge_flag));
   if (const int unit = texcoord_unit(attrib); unit >= 0 && old_size == 0)
     for (Vec4& t : ctx.batch.texcoord[size_t(unit)])
       for (int k = components; k < 4; ++k) t[size_t(k)] = k == 3 ? 1.0f : 0.0f;
@@ -288,7 +288,7 @@ void apply_stale_template(Context& ctx) {
   if (const Vec4* v = stale(VboAttrib::kFogCoord); v && has(b.fog_coord.size()))
     b.fog_coord.back() = (*v)[0];
   if (const Vec4* v = stale(VboAttrib::kEdgeFlag); v && has(b.edge.size()))
-    b.edge.back() = (*v)[0] == 1.0f;
+    b.edge.back() = b.drawn_edge((*v)[0]);
   for (int u = 0; u < kMaxTextureUnits; ++u)
     if (const Vec4* v = stale(texcoord_attrib(u)); v && !b.texcoord[size_t(u)].empty())
       b.texcoord[size_t(u)].back() = *v;
